@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(bricklayer VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(BL_BUILD_TESTS "Build the tests" ON)
+
+# Our own targets: strict warnings, and no floating-point contraction anywhere. The CPU reference
+# must not fuse a*b+c into FMA (GPU results are compared with it bit for bit); never -ffast-math.
+function(bl_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -ffp-contract=off -fno-fast-math)
+endfunction()
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+if(BL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

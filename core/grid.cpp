@@ -1,0 +1,72 @@
+#include "grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace bl {
+
+Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options) {
+  Grid g;
+  g.voxelSize = options.voxelSize > 0 ? options.voxelSize : scene.voxelSize;
+  g.editCount = uint32_t(scene.edits.size());
+  // The surface lies inside the union of the union-edits' boxes, each inflated by 5/4 of its
+  // blend radius (smooth unions bulge at most that far; subtract/intersect only remove).
+  for (const Edit& e : scene.edits)
+    if (e.op == Op::Union) g.surfaceBounds.extend(editWorldBounds(e, 1.25 * e.blend));
+  if (g.surfaceBounds.empty) g.surfaceBounds = Aabb{{0, 0, 0}, {0, 0, 0}, false};
+
+  const double v = g.voxelSize;
+  double extent = 0;
+  for (int i = 0; i < 3; ++i) {
+    g.origin[i] = g.surfaceBounds.lo[i] - v;  // one voxel of padding
+    extent = std::max(extent, g.surfaceBounds.hi[i] - g.surfaceBounds.lo[i] + 2 * v);
+  }
+  uint32_t levels = 1;
+  while (double(BL_BRICK_CELLS) * std::pow(4.0, levels) * v < extent) {
+    if (++levels > BL_MAX_LEVELS) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "voxel_size %g is too small for a scene %g units across (more than %u levels)",
+                    v, extent, BL_MAX_LEVELS);
+      return Error{buf};
+    }
+  }
+  g.leafLevel = levels;
+  g.halfVoxel = float(v * 0.5);
+  g.eps = float(v / 64.0 + extent / 262144.0);
+  g.quantBits = options.quantBits;
+  g.qmax = options.quantBits == 16 ? BL_QMAX_16 : BL_QMAX_8;
+  g.band = float(options.bandVoxels * v);
+
+  g.cells.resize(levels + 1);
+  g.testRadius.resize(levels + 1);
+  g.cullBand.resize(levels + 1);
+  for (uint32_t l = 0; l <= levels; ++l) {
+    g.cells[l] = BL_BRICK_CELLS * (1u << (2 * (levels - l)));
+    double halfDiagonal = g.cells[l] * v * std::sqrt(3.0) * 0.5;
+    g.testRadius[l] = float(halfDiagonal + g.eps);
+  }
+  for (uint32_t l = 0; l < levels; ++l) g.cullBand[l] = g.testRadius[l + 1];
+  g.cullBand[levels] = g.band;
+  return g;
+}
+
+glsl::LevelConstants Grid::levelConstants(uint32_t level) const {
+  glsl::LevelConstants c{};
+  uint32_t childCells = level < leafLevel ? cells[level + 1] : 0;
+  float childTest = level < leafLevel ? testRadius[level + 1] : 0.0f;
+  c.sizes = {level, cells[level], childCells, editCount};
+  c.radii = {childTest, testRadius[level], cullBand[level], eps};
+  c.sample = {halfVoxel, 1.0f / band, qmax, 0.0f};
+  return c;
+}
+
+std::vector<glsl::Edit> gpuEdits(const Scene& scene, const Grid& grid) {
+  std::vector<glsl::Edit> out;
+  out.reserve(scene.edits.size());
+  for (const Edit& e : scene.edits) out.push_back(toGpuEdit(e, grid.origin));
+  return out;
+}
+
+}  // namespace bl

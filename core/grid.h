@@ -1,0 +1,53 @@
+// grid.h — the brick hierarchy of one build: where the grid sits in the world, how many levels,
+// and every per-level constant the passes use (computed once, in double, rounded to float).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "gpu_types.h"
+#include "result.h"
+#include "scene.h"
+#include "shapes.h"
+
+namespace bl {
+
+struct BuildOptions {
+  double voxelSize = 0;            // 0: the scene's voxel_size
+  bool cull = true;                // false: every brick evaluates every edit (--no-cull)
+  double bandVoxels = 4.0;         // stored samples clamp to +-band (in voxels)
+  uint32_t quantBits = 8;          // 8 or 16
+  uint64_t brickBudget = 1u << 20; // most bricks allowed in any level
+  uint64_t listBudget = 1u << 28;  // most edit-list entries allowed in any level
+  unsigned threads = 0;            // 0: hardware concurrency
+};
+
+// Level 0 is one brick covering the whole scene (its list is every edit); levels 1..leafLevel
+// are tested and refined; leafLevel holds the 8^3-sample leaf bricks.
+struct Grid {
+  dvec3 origin{0, 0, 0};  // world position of grid coordinate 0 (double precision)
+  double voxelSize = 0;
+  uint32_t leafLevel = 0;
+  Aabb surfaceBounds;     // contains every point where the field can be <= 0
+  float halfVoxel = 0;
+  float eps = 0;          // rounding margin (docs/DESIGN.md)
+  float band = 0;         // storage band, world units
+  float qmax = 127.0f;
+  uint32_t quantBits = 8;
+  uint32_t editCount = 0;
+  // Per level l = 0..leafLevel:
+  std::vector<uint32_t> cells;       // voxels per brick side: 7 * 4^(leafLevel - l)
+  std::vector<float> testRadius;     // half diagonal + eps: a brick exists iff |f(centre)| <= it
+  std::vector<float> cullBand;       // band B_l that level-l lists are culled for
+
+  // Constants of the passes that read level-l bricks (and build level l+1).
+  glsl::LevelConstants levelConstants(uint32_t level) const;
+  double brickSide(uint32_t level) const { return cells[level] * voxelSize; }
+};
+
+// Builds the grid for a scene, or an error naming what cannot be built (too many levels).
+Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options);
+
+// Every edit in evaluation form, relative to the grid origin.
+std::vector<glsl::Edit> gpuEdits(const Scene& scene, const Grid& grid);
+
+}  // namespace bl

@@ -1,0 +1,34 @@
+// count_children — CPU reference (GPU: shaders/count_children.comp.glsl).
+#include "reference.h"
+#include "../parallel.h"
+
+namespace bl::reference {
+
+using namespace glsl;
+using glsl::Edit;  // the evaluation form, not bl::Edit
+
+float evaluateList(const std::vector<Edit>& edits, const uint32_t* list, uint32_t count, vec3 p) {
+  float f = BL_FAR;
+  for (uint32_t i = 0; i < count; ++i) f = applyEdit(f, edits[list[i]], p);
+  return f;
+}
+
+void countChildren(const LevelConstants& c, const std::vector<Edit>& edits, LevelData& level,
+                   unsigned threads) {
+  parallelFor(level.bricks.size(), threads, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      Brick& b = level.bricks[i];
+      uvec3 coord(b.coord.x, b.coord.y, b.coord.z);
+      uint64_t mask = 0;
+      for (uint32_t m = 0; m < BL_CHILDREN; ++m) {
+        vec3 p = brickCentre(childCoord(coord, m), c.sizes.z, c.sample.x);
+        float f = evaluateList(edits, level.lists.data() + b.list.x, b.list.y, p);
+        if (abs(f) <= c.radii.x) mask |= uint64_t(1) << m;
+      }
+      b.list.z = uint32_t(mask);
+      b.list.w = uint32_t(mask >> 32);
+    }
+  });
+}
+
+}  // namespace bl::reference

@@ -1,0 +1,60 @@
+// reference.h — the CPU reference of every construction pass. Each function is the exact
+// counterpart of the GPU pass of the same name (shaders/<name>.comp.glsl): same inputs, same
+// outputs, same arithmetic (shaders/lib), so GPU buffers can be compared with these bit for bit.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "../build_report.h"
+#include "../gpu_types.h"
+#include "../grid.h"
+
+namespace bl::reference {
+
+// The bricks of one level and the edit lists they own.
+struct LevelData {
+  std::vector<glsl::Brick> bricks;
+  std::vector<uint32_t> lists;
+};
+
+// count_children: for every brick of level l, evaluate its list at the centres of its 64
+// children; child m exists iff |f(centre)| <= child test radius. Writes the 64-bit child mask
+// into brick.list.z (bits 0-31) and brick.list.w (bits 32-63).
+void countChildren(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
+                   LevelData& level, unsigned threads);
+
+// scan: exclusive prefix sum; returns the total.
+uint64_t exclusiveScan(const std::vector<uint32_t>& counts, std::vector<uint32_t>& offsets);
+
+// Number of children of each brick (popcount of its mask).
+std::vector<uint32_t> childCounts(const LevelData& level);
+
+// build_children: child bricks in order (parent order, then Morton index m).
+void buildChildren(const LevelData& parents, const std::vector<uint32_t>& offsets,
+                   std::vector<glsl::Brick>& children, unsigned threads);
+
+// cull_edits (count half): for every brick of level l+1, the number of edits of its parent's
+// list that can change its values (backward walk, shaders/lib/cull.h). `c` = constants of the
+// child level.
+void cullEditsCount(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
+                    const LevelData& parents, const std::vector<glsl::Brick>& children,
+                    std::vector<uint32_t>& counts, unsigned threads);
+
+// cull_edits (write half): writes each child's list at its offset, in edit order.
+void cullEditsWrite(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
+                    const LevelData& parents, LevelData& children,
+                    const std::vector<uint32_t>& offsets, unsigned threads);
+
+// evaluate_bricks: every sample of every leaf brick from its list, quantized.
+void evaluateBricks(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
+                    const LevelData& leaves, BrickAtlas& atlas, unsigned threads);
+
+// Evaluates a list of edits at p (the field as the passes see it).
+float evaluateList(const std::vector<glsl::Edit>& edits, const uint32_t* list, uint32_t count,
+                   glsl::vec3 p);
+
+// The whole construction on the CPU.
+Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
+                              const ProgressFn& progress = {});
+
+}  // namespace bl::reference

@@ -1,0 +1,34 @@
+// hierarchy.h — brick coordinates, Morton order of children, sample positions (shared C++/GLSL).
+#ifndef BL_HIERARCHY_H
+#define BL_HIERARCHY_H
+#include "sdf_ops.h"
+
+BL_BEGIN
+
+// Child m (0..63) of a brick sits at offset (x, y, z) in 0..3 with m = Morton(x, y, z):
+// bit 0 = x0, bit 1 = y0, bit 2 = z0, bit 3 = x1, bit 4 = y1, bit 5 = z1. Children emitted in
+// increasing m after parents in Morton order keep every level in global Morton order.
+BL_FN uvec3 childOffset(uint m) {
+  return uvec3((m & 1u) | ((m >> 2u) & 2u), ((m >> 1u) & 1u) | ((m >> 3u) & 2u),
+               ((m >> 2u) & 1u) | ((m >> 4u) & 2u));
+}
+
+BL_FN uvec3 childCoord(uvec3 parent, uint m) {
+  uvec3 o = childOffset(m);
+  return uvec3(parent.x * 4u + o.x, parent.y * 4u + o.y, parent.z * 4u + o.z);
+}
+
+// Centre of a brick of `cells` voxels per side at integer coordinate c, in half voxels.
+BL_FN vec3 brickCentre(uvec3 c, uint cells, float halfVoxel) {
+  return halfVoxelPosition(c.x * 2u * cells + cells, c.y * 2u * cells + cells,
+                           c.z * 2u * cells + cells, halfVoxel);
+}
+
+// Sample (x, y, z) in 0..7 of the leaf brick at c: position (7c + s) voxels = 2(7c + s) halves.
+BL_FN vec3 leafSamplePosition(uvec3 c, uint x, uint y, uint z, float halfVoxel) {
+  return halfVoxelPosition((c.x * 7u + x) * 2u, (c.y * 7u + y) * 2u, (c.z * 7u + z) * 2u,
+                           halfVoxel);
+}
+
+BL_END
+#endif  // BL_HIERARCHY_H

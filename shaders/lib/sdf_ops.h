@@ -1,0 +1,58 @@
+// sdf_ops.h — evaluating one edit and combining it into the running field (shared C++/GLSL).
+#ifndef BL_SDF_OPS_H
+#define BL_SDF_OPS_H
+#include "sdf_shapes.h"
+
+BL_BEGIN
+
+// World (grid-relative) point -> the edit's local frame: M * (p - t) / scale.
+BL_FN vec3 editLocalPoint(Edit e, vec3 p) {
+  vec3 d = p - vec3(e.rot0.w, e.rot1.w, e.rot2.w);
+  vec3 q = vec3(dot(xyz(e.rot0), d), dot(xyz(e.rot1), d), dot(xyz(e.rot2), d));
+  return q * e.transform.y;
+}
+
+// Signed distance of the edit's shape at p (uniform scale keeps it exact and 1-Lipschitz).
+BL_FN float editDistance(Edit e, vec3 p) {
+  BL_PRECISE float d = shapeDistance(e.kind.x, editLocalPoint(e, p), e.params) * e.transform.x;
+  return d;
+}
+
+// Quadratic smooth minimum / maximum with blend radius r (inv4r = 1/(4r)):
+// e = max(r - |a - b|, 0); smin = min(a, b) - e^2/(4r); smax = max(a, b) + e^2/(4r).
+// When |a - b| >= r, e is exactly 0 and the result is exactly min/max (culling relies on it).
+BL_FN float sminQuadratic(float a, float b, float r, float inv4r) {
+  BL_PRECISE float e = max(r - abs(a - b), 0.0f);
+  BL_PRECISE float v = min(a, b) - e * e * inv4r;
+  return v;
+}
+BL_FN float smaxQuadratic(float a, float b, float r, float inv4r) {
+  BL_PRECISE float e = max(r - abs(a - b), 0.0f);
+  BL_PRECISE float v = max(a, b) + e * e * inv4r;
+  return v;
+}
+
+// f: running field before the edit, d: the edit's distance. Returns the running field after.
+BL_FN float combineEdit(float f, float d, uint op, float r, float inv4r) {
+  float b = op == BL_OP_SUBTRACT ? -d : d;
+  if (op == BL_OP_UNION) return r > 0.0f ? sminQuadratic(f, b, r, inv4r) : min(f, b);
+  return r > 0.0f ? smaxQuadratic(f, b, r, inv4r) : max(f, b);
+}
+
+BL_FN float applyEdit(float f, Edit e, vec3 p) {
+  return combineEdit(f, editDistance(e, p), e.kind.y, e.transform.z, e.transform.w);
+}
+
+// Position of an integer half-voxel index (grid-relative). Exact while the index is < 2^24.
+BL_FN vec3 halfVoxelPosition(uint hx, uint hy, uint hz, float halfVoxel) {
+  return vec3(float(hx), float(hy), float(hz)) * halfVoxel;
+}
+
+// Stored sample: q = floor(clamp(f / band, -1, 1) * qmax + 0.5), qmax = 127 (8-bit) or 32767.
+BL_FN int quantizeDistance(float f, float invBand, float qmax) {
+  BL_PRECISE float s = clamp(f * invBand, -1.0f, 1.0f) * qmax + 0.5f;
+  return int(floor(s));
+}
+
+BL_END
+#endif  // BL_SDF_OPS_H

@@ -1,0 +1,43 @@
+// bl_types.h — structs shared by C++ (CPU reference, upload) and GLSL (std430 buffers).
+// Every struct is a whole number of 16-byte vectors, so std430 and C++ agree; the C++ side
+// checks sizes and offsets with static_assert in core/gpu_layout_checks.cpp.
+#ifndef BL_TYPES_H
+#define BL_TYPES_H
+
+#include "bl_lang.h"
+
+#ifdef __cplusplus
+namespace bl::glsl {
+#endif
+
+// One edit, in grid-relative coordinates (the grid origin is subtracted in double precision on
+// the CPU, so scenes far from the world origin keep full float precision).
+// local = M * (p - t) * invScale, d(p) = scale * shape(local).
+struct Edit {
+  vec4 rot0;       // xyz: row 0 of M (world->local rotation); w: t.x
+  vec4 rot1;       // xyz: row 1 of M; w: t.y
+  vec4 rot2;       // xyz: row 2 of M; w: t.z
+  vec4 params;     // shape parameters, already in evaluation form (docs/FORMATS.md)
+  vec4 transform;  // x: scale, y: 1/scale, z: blend radius r (0 = hard), w: 1/(4r) (0 if hard)
+  uvec4 kind;      // x: BL_SHAPE_*, y: BL_OP_*, z: colour RGBA8, w: 0
+};
+
+// One brick of a level. Bricks of a level are stored in Morton order of their coordinates.
+struct Brick {
+  uvec4 coord;  // xyz: integer coordinate at the brick's level; w: index of the parent brick
+  uvec4 list;   // x: offset of its edit list, y: edit count, z/w: child mask bits 0-31 / 32-63
+};
+
+// Constants of one level's passes (uniform block / push constants).
+struct LevelConstants {
+  uvec4 sizes;  // x: level l of the bricks read, y: voxels per side of a level-l brick,
+                // z: voxels per side of a child (level l+1) brick, w: edit count of the scene
+  vec4 radii;   // x: child test radius (child half diagonal + eps), y: cull region radius of
+                // the bricks being culled, z: cull band of the lists being built, w: eps
+  vec4 sample;  // x: half voxel size, y: 1 / storage band, z: qmax (127 or 32767), w: 0
+};
+
+#ifdef __cplusplus
+}  // namespace bl::glsl
+#endif
+#endif  // BL_TYPES_H

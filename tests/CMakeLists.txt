@@ -1,0 +1,5 @@
+add_executable(bl_unit_tests test_reference_basic.cpp)
+target_link_libraries(bl_unit_tests PRIVATE bl_core GTest::gtest_main)
+bl_target_defaults(bl_unit_tests)
+include(GoogleTest)
+gtest_discover_tests(bl_unit_tests PROPERTIES LABELS "unit")
