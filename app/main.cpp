@@ -1,2 +1,36 @@
+// main.cpp — `bricklayer COMMAND ...`: dispatch only; each command is in app/cmd_<name>.cpp.
 #include <cstdio>
-int main() { std::puts("bricklayer"); return 0; }
+#include <cstring>
+
+#include "commands.h"
+
+namespace {
+const char* kUsage =
+    "usage: bricklayer COMMAND [ARGS]\n"
+    "\n"
+    "commands:\n"
+    "  build SCENE    construct the sparse SDF brick atlas of a scene (writes .brk)\n"
+    "  render IN      render a scene or .brk file to PNG\n"
+    "  diff A B       compare two .brk atlases sample by sample\n"
+    "  info F.brk     print what an atlas file holds\n"
+    "  gen KIND       generate a scene (e.g. the 'drops' benchmark scene)\n"
+    "\n"
+    "Run 'bricklayer COMMAND --help' for a command's options.\n";
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
+      !std::strcmp(argv[1], "help")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  bl::app::Args args(argv + 2, argv + argc);
+  const char* cmd = argv[1];
+  if (!std::strcmp(cmd, "build")) return bl::app::cmdBuild(args);
+  if (!std::strcmp(cmd, "render")) return bl::app::cmdRender(args);
+  if (!std::strcmp(cmd, "diff")) return bl::app::cmdDiff(args);
+  if (!std::strcmp(cmd, "info")) return bl::app::cmdInfo(args);
+  if (!std::strcmp(cmd, "gen")) return bl::app::cmdGen(args);
+  std::fprintf(stderr, "bricklayer: unknown command '%s'\n%s", cmd, kUsage);
+  return 2;
+}

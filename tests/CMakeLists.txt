@@ -1,5 +1,11 @@
-add_executable(bl_unit_tests test_reference_basic.cpp)
+# Unit + reference tests (no GPU): every tests/test_*.cpp. CLI tests run the built binary.
+file(GLOB BL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(bl_unit_tests ${BL_UNIT_TEST_SOURCES})
 target_link_libraries(bl_unit_tests PRIVATE bl_core GTest::gtest_main)
+target_compile_definitions(bl_unit_tests PRIVATE
+  BL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BL_CLI_PATH="$<TARGET_FILE:bricklayer>")
+add_dependencies(bl_unit_tests bricklayer)
 bl_target_defaults(bl_unit_tests)
 include(GoogleTest)
-gtest_discover_tests(bl_unit_tests PROPERTIES LABELS "unit")
+gtest_discover_tests(bl_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
