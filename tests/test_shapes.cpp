@@ -166,7 +166,9 @@ TEST_P(ShapeTest, IsOneLipschitzAndInsideItsBox) {
     double by = std::max({box.lo[1] - p.y, p.y - box.hi[1], 0.0});
     double bz = std::max({box.lo[2] - p.z, p.z - box.hi[2], 0.0});
     double outside = len(D3{bx, by, bz});
-    if (outside > 0) ASSERT_GE(dp, outside - 1e-5) << shapeName(e.shape);
+    if (outside > 0) {
+      ASSERT_GE(dp, outside - 1e-5) << shapeName(e.shape);
+    }
   }
 }
 
