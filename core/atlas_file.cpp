@@ -1,0 +1,244 @@
+#include "atlas_file.h"
+
+#include <algorithm>
+#include <bit>
+#include <cerrno>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <unordered_map>
+
+#include "shaders/shared/bl_config.h"
+
+namespace bl {
+namespace {
+
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char* fmt, ...) {
+  char buf[512];
+  va_list ap;
+  va_start(ap, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  return buf;
+}
+
+using ull = unsigned long long;
+
+// Little-endian byte writer/reader, one byte at a time, so the file is the same on any host.
+struct ByteWriter {
+  std::string out;
+  void u32(uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(char(uint8_t(v >> (8 * i))));
+  }
+  void u64(uint64_t v) {
+    for (int i = 0; i < 8; ++i) out.push_back(char(uint8_t(v >> (8 * i))));
+  }
+  void f32(float v) { u32(std::bit_cast<uint32_t>(v)); }
+  void f64(double v) { u64(std::bit_cast<uint64_t>(v)); }
+};
+
+struct ByteReader {
+  const uint8_t* data;
+  size_t pos = 0;
+  uint32_t u32() {
+    uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= uint32_t(data[pos++]) << (8 * i);
+    return v;
+  }
+  uint64_t u64() {
+    uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v |= uint64_t(data[pos++]) << (8 * i);
+    return v;
+  }
+  float f32() { return std::bit_cast<float>(u32()); }
+  double f64() { return std::bit_cast<double>(u64()); }
+};
+
+uint64_t bytesPerBrick(uint32_t quantBits) {
+  return kAtlasBrickRecordBytes + uint64_t(BL_BRICK_SAMPLE_COUNT) * (quantBits / 8);
+}
+
+// Header values, in the order a reader meets them in the file.
+Status checkHeader(const BrickAtlas& a) {
+  if (!std::isfinite(a.voxelSize) || a.voxelSize <= 0)
+    return Error{format("voxel size %g is not a finite positive number", a.voxelSize)};
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(a.origin[i]))
+      return Error{format("origin[%d] %g is not finite", i, a.origin[i])};
+  if (a.leafLevel > BL_MAX_LEVELS)
+    return Error{format("leaf level %u exceeds the maximum %u", a.leafLevel, BL_MAX_LEVELS)};
+  if (!std::isfinite(a.band) || a.band <= 0)
+    return Error{format("band %g is not a finite positive number", double(a.band))};
+  if (a.quantBits != 8 && a.quantBits != 16)
+    return Error{format("bad quantization bits %u (must be 8 or 16)", a.quantBits)};
+  return Ok{};
+}
+
+// Coordinates and samples; the header must already be valid.
+Status checkBricks(const BrickAtlas& a) {
+  uint64_t expected = uint64_t(a.brickCount()) * BL_BRICK_SAMPLE_COUNT * a.bytesPerSample();
+  if (a.samples.size() != expected)
+    return Error{format("sample array holds %llu bytes, %llu bricks need %llu",
+                        ull(a.samples.size()), ull(a.brickCount()), ull(expected))};
+  const uint64_t limit = uint64_t(1) << (2 * a.leafLevel);  // 4^leafLevel
+  std::unordered_map<uint64_t, size_t> seen;
+  seen.reserve(a.brickCount());
+  for (size_t b = 0; b < a.brickCount(); ++b) {
+    const auto& c = a.coords[b];
+    if (c[0] >= limit || c[1] >= limit || c[2] >= limit)
+      return Error{format("brick %llu: coordinate (%u, %u, %u) out of range for level %u "
+                          "(each must be < 4^%u = %llu)",
+                          ull(b), c[0], c[1], c[2], a.leafLevel, a.leafLevel, ull(limit))};
+    // Coordinates are < 4^10 = 2^20, so three of them pack into one 64-bit key.
+    uint64_t key = uint64_t(c[0]) | uint64_t(c[1]) << 21 | uint64_t(c[2]) << 42;
+    auto [it, inserted] = seen.emplace(key, b);
+    if (!inserted)
+      return Error{format("brick %llu: duplicate coordinate (%u, %u, %u) (also brick %llu)",
+                          ull(b), c[0], c[1], c[2], ull(it->second))};
+  }
+  const int32_t qmax = a.quantBits == 16 ? 32767 : 127;
+  for (size_t b = 0; b < a.brickCount(); ++b)
+    for (uint32_t i = 0; i < BL_BRICK_SAMPLE_COUNT; ++i) {
+      uint32_t x = i % 8, y = i / 8 % 8, z = i / 64;
+      int32_t q = a.sample(b, x, y, z);
+      if (q < -qmax || q > qmax)
+        return Error{format("brick %llu sample (%u, %u, %u): value %d outside -%d..%d",
+                            ull(b), x, y, z, q, qmax, qmax)};
+    }
+  return Ok{};
+}
+
+}  // namespace
+
+Status checkAtlas(const BrickAtlas& atlas) {
+  if (Status s = checkHeader(atlas); !s) return s;
+  return checkBricks(atlas);
+}
+
+uint64_t atlasFileBytes(const BrickAtlas& atlas) {
+  return kAtlasHeaderBytes + uint64_t(atlas.brickCount()) * bytesPerBrick(atlas.quantBits);
+}
+
+std::string encodeAtlas(const BrickAtlas& a) {
+  ByteWriter w;
+  w.out.reserve(size_t(atlasFileBytes(a)));
+  w.out.append(kAtlasMagic, sizeof kAtlasMagic);
+  w.u32(kAtlasFileVersion);
+  w.u32(kAtlasHeaderBytes);
+  w.f64(a.voxelSize);
+  for (double o : a.origin) w.f64(o);
+  w.u32(a.leafLevel);
+  w.f32(a.band);
+  w.u32(a.quantBits);
+  w.u32(kAtlasChannels);
+  w.u64(a.brickCount());
+  for (const auto& c : a.coords) {
+    w.u32(c[0]);
+    w.u32(c[1]);
+    w.u32(c[2]);
+    w.u32(a.leafLevel);
+  }
+  // BrickAtlas already stores samples as int8 or int16 little-endian bytes: the file layout.
+  w.out.append(reinterpret_cast<const char*>(a.samples.data()), a.samples.size());
+  return std::move(w.out);
+}
+
+Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
+  const ull found = size;
+  if (size > 0 && std::memcmp(data, kAtlasMagic, std::min(size, sizeof kAtlasMagic)) != 0)
+    return Error{"bad magic (not a .brk atlas file: it does not start with \"BRKLAYER\")"};
+  ByteReader r{data, sizeof kAtlasMagic};
+  if (size >= 12) {
+    uint32_t version = r.u32();
+    if (version != kAtlasFileVersion)
+      return Error{format("unsupported version %u (this build reads version %u)", version,
+                          kAtlasFileVersion)};
+  }
+  if (size < kAtlasHeaderBytes)
+    return Error{format("truncated file: expected at least %u bytes (the header), found %llu",
+                        kAtlasHeaderBytes, found)};
+  uint32_t headerBytes = r.u32();
+  if (headerBytes != kAtlasHeaderBytes)
+    return Error{format("bad header size %u (version %u has %u)", headerBytes,
+                        kAtlasFileVersion, kAtlasHeaderBytes)};
+  BrickAtlas a;
+  a.voxelSize = r.f64();
+  for (double& o : a.origin) o = r.f64();
+  a.leafLevel = r.u32();
+  a.band = r.f32();
+  a.quantBits = r.u32();
+  uint32_t channels = r.u32();
+  uint64_t count = r.u64();
+  if (Status s = checkHeader(a); !s) return Error{s.error()};
+  if (channels != kAtlasChannels)
+    return Error{format("unsupported channel count %u (version %u stores %u: distance)",
+                        channels, kAtlasFileVersion, kAtlasChannels)};
+  const uint64_t perBrick = bytesPerBrick(a.quantBits);
+  if (count > (UINT64_MAX - kAtlasHeaderBytes) / perBrick)
+    return Error{format("brick count %llu is too large", ull(count))};
+  const uint64_t expected = kAtlasHeaderBytes + count * perBrick;
+  if (found < expected)
+    return Error{format("truncated file: expected %llu bytes for %llu bricks, found %llu",
+                        ull(expected), ull(count), found)};
+  if (found > expected)
+    return Error{format("%llu trailing bytes: expected %llu bytes for %llu bricks, found %llu",
+                        found - ull(expected), ull(expected), ull(count), found)};
+  a.coords.resize(size_t(count));
+  for (size_t b = 0; b < count; ++b) {
+    auto& c = a.coords[b];
+    c = {r.u32(), r.u32(), r.u32()};
+    uint32_t level = r.u32();
+    if (level != a.leafLevel)
+      return Error{format("brick %llu: level %u != leaf level %u", ull(b), level, a.leafLevel)};
+  }
+  a.samples.assign(data + r.pos, data + size);
+  if (Status s = checkBricks(a); !s) return Error{s.error()};
+  return a;
+}
+
+Status writeAtlas(const std::string& path, const BrickAtlas& atlas) {
+  auto fail = [&](const std::string& reason) {
+    return Status(Error{path + ": cannot write: " + reason});
+  };
+  try {
+    if (Status s = checkAtlas(atlas); !s) return fail("invalid atlas: " + s.error());
+    std::string bytes = encodeAtlas(atlas);
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) return fail(std::strerror(errno));
+    bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    int writeErrno = errno;
+    bool closed = std::fclose(f) == 0;
+    if (!written) return fail(std::strerror(writeErrno));
+    if (!closed) return fail(std::strerror(errno));
+    return Ok{};
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+}
+
+Result<BrickAtlas> readAtlas(const std::string& path) {
+  try {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return Error{path + ": cannot open: " + std::strerror(errno)};
+    // Read in chunks to the end rather than trusting a reported size (pipes, /dev/stdin).
+    std::vector<uint8_t> bytes;
+    uint8_t chunk[1 << 16];
+    size_t n;
+    while ((n = std::fread(chunk, 1, sizeof chunk, f)) > 0)
+      bytes.insert(bytes.end(), chunk, chunk + n);
+    int readErrno = errno;
+    bool failed = std::ferror(f) != 0;
+    std::fclose(f);
+    if (failed) return Error{path + ": cannot read: " + std::strerror(readErrno)};
+    auto atlas = decodeAtlas(bytes.data(), bytes.size());
+    if (!atlas) return Error{path + ": " + atlas.error()};
+    return atlas;
+  } catch (const std::exception& e) {
+    return Error{path + ": cannot read: " + e.what()};
+  }
+}
+
+}  // namespace bl

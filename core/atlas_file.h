@@ -1,0 +1,42 @@
+// atlas_file.h — the .brk atlas file: a fixed little-endian header, the brick coordinates, then
+// the quantized samples (layout in docs/FORMATS.md, "Atlas file (.brk)"). Reading validates
+// everything and never trusts the file: a corrupt file is a one-line error, never a crash.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "atlas.h"
+#include "result.h"
+
+namespace bl {
+
+constexpr char kAtlasMagic[8] = {'B', 'R', 'K', 'L', 'A', 'Y', 'E', 'R'};
+constexpr uint32_t kAtlasFileVersion = 1;
+// magic 8 + version 4 + header size 4 + voxel size 8 + origin 24 + leaf level 4 + band 4
+// + quant bits 4 + channels 4 + brick count 8.
+constexpr uint32_t kAtlasHeaderBytes = 72;
+constexpr uint32_t kAtlasBrickRecordBytes = 16;  // u32 x, y, z, level
+constexpr uint32_t kAtlasChannels = 1;           // distance only (version 1)
+
+// Writes the atlas; error: "<path>: cannot write: <reason>" (also when the atlas itself is
+// inconsistent, so that nothing is written that readAtlas would reject).
+Status writeAtlas(const std::string& path, const BrickAtlas& atlas);
+
+// Reads and validates a .brk file; error: "<path>: <reason>" (one line).
+Result<BrickAtlas> readAtlas(const std::string& path);
+
+// The same two steps on bytes in memory (the file functions are thin over these).
+std::string encodeAtlas(const BrickAtlas& atlas);  // the atlas must pass checkAtlas
+// Error: the reason only (no path).
+Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size);
+
+// The checks that do not depend on the byte layout: finite positive voxel size and band,
+// finite origin, leaf level <= BL_MAX_LEVELS, quant bits 8 or 16, sample array size,
+// coordinates < 4^leafLevel, no duplicate coordinates, every sample within -qmax..qmax.
+// Error: the reason only.
+Status checkAtlas(const BrickAtlas& atlas);
+
+// Size in bytes of the atlas's .brk file.
+uint64_t atlasFileBytes(const BrickAtlas& atlas);
+
+}  // namespace bl
