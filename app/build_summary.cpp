@@ -1,0 +1,70 @@
+#include "build_summary.h"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace bl::app {
+
+std::string buildReportJson(const BuildOutput& out, const std::string& scenePath, bool culled) {
+  const BuildReport& r = out.report;
+  nlohmann::ordered_json j;
+  j["scene"] = scenePath;
+  j["backend"] = r.backend;
+  j["device"] = r.device;
+  j["voxel_size"] = out.grid.voxelSize;
+  j["leaf_level"] = out.grid.leafLevel;
+  j["bricks"] = out.atlas.brickCount();
+  j["levels"] = std::vector<uint64_t>(r.bricksPerLevel.begin() + 1, r.bricksPerLevel.end());
+  j["list_entries"] =
+      std::vector<uint64_t>(r.listEntriesPerLevel.begin() + 1, r.listEntriesPerLevel.end());
+  j["edits"] = out.grid.editCount;
+  j["edits_per_brick"] = {{"min", r.editsPerBrick.min},
+                          {"max", r.editsPerBrick.max},
+                          {"mean", r.editsPerBrick.mean},
+                          {"total", r.editsPerBrick.total}};
+  nlohmann::ordered_json t = nlohmann::ordered_json::object();
+  for (const auto& [name, ms] : r.timingsMs) t[name] = ms;
+  j["timings_ms"] = t;
+  nlohmann::ordered_json m = nlohmann::ordered_json::object();
+  for (const auto& [name, bytes] : r.memoryBytes) m[name] = bytes;
+  j["memory_bytes"] = m;
+  j["culled"] = culled;
+  return j.dump();
+}
+
+std::string buildSummaryText(const BuildOutput& out, const std::string& scenePath,
+                             const std::string& outPath) {
+  const BuildReport& r = out.report;
+  std::string s;
+  char line[256];
+  std::snprintf(line, sizeof line, "%s: %u edits, voxel %g, %u levels, backend %s (%s)\n",
+                scenePath.c_str(), out.grid.editCount, out.grid.voxelSize, out.grid.leafLevel,
+                r.backend.c_str(), r.device.c_str());
+  s += line;
+  s += "  bricks per level:";
+  for (size_t l = 1; l < r.bricksPerLevel.size(); ++l) {
+    std::snprintf(line, sizeof line, " %llu", (unsigned long long)r.bricksPerLevel[l]);
+    s += line;
+  }
+  std::snprintf(line, sizeof line, "  (leaf bricks: %zu)\n", out.atlas.brickCount());
+  s += line;
+  std::snprintf(line, sizeof line, "  edits per leaf brick: min %u, mean %.2f, max %u\n",
+                r.editsPerBrick.min, r.editsPerBrick.mean, r.editsPerBrick.max);
+  s += line;
+  s += "  time per pass (ms):";
+  for (const auto& [name, ms] : r.timingsMs) {
+    std::snprintf(line, sizeof line, " %s %.2f,", name.c_str(), ms);
+    s += line;
+  }
+  s.back() = '\n';
+  s += "  memory:";
+  for (const auto& [name, bytes] : r.memoryBytes) {
+    std::snprintf(line, sizeof line, " %s %.2f MiB,", name.c_str(), double(bytes) / (1024.0 * 1024.0));
+    s += line;
+  }
+  s.back() = '\n';
+  if (!outPath.empty()) s += "  wrote " + outPath + "\n";
+  return s;
+}
+
+}  // namespace bl::app
