@@ -2,9 +2,8 @@
 // of the stored distances). Exit 0, or 2 on a usage error or an unreadable file.
 #include <algorithm>
 #include <cstdio>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -50,7 +49,10 @@ SampleStats sampleStats(const BrickAtlas& a) {
   return s;
 }
 
-double binEdge(int k) { return -1.0 + 2.0 * k / kBins; }  // in units of band
+// Lower edge of bin k, in units of band.
+double binEdge(int k) {
+  return -1.0 + 2.0 * k / kBins;
+}
 
 struct Bounds {
   dvec3 min{0, 0, 0}, max{0, 0, 0};
@@ -72,7 +74,9 @@ Bounds worldBounds(const BrickAtlas& a) {
   return w;
 }
 
-double percent(uint64_t n, uint64_t total) { return total ? 100.0 * double(n) / double(total) : 0; }
+double percent(uint64_t n, uint64_t total) {
+  return total ? 100.0 * double(n) / double(total) : 0;
+}
 
 }  // namespace
 
@@ -117,8 +121,8 @@ int cmdInfo(const Args& args) {
     }
     nlohmann::json bins = nlohmann::json::array();
     for (int k = 0; k < kBins; ++k)
-      bins.push_back({{"from", binEdge(k) * a.band}, {"to", binEdge(k + 1) * a.band},
-                      {"count", s.bins[k]}});
+      bins.push_back(
+          {{"from", binEdge(k) * a.band}, {"to", binEdge(k + 1) * a.band}, {"count", s.bins[k]}});
     j["samples"] = {{"total", s.total},
                     {"clamped_negative", s.clampedNegative},
                     {"clamped_positive", s.clampedPositive},

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <type_traits>
 #include <unordered_map>
-
-#include <nlohmann/json.hpp>
 
 #include "check.h"
 #include "shaders/shared/bl_config.h"
@@ -48,7 +47,9 @@ std::string tupleText(const std::array<T, 3>& v) {
   return out;
 }
 
-std::string coordText(const Coord& c) { return tupleText(c); }
+std::string coordText(const Coord& c) {
+  return tupleText(c);
+}
 
 // Global voxel index of a sample: brick c covers voxels 7c .. 7c + 7 per axis.
 std::array<uint64_t, 3> voxelOf(const SampleDifference& s) {
@@ -56,9 +57,13 @@ std::array<uint64_t, 3> voxelOf(const SampleDifference& s) {
           uint64_t(s.brick[2]) * BL_BRICK_CELLS + s.z};
 }
 
-std::string voxelText(const SampleDifference& s) { return tupleText(voxelOf(s)); }
+std::string voxelText(const SampleDifference& s) {
+  return tupleText(voxelOf(s));
+}
 
-std::string originText(const dvec3& o) { return tupleText(o); }
+std::string originText(const dvec3& o) {
+  return tupleText(o);
+}
 
 void compareHeaders(const BrickAtlas& a, const BrickAtlas& b, AtlasDiff& d) {
   // Exact comparison: a build at a different voxel size is a different atlas, however close.
@@ -168,8 +173,8 @@ std::string diffToText(const AtlasDiff& d) {
       out += ", largest difference " + std::to_string(d.maxDifferenceLsb) + " LSB";
     out += "\n";
     if (!d.firstDifferences.empty()) {
-      out += "first " + std::to_string(d.firstDifferences.size()) +
-             " differences (brick, sample in brick, voxel: A vs B):\n";
+      out += "first differences (brick, sample in brick, voxel: A vs B), " +
+             std::to_string(d.firstDifferences.size()) + " shown:\n";
       for (const auto& s : d.firstDifferences)
         out += "  brick " + coordText(s.brick) + " sample " + coordText({s.x, s.y, s.z}) +
                " voxel " + voxelText(s) + ": " + std::to_string(s.a) + " vs " +
@@ -197,8 +202,11 @@ std::string diffToJson(const AtlasDiff& d) {
   j["max_difference_lsb"] = d.maxDifferenceLsb;
   nlohmann::json diffs = nlohmann::json::array();
   for (const auto& s : d.firstDifferences)
-    diffs.push_back({{"brick", s.brick}, {"sample", {s.x, s.y, s.z}},
-                     {"voxel", voxelOf(s)}, {"a", s.a}, {"b", s.b}});
+    diffs.push_back({{"brick", s.brick},
+                     {"sample", {s.x, s.y, s.z}},
+                     {"voxel", voxelOf(s)},
+                     {"a", s.a},
+                     {"b", s.b}});
   j["first_differences"] = diffs;
   return j.dump();
 }

@@ -31,7 +31,7 @@ struct AtlasDiff {
   bool brickOrderDiffers = false;
   bool samplesCompared = false;  // false when the headers differ
   uint64_t differingSamples = 0;
-  int32_t maxDifferenceLsb = 0;  // largest |a - b|
+  int32_t maxDifferenceLsb = 0;                    // largest |a - b|
   std::vector<SampleDifference> firstDifferences;  // the first maxListed, in A's brick order
   size_t maxListed = 10;  // how many entries of each list the text / JSON reports print
 

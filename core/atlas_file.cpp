@@ -89,15 +89,16 @@ Status checkBricks(const BrickAtlas& a) {
   for (size_t b = 0; b < a.brickCount(); ++b) {
     const auto& c = a.coords[b];
     if (c[0] >= limit || c[1] >= limit || c[2] >= limit)
-      return Error{format("brick %llu: coordinate (%u, %u, %u) out of range for level %u "
-                          "(each must be < 4^%u = %llu)",
-                          ull(b), c[0], c[1], c[2], a.leafLevel, a.leafLevel, ull(limit))};
+      return Error{
+          format("brick %llu: coordinate (%u, %u, %u) out of range for level %u "
+                 "(each must be < 4^%u = %llu)",
+                 ull(b), c[0], c[1], c[2], a.leafLevel, a.leafLevel, ull(limit))};
     // Coordinates are < 4^10 = 2^20, so three of them pack into one 64-bit key.
     uint64_t key = uint64_t(c[0]) | uint64_t(c[1]) << 21 | uint64_t(c[2]) << 42;
     auto [it, inserted] = seen.emplace(key, b);
     if (!inserted)
-      return Error{format("brick %llu: duplicate coordinate (%u, %u, %u) (also brick %llu)",
-                          ull(b), c[0], c[1], c[2], ull(it->second))};
+      return Error{format("brick %llu: duplicate coordinate (%u, %u, %u) (also brick %llu)", ull(b),
+                          c[0], c[1], c[2], ull(it->second))};
   }
   const int32_t qmax = a.quantBits == 16 ? 32767 : 127;
   for (size_t b = 0; b < a.brickCount(); ++b)
@@ -105,8 +106,8 @@ Status checkBricks(const BrickAtlas& a) {
       uint32_t x = i % 8, y = i / 8 % 8, z = i / 64;
       int32_t q = a.sample(b, x, y, z);
       if (q < -qmax || q > qmax)
-        return Error{format("brick %llu sample (%u, %u, %u): value %d outside -%d..%d",
-                            ull(b), x, y, z, q, qmax, qmax)};
+        return Error{format("brick %llu sample (%u, %u, %u): value %d outside -%d..%d", ull(b), x,
+                            y, z, q, qmax, qmax)};
     }
   return Ok{};
 }
@@ -162,8 +163,8 @@ Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
                         kAtlasHeaderBytes, found)};
   uint32_t headerBytes = r.u32();
   if (headerBytes != kAtlasHeaderBytes)
-    return Error{format("bad header size %u (version %u has %u)", headerBytes,
-                        kAtlasFileVersion, kAtlasHeaderBytes)};
+    return Error{format("bad header size %u (version %u has %u)", headerBytes, kAtlasFileVersion,
+                        kAtlasHeaderBytes)};
   BrickAtlas a;
   a.voxelSize = r.f64();
   for (double& o : a.origin) o = r.f64();
@@ -174,8 +175,8 @@ Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
   uint64_t count = r.u64();
   if (Status s = checkHeader(a); !s) return Error{s.error()};
   if (channels != kAtlasChannels)
-    return Error{format("unsupported channel count %u (version %u stores %u: distance)",
-                        channels, kAtlasFileVersion, kAtlasChannels)};
+    return Error{format("unsupported channel count %u (version %u stores %u: distance)", channels,
+                        kAtlasFileVersion, kAtlasChannels)};
   const uint64_t perBrick = bytesPerBrick(a.quantBits);
   if (count > (UINT64_MAX - kAtlasHeaderBytes) / perBrick)
     return Error{format("brick count %llu is too large", ull(count))};

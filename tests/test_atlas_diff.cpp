@@ -197,8 +197,9 @@ TEST(AtlasDiff, ListsAreCutToMaxListed) {
     EXPECT_EQ(d.firstDifferences[i].x, i);
   }
   std::string text = diffToText(d);
-  EXPECT_TRUE(contains(text, "only in A: 20 bricks\n  (0, 1, 2)\n  (1, 1, 2)\n  (2, 1, 2)\n"
-                             "  ... and 17 more\n"))
+  EXPECT_TRUE(contains(text,
+                       "only in A: 20 bricks\n  (0, 1, 2)\n  (1, 1, 2)\n  (2, 1, 2)\n"
+                       "  ... and 17 more\n"))
       << text;
   auto j = nlohmann::json::parse(diffToJson(d));
   EXPECT_EQ(j["only_in_a_count"], 20);

@@ -52,13 +52,17 @@ void putU32(std::string& s, size_t at, uint32_t v) {
 void putU64(std::string& s, size_t at, uint64_t v) {
   for (int i = 0; i < 8; ++i) s[at + i] = char(uint8_t(v >> (8 * i)));
 }
-void putF64(std::string& s, size_t at, double v) { putU64(s, at, std::bit_cast<uint64_t>(v)); }
-void putF32(std::string& s, size_t at, float v) { putU32(s, at, std::bit_cast<uint32_t>(v)); }
+void putF64(std::string& s, size_t at, double v) {
+  putU64(s, at, std::bit_cast<uint64_t>(v));
+}
+void putF32(std::string& s, size_t at, float v) {
+  putU32(s, at, std::bit_cast<uint32_t>(v));
+}
 
 // Header field offsets (docs/FORMATS.md).
 constexpr size_t kVersionAt = 8, kHeaderSizeAt = 12, kVoxelAt = 16, kOriginAt = 24,
-                 kLeafLevelAt = 48, kBandAt = 52, kQuantAt = 56, kChannelsAt = 60,
-                 kCountAt = 64, kRecordsAt = 72;
+                 kLeafLevelAt = 48, kBandAt = 52, kQuantAt = 56, kChannelsAt = 60, kCountAt = 64,
+                 kRecordsAt = 72;
 
 // Decoding must fail with a one-line reason containing `expect`.
 void expectRejected(const std::string& bytes, const std::string& expect) {
@@ -130,6 +134,7 @@ TEST(AtlasFile, ExactBytes) {
   a.setSample(0, 7, 7, 7, -32767);  // 01 80 at sample index 511
   std::string s = encodeAtlas(a);
   ASSERT_EQ(s.size(), 72u + 16u + 1024u);
+  // clang-format off
   const std::vector<uint8_t> header = {
       'B', 'R', 'K', 'L', 'A', 'Y', 'E', 'R',             // magic
       1, 0, 0, 0,                                         // version
@@ -145,6 +150,7 @@ TEST(AtlasFile, ExactBytes) {
       1, 0, 0, 0, 0, 0, 0, 0,                             // brick count
       1, 0, 0, 0, 2, 0, 0, 0, 3, 0, 0, 0, 2, 0, 0, 0,     // record {1, 2, 3, level 2}
       0xFE, 0xFF, 0x34, 0x12};                            // samples 0 and 1
+  // clang-format on
   for (size_t i = 0; i < header.size(); ++i) EXPECT_EQ(uint8_t(s[i]), header[i]) << "byte " << i;
   EXPECT_EQ(uint8_t(s[88 + 2 * 511]), 0x01);
   EXPECT_EQ(uint8_t(s[88 + 2 * 511 + 1]), 0x80);
@@ -201,8 +207,7 @@ TEST(AtlasFile, RejectsBadHeaderFields) {
     expectRejected(with([&](std::string& s) { putU32(s, kQuantAt, bits); }),
                    "bad quantization bits " + std::to_string(bits));
   expectRejected(with([](std::string& s) { putU32(s, kChannelsAt, 4); }), "channel count 4");
-  expectRejected(with([](std::string& s) { putU64(s, kCountAt, ~uint64_t(0)); }),
-                 "brick count");
+  expectRejected(with([](std::string& s) { putU64(s, kCountAt, ~uint64_t(0)); }), "brick count");
   // A count that fits in memory arithmetic but not in the file: truncated, no huge allocation.
   expectRejected(with([](std::string& s) { putU64(s, kCountAt, uint64_t(1) << 40); }),
                  "truncated file");

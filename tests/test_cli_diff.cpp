@@ -1,6 +1,5 @@
 // `bricklayer diff` and `bricklayer info` through the real binary: exit codes and output.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -33,7 +32,9 @@ CliRun run(const std::string& args) {
 }
 
 // Only stdout (for JSON).
-CliRun runStdout(const std::string& args) { return run(args + " 2>/dev/null"); }
+CliRun runStdout(const std::string& args) {
+  return run(args + " 2>/dev/null");
+}
 
 std::string tempDir() {
   std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_cli_diff_tests";
@@ -158,9 +159,9 @@ TEST(CliInfo, TextAndJson) {
   std::string pa = write("info.brk", smallAtlas());
   CliRun r = run("info '" + pa + "'");
   EXPECT_EQ(r.code, 0) << r.output;
-  for (const char* part : {"version:      1", "voxel size:   0.5", "leaf level:   2",
-                           "quant bits:   8", "bricks:       3",
-                           "world bounds: (-4, -4, -4) .. (3, 6.5, 10)", "bytes:        1656"})
+  for (const char* part :
+       {"version:      1", "voxel size:   0.5", "leaf level:   2", "quant bits:   8",
+        "bricks:       3", "world bounds: (-4, -4, -4) .. (3, 6.5, 10)", "bytes:        1656"})
     EXPECT_NE(r.output.find(part), std::string::npos) << part << "\n" << r.output;
 
   r = runStdout("info --json '" + pa + "'");
