@@ -15,7 +15,9 @@
 namespace bl {
 namespace {
 
+#if defined(__GNUC__)
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+#endif
 std::string format(const char* fmt, ...) {
   char buf[512];
   va_list ap;

@@ -1,6 +1,6 @@
 // `bricklayer diff` and `bricklayer info` through the real binary: exit codes and output.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+#include <sys/wait.h>  // POSIX: CLI tests run on the Linux CI
 
 #include <cstdio>
 #include <filesystem>
