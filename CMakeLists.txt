@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(BL_BUILD_TESTS "Build the tests" ON)
+option(BL_WITH_VULKAN "Build the Vulkan backend (needs libvulkan-dev, libvulkan-volk-dev, glslang-tools)" ON)
 
 # Our own targets: strict warnings, and no floating-point contraction anywhere. The CPU reference
 # must not fuse a*b+c into FMA (GPU results are compared with it bit for bit); never -ffast-math.
@@ -22,9 +23,23 @@ find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
+# Vulkan: headers only (volk loads libvulkan at run time); volk is compiled from its source.
+if(BL_WITH_VULKAN)
+  find_package(Vulkan REQUIRED)
+  find_path(BL_VOLK_INCLUDE_DIR volk.h REQUIRED)
+  find_file(BL_VOLK_SOURCE volk.c PATHS ${BL_VOLK_INCLUDE_DIR} NO_DEFAULT_PATH REQUIRED)
+endif()
+
 add_subdirectory(core)
+if(BL_WITH_VULKAN)
+  add_subdirectory(shaders)
+  add_subdirectory(backends/vulkan)
+endif()
 add_subdirectory(app)
 if(BL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(BL_WITH_VULKAN)
+    add_subdirectory(tests/conformance)
+  endif()
 endif()

@@ -13,5 +13,6 @@ int cmdRender(const Args& args);
 int cmdDiff(const Args& args);
 int cmdInfo(const Args& args);
 int cmdGen(const Args& args);
+int cmdDevices(const Args& args);
 
 }  // namespace bl::app

@@ -14,6 +14,7 @@ const char* kUsage =
     "  diff A B       compare two .brk atlases sample by sample\n"
     "  info F.brk     print what an atlas file holds\n"
     "  gen KIND       generate a scene (e.g. the 'drops' benchmark scene)\n"
+    "  devices        list the Vulkan devices (for build --backend vulkan --device N)\n"
     "\n"
     "Run 'bricklayer COMMAND --help' for a command's options.\n";
 }
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   if (!std::strcmp(cmd, "diff")) return bl::app::cmdDiff(args);
   if (!std::strcmp(cmd, "info")) return bl::app::cmdInfo(args);
   if (!std::strcmp(cmd, "gen")) return bl::app::cmdGen(args);
+  if (!std::strcmp(cmd, "devices")) return bl::app::cmdDevices(args);
   std::fprintf(stderr, "bricklayer: unknown command '%s'\n%s", cmd, kUsage);
   return 2;
 }

@@ -1,0 +1,48 @@
+// cmd_devices.cpp — `bricklayer devices`: the Vulkan devices, their index for --device N, and
+// the one `--backend vulkan` picks by default.
+#include <cstdio>
+#include <cstring>
+
+#include "commands.h"
+#ifdef BL_HAVE_VULKAN
+#include "backends/vulkan/vulkan_backend.h"
+#endif
+
+namespace bl::app {
+
+int cmdDevices(const Args& args) {
+  for (const std::string& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::puts("usage: bricklayer devices\n\n"
+                "Lists the Vulkan devices. 'build --backend vulkan --device N' uses device N;\n"
+                "without --device the best usable one is chosen (discrete GPU, then any GPU,\n"
+                "then the CPU / lavapipe).");
+      return 0;
+    }
+    std::fprintf(stderr, "bricklayer devices: unknown argument '%s'\n", a.c_str());
+    return 2;
+  }
+#ifdef BL_HAVE_VULKAN
+  auto devices = vk::listDevices();
+  if (!devices) {
+    std::fprintf(stderr, "bricklayer devices: %s\n", devices.error().c_str());
+    return 2;
+  }
+  if (devices->empty()) {
+    std::puts("no Vulkan devices (install mesa-vulkan-drivers for lavapipe)");
+    return 0;
+  }
+  for (const vk::DeviceInfo& d : *devices) {
+    std::printf("%u: %s [%s] Vulkan %u.%u.%u, driver %s%s%s\n", d.index, d.name.c_str(),
+                d.type.c_str(), (d.apiVersion >> 22) & 0x7f, (d.apiVersion >> 12) & 0x3ff,
+                d.apiVersion & 0xfff, d.driver.c_str(), d.rayQuery ? ", ray query" : "",
+                d.rayTracingPipeline ? ", ray tracing pipeline" : "");
+  }
+  return 0;
+#else
+  std::fputs("bricklayer devices: this build has no Vulkan backend (BL_WITH_VULKAN=OFF)\n", stderr);
+  return 2;
+#endif
+}
+
+}  // namespace bl::app

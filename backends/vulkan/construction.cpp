@@ -1,0 +1,338 @@
+// construction.cpp — replays a ConstructionPlan (see construction.h).
+#include "construction.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "debug.h"
+
+namespace bl::vk {
+
+using passes::Barrier;
+using passes::ConstructionPlan;
+using passes::InitialData;
+using passes::ResourceDesc;
+using passes::ResourceId;
+using passes::ResourceKind;
+using passes::SlotType;
+
+namespace {
+
+// Owns the descriptor pool of one run and the sets allocated from it.
+class DescriptorSets {
+ public:
+  explicit DescriptorSets(VkDevice device) : m_device(device) {}
+  ~DescriptorSets() {
+    if (m_pool) vkDestroyDescriptorPool(m_device, m_pool, nullptr);
+  }
+  DescriptorSets(const DescriptorSets&) = delete;
+  DescriptorSets& operator=(const DescriptorSets&) = delete;
+
+  Status create(const Device& device, const PassPipelines& pipelines, const ConstructionPlan& plan,
+                const GpuBuild& build) {
+    uint32_t buffers = 0, images = 0;
+    for (const passes::Pass& p : plan.passes)
+      for (const passes::Binding& b : p.bindings)
+        (passes::findSlot(b.slot)->type == SlotType::StorageImage ? images : buffers)++;
+    std::vector<VkDescriptorPoolSize> sizes;
+    if (buffers) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers});
+    if (images) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, images});
+    auto pci = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
+    pci.maxSets = uint32_t(plan.passes.size());
+    pci.poolSizeCount = uint32_t(sizes.size());
+    pci.pPoolSizes = sizes.data();
+    BL_VK_TRY(vkCreateDescriptorPool(m_device, &pci, nullptr, &m_pool));
+    device.name(VK_OBJECT_TYPE_DESCRIPTOR_POOL, m_pool, "construction descriptors");
+
+    std::vector<VkDescriptorSetLayout> layouts(plan.passes.size(), pipelines.setLayout());
+    m_sets.resize(plan.passes.size());
+    auto ai = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
+    ai.descriptorPool = m_pool;
+    ai.descriptorSetCount = uint32_t(layouts.size());
+    ai.pSetLayouts = layouts.data();
+    BL_VK_TRY(vkAllocateDescriptorSets(m_device, &ai, m_sets.data()));
+
+    std::vector<VkWriteDescriptorSet> writes;
+    std::vector<VkDescriptorBufferInfo> bufferInfos;
+    std::vector<VkDescriptorImageInfo> imageInfos;
+    bufferInfos.reserve(buffers);
+    imageInfos.reserve(images);
+    for (size_t i = 0; i < plan.passes.size(); ++i) {
+      const passes::Pass& p = plan.passes[i];
+      device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET, m_sets[i], p.label);
+      for (const passes::Binding& b : p.bindings) {
+        auto w = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+        w.dstSet = m_sets[i];
+        w.dstBinding = b.slot;
+        w.descriptorCount = 1;
+        if (passes::findSlot(b.slot)->type == SlotType::StorageImage) {
+          BL_CHECK(plan.resource(b.resource).kind == ResourceKind::Image3D);
+          imageInfos.push_back({VK_NULL_HANDLE, build.atlas.storageView(), VK_IMAGE_LAYOUT_GENERAL});
+          w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+          w.pImageInfo = &imageInfos.back();
+        } else {
+          BL_CHECK(plan.resource(b.resource).kind == ResourceKind::Buffer);
+          bufferInfos.push_back({build.buffer(b.resource).handle(), 0, VK_WHOLE_SIZE});
+          w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+          w.pBufferInfo = &bufferInfos.back();
+        }
+        writes.push_back(w);
+      }
+    }
+    vkUpdateDescriptorSets(m_device, uint32_t(writes.size()), writes.data(), 0, nullptr);
+    return Ok{};
+  }
+  VkDescriptorSet set(size_t pass) const { return m_sets[pass]; }
+
+ private:
+  VkDevice m_device;
+  VkDescriptorPool m_pool = VK_NULL_HANDLE;
+  std::vector<VkDescriptorSet> m_sets;
+};
+
+uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+
+}  // namespace
+
+Result<RunResult> Construction::run(const ConstructionPlan& plan) {
+  static_assert(sizeof(VkDispatchIndirectCommand) == 12, "DispatchArgs.groups.xyz");
+  RunResult result;
+  auto build = std::make_unique<GpuBuild>();
+  build->plan = plan;
+
+  // ---- Resources ----
+  uint64_t uploadBytes = 0;
+  build->buffers.resize(plan.resources.size());
+  for (size_t i = 0; i < plan.resources.size(); ++i) {
+    const ResourceDesc& d = plan.resources[i];
+    if (d.kind == ResourceKind::Image3D) {
+      auto im = Image3D::create(m_device, d.name, d.extent, d.format);
+      if (!im) return Error{im.error()};
+      build->atlas = std::move(*im);
+      continue;
+    }
+    VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                               VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    if (d.indirectArgs) usage |= VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
+    auto b = Buffer::create(m_device, d.name, d.bytes, usage, MemoryKind::DeviceLocal);
+    if (!b) return Error{b.error()};
+    build->buffers[i] = std::move(*b);
+    if (d.initial == InitialData::Upload) uploadBytes += alignUp(d.data.size(), 16);
+  }
+  Buffer staging;
+  if (uploadBytes) {
+    auto s = Buffer::create(m_device, "upload staging", uploadBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                            MemoryKind::Upload);
+    if (!s) return Error{s.error()};
+    staging = std::move(*s);
+  }
+  auto counterReadback = Buffer::create(m_device, "counters readback", BL_CTR_COUNT * 4,
+                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
+  if (!counterReadback) return Error{counterReadback.error()};
+
+  DescriptorSets sets(m_device.handle());
+  if (auto s = sets.create(m_device, m_pipelines, plan, *build); !s) return Error{s.error()};
+
+  const bool timestamps = m_device.limits().timestampPeriodNs > 0;
+  std::unique_ptr<TimestampQueries> queries;
+  if (timestamps) {
+    auto q = TimestampQueries::create(m_device, uint32_t(plan.passes.size() + 1));
+    if (!q) return Error{q.error()};
+    queries = std::move(*q);
+  }
+
+  // ---- Record ----
+  auto cmdResult = m_commands.begin();
+  if (!cmdResult) return Error{cmdResult.error()};
+  VkCommandBuffer cmd = *cmdResult;
+  if (queries) queries->reset(cmd);
+
+  beginLabel(cmd, "upload");
+  uint64_t at = 0;
+  for (size_t i = 0; i < plan.resources.size(); ++i) {
+    const ResourceDesc& d = plan.resources[i];
+    if (d.initial != InitialData::Upload || d.data.empty()) continue;
+    std::memcpy(static_cast<uint8_t*>(staging.mapped()) + at, d.data.data(), d.data.size());
+    VkBufferCopy region{at, 0, d.data.size()};
+    vkCmdCopyBuffer(cmd, staging.handle(), build->buffers[i].handle(), 1, &region);
+    at += alignUp(d.data.size(), 16);
+  }
+  {
+    auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
+    ib.srcAccessMask = 0;
+    ib.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    ib.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    ib.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    ib.image = build->atlas.handle();
+    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    auto mb = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
+    mb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
+                       VK_ACCESS_INDIRECT_COMMAND_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
+                         0, 1, &mb, 0, nullptr, 1, &ib);
+  }
+  endLabel(cmd);
+
+  if (queries) queries->write(cmd, 0);
+  for (size_t i = 0; i < plan.passes.size(); ++i) {
+    const passes::Pass& p = plan.passes[i];
+    if (p.barrier == Barrier::Compute)
+      memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                    VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+    else if (p.barrier == Barrier::ComputeAndIndirect)
+      memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                    VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
+                    VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
+                        VK_ACCESS_INDIRECT_COMMAND_READ_BIT);
+    beginLabel(cmd, p.label.c_str());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelines.pipeline(p.shader));
+    VkDescriptorSet set = sets.set(i);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelines.layout(), 0, 1, &set, 0,
+                            nullptr);
+    vkCmdPushConstants(cmd, m_pipelines.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
+                       sizeof(glsl::PassConstants), &p.constants);
+    if (p.dispatch.indirect())
+      vkCmdDispatchIndirect(cmd, build->buffer(p.dispatch.argsBuffer).handle(), p.dispatch.argsOffset);
+    else
+      vkCmdDispatch(cmd, p.dispatch.groups[0], p.dispatch.groups[1], p.dispatch.groups[2]);
+    endLabel(cmd);
+    if (queries) queries->write(cmd, uint32_t(i + 1));
+  }
+
+  beginLabel(cmd, "read counters");
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+  VkBufferCopy region{0, 0, BL_CTR_COUNT * 4};
+  vkCmdCopyBuffer(cmd, build->buffer(plan.counters).handle(), counterReadback->handle(), 1, &region);
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+  endLabel(cmd);
+  if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
+
+  // ---- Results ----
+  build->counters.resize(BL_CTR_COUNT);
+  std::memcpy(build->counters.data(), counterReadback->mapped(), BL_CTR_COUNT * 4);
+  if (uint32_t kind = build->counters[BL_CTR_OVERFLOW_KIND]) {
+    result.overflow = passes::Overflow{kind, build->counters[BL_CTR_OVERFLOW_LEVEL],
+                                       build->counters[BL_CTR_OVERFLOW_NEED]};
+  }
+  build->leafBrickCount = build->counters[BL_CTR_BRICKS + plan.leafLevel];
+  if (queries) {
+    auto ticks = queries->read();
+    if (!ticks) return Error{ticks.error()};
+    const uint32_t bits = m_device.limits().timestampValidBits;
+    const uint64_t mask = bits >= 64 ? ~0ull : (1ull << bits) - 1;
+    const double period = m_device.limits().timestampPeriodNs;
+    for (size_t i = 0; i < plan.passes.size(); ++i) {
+      uint64_t d = ((*ticks)[i + 1] - (*ticks)[i]) & mask;
+      double ms = double(d) * period * 1e-6;
+      const char* name = passes::passName(plan.passes[i].shader);
+      auto it = std::find_if(result.timingsMs.begin(), result.timingsMs.end(),
+                             [&](const auto& e) { return e.first == name; });
+      if (it == result.timingsMs.end())
+        result.timingsMs.emplace_back(name, ms);
+      else
+        it->second += ms;
+    }
+  }
+  result.build = std::move(build);
+  return result;
+}
+
+Result<std::vector<uint8_t>> Construction::readBuffer(const GpuBuild& build, ResourceId id,
+                                                      uint64_t offset, uint64_t bytes) {
+  std::vector<uint8_t> out(bytes);
+  if (!bytes) return out;
+  auto rb = Buffer::create(m_device, "readback " + build.plan.resource(id).name, bytes,
+                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
+  if (!rb) return Error{rb.error()};
+  auto cmd = m_commands.begin();
+  if (!cmd) return Error{cmd.error()};
+  VkBufferCopy region{offset, 0, bytes};
+  vkCmdCopyBuffer(*cmd, build.buffer(id).handle(), rb->handle(), 1, &region);
+  memoryBarrier(*cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+  if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
+  std::memcpy(out.data(), rb->mapped(), bytes);
+  return out;
+}
+
+Status Construction::readAtlas(const GpuBuild& build, std::vector<glsl::Brick>& leaves,
+                               BrickAtlas& atlas) {
+  const uint32_t count = build.leafBrickCount;
+  const auto [nx, ny, nz] = build.plan.atlasSlots;
+  (void)nz;
+  leaves.resize(count);
+  const uint32_t texelBytes = build.atlas.texelBytes();
+  atlas.coords.resize(count);
+  atlas.samples.assign(size_t(count) * BL_BRICK_SAMPLE_COUNT * texelBytes, 0);
+  if (count == 0) return Ok{};
+
+  // The smallest box of slots holding bricks 0 .. count-1 (slots fill x, then y, then z).
+  const uint32_t ux = std::min(count, nx);
+  const uint32_t uy = count >= nx * ny ? ny : (count + nx - 1) / nx;
+  const uint32_t uz = (count + nx * ny - 1) / (nx * ny);
+  const uint32_t w = ux * BL_BRICK_SAMPLES, h = uy * BL_BRICK_SAMPLES, d = uz * BL_BRICK_SAMPLES;
+  const uint64_t imageBytes = uint64_t(w) * h * d * texelBytes;
+  const uint64_t brickBytes = uint64_t(count) * sizeof(glsl::Brick);
+
+  auto rb = Buffer::create(m_device, "atlas readback", brickBytes + imageBytes,
+                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
+  if (!rb) return Error{rb.error()};
+  auto cmd = m_commands.begin();
+  if (!cmd) return Error{cmd.error()};
+  beginLabel(*cmd, "read atlas");
+  VkBufferCopy region{0, 0, brickBytes};
+  vkCmdCopyBuffer(*cmd, build.buffer(build.plan.leafBricks).handle(), rb->handle(), 1, &region);
+  // GENERAL (storage writes, later sampling) -> TRANSFER_SRC_OPTIMAL for the copy, and back.
+  auto layoutBarrier = [&](VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
+                           VkAccessFlags dstAccess, VkPipelineStageFlags src, VkPipelineStageFlags dst) {
+    auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
+    ib.srcAccessMask = srcAccess;
+    ib.dstAccessMask = dstAccess;
+    ib.oldLayout = from;
+    ib.newLayout = to;
+    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    ib.image = build.atlas.handle();
+    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(*cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &ib);
+  };
+  layoutBarrier(VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_SHADER_WRITE_BIT,
+                VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                VK_PIPELINE_STAGE_TRANSFER_BIT);
+  VkBufferImageCopy ic{};
+  ic.bufferOffset = brickBytes;  // a multiple of 32, so of the texel size too
+  ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  ic.imageExtent = {w, h, d};
+  vkCmdCopyImageToBuffer(*cmd, build.atlas.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         rb->handle(), 1, &ic);
+  layoutBarrier(VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL, 0, 0,
+                VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+  memoryBarrier(*cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+  endLabel(*cmd);
+  if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
+
+  const uint8_t* base = static_cast<const uint8_t*>(rb->mapped());
+  std::memcpy(leaves.data(), base, brickBytes);
+  const uint8_t* texels = base + brickBytes;
+  const size_t row = BL_BRICK_SAMPLES * texelBytes;
+  for (uint32_t b = 0; b < count; ++b) {
+    atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
+    const uint32_t sx = b % nx, sy = (b / nx) % ny, sz = b / (nx * ny);
+    uint8_t* out = atlas.samples.data() + size_t(b) * BL_BRICK_SAMPLE_COUNT * texelBytes;
+    for (uint32_t z = 0; z < BL_BRICK_SAMPLES; ++z)
+      for (uint32_t y = 0; y < BL_BRICK_SAMPLES; ++y) {
+        uint64_t tz = sz * BL_BRICK_SAMPLES + z, ty = sy * BL_BRICK_SAMPLES + y;
+        uint64_t src = ((tz * h + ty) * w + uint64_t(sx) * BL_BRICK_SAMPLES) * texelBytes;
+        std::memcpy(out + (z * BL_BRICK_SAMPLES + y) * row, texels + src, row);
+      }
+  }
+  return Ok{};
+}
+
+}  // namespace bl::vk

@@ -1,0 +1,324 @@
+// device.cpp — instance, device choice and requirements, logical device (see device.h).
+#include "device.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+
+#include "core/passes/pass_list.h"
+
+namespace bl::vk {
+
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+Status initializeLoader() {
+  static std::once_flag once;
+  static VkResult result = VK_SUCCESS;
+  std::call_once(once, [] { result = volkInitialize(); });
+  if (result != VK_SUCCESS)
+    return Error{"the Vulkan loader (libvulkan.so.1) was not found; install libvulkan1 and a "
+                 "driver (mesa-vulkan-drivers provides lavapipe)"};
+  return Ok{};
+}
+
+bool hasInstanceExtension(const char* name) {
+  uint32_t n = 0;
+  vkEnumerateInstanceExtensionProperties(nullptr, &n, nullptr);
+  std::vector<VkExtensionProperties> ext(n);
+  vkEnumerateInstanceExtensionProperties(nullptr, &n, ext.data());
+  for (auto& e : ext)
+    if (!std::strcmp(e.extensionName, name)) return true;
+  return false;
+}
+
+bool hasLayer(const char* name) {
+  uint32_t n = 0;
+  vkEnumerateInstanceLayerProperties(&n, nullptr);
+  std::vector<VkLayerProperties> layers(n);
+  vkEnumerateInstanceLayerProperties(&n, layers.data());
+  for (auto& l : layers)
+    if (!std::strcmp(l.layerName, name)) return true;
+  return false;
+}
+
+bool hasDeviceExtension(VkPhysicalDevice pd, const char* name) {
+  uint32_t n = 0;
+  vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
+  std::vector<VkExtensionProperties> ext(n);
+  vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, ext.data());
+  for (auto& e : ext)
+    if (!std::strcmp(e.extensionName, name)) return true;
+  return false;
+}
+
+struct Instance {
+  VkInstance instance = VK_NULL_HANDLE;
+  bool debugUtils = false;
+};
+
+Result<Instance> createInstance(bool validation) {
+  if (auto s = initializeLoader(); !s) return Error{s.error()};
+  uint32_t loaderVersion = volkGetInstanceVersion();
+  if (loaderVersion < VK_API_VERSION_1_2) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the Vulkan loader supports Vulkan %u.%u; 1.2 is required",
+                  VK_API_VERSION_MAJOR(loaderVersion), VK_API_VERSION_MINOR(loaderVersion));
+    return Error{buf};
+  }
+  if (validation && !hasLayer(kValidationLayer))
+    return Error{std::string("the validation layer ") + kValidationLayer +
+                 " is not installed (Debian: vulkan-validationlayers)"};
+  Instance out;
+  out.debugUtils = hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  std::vector<const char*> extensions;
+  if (out.debugUtils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  std::vector<const char*> layers;
+  if (validation) layers.push_back(kValidationLayer);
+
+  auto app = vkStruct<VkApplicationInfo>(VK_STRUCTURE_TYPE_APPLICATION_INFO);
+  app.pApplicationName = "bricklayer";
+  app.pEngineName = "bricklayer";
+  app.apiVersion = VK_API_VERSION_1_2;
+  auto ci = vkStruct<VkInstanceCreateInfo>(VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO);
+  ci.pApplicationInfo = &app;
+  ci.enabledExtensionCount = uint32_t(extensions.size());
+  ci.ppEnabledExtensionNames = extensions.data();
+  ci.enabledLayerCount = uint32_t(layers.size());
+  ci.ppEnabledLayerNames = layers.data();
+  // Also report problems of vkCreateInstance / vkDestroyInstance themselves.
+  VkDebugUtilsMessengerCreateInfoEXT messenger = messengerCreateInfo();
+  if (out.debugUtils && validation) ci.pNext = &messenger;
+  BL_VK_TRY(vkCreateInstance(&ci, nullptr, &out.instance));
+  volkLoadInstance(out.instance);
+  return out;
+}
+
+const char* typeName(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
+    default: return "other";
+  }
+}
+
+// Higher is better: discrete GPU, then any other GPU, then the CPU (lavapipe).
+int typeScore(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
+    default: return 0;
+  }
+}
+
+DeviceInfo describe(VkPhysicalDevice pd, uint32_t index) {
+  VkPhysicalDeviceProperties props{};
+  vkGetPhysicalDeviceProperties(pd, &props);
+  DeviceInfo info{};
+  info.index = index;
+  info.name = props.deviceName;
+  info.type = typeName(props.deviceType);
+  info.apiVersion = props.apiVersion;
+  if (props.apiVersion >= VK_API_VERSION_1_2) {
+    auto driver = vkStruct<VkPhysicalDeviceDriverProperties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES);
+    auto p2 = vkStruct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
+    p2.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(pd, &p2);
+    info.driver = std::string(driver.driverName) + " " + driver.driverInfo;
+  }
+  info.rayQuery = hasDeviceExtension(pd, VK_KHR_RAY_QUERY_EXTENSION_NAME);
+  info.rayTracingPipeline = hasDeviceExtension(pd, VK_KHR_RAY_TRACING_PIPELINE_EXTENSION_NAME);
+  return info;
+}
+
+std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
+  uint32_t n = 0;
+  vkEnumeratePhysicalDevices(instance, &n, nullptr);
+  std::vector<VkPhysicalDevice> out(n);
+  vkEnumeratePhysicalDevices(instance, &n, out.data());
+  out.resize(n);
+  return out;
+}
+
+int computeQueueFamily(VkPhysicalDevice pd) {
+  uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
+  int best = -1;
+  for (uint32_t i = 0; i < n; ++i) {
+    if (!(families[i].queueFlags & VK_QUEUE_COMPUTE_BIT)) continue;
+    // Prefer a family with timestamps; among those the first (usually graphics + compute).
+    if (best < 0 || (families[i].timestampValidBits > 0 && families[best].timestampValidBits == 0))
+      best = int(i);
+  }
+  return best;
+}
+
+}  // namespace
+
+std::string missingRequirement(VkPhysicalDevice pd) {
+  VkPhysicalDeviceProperties props{};
+  vkGetPhysicalDeviceProperties(pd, &props);
+  char buf[200];
+  if (props.apiVersion < VK_API_VERSION_1_2) {
+    std::snprintf(buf, sizeof buf, "Vulkan 1.2 (the device has %u.%u)",
+                  VK_API_VERSION_MAJOR(props.apiVersion), VK_API_VERSION_MINOR(props.apiVersion));
+    return buf;
+  }
+  if (computeQueueFamily(pd) < 0) return "a compute queue";
+  VkPhysicalDeviceFeatures f{};
+  vkGetPhysicalDeviceFeatures(pd, &f);
+  if (!f.shaderStorageImageExtendedFormats)
+    return "feature shaderStorageImageExtendedFormats (r8i / r16i storage images)";
+  const VkPhysicalDeviceLimits& l = props.limits;
+  struct LimitCheck {
+    const char* name;
+    uint64_t have, need;
+  };
+  const LimitCheck checks[] = {
+      {"maxComputeWorkGroupInvocations", l.maxComputeWorkGroupInvocations, BL_WG_EVALUATE},
+      {"maxComputeWorkGroupSize[0]", l.maxComputeWorkGroupSize[0], BL_SCAN_THREADS},
+      {"maxComputeWorkGroupSize[1]", l.maxComputeWorkGroupSize[1], BL_BRICK_SAMPLES},
+      {"maxComputeWorkGroupSize[2]", l.maxComputeWorkGroupSize[2], BL_BRICK_SAMPLES},
+      {"maxComputeWorkGroupCount[0]", l.maxComputeWorkGroupCount[0], BL_DISPATCH_WIDTH},
+      {"maxComputeSharedMemorySize", l.maxComputeSharedMemorySize,
+       BL_EVAL_STAGE * sizeof(glsl::Edit)},
+      {"maxPushConstantsSize", l.maxPushConstantsSize, sizeof(glsl::PassConstants)},
+      {"maxPerStageDescriptorStorageBuffers", l.maxPerStageDescriptorStorageBuffers, 10},
+      {"maxImageDimension3D", l.maxImageDimension3D, BL_BRICK_SAMPLES},
+  };
+  for (const LimitCheck& c : checks)
+    if (c.have < c.need) {
+      std::snprintf(buf, sizeof buf, "limit %s >= %llu (the device has %llu)", c.name,
+                    (unsigned long long)c.need, (unsigned long long)c.have);
+      return buf;
+    }
+  struct FormatCheck {
+    VkFormat format;
+    VkFormatFeatureFlags features;
+    const char* what;
+  };
+  const FormatCheck formats[] = {
+      {VK_FORMAT_R8_SINT, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT, "R8_SINT storage images"},
+      {VK_FORMAT_R16_SINT, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT, "R16_SINT storage images"},
+      {VK_FORMAT_R8_SNORM, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
+       "R8_SNORM sampled images"},
+      {VK_FORMAT_R16_SNORM, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
+       "R16_SNORM sampled images"},
+  };
+  for (const FormatCheck& c : formats) {
+    VkFormatProperties fp{};
+    vkGetPhysicalDeviceFormatProperties(pd, c.format, &fp);
+    if ((fp.optimalTilingFeatures & c.features) != c.features)
+      return std::string("format support for ") + c.what;
+  }
+  return "";
+}
+
+Result<std::vector<DeviceInfo>> listDevices() {
+  auto inst = createInstance(false);
+  if (!inst) return Error{inst.error()};
+  std::vector<DeviceInfo> out;
+  auto pds = physicalDevices(inst->instance);
+  for (uint32_t i = 0; i < pds.size(); ++i) out.push_back(describe(pds[i], i));
+  vkDestroyInstance(inst->instance, nullptr);
+  return out;
+}
+
+Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
+  auto inst = createInstance(options.validation);
+  if (!inst) return Error{inst.error()};
+  std::unique_ptr<Device> d(new Device());
+  d->m_instance = inst->instance;
+  setDebugUtilsEnabled(inst->debugUtils);
+  if (inst->debugUtils) {
+    VkDebugUtilsMessengerCreateInfoEXT mi = messengerCreateInfo();
+    BL_VK_TRY(vkCreateDebugUtilsMessengerEXT(d->m_instance, &mi, nullptr, &d->m_messenger));
+  }
+
+  auto pds = physicalDevices(d->m_instance);
+  if (pds.empty()) return Error{"no Vulkan device found (install mesa-vulkan-drivers for lavapipe)"};
+  int chosen = -1;
+  if (options.deviceIndex >= 0) {
+    if (options.deviceIndex >= int(pds.size()))
+      return Error{"--device " + std::to_string(options.deviceIndex) + ": there are only " +
+                   std::to_string(pds.size()) + " Vulkan devices (see 'bricklayer devices')"};
+    chosen = options.deviceIndex;
+    std::string missing = missingRequirement(pds[chosen]);
+    if (!missing.empty())
+      return Error{"Vulkan device " + std::to_string(chosen) + " (" + describe(pds[chosen], chosen).name +
+                   ") lacks " + missing};
+  } else {
+    std::string firstMissing;
+    int bestScore = -1;
+    for (uint32_t i = 0; i < pds.size(); ++i) {
+      std::string missing = missingRequirement(pds[i]);
+      if (!missing.empty()) {
+        if (firstMissing.empty()) firstMissing = describe(pds[i], i).name + " lacks " + missing;
+        continue;
+      }
+      VkPhysicalDeviceProperties p{};
+      vkGetPhysicalDeviceProperties(pds[i], &p);
+      if (typeScore(p.deviceType) > bestScore) {
+        bestScore = typeScore(p.deviceType);
+        chosen = int(i);
+      }
+    }
+    if (chosen < 0) return Error{"no usable Vulkan device: " + firstMissing};
+  }
+  d->m_physical = pds[chosen];
+  d->m_info = describe(d->m_physical, uint32_t(chosen));
+  vkGetPhysicalDeviceMemoryProperties(d->m_physical, &d->m_memory);
+
+  VkPhysicalDeviceProperties props{};
+  vkGetPhysicalDeviceProperties(d->m_physical, &props);
+  d->m_queueFamily = uint32_t(computeQueueFamily(d->m_physical));
+  {
+    uint32_t n = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(d->m_physical, &n, nullptr);
+    std::vector<VkQueueFamilyProperties> families(n);
+    vkGetPhysicalDeviceQueueFamilyProperties(d->m_physical, &n, families.data());
+    d->m_limits.timestampValidBits = families[d->m_queueFamily].timestampValidBits;
+  }
+  d->m_limits.maxImageDimension3D = props.limits.maxImageDimension3D;
+  d->m_limits.maxStorageBufferRange = props.limits.maxStorageBufferRange;
+  d->m_limits.minStorageBufferOffsetAlignment = props.limits.minStorageBufferOffsetAlignment;
+  d->m_limits.timestampPeriodNs = d->m_limits.timestampValidBits ? props.limits.timestampPeriod : 0;
+
+  float priority = 1.0f;
+  auto qi = vkStruct<VkDeviceQueueCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO);
+  qi.queueFamilyIndex = d->m_queueFamily;
+  qi.queueCount = 1;
+  qi.pQueuePriorities = &priority;
+  VkPhysicalDeviceFeatures features{};
+  features.shaderStorageImageExtendedFormats = VK_TRUE;
+  auto ci = vkStruct<VkDeviceCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO);
+  ci.queueCreateInfoCount = 1;
+  ci.pQueueCreateInfos = &qi;
+  ci.pEnabledFeatures = &features;
+  BL_VK_TRY(vkCreateDevice(d->m_physical, &ci, nullptr, &d->m_device));
+  volkLoadDevice(d->m_device);
+  vkGetDeviceQueue(d->m_device, d->m_queueFamily, 0, &d->m_queue);
+  d->name(VK_OBJECT_TYPE_DEVICE, d->m_device, "bricklayer device");
+  d->name(VK_OBJECT_TYPE_QUEUE, d->m_queue, "compute queue");
+  // (The instance and physical device are not device children; lavapipe crashes naming them.)
+  return d;
+}
+
+Device::~Device() {
+  if (m_device) {
+    vkDeviceWaitIdle(m_device);
+    vkDestroyDevice(m_device, nullptr);
+  }
+  if (m_messenger) vkDestroyDebugUtilsMessengerEXT(m_instance, m_messenger, nullptr);
+  if (m_instance) vkDestroyInstance(m_instance, nullptr);
+}
+
+}  // namespace bl::vk

@@ -1,0 +1,62 @@
+// device.h — the Vulkan instance, the chosen physical device, the logical device and its
+// compute queue (one per backend; volk's global function pointers point at this device, so a
+// process drives one Vulkan device at a time).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vk_common.h"
+#include "vulkan_backend.h"
+
+namespace bl::vk {
+
+struct DeviceLimits {
+  uint32_t maxImageDimension3D = 0;
+  uint64_t maxStorageBufferRange = 0;
+  uint64_t minStorageBufferOffsetAlignment = 0;
+  float timestampPeriodNs = 0;   // 0: no timestamps on the compute queue
+  uint32_t timestampValidBits = 0;
+};
+
+class Device {
+ public:
+  static Result<std::unique_ptr<Device>> create(const VulkanOptions& options);
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  VkDevice handle() const { return m_device; }
+  VkPhysicalDevice physical() const { return m_physical; }
+  VkQueue queue() const { return m_queue; }
+  uint32_t queueFamily() const { return m_queueFamily; }
+  const DeviceInfo& info() const { return m_info; }
+  const DeviceLimits& limits() const { return m_limits; }
+  const VkPhysicalDeviceMemoryProperties& memory() const { return m_memory; }
+
+  template <class T>
+  void name(VkObjectType type, T handle, const std::string& n) const;
+
+ private:
+  Device() = default;
+  VkInstance m_instance = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT m_messenger = VK_NULL_HANDLE;
+  VkPhysicalDevice m_physical = VK_NULL_HANDLE;
+  VkDevice m_device = VK_NULL_HANDLE;
+  VkQueue m_queue = VK_NULL_HANDLE;
+  uint32_t m_queueFamily = 0;
+  DeviceInfo m_info{};
+  DeviceLimits m_limits{};
+  VkPhysicalDeviceMemoryProperties m_memory{};
+};
+
+// What a device lacks for construction ("" if nothing): the first missing feature, by name.
+std::string missingRequirement(VkPhysicalDevice physical);
+
+}  // namespace bl::vk
+
+#include "debug.h"
+template <class T>
+void bl::vk::Device::name(VkObjectType type, T handle, const std::string& n) const {
+  setName(m_device, type, handle, n);
+}

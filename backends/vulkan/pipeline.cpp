@@ -1,0 +1,71 @@
+// pipeline.cpp — descriptor set layout, pipeline layout, and one compute pipeline per shader
+// variant from the embedded SPIR-V (see pipeline.h).
+#include "pipeline.h"
+
+#include <vector>
+
+#include "core/passes/spirv_blobs.h"
+
+namespace bl::vk {
+
+Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& device) {
+  std::unique_ptr<PassPipelines> p(new PassPipelines());
+  p->m_device = device.handle();
+
+  std::vector<VkDescriptorSetLayoutBinding> bindings;
+  for (const passes::SlotInfo& s : passes::bindingSlots()) {
+    VkDescriptorSetLayoutBinding b{};
+    b.binding = s.binding;
+    b.descriptorType = s.type == passes::SlotType::StorageImage ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
+                                                               : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    b.descriptorCount = 1;
+    b.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+    bindings.push_back(b);
+  }
+  auto sci = vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
+  sci.bindingCount = uint32_t(bindings.size());
+  sci.pBindings = bindings.data();
+  BL_VK_TRY(vkCreateDescriptorSetLayout(p->m_device, &sci, nullptr, &p->m_setLayout));
+  device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, p->m_setLayout, "pass set layout");
+
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(glsl::PassConstants)};
+  auto lci = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
+  lci.setLayoutCount = 1;
+  lci.pSetLayouts = &p->m_setLayout;
+  lci.pushConstantRangeCount = 1;
+  lci.pPushConstantRanges = &range;
+  BL_VK_TRY(vkCreatePipelineLayout(p->m_device, &lci, nullptr, &p->m_layout));
+  device.name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, p->m_layout, "pass pipeline layout");
+
+  for (uint32_t i = 0; i < passes::kShaderCount; ++i) {
+    const char* name = passes::shaderVariantName(passes::ShaderId(i));
+    const passes::SpirvBlob* blob = passes::findSpirv(name);
+    if (!blob) return Error{std::string("internal: no embedded SPIR-V for shader ") + name};
+    auto mci = vkStruct<VkShaderModuleCreateInfo>(VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
+    mci.codeSize = blob->wordCount * 4;
+    mci.pCode = blob->words;
+    VkShaderModule module = VK_NULL_HANDLE;
+    BL_VK_TRY(vkCreateShaderModule(p->m_device, &mci, nullptr, &module));
+    device.name(VK_OBJECT_TYPE_SHADER_MODULE, module, name);
+    auto ci = vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
+    ci.stage = vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
+    ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    ci.stage.module = module;
+    ci.stage.pName = "main";
+    ci.layout = p->m_layout;
+    VkResult r = vkCreateComputePipelines(p->m_device, VK_NULL_HANDLE, 1, &ci, nullptr, &p->m_pipelines[i]);
+    vkDestroyShaderModule(p->m_device, module, nullptr);
+    if (r != VK_SUCCESS) return vkError("vkCreateComputePipelines", r);
+    device.name(VK_OBJECT_TYPE_PIPELINE, p->m_pipelines[i], name);
+  }
+  return p;
+}
+
+PassPipelines::~PassPipelines() {
+  for (VkPipeline pl : m_pipelines)
+    if (pl) vkDestroyPipeline(m_device, pl, nullptr);
+  if (m_layout) vkDestroyPipelineLayout(m_device, m_layout, nullptr);
+  if (m_setLayout) vkDestroyDescriptorSetLayout(m_device, m_setLayout, nullptr);
+}
+
+}  // namespace bl::vk

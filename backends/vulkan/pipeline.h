@@ -1,0 +1,31 @@
+// pipeline.h — the compute pipelines of every pass variant. All passes share one descriptor
+// set layout (every slot of core/passes' binding table, set 0) and one pipeline layout
+// (that set + PassConstants as push constants), so a pass binds only the slots it declares.
+#pragma once
+#include <array>
+
+#include "core/passes/pass_list.h"
+#include "device.h"
+
+namespace bl::vk {
+
+class PassPipelines {
+ public:
+  static Result<std::unique_ptr<PassPipelines>> create(const Device& device);
+  ~PassPipelines();
+  PassPipelines(const PassPipelines&) = delete;
+  PassPipelines& operator=(const PassPipelines&) = delete;
+
+  VkDescriptorSetLayout setLayout() const { return m_setLayout; }
+  VkPipelineLayout layout() const { return m_layout; }
+  VkPipeline pipeline(passes::ShaderId id) const { return m_pipelines[uint32_t(id)]; }
+
+ private:
+  PassPipelines() = default;
+  VkDevice m_device = VK_NULL_HANDLE;
+  VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
+  VkPipelineLayout m_layout = VK_NULL_HANDLE;
+  std::array<VkPipeline, passes::kShaderCount> m_pipelines{};
+};
+
+}  // namespace bl::vk

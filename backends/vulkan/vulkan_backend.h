@@ -1,0 +1,47 @@
+// vulkan_backend.h — the Vulkan construction backend: `bricklayer build --backend vulkan`.
+// Replays core/passes' pass list on a Vulkan 1.2+ device; the atlas is byte-identical to the
+// CPU reference's on lavapipe (tests/conformance).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/backend.h"
+#include "core/passes/resources.h"
+#include "core/result.h"
+
+namespace bl::vk {
+
+struct VulkanOptions {
+  int deviceIndex = -1;     // -1: best (discrete GPU, else any GPU, else CPU / lavapipe)
+  bool validation = false;  // enable VK_LAYER_KHRONOS_validation; each error is printed and counted
+};
+
+struct DeviceInfo {
+  uint32_t index;
+  std::string name, type /* discrete|integrated|virtual|cpu|other */, driver;
+  uint32_t apiVersion;
+  bool rayQuery, rayTracingPipeline;
+};
+
+Result<std::vector<DeviceInfo>> listDevices();
+Result<std::unique_ptr<ConstructionBackend>> makeVulkanBackend(const VulkanOptions& options);
+uint32_t validationErrorCount();  // errors reported by the validation layer so far in this process
+
+class Device;
+struct GpuBuild;
+
+// The concrete backend, for code that needs the GPU resources after a build (the render step):
+// makeVulkanBackend() returns one of these.
+class VulkanBackend : public ConstructionBackend {
+ public:
+  virtual const Device& device() const = 0;
+  // The resources of the last successful build (atlas image, leaf bricks, AABBs), or null.
+  virtual const GpuBuild* lastBuild() const = 0;
+  // Bytes of one buffer of the last build (tests compare intermediate results with the CPU).
+  virtual Result<std::vector<uint8_t>> readBuildBuffer(passes::ResourceId id, uint64_t offset,
+                                                       uint64_t bytes) = 0;
+};
+
+}  // namespace bl::vk

@@ -1,0 +1,318 @@
+// pass_list.cpp — builds the ordered pass list of one construction (see pass_list.h).
+#include "pass_list.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <numeric>
+
+namespace bl::passes {
+
+using glsl::Brick;
+using glsl::DispatchArgs;
+using glsl::LevelConstants;
+using glsl::PassConstants;
+using glsl::uvec4;
+
+namespace {
+
+struct VariantInfo {
+  const char* variant;
+  const char* pass;
+};
+constexpr VariantInfo kVariants[kShaderCount] = {
+    {"count_children", "count_children"},
+    {"scan_blocks", "scan"},
+    {"scan_add", "scan"},
+    {"check_budget", "check_budget"},
+    {"write_args", "write_args"},
+    {"build_children", "build_children"},
+    {"build_children_no_cull", "build_children"},
+    {"cull_edits_count", "cull_edits"},
+    {"cull_edits_write", "cull_edits"},
+    {"evaluate_bricks_8", "evaluate_bricks"},
+    {"evaluate_bricks_16", "evaluate_bricks"},
+    {"write_aabbs", "write_aabbs"},
+};
+
+constexpr SlotInfo kSlots[] = {
+    {BL_SLOT_EDITS, "edits", SlotType::StorageBuffer},
+    {BL_SLOT_SRC_BRICKS, "src_bricks", SlotType::StorageBuffer},
+    {BL_SLOT_SRC_LISTS, "src_lists", SlotType::StorageBuffer},
+    {BL_SLOT_COUNTERS, "counters", SlotType::StorageBuffer},
+    {BL_SLOT_BRICKS, "bricks", SlotType::StorageBuffer},
+    {BL_SLOT_LISTS, "lists", SlotType::StorageBuffer},
+    {BL_SLOT_SCAN, "scan", SlotType::StorageBuffer},
+    {BL_SLOT_SCAN_SUMS, "scan_sums", SlotType::StorageBuffer},
+    {BL_SLOT_DISPATCH, "dispatch", SlotType::StorageBuffer},
+    {BL_SLOT_ATLAS, "atlas", SlotType::StorageImage},
+    {BL_SLOT_AABBS, "aabbs", SlotType::StorageBuffer},
+};
+static_assert(BL_SLOT_AABBS < BL_BINDING_LIMIT);
+
+template <class T>
+std::vector<uint8_t> bytesOf(const T* data, size_t count) {
+  std::vector<uint8_t> out(count * sizeof(T));
+  if (count) std::memcpy(out.data(), data, out.size());
+  return out;
+}
+
+std::string levelLabel(const char* name, uint32_t level) {
+  return std::string(name) + " L" + std::to_string(level);
+}
+
+// Records passes and resources in order; the plan's small grammar.
+class Planner {
+ public:
+  Planner(ConstructionPlan& plan, const PlanLimits& limits) : m_plan(plan), m_limits(limits) {}
+
+  ResourceId buffer(std::string name, uint64_t bytes) {
+    ResourceDesc d;
+    d.name = std::move(name);
+    d.bytes = std::max<uint64_t>(bytes, 16);
+    if (d.bytes > m_limits.maxBufferBytes && m_error.empty()) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "the %s buffer needs %llu bytes, more than the device allows in one storage "
+                    "buffer (maxStorageBufferRange %llu); lower the budgets or use a larger "
+                    "voxel size",
+                    d.name.c_str(), (unsigned long long)d.bytes,
+                    (unsigned long long)m_limits.maxBufferBytes);
+      m_error = buf;
+    }
+    m_plan.resources.push_back(std::move(d));
+    return ResourceId{uint32_t(m_plan.resources.size() - 1)};
+  }
+  ResourceDesc& desc(ResourceId id) { return m_plan.resources[id.index]; }
+
+  Pass& pass(ShaderId shader, std::string label, std::vector<Binding> bindings,
+             const LevelConstants& level, uvec4 params) {
+    Pass p;
+    p.shader = shader;
+    p.label = std::move(label);
+    p.bindings = std::move(bindings);
+    p.constants.level = level;
+    p.constants.params = params;
+    p.barrier = m_plan.passes.empty() ? Barrier::None : Barrier::Compute;
+    m_plan.passes.push_back(std::move(p));
+    return m_plan.passes.back();
+  }
+  void indirect(Pass& p, uint32_t argsBlock, uint32_t entry) {
+    p.dispatch.argsBuffer = m_args;
+    p.dispatch.argsOffset = uint64_t(argsBlock * BL_ARGS_BLOCK + entry) * sizeof(DispatchArgs);
+    if (p.barrier != Barrier::None) p.barrier = Barrier::ComputeAndIndirect;
+  }
+
+  // write_args: a new block of dispatch arguments from counters[counter].
+  uint32_t writeArgs(uint32_t counter, const std::string& label) {
+    uint32_t block = m_argsBlocks++;
+    pass(ShaderId::WriteArgs, label, {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_DISPATCH, m_args}},
+         LevelConstants{}, uvec4(counter, block * BL_ARGS_BLOCK, 0, 0));
+    return block;
+  }
+
+  void checkBudget(uint32_t counter, uint32_t capacity, uint32_t kind, uint32_t level,
+                   const char* what) {
+    pass(ShaderId::CheckBudget, levelLabel(what, level), {{BL_SLOT_COUNTERS, m_counters}},
+         LevelConstants{}, uvec4(counter, capacity, kind, level));
+  }
+
+  // Exclusive prefix sum of scan[0 .. counters[countCounter]) in place; the total goes to
+  // counters[totalCounter]. Dispatched from `argsBlock`, the block made from countCounter.
+  void scan(uint32_t countCounter, uint32_t totalCounter, uint32_t argsBlock, uint32_t level) {
+    const uint32_t levels = uint32_t(m_scan.size());
+    for (uint32_t k = 0; k < levels; ++k) {
+      ResourceId sums = k + 1 < levels ? m_scan[k + 1] : m_scan[k];  // top level: unused
+      Pass& p = pass(ShaderId::ScanBlocks, levelLabel("scan_blocks", level) + "." + std::to_string(k),
+                     {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_SCAN, m_scan[k]}, {BL_SLOT_SCAN_SUMS, sums}},
+                     LevelConstants{}, uvec4(countCounter, k, totalCounter, k + 1 == levels ? 1 : 0));
+      indirect(p, argsBlock, BL_ARGS_SCAN + k);
+    }
+    for (uint32_t k = levels - 1; k-- > 0;) {
+      Pass& p = pass(ShaderId::ScanAdd, levelLabel("scan_add", level) + "." + std::to_string(k),
+                     {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_SCAN, m_scan[k]}, {BL_SLOT_SCAN_SUMS, m_scan[k + 1]}},
+                     LevelConstants{}, uvec4(countCounter, k, 0, 0));
+      indirect(p, argsBlock, BL_ARGS_SCAN + k);
+    }
+  }
+
+  ResourceId m_counters, m_args;
+  std::vector<ResourceId> m_scan;  // scan level k values
+  uint32_t m_argsBlocks = 0;
+  std::string m_error;
+
+ private:
+  ConstructionPlan& m_plan;
+  const PlanLimits& m_limits;
+};
+
+}  // namespace
+
+const char* shaderVariantName(ShaderId id) { return kVariants[uint32_t(id)].variant; }
+const char* passName(ShaderId id) { return kVariants[uint32_t(id)].pass; }
+
+std::span<const SlotInfo> bindingSlots() { return kSlots; }
+
+const SlotInfo* findSlot(uint32_t binding) {
+  for (const SlotInfo& s : kSlots)
+    if (s.binding == binding) return &s;
+  return nullptr;
+}
+
+Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& options,
+                                          const std::vector<glsl::Edit>& edits,
+                                          const Capacities& caps, const PlanLimits& limits) {
+  ConstructionPlan plan;
+  plan.capacities = caps;
+  plan.leafLevel = grid.leafLevel;
+  plan.editCount = uint32_t(edits.size());
+  plan.cull = options.cull;
+  const uint32_t n = plan.editCount;
+  const uint32_t leaf = grid.leafLevel;
+  if (caps.bricks == 0 || (options.cull && caps.listEntries == 0))
+    return Error{"GPU pool capacities must be at least 1"};
+  Planner pl(plan, limits);
+
+  // ---- Resources ----
+  plan.edits = pl.buffer("edits", uint64_t(n) * sizeof(glsl::Edit));
+  pl.desc(plan.edits).initial = InitialData::Upload;
+  pl.desc(plan.edits).data = bytesOf(edits.data(), edits.size());
+
+  ResourceId identity = pl.buffer("identity_list", uint64_t(n) * 4);
+  {
+    std::vector<uint32_t> iota(n);
+    std::iota(iota.begin(), iota.end(), 0u);
+    pl.desc(identity).initial = InitialData::Upload;
+    pl.desc(identity).data = bytesOf(iota.data(), iota.size());
+  }
+
+  plan.counters = pl.buffer("counters", BL_CTR_COUNT * 4);
+  {
+    std::vector<uint32_t> c(BL_CTR_COUNT, 0);
+    c[BL_CTR_BRICKS + 0] = 1;
+    c[BL_CTR_LISTS + 0] = n;
+    pl.desc(plan.counters).initial = InitialData::Upload;
+    pl.desc(plan.counters).data = bytesOf(c.data(), c.size());
+    pl.desc(plan.counters).readback = true;
+  }
+  pl.m_counters = plan.counters;
+
+  // Ping-pong pools: level l lives in [l % 2].
+  ResourceId bricks[2] = {pl.buffer("bricks_even", uint64_t(caps.bricks) * sizeof(Brick)),
+                          pl.buffer("bricks_odd", uint64_t(caps.bricks) * sizeof(Brick))};
+  {
+    Brick top{uvec4(0, 0, 0, 0), uvec4(0, n, 0, 0)};  // level 0: one brick, every edit
+    pl.desc(bricks[0]).initial = InitialData::Upload;
+    pl.desc(bricks[0]).data = bytesOf(&top, 1);
+  }
+  ResourceId lists[2];
+  if (options.cull) {
+    lists[0] = pl.buffer("lists_even", uint64_t(caps.listEntries) * 4);
+    lists[1] = pl.buffer("lists_odd", uint64_t(caps.listEntries) * 4);
+  }
+  // Scan levels: level k holds ceil(capacity / 1024^k) values; the top one fits one block.
+  {
+    uint64_t items = caps.bricks;
+    for (uint32_t k = 0;; ++k) {
+      pl.m_scan.push_back(pl.buffer(k == 0 ? "scan" : "scan_sums_" + std::to_string(k), items * 4));
+      if (items <= BL_SCAN_BLOCK) break;
+      items = (items + BL_SCAN_BLOCK - 1) / BL_SCAN_BLOCK;
+    }
+    if (pl.m_scan.size() > BL_SCAN_MAX_LEVELS) return Error{"brick capacity too large for the scan"};
+  }
+  pl.m_args = pl.buffer("dispatch_args", 16);  // sized below, once the blocks are counted
+  pl.desc(pl.m_args).indirectArgs = true;
+
+  // The atlas: as flat as the device allows (x first), 8 texels per brick per axis.
+  {
+    const uint32_t s = std::max(1u, limits.maxAtlasSlotsPerAxis);
+    uint32_t nx = std::min(caps.bricks, s);
+    uint32_t ny = std::min((caps.bricks + nx - 1) / nx, s);
+    uint64_t nz = (uint64_t(caps.bricks) + uint64_t(nx) * ny - 1) / (uint64_t(nx) * ny);
+    if (nz > s) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "an atlas of %u bricks does not fit one 3D image of %u bricks per axis",
+                    caps.bricks, s);
+      return Error{buf};
+    }
+    plan.atlasSlots = {nx, ny, uint32_t(nz)};
+    ResourceDesc d;
+    d.name = "atlas";
+    d.kind = ResourceKind::Image3D;
+    d.extent = {nx * BL_BRICK_SAMPLES, ny * BL_BRICK_SAMPLES, uint32_t(nz) * BL_BRICK_SAMPLES};
+    d.format = grid.quantBits == 16 ? ImageFormat::R16Snorm : ImageFormat::R8Snorm;
+    d.readback = true;
+    plan.resources.push_back(std::move(d));
+    plan.atlas = ResourceId{uint32_t(plan.resources.size() - 1)};
+  }
+  plan.aabbs = pl.buffer("aabbs", uint64_t(caps.bricks) * 6 * sizeof(float));
+  if (!pl.m_error.empty()) return Error{pl.m_error};
+
+  // ---- Passes, level by level (core/reference/construct.cpp runs the same steps) ----
+  auto srcLists = [&](uint32_t level) { return level == 0 || !options.cull ? identity : lists[level % 2]; };
+  uint32_t argsOfLevel = pl.writeArgs(BL_CTR_BRICKS + 0, "write_args L0");
+  for (uint32_t l = 0; l < leaf; ++l) {
+    const LevelConstants pc = grid.levelConstants(l);
+    const LevelConstants cc = grid.levelConstants(l + 1);
+    const ResourceId parents = bricks[l % 2], children = bricks[(l + 1) % 2];
+
+    Pass& count = pl.pass(ShaderId::CountChildren, levelLabel("count_children", l),
+                          {{BL_SLOT_EDITS, plan.edits}, {BL_SLOT_SRC_LISTS, srcLists(l)},
+                           {BL_SLOT_COUNTERS, plan.counters}, {BL_SLOT_BRICKS, parents},
+                           {BL_SLOT_SCAN, pl.m_scan[0]}},
+                          pc, uvec4(0, 0, 0, 0));
+    pl.indirect(count, argsOfLevel, BL_ARGS_PER_ITEM);
+    pl.scan(BL_CTR_BRICKS + l, BL_CTR_BRICKS + l + 1, argsOfLevel, l);
+    pl.checkBudget(BL_CTR_BRICKS + l + 1, caps.bricks, BL_OVERFLOW_BRICKS, l + 1, "check_bricks");
+    uint32_t argsOfChildren = pl.writeArgs(BL_CTR_BRICKS + l + 1, levelLabel("write_args", l + 1));
+
+    Pass& build = pl.pass(options.cull ? ShaderId::BuildChildren : ShaderId::BuildChildrenNoCull,
+                          levelLabel("build_children", l),
+                          {{BL_SLOT_SRC_BRICKS, parents}, {BL_SLOT_COUNTERS, plan.counters},
+                           {BL_SLOT_BRICKS, children}, {BL_SLOT_SCAN, pl.m_scan[0]}},
+                          pc, uvec4(caps.bricks, 0, 0, 0));
+    pl.indirect(build, argsOfLevel, BL_ARGS_PER_ITEM);
+
+    if (options.cull) {
+      std::vector<Binding> cullBindings = {
+          {BL_SLOT_EDITS, plan.edits},         {BL_SLOT_SRC_BRICKS, parents},
+          {BL_SLOT_SRC_LISTS, srcLists(l)},    {BL_SLOT_COUNTERS, plan.counters},
+          {BL_SLOT_BRICKS, children},          {BL_SLOT_SCAN, pl.m_scan[0]}};
+      Pass& cullCount = pl.pass(ShaderId::CullEditsCount, levelLabel("cull_edits_count", l + 1),
+                                cullBindings, cc, uvec4(0, 0, 0, 0));
+      pl.indirect(cullCount, argsOfChildren, BL_ARGS_PER_THREAD);
+      pl.scan(BL_CTR_BRICKS + l + 1, BL_CTR_LISTS + l + 1, argsOfChildren, l + 1);
+      pl.checkBudget(BL_CTR_LISTS + l + 1, caps.listEntries, BL_OVERFLOW_LISTS, l + 1, "check_lists");
+      // Written after the list check, so that an overflow stops everything that follows.
+      argsOfChildren = pl.writeArgs(BL_CTR_BRICKS + l + 1, levelLabel("write_args", l + 1));
+      cullBindings.push_back({BL_SLOT_LISTS, lists[(l + 1) % 2]});
+      Pass& cullWrite = pl.pass(ShaderId::CullEditsWrite, levelLabel("cull_edits_write", l + 1),
+                                cullBindings, cc, uvec4(caps.listEntries, 0, 0, 0));
+      pl.indirect(cullWrite, argsOfChildren, BL_ARGS_PER_THREAD);
+    }
+    argsOfLevel = argsOfChildren;
+  }
+
+  const LevelConstants lc = grid.levelConstants(leaf);
+  plan.leafBricks = bricks[leaf % 2];
+  Pass& eval = pl.pass(grid.quantBits == 16 ? ShaderId::EvaluateBricks16 : ShaderId::EvaluateBricks8,
+                       levelLabel("evaluate_bricks", leaf),
+                       {{BL_SLOT_EDITS, plan.edits}, {BL_SLOT_SRC_BRICKS, plan.leafBricks},
+                        {BL_SLOT_SRC_LISTS, srcLists(leaf)}, {BL_SLOT_COUNTERS, plan.counters},
+                        {BL_SLOT_ATLAS, plan.atlas}},
+                       lc, uvec4(plan.atlasSlots[0], plan.atlasSlots[1], 0, 0));
+  pl.indirect(eval, argsOfLevel, BL_ARGS_PER_ITEM);
+  Pass& aabb = pl.pass(ShaderId::WriteAabbs, levelLabel("write_aabbs", leaf),
+                       {{BL_SLOT_SRC_BRICKS, plan.leafBricks}, {BL_SLOT_COUNTERS, plan.counters},
+                        {BL_SLOT_AABBS, plan.aabbs}},
+                       lc, uvec4(0, 0, 0, 0));
+  aabb.constants.origin = {float(grid.origin[0]), float(grid.origin[1]), float(grid.origin[2]),
+                           float(grid.voxelSize)};
+  pl.indirect(aabb, argsOfLevel, BL_ARGS_PER_THREAD);
+
+  pl.desc(pl.m_args).bytes = uint64_t(pl.m_argsBlocks) * BL_ARGS_BLOCK * sizeof(DispatchArgs);
+  return plan;
+}
+
+}  // namespace bl::passes

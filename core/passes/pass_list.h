@@ -1,0 +1,122 @@
+// pass_list.h — the construction as an ordered list of compute passes, for any backend.
+//
+// A pass is one shader variant (shaders/<name>.comp.glsl, built with its -D permutation), the
+// resources bound to its binding slots, its push constants, a direct or indirect dispatch, the
+// barrier before it, and a debug label. The backend replays the list in order, in one command
+// stream, with no CPU readback until the end: every count the GPU produces flows through
+// prefix sums into the counters buffer, and write_args turns counts into indirect dispatch
+// arguments. Adding a pass = one GLSL entry + one ShaderId + its CPU reference function,
+// all with the same name.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "../gpu_types.h"
+#include "../grid.h"
+#include "../result.h"
+#include "../../shaders/shared/bl_passes.h"
+#include "resources.h"
+
+namespace bl::passes {
+
+// Every shader variant; shaderVariantName() is its SPIR-V blob name (spirv_blobs.h).
+enum class ShaderId : uint32_t {
+  CountChildren,
+  ScanBlocks,
+  ScanAdd,
+  CheckBudget,
+  WriteArgs,
+  BuildChildren,
+  BuildChildrenNoCull,
+  CullEditsCount,
+  CullEditsWrite,
+  EvaluateBricks8,
+  EvaluateBricks16,
+  WriteAabbs,
+};
+constexpr uint32_t kShaderCount = 12;
+
+const char* shaderVariantName(ShaderId id);  // "cull_edits_write", ...
+// The pass a variant belongs to, the key of BuildReport::timingsMs: "count_children", "scan",
+// "check_budget", "write_args", "build_children", "cull_edits", "evaluate_bricks",
+// "write_aabbs".
+const char* passName(ShaderId id);
+
+// ---- Binding slots (the scheme is documented in shaders/shared/bl_passes.h) ----
+enum class SlotClass : uint8_t { Srv, Uav };        // HLSL t / u registers
+enum class SlotType : uint8_t { StorageBuffer, StorageImage };
+struct SlotInfo {
+  uint32_t binding;  // Vulkan binding in set 0 = HLSL register number in space0
+  const char* role;  // "edits", "src_bricks", ...
+  SlotType type;
+  SlotClass slotClass() const { return binding < 16 ? SlotClass::Srv : SlotClass::Uav; }
+};
+std::span<const SlotInfo> bindingSlots();  // every slot, in binding order
+const SlotInfo* findSlot(uint32_t binding);
+
+struct Binding {
+  uint32_t slot;        // BL_SLOT_*
+  ResourceId resource;  // the whole buffer / the image's integer storage view
+};
+
+enum class Barrier : uint8_t {
+  None,
+  Compute,             // earlier shader writes -> this pass's shader reads and writes
+  ComputeAndIndirect,  // the same, plus indirect-argument reads of this dispatch
+};
+
+struct Dispatch {
+  std::array<uint32_t, 3> groups{1, 1, 1};  // direct dispatch
+  ResourceId argsBuffer;                    // valid: indirect, DispatchArgs at argsOffset
+  uint64_t argsOffset = 0;
+  bool indirect() const { return argsBuffer.valid(); }
+};
+
+struct Pass {
+  ShaderId shader = ShaderId::CountChildren;
+  std::string label;  // debug label, e.g. "count_children L2"
+  std::vector<Binding> bindings;
+  glsl::PassConstants constants{};
+  Dispatch dispatch;
+  Barrier barrier = Barrier::Compute;  // before the pass
+};
+
+// Pool sizes, in elements. Every GPU write is guarded by them; totals above them are recorded
+// in the counters buffer (BL_CTR_OVERFLOW_*) and stop the build (capacity.h).
+struct Capacities {
+  uint32_t bricks = 0;       // bricks of any one level (also atlas slots and AABBs)
+  uint32_t listEntries = 0;  // edit-list entries of any one level
+};
+
+// Device limits the plan must respect.
+struct PlanLimits {
+  uint32_t maxAtlasSlotsPerAxis = 32;       // maxImageDimension3D / 8
+  uint64_t maxBufferBytes = 1ull << 27;     // maxStorageBufferRange
+};
+
+struct ConstructionPlan {
+  std::vector<ResourceDesc> resources;
+  std::vector<Pass> passes;
+  Capacities capacities;
+  uint32_t leafLevel = 0;
+  uint32_t editCount = 0;
+  bool cull = true;
+  std::array<uint32_t, 3> atlasSlots{};  // nx, ny, nz: brick b at (b % nx, b / nx % ny, b / (nx ny))
+  ResourceId counters;    // uint[BL_CTR_COUNT], read back at the end
+  ResourceId leafBricks;  // Brick[]: the leaf level, read back at the end
+  ResourceId atlas;       // the atlas image, read back at the end
+  ResourceId aabbs;       // float[6 * bricks]
+  ResourceId edits;
+
+  const ResourceDesc& resource(ResourceId id) const { return resources[id.index]; }
+};
+
+// The whole construction of `grid` with pools of `capacities`.
+Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& options,
+                                          const std::vector<glsl::Edit>& edits,
+                                          const Capacities& capacities, const PlanLimits& limits);
+
+}  // namespace bl::passes

@@ -1,0 +1,81 @@
+# Compute shaders: every pass variant is compiled by glslangValidator (target vulkan1.2, no
+# optimization: spirv-opt / -Os rewrite a*b+c into Fma unless precise, which would break the
+# bit-exact match with the CPU reference) into SPIR-V, embedded into the `bl_shaders` library,
+# and cross-compiled by spirv-cross into HLSL (build/shaders/hlsl, for the D3D12 backend; the
+# binding scheme of shared/bl_passes.h maps Vulkan bindings to HLSL registers 1:1).
+find_program(BL_GLSLANG glslangValidator REQUIRED)
+find_program(BL_SPIRV_CROSS spirv-cross)
+
+# name | source (without .comp.glsl) | -D defines (; separated). Variants are build-time -D
+# permutations (STYLE.md), never specialization constants.
+set(BL_SHADER_VARIANTS
+  "count_children|count_children|"
+  "scan_blocks|scan_blocks|"
+  "scan_add|scan_add|"
+  "check_budget|check_budget|"
+  "write_args|write_args|"
+  "build_children|build_children|BL_NO_CULL=0"
+  "build_children_no_cull|build_children|BL_NO_CULL=1"
+  "cull_edits_count|cull_edits|BL_CULL_WRITE=0"
+  "cull_edits_write|cull_edits|BL_CULL_WRITE=1"
+  "evaluate_bricks_8|evaluate_bricks|BL_ATLAS_BITS=8"
+  "evaluate_bricks_16|evaluate_bricks|BL_ATLAS_BITS=16"
+  "write_aabbs|write_aabbs|"
+)
+
+file(GLOB BL_SHADER_HEADERS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/shared/*.h ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
+set(BL_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spv)
+set(BL_HLSL_DIR ${CMAKE_CURRENT_BINARY_DIR}/hlsl)
+file(MAKE_DIRECTORY ${BL_SPV_DIR} ${BL_HLSL_DIR})
+
+set(BL_SPV_FILES)
+set(BL_HLSL_FILES)
+set(BL_SHADER_NAMES)
+foreach(variant IN LISTS BL_SHADER_VARIANTS)
+  string(REPLACE "|" ";" parts "${variant}")
+  list(GET parts 0 name)
+  list(GET parts 1 source)
+  list(LENGTH parts n)
+  set(defines)
+  if(n GREATER 2)
+    list(GET parts 2 defs)
+    string(REPLACE "," ";" defs "${defs}")
+    foreach(d IN LISTS defs)
+      if(d)
+        list(APPEND defines "-D${d}")
+      endif()
+    endforeach()
+  endif()
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${source}.comp.glsl)
+  set(spv ${BL_SPV_DIR}/${name}.spv)
+  add_custom_command(OUTPUT ${spv}
+    COMMAND ${BL_GLSLANG} -S comp --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
+            ${defines} -o ${spv} ${src}
+    DEPENDS ${src} ${BL_SHADER_HEADERS}
+    COMMENT "glslang ${name}.spv" VERBATIM)
+  list(APPEND BL_SPV_FILES ${spv})
+  list(APPEND BL_SHADER_NAMES ${name})
+  if(BL_SPIRV_CROSS)
+    set(hlsl ${BL_HLSL_DIR}/${name}.hlsl)
+    add_custom_command(OUTPUT ${hlsl}
+      COMMAND ${BL_SPIRV_CROSS} --hlsl --shader-model 60 --output ${hlsl} ${spv}
+      DEPENDS ${spv} COMMENT "spirv-cross ${name}.hlsl" VERBATIM)
+    list(APPEND BL_HLSL_FILES ${hlsl})
+  endif()
+endforeach()
+
+set(BL_SPIRV_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_spirv.cpp)
+add_custom_command(OUTPUT ${BL_SPIRV_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${BL_SPIRV_CPP} -DSPV_DIR=${BL_SPV_DIR}
+          "-DNAMES=${BL_SHADER_NAMES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+  DEPENDS ${BL_SPV_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+  COMMENT "embedding SPIR-V" VERBATIM)
+
+add_library(bl_shaders STATIC ${BL_SPIRV_CPP})
+target_include_directories(bl_shaders PUBLIC ${PROJECT_SOURCE_DIR})
+bl_target_defaults(bl_shaders)
+if(BL_HLSL_FILES)
+  add_custom_target(bl_shaders_hlsl ALL DEPENDS ${BL_HLSL_FILES})
+endif()

@@ -1,0 +1,59 @@
+// pass_common.glsl — GLSL-only glue of the pass entry points: the binding declarations of the
+// roles in shaders/shared/bl_passes.h and a few helpers. An entry defines BL_USE_<ROLE> for
+// each role it uses before including this file, so its SPIR-V declares exactly the bindings
+// its pass description lists (tests/conformance compares them).
+#ifndef BL_PASS_COMMON_GLSL
+#define BL_PASS_COMMON_GLSL
+
+// `sample` is a GLSL keyword (LevelConstants.sample in bl_types.h): rename it for GLSL.
+#define sample sampleParams
+#include "shared/bl_passes.h"
+#include "lib/scan.h"
+
+layout(push_constant) uniform PassConstantsBlock { PassConstants pc; };
+
+#ifdef BL_USE_EDITS
+layout(std430, set = 0, binding = BL_SLOT_EDITS) readonly buffer EditsBuffer { Edit edits[]; };
+#endif
+#ifdef BL_USE_SRC_BRICKS
+layout(std430, set = 0, binding = BL_SLOT_SRC_BRICKS) readonly buffer SrcBricksBuffer { Brick srcBricks[]; };
+#endif
+#ifdef BL_USE_SRC_LISTS
+layout(std430, set = 0, binding = BL_SLOT_SRC_LISTS) readonly buffer SrcListsBuffer { uint srcLists[]; };
+#endif
+#ifdef BL_USE_COUNTERS
+layout(std430, set = 0, binding = BL_SLOT_COUNTERS) buffer CountersBuffer { uint counters[]; };
+#endif
+#ifdef BL_USE_BRICKS
+layout(std430, set = 0, binding = BL_SLOT_BRICKS) buffer BricksBuffer { Brick bricks[]; };
+#endif
+#ifdef BL_USE_LISTS
+layout(std430, set = 0, binding = BL_SLOT_LISTS) buffer ListsBuffer { uint lists[]; };
+#endif
+#ifdef BL_USE_SCAN
+layout(std430, set = 0, binding = BL_SLOT_SCAN) buffer ScanBuffer { uint scan[]; };
+#endif
+#ifdef BL_USE_SCAN_SUMS
+layout(std430, set = 0, binding = BL_SLOT_SCAN_SUMS) buffer ScanSumsBuffer { uint scanSums[]; };
+#endif
+#ifdef BL_USE_DISPATCH
+layout(std430, set = 0, binding = BL_SLOT_DISPATCH) buffer DispatchBuffer { DispatchArgs dispatchArgs[]; };
+#endif
+#ifdef BL_USE_ATLAS
+#if BL_ATLAS_BITS == 16
+layout(set = 0, binding = BL_SLOT_ATLAS, r16i) uniform writeonly iimage3D atlas;
+#else
+layout(set = 0, binding = BL_SLOT_ATLAS, r8i) uniform writeonly iimage3D atlas;
+#endif
+#endif
+#ifdef BL_USE_AABBS
+layout(std430, set = 0, binding = BL_SLOT_AABBS) buffer AabbsBuffer { float aabbs[]; };
+#endif
+
+// Linear workgroup index of a dispatch made by write_args (x wraps at BL_DISPATCH_WIDTH).
+uint linearGroupIndex() { return gl_WorkGroupID.y * BL_DISPATCH_WIDTH + gl_WorkGroupID.x; }
+uint linearThreadIndex(uint groupSize) {
+  return linearGroupIndex() * groupSize + gl_LocalInvocationIndex;
+}
+
+#endif  // BL_PASS_COMMON_GLSL

@@ -1,0 +1,88 @@
+// bl_passes.h — what the construction passes share with the C++ pass list (core/passes):
+// the binding scheme, the counters buffer, indirect-dispatch argument blocks, workgroup sizes
+// and the push-constant block. Included by C++ and GLSL; plain #defines and bl_types structs.
+#ifndef BL_PASSES_H
+#define BL_PASSES_H
+#include "bl_config.h"
+#include "bl_types.h"
+
+// ---- One binding scheme for Vulkan and HLSL ---------------------------------------------
+// Every pass uses descriptor set 0 (HLSL space0). Read-only buffers (SRV class) take Vulkan
+// bindings 0..15 = HLSL registers t0..t15; read-write buffers and storage images (UAV class)
+// take bindings 16..31 = registers u16..u31. The Vulkan binding number IS the HLSL register
+// number, which is what spirv-cross emits by default, so no remapping table is needed. The
+// push-constant block (PassConstants, 80 bytes) is HLSL cbuffer b0 (root constants).
+// GLSL rule: SRV-slot buffers are declared `readonly`, UAV-slot buffers never are (spirv-cross
+// turns readonly buffers into t-register ByteAddressBuffers).
+#define BL_SRV(n) (n)
+#define BL_UAV(n) (16 + (n))
+#define BL_BINDING_LIMIT 32u
+
+// Every binding role has one fixed slot; a pass declares only the roles it uses.
+#define BL_SLOT_EDITS BL_SRV(0)       // Edit[]: the scene, grid-relative evaluation form
+#define BL_SLOT_SRC_BRICKS BL_SRV(1)  // Brick[]: the bricks a pass reads (parents / leaves)
+#define BL_SLOT_SRC_LISTS BL_SRV(2)   // uint[]: the edit lists of those bricks
+#define BL_SLOT_COUNTERS BL_UAV(0)    // uint[BL_CTR_COUNT]: counts and the overflow record
+#define BL_SLOT_BRICKS BL_UAV(1)      // Brick[]: the bricks a pass writes
+#define BL_SLOT_LISTS BL_UAV(2)       // uint[]: the edit lists a pass writes
+#define BL_SLOT_SCAN BL_UAV(3)        // uint[]: values scanned in place (counts -> offsets)
+#define BL_SLOT_SCAN_SUMS BL_UAV(4)   // uint[]: one total per scan block (the next scan level)
+#define BL_SLOT_DISPATCH BL_UAV(5)    // DispatchArgs[]: indirect dispatch arguments
+#define BL_SLOT_ATLAS BL_UAV(6)       // image3D, integer view (r8i / r16i) of the snorm atlas
+#define BL_SLOT_AABBS BL_UAV(7)       // float[6 n]: leaf AABBs, VkAabbPositionsKHR layout
+
+// ---- The counters buffer (uint words) -----------------------------------------------------
+// The first pool overflow is recorded once (kind, level, count needed) and every later
+// indirect dispatch gets zero workgroups, so nothing reads or writes beyond a capacity.
+#define BL_CTR_OVERFLOW_KIND 0u   // 0: none, BL_OVERFLOW_BRICKS, BL_OVERFLOW_LISTS
+#define BL_CTR_OVERFLOW_LEVEL 1u  // level whose pool overflowed
+#define BL_CTR_OVERFLOW_NEED 2u   // what it needed (scan totals saturate at 0xffffffff)
+#define BL_CTR_BRICKS 4u          // + level: bricks of that level (scan total)
+#define BL_CTR_LISTS (BL_CTR_BRICKS + BL_MAX_LEVELS + 1u)  // + level: edit-list entries
+#define BL_CTR_COUNT (BL_CTR_LISTS + BL_MAX_LEVELS + 1u)
+#define BL_OVERFLOW_BRICKS 1u
+#define BL_OVERFLOW_LISTS 2u
+
+// ---- Indirect dispatch arguments ------------------------------------------------------------
+// write_args turns one GPU-side count n into a block of BL_ARGS_BLOCK DispatchArgs, one per way
+// of covering n items. Workgroup counts above BL_DISPATCH_WIDTH continue along y (Vulkan only
+// guarantees 65535 per axis); passes rebuild the linear index and skip groups past n.
+#define BL_ARGS_PER_ITEM 0u    // one workgroup per item
+#define BL_ARGS_PER_THREAD 1u  // one thread per item, BL_WG_LINEAR threads per workgroup
+#define BL_ARGS_SCAN 2u        // + k: scan level k, one workgroup per BL_SCAN_BLOCK^(k+1) items
+#define BL_ARGS_BLOCK 8u       // DispatchArgs per block (2 + BL_SCAN_MAX_LEVELS used)
+#define BL_DISPATCH_WIDTH 32768u
+#define BL_DISPATCH_WIDTH_LOG2 15u
+
+// ---- Workgroup sizes --------------------------------------------------------------------------
+#define BL_WG_LINEAR_LOG2 6u       // BL_WG_LINEAR (bl_config.h) = 64 = 1 << 6
+#define BL_WG_CHILDREN BL_CHILDREN  // count_children / build_children: a thread per child
+#define BL_WG_EVALUATE BL_BRICK_SAMPLE_COUNT  // evaluate_bricks: a thread per sample (8x8x8)
+#define BL_EVAL_STAGE 128u         // edits staged in shared memory per round (12 KiB)
+#define BL_SCAN_THREADS 256u       // scan_blocks / scan_add
+#define BL_SCAN_ITEMS 4u           // consecutive items per thread
+#define BL_SCAN_BLOCK 1024u        // items per workgroup = BL_SCAN_THREADS * BL_SCAN_ITEMS
+#define BL_SCAN_LOG2_BLOCK 10u
+#define BL_SCAN_MAX_LEVELS 4u      // 1024^4 > 2^32: enough for any uint count
+
+#ifdef __cplusplus
+namespace bl::glsl {
+#endif
+
+// One indirect dispatch: xyz = workgroup counts (VkDispatchIndirectCommand / D3D12
+// D3D12_DISPATCH_ARGUMENTS read the first 12 bytes), w = the item count it covers.
+struct DispatchArgs {
+  uvec4 groups;
+};
+
+// Push constants of every pass (80 bytes; HLSL cbuffer b0).
+struct PassConstants {
+  LevelConstants level;  // Grid::levelConstants of the level the pass works on
+  uvec4 params;          // per pass, documented in its .comp.glsl
+  vec4 origin;           // xyz: grid origin in world units (float), w: voxel size
+};
+
+#ifdef __cplusplus
+}  // namespace bl::glsl
+#endif
+#endif  // BL_PASSES_H

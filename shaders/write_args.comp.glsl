@@ -1,0 +1,20 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// write_args — turns the GPU-side count counters[params.x] into the block of indirect dispatch
+// arguments dispatchArgs[params.y .. + BL_ARGS_BLOCK) (entries BL_ARGS_*). After an overflow
+// the count is taken as 0, so nothing dispatched from this block runs.
+// One workgroup of BL_ARGS_BLOCK threads (thread e writes entry e), direct dispatch (1, 1, 1).
+#define BL_USE_COUNTERS
+#define BL_USE_DISPATCH
+#include "pass_common.glsl"
+
+layout(local_size_x = BL_ARGS_BLOCK) in;
+
+void main() {
+  uint e = gl_LocalInvocationIndex;
+  uint n = counters[BL_CTR_OVERFLOW_KIND] != 0u ? 0u : counters[pc.params.x];
+  uint groups = argsGroups(n, e);
+  uint x = min(groups, BL_DISPATCH_WIDTH);
+  uint y = max(ceilShift(groups, BL_DISPATCH_WIDTH_LOG2), 1u);
+  dispatchArgs[pc.params.y + e].groups = uvec4(x, y, 1u, n);
+}
