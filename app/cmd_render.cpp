@@ -36,7 +36,7 @@ const char* kHelp =
     "  --target x,y,z     point looked at      that frames the atlas's bricks)\n"
     "  --fov deg          vertical field of view, 0 < deg < 180 (default 45)\n"
     "  --view V           shaded | normals | depth | steps | bricks (default shaded)\n"
-    "                     steps: sphere-trace samples per pixel, 0 black .. 128+ white;\n"
+    "                     steps: sphere-trace samples per pixel, 0 black .. 48+ white;\n"
     "                     bricks: a colour per brick, dark lines where brick faces cross\n"
     "  --voxel-size V     build the scene at this voxel size (scene files only)\n"
     "  --no-shadows       shaded view without the shadow ray\n"

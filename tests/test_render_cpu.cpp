@@ -309,9 +309,16 @@ TEST(RenderCpu, ShadowDarkensGround) {
     r.dir = kLightDir;
     return !tracer.trace(r).hit;
   };
-  // Top of the slab (y = -0.8) offset by 2 voxels; the light comes from (0.43, 0.82, 0.38).
-  EXPECT_FALSE(lit({-0.25, -0.7, -0.2}));
-  EXPECT_TRUE(lit({1.5, -0.7, -1.5}));
+  // 2 voxels above the slab's top (y = -0.8): straight "below" the ball as seen from the light
+  // is in shadow; 1.2 units further away from the ball, on the slab, is lit.
+  const glsl::vec3 L = kLightDir;
+  const double k = 0.7 / L.y;
+  const dvec3 shadowed{-L.x * k, -0.7, -L.z * k};
+  const double hl = std::sqrt(L.x * L.x + L.z * L.z);
+  const dvec3 litPoint{shadowed[0] - 1.2 * L.x / hl, -0.7, shadowed[2] - 1.2 * L.z / hl};
+  ASSERT_LT(std::max(std::fabs(litPoint[0]), std::fabs(litPoint[2])), 1.9);
+  EXPECT_FALSE(lit(shadowed));
+  EXPECT_TRUE(lit(litPoint));
 }
 
 TEST(RenderCpu, WritePng) {
@@ -348,6 +355,7 @@ void main() {
   vec2 c = rayBoxClip(o, inv, vec3(1.0f), vec3(2.0f), 0.0f);
   BrickMarch m = brickMarchBegin(c.x, c.y);
   while (brickMarchRunning(m)) m = brickMarchStep(m, length(o + d * m.t) - 1.5f, p);
+  m = brickMarchContinue(m, c.y, c.y + 1.0f);
   vec3 n = normalFromDifferences(1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f) + gradientStencilCentre(o, 0.5f);
   v[gl_GlobalInvocationID.x] = m.t + n.x;
 }

@@ -23,7 +23,7 @@ constexpr glsl::vec3 kLightDir{-0.5209f, 0.8050f, 0.2841f};  // normalize(-0.55,
 constexpr float kAmbient = 0.22f;
 constexpr glsl::vec3 kAlbedo{0.72f, 0.70f, 0.66f};
 // Steps view: step counts map onto the colour ramp from 0 to this many steps (saturating).
-constexpr float kStepsHeatmapScale = 128.0f;
+constexpr float kStepsHeatmapScale = 48.0f;
 
 // Background: a vertical gradient from the horizon to the zenith (below the horizon: ground).
 glsl::vec3 skyColor(glsl::vec3 dir);

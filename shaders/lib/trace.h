@@ -21,6 +21,10 @@
 //      starting again at that brick's t0) or BL_MARCH_PENDING (a hit whose refinement goes on
 //      in the next brick: start that one with brickMarchContinue(m, t0, t1), keep m.tBest in
 //      this brick as the hit if nothing better comes). m.steps counts this brick's samples.
+//      Candidates must come in increasing t for the continuation. Where they do not (a ray
+//      query's candidates arrive unordered), commit PENDING as a hit at m.tBest: the neighbour
+//      brick, a candidate of its own, refines the same crossing, at the cost of a depth error
+//      up to dBest / cos(incidence) when the earlier, unrefined hit is the closer one.
 //
 // The step rule: d is the interpolated distance at the current point (world units, clamped to
 // +-band by the storage). d <= hitDistance (a quarter voxel) is a hit; otherwise advance by
