@@ -1,0 +1,112 @@
+// conformance.cpp — see conformance.h.
+#include "conformance.h"
+
+#include <cstring>
+
+#include "backends/vulkan/construction.h"
+#include "core/passes/pass_list.h"
+#include "shaders/lib/aabb.h"
+
+namespace bl::conformance {
+
+vk::VulkanBackend* backend() {
+  static std::unique_ptr<ConstructionBackend> instance;
+  static std::string error;
+  if (!instance && error.empty()) {
+    auto b = vk::makeVulkanBackend(vk::VulkanOptions{.deviceIndex = -1, .validation = true});
+    if (b)
+      instance = std::move(*b);
+    else
+      error = b.error();
+  }
+  EXPECT_TRUE(instance) << "no Vulkan backend: " << error;
+  return static_cast<vk::VulkanBackend*>(instance.get());
+}
+
+Edit makeEdit(Shape shape, std::array<double, 4> params, dvec3 position, Op op, double blend,
+              double scale, dquat rotation) {
+  Edit e;
+  e.shape = shape;
+  e.op = op;
+  e.params = params;
+  e.position = position;
+  e.rotation = rotation;
+  e.scale = scale;
+  e.blend = blend;
+  return e;
+}
+
+namespace {
+
+// First differing sample, for a readable failure.
+std::string firstDifference(const BrickAtlas& a, const BrickAtlas& b) {
+  if (a.coords.size() != b.coords.size())
+    return "brick counts " + std::to_string(a.coords.size()) + " vs " + std::to_string(b.coords.size());
+  for (size_t i = 0; i < a.coords.size(); ++i)
+    if (a.coords[i] != b.coords[i]) return "coordinates differ at brick " + std::to_string(i);
+  for (size_t i = 0; i < a.samples.size(); ++i)
+    if (a.samples[i] != b.samples[i]) {
+      size_t s = i / a.bytesPerSample(), brick = s / 512, j = s % 512;
+      return "sample byte " + std::to_string(i) + " (brick " + std::to_string(brick) + ", x" +
+             std::to_string(j % 8) + " y" + std::to_string(j / 8 % 8) + " z" + std::to_string(j / 64) +
+             "): cpu " + std::to_string(int(a.samples[i])) + " gpu " + std::to_string(int(b.samples[i]));
+    }
+  return "";
+}
+
+}  // namespace
+
+size_t expectSameBuild(const Scene& scene, const BuildOptions& options, const std::string& what) {
+  SCOPED_TRACE(what);
+  vk::VulkanBackend* gpuBackend = backend();
+  if (!gpuBackend) return 0;
+  auto cpu = reference::construct(scene, options);
+  auto gpu = gpuBackend->build(scene, options, {});
+  EXPECT_EQ(cpu.ok(), gpu.ok()) << (cpu.ok() ? "" : cpu.error()) << " / " << (gpu.ok() ? "" : gpu.error());
+  if (!cpu.ok() || !gpu.ok()) {
+    if (!cpu.ok() && !gpu.ok()) {
+      EXPECT_EQ(cpu.error(), gpu.error());
+    }
+    return 0;
+  }
+  const BuildOutput& c = *cpu;
+  const BuildOutput& g = *gpu;
+  EXPECT_EQ(c.report.bricksPerLevel, g.report.bricksPerLevel);
+  EXPECT_EQ(c.report.listEntriesPerLevel, g.report.listEntriesPerLevel);
+  EXPECT_EQ(c.report.editsPerBrick.min, g.report.editsPerBrick.min);
+  EXPECT_EQ(c.report.editsPerBrick.max, g.report.editsPerBrick.max);
+  EXPECT_EQ(c.report.editsPerBrick.total, g.report.editsPerBrick.total);
+  EXPECT_EQ(c.atlas.quantBits, g.atlas.quantBits);
+  EXPECT_EQ(c.atlas.leafLevel, g.atlas.leafLevel);
+  EXPECT_EQ(c.atlas.band, g.atlas.band);
+  EXPECT_EQ(c.atlas.origin, g.atlas.origin);
+  EXPECT_TRUE(c.atlas.coords == g.atlas.coords && c.atlas.samples == g.atlas.samples)
+      << firstDifference(c.atlas, g.atlas);
+
+  // AABBs: written on the GPU, compared with the shared formula evaluated in C++.
+  const vk::GpuBuild* build = gpuBackend->lastBuild();
+  EXPECT_NE(build, nullptr);
+  if (build && build->leafBrickCount) {
+    const size_t n = build->leafBrickCount;
+    auto bytes = gpuBackend->readBuildBuffer(build->plan.aabbs, 0, n * 6 * sizeof(float));
+    EXPECT_TRUE(bytes.ok()) << bytes.error();
+    if (bytes.ok()) {
+      std::vector<float> boxes(n * 6);
+      std::memcpy(boxes.data(), bytes->data(), bytes->size());
+      glsl::vec3 origin(float(c.grid.origin[0]), float(c.grid.origin[1]), float(c.grid.origin[2]));
+      float voxel = float(c.grid.voxelSize);
+      size_t mismatches = 0;
+      for (size_t b = 0; b < n; ++b) {
+        glsl::uvec3 cc(c.atlas.coords[b][0], c.atlas.coords[b][1], c.atlas.coords[b][2]);
+        glsl::vec3 lo = glsl::leafBrickCorner(cc, 0, origin, voxel);
+        glsl::vec3 hi = glsl::leafBrickCorner(cc, 1, origin, voxel);
+        const float want[6] = {lo.x, lo.y, lo.z, hi.x, hi.y, hi.z};
+        if (std::memcmp(want, &boxes[6 * b], sizeof want) != 0) ++mismatches;
+      }
+      EXPECT_EQ(mismatches, 0u) << "leaf AABBs differ from shaders/lib/aabb.h";
+    }
+  }
+  return c.atlas.brickCount();
+}
+
+}  // namespace bl::conformance
