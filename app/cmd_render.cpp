@@ -34,7 +34,7 @@ const char* kHelp =
     "  --height H         image height in pixels (default 540)\n"
     "  --eye x,y,z        camera position     (default: the scene's camera, else a view\n"
     "  --target x,y,z     point looked at      that frames the atlas's bricks)\n"
-    "  --fov deg          vertical field of view, 0 < deg < 180 (default 45)\n"
+    "  --fov deg          vertical field of view, 0 < deg < 180 (default: the scene's, else 45)\n"
     "  --view V           shaded | normals | depth | steps | bricks (default shaded)\n"
     "                     steps: sphere-trace samples per pixel, 0 black .. 48+ white;\n"
     "                     bricks: a colour per brick, dark lines where brick faces cross\n"
@@ -48,7 +48,8 @@ const char* kHelp =
 constexpr uint64_t kMaxImageSide = 16384;
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // "x,y,z" -> three finite numbers.
@@ -115,8 +116,9 @@ int cmdRender(const Args& args) {
   if (viewName) {
     view = render::viewFromName(*viewName);
     if (*viewName == "edits")
-      r.setError("--view edits is not available: the construction does not report per-brick "
-                 "edit counts to the renderer");
+      r.setError(
+          "--view edits is not available: the construction does not report per-brick "
+          "edit counts to the renderer");
     else if (!view)
       r.setError("--view must be one of " + std::string(render::viewNames()) + " (got '" +
                  *viewName + "')");
@@ -124,7 +126,8 @@ int cmdRender(const Args& args) {
   if (r.failed()) return r.fail();
   const std::string& input = inputs[0];
   const bool isAtlas = endsWith(input, ".brk");
-  if (isAtlas && voxelSize) return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
+  if (isAtlas && voxelSize)
+    return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
 
   // The atlas: read, or built from the scene.
   auto t0 = std::chrono::steady_clock::now();
@@ -155,7 +158,10 @@ int cmdRender(const Args& args) {
   ro.view = *view;
   ro.shadows = !noShadows;
   if (threads) ro.threads = unsigned(*threads);
-  ro.camera = sceneCamera ? *sceneCamera : render::defaultCamera(atlas, ro.width, ro.height);
+  // Without a scene camera the view frames the atlas, at the requested fov.
+  ro.camera = sceneCamera ? *sceneCamera
+                          : render::defaultCamera(atlas, ro.width, ro.height,
+                                                  fov ? *fov : render::kDefaultFovDegrees);
   if (eye) ro.camera.eye = *eye;
   if (target) ro.camera.target = *target;
   if (fov) ro.camera.fovDegrees = *fov;
@@ -180,7 +186,8 @@ int cmdRender(const Args& args) {
   if (Status s = writePng(*out, img.width, img.height, img.rgba); !s) return fail(s.error());
 
   const double pixels = double(img.width) * double(img.height);
-  const double raysPerSecond = img.milliseconds > 0 ? double(img.rays) / (img.milliseconds / 1000) : 0;
+  const double raysPerSecond =
+      img.milliseconds > 0 ? double(img.rays) / (img.milliseconds / 1000) : 0;
   if (json) {
     nlohmann::json j;
     j["input"] = input;
@@ -196,7 +203,8 @@ int cmdRender(const Args& args) {
     j["time_ms"] = img.milliseconds;
     j["index_ms"] = indexMs;
     j[isAtlas ? "read_ms" : "build_ms"] = isAtlas ? loadMs : buildMs;
-    j["camera"] = {{"eye", ro.camera.eye}, {"target", ro.camera.target}, {"fov", ro.camera.fovDegrees}};
+    j["camera"] = {
+        {"eye", ro.camera.eye}, {"target", ro.camera.target}, {"fov", ro.camera.fovDegrees}};
     std::printf("%s\n", j.dump().c_str());
     return 0;
   }

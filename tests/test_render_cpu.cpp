@@ -1,6 +1,7 @@
 // The CPU renderer against analytic scenes: silhouettes, depth, normals, seams across brick
 // faces, step limits; the PNG writer; the `render` command on the bundled default scene.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
@@ -11,7 +12,6 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
-#include <sys/wait.h>
 
 // stb_image decodes the PNGs the CLI writes (its implementation is compiled in this file only).
 #define STB_IMAGE_IMPLEMENTATION
@@ -56,7 +56,9 @@ Scene sphereScene(double radius, dvec3 centre = {0, 0, 0}) {
   return s;
 }
 
-double dot3(const dvec3& a, const dvec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot3(const dvec3& a, const dvec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 // Nearest t >= 0 of the unit ray o + t d against the sphere (c, r); negative if missed.
 double raySphere(const dvec3& o, const dvec3& d, const dvec3& c, double r) {
@@ -135,7 +137,8 @@ TEST(RenderCpu, SphereMatchesAnalytic) {
       analyticHits += want;
       agree += want == got;
       if (!want || !got) continue;
-      dvec3 p{cam.eye[0] + t * d[0] - c[0], cam.eye[1] + t * d[1] - c[1], cam.eye[2] + t * d[2] - c[2]};
+      dvec3 p{cam.eye[0] + t * d[0] - c[0], cam.eye[1] + t * d[1] - c[1],
+              cam.eye[2] + t * d[2] - c[2]};
       // Away from grazing incidence (cos > 0.1) depth must be within half a voxel.
       if (-dot3(p, d) > 0.1) {
         ++depthChecked;
@@ -164,8 +167,9 @@ TEST(RenderCpu, Sphere16Bit) {
   const RenderResult img = renderAtlas(atlas, viewOptions(cam, 64, 48, View::Depth));
   const size_t centre = 24 * 64 + 32;
   ASSERT_NE(img.brick[centre], kNoBrick);
-  EXPECT_NEAR(img.depth[centre], raySphere(cam.eye, pixelDirection(makePinhole(cam, 64, 48), 32, 24),
-                                           {0, 0, 0}, 1.0), 0.25 * kVoxel);
+  EXPECT_NEAR(img.depth[centre],
+              raySphere(cam.eye, pixelDirection(makePinhole(cam, 64, 48), 32, 24), {0, 0, 0}, 1.0),
+              0.25 * kVoxel);
 }
 
 // A large rotated box: its faces cross many brick faces at arbitrary places. Every ray that
@@ -195,7 +199,8 @@ TEST(RenderCpu, NoHolesAtBrickSeams) {
       const dvec3 d = pixelDirection(pin, i, j);
       // Ray into the box frame: local = R^T (p - c), R = rotation about Y by `angle`.
       const double ca = std::cos(angle), sa = std::sin(angle);
-      const dvec3 o{cam.eye[0] - e.position[0], cam.eye[1] - e.position[1], cam.eye[2] - e.position[2]};
+      const dvec3 o{cam.eye[0] - e.position[0], cam.eye[1] - e.position[1],
+                    cam.eye[2] - e.position[2]};
       const dvec3 lo{ca * o[0] - sa * o[2], o[1], sa * o[0] + ca * o[2]};
       const dvec3 ld{ca * d[0] - sa * d[2], d[1], sa * d[0] + ca * d[2]};
       double t0 = 0, t1 = 1e30;
@@ -232,7 +237,8 @@ TEST(RenderCpu, StepsBoundedByLimit) {
     // The heatmap is not constant.
     std::set<uint32_t> colours;
     for (size_t p = 0; p < img.steps.size(); ++p)
-      colours.insert(uint32_t(img.rgba[4 * p]) | uint32_t(img.rgba[4 * p + 1]) << 8 | uint32_t(img.rgba[4 * p + 2]) << 16);
+      colours.insert(uint32_t(img.rgba[4 * p]) | uint32_t(img.rgba[4 * p + 1]) << 8 |
+                     uint32_t(img.rgba[4 * p + 2]) << 16);
     EXPECT_GT(colours.size(), 3u);
   }
 }
@@ -252,7 +258,8 @@ TEST(RenderCpu, TrilinearContinuousAcrossFaces) {
     ++pairs;
     for (float y : {0.0f, 1.3f, 4.5f, 6.9f})
       for (float z : {0.2f, 3.7f, 7.0f})
-        EXPECT_EQ(sampler.distance(uint32_t(b), glsl::vec3(7.0f, y, z)), sampler.distance(nb, glsl::vec3(0.0f, y, z)));
+        EXPECT_EQ(sampler.distance(uint32_t(b), glsl::vec3(7.0f, y, z)),
+                  sampler.distance(nb, glsl::vec3(0.0f, y, z)));
   }
   EXPECT_GT(pairs, 50);
 }
@@ -265,7 +272,8 @@ TEST(RenderCpu, DefaultCameraFramesAtlas) {
   const Camera cam = defaultCamera(atlas, w, h);
   const Pinhole pin = makePinhole(cam, w, h);
   for (int k = 0; k < 8; ++k) {
-    dvec3 p{k & 1 ? box.hi[0] : box.lo[0], k & 2 ? box.hi[1] : box.lo[1], k & 4 ? box.hi[2] : box.lo[2]};
+    dvec3 p{k & 1 ? box.hi[0] : box.lo[0], k & 2 ? box.hi[1] : box.lo[1],
+            k & 4 ? box.hi[2] : box.lo[2]};
     dvec3 v{p[0] - pin.eye[0], p[1] - pin.eye[1], p[2] - pin.eye[2]};
     double z = dot3(v, pin.forward);
     ASSERT_GT(z, 0);
@@ -334,13 +342,15 @@ TEST(RenderCpu, WritePng) {
 
   const Status bad = writePng("/nonexistent-dir/x.png", 37, 21, rgba);
   ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.error().find("/nonexistent-dir/x.png: cannot write PNG"), std::string::npos) << bad.error();
+  EXPECT_NE(bad.error().find("/nonexistent-dir/x.png: cannot write PNG"), std::string::npos)
+      << bad.error();
   EXPECT_FALSE(writePng(path, 36, 21, rgba).ok());  // size mismatch
 }
 
 // trace.h is valid GLSL too (when glslangValidator is installed).
 TEST(RenderCpu, TraceHeaderCompilesAsGlsl) {
-  if (std::system("command -v glslangValidator >/dev/null 2>&1") != 0) GTEST_SKIP() << "no glslangValidator";
+  if (std::system("command -v glslangValidator >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "no glslangValidator";
   const std::string shader = tempPath("trace.comp");
   std::ofstream(shader) << R"(#version 460
 #extension GL_GOOGLE_include_directive : require
@@ -372,7 +382,8 @@ TEST(RenderCpu, TimingSphereScene) {
   Scene s = sphereScene(2.0);
   s.voxelSize = 0.02;
   const BrickAtlas atlas = buildAtlas(s);
-  const RenderResult img = renderAtlas(atlas, viewOptions(defaultCamera(atlas, 640, 480), 640, 480));
+  const RenderResult img =
+      renderAtlas(atlas, viewOptions(defaultCamera(atlas, 640, 480), 640, 480));
   std::printf("640x480, %zu bricks: %.1f ms, %llu rays\n", atlas.brickCount(), img.milliseconds,
               (unsigned long long)img.rays);
   EXPECT_LT(img.milliseconds, 30000.0);
@@ -386,6 +397,7 @@ TEST(RenderCpu, CliUsage) {
   const std::string scene = std::string(BL_SOURCE_DIR) + "/scenes/default.json";
   EXPECT_EQ(runCli("render " + scene).code, 2);  // no --out
   EXPECT_EQ(runCli("render " + scene + " --out x.png --view bogus").code, 2);
+  EXPECT_EQ(runCli("render " + scene + " --out x.png --view edits").code, 2);  // not available
   EXPECT_EQ(runCli("render " + scene + " --out x.png --width 0").code, 2);
   EXPECT_EQ(runCli("render " + scene + " --out x.png --eye 1,2").code, 2);
   EXPECT_EQ(runCli("render " + scene + " --out x.png --fov 180").code, 2);
@@ -398,7 +410,8 @@ TEST(RenderCpu, CliRendersAtlasFile) {
   const BrickAtlas atlas = buildAtlas(sphereScene(1.0));
   const std::string brk = tempPath("sphere.brk"), png = tempPath("sphere.png");
   ASSERT_TRUE(writeAtlas(brk, atlas).ok());
-  const CliResult r = runCli("render " + brk + " --out " + png + " --width 80 --height 60 --view normals --json");
+  const CliResult r =
+      runCli("render " + brk + " --out " + png + " --width 80 --height 60 --view normals --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["width"], 80);
@@ -419,7 +432,8 @@ TEST(RenderCpu, CliRendersDefaultScene) {
   const std::string scene = std::string(BL_SOURCE_DIR) + "/scenes/default.json";
   if (!std::filesystem::exists(scene)) GTEST_SKIP() << "no scenes/default.json yet";
   const std::string png = tempPath("default.png");
-  const CliResult r = runCli("render " + scene + " --out " + png + " --width 192 --height 108 --json");
+  const CliResult r =
+      runCli("render " + scene + " --out " + png + " --width 192 --height 108 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   const double hit = j["hit_fraction"].get<double>();
@@ -432,7 +446,8 @@ TEST(RenderCpu, CliRendersDefaultScene) {
   EXPECT_EQ(h, 108);
   std::set<uint32_t> colours;
   for (int p = 0; p < w * h; ++p)
-    colours.insert(uint32_t(pixels[4 * p]) | uint32_t(pixels[4 * p + 1]) << 8 | uint32_t(pixels[4 * p + 2]) << 16);
+    colours.insert(uint32_t(pixels[4 * p]) | uint32_t(pixels[4 * p + 1]) << 8 |
+                   uint32_t(pixels[4 * p + 2]) << 16);
   stbi_image_free(pixels);
   EXPECT_GT(colours.size(), 50u);
   std::filesystem::remove(png);

@@ -6,7 +6,8 @@ namespace bl::render {
 
 AtlasSampler::AtlasSampler(const BrickAtlas& atlas)
     : m_samples(atlas.samples.data()), m_bits(atlas.quantBits), m_band(atlas.band) {
-  for (int i = 0; i < 256; ++i) m_lut8[size_t(i)] = glsl::max(float(int8_t(uint8_t(i))) / 127.0f, -1.0f);
+  for (int i = 0; i < 256; ++i)
+    m_lut8[size_t(i)] = glsl::max(float(int8_t(uint8_t(i))) / 127.0f, -1.0f);
 }
 
 glsl::vec3 AtlasSampler::normal(uint32_t b, glsl::vec3 u) const {

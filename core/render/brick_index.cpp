@@ -32,8 +32,8 @@ BrickIndex::BrickIndex(const BrickAtlas& atlas) {
     m_dense.assign(cells, kNoBrick);
     for (size_t b = 0; b < m_count; ++b) {
       const auto& c = atlas.coords[b];
-      m_dense[size_t((c[0] - m_lo[0]) + m_dims[0] * ((c[1] - m_lo[1]) + m_dims[1] * (c[2] - m_lo[2])))] =
-          uint32_t(b);
+      m_dense[size_t((c[0] - m_lo[0]) +
+                     m_dims[0] * ((c[1] - m_lo[1]) + m_dims[1] * (c[2] - m_lo[2])))] = uint32_t(b);
     }
   } else {
     m_sparse.reserve(m_count);
@@ -66,7 +66,8 @@ uint32_t BrickIndex::find(const icoord& c) const {
   for (int a = 0; a < 3; ++a)
     if (c[a] < m_lo[a] || c[a] > m_hi[a]) return kNoBrick;
   if (!m_dense.empty())
-    return m_dense[size_t((c[0] - m_lo[0]) + m_dims[0] * ((c[1] - m_lo[1]) + m_dims[1] * (c[2] - m_lo[2])))];
+    return m_dense[size_t((c[0] - m_lo[0]) +
+                          m_dims[0] * ((c[1] - m_lo[1]) + m_dims[1] * (c[2] - m_lo[2])))];
   auto it = m_sparse.find(packCoord(c));
   return it == m_sparse.end() ? kNoBrick : it->second;
 }

@@ -45,7 +45,7 @@ class BrickIndex {
   size_t m_count = 0;
   icoord m_lo{0, 0, 0}, m_hi{-1, -1, -1};
   icoord m_dims{0, 0, 0};
-  std::vector<uint32_t> m_dense;                   // leaf table when it fits kDenseLeafLimit
+  std::vector<uint32_t> m_dense;                    // leaf table when it fits kDenseLeafLimit
   std::unordered_map<uint64_t, uint32_t> m_sparse;  // otherwise: packed coordinate -> brick
   int64_t m_coarseFactor = 4;
   icoord m_coarseDims{0, 0, 0};

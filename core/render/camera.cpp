@@ -8,11 +8,15 @@ namespace bl::render {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-dvec3 sub(const dvec3& a, const dvec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+dvec3 sub(const dvec3& a, const dvec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 dvec3 cross(const dvec3& a, const dvec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot(const dvec3& a, const dvec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const dvec3& a, const dvec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 dvec3 normalized(const dvec3& a) {
   double l = std::sqrt(dot(a, a));
   return l > 0 ? dvec3{a[0] / l, a[1] / l, a[2] / l} : dvec3{0, 0, 0};

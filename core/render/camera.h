@@ -17,8 +17,8 @@ Camera frameBox(const Aabb& box, double aspect, double fovDegrees = kDefaultFovD
 struct Pinhole {
   dvec3 eye{0, 0, 0};
   dvec3 forward{0, 0, -1}, right{1, 0, 0}, up{0, 1, 0};  // orthonormal, right-handed
-  double tanHalfY = 0;  // tan(fov / 2), vertical
-  double tanHalfX = 0;  // tanHalfY * aspect
+  double tanHalfY = 0;                                   // tan(fov / 2), vertical
+  double tanHalfX = 0;                                   // tanHalfY * aspect
   int width = 0, height = 0;
 };
 

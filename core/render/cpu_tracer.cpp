@@ -25,12 +25,11 @@ Hit CpuTracer::trace(const Ray& ray) const {
   // scaling the direction by 1/voxel keeps t a world distance.
   const icoord& lo = m_index.lo();
   const double invVoxel = 1.0 / m_atlas.voxelSize;
+  const dvec3 ro{ray.origin.x, ray.origin.y, ray.origin.z}, rd{ray.dir.x, ray.dir.y, ray.dir.z};
   dvec3 o, d;
   for (int a = 0; a < 3; ++a) {
-    const float* ro = &ray.origin.x;
-    const float* rd = &ray.dir.x;
-    o[a] = double(ro[a]) * invVoxel - double(BL_BRICK_CELLS * lo[a]);
-    d[a] = double(rd[a]) * invVoxel;
+    o[a] = ro[a] * invVoxel - double(BL_BRICK_CELLS * lo[a]);
+    d[a] = rd[a] * invVoxel;
   }
   const vec3 invDir(safeInverse(ray.dir.x), safeInverse(ray.dir.y), safeInverse(ray.dir.z));
   const int64_t factor = m_index.coarseFactor();
@@ -52,7 +51,8 @@ Hit CpuTracer::trace(const Ray& ray) const {
       return false;
     }
     ++hit.bricksVisited;
-    const vec3 boxLo(float(BL_BRICK_CELLS * leaf[0]) * m_voxel, float(BL_BRICK_CELLS * leaf[1]) * m_voxel,
+    const vec3 boxLo(float(BL_BRICK_CELLS * leaf[0]) * m_voxel,
+                     float(BL_BRICK_CELLS * leaf[1]) * m_voxel,
                      float(BL_BRICK_CELLS * leaf[2]) * m_voxel);
     const vec3 boxHi = boxLo + float(BL_BRICK_CELLS) * m_voxel;
     vec2 span = rayBoxClip(ray.origin, invDir, boxLo, boxHi, ray.tMin);
@@ -61,7 +61,8 @@ Hit CpuTracer::trace(const Ray& ray) const {
     p.maxSteps = min(p.maxSteps, m_maxSteps - hit.steps - refine);
     BrickMarch m = brickMarchContinue(last, span.x, span.y);
     while (brickMarchRunning(m))
-      m = brickMarchStep(m, m_sampler.distance(b, (ray.origin + ray.dir * m.t - boxLo) * m_invVoxel), p);
+      m = brickMarchStep(
+          m, m_sampler.distance(b, (ray.origin + ray.dir * m.t - boxLo) * m_invVoxel), p);
     hit.steps += m.steps;
     if (m.state == BL_MARCH_LEFT) return true;  // (a missed box keeps an earlier pending hit)
     if ((m.state == BL_MARCH_HIT || m.state == BL_MARCH_PENDING) && m.bestHere) {
@@ -84,11 +85,12 @@ Hit CpuTracer::trace(const Ray& ray) const {
              if (!m_index.coarseOccupied(k)) return true;
              const dvec3 oc{o[0] - double(k[0]) * coarseSize, o[1] - double(k[1]) * coarseSize,
                             o[2] - double(k[2]) * coarseSize};
-             walkGrid(oc, d, tc0, tc1, double(BL_BRICK_CELLS), fineDims,
-                      [&](const icoord& j, double, double) {
-                        return visitLeaf({lo[0] + k[0] * factor + j[0], lo[1] + k[1] * factor + j[1],
-                                          lo[2] + k[2] * factor + j[2]});
-                      });
+             walkGrid(
+                 oc, d, tc0, tc1, double(BL_BRICK_CELLS), fineDims,
+                 [&](const icoord& j, double, double) {
+                   return visitLeaf({lo[0] + k[0] * factor + j[0], lo[1] + k[1] * factor + j[1],
+                                     lo[2] + k[2] * factor + j[2]});
+                 });
              return !done;
            });
   if (done || pending) {

@@ -4,8 +4,8 @@
 #pragma once
 #include <cstdint>
 
-#include "../atlas.h"
 #include "../../shaders/lib/trace.h"
+#include "../atlas.h"
 #include "../gpu_types.h"
 #include "atlas_sampler.h"
 #include "brick_index.h"

@@ -7,7 +7,6 @@
 
 #include "../check.h"
 #include "../parallel.h"
-#include "camera.h"
 
 namespace bl::render {
 
@@ -18,11 +17,13 @@ namespace {
 // quarter-voxel hit distance, so it does not hit its own surface.
 constexpr float kShadowOffsetVoxels = 2.0f;
 
-vec3 toVec3(const dvec3& v) { return vec3(float(v[0]), float(v[1]), float(v[2])); }
+vec3 toVec3(const dvec3& v) {
+  return vec3(float(v[0]), float(v[1]), float(v[2]));
+}
 }  // namespace
 
-Camera defaultCamera(const BrickAtlas& atlas, int width, int height) {
-  return frameBox(atlasBounds(atlas), double(width) / double(height));
+Camera defaultCamera(const BrickAtlas& atlas, int width, int height, double fovDegrees) {
+  return frameBox(atlasBounds(atlas), double(width) / double(height), fovDegrees);
 }
 
 RenderResult renderAtlas(const BrickAtlas& atlas, const RenderOptions& options) {
@@ -47,8 +48,8 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
 
   const Pinhole pin = makePinhole(options.camera, w, h);
   // Rays start at the eye in grid-relative coordinates (subtracted in double).
-  const vec3 eye = toVec3({pin.eye[0] - atlas.origin[0], pin.eye[1] - atlas.origin[1],
-                           pin.eye[2] - atlas.origin[2]});
+  const vec3 eye = toVec3(
+      {pin.eye[0] - atlas.origin[0], pin.eye[1] - atlas.origin[1], pin.eye[2] - atlas.origin[2]});
   const float voxel = float(atlas.voxelSize);
 
   // Depth view range: the atlas's bounding sphere as seen from the eye.

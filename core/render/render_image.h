@@ -9,6 +9,7 @@
 
 #include "../atlas.h"
 #include "../scene.h"
+#include "camera.h"
 #include "cpu_tracer.h"
 #include "shading.h"
 
@@ -28,21 +29,22 @@ struct RenderOptions {
 
 struct RenderResult {
   int width = 0, height = 0;
-  std::vector<uint8_t> rgba;            // width * height * 4, row 0 at the top
-  std::vector<float> depth;             // distance along the primary ray; +inf for a miss
-  std::vector<uint32_t> steps;          // distance samples of the primary ray
-  std::vector<uint32_t> brick;          // brick hit, kNoBrick for a miss
-  std::vector<glsl::vec3> normal;       // outward unit normal at the hit (0 for a miss)
+  std::vector<uint8_t> rgba;       // width * height * 4, row 0 at the top
+  std::vector<float> depth;        // distance along the primary ray; +inf for a miss
+  std::vector<uint32_t> steps;     // distance samples of the primary ray
+  std::vector<uint32_t> brick;     // brick hit, kNoBrick for a miss
+  std::vector<glsl::vec3> normal;  // outward unit normal at the hit (0 for a miss)
   uint64_t hitPixels = 0;
-  uint64_t rays = 0;                    // primary + shadow rays
-  double milliseconds = 0;              // tracing and shading (not building the tracer)
+  uint64_t rays = 0;        // primary + shadow rays
+  double milliseconds = 0;  // tracing and shading (not building the tracer)
 };
 
 // Requires width, height >= 1. An atlas without bricks renders the sky.
 RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options);
 RenderResult renderAtlas(const BrickAtlas& atlas, const RenderOptions& options);
 
-// The camera the renderer uses when none is given: the scene's, else frameBox of the atlas.
-Camera defaultCamera(const BrickAtlas& atlas, int width, int height);
+// A camera that frames the atlas's bricks (frameBox of atlasBounds) for this image size.
+Camera defaultCamera(const BrickAtlas& atlas, int width, int height,
+                     double fovDegrees = kDefaultFovDegrees);
 
 }  // namespace bl::render

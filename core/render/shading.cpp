@@ -9,7 +9,9 @@ using glsl::vec3;
 namespace {
 constexpr const char* kViewNames[] = {"shaded", "normals", "depth", "steps", "bricks"};
 
-vec3 mix(vec3 a, vec3 b, float t) { return a + (b - a) * t; }
+vec3 mix(vec3 a, vec3 b, float t) {
+  return a + (b - a) * t;
+}
 
 uint32_t hash32(uint32_t x) {  // lowbias32 (Chris Wellons)
   x ^= x >> 16;
@@ -21,7 +23,9 @@ uint32_t hash32(uint32_t x) {  // lowbias32 (Chris Wellons)
 }
 }  // namespace
 
-const char* viewName(View v) { return kViewNames[uint32_t(v)]; }
+const char* viewName(View v) {
+  return kViewNames[uint32_t(v)];
+}
 
 std::optional<View> viewFromName(const std::string& name) {
   for (uint32_t i = 0; i < 5; ++i)
@@ -29,7 +33,9 @@ std::optional<View> viewFromName(const std::string& name) {
   return std::nullopt;
 }
 
-const char* viewNames() { return "shaded|normals|depth|steps|bricks"; }
+const char* viewNames() {
+  return "shaded|normals|depth|steps|bricks";
+}
 
 vec3 skyColor(vec3 dir) {
   const vec3 horizon{0.78f, 0.84f, 0.92f}, zenith{0.28f, 0.45f, 0.78f}, below{0.42f, 0.45f, 0.50f};
@@ -46,7 +52,9 @@ vec3 shadeSurface(vec3 n, float lit) {
   return kAlbedo * light;
 }
 
-vec3 normalColor(vec3 n) { return n * 0.5f + 0.5f; }
+vec3 normalColor(vec3 n) {
+  return n * 0.5f + 0.5f;
+}
 
 vec3 depthColor(float t01) {
   float g = 1.0f - 0.85f * glsl::clamp(t01, 0.0f, 1.0f);
@@ -54,7 +62,7 @@ vec3 depthColor(float t01) {
 }
 
 vec3 heatColor(float x) {
-  static const vec3 stops[] = {{0, 0, 0}, {0.1f, 0.2f, 0.9f}, {0.1f, 0.85f, 0.9f},
+  static const vec3 stops[] = {{0, 0, 0},           {0.1f, 0.2f, 0.9f},    {0.1f, 0.85f, 0.9f},
                                {0.95f, 0.9f, 0.1f}, {0.95f, 0.15f, 0.05f}, {1, 1, 1}};
   constexpr int n = 6;
   float s = glsl::clamp(x, 0.0f, 1.0f) * float(n - 1);
@@ -79,6 +87,8 @@ uint8_t toSrgb8(float v) {
   return uint8_t(s * 255.0f + 0.5f);
 }
 
-uint8_t toUnorm8(float v) { return uint8_t(glsl::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
+uint8_t toUnorm8(float v) {
+  return uint8_t(glsl::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
 
 }  // namespace bl::render

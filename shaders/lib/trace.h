@@ -58,7 +58,7 @@
 #define BL_TRACE_HIT_VOXELS 0.25f       // hit when the distance is at most a quarter voxel
 #define BL_TRACE_MIN_STEP_VOXELS 0.05f  // never advance less than this
 #define BL_TRACE_MAX_STEPS_PER_BRICK 64u
-#define BL_TRACE_REFINE_STEPS 3u        // secant steps after a hit (counted in the step total)
+#define BL_TRACE_REFINE_STEPS 3u  // secant steps after a hit (counted in the step total)
 
 BL_BEGIN
 
