@@ -1,11 +1,111 @@
-// cmd_build.cpp — placeholder, replaced next.
-#include <cstdio>
+// cmd_build.cpp — `bricklayer build SCENE`: construct the brick atlas on a backend, print a
+// summary (or --json), optionally write the .brk file.
+#include <unistd.h>
 
-#include "commands.h"
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "app/backend_choice.h"
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "app/build_summary.h"
+#include "core/atlas_file.h"
+#include "core/scene_json.h"
 
 namespace bl::app {
-int cmdBuild(const Args&) {
-  std::fprintf(stderr, "bricklayer build: not built yet\n");
-  return 2;
+
+namespace {
+const char* kHelp =
+    "usage: bricklayer build SCENE.json [options]\n"
+    "\n"
+    "Constructs the sparse SDF brick atlas of a scene and prints a summary.\n"
+    "\n"
+    "options:\n"
+    "  --backend B        cpu | vulkan | auto (default auto: vulkan if a device exists, else cpu)\n"
+    "  --device N         Vulkan device index (see 'bricklayer devices')\n"
+    "  --validation       enable the Vulkan validation layer\n"
+    "  --voxel-size V     override the scene's voxel_size (world units)\n"
+    "  --no-cull          every brick evaluates every edit (the reference for culling)\n"
+    "  --out F.brk        write the atlas (format: docs/FORMATS.md)\n"
+    "  --json             print one JSON object on stdout instead of the summary\n"
+    "  --band V           stored distance band in voxels (default 4, at most 6)\n"
+    "  --bits 8|16        quantization of stored samples (default 8)\n"
+    "  --brick-budget N   most bricks in any level (default 1048576)\n"
+    "  --list-budget N    most edit-list entries in any level (default 268435456)\n"
+    "  --threads N        CPU threads (default: all cores)\n"
+    "  --quiet            no progress output\n";
+}  // namespace
+
+int cmdBuild(const Args& args) {
+  ArgReader r("build", args);
+  if (r.flag("--help") || r.flag("-h")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  BackendChoice choice = readBackendChoice(r);
+  BuildOptions options;
+  bool json = r.flag("--json");
+  bool quiet = r.flag("--quiet");
+  options.cull = !r.flag("--no-cull");
+  auto out = r.value("--out");
+  auto voxel = r.number("--voxel-size");
+  auto band = r.number("--band");
+  auto bits = r.count("--bits");
+  auto brickBudget = r.count("--brick-budget");
+  auto listBudget = r.count("--list-budget");
+  auto threads = r.count("--threads");
+  auto pos = r.positionals();
+  if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
+  if (!r.failed() && voxel && !(*voxel > 0)) r.setError("--voxel-size must be > 0");
+  if (!r.failed() && band && !(*band > 0 && *band <= 6)) r.setError("--band must be in (0, 6] voxels");
+  if (!r.failed() && bits && *bits != 8 && *bits != 16) r.setError("--bits must be 8 or 16");
+  if (!r.failed() && brickBudget && *brickBudget == 0) r.setError("--brick-budget must be > 0");
+  if (!r.failed() && listBudget && *listBudget == 0) r.setError("--list-budget must be > 0");
+  if (r.failed()) return r.fail();
+  if (voxel) options.voxelSize = *voxel;
+  if (band) options.bandVoxels = *band;
+  if (bits) options.quantBits = uint32_t(*bits);
+  if (brickBudget) options.brickBudget = *brickBudget;
+  if (listBudget) options.listBudget = *listBudget;
+  if (threads) options.threads = unsigned(*threads);
+
+  const std::string& path = pos[0];
+  auto scene = loadScene(path);
+  if (!scene) {
+    std::fprintf(stderr, "%s\n", scene.error().c_str());
+    return 2;
+  }
+  auto backend = makeBackend(choice);
+  if (!backend) {
+    std::fprintf(stderr, "bricklayer build: %s\n", backend.error().c_str());
+    return 2;
+  }
+  bool progress = !quiet && isatty(2);
+  ProgressFn onLevel;
+  if (progress)
+    onLevel = [](uint32_t level, uint32_t leaf, uint64_t bricks) {
+      std::fprintf(stderr, "\rbuilding: level %u/%u, %llu bricks   ", level, leaf,
+                   (unsigned long long)bricks);
+      std::fflush(stderr);
+    };
+  auto built = (*backend)->build(*scene, options, onLevel);
+  if (progress) std::fprintf(stderr, "\r%60s\r", "");
+  if (!built) {
+    std::fprintf(stderr, "%s: voxel_size: %s\n", path.c_str(), built.error().c_str());
+    return 2;
+  }
+  if (out) {
+    Status w = writeAtlas(*out, built->atlas);
+    if (!w) {
+      std::fprintf(stderr, "bricklayer build: %s\n", w.error().c_str());
+      return 2;
+    }
+  }
+  if (json)
+    std::printf("%s\n", buildReportJson(*built, path).c_str());
+  else
+    std::fputs(buildSummaryText(*built, path, out ? *out : "").c_str(), stdout);
+  return 0;
 }
+
 }  // namespace bl::app
