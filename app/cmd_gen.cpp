@@ -39,14 +39,17 @@ int cmdGen(const Args& args) {
   auto maxEdits = reader.count("--max-edits");
   auto rest = reader.positionals();
   if (reader.failed()) return reader.fail();
-  if (rest.empty()) reader.setError("needs a kind: drops or random (see bricklayer gen --help)");
-  else if (rest.size() > 1) reader.setError("unexpected argument '" + rest[1] + "'");
+  if (rest.empty())
+    reader.setError("needs a kind: drops or random (see bricklayer gen --help)");
+  else if (rest.size() > 1)
+    reader.setError("unexpected argument '" + rest[1] + "'");
   else if (rest[0] != "drops" && rest[0] != "random")
     reader.setError("unknown kind '" + rest[0] + "' (expected drops or random)");
   if (reader.failed()) return reader.fail();
   const bool drops = rest[0] == "drops";
   if (drops && maxEdits) reader.setError("--max-edits is an option of 'gen random'");
-  if (!drops && edits) reader.setError("--edits is an option of 'gen drops' (random takes --max-edits)");
+  if (!drops && edits)
+    reader.setError("--edits is an option of 'gen drops' (random takes --max-edits)");
   if (!drops && voxel) reader.setError("--voxel-size is an option of 'gen drops'");
   for (auto [name, n] : {std::pair{"--edits", edits}, std::pair{"--max-edits", maxEdits}})
     if (n && (*n < 1 || *n > kMaxEdits))

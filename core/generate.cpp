@@ -37,9 +37,13 @@ class Rng {
 
 // Rounds to a multiple of 1 / perUnit. Dividing the integer by perUnit (rather than
 // multiplying by the step) gives the double nearest the decimal, which prints shortest.
-double roundTo(double x, double perUnit) { return std::round(x * perUnit) / perUnit; }
+double roundTo(double x, double perUnit) {
+  return std::round(x * perUnit) / perUnit;
+}
 // The same for a length that must stay > 0: at least one step.
-double roundLength(double x, double perUnit) { return std::max(std::round(x * perUnit), 1.0) / perUnit; }
+double roundLength(double x, double perUnit) {
+  return std::max(std::round(x * perUnit), 1.0) / perUnit;
+}
 
 dquat normalized(double x, double y, double z, double w) {
   double n = std::sqrt(x * x + y * y + z * z + w * w);
@@ -64,7 +68,9 @@ dquat smallRotation(Rng& rng, double tilt) {
 }
 
 // A colour channel rounded to 0.01 (finer than the GPU's 8 bits would show; prints short).
-float channel(double c) { return float(std::round(std::clamp(c, 0.0, 1.0) * 100.0) / 100.0); }
+float channel(double c) {
+  return float(std::round(std::clamp(c, 0.0, 1.0) * 100.0) / 100.0);
+}
 
 // ---- drops -------------------------------------------------------------------------------
 
@@ -79,7 +85,7 @@ constexpr double kRadiusMin = 0.03, kRadiusMax = 0.15;
 constexpr double kBlendMin = 0.05, kBlendMax = 0.2;
 constexpr double kClustersPerSqrtDrop = 3.0;  // clusters = 3 sqrt(drops): 95 for 1023 drops
 constexpr double kSpread = 0.4;               // cluster spread (standard deviation per axis)
-constexpr double kPerUnit = 1e4;  // value grid of the drops scene: 1e-4 world units
+constexpr double kPerUnit = 1e4;              // value grid of the drops scene: 1e-4 world units
 
 }  // namespace
 
@@ -172,15 +178,19 @@ Scene randomScene(uint64_t seed, const RandomSceneOptions& o) {
       e.op = u < 0.6 ? Op::Union : u < 0.88 ? Op::Subtract : Op::Intersect;
     }
     double size = rng.uniform(0.1, 0.6) * ext;  // world-space size of the shape
-    if (e.op == Op::Intersect) size *= 2;  // so that an intersect keeps something
+    if (e.op == Op::Intersect) size *= 2;       // so that an intersect keeps something
     e.scale = rng.chance(0.6) ? 1.0 : roundTo(rng.uniform(0.5, 2.0), 100);
     double sl = size / e.scale;  // size in the local frame
     auto& a = e.params;
     switch (e.shape) {
-      case Shape::Sphere: a = {len(sl), 0, 0, 0}; break;
+      case Shape::Sphere:
+        a = {len(sl), 0, 0, 0};
+        break;
       case Shape::Box:
-        a = {len(sl * rng.uniform(0.4, 1)), len(sl * rng.uniform(0.4, 1)), len(sl * rng.uniform(0.4, 1)), 0};
-        if (rng.chance(0.5)) a[3] = roundTo(std::min({a[0], a[1], a[2]}) * rng.uniform(0, 0.5), perUnit);
+        a = {len(sl * rng.uniform(0.4, 1)), len(sl * rng.uniform(0.4, 1)),
+             len(sl * rng.uniform(0.4, 1)), 0};
+        if (rng.chance(0.5))
+          a[3] = roundTo(std::min({a[0], a[1], a[2]}) * rng.uniform(0, 0.5), perUnit);
         break;
       case Shape::Torus: {
         double major = len(sl * rng.uniform(0.5, 0.8));
@@ -190,14 +200,19 @@ Scene randomScene(uint64_t seed, const RandomSceneOptions& o) {
       case Shape::Capsule:
         a = {roundTo(sl * rng.uniform(0, 0.7), perUnit), len(sl * rng.uniform(0.2, 0.5)), 0, 0};
         break;
-      case Shape::Cylinder: a = {len(sl * rng.uniform(0.3, 1)), len(sl * rng.uniform(0.3, 1)), 0, 0}; break;
+      case Shape::Cylinder:
+        a = {len(sl * rng.uniform(0.3, 1)), len(sl * rng.uniform(0.3, 1)), 0, 0};
+        break;
       case Shape::Cone:
         a = {len(sl * rng.uniform(0.4, 1)), len(sl * rng.uniform(0.2, 0.8)),
              rng.chance(0.5) ? 0.0 : roundTo(sl * rng.uniform(0, 0.5), perUnit), 0};
         break;
-      case Shape::Octahedron: a = {len(sl), 0, 0, 0}; break;
+      case Shape::Octahedron:
+        a = {len(sl), 0, 0, 0};
+        break;
       case Shape::BoxFrame:
-        a = {len(sl * rng.uniform(0.5, 1)), len(sl * rng.uniform(0.5, 1)), len(sl * rng.uniform(0.5, 1)), 0};
+        a = {len(sl * rng.uniform(0.5, 1)), len(sl * rng.uniform(0.5, 1)),
+             len(sl * rng.uniform(0.5, 1)), 0};
         a[3] = len(std::min({a[0], a[1], a[2]}) * rng.uniform(0.05, 0.2));
         break;
     }

@@ -88,7 +88,9 @@ std::string childPath(const std::string& parent, const std::string& key) {
 std::string indexPath(const std::string& parent, size_t i) {
   return parent + "[" + std::to_string(i) + "]";
 }
-std::string pathOrRoot(const std::string& path) { return path.empty() ? "(root)" : path; }
+std::string pathOrRoot(const std::string& path) {
+  return path.empty() ? "(root)" : path;
+}
 
 // ---- parse-time tracking ------------------------------------------------------------------
 
@@ -124,13 +126,15 @@ class PathTracker {
         std::string key = parsed.get<std::string>();
         if (!f.keys.insert(key).second) throw ParseAbort{childPath(f.path, key), "duplicate key"};
         if (f.keys.size() > kMaxObjectKeys)
-          throw ParseAbort{pathOrRoot(f.path), "object has more than " +
-                                                   std::to_string(kMaxObjectKeys) + " keys"};
+          throw ParseAbort{pathOrRoot(f.path),
+                           "object has more than " + std::to_string(kMaxObjectKeys) + " keys"};
         f.key = key;
         f.haveKey = true;
         break;
       }
-      case Json::parse_event_t::value: finishValue(); break;
+      case Json::parse_event_t::value:
+        finishValue();
+        break;
     }
     return true;
   }
@@ -142,7 +146,7 @@ class PathTracker {
   struct Frame {
     bool array = false;
     std::string path;
-    size_t count = 0;  // arrays: elements finished
+    size_t count = 0;      // arrays: elements finished
     bool haveKey = false;  // objects: a key was read and its value is not finished yet
     std::string key;
     std::set<std::string> keys;
@@ -225,7 +229,8 @@ bool checkKeys(Reader& r, const Json& obj, const std::string& path,
       size_t d = editDistance(key, a);
       if (d < bestDist) bestDist = d, best = a;
     }
-    if (!best.empty()) return r.fail(childPath(path, key), "unknown key (did you mean '" + best + "'?)");
+    if (!best.empty())
+      return r.fail(childPath(path, key), "unknown key (did you mean '" + best + "'?)");
     std::string list;
     for (size_t i = 0; i < allowed.size(); ++i) list += (i ? ", " : "") + allowed[i];
     return r.fail(childPath(path, key), "unknown key (" + owner + " takes " + list + ")");
@@ -252,8 +257,7 @@ bool readString(Reader& r, const Json& v, const std::string& path, std::string& 
 bool readNumbers(Reader& r, const Json& v, const std::string& path, size_t n, double* out) {
   std::string what = "must be an array of " + std::to_string(n) + " numbers";
   if (!v.is_array()) return r.fail(path, what + " (got " + typeOf(v) + ")");
-  if (v.size() != n)
-    return r.fail(path, what + " (got " + std::to_string(v.size()) + " elements)");
+  if (v.size() != n) return r.fail(path, what + " (got " + std::to_string(v.size()) + " elements)");
   for (size_t i = 0; i < n; ++i)
     if (!readNumber(r, v[i], indexPath(path, i), out[i])) return false;
   return true;
@@ -281,8 +285,9 @@ bool readPoint(Reader& r, const Json& v, const std::string& path, dvec3& out) {
   if (!readNumbers(r, v, path, 3, out.data())) return false;
   for (size_t i = 0; i < 3; ++i)
     if (std::fabs(out[i]) > kMaxLength)
-      return r.fail(indexPath(path, i), "must be within [-1e7, 1e7] (got " + formatDouble(out[i]) +
-                                            "): positions are limited to 1e7 units from the origin");
+      return r.fail(indexPath(path, i),
+                    "must be within [-1e7, 1e7] (got " + formatDouble(out[i]) +
+                        "): positions are limited to 1e7 units from the origin");
   return true;
 }
 
@@ -292,14 +297,15 @@ struct ParamSpec {
   uint32_t count;  // 1 number or 3 (half extents)
   uint32_t index;  // first slot in Edit::params
   Range range;
-  bool optional;   // optional parameters default to 0
+  bool optional;  // optional parameters default to 0
 };
 
 const std::vector<ParamSpec>& shapeParams(Shape shape) {
   using R = Range;
   static const std::vector<ParamSpec> kParams[kShapeCount] = {
       /* sphere */ {{"radius", 1, 0, R::Positive, false}},
-      /* box */ {{"half_extents", 3, 0, R::Positive, false}, {"rounding", 1, 3, R::NonNegative, true}},
+      /* box */
+      {{"half_extents", 3, 0, R::Positive, false}, {"rounding", 1, 3, R::NonNegative, true}},
       /* torus */
       {{"major_radius", 1, 0, R::NonNegative, false}, {"minor_radius", 1, 1, R::Positive, false}},
       /* capsule */
@@ -332,8 +338,8 @@ bool readShapeParams(Reader& r, const Json& j, const std::string& path, Edit& e)
     std::string at = childPath(path, p.key);
     if (!j.contains(p.key)) {
       if (p.optional) continue;  // params{} is zero-initialized
-      return r.fail(at, std::string("missing required key (a ") + shapeName(e.shape) +
-                            " needs it)");
+      return r.fail(at,
+                    std::string("missing required key (a ") + shapeName(e.shape) + " needs it)");
     }
     if (p.count == 1) {
       if (!readNumber(r, j[p.key], at, e.params[p.index])) return false;
@@ -374,8 +380,8 @@ bool readRotation(Reader& r, const Json& v, const std::string& path, dquat& out)
   double n2 = out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3];
   double n = std::sqrt(n2);
   if (v.size() == 4 && !(std::fabs(n - 1) <= kQuatTolerance))
-    return r.fail(path, "not a unit quaternion (|q| = " + formatDouble(n) +
-                            "; must be within 1e-3 of 1)");
+    return r.fail(
+        path, "not a unit quaternion (|q| = " + formatDouble(n) + "; must be within 1e-3 of 1)");
   if (std::fabs(n2 - 1) > kQuatKeepTolerance)
     for (double& c : out) c /= n;
   return true;
@@ -398,9 +404,11 @@ bool readEdit(Reader& r, const Json& j, const std::string& path, Edit& e) {
   if (!checkKeys(r, j, path, allowed, std::string("a ") + shape + " edit")) return false;
   if (!readShapeParams(r, j, path, e)) return false;
 
-  if (j.contains("position") && !readPoint(r, j["position"], childPath(path, "position"), e.position))
+  if (j.contains("position") &&
+      !readPoint(r, j["position"], childPath(path, "position"), e.position))
     return false;
-  if (j.contains("rotation") && !readRotation(r, j["rotation"], childPath(path, "rotation"), e.rotation))
+  if (j.contains("rotation") &&
+      !readRotation(r, j["rotation"], childPath(path, "rotation"), e.rotation))
     return false;
   if (j.contains("scale")) {
     std::string at = childPath(path, "scale");
@@ -412,8 +420,8 @@ bool readEdit(Reader& r, const Json& j, const std::string& path, Edit& e) {
     if (!readString(r, j["op"], at, op)) return false;
     auto o = opFromName(op);
     if (!o)
-      return r.fail(at, "unknown op '" + shown(op, false) +
-                            "' (expected union, subtract or intersect)");
+      return r.fail(
+          at, "unknown op '" + shown(op, false) + "' (expected union, subtract or intersect)");
     e.op = *o;
   }
   if (j.contains("blend")) {
@@ -451,8 +459,8 @@ bool readCamera(Reader& r, const Json& j, Camera& cam) {
   if (j.contains("fov")) {
     if (!readNumber(r, j["fov"], "camera.fov", cam.fovDegrees)) return false;
     if (!(cam.fovDegrees > 0 && cam.fovDegrees < 180))
-      return r.fail("camera.fov", "must be in (0, 180) degrees (got " +
-                                      formatDouble(cam.fovDegrees) + ")");
+      return r.fail("camera.fov",
+                    "must be in (0, 180) degrees (got " + formatDouble(cam.fovDegrees) + ")");
   }
   if (cam.eye == cam.target) return r.fail("camera.target", "must differ from camera.eye");
   return true;
@@ -485,7 +493,8 @@ bool readScene(Reader& r, const Json& j, Scene& scene) {
   }
   if (!j.contains("edits")) return r.fail("edits", "missing required key");
   const Json& edits = j["edits"];
-  if (!edits.is_array()) return r.fail("edits", "must be an array of edits (got " + typeOf(edits) + ")");
+  if (!edits.is_array())
+    return r.fail("edits", "must be an array of edits (got " + typeOf(edits) + ")");
   if (edits.empty()) return r.fail("edits", "must hold at least one edit (got an empty list)");
   if (edits.size() > kMaxEdits)
     return r.fail("edits", "too many edits (" + std::to_string(edits.size()) + "; at most " +

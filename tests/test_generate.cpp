@@ -128,7 +128,7 @@ TEST(Generate, DropsScene) {
     EXPECT_LE(bounds.hi[k], pool.hi[k] + 0.5);
   }
   EXPECT_GE(bounds.lo[1], pool.lo[1] - 0.5);  // capsules near y = 0 may reach under the pool
-  EXPECT_LE(bounds.hi[1], 3.2);  // drops up to 1.5 x 1.7 above the pool, plus a radius
+  EXPECT_LE(bounds.hi[1], 3.2);               // drops up to 1.5 x 1.7 above the pool, plus a radius
   EXPECT_EQ(dropsScene({.voxelSize = 0.007}).voxelSize, 0.007);
 }
 
@@ -142,7 +142,8 @@ TEST(Generate, DropsEditCounts) {
 
 TEST(Generate, GenCommand) {
   std::string out = ::testing::TempDir() + "bl_gen_test.json";
-  std::string cmd = std::string(BL_CLI_PATH) + " gen drops --edits 50 --seed 3 --voxel-size 0.04 > " + out;
+  std::string cmd =
+      std::string(BL_CLI_PATH) + " gen drops --edits 50 --seed 3 --voxel-size 0.04 > " + out;
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   auto r = loadScene(out);
   ASSERT_TRUE(r.ok()) << r.error();

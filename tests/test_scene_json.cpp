@@ -44,8 +44,12 @@ Scene parseOk(const std::string& text) {
   return r.ok() ? *r : Scene{};
 }
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+bool sameBits(float a, float b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_TRUE(sameBits(a.voxelSize, b.voxelSize));
@@ -197,8 +201,10 @@ TEST(SceneJson, RootMustBeAnObject) {
 TEST(SceneJson, FormatVersion) {
   expectError("{ \"edits\": [] }", "bricklayer", "missing required key");
   expectError("{ \"bricklayer\": 2, \"edits\": [] }", "bricklayer", "unsupported format version 2");
-  expectError("{ \"bricklayer\": 1.5, \"edits\": [] }", "bricklayer", "unsupported format version 1.5");
-  expectError("{ \"bricklayer\": \"1\", \"edits\": [] }", "bricklayer", "must be a number (got a string)");
+  expectError("{ \"bricklayer\": 1.5, \"edits\": [] }", "bricklayer",
+              "unsupported format version 1.5");
+  expectError("{ \"bricklayer\": \"1\", \"edits\": [] }", "bricklayer",
+              "must be a number (got a string)");
 }
 
 TEST(SceneJson, UnknownKeys) {
@@ -206,24 +212,29 @@ TEST(SceneJson, UnknownKeys) {
               "edits[2].radiu", "unknown key (did you mean 'radius'?)");
   expectError(sceneWith(kSphere, R"("voxelsize": 0.1, )"), "voxelsize",
               "unknown key (did you mean 'voxel_size'?)");
-  expectError(sceneWith(kSphere, R"("camera": { "eye": [1, 2, 3], "target": [0, 0, 0], "zoom": 2 }, )"),
-              "camera.zoom", "unknown key (camera takes eye, target, fov)");
+  expectError(
+      sceneWith(kSphere, R"("camera": { "eye": [1, 2, 3], "target": [0, 0, 0], "zoom": 2 }, )"),
+      "camera.zoom", "unknown key (camera takes eye, target, fov)");
   // A parameter of another shape is unknown too.
-  expectEditError(R"({ "shape": "sphere", "radius": 1, "half_extents": [1, 1, 1] })", "half_extents",
-                  "unknown key (a sphere edit takes shape, radius, position");
+  expectEditError(R"({ "shape": "sphere", "radius": 1, "half_extents": [1, 1, 1] })",
+                  "half_extents", "unknown key (a sphere edit takes shape, radius, position");
   // Unknown keys are found before missing ones (a typo gives the typo, not "missing radius").
   expectEditError(R"({ "shape": "sphere", "raduis": 1 })", "raduis", "unknown key");
 }
 
 TEST(SceneJson, DuplicateKeys) {
   expectEditError(R"({ "shape": "sphere", "radius": 1, "radius": 2 })", "radius", "duplicate key");
-  expectError("{ \"bricklayer\": 1, \"bricklayer\": 1, \"edits\": [] }", "bricklayer", "duplicate key");
+  expectError("{ \"bricklayer\": 1, \"bricklayer\": 1, \"edits\": [] }", "bricklayer",
+              "duplicate key");
 }
 
 TEST(SceneJson, WrongTypes) {
-  expectEditError(R"({ "shape": "sphere", "radius": "1" })", "radius", "must be a number (got a string)");
-  expectEditError(R"({ "shape": "sphere", "radius": true })", "radius", "must be a number (got a boolean)");
-  expectEditError(R"({ "shape": "sphere", "radius": null })", "radius", "must be a number (got null)");
+  expectEditError(R"({ "shape": "sphere", "radius": "1" })", "radius",
+                  "must be a number (got a string)");
+  expectEditError(R"({ "shape": "sphere", "radius": true })", "radius",
+                  "must be a number (got a boolean)");
+  expectEditError(R"({ "shape": "sphere", "radius": null })", "radius",
+                  "must be a number (got null)");
   expectEditError(R"({ "shape": "sphere", "radius": 1, "position": 3 })", "position",
                   "must be an array of 3 numbers (got a number)");
   expectEditError(R"({ "shape": "sphere", "radius": 1, "position": [0, "1", 2] })", "position[1]",
@@ -235,9 +246,11 @@ TEST(SceneJson, WrongTypes) {
   expectEditError(R"({ "shape": "sphere", "radius": 1, "color": [1, [1], 1] })", "color[1]",
                   "must be a number (got an array)");
   expectError(sceneWith(kSphere + ", 5"), "edits[1]", "must be an object (got a number)");
-  expectError("{ \"bricklayer\": 1, \"edits\": {} }", "edits", "must be an array of edits (got an object)");
+  expectError("{ \"bricklayer\": 1, \"edits\": {} }", "edits",
+              "must be an array of edits (got an object)");
   expectError(sceneWith(kSphere, "\"name\": 3, "), "name", "must be a string (got a number)");
-  expectError(sceneWith(kSphere, "\"camera\": [1], "), "camera", "must be an object (got an array)");
+  expectError(sceneWith(kSphere, "\"camera\": [1], "), "camera",
+              "must be an object (got an array)");
   expectError(sceneWith(kSphere, "\"voxel_size\": \"fine\", "), "voxel_size", "must be a number");
 }
 
@@ -246,7 +259,8 @@ TEST(SceneJson, MissingKeys) {
   expectEditError(R"({ "radius": 1 })", "shape", "missing required key");
   expectEditError(R"({ "shape": "sphere" })", "radius", "missing required key (a sphere needs it)");
   expectEditError(R"({ "shape": "box" })", "half_extents", "missing required key (a box needs it)");
-  expectEditError(R"({ "shape": "torus", "major_radius": 1 })", "minor_radius", "missing required key");
+  expectEditError(R"({ "shape": "torus", "major_radius": 1 })", "minor_radius",
+                  "missing required key");
   expectEditError(R"({ "shape": "box_frame", "half_extents": [1, 1, 1] })", "thickness",
                   "missing required key");
   expectError(sceneWith(kSphere, R"("camera": { "target": [0, 0, 0] }, )"), "camera.eye",
@@ -271,8 +285,10 @@ TEST(SceneJson, PositionAndSizeLimits) {
                   "must be at most 1e7 (got 1.5e+07)");
   expectEditError(R"({ "shape": "box", "half_extents": [1, 2e7, 1] })", "half_extents[1]",
                   "must be at most 1e7");
-  expectEditError(R"({ "shape": "sphere", "radius": 1, "scale": 1e8 })", "scale", "must be at most 1e7");
-  expectEditError(R"({ "shape": "sphere", "radius": 1, "blend": 2e7 })", "blend", "must be at most 1e7");
+  expectEditError(R"({ "shape": "sphere", "radius": 1, "scale": 1e8 })", "scale",
+                  "must be at most 1e7");
+  expectEditError(R"({ "shape": "sphere", "radius": 1, "blend": 2e7 })", "blend",
+                  "must be at most 1e7");
   expectError(sceneWith(kSphere, R"("camera": { "eye": [1e8, 0, 0], "target": [0, 0, 0] }, )"),
               "camera.eye[0]", "must be within [-1e7, 1e7]");
   expectError(sceneWith(kSphere, "\"voxel_size\": 1e8, "), "voxel_size", "must be at most 1e7");
@@ -283,25 +299,30 @@ TEST(SceneJson, NegativeAndZeroSizes) {
   expectEditError(R"({ "shape": "sphere", "radius": 0 })", "radius", "must be > 0 (got 0)");
   expectEditError(R"({ "shape": "sphere", "radius": 1e-9 })", "radius",
                   "must be at least 1e-6 (got 1e-09)");
-  expectEditError(R"({ "shape": "box", "half_extents": [1, 0, 1] })", "half_extents[1]", "must be > 0");
+  expectEditError(R"({ "shape": "box", "half_extents": [1, 0, 1] })", "half_extents[1]",
+                  "must be > 0");
   expectEditError(R"({ "shape": "box", "half_extents": [1, 1, 1], "rounding": -0.1 })", "rounding",
                   "must be >= 0 (got -0.1)");
   expectEditError(R"({ "shape": "box", "half_extents": [1, 0.2, 1], "rounding": 0.3 })", "rounding",
                   "must be <= the smallest half extent 0.2 (got 0.3)");
-  expectEditError(R"({ "shape": "torus", "major_radius": -1, "minor_radius": 0.1 })", "major_radius",
-                  "must be >= 0 (got -1)");
+  expectEditError(R"({ "shape": "torus", "major_radius": -1, "minor_radius": 0.1 })",
+                  "major_radius", "must be >= 0 (got -1)");
   expectEditError(R"({ "shape": "torus", "major_radius": 1, "minor_radius": 0 })", "minor_radius",
                   "must be > 0");
   expectEditError(R"({ "shape": "capsule", "half_height": -1, "radius": 0.1 })", "half_height",
                   "must be >= 0");
-  expectEditError(R"({ "shape": "capsule", "half_height": 1, "radius": 0 })", "radius", "must be > 0");
+  expectEditError(R"({ "shape": "capsule", "half_height": 1, "radius": 0 })", "radius",
+                  "must be > 0");
   expectEditError(R"({ "shape": "capsule", "half_height": 1e-7, "radius": 1 })", "half_height",
                   "must be 0 or at least 1e-6");
   expectEditError(R"({ "shape": "cylinder", "half_height": 0, "radius": 1 })", "half_height",
                   "must be > 0");
-  expectEditError(R"({ "shape": "cylinder", "half_height": 1, "radius": -2 })", "radius", "must be > 0");
-  expectEditError(R"({ "shape": "cone", "half_height": 0, "radius": 1 })", "half_height", "must be > 0");
-  expectEditError(R"({ "shape": "cone", "half_height": 1, "radius": -1 })", "radius", "must be >= 0");
+  expectEditError(R"({ "shape": "cylinder", "half_height": 1, "radius": -2 })", "radius",
+                  "must be > 0");
+  expectEditError(R"({ "shape": "cone", "half_height": 0, "radius": 1 })", "half_height",
+                  "must be > 0");
+  expectEditError(R"({ "shape": "cone", "half_height": 1, "radius": -1 })", "radius",
+                  "must be >= 0");
   expectEditError(R"({ "shape": "cone", "half_height": 1, "radius": 1, "top_radius": -1 })",
                   "top_radius", "must be >= 0");
   expectEditError(R"({ "shape": "cone", "half_height": 1, "radius": 0 })", "radius",
@@ -311,7 +332,8 @@ TEST(SceneJson, NegativeAndZeroSizes) {
                   "thickness", "must be > 0");
   expectEditError(R"({ "shape": "box_frame", "half_extents": [1, 1, 0.1], "thickness": 0.2 })",
                   "thickness", "must be <= the smallest half extent 0.1");
-  expectEditError(R"({ "shape": "sphere", "radius": 1, "scale": 0 })", "scale", "must be > 0 (got 0)");
+  expectEditError(R"({ "shape": "sphere", "radius": 1, "scale": 0 })", "scale",
+                  "must be > 0 (got 0)");
   expectEditError(R"({ "shape": "sphere", "radius": 1, "scale": -2 })", "scale", "must be > 0");
   expectEditError(R"({ "shape": "sphere", "radius": 1, "scale": 1e-300 })", "scale",
                   "must be at least 1e-6");
@@ -320,7 +342,8 @@ TEST(SceneJson, NegativeAndZeroSizes) {
 }
 
 TEST(SceneJson, BlendLimits) {
-  expectEditError(R"({ "shape": "sphere", "radius": 1, "blend": -0.1 })", "blend", "must be >= 0 (got -0.1)");
+  expectEditError(R"({ "shape": "sphere", "radius": 1, "blend": -0.1 })", "blend",
+                  "must be >= 0 (got -0.1)");
   expectEditError(R"({ "shape": "sphere", "radius": 1, "blend": 1e-9 })", "blend",
                   "must be 0 (hard) or at least 1e-6 (got 1e-09), to keep the GPU's smooth-blend "
                   "math free of subnormal floats");
@@ -381,12 +404,14 @@ TEST(SceneJson, QuaternionRotation) {
   expectEditError(R"({ "shape": "sphere", "radius": 1, "rotation": [0, 0, 0, 0] })", "rotation",
                   "not a unit quaternion");
   // Within 1e-3 of unit length: accepted and normalized.
-  Scene s = parseOk(sceneWith(R"({ "shape": "sphere", "radius": 1, "rotation": [0, 0.6, 0, 0.8008] })"));
+  Scene s =
+      parseOk(sceneWith(R"({ "shape": "sphere", "radius": 1, "rotation": [0, 0.6, 0, 0.8008] })"));
   const dquat& q = s.edits[0].rotation;
   EXPECT_NEAR(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]), 1.0, 1e-15);
   EXPECT_NEAR(q[1] / q[3], 0.6 / 0.8008, 1e-15);
   // A written unit quaternion is kept bit for bit.
-  Scene u = parseOk(sceneWith(R"({ "shape": "sphere", "radius": 1, "rotation": [0, 0.6, 0, 0.8] })"));
+  Scene u =
+      parseOk(sceneWith(R"({ "shape": "sphere", "radius": 1, "rotation": [0, 0.6, 0, 0.8] })"));
   EXPECT_EQ(u.edits[0].rotation, (dquat{0, 0.6, 0, 0.8}));
 }
 
@@ -399,9 +424,11 @@ TEST(SceneJson, HostileInputStaysOneLine) {
   for (int i = 0; i < 100; ++i) wide += (i ? ", " : "") + ("\"k" + std::to_string(i) + "\": 1");
   expectError(wide + "} ] }", "edits[0]", "object has more than 64 keys");
   // Control characters and long keys are escaped and cut in the message.
-  expectEditError("{ \"shape\": \"sphere\", \"radius\": 1, \"a\\nb\": 1 }", "a\\x0ab", "unknown key");
+  expectEditError("{ \"shape\": \"sphere\", \"radius\": 1, \"a\\nb\": 1 }", "a\\x0ab",
+                  "unknown key");
   std::string longKey(5000, 'x');
-  auto r = parseScene(sceneWith("{ \"shape\": \"sphere\", \"radius\": 1, \"" + longKey + "\": 1 }"), kName);
+  auto r = parseScene(sceneWith("{ \"shape\": \"sphere\", \"radius\": 1, \"" + longKey + "\": 1 }"),
+                      kName);
   ASSERT_FALSE(r.ok());
   EXPECT_LT(r.error().size(), 400u);
 }
