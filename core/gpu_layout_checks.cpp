@@ -43,6 +43,6 @@ static_assert(BL_SCAN_BLOCK == BL_SCAN_THREADS * BL_SCAN_ITEMS);
 static_assert((1u << BL_SCAN_LOG2_BLOCK) == BL_SCAN_BLOCK);
 static_assert((1u << BL_WG_LINEAR_LOG2) == BL_WG_LINEAR);
 static_assert((1u << BL_DISPATCH_WIDTH_LOG2) == BL_DISPATCH_WIDTH);
-static_assert(BL_EVAL_STAGE <= BL_WG_EVALUATE);
+static_assert(BL_WG_EVALUATE == BL_BRICK_SAMPLES * BL_BRICK_SAMPLES);
 
 }  // namespace bl::glsl

@@ -183,13 +183,11 @@ std::string missingRequirement(VkPhysicalDevice pd) {
     uint64_t have, need;
   };
   const LimitCheck checks[] = {
-      {"maxComputeWorkGroupInvocations", l.maxComputeWorkGroupInvocations, BL_WG_EVALUATE},
+      {"maxComputeWorkGroupInvocations", l.maxComputeWorkGroupInvocations, BL_SCAN_THREADS},
       {"maxComputeWorkGroupSize[0]", l.maxComputeWorkGroupSize[0], BL_SCAN_THREADS},
       {"maxComputeWorkGroupSize[1]", l.maxComputeWorkGroupSize[1], BL_BRICK_SAMPLES},
-      {"maxComputeWorkGroupSize[2]", l.maxComputeWorkGroupSize[2], BL_BRICK_SAMPLES},
       {"maxComputeWorkGroupCount[0]", l.maxComputeWorkGroupCount[0], BL_DISPATCH_WIDTH},
-      {"maxComputeSharedMemorySize", l.maxComputeSharedMemorySize,
-       BL_EVAL_STAGE * sizeof(glsl::Edit)},
+      {"maxComputeSharedMemorySize", l.maxComputeSharedMemorySize, BL_SCAN_THREADS * 4},
       {"maxPushConstantsSize", l.maxPushConstantsSize, sizeof(glsl::PassConstants)},
       {"maxPerStageDescriptorStorageBuffers", l.maxPerStageDescriptorStorageBuffers, 10},
       {"maxImageDimension3D", l.maxImageDimension3D, BL_BRICK_SAMPLES},

@@ -57,8 +57,7 @@
 // ---- Workgroup sizes --------------------------------------------------------------------------
 #define BL_WG_LINEAR_LOG2 6u       // BL_WG_LINEAR (bl_config.h) = 64 = 1 << 6
 #define BL_WG_CHILDREN BL_CHILDREN  // count_children / build_children: a thread per child
-#define BL_WG_EVALUATE BL_BRICK_SAMPLE_COUNT  // evaluate_bricks: a thread per sample (8x8x8)
-#define BL_EVAL_STAGE 128u         // edits staged in shared memory per round (12 KiB)
+#define BL_WG_EVALUATE 64u         // evaluate_bricks: 8x8 threads, 8 samples (a z column) each
 #define BL_SCAN_THREADS 256u       // scan_blocks / scan_add
 #define BL_SCAN_ITEMS 4u           // consecutive items per thread
 #define BL_SCAN_BLOCK 1024u        // items per workgroup = BL_SCAN_THREADS * BL_SCAN_ITEMS
