@@ -32,12 +32,15 @@ int cmdDevices(const Args& args) {
     std::puts("no Vulkan devices (install mesa-vulkan-drivers for lavapipe)");
     return 0;
   }
+  auto best = vk::defaultDeviceIndex();
   for (const vk::DeviceInfo& d : *devices) {
-    std::printf("%u: %s [%s] Vulkan %u.%u.%u, driver %s%s%s\n", d.index, d.name.c_str(),
+    std::printf("%u%s %s [%s] Vulkan %u.%u.%u, driver %s%s%s\n", d.index,
+                best.ok() && *best == d.index ? ": (default)" : ":", d.name.c_str(),
                 d.type.c_str(), (d.apiVersion >> 22) & 0x7f, (d.apiVersion >> 12) & 0x3ff,
                 d.apiVersion & 0xfff, d.driver.c_str(), d.rayQuery ? ", ray query" : "",
                 d.rayTracingPipeline ? ", ray tracing pipeline" : "");
   }
+  if (!best) std::printf("none is usable for construction: %s\n", best.error().c_str());
   return 0;
 #else
   std::fputs("bricklayer devices: this build has no Vulkan backend (BL_WITH_VULKAN=OFF)\n", stderr);

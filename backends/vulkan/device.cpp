@@ -14,6 +14,11 @@ namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
+// volk's function pointers are process-wide: the live Device's instance and device, so that
+// listDevices() (a temporary instance) can point them back when it is done.
+VkInstance g_liveInstance = VK_NULL_HANDLE;
+VkDevice g_liveDevice = VK_NULL_HANDLE;
+
 Status initializeLoader() {
   static std::once_flag once;
   static VkResult result = VK_SUCCESS;
@@ -220,6 +225,38 @@ std::string missingRequirement(VkPhysicalDevice pd) {
   return "";
 }
 
+// The device index to use: `requested` if it is usable, else (requested < 0) the best usable.
+static Result<int> chooseDevice(const std::vector<VkPhysicalDevice>& pds, int requested) {
+  if (pds.empty()) return Error{"no Vulkan device found (install mesa-vulkan-drivers for lavapipe)"};
+  if (requested >= 0) {
+    if (requested >= int(pds.size()))
+      return Error{"--device " + std::to_string(requested) + ": there are only " +
+                   std::to_string(pds.size()) + " Vulkan devices (see 'bricklayer devices')"};
+    std::string missing = missingRequirement(pds[requested]);
+    if (!missing.empty())
+      return Error{"Vulkan device " + std::to_string(requested) + " (" +
+                   describe(pds[requested], requested).name + ") lacks " + missing};
+    return requested;
+  }
+  std::string firstMissing;
+  int bestScore = -1, chosen = -1;
+  for (uint32_t i = 0; i < pds.size(); ++i) {
+    std::string missing = missingRequirement(pds[i]);
+    if (!missing.empty()) {
+      if (firstMissing.empty()) firstMissing = describe(pds[i], i).name + " lacks " + missing;
+      continue;
+    }
+    VkPhysicalDeviceProperties p{};
+    vkGetPhysicalDeviceProperties(pds[i], &p);
+    if (typeScore(p.deviceType) > bestScore) {
+      bestScore = typeScore(p.deviceType);
+      chosen = int(i);
+    }
+  }
+  if (chosen < 0) return Error{"no usable Vulkan device: " + firstMissing};
+  return chosen;
+}
+
 Result<std::vector<DeviceInfo>> listDevices() {
   auto inst = createInstance(false);
   if (!inst) return Error{inst.error()};
@@ -227,7 +264,24 @@ Result<std::vector<DeviceInfo>> listDevices() {
   auto pds = physicalDevices(inst->instance);
   for (uint32_t i = 0; i < pds.size(); ++i) out.push_back(describe(pds[i], i));
   vkDestroyInstance(inst->instance, nullptr);
+  if (g_liveInstance) {
+    volkLoadInstanceOnly(g_liveInstance);
+    if (g_liveDevice) volkLoadDevice(g_liveDevice);
+  }
   return out;
+}
+
+Result<uint32_t> defaultDeviceIndex() {
+  auto inst = createInstance(false);
+  if (!inst) return Error{inst.error()};
+  auto chosen = chooseDevice(physicalDevices(inst->instance), -1);
+  vkDestroyInstance(inst->instance, nullptr);
+  if (g_liveInstance) {
+    volkLoadInstanceOnly(g_liveInstance);
+    if (g_liveDevice) volkLoadDevice(g_liveDevice);
+  }
+  if (!chosen) return Error{chosen.error()};
+  return uint32_t(*chosen);
 }
 
 Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
@@ -242,35 +296,9 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
   }
 
   auto pds = physicalDevices(d->m_instance);
-  if (pds.empty()) return Error{"no Vulkan device found (install mesa-vulkan-drivers for lavapipe)"};
-  int chosen = -1;
-  if (options.deviceIndex >= 0) {
-    if (options.deviceIndex >= int(pds.size()))
-      return Error{"--device " + std::to_string(options.deviceIndex) + ": there are only " +
-                   std::to_string(pds.size()) + " Vulkan devices (see 'bricklayer devices')"};
-    chosen = options.deviceIndex;
-    std::string missing = missingRequirement(pds[chosen]);
-    if (!missing.empty())
-      return Error{"Vulkan device " + std::to_string(chosen) + " (" + describe(pds[chosen], chosen).name +
-                   ") lacks " + missing};
-  } else {
-    std::string firstMissing;
-    int bestScore = -1;
-    for (uint32_t i = 0; i < pds.size(); ++i) {
-      std::string missing = missingRequirement(pds[i]);
-      if (!missing.empty()) {
-        if (firstMissing.empty()) firstMissing = describe(pds[i], i).name + " lacks " + missing;
-        continue;
-      }
-      VkPhysicalDeviceProperties p{};
-      vkGetPhysicalDeviceProperties(pds[i], &p);
-      if (typeScore(p.deviceType) > bestScore) {
-        bestScore = typeScore(p.deviceType);
-        chosen = int(i);
-      }
-    }
-    if (chosen < 0) return Error{"no usable Vulkan device: " + firstMissing};
-  }
+  auto choice = chooseDevice(pds, options.deviceIndex);
+  if (!choice) return Error{choice.error()};
+  const int chosen = *choice;
   d->m_physical = pds[chosen];
   d->m_info = describe(d->m_physical, uint32_t(chosen));
   vkGetPhysicalDeviceMemoryProperties(d->m_physical, &d->m_memory);
@@ -303,6 +331,8 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
   ci.pEnabledFeatures = &features;
   BL_VK_TRY(vkCreateDevice(d->m_physical, &ci, nullptr, &d->m_device));
   volkLoadDevice(d->m_device);
+  g_liveInstance = d->m_instance;
+  g_liveDevice = d->m_device;
   vkGetDeviceQueue(d->m_device, d->m_queueFamily, 0, &d->m_queue);
   d->name(VK_OBJECT_TYPE_DEVICE, d->m_device, "bricklayer device");
   d->name(VK_OBJECT_TYPE_QUEUE, d->m_queue, "compute queue");
@@ -311,12 +341,18 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
 }
 
 Device::~Device() {
+  if (g_liveInstance == m_instance) g_liveInstance = VK_NULL_HANDLE;
+  if (g_liveDevice == m_device) g_liveDevice = VK_NULL_HANDLE;
   if (m_device) {
     vkDeviceWaitIdle(m_device);
     vkDestroyDevice(m_device, nullptr);
   }
   if (m_messenger) vkDestroyDebugUtilsMessengerEXT(m_instance, m_messenger, nullptr);
   if (m_instance) vkDestroyInstance(m_instance, nullptr);
+  if (g_liveInstance) {  // another Device is alive (this one failed half way): point volk back
+    volkLoadInstanceOnly(g_liveInstance);
+    if (g_liveDevice) volkLoadDevice(g_liveDevice);
+  }
 }
 
 }  // namespace bl::vk

@@ -26,6 +26,7 @@ struct DeviceInfo {
 };
 
 Result<std::vector<DeviceInfo>> listDevices();
+Result<uint32_t> defaultDeviceIndex();  // the device deviceIndex = -1 picks, or why none is usable
 Result<std::unique_ptr<ConstructionBackend>> makeVulkanBackend(const VulkanOptions& options);
 uint32_t validationErrorCount();  // errors reported by the validation layer so far in this process
 

@@ -135,6 +135,21 @@ TEST(Devices, ListsAtLeastOne) {
   }
 }
 
+TEST(Devices, BadIndexIsAClearError) {
+  ValidationScope v;
+  ASSERT_TRUE(backend());
+  auto bad = vk::makeVulkanBackend(vk::VulkanOptions{.deviceIndex = 99, .validation = true});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("--device 99"), std::string::npos) << bad.error();
+  auto best = vk::defaultDeviceIndex();
+  ASSERT_TRUE(best.ok()) << best.error();
+  // The shared backend still works after a failed second one (volk pointers restored).
+  Scene s;
+  s.voxelSize = 0.05;
+  s.edits.push_back(makeEdit(Shape::Sphere, {1, 0, 0, 0}, {0, 0, 0}));
+  expectSameBuild(s, BuildOptions{}, "sphere after a failed device choice");
+}
+
 TEST(Report, TimingsAndMemory) {
   ValidationScope v;
   ASSERT_TRUE(backend());
