@@ -39,16 +39,16 @@ Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options) {
   g.qmax = options.quantBits == 16 ? BL_QMAX_16 : BL_QMAX_8;
   g.band = float(options.bandVoxels * v);
 
+  double maxBlend = 0;
+  for (const Edit& e : scene.edits) maxBlend = std::max(maxBlend, e.blend);
+  g.saturation = float(options.bandVoxels * v + 2.0 * maxBlend + g.eps);
   g.cells.resize(levels + 1);
   g.testRadius.resize(levels + 1);
-  g.cullBand.resize(levels + 1);
   for (uint32_t l = 0; l <= levels; ++l) {
     g.cells[l] = BL_BRICK_CELLS * (1u << (2 * (levels - l)));
     double halfDiagonal = g.cells[l] * v * std::sqrt(3.0) * 0.5;
     g.testRadius[l] = float(halfDiagonal + g.eps);
   }
-  for (uint32_t l = 0; l < levels; ++l) g.cullBand[l] = g.testRadius[l + 1];
-  g.cullBand[levels] = g.band;
   return g;
 }
 
@@ -57,7 +57,7 @@ glsl::LevelConstants Grid::levelConstants(uint32_t level) const {
   uint32_t childCells = level < leafLevel ? cells[level + 1] : 0;
   float childTest = level < leafLevel ? testRadius[level + 1] : 0.0f;
   c.sizes = {level, cells[level], childCells, editCount};
-  c.radii = {childTest, testRadius[level], cullBand[level], eps};
+  c.radii = {childTest, testRadius[level], saturation, eps};
   c.sample = {halfVoxel, 1.0f / band, qmax, 0.0f};
   return c;
 }

@@ -31,13 +31,15 @@ struct Grid {
   float halfVoxel = 0;
   float eps = 0;          // rounding margin (docs/DESIGN.md)
   float band = 0;         // storage band, world units
+  // The running field is clamped to [-saturation, saturation] after every edit:
+  // band + 2 x the largest blend radius (so far-field values stay above the band) + eps.
+  float saturation = 0;
   float qmax = 127.0f;
   uint32_t quantBits = 8;
   uint32_t editCount = 0;
   // Per level l = 0..leafLevel:
   std::vector<uint32_t> cells;       // voxels per brick side: 7 * 4^(leafLevel - l)
-  std::vector<float> testRadius;     // half diagonal + eps: a brick exists iff |f(centre)| <= it
-  std::vector<float> cullBand;       // band B_l that level-l lists are culled for
+  std::vector<float> testRadius;     // half diagonal + eps: the radius of a brick's region
 
   // Constants of the passes that read level-l bricks (and build level l+1).
   glsl::LevelConstants levelConstants(uint32_t level) const;

@@ -10,6 +10,7 @@
 #define BL_USE_BRICKS
 #define BL_USE_SCAN
 #include "pass_common.glsl"
+#include "lib/cull.h"
 #include "lib/hierarchy.h"
 
 layout(local_size_x = BL_WG_CHILDREN) in;
@@ -26,9 +27,12 @@ void main() {
   Brick b = bricks[i];
   vec3 p = brickCentre(childCoord(uvec3(b.coord.x, b.coord.y, b.coord.z), m), pc.level.sizes.z,
                        pc.level.sampleParams.x);
-  float f = BL_FAR;
-  for (uint k = 0u; k < b.list.y; ++k) f = applyEdit(f, edits[srcLists[b.list.x + k]], p);
-  if (abs(f) <= pc.level.radii.x) atomicOr(maskWords[m >> 5u], 1u << (m & 31u));
+  // The field's interval over the child's bounding sphere (shaders/lib/cull.h).
+  float sat = pc.level.radii.z;
+  vec2 f = vec2(sat, sat);
+  for (uint k = 0u; k < b.list.y; ++k)
+    f = applyEditInterval(f, edits[srcLists[b.list.x + k]], p, pc.level.radii.x, sat);
+  if (intervalMayContainSurface(f, pc.level.radii.w)) atomicOr(maskWords[m >> 5u], 1u << (m & 31u));
   barrier();
 
   if (m == 0u) {

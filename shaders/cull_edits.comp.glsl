@@ -31,9 +31,8 @@ void main() {
   vec3 centre = brickCentre(uvec3(child.coord.x, child.coord.y, child.coord.z), pc.level.sizes.y,
                             pc.level.sampleParams.x);
   float radius = pc.level.radii.y;
+  float sat = pc.level.radii.z;
   float eps = pc.level.radii.w;
-  float upper = pc.level.radii.z;
-  float lower = pc.level.radii.z;
 #if BL_CULL_WRITE
   uint offset = scan[j];
   uint total = child.list.y;
@@ -45,15 +44,14 @@ void main() {
     float dc = editDistance(e, centre);
     uint op = e.kind.y;
     float r = e.transform.z;
-    if (editIsDroppable(op, r, dc, radius, upper, lower, eps)) continue;
-    upper = widenUpper(op, r, upper, eps);
-    lower = widenLower(op, r, lower, eps);
+    if (editIsNoOp(op, r, dc, radius, sat, eps)) continue;
 #if BL_CULL_WRITE
     // Kept edits arrive last first; the count pass told how many, so write from the end.
     uint at = offset + (total - 1u - kept);
     if (at < pc.params.x) lists[at] = index;
 #endif
     ++kept;
+    if (editResets(op, r, dc, radius, sat, eps)) break;  // nothing before it matters here
   }
 #if BL_CULL_WRITE
   bricks[j].list.x = offset;

@@ -29,11 +29,12 @@ void main() {
   uvec3 c = uvec3(brick.coord.x, brick.coord.y, brick.coord.z);
   uvec2 s = gl_LocalInvocationID.xy;
   float f[BL_BRICK_SAMPLES];
-  for (uint z = 0u; z < BL_BRICK_SAMPLES; ++z) f[z] = BL_FAR;
+  float sat = pc.level.radii.z;  // the running field starts at +sat, saturated to [-sat, sat]
+  for (uint z = 0u; z < BL_BRICK_SAMPLES; ++z) f[z] = sat;
   for (uint k = 0u; k < brick.list.y; ++k) {
     Edit e = edits[srcLists[brick.list.x + k]];
     for (uint z = 0u; z < BL_BRICK_SAMPLES; ++z)
-      f[z] = applyEdit(f[z], e, leafSamplePosition(c, s.x, s.y, z, pc.level.sampleParams.x));
+      f[z] = applyEdit(f[z], e, leafSamplePosition(c, s.x, s.y, z, pc.level.sampleParams.x), sat);
   }
   uint nx = pc.params.x, ny = pc.params.y;
   uvec3 slot = uvec3(b % nx, (b / nx) % ny, b / (nx * ny));

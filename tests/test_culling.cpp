@@ -108,7 +108,7 @@ TEST(Construction, NothingIsLost) {
         for (int64_t x = 0; x < m; ++x) {
           glsl::vec3 p(float(x - margin) * float(g.voxelSize), float(y - margin) * float(g.voxelSize),
                        float(z - margin) * float(g.voxelSize));
-          f[size_t((z * m + y) * m + x)] = reference::evaluateList(edits, all.data(), uint32_t(all.size()), p);
+          f[size_t((z * m + y) * m + x)] = reference::evaluateList(edits, all.data(), uint32_t(all.size()), p, g.saturation);
         }
     uint64_t surfaceCells = 0;
     for (int64_t z = 0; z + 1 < m; ++z)

@@ -188,12 +188,35 @@ TEST(Ops, SmoothMinIsExactlyMinOutsideTheBlend) {
 
 TEST(Ops, CombineFollowsTheDocumentedFormulas) {
   using glsl::combineEdit;
-  EXPECT_EQ(combineEdit(1.0f, 0.5f, BL_OP_UNION, 0, 0), 0.5f);
-  EXPECT_EQ(combineEdit(1.0f, 0.5f, BL_OP_SUBTRACT, 0, 0), 1.0f);
-  EXPECT_EQ(combineEdit(-1.0f, 0.5f, BL_OP_SUBTRACT, 0, 0), -0.5f);
-  EXPECT_EQ(combineEdit(-1.0f, 0.5f, BL_OP_INTERSECT, 0, 0), 0.5f);
-  EXPECT_EQ(combineEdit(BL_FAR, 0.25f, BL_OP_UNION, 0.1f, 2.5f), 0.25f);
-  EXPECT_EQ(combineEdit(BL_FAR, 0.25f, BL_OP_INTERSECT, 0.1f, 2.5f), BL_FAR);
+  const float sat = 2.0f;
+  EXPECT_EQ(combineEdit(1.0f, 0.5f, BL_OP_UNION, 0, 0, sat), 0.5f);
+  EXPECT_EQ(combineEdit(1.0f, 0.5f, BL_OP_SUBTRACT, 0, 0, sat), 1.0f);
+  EXPECT_EQ(combineEdit(-1.0f, 0.5f, BL_OP_SUBTRACT, 0, 0, sat), -0.5f);
+  EXPECT_EQ(combineEdit(-1.0f, 0.5f, BL_OP_INTERSECT, 0, 0, sat), 0.5f);
+  EXPECT_EQ(combineEdit(sat, 0.25f, BL_OP_UNION, 0.1f, 2.5f, sat), 0.25f);
+  EXPECT_EQ(combineEdit(sat, 0.25f, BL_OP_INTERSECT, 0.1f, 2.5f, sat), sat);
+  // Saturation: results are clamped to [-sat, sat].
+  EXPECT_EQ(combineEdit(sat, -7.0f, BL_OP_UNION, 0, 0, sat), -sat);
+  EXPECT_EQ(combineEdit(1.0f, -7.0f, BL_OP_SUBTRACT, 0, 0, sat), sat);
+}
+
+TEST(Cull, NoOpAndResetEditsAreExactForEveryRunningValue) {
+  // For every running value in [-sat, sat], a no-op edit returns it unchanged bit for bit and
+  // a reset edit returns exactly -sat or +sat: the facts culling stands on.
+  const float sat = 0.5f, r = 0.2f, inv = 0.25f / 0.2f, eps = 1e-4f;
+  for (uint32_t op : {BL_OP_UNION, BL_OP_SUBTRACT, BL_OP_INTERSECT})
+    for (float blend : {0.0f, r}) {
+      float farD = op == BL_OP_INTERSECT ? -(sat + blend + 2 * eps) : sat + blend + 2 * eps;
+      ASSERT_TRUE(glsl::editIsNoOp(op, blend, farD, 0.0f, sat, eps));
+      float resetD = -farD;
+      ASSERT_TRUE(glsl::editResets(op, blend, resetD, 0.0f, sat, eps));
+      float expectReset = op == BL_OP_UNION ? -sat : sat;
+      for (int i = -1000; i <= 1000; ++i) {
+        float f = sat * float(i) / 1000.0f;
+        ASSERT_EQ(glsl::combineEdit(f, farD, op, blend, blend > 0 ? inv : 0, sat), f) << op << " " << f;
+        ASSERT_EQ(glsl::combineEdit(f, resetD, op, blend, blend > 0 ? inv : 0, sat), expectReset);
+      }
+    }
 }
 
 TEST(Quantize, RoundsAndClamps) {
@@ -202,6 +225,5 @@ TEST(Quantize, RoundsAndClamps) {
   EXPECT_EQ(quantizeDistance(-0.0f, 1.0f, 127.0f), 0);
   EXPECT_EQ(quantizeDistance(5.0f, 1.0f, 127.0f), 127);
   EXPECT_EQ(quantizeDistance(-5.0f, 1.0f, 127.0f), -127);
-  EXPECT_EQ(quantizeDistance(BL_FAR, 1.0f, 127.0f), 127);
   EXPECT_EQ(quantizeDistance(0.5f, 1.0f, 32767.0f), 16384);
 }

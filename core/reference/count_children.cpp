@@ -7,9 +7,10 @@ namespace bl::reference {
 using namespace glsl;
 using glsl::Edit;  // the evaluation form, not bl::Edit
 
-float evaluateList(const std::vector<Edit>& edits, const uint32_t* list, uint32_t count, vec3 p) {
-  float f = BL_FAR;
-  for (uint32_t i = 0; i < count; ++i) f = applyEdit(f, edits[list[i]], p);
+float evaluateList(const std::vector<Edit>& edits, const uint32_t* list, uint32_t count, vec3 p,
+                   float sat) {
+  float f = sat;
+  for (uint32_t i = 0; i < count; ++i) f = applyEdit(f, edits[list[i]], p, sat);
   return f;
 }
 
@@ -22,8 +23,12 @@ void countChildren(const LevelConstants& c, const std::vector<Edit>& edits, Leve
       uint64_t mask = 0;
       for (uint32_t m = 0; m < BL_CHILDREN; ++m) {
         vec3 p = brickCentre(childCoord(coord, m), c.sizes.z, c.sample.x);
-        float f = evaluateList(edits, level.lists.data() + b.list.x, b.list.y, p);
-        if (abs(f) <= c.radii.x) mask |= uint64_t(1) << m;
+        // The field's interval over the child's bounding sphere, from its parent's list.
+        const uint32_t* list = level.lists.data() + b.list.x;
+        float sat = c.radii.z;
+        vec2 f(sat, sat);
+        for (uint32_t k = 0; k < b.list.y; ++k) f = applyEditInterval(f, edits[list[k]], p, c.radii.x, sat);
+        if (intervalMayContainSurface(f, c.radii.w)) mask |= uint64_t(1) << m;
       }
       b.list.z = uint32_t(mask);
       b.list.w = uint32_t(mask >> 32);

@@ -14,18 +14,16 @@ template <class Keep>
 uint32_t walkList(const LevelConstants& c, const std::vector<Edit>& edits, const uint32_t* list,
                   uint32_t count, const Brick& child, Keep&& keep) {
   vec3 centre = brickCentre(uvec3(child.coord.x, child.coord.y, child.coord.z), c.sizes.y, c.sample.x);
-  float radius = c.radii.y, eps = c.radii.w;
-  float upper = c.radii.z, lower = c.radii.z;
+  float radius = c.radii.y, sat = c.radii.z, eps = c.radii.w;
   uint32_t kept = 0;
   for (uint32_t i = count; i-- > 0;) {
     const Edit& e = edits[list[i]];
     float dc = editDistance(e, centre);
     uint op = e.kind.y;
     float r = e.transform.z;
-    if (editIsDroppable(op, r, dc, radius, upper, lower, eps)) continue;
-    upper = widenUpper(op, r, upper, eps);
-    lower = widenLower(op, r, lower, eps);
+    if (editIsNoOp(op, r, dc, radius, sat, eps)) continue;
     keep(kept++, list[i]);
+    if (editResets(op, r, dc, radius, sat, eps)) break;  // nothing before it matters here
   }
   return kept;
 }

@@ -18,7 +18,7 @@ void evaluateBricks(const LevelConstants& c, const std::vector<Edit>& edits,
         for (uint32_t y = 0; y < BL_BRICK_SAMPLES; ++y)
           for (uint32_t x = 0; x < BL_BRICK_SAMPLES; ++x) {
             vec3 p = leafSamplePosition(coord, x, y, z, c.sample.x);
-            float f = evaluateList(edits, list, brick.list.y, p);
+            float f = evaluateList(edits, list, brick.list.y, p, c.radii.z);
             atlas.setSample(b, x, y, z, quantizeDistance(f, c.sample.y, c.sample.z));
           }
     }

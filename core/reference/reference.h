@@ -17,8 +17,8 @@ struct LevelData {
   std::vector<uint32_t> lists;
 };
 
-// count_children: for every brick of level l, evaluate its list at the centres of its 64
-// children; child m exists iff |f(centre)| <= child test radius. Writes the 64-bit child mask
+// count_children: for every brick of level l, evaluate its list in interval form over the
+// bounding spheres of its 64 children; child m exists iff the interval contains 0. Writes the 64-bit child mask
 // into brick.list.z (bits 0-31) and brick.list.w (bits 32-63).
 void countChildren(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
                    LevelData& level, unsigned threads);
@@ -34,7 +34,8 @@ void buildChildren(const LevelData& parents, const std::vector<uint32_t>& offset
                    std::vector<glsl::Brick>& children, unsigned threads);
 
 // cull_edits (count half): for every brick of level l+1, the number of edits of its parent's
-// list that can change its values (backward walk, shaders/lib/cull.h). `c` = constants of the
+// list that can change its values (backward walk, shaders/lib/cull.h: no-ops are dropped,
+// and the walk stops at the last edit that resets the region). `c` = constants of the
 // child level.
 void cullEditsCount(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
                     const LevelData& parents, const std::vector<glsl::Brick>& children,
@@ -49,9 +50,9 @@ void cullEditsWrite(const glsl::LevelConstants& c, const std::vector<glsl::Edit>
 void evaluateBricks(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
                     const LevelData& leaves, BrickAtlas& atlas, unsigned threads);
 
-// Evaluates a list of edits at p (the field as the passes see it).
+// Evaluates a list of edits at p (the field as the passes see it), saturated at `sat`.
 float evaluateList(const std::vector<glsl::Edit>& edits, const uint32_t* list, uint32_t count,
-                   glsl::vec3 p);
+                   glsl::vec3 p, float sat);
 
 // The whole construction on the CPU.
 Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,

@@ -1,17 +1,16 @@
-// cull.h — the exact edit-culling criterion (shared C++/GLSL). The argument that it is exact
-// is in docs/DESIGN.md ("Edit culling"); in short:
+// cull.h — the exact edit-culling and brick tests (shared C++/GLSL). The argument is in
+// docs/DESIGN.md ("Edit culling"); in short:
 //
-// A brick's candidate list is walked from the last edit to the first, keeping two thresholds:
-// `upper` (U) and `lower` (W), both starting at the band B of that level. Two running fields
-// are "equivalent" when they are bit-identical, or both > U, or both < -W. An edit may be
-// dropped when, for every point of the region, skipping it keeps the culled running field
-// equivalent to the full one; a kept smooth edit widens one threshold by its blend radius,
-// because a smooth min can pull values above U+r down to (just above) U, and a smooth max
-// values below -(W+r) up to -W. With U = W = B at the end, equivalent fields give the same
-// stored sample (everything beyond the band clamps) and the same brick test (|f| <= B).
+// The running field is saturated: every combine result is clamped to [-sat, sat]. So for a
+// region where an edit's distance d satisfies d > sat + r everywhere, a union (or subtract) with
+// it is an exact identity: |f - d| > r makes e exactly 0 and min(f, d) = f for every possible
+// running value f in [-sat, sat] — bit for bit, whatever the other edits are. Dropping such an
+// edit from the region's list changes no bit of any value computed in the region. Likewise an
+// edit that forces the value to exactly -sat or +sat for every input ("reset") makes all edits
+// before it irrelevant. No threshold accumulates, so smooth-blend chains need no special care.
 //
 // dc: the edit's distance at the region centre; radius: the region's bounding-sphere radius
-// (plus margin), so the edit's distance anywhere in the region is within dc +- radius.
+// (plus margin): the edit's distance anywhere in the region lies in dc +- radius.
 // eps: margin for float rounding (docs/DESIGN.md), added to every inequality.
 #ifndef BL_CULL_H
 #define BL_CULL_H
@@ -19,20 +18,21 @@
 
 BL_BEGIN
 
-BL_FN bool editIsDroppable(uint op, float r, float dc, float radius, float upper, float lower,
-                           float eps) {
-  if (op == BL_OP_UNION) return dc - radius > upper + r + eps;      // shape far outside: no effect
-  if (op == BL_OP_SUBTRACT) return dc - radius > lower + r + eps;   // carving far away: no effect
-  return dc + radius < -(lower + r + eps);                          // intersect: deep inside
+// The edit leaves every running value of the region unchanged, bit for bit.
+BL_FN bool editIsNoOp(uint op, float r, float dc, float radius, float sat, float eps) {
+  if (op == BL_OP_INTERSECT) return dc + radius < -(sat + r + eps);  // region deep inside
+  return dc - radius > sat + r + eps;  // union / subtract: the shape is far outside
 }
 
-// Threshold updates for a kept edit (hard edits change nothing: min/max are exact).
-BL_FN float widenUpper(uint op, float r, float upper, float eps) {
-  return (op == BL_OP_UNION && r > 0.0f) ? upper + r + eps : upper;
+// The edit sets every running value of the region to exactly -sat or +sat, whatever came
+// before: a union deep inside (-sat), a subtract deep inside (+sat), an intersect far outside.
+BL_FN bool editResets(uint op, float r, float dc, float radius, float sat, float eps) {
+  if (op == BL_OP_INTERSECT) return dc - radius > sat + r + eps;
+  return dc + radius < -(sat + r + eps);
 }
-BL_FN float widenLower(uint op, float r, float lower, float eps) {
-  return (op != BL_OP_UNION && r > 0.0f) ? lower + r + eps : lower;
-}
+
+// Brick test: the region may contain surface only if its field interval contains 0.
+BL_FN bool intervalMayContainSurface(vec2 f, float eps) { return f.x <= eps && f.y >= -eps; }
 
 BL_END
 #endif  // BL_CULL_H

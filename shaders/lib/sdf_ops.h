@@ -32,15 +32,35 @@ BL_FN float smaxQuadratic(float a, float b, float r, float inv4r) {
   return v;
 }
 
-// f: running field before the edit, d: the edit's distance. Returns the running field after.
-BL_FN float combineEdit(float f, float d, uint op, float r, float inv4r) {
+// f: running field before the edit, d: the edit's distance. Returns the running field after,
+// saturated to [-sat, sat] (docs/DESIGN.md: saturation is what makes culling exact).
+BL_FN float combineEdit(float f, float d, uint op, float r, float inv4r, float sat) {
   float b = op == BL_OP_SUBTRACT ? -d : d;
-  if (op == BL_OP_UNION) return r > 0.0f ? sminQuadratic(f, b, r, inv4r) : min(f, b);
-  return r > 0.0f ? smaxQuadratic(f, b, r, inv4r) : max(f, b);
+  float v;
+  if (op == BL_OP_UNION) {
+    v = r > 0.0f ? sminQuadratic(f, b, r, inv4r) : min(f, b);
+  } else {
+    v = r > 0.0f ? smaxQuadratic(f, b, r, inv4r) : max(f, b);
+  }
+  return clamp(v, -sat, sat);
 }
 
-BL_FN float applyEdit(float f, Edit e, vec3 p) {
-  return combineEdit(f, editDistance(e, p), e.kind.y, e.transform.z, e.transform.w);
+// The field starts at +sat ("nothing here") and every edit of the list is applied in order.
+BL_FN float applyEdit(float f, Edit e, vec3 p, float sat) {
+  return combineEdit(f, editDistance(e, p), e.kind.y, e.transform.z, e.transform.w, sat);
+}
+
+// Interval form: f = (lo, hi) encloses the running field on a ball of radius `radius` around p,
+// where the edit's distance lies in [d(p) - radius, d(p) + radius] (1-Lipschitz). Every combine
+// op is monotone (non-decreasing in f; in d for union/intersect, non-increasing for subtract),
+// so the ends map to the ends.
+BL_FN vec2 applyEditInterval(vec2 f, Edit e, vec3 p, float radius, float sat) {
+  float d = editDistance(e, p);
+  uint op = e.kind.y;
+  float dLo = op == BL_OP_SUBTRACT ? d + radius : d - radius;
+  float dHi = op == BL_OP_SUBTRACT ? d - radius : d + radius;
+  return vec2(combineEdit(f.x, dLo, op, e.transform.z, e.transform.w, sat),
+              combineEdit(f.y, dHi, op, e.transform.z, e.transform.w, sat));
 }
 
 // Position of an integer half-voxel index (grid-relative). Exact while the index is < 2^24.

@@ -29,9 +29,8 @@
 #define BL_OP_SUBTRACT 1u   // max(f, -d)       / smooth: smax(f, -d, r)
 #define BL_OP_INTERSECT 2u  // max(f, d)        / smooth: smax(f, d, r)
 
-// The field before the first edit: "nothing here". Large but finite so that every operation
-// stays finite (no inf - inf); far above any band, so it quantizes to +1.
-#define BL_FAR 1.0e30f
+// The running field is saturated to [-sat, sat] (LevelConstants.radii.z, Grid::saturation) and
+// starts at +sat ("nothing here"); see docs/DESIGN.md for why that makes culling exact.
 
 // Hierarchy limits. Leaf coordinates are < 4^BL_MAX_LEVELS per axis; sample positions are
 // computed as float(integer half-voxel index) * halfVoxel, exact while the index is < 2^24.
