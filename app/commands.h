@@ -14,5 +14,6 @@ int cmdDiff(const Args& args);
 int cmdInfo(const Args& args);
 int cmdGen(const Args& args);
 int cmdDevices(const Args& args);
+int cmdBench(const Args& args);
 
 }  // namespace bl::app

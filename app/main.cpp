@@ -15,6 +15,7 @@ const char* kUsage =
     "  info F.brk     print what an atlas file holds\n"
     "  gen KIND       generate a scene (e.g. the 'drops' benchmark scene)\n"
     "  devices        list the Vulkan devices (for build --backend vulkan --device N)\n"
+    "  bench SCENE    time construction at several voxel sizes, culled and not (table)\n"
     "\n"
     "Run 'bricklayer COMMAND --help' for a command's options.\n";
 }
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   if (!std::strcmp(cmd, "info")) return bl::app::cmdInfo(args);
   if (!std::strcmp(cmd, "gen")) return bl::app::cmdGen(args);
   if (!std::strcmp(cmd, "devices")) return bl::app::cmdDevices(args);
+  if (!std::strcmp(cmd, "bench")) return bl::app::cmdBench(args);
   std::fprintf(stderr, "bricklayer: unknown command '%s'\n%s", cmd, kUsage);
   return 2;
 }

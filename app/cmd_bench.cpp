@@ -1,0 +1,183 @@
+// cmd_bench.cpp — `bricklayer bench SCENE --voxel-sizes a,b,c`: builds a scene at several voxel
+// sizes, culled and not culled, several runs each; prints a table shaped like the seed
+// project's (bricks, brick-building ms, evaluation ms, culling speed-up) with min and median.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/backend_choice.h"
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "core/scene_json.h"
+
+namespace bl::app {
+
+namespace {
+const char* kHelp =
+    "usage: bricklayer bench SCENE.json [options]\n"
+    "\n"
+    "Builds the scene at each voxel size, culled and --no-cull, and prints a markdown table:\n"
+    "bricks, brick-building time (every pass but evaluate_bricks), evaluation time\n"
+    "(evaluate_bricks) and the culling speed-up of evaluation, as min / median over the runs.\n"
+    "GPU backends report GPU timestamps; the CPU backend wall time per pass.\n"
+    "\n"
+    "options:\n"
+    "  --voxel-sizes a,b,..  voxel sizes (default: the scene's)\n"
+    "  --runs N              runs per configuration after one warm-up (default 5)\n"
+    "  --no-uncull           skip the --no-cull builds\n"
+    "  --backend B / --device N / --validation   as for build\n"
+    "  --brick-budget N / --list-budget N        as for build\n"
+    "  --json                one JSON object instead of the table\n";
+
+struct Stat {
+  double min = 0, median = 0;
+};
+Stat stat(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  if (v.empty()) return {};
+  size_t n = v.size();
+  return {v[0], n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2])};
+}
+
+struct Config {
+  double voxel = 0;
+  bool cull = true;
+  uint64_t bricks = 0;
+  double meanEdits = 0;
+  Stat buildMs, evalMs;
+};
+}  // namespace
+
+int cmdBench(const Args& args) {
+  ArgReader r("bench", args);
+  if (r.flag("--help") || r.flag("-h")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  BackendChoice choice = readBackendChoice(r);
+  auto sizes = r.value("--voxel-sizes");
+  auto runs = r.count("--runs");
+  bool skipUncull = r.flag("--no-uncull");
+  bool json = r.flag("--json");
+  auto brickBudget = r.count("--brick-budget");
+  auto listBudget = r.count("--list-budget");
+  auto pos = r.positionals();
+  if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
+  std::vector<double> voxels;
+  if (!r.failed() && sizes) {
+    std::stringstream ss(*sizes);
+    for (std::string item; std::getline(ss, item, ',');) {
+      char* end = nullptr;
+      double v = std::strtod(item.c_str(), &end);
+      if (item.empty() || *end || !(v > 0)) {
+        r.setError("--voxel-sizes: '" + item + "' is not a positive number");
+        break;
+      }
+      voxels.push_back(v);
+    }
+  }
+  if (!r.failed() && runs && *runs == 0) r.setError("--runs must be > 0");
+  if (r.failed()) return r.fail();
+  const std::string& path = pos[0];
+  auto scene = loadScene(path);
+  if (!scene) {
+    std::fprintf(stderr, "%s\n", scene.error().c_str());
+    return 2;
+  }
+  if (voxels.empty()) voxels.push_back(scene->voxelSize);
+  auto backend = makeBackend(choice);
+  if (!backend) {
+    std::fprintf(stderr, "bricklayer bench: %s\n", backend.error().c_str());
+    return 2;
+  }
+  const uint64_t n = runs ? *runs : 5;
+  std::vector<Config> configs;
+  std::string deviceName;
+  const bool tty = isatty(2);
+  for (double v : voxels)
+    for (bool cull : {true, false}) {
+      if (!cull && skipUncull) continue;
+      BuildOptions o;
+      o.voxelSize = v;
+      o.cull = cull;
+      if (brickBudget) o.brickBudget = *brickBudget;
+      if (listBudget) o.listBudget = *listBudget;
+      Config c;
+      c.voxel = v;
+      c.cull = cull;
+      std::vector<double> buildMs, evalMs;
+      for (uint64_t i = 0; i <= n; ++i) {  // run 0 is the warm-up
+        auto out = (*backend)->build(*scene, o, {});
+        if (!out) {
+          std::fprintf(stderr, "%s: voxel_size: %s\n", path.c_str(), out.error().c_str());
+          return 2;
+        }
+        deviceName = out->report.device;
+        c.bricks = out->atlas.brickCount();
+        c.meanEdits = out->report.editsPerBrick.mean;
+        double b = 0, e = 0;
+        for (const auto& [pass, ms] : out->report.timingsMs) {
+          if (pass == "evaluate_bricks") e += ms;
+          else if (pass != "upload_edits" && pass != "readback") b += ms;
+        }
+        if (i > 0) {
+          buildMs.push_back(b);
+          evalMs.push_back(e);
+        }
+        if (tty)
+          std::fprintf(stderr, "\rbench: voxel %g %s run %llu/%llu   ", v, cull ? "cull" : "no-cull",
+                       (unsigned long long)i, (unsigned long long)n);
+      }
+      if (tty) std::fprintf(stderr, "\r%50s\r", "");
+      c.buildMs = stat(buildMs);
+      c.evalMs = stat(evalMs);
+      configs.push_back(c);
+    }
+
+  if (json) {
+    nlohmann::ordered_json j;
+    j["scene"] = path;
+    j["backend"] = (*backend)->name();
+    j["device"] = deviceName;
+    j["runs"] = n;
+    for (const Config& c : configs)
+      j["results"].push_back({{"voxel_size", c.voxel}, {"culled", c.cull}, {"bricks", c.bricks},
+                              {"edits_per_brick", c.meanEdits},
+                              {"build_ms_min", c.buildMs.min}, {"build_ms_median", c.buildMs.median},
+                              {"eval_ms_min", c.evalMs.min}, {"eval_ms_median", c.evalMs.median}});
+    std::printf("%s\n", j.dump(1).c_str());
+    return 0;
+  }
+  char date[32];
+  std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
+  std::printf("Scene `%s`, %zu edits, backend %s, device %s, %s; %llu runs after a warm-up, "
+              "times as min / median ms.\n\n",
+              path.c_str(), scene->edits.size(), (*backend)->name().c_str(), deviceName.c_str(), date,
+              (unsigned long long)n);
+  std::printf("| voxel | bricks | edits/brick (cull) | build ms (no cull) | eval ms (no cull) | "
+              "build ms (cull) | eval ms (cull) | eval speed-up |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  for (const Config& c : configs) {
+    if (!c.cull) continue;
+    const Config* u = nullptr;
+    for (const Config& o : configs)
+      if (!o.cull && o.voxel == c.voxel) u = &o;
+    char ub[64] = "–", ue[64] = "–", sp[32] = "–";
+    if (u) {
+      std::snprintf(ub, sizeof ub, "%.3f / %.3f", u->buildMs.min, u->buildMs.median);
+      std::snprintf(ue, sizeof ue, "%.3f / %.3f", u->evalMs.min, u->evalMs.median);
+      if (c.evalMs.median > 0) std::snprintf(sp, sizeof sp, "%.1f×", u->evalMs.median / c.evalMs.median);
+    }
+    std::printf("| %g | %llu | %.1f | %s | %s | %.3f / %.3f | %.3f / %.3f | %s |\n", c.voxel,
+                (unsigned long long)c.bricks, c.meanEdits, ub, ue, c.buildMs.min, c.buildMs.median,
+                c.evalMs.min, c.evalMs.median, sp);
+  }
+  return 0;
+}
+
+}  // namespace bl::app
