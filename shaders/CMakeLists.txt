@@ -21,6 +21,7 @@ set(BL_SHADER_VARIANTS
   "evaluate_bricks_8|evaluate_bricks|BL_ATLAS_BITS=8"
   "evaluate_bricks_16|evaluate_bricks|BL_ATLAS_BITS=16"
   "write_aabbs|write_aabbs|"
+  "trace_rayquery|trace_rayquery|"  # render step (GL_EXT_ray_query: SPIR-V 1.4+, vulkan1.2 gives 1.5)
 )
 
 file(GLOB BL_SHADER_HEADERS CONFIGURE_DEPENDS
@@ -29,6 +30,10 @@ file(GLOB BL_SHADER_HEADERS CONFIGURE_DEPENDS
 set(BL_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spv)
 set(BL_HLSL_DIR ${CMAKE_CURRENT_BINARY_DIR}/hlsl)
 file(MAKE_DIRECTORY ${BL_SPV_DIR} ${BL_HLSL_DIR})
+
+# Every float op of every shader is decorated NoContraction (no a*b+c fusing on any driver).
+add_executable(bl_spirv_no_contraction spirv_no_contraction.cpp)
+bl_target_defaults(bl_spirv_no_contraction)
 
 set(BL_SPV_FILES)
 set(BL_HLSL_FILES)
@@ -52,8 +57,9 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
   set(spv ${BL_SPV_DIR}/${name}.spv)
   add_custom_command(OUTPUT ${spv}
     COMMAND ${BL_GLSLANG} -S comp --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
-            ${defines} -o ${spv} ${src}
-    DEPENDS ${src} ${BL_SHADER_HEADERS}
+            ${defines} -o ${spv}.raw ${src}
+    COMMAND bl_spirv_no_contraction ${spv}.raw ${spv}
+    DEPENDS ${src} ${BL_SHADER_HEADERS} bl_spirv_no_contraction
     COMMENT "glslang ${name}.spv" VERBATIM)
   list(APPEND BL_SPV_FILES ${spv})
   list(APPEND BL_SHADER_NAMES ${name})

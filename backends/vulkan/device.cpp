@@ -168,6 +168,25 @@ int computeQueueFamily(VkPhysicalDevice pd) {
 
 }  // namespace
 
+std::string missingRayQueryFeature(VkPhysicalDevice pd) {
+  for (const char* e : {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_RAY_QUERY_EXTENSION_NAME,
+                        VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME})
+    if (!hasDeviceExtension(pd, e)) return std::string("extension ") + e;
+  auto as = vkStruct<VkPhysicalDeviceAccelerationStructureFeaturesKHR>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR);
+  auto rq = vkStruct<VkPhysicalDeviceRayQueryFeaturesKHR>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR);
+  auto v12 = vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+  auto f2 = vkStruct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2);
+  f2.pNext = &as;
+  as.pNext = &rq;
+  rq.pNext = &v12;
+  vkGetPhysicalDeviceFeatures2(pd, &f2);
+  if (!as.accelerationStructure) return "feature accelerationStructure";
+  if (!rq.rayQuery) return "feature rayQuery";
+  if (!v12.bufferDeviceAddress) return "feature bufferDeviceAddress";
+  return "";
+}
+
 std::string missingRequirement(VkPhysicalDevice pd) {
   VkPhysicalDeviceProperties props{};
   vkGetPhysicalDeviceProperties(pd, &props);
@@ -182,6 +201,8 @@ std::string missingRequirement(VkPhysicalDevice pd) {
   vkGetPhysicalDeviceFeatures(pd, &f);
   if (!f.shaderStorageImageExtendedFormats)
     return "feature shaderStorageImageExtendedFormats (r8i / r16i storage images)";
+  if (!f.shaderFloat64)
+    return "feature shaderFloat64 (the correctly rounded sqrt of shaders/shared/bl_lang.h)";
   const VkPhysicalDeviceLimits& l = props.limits;
   struct LimitCheck {
     const char* name;
@@ -325,7 +346,28 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
   qi.pQueuePriorities = &priority;
   VkPhysicalDeviceFeatures features{};
   features.shaderStorageImageExtendedFormats = VK_TRUE;
+  features.shaderFloat64 = VK_TRUE;
   auto ci = vkStruct<VkDeviceCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO);
+  // Ray queries (the render step) are enabled where the device has them; construction never
+  // needs them.
+  d->m_rayQueryMissing = missingRayQueryFeature(d->m_physical);
+  const char* rayQueryExtensions[] = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,
+                                      VK_KHR_RAY_QUERY_EXTENSION_NAME,
+                                      VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME};
+  auto asOn = vkStruct<VkPhysicalDeviceAccelerationStructureFeaturesKHR>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR);
+  auto rqOn = vkStruct<VkPhysicalDeviceRayQueryFeaturesKHR>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR);
+  auto v12On = vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+  if (d->m_rayQueryMissing.empty()) {
+    asOn.accelerationStructure = VK_TRUE;
+    rqOn.rayQuery = VK_TRUE;
+    v12On.bufferDeviceAddress = VK_TRUE;
+    asOn.pNext = &rqOn;
+    rqOn.pNext = &v12On;
+    ci.pNext = &asOn;
+    ci.enabledExtensionCount = 3;
+    ci.ppEnabledExtensionNames = rayQueryExtensions;
+  }
   ci.queueCreateInfoCount = 1;
   ci.pQueueCreateInfos = &qi;
   ci.pEnabledFeatures = &features;

@@ -8,7 +8,7 @@ BL_BEGIN
 // World (grid-relative) point -> the edit's local frame: M * (p - t) / scale.
 BL_FN vec3 editLocalPoint(Edit e, vec3 p) {
   vec3 d = p - vec3(e.rot0.w, e.rot1.w, e.rot2.w);
-  vec3 q = vec3(dot(xyz(e.rot0), d), dot(xyz(e.rot1), d), dot(xyz(e.rot2), d));
+  vec3 q = vec3(blDot(xyz(e.rot0), d), blDot(xyz(e.rot1), d), blDot(xyz(e.rot2), d));
   return q * e.transform.y;
 }
 

@@ -12,44 +12,44 @@ BL_BEGIN
 BL_FN float maxComponent(vec3 v) { return max(v.x, max(v.y, v.z)); }
 
 // radius r = a.x
-BL_FN float sdSphere(vec3 p, vec4 a) { return length(p) - a.x; }
+BL_FN float sdSphere(vec3 p, vec4 a) { return blLength(p) - a.x; }
 
 // a.xyz: half extents minus rounding, a.w: rounding radius.
 BL_FN float sdBox(vec3 p, vec4 a) {
   vec3 q = abs(p) - vec3(a.x, a.y, a.z);
-  return length(max(q, 0.0f)) + min(maxComponent(q), 0.0f) - a.w;
+  return blLength(max(q, 0.0f)) + min(maxComponent(q), 0.0f) - a.w;
 }
 
 // Torus around the local Y axis: a.x major radius, a.y minor radius.
 BL_FN float sdTorus(vec3 p, vec4 a) {
-  vec2 q = vec2(length(vec2(p.x, p.z)) - a.x, p.y);
-  return length(q) - a.y;
+  vec2 q = vec2(blLength(vec2(p.x, p.z)) - a.x, p.y);
+  return blLength(q) - a.y;
 }
 
 // Capsule along Y: segment from y = -a.x to y = +a.x (a.x half height), radius a.y.
 BL_FN float sdCapsule(vec3 p, vec4 a) {
   vec3 q = vec3(p.x, p.y - clamp(p.y, -a.x, a.x), p.z);
-  return length(q) - a.y;
+  return blLength(q) - a.y;
 }
 
 // Capped cylinder along Y: a.x half height, a.y radius.
 BL_FN float sdCylinder(vec3 p, vec4 a) {
-  vec2 d = abs(vec2(length(vec2(p.x, p.z)), p.y)) - vec2(a.y, a.x);
-  return min(max(d.x, d.y), 0.0f) + length(max(d, 0.0f));
+  vec2 d = abs(vec2(blLength(vec2(p.x, p.z)), p.y)) - vec2(a.y, a.x);
+  return min(max(d.x, d.y), 0.0f) + blLength(max(d, 0.0f));
 }
 
 // Capped cone along Y: a.x half height h, a.y radius at y = -h, a.z radius at y = +h,
 // a.w = 1 / ((a.z - a.y)^2 + (2h)^2) (precomputed so no division happens per sample).
 BL_FN float sdCone(vec3 p, vec4 a) {
   float h = a.x;
-  vec2 q = vec2(length(vec2(p.x, p.z)), p.y);
+  vec2 q = vec2(blLength(vec2(p.x, p.z)), p.y);
   vec2 k1 = vec2(a.z, h);
   vec2 k2 = vec2(a.z - a.y, 2.0f * h);
   float rEnd = q.y < 0.0f ? a.y : a.z;
   vec2 ca = vec2(q.x - min(q.x, rEnd), abs(q.y) - h);
-  vec2 cb = q - k1 + k2 * clamp(dot(k1 - q, k2) * a.w, 0.0f, 1.0f);
+  vec2 cb = q - k1 + k2 * clamp(blDot(k1 - q, k2) * a.w, 0.0f, 1.0f);
   float s = (cb.x < 0.0f && ca.y < 0.0f) ? -1.0f : 1.0f;
-  return s * sqrt(min(dot(ca, ca), dot(cb, cb)));
+  return s * blSqrt(min(blDot(ca, ca), blDot(cb, cb)));
 }
 
 // Regular octahedron |x|+|y|+|z| = a.x (a.x: centre-to-vertex distance), exact distance.
@@ -68,11 +68,11 @@ BL_FN float sdOctahedron(vec3 p, vec4 a) {
     return m * 0.57735027f;
   }
   float k = clamp(0.5f * (r.z - r.y + s), 0.0f, s);
-  return length(vec3(r.x, r.y - s + k, r.z - k));
+  return blLength(vec3(r.x, r.y - s + k, r.z - k));
 }
 
 // Box frame: a.xyz half extents, a.w edge thickness (half width of the bars).
-BL_FN float sdBoxFrameArm(vec3 v) { return length(max(v, 0.0f)) + min(maxComponent(v), 0.0f); }
+BL_FN float sdBoxFrameArm(vec3 v) { return blLength(max(v, 0.0f)) + min(maxComponent(v), 0.0f); }
 BL_FN float sdBoxFrame(vec3 p, vec4 a) {
   vec3 b = abs(p) - vec3(a.x, a.y, a.z);
   float e = a.w;

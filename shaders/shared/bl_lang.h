@@ -96,6 +96,16 @@ inline float dot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline float length(vec2 a) { return sqrt(dot(a, a)); }
 inline float length(vec3 a) { return sqrt(dot(a, a)); }
 inline vec3 xyz(vec4 v) { return {v.x, v.y, v.z}; }
+
+// Device-independent forms of the built-ins whose last bit differs between GPUs: sqrt is
+// correctly rounded in C++ (IEEE); the GLSL side gets the same result through a double sqrt
+// (double rounding is harmless for sqrt: 53 >= 2 * 24 + 2 bits). dot and length are spelled
+// out so no driver reorders or fuses them.
+inline float blSqrt(float v) { return std::sqrt(v); }
+inline float blDot(vec2 a, vec2 b) { return a.x * b.x + a.y * b.y; }
+inline float blDot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline float blLength(vec2 a) { return blSqrt(blDot(a, a)); }
+inline float blLength(vec3 a) { return blSqrt(blDot(a, a)); }
 }  // namespace bl::glsl
 
 #else  // GLSL
@@ -106,6 +116,13 @@ inline vec3 xyz(vec4 v) { return {v.x, v.y, v.z}; }
 #define BL_BEGIN
 #define BL_END
 vec3 xyz(vec4 v) { return v.xyz; }
+// See the C++ side: device-independent sqrt / dot / length (every float op of our SPIR-V is
+// also decorated NoContraction at build time, so a*b+c is never fused).
+float blSqrt(float v) { return float(sqrt(double(v))); }
+float blDot(vec2 a, vec2 b) { precise float r = a.x * b.x + a.y * b.y; return r; }
+float blDot(vec3 a, vec3 b) { precise float r = a.x * b.x + a.y * b.y + a.z * b.z; return r; }
+float blLength(vec2 a) { return blSqrt(blDot(a, a)); }
+float blLength(vec3 a) { return blSqrt(blDot(a, a)); }
 
 #endif
 #endif  // BL_LANG_H
