@@ -1,8 +1,11 @@
 // cmd_render.cpp — `bricklayer render SCENE.json|F.brk --out F.png`: sphere-traces the brick
-// atlas on the CPU (core/render) and writes a PNG. A scene is built first with the CPU
-// reference construction; a .brk is rendered as stored.
+// atlas and writes a PNG. --backend cpu (default): the scene is built with the CPU reference
+// construction and traced by core/render; a .brk is rendered as stored. --backend vulkan: the
+// scene is built on the GPU and traced there with ray queries over the leaf-brick AABBs
+// (backends/vulkan/render.h, the step described by core/render/render_step.h).
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -11,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "app/backend_choice.h"
 #include "cli_args.h"
 #include "commands.h"
 #include "core/atlas_file.h"
@@ -20,13 +24,19 @@
 #include "core/render/render_image.h"
 #include "core/scene_json.h"
 
+#ifdef BL_HAVE_VULKAN
+#include "backends/vulkan/device.h"
+#include "backends/vulkan/render.h"
+#include "backends/vulkan/vulkan_backend.h"
+#endif
+
 namespace bl::app {
 namespace {
 const char* kHelp =
     "usage: bricklayer render SCENE.json|F.brk --out F.png [options]\n"
     "\n"
-    "Sphere-traces the sparse distance field on the CPU and writes a PNG. A scene file is\n"
-    "built first (CPU reference construction); a .brk atlas is rendered as stored.\n"
+    "Sphere-traces the sparse distance field and writes a PNG. A scene file is built first\n"
+    "(on the chosen backend); a .brk atlas is rendered as stored (CPU only).\n"
     "\n"
     "options:\n"
     "  --out F.png        output image (required)\n"
@@ -41,7 +51,13 @@ const char* kHelp =
     "  --voxel-size V     build the scene at this voxel size (scene files only)\n"
     "  --no-shadows       shaded view without the shadow ray\n"
     "  --threads N        worker threads (default: all cores)\n"
-    "  --json             print one JSON object (sizes, hit pixels, rays/s, times)\n"
+    "  --backend B        cpu | vulkan | auto (default cpu). vulkan: build and trace on the GPU\n"
+    "                     (ray queries over the brick boxes; needs VK_KHR_ray_query);\n"
+    "                     auto: vulkan when the device has ray queries, else cpu\n"
+    "  --device N         Vulkan device index (see bricklayer devices)\n"
+    "  --validation       enable the Vulkan validation layer\n"
+    "  --json             print one JSON object (sizes, hit pixels, rays/s, times; vulkan:\n"
+    "                     as_build_ms, trace_ms from GPU timestamps, blas/tlas/scratch bytes)\n"
     "\n"
     "exit status: 0 success, 2 error (bad arguments, unreadable scene or atlas, cannot write)\n";
 
@@ -79,6 +95,76 @@ int fail(const std::string& message) {
   std::fprintf(stderr, "bricklayer render: %s\n", message.c_str());
   return 2;
 }
+
+#ifdef BL_HAVE_VULKAN
+// The ray-query render step over the backend's last build (its atlas also read back as `atlas`).
+int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas, const render::RenderOptions& ro,
+                const std::string& input, const std::string& out, bool json, double buildMs) {
+  const vk::GpuBuild* build = backend.lastBuild();
+  if (!build) return fail("internal: the Vulkan backend kept no build");
+  render::RenderStepInput in;
+  in.width = ro.width;
+  in.height = ro.height;
+  in.camera = ro.camera;
+  in.view = ro.view;
+  in.shadows = ro.shadows;
+  in.maxStepsPerRay = ro.maxStepsPerRay;
+  in.origin = atlas.origin;
+  in.voxelSize = atlas.voxelSize;
+  in.band = atlas.band;
+  in.atlasSlots = build->plan.atlasSlots;
+  in.atlasExtent = build->atlas.extent();
+  in.leafBricks = build->leafBrickCount;
+  in.bounds = render::atlasBounds(atlas);
+  auto step = render::planRenderStep(in);
+  if (!step) return fail(step.error());
+  auto renderer = vk::RayQueryRenderer::create(backend.device());
+  if (!renderer) return fail(renderer.error());
+  auto t0 = std::chrono::steady_clock::now();
+  auto img = (*renderer)->render(*build, *step);
+  if (!img) return fail(img.error());
+  const double wallMs = msSince(t0);
+  if (Status s = writePng(out, img->width, img->height, img->rgba); !s) return fail(s.error());
+
+  const double pixels = double(img->width) * double(img->height);
+  const double traceMs = img->traceMs > 0 ? img->traceMs : wallMs;
+  const double raysPerSecond = traceMs > 0 ? double(img->rays) / (traceMs / 1000) : 0;
+  if (json) {
+    nlohmann::json j;
+    j["input"] = input;
+    j["out"] = out;
+    j["backend"] = "vulkan";
+    j["device"] = backend.device().info().name;
+    j["view"] = render::viewName(ro.view);
+    j["width"] = img->width;
+    j["height"] = img->height;
+    j["bricks"] = atlas.brickCount();
+    j["hit_pixels"] = img->hitPixels;
+    j["hit_fraction"] = double(img->hitPixels) / pixels;
+    j["rays"] = img->rays;
+    j["rays_per_s"] = raysPerSecond;
+    j["as_build_ms"] = img->asBuildMs;
+    j["trace_ms"] = img->traceMs;
+    j["wall_ms"] = wallMs;
+    j["build_ms"] = buildMs;
+    j["blas_bytes"] = img->accelSizes.blasBytes;
+    j["tlas_bytes"] = img->accelSizes.tlasBytes;
+    j["scratch_bytes"] = img->accelSizes.scratchBytes;
+    j["camera"] = {
+        {"eye", ro.camera.eye}, {"target", ro.camera.target}, {"fov", ro.camera.fovDegrees}};
+    std::printf("%s\n", j.dump().c_str());
+    return 0;
+  }
+  std::printf(
+      "%s: %dx%d %s (vulkan, %s), %zu bricks, %llu hit pixels (%.1f%%), AS build %.1f ms, "
+      "trace %.1f ms (%.2f Mrays/s), build %d ms\n",
+      out.c_str(), img->width, img->height, render::viewName(ro.view),
+      backend.device().info().name.c_str(), atlas.brickCount(), (unsigned long long)img->hitPixels,
+      100.0 * double(img->hitPixels) / pixels, img->asBuildMs, img->traceMs, raysPerSecond / 1e6,
+      int(buildMs + 0.5));
+  return 0;
+}
+#endif
 }  // namespace
 
 int cmdRender(const Args& args) {
@@ -98,6 +184,9 @@ int cmdRender(const Args& args) {
   const auto viewName = r.value("--view");
   const auto voxelSize = r.number("--voxel-size");
   const auto threads = r.count("--threads");
+  const bool backendGiven = std::find(args.begin(), args.end(), "--backend") != args.end();
+  BackendChoice choice = readBackendChoice(r);
+  if (!backendGiven) choice.name = "cpu";  // the GPU render step is new: opt in for now
   const auto inputs = r.positionals();
   if (r.failed()) return r.fail();
 
@@ -128,6 +217,34 @@ int cmdRender(const Args& args) {
   const bool isAtlas = endsWith(input, ".brk");
   if (isAtlas && voxelSize)
     return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
+  if (isAtlas && choice.name == "vulkan")
+    return fail("--backend vulkan renders scene files only (" + input +
+                " is an atlas: use --backend cpu)");
+
+#ifdef BL_HAVE_VULKAN
+  // The GPU path: a Vulkan backend whose device has ray queries (auto falls back to the CPU).
+  std::unique_ptr<ConstructionBackend> gpuBackend;
+  vk::VulkanBackend* vulkan = nullptr;
+  if (!isAtlas && choice.name != "cpu") {
+    auto b = vk::makeVulkanBackend({.deviceIndex = choice.device, .validation = choice.validation});
+    if (b) {
+      auto* vb = static_cast<vk::VulkanBackend*>(b->get());
+      const std::string& missing = vb->device().rayQueryMissing();
+      if (missing.empty()) {
+        gpuBackend = std::move(*b);
+        vulkan = vb;
+      } else if (choice.name == "vulkan") {
+        return fail("the Vulkan device " + vb->device().info().name + " lacks " + missing +
+                    ", needed for ray queries (the ray-tracing-pipeline path is a later step; "
+                    "use --backend cpu)");
+      }
+    } else if (choice.name == "vulkan") {
+      return fail(b.error());
+    }
+  }
+#else
+  if (choice.name == "vulkan") return fail("this build has no Vulkan backend");
+#endif
 
   // The atlas: read, or built from the scene.
   auto t0 = std::chrono::steady_clock::now();
@@ -145,7 +262,11 @@ int cmdRender(const Args& args) {
     BuildOptions options;
     if (voxelSize) options.voxelSize = *voxelSize;
     if (threads) options.threads = unsigned(*threads);
+#ifdef BL_HAVE_VULKAN
+    auto built = vulkan ? vulkan->build(*scene, options, {}) : reference::construct(*scene, options);
+#else
     auto built = reference::construct(*scene, options);
+#endif
     if (!built) return fail(input + ": " + built.error());
     atlas = std::move(built->atlas);
     buildMs = msSince(t0);
@@ -166,6 +287,9 @@ int cmdRender(const Args& args) {
   if (target) ro.camera.target = *target;
   if (fov) ro.camera.fovDegrees = *fov;
   if (ro.camera.eye == ro.camera.target) return fail("--eye and --target must differ");
+#ifdef BL_HAVE_VULKAN
+  if (vulkan) return renderOnGpu(*vulkan, atlas, ro, input, *out, json, buildMs);
+#endif
 
   const bool tty = isatty(2);
   std::atomic<int> shownPercent{-1};

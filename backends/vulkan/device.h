@@ -33,6 +33,9 @@ class Device {
   const DeviceInfo& info() const { return m_info; }
   const DeviceLimits& limits() const { return m_limits; }
   const VkPhysicalDeviceMemoryProperties& memory() const { return m_memory; }
+  // Ray queries and acceleration structures (the render step): "" when enabled, else the
+  // first missing extension or feature.
+  const std::string& rayQueryMissing() const { return m_rayQueryMissing; }
 
   template <class T>
   void name(VkObjectType type, T handle, const std::string& n) const;
@@ -48,10 +51,15 @@ class Device {
   DeviceInfo m_info{};
   DeviceLimits m_limits{};
   VkPhysicalDeviceMemoryProperties m_memory{};
+  std::string m_rayQueryMissing;
 };
 
 // What a device lacks for construction ("" if nothing): the first missing feature, by name.
 std::string missingRequirement(VkPhysicalDevice physical);
+// What a device lacks for ray queries ("" if nothing): VK_KHR_acceleration_structure,
+// VK_KHR_ray_query, VK_KHR_deferred_host_operations, accelerationStructure, rayQuery,
+// bufferDeviceAddress.
+std::string missingRayQueryFeature(VkPhysicalDevice physical);
 
 }  // namespace bl::vk
 

@@ -1,0 +1,77 @@
+// accel.h — the render step's acceleration structures: a BLAS of opaque AABB geometry, one
+// AABB per leaf brick, built on the GPU from the AABB buffer of the construction (copied on
+// the GPU into a build-input buffer: the construction's pools are plain storage buffers without
+// device addresses), and a TLAS of one instance of it. Always rebuilt from scratch (no refit):
+// each construction may change the brick set.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "construction.h"
+#include "core/render/render_step.h"
+#include "device.h"
+
+namespace bl::vk {
+
+// A buffer with a device address (acceleration structure storage, build inputs, scratch).
+class AddressBuffer {
+ public:
+  AddressBuffer() = default;
+  static Result<AddressBuffer> create(const Device& device, const std::string& name, uint64_t bytes,
+                                      VkBufferUsageFlags usage, bool hostVisible);
+  ~AddressBuffer() { reset(); }
+  AddressBuffer(AddressBuffer&& o) noexcept { *this = std::move(o); }
+  AddressBuffer& operator=(AddressBuffer&& o) noexcept;
+  AddressBuffer(const AddressBuffer&) = delete;
+  AddressBuffer& operator=(const AddressBuffer&) = delete;
+
+  VkBuffer handle() const { return m_buffer; }
+  VkDeviceAddress address() const { return m_address; }
+  uint64_t size() const { return m_size; }
+  void* mapped() const { return m_mapped; }
+
+ private:
+  void reset();
+  VkDevice m_device = VK_NULL_HANDLE;
+  VkBuffer m_buffer = VK_NULL_HANDLE;
+  VkDeviceMemory m_memory = VK_NULL_HANDLE;
+  VkDeviceAddress m_address = 0;
+  uint64_t m_size = 0;
+  void* m_mapped = nullptr;
+};
+
+struct AccelSizes {
+  uint64_t blasBytes = 0, tlasBytes = 0, scratchBytes = 0, inputBytes = 0;
+};
+
+class BrickAccel {
+ public:
+  // Creates the buffers and acceleration structure objects for `desc` over `build`'s AABBs.
+  // Requires a device with ray queries enabled (Device::rayQueryMissing() empty).
+  static Result<std::unique_ptr<BrickAccel>> create(const Device& device, const GpuBuild& build,
+                                                    const render::AccelBuildDesc& desc);
+  ~BrickAccel();
+  BrickAccel(const BrickAccel&) = delete;
+  BrickAccel& operator=(const BrickAccel&) = delete;
+
+  // Records the AABB copy, the BLAS build and the TLAS build, with the barriers before each and
+  // one after that makes the TLAS readable by compute shaders.
+  void record(VkCommandBuffer cmd) const;
+
+  VkAccelerationStructureKHR tlas() const { return m_tlas; }
+  const AccelSizes& sizes() const { return m_sizes; }
+
+ private:
+  BrickAccel() = default;
+  VkDevice m_device = VK_NULL_HANDLE;
+  VkBuffer m_sourceAabbs = VK_NULL_HANDLE;  // the construction's AABB buffer
+  uint32_t m_primitives = 0;
+  uint32_t m_stride = 24;
+  AddressBuffer m_input, m_instances, m_scratch, m_blasBuffer, m_tlasBuffer;
+  VkDeviceAddress m_scratchAddress = 0;  // aligned to minAccelerationStructureScratchOffsetAlignment
+  VkAccelerationStructureKHR m_blas = VK_NULL_HANDLE, m_tlas = VK_NULL_HANDLE;
+  AccelSizes m_sizes;
+};
+
+}  // namespace bl::vk

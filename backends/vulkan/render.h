@@ -1,0 +1,51 @@
+// render.h — the render step on Vulkan with ray queries: replays a core/render RenderStep over
+// the resources of a GpuBuild (atlas image, leaf bricks, AABBs): the acceleration structures
+// (accel.h), then the trace pass (shaders/trace_rayquery.comp.glsl) into an RGBA8 storage
+// image and a per-pixel buffer (depth, brick, steps), both read back. One submission, GPU
+// timestamps around the AS build and the trace.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "accel.h"
+#include "commands.h"
+#include "construction.h"
+#include "core/render/render_step.h"
+#include "device.h"
+
+namespace bl::vk {
+
+struct GpuRenderResult {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgba;               // width * height * 4, row 0 at the top
+  std::vector<glsl::TracePixel> pixels;    // per pixel: depth, brick, steps, flags
+  uint64_t hitPixels = 0;
+  uint64_t rays = 0;                       // primary + shadow rays
+  double asBuildMs = 0, traceMs = 0;       // GPU timestamps (0 without timestamps)
+  AccelSizes accelSizes;
+};
+
+class RayQueryRenderer {
+ public:
+  // Fails with the missing extension or feature when the device has no ray queries.
+  static Result<std::unique_ptr<RayQueryRenderer>> create(const Device& device);
+  ~RayQueryRenderer();
+  RayQueryRenderer(const RayQueryRenderer&) = delete;
+  RayQueryRenderer& operator=(const RayQueryRenderer&) = delete;
+
+  // Rebuilds the acceleration structures from `build` (always: the brick set may have changed)
+  // and traces the image.
+  Result<GpuRenderResult> render(const GpuBuild& build, const render::RenderStep& step);
+
+ private:
+  RayQueryRenderer() = default;
+  const Device* m_device = nullptr;
+  std::unique_ptr<CommandContext> m_commands;
+  VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
+  VkPipelineLayout m_layout = VK_NULL_HANDLE;
+  VkPipeline m_pipeline = VK_NULL_HANDLE;
+  VkSampler m_sampler = VK_NULL_HANDLE;
+};
+
+}  // namespace bl::vk

@@ -1,0 +1,77 @@
+#include "render_step.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bl::render {
+
+// std430 / push-constant layout of the shared structs (shaders/shared/bl_render.h).
+static_assert(sizeof(glsl::TraceConstants) == 128, "maxPushConstantsSize is at least 128");
+static_assert(sizeof(glsl::TracePixel) == 16);
+
+namespace {
+// As render_image.cpp: the shadow ray starts this far (voxels) off the surface along the
+// normal, well outside the quarter-voxel hit distance.
+constexpr float kShadowOffsetVoxels = 2.0f;
+
+constexpr TraceSlot kSlots[] = {
+    {BL_TRACE_BINDING_TLAS, TraceSlotType::AccelerationStructure, "tlas"},
+    {BL_TRACE_BINDING_ATLAS, TraceSlotType::SampledImage3D, "atlas"},
+    {BL_TRACE_BINDING_BRICKS, TraceSlotType::StorageBuffer, "leaf_bricks"},
+    {BL_TRACE_BINDING_COLOR, TraceSlotType::StorageImage2D, "color"},
+    {BL_TRACE_BINDING_PIXELS, TraceSlotType::StorageBuffer, "pixels"},
+};
+
+glsl::vec4 vec4Of(const dvec3& v, double w) {
+  return glsl::vec4(float(v[0]), float(v[1]), float(v[2]), float(w));
+}
+}  // namespace
+
+std::span<const TraceSlot> traceSlots() {
+  return kSlots;
+}
+
+Result<RenderStep> planRenderStep(const RenderStepInput& in) {
+  if (in.width < 1 || in.height < 1) return Error{"the image must be at least 1 x 1 pixels"};
+  if (in.camera.eye == in.camera.target) return Error{"the camera's eye and target must differ"};
+  if (!(in.voxelSize > 0)) return Error{"internal: render step without a voxel size"};
+  for (int a = 0; a < 3; ++a)
+    if (in.atlasSlots[a] == 0 || in.atlasExtent[a] == 0)
+      return Error{"internal: render step without an atlas"};
+
+  RenderStep step;
+  step.accel.primitiveCount = in.leafBricks;
+  for (int a = 0; a < 3; ++a) step.accel.translation[a] = -float(in.origin[a]);
+
+  const Pinhole pin = makePinhole(in.camera, in.width, in.height);
+  glsl::TraceConstants& c = step.trace.constants;
+  // Grid-relative eye, subtracted in double (as render_image.cpp).
+  const dvec3 eye{pin.eye[0] - in.origin[0], pin.eye[1] - in.origin[1], pin.eye[2] - in.origin[2]};
+  c.eye = vec4Of(eye, in.voxelSize);
+  c.forward = vec4Of(pin.forward, pin.tanHalfX);
+  c.right = vec4Of(pin.right, pin.tanHalfY);
+  c.up = vec4Of(pin.up, double(kShadowOffsetVoxels) * in.voxelSize);
+  c.atlas = glsl::vec4(float(1.0 / in.atlasExtent[0]), float(1.0 / in.atlasExtent[1]),
+                       float(1.0 / in.atlasExtent[2]), float(1.0 / in.voxelSize));
+  // Depth view range: the bricks' bounding sphere as seen from the eye (as render_image.cpp).
+  float nearT = 0, farT = 1;
+  if (!in.bounds.empty) {
+    double c2 = 0, r2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      double m = 0.5 * (in.bounds.lo[a] + in.bounds.hi[a]) - pin.eye[a];
+      double e = 0.5 * (in.bounds.hi[a] - in.bounds.lo[a]);
+      c2 += m * m;
+      r2 += e * e;
+    }
+    nearT = float(std::max(0.0, std::sqrt(c2) - std::sqrt(r2)));
+    farT = float(std::sqrt(c2) + std::sqrt(r2));
+  }
+  c.depth = glsl::vec4(nearT, farT, in.band, 0.0f);
+  c.size = glsl::uvec4(uint32_t(in.width), uint32_t(in.height), in.atlasSlots[0], in.atlasSlots[1]);
+  c.options = glsl::uvec4(in.shadows ? 1u : 0u, in.maxStepsPerRay, uint32_t(in.view), 0u);
+  step.trace.groups = {(uint32_t(in.width) + BL_TRACE_WG_X - 1) / BL_TRACE_WG_X,
+                       (uint32_t(in.height) + BL_TRACE_WG_Y - 1) / BL_TRACE_WG_Y, 1};
+  return step;
+}
+
+}  // namespace bl::render

@@ -1,0 +1,75 @@
+// render_step.h — the GPU render step described without a graphics API: an acceleration
+// structure over the leaf bricks (one AABB per brick, built on the GPU from the AABB buffer the
+// construction wrote), then one trace pass (shaders/trace_rayquery.comp.glsl) with its
+// bindings and push constants. A backend replays it (backends/vulkan/render.cpp); the CPU
+// renderer (render_image.h) is its reference.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "../../shaders/shared/bl_render.h"
+#include "../passes/resources.h"
+#include "../result.h"
+#include "../scene.h"
+#include "../shapes.h"
+#include "camera.h"
+#include "cpu_tracer.h"
+#include "shading.h"
+
+namespace bl::render {
+
+// The brick BLAS (opaque AABB geometry, primitive i = leaf brick i) and a TLAS of one
+// instance of it. The AABBs are world-space floats (shaders/lib/aabb.h); the instance
+// transform translates them by -origin, so rays are traced grid-relative as on the CPU.
+// Always rebuilt, never refit: every construction may change the brick set.
+struct AccelBuildDesc {
+  passes::ResourceId aabbs;               // float[6 * capacity]: VkAabbPositionsKHR layout
+  uint32_t primitiveCount = 0;            // leaf bricks (the first primitiveCount AABBs)
+  uint32_t strideBytes = 24;              // one AABB
+  std::array<float, 3> translation{};     // instance transform: world -> grid-relative
+  std::string label = "brick acceleration structure";
+};
+
+enum class TraceSlotType : uint8_t { AccelerationStructure, SampledImage3D, StorageBuffer, StorageImage2D };
+struct TraceSlot {
+  uint32_t binding;  // BL_TRACE_BINDING_*
+  TraceSlotType type;
+  const char* role;
+};
+// Every binding of the trace pass, in binding order.
+std::span<const TraceSlot> traceSlots();
+
+struct TracePassDesc {
+  const char* shader = "trace_rayquery";  // SPIR-V blob name (core/passes/spirv_blobs.h)
+  std::string label = "trace_rayquery";
+  glsl::TraceConstants constants{};
+  std::array<uint32_t, 3> groups{1, 1, 1};
+};
+
+// What the plan needs to know about the image and the atlas.
+struct RenderStepInput {
+  int width = 0, height = 0;
+  Camera camera;  // world space
+  View view = View::Shaded;
+  bool shadows = true;
+  uint32_t maxStepsPerRay = kMaxStepsPerRay;
+  dvec3 origin{0, 0, 0};  // grid origin (BrickAtlas::origin)
+  double voxelSize = 0;
+  float band = 0;
+  std::array<uint32_t, 3> atlasSlots{};   // bricks per atlas axis (ConstructionPlan::atlasSlots)
+  std::array<uint32_t, 3> atlasExtent{};  // atlas texels per axis
+  uint32_t leafBricks = 0;
+  Aabb bounds;  // world box of the leaf bricks (atlasBounds): the depth view's range
+};
+
+struct RenderStep {
+  AccelBuildDesc accel;
+  TracePassDesc trace;
+};
+
+// The step for one image; errors: image size, a degenerate camera, an empty atlas description.
+Result<RenderStep> planRenderStep(const RenderStepInput& input);
+
+}  // namespace bl::render
