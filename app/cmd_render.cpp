@@ -98,8 +98,9 @@ int fail(const std::string& message) {
 
 #ifdef BL_HAVE_VULKAN
 // The ray-query render step over the backend's last build (its atlas also read back as `atlas`).
-int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas, const render::RenderOptions& ro,
-                const std::string& input, const std::string& out, bool json, double buildMs) {
+int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
+                const render::RenderOptions& ro, const std::string& input, const std::string& out,
+                bool json, double buildMs) {
   const vk::GpuBuild* build = backend.lastBuild();
   if (!build) return fail("internal: the Vulkan backend kept no build");
   render::RenderStepInput in;
@@ -263,7 +264,8 @@ int cmdRender(const Args& args) {
     if (voxelSize) options.voxelSize = *voxelSize;
     if (threads) options.threads = unsigned(*threads);
 #ifdef BL_HAVE_VULKAN
-    auto built = vulkan ? vulkan->build(*scene, options, {}) : reference::construct(*scene, options);
+    auto built =
+        vulkan ? vulkan->build(*scene, options, {}) : reference::construct(*scene, options);
 #else
     auto built = reference::construct(*scene, options);
 #endif

@@ -3,12 +3,12 @@
 #extension GL_EXT_ray_query : require
 // trace_rayquery — the render step's trace pass (C++ counterpart: core/render/render_image.cpp).
 // One thread per pixel: a ray query over the TLAS (one instance of the leaf-brick AABB BLAS)
-// yields candidate bricks in no particular order; each is clipped to its box and sphere-traced
-// with the shared rules of lib/trace.h on hardware-filtered atlas samples, and a hit becomes a
-// generated intersection, which shortens the ray for the candidates still to come. Candidates
-// are unordered, so a march that ends PENDING (its refinement points into the next brick) is
-// committed at its best point, as trace.h prescribes for ray queries. Shading matches
-// core/render/shading.cpp (ported below: that file is C++ only).
+// yields candidate bricks in no particular order; they are sorted by entry t (in windows of
+// the nearest BL_TRACE_WINDOW) and each is clipped to its box and sphere-traced in order with
+// the shared rules of lib/trace.h on hardware-filtered atlas samples, exactly as the CPU
+// tracer does (a PENDING refinement continues into the next brick), so GPU and CPU depths agree
+// even at grazing incidence. Generated intersections only shorten a window's query.
+// Shading matches core/render/shading.cpp (ported below: that file is C++ only).
 #include "shared/bl_render.h"
 // `sample` is a GLSL keyword (LevelConstants.sample in bl_types.h): rename it for GLSL.
 #define sample sampleParams
@@ -55,41 +55,104 @@ struct TraceHit {
   uint steps;
 };
 
-// Traces o + t * dir for t in [tMin, tMax]. anyHit: stop at the first hit (shadow rays).
-TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax, bool anyHit) {
+// Candidate bricks per window: the ray query's candidates arrive unordered, so each window keeps
+// the BL_TRACE_WINDOW nearest not yet marched (by entry t, then brick index: unique keys), sorted;
+// they are marched in order exactly as the CPU tracer's DDA visits them (cpu_tracer.cpp), a
+// PENDING refinement continuing into the next brick. A ray with more bricks than fit takes
+// another window (another ray query) after the last key marched. A full window shortens its
+// query with a generated intersection at its farthest key, so the traversal culls the rest.
+#define BL_TRACE_WINDOW 16
+#define BL_TRACE_MAX_WINDOWS 64
+
+bool keyLess(float ta, uint ba, float tb, uint bb) { return ta < tb || (ta == tb && ba < bb); }
+
+// Traces o + t * dir for t in [tMin, tMax], with the CPU tracer's rules.
+TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   TraceParams params = defaultTraceParams(pc.eye.w);
   const vec3 invDir = vec3(safeInverse(dir.x), safeInverse(dir.y), safeInverse(dir.z));
   const uint budget = pc.options.y;
+  const uint refine = params.refineSteps;
   TraceHit hit;
   hit.t = kInf;
   hit.brick = 0xffffffffu;
   hit.steps = 0u;
-  float tEnd = tMax;  // shortened by every generated intersection
-  rayQueryEXT q;
-  uint flags = anyHit ? gl_RayFlagsTerminateOnFirstHitEXT : gl_RayFlagsNoneEXT;
-  rayQueryInitializeEXT(q, tlas, flags, 0xFFu, o, tMin, dir, tMax);
-  while (rayQueryProceedEXT(q)) {
-    if (rayQueryGetIntersectionTypeEXT(q, false) != gl_RayQueryCandidateIntersectionAABBEXT)
-      continue;
-    if (hit.steps + params.refineSteps >= budget) continue;  // out of budget: skip the rest
-    uint b = uint(rayQueryGetIntersectionPrimitiveIndexEXT(q, false));
-    vec3 lo = brickLo(b);
-    vec3 hi = lo + float(BL_BRICK_CELLS) * pc.eye.w;
-    vec2 span = rayBoxClip(o, invDir, lo, hi, tMin);
-    span.y = min(span.y, tEnd);
-    TraceParams p = params;
-    p.maxSteps = min(p.maxSteps, budget - hit.steps - params.refineSteps);
-    BrickMarch m = brickMarchBegin(span.x, span.y);
-    while (brickMarchRunning(m))
-      m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.atlas.w), p);
-    hit.steps += m.steps;
-    if ((m.state == BL_MARCH_HIT || m.state == BL_MARCH_PENDING) && m.bestHere != 0u &&
-        m.tBest >= tMin && m.tBest <= tEnd) {
-      rayQueryGenerateIntersectionEXT(q, m.tBest);
-      tEnd = m.tBest;
-      hit.t = m.tBest;
-      hit.brick = b;
+  BrickMarch last = brickMarchBegin(1.0f, 0.0f);  // state LEFT: nothing pending
+  bool pending = false, done = false;
+  float fallbackT = 0.0f;
+  uint fallbackBrick = 0xffffffffu;
+  float lastT = -kInf;  // key of the last brick marched
+  uint lastB = 0u;
+  float keyT[BL_TRACE_WINDOW];
+  uint keyB[BL_TRACE_WINDOW];
+  for (uint window = 0u; window < BL_TRACE_MAX_WINDOWS && !done; ++window) {
+    uint count = 0u;
+    bool more = false;  // a candidate did not fit this window
+    rayQueryEXT q;
+    // Later windows skip boxes that end before the last key marched (all of them were seen).
+    rayQueryInitializeEXT(q, tlas, gl_RayFlagsNoneEXT, 0xFFu, o, max(tMin, lastT), dir, tMax);
+    while (rayQueryProceedEXT(q)) {
+      if (rayQueryGetIntersectionTypeEXT(q, false) != gl_RayQueryCandidateIntersectionAABBEXT)
+        continue;
+      uint b = uint(rayQueryGetIntersectionPrimitiveIndexEXT(q, false));
+      vec3 lo = brickLo(b);
+      vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
+      if (span.x > min(span.y, tMax) || !keyLess(lastT, lastB, span.x, b)) continue;
+      if (count == BL_TRACE_WINDOW) {
+        more = true;
+        if (!keyLess(span.x, b, keyT[count - 1u], keyB[count - 1u])) continue;
+        --count;  // drop the farthest
+      }
+      uint i = count;  // insertion sort
+      while (i > 0u && keyLess(span.x, b, keyT[i - 1u], keyB[i - 1u])) {
+        keyT[i] = keyT[i - 1u];
+        keyB[i] = keyB[i - 1u];
+        --i;
+      }
+      keyT[i] = span.x;
+      keyB[i] = b;
+      ++count;
+      // A full window needs no box entering beyond its farthest key: committing a generated
+      // intersection there lets the traversal cull them (the next window finds them again).
+      if (count == BL_TRACE_WINDOW && keyT[count - 1u] <= rayQueryGetIntersectionTEXT(q, true)) {
+        rayQueryGenerateIntersectionEXT(q, keyT[count - 1u]);
+        more = true;
+      }
     }
+    for (uint k = 0u; k < count && !done; ++k) {
+      uint b = keyB[k];
+      lastT = keyT[k];
+      lastB = b;
+      if (hit.steps + refine >= budget) {  // out of budget: stop (a miss unless pending)
+        done = true;
+        break;
+      }
+      vec3 lo = brickLo(b);
+      vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
+      span.y = min(span.y, tMax);
+      TraceParams p = params;
+      p.maxSteps = min(p.maxSteps, budget - hit.steps - refine);
+      BrickMarch m = brickMarchContinue(last, span.x, span.y);
+      while (brickMarchRunning(m))
+        m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.atlas.w), p);
+      hit.steps += m.steps;
+      if (m.state == BL_MARCH_LEFT) continue;  // (a missed box keeps an earlier pending hit)
+      if ((m.state == BL_MARCH_HIT || m.state == BL_MARCH_PENDING) && m.bestHere != 0u) {
+        fallbackT = m.tBest;
+        fallbackBrick = b;
+      }
+      if (m.state == BL_MARCH_PENDING) {
+        last = m;
+        pending = true;
+        continue;
+      }
+      pending = false;
+      done = true;
+    }
+    if (!more) break;
+  }
+  if ((done || pending) && fallbackBrick != 0xffffffffu) {
+    hit.t = fallbackT;
+    hit.brick = fallbackBrick;
   }
   return hit;
 }
@@ -157,7 +220,7 @@ void main() {
   vec3 dir = normalize(pc.forward.xyz + x * pc.right.xyz + y * pc.up.xyz);
   vec3 eye = pc.eye.xyz;
 
-  TraceHit hit = traceRay(eye, dir, 0.0f, 1.0e30f, false);
+  TraceHit hit = traceRay(eye, dir, 0.0f, 1.0e30f);
   bool isHit = hit.t < kInf;
   vec3 n = vec3(0.0f);
   vec3 local = vec3(0.0f);
@@ -177,7 +240,7 @@ void main() {
       if (pc.options.x != 0u && dot(n, kLightDir) > 0.0f) {
         shadowRay = true;
         vec3 so = eye + dir * hit.t + n * pc.up.w;
-        if (traceRay(so, kLightDir, 0.0f, 1.0e30f, true).t < kInf) lit = 0.0f;
+        if (traceRay(so, kLightDir, 0.0f, 1.0e30f).t < kInf) lit = 0.0f;
       }
       color = shadeSurface(n, lit);
     }

@@ -14,7 +14,9 @@ namespace {
 // Buffers are never empty (an atlas without bricks still gets a valid, empty BLAS).
 constexpr uint64_t kMinBufferBytes = 256;
 
-uint64_t alignUp(uint64_t v, uint64_t a) { return a ? (v + a - 1) / a * a : v; }
+uint64_t alignUp(uint64_t v, uint64_t a) {
+  return a ? (v + a - 1) / a * a : v;
+}
 }  // namespace
 
 Result<AddressBuffer> AddressBuffer::create(const Device& device, const std::string& name,
@@ -80,7 +82,8 @@ void AddressBuffer::reset() {
 namespace {
 
 VkAccelerationStructureGeometryKHR aabbGeometry(VkDeviceAddress data, uint32_t stride) {
-  auto g = vkStruct<VkAccelerationStructureGeometryKHR>(VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_GEOMETRY_KHR);
+  auto g = vkStruct<VkAccelerationStructureGeometryKHR>(
+      VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_GEOMETRY_KHR);
   g.geometryType = VK_GEOMETRY_TYPE_AABBS_KHR;
   g.flags = VK_GEOMETRY_OPAQUE_BIT_KHR;
   g.geometry.aabbs = vkStruct<VkAccelerationStructureGeometryAabbsDataKHR>(
@@ -91,7 +94,8 @@ VkAccelerationStructureGeometryKHR aabbGeometry(VkDeviceAddress data, uint32_t s
 }
 
 VkAccelerationStructureGeometryKHR instanceGeometry(VkDeviceAddress data) {
-  auto g = vkStruct<VkAccelerationStructureGeometryKHR>(VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_GEOMETRY_KHR);
+  auto g = vkStruct<VkAccelerationStructureGeometryKHR>(
+      VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_GEOMETRY_KHR);
   g.geometryType = VK_GEOMETRY_TYPE_INSTANCES_KHR;
   g.flags = VK_GEOMETRY_OPAQUE_BIT_KHR;
   g.geometry.instances = vkStruct<VkAccelerationStructureGeometryInstancesDataKHR>(
@@ -116,7 +120,8 @@ VkAccelerationStructureBuildGeometryInfoKHR buildInfo(VkAccelerationStructureTyp
 Result<VkAccelerationStructureKHR> createAs(const Device& device, const AddressBuffer& storage,
                                             uint64_t bytes, VkAccelerationStructureTypeKHR type,
                                             const std::string& name) {
-  auto ci = vkStruct<VkAccelerationStructureCreateInfoKHR>(VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_CREATE_INFO_KHR);
+  auto ci = vkStruct<VkAccelerationStructureCreateInfoKHR>(
+      VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_CREATE_INFO_KHR);
   ci.buffer = storage.handle();
   ci.size = bytes;
   ci.type = type;
@@ -137,35 +142,40 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
   a->m_sourceAabbs = build.aabbs();
   a->m_primitives = desc.primitiveCount;
   a->m_stride = desc.strideBytes;
-  BL_CHECK(uint64_t(desc.primitiveCount) * desc.strideBytes <= build.buffer(build.plan.aabbs).size());
+  BL_CHECK(uint64_t(desc.primitiveCount) * desc.strideBytes <=
+           build.buffer(build.plan.aabbs).size());
 
   auto asProps = vkStruct<VkPhysicalDeviceAccelerationStructurePropertiesKHR>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_PROPERTIES_KHR);
-  auto props = vkStruct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
+  auto props =
+      vkStruct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
   props.pNext = &asProps;
   vkGetPhysicalDeviceProperties2(device.physical(), &props);
   const uint64_t scratchAlign = asProps.minAccelerationStructureScratchOffsetAlignment;
 
   const uint64_t inputBytes = uint64_t(desc.primitiveCount) * desc.strideBytes;
-  auto input = AddressBuffer::create(
-      device, desc.label + " aabbs", inputBytes,
-      VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-      false);
+  auto input =
+      AddressBuffer::create(device, desc.label + " aabbs", inputBytes,
+                            VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR |
+                                VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            false);
   if (!input) return Error{input.error()};
   a->m_input = std::move(*input);
-  auto instances = AddressBuffer::create(device, desc.label + " instance",
-                                         sizeof(VkAccelerationStructureInstanceKHR),
-                                         VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR, true);
+  auto instances = AddressBuffer::create(
+      device, desc.label + " instance", sizeof(VkAccelerationStructureInstanceKHR),
+      VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR, true);
   if (!instances) return Error{instances.error()};
   a->m_instances = std::move(*instances);
 
   // Sizes.
-  const VkAccelerationStructureGeometryKHR blasGeom = aabbGeometry(a->m_input.address(), desc.strideBytes);
+  const VkAccelerationStructureGeometryKHR blasGeom =
+      aabbGeometry(a->m_input.address(), desc.strideBytes);
   VkAccelerationStructureBuildGeometryInfoKHR blasInfo =
       buildInfo(VK_ACCELERATION_STRUCTURE_TYPE_BOTTOM_LEVEL_KHR, &blasGeom);
   auto blasSizes = vkStruct<VkAccelerationStructureBuildSizesInfoKHR>(
       VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_BUILD_SIZES_INFO_KHR);
-  vkGetAccelerationStructureBuildSizesKHR(device.handle(), VK_ACCELERATION_STRUCTURE_BUILD_TYPE_DEVICE_KHR,
+  vkGetAccelerationStructureBuildSizesKHR(device.handle(),
+                                          VK_ACCELERATION_STRUCTURE_BUILD_TYPE_DEVICE_KHR,
                                           &blasInfo, &desc.primitiveCount, &blasSizes);
   const VkAccelerationStructureGeometryKHR tlasGeom = instanceGeometry(a->m_instances.address());
   VkAccelerationStructureBuildGeometryInfoKHR tlasInfo =
@@ -173,7 +183,8 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
   auto tlasSizes = vkStruct<VkAccelerationStructureBuildSizesInfoKHR>(
       VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_BUILD_SIZES_INFO_KHR);
   const uint32_t one = 1;
-  vkGetAccelerationStructureBuildSizesKHR(device.handle(), VK_ACCELERATION_STRUCTURE_BUILD_TYPE_DEVICE_KHR,
+  vkGetAccelerationStructureBuildSizesKHR(device.handle(),
+                                          VK_ACCELERATION_STRUCTURE_BUILD_TYPE_DEVICE_KHR,
                                           &tlasInfo, &one, &tlasSizes);
 
   // One scratch buffer for both builds (a barrier separates them).
@@ -185,12 +196,12 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
   a->m_scratchAddress = alignUp(a->m_scratch.address(), scratchAlign);
 
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_STORAGE_BIT_KHR;
-  auto blasBuffer = AddressBuffer::create(device, desc.label + " blas", blasSizes.accelerationStructureSize,
-                                          storage, false);
+  auto blasBuffer = AddressBuffer::create(device, desc.label + " blas",
+                                          blasSizes.accelerationStructureSize, storage, false);
   if (!blasBuffer) return Error{blasBuffer.error()};
   a->m_blasBuffer = std::move(*blasBuffer);
-  auto tlasBuffer = AddressBuffer::create(device, desc.label + " tlas", tlasSizes.accelerationStructureSize,
-                                          storage, false);
+  auto tlasBuffer = AddressBuffer::create(device, desc.label + " tlas",
+                                          tlasSizes.accelerationStructureSize, storage, false);
   if (!tlasBuffer) return Error{tlasBuffer.error()};
   a->m_tlasBuffer = std::move(*tlasBuffer);
 
@@ -217,7 +228,8 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
   auto ai = vkStruct<VkAccelerationStructureDeviceAddressInfoKHR>(
       VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_DEVICE_ADDRESS_INFO_KHR);
   ai.accelerationStructure = a->m_blas;
-  inst.accelerationStructureReference = vkGetAccelerationStructureDeviceAddressKHR(device.handle(), &ai);
+  inst.accelerationStructureReference =
+      vkGetAccelerationStructureDeviceAddressKHR(device.handle(), &ai);
   std::memcpy(a->m_instances.mapped(), &inst, sizeof inst);
 
   a->m_sizes.blasBytes = blasSizes.accelerationStructureSize;
@@ -257,7 +269,8 @@ void BrickAccel::record(VkCommandBuffer cmd) const {
   memoryBarrier(cmd, VK_PIPELINE_STAGE_ACCELERATION_STRUCTURE_BUILD_BIT_KHR,
                 VK_ACCESS_ACCELERATION_STRUCTURE_WRITE_BIT_KHR,
                 VK_PIPELINE_STAGE_ACCELERATION_STRUCTURE_BUILD_BIT_KHR,
-                VK_ACCESS_ACCELERATION_STRUCTURE_READ_BIT_KHR | VK_ACCESS_ACCELERATION_STRUCTURE_WRITE_BIT_KHR);
+                VK_ACCESS_ACCELERATION_STRUCTURE_READ_BIT_KHR |
+                    VK_ACCESS_ACCELERATION_STRUCTURE_WRITE_BIT_KHR);
   const VkAccelerationStructureGeometryKHR tlasGeom = instanceGeometry(m_instances.address());
   VkAccelerationStructureBuildGeometryInfoKHR tlas =
       buildInfo(VK_ACCELERATION_STRUCTURE_TYPE_TOP_LEVEL_KHR, &tlasGeom);
@@ -269,7 +282,8 @@ void BrickAccel::record(VkCommandBuffer cmd) const {
 
   // TLAS -> ray queries in the trace pass.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_ACCELERATION_STRUCTURE_BUILD_BIT_KHR,
-                VK_ACCESS_ACCELERATION_STRUCTURE_WRITE_BIT_KHR, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                VK_ACCESS_ACCELERATION_STRUCTURE_WRITE_BIT_KHR,
+                VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                 VK_ACCESS_ACCELERATION_STRUCTURE_READ_BIT_KHR);
 }
 

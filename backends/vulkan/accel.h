@@ -69,7 +69,8 @@ class BrickAccel {
   uint32_t m_primitives = 0;
   uint32_t m_stride = 24;
   AddressBuffer m_input, m_instances, m_scratch, m_blasBuffer, m_tlasBuffer;
-  VkDeviceAddress m_scratchAddress = 0;  // aligned to minAccelerationStructureScratchOffsetAlignment
+  VkDeviceAddress m_scratchAddress =
+      0;  // aligned to minAccelerationStructureScratchOffsetAlignment
   VkAccelerationStructureKHR m_blas = VK_NULL_HANDLE, m_tlas = VK_NULL_HANDLE;
   AccelSizes m_sizes;
 };

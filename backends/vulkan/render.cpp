@@ -16,9 +16,12 @@ VkDescriptorType descriptorType(render::TraceSlotType t) {
   switch (t) {
     case render::TraceSlotType::AccelerationStructure:
       return VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR;
-    case render::TraceSlotType::SampledImage3D: return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    case render::TraceSlotType::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    case render::TraceSlotType::StorageImage2D: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    case render::TraceSlotType::SampledImage3D:
+      return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    case render::TraceSlotType::StorageBuffer:
+      return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    case render::TraceSlotType::StorageImage2D:
+      return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
   }
   return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
@@ -118,7 +121,8 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
     b.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
     bindings.push_back(b);
   }
-  auto sci = vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
+  auto sci = vkStruct<VkDescriptorSetLayoutCreateInfo>(
+      VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
   sci.bindingCount = uint32_t(bindings.size());
   sci.pBindings = bindings.data();
   BL_VK_TRY(vkCreateDescriptorSetLayout(d, &sci, nullptr, &r->m_setLayout));
@@ -141,7 +145,8 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
   VkShaderModule module = VK_NULL_HANDLE;
   BL_VK_TRY(vkCreateShaderModule(d, &mci, nullptr, &module));
   auto ci = vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
-  ci.stage = vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
+  ci.stage = vkStruct<VkPipelineShaderStageCreateInfo>(
+      VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
   ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   ci.stage.module = module;
   ci.stage.pName = "main";
@@ -171,7 +176,8 @@ RayQueryRenderer::~RayQueryRenderer() {
   if (m_setLayout) vkDestroyDescriptorSetLayout(d, m_setLayout, nullptr);
 }
 
-Result<GpuRenderResult> RayQueryRenderer::render(const GpuBuild& build, const render::RenderStep& step) {
+Result<GpuRenderResult> RayQueryRenderer::render(const GpuBuild& build,
+                                                 const render::RenderStep& step) {
   const Device& device = *m_device;
   VkDevice d = device.handle();
   const glsl::TraceConstants& pc = step.trace.constants;
@@ -183,9 +189,10 @@ Result<GpuRenderResult> RayQueryRenderer::render(const GpuBuild& build, const re
   ColorImage color;
   if (auto s = color.create(device, w, h); !s) return Error{s.error()};
   const uint64_t pixelBytes = pixels * sizeof(glsl::TracePixel);
-  auto pixelBuffer = Buffer::create(device, "render pixels", pixelBytes,
-                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                    MemoryKind::DeviceLocal);
+  auto pixelBuffer =
+      Buffer::create(device, "render pixels", pixelBytes,
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                     MemoryKind::DeviceLocal);
   if (!pixelBuffer) return Error{pixelBuffer.error()};
   auto readback = Buffer::create(device, "render readback", pixelBytes + pixels * 4,
                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
@@ -215,7 +222,8 @@ Result<GpuRenderResult> RayQueryRenderer::render(const GpuBuild& build, const re
       VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_ACCELERATION_STRUCTURE_KHR);
   asWrite.accelerationStructureCount = 1;
   asWrite.pAccelerationStructures = &tlas;
-  const VkDescriptorImageInfo atlasInfo{m_sampler, build.atlas.sampledView(), VK_IMAGE_LAYOUT_GENERAL};
+  const VkDescriptorImageInfo atlasInfo{m_sampler, build.atlas.sampledView(),
+                                        VK_IMAGE_LAYOUT_GENERAL};
   const VkDescriptorImageInfo colorInfo{VK_NULL_HANDLE, color.view(), VK_IMAGE_LAYOUT_GENERAL};
   const VkDescriptorBufferInfo bricksInfo{build.leafBricks(), 0, VK_WHOLE_SIZE};
   const VkDescriptorBufferInfo pixelsInfo{pixelBuffer->handle(), 0, VK_WHOLE_SIZE};
@@ -267,8 +275,8 @@ Result<GpuRenderResult> RayQueryRenderer::render(const GpuBuild& build, const re
     auto mb = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
     mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
     mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         0, 1, &mb, 0, nullptr, 1, &ib);
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &mb, 0, nullptr, 1, &ib);
   }
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipeline);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_layout, 0, 1, &set, 0, nullptr);
@@ -278,15 +286,30 @@ Result<GpuRenderResult> RayQueryRenderer::render(const GpuBuild& build, const re
   if (queries) queries->write(cmd, 2);
 
   beginLabel(cmd, "read image");
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+  {
+    // Shader writes -> copies; the image to TRANSFER_SRC_OPTIMAL for its copy.
+    auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
+    ib.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    ib.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    ib.oldLayout = VK_IMAGE_LAYOUT_GENERAL;
+    ib.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    ib.image = color.image();
+    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    auto mb = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
+    mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    mb.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         0, 1, &mb, 0, nullptr, 1, &ib);
+  }
   VkBufferCopy region{0, 0, pixelBytes};
   vkCmdCopyBuffer(cmd, pixelBuffer->handle(), readback->handle(), 1, &region);
   VkBufferImageCopy ic{};
   ic.bufferOffset = pixelBytes;
   ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   ic.imageExtent = {w, h, 1};
-  vkCmdCopyImageToBuffer(cmd, color.image(), VK_IMAGE_LAYOUT_GENERAL, readback->handle(), 1, &ic);
+  vkCmdCopyImageToBuffer(cmd, color.image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         readback->handle(), 1, &ic);
   memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
   endLabel(cmd);

@@ -18,11 +18,11 @@ namespace bl::vk {
 
 struct GpuRenderResult {
   int width = 0, height = 0;
-  std::vector<uint8_t> rgba;               // width * height * 4, row 0 at the top
-  std::vector<glsl::TracePixel> pixels;    // per pixel: depth, brick, steps, flags
+  std::vector<uint8_t> rgba;             // width * height * 4, row 0 at the top
+  std::vector<glsl::TracePixel> pixels;  // per pixel: depth, brick, steps, flags
   uint64_t hitPixels = 0;
-  uint64_t rays = 0;                       // primary + shadow rays
-  double asBuildMs = 0, traceMs = 0;       // GPU timestamps (0 without timestamps)
+  uint64_t rays = 0;                  // primary + shadow rays
+  double asBuildMs = 0, traceMs = 0;  // GPU timestamps (0 without timestamps)
   AccelSizes accelSizes;
 };
 

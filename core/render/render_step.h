@@ -25,14 +25,19 @@ namespace bl::render {
 // transform translates them by -origin, so rays are traced grid-relative as on the CPU.
 // Always rebuilt, never refit: every construction may change the brick set.
 struct AccelBuildDesc {
-  passes::ResourceId aabbs;               // float[6 * capacity]: VkAabbPositionsKHR layout
-  uint32_t primitiveCount = 0;            // leaf bricks (the first primitiveCount AABBs)
-  uint32_t strideBytes = 24;              // one AABB
-  std::array<float, 3> translation{};     // instance transform: world -> grid-relative
+  passes::ResourceId aabbs;            // float[6 * capacity]: VkAabbPositionsKHR layout
+  uint32_t primitiveCount = 0;         // leaf bricks (the first primitiveCount AABBs)
+  uint32_t strideBytes = 24;           // one AABB
+  std::array<float, 3> translation{};  // instance transform: world -> grid-relative
   std::string label = "brick acceleration structure";
 };
 
-enum class TraceSlotType : uint8_t { AccelerationStructure, SampledImage3D, StorageBuffer, StorageImage2D };
+enum class TraceSlotType : uint8_t {
+  AccelerationStructure,
+  SampledImage3D,
+  StorageBuffer,
+  StorageImage2D
+};
 struct TraceSlot {
   uint32_t binding;  // BL_TRACE_BINDING_*
   TraceSlotType type;

@@ -7,3 +7,5 @@ target_link_libraries(bl_conformance_tests PRIVATE bl_vulkan bl_shaders bl_core 
 bl_target_defaults(bl_conformance_tests)
 include(GoogleTest)
 gtest_discover_tests(bl_conformance_tests PROPERTIES LABELS "conformance" DISCOVERY_TIMEOUT 60)
+# test_render.cpp reads the bundled scenes.
+target_compile_definitions(bl_conformance_tests PRIVATE BL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

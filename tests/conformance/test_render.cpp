@@ -1,0 +1,207 @@
+// test_render.cpp — the Vulkan ray-query render step against the CPU renderer (core/render), on
+// the same atlas, camera and image size, with the validation layer on: hit masks agree on
+// >= 99.9% of pixels, depths within half a voxel where both hit, no holes at brick seams.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "backends/vulkan/device.h"
+#include "backends/vulkan/render.h"
+#include "conformance.h"
+#include "core/render/render_image.h"
+#include "core/render/render_step.h"
+#include "core/scene_json.h"
+
+namespace bl::conformance {
+namespace {
+
+constexpr int kWidth = 256, kHeight = 192;
+
+struct BothImages {
+  BrickAtlas atlas;
+  render::RenderResult cpu;
+  vk::GpuRenderResult gpu;
+  Camera camera;
+  bool ok = false;
+};
+
+// Builds on the GPU, renders with the ray-query step and with the CPU tracer (same atlas: the
+// GPU build's, read back; byte-identical to the CPU reference's per the other tests).
+BothImages renderBoth(const Scene& scene, render::View view = render::View::Shaded) {
+  BothImages out;
+  vk::VulkanBackend* gpuBackend = backend();
+  if (!gpuBackend) return out;
+  EXPECT_EQ(gpuBackend->device().rayQueryMissing(), "") << "lavapipe has ray queries";
+  auto built = gpuBackend->build(scene, BuildOptions{}, {});
+  EXPECT_TRUE(built.ok()) << (built.ok() ? "" : built.error());
+  if (!built.ok()) return out;
+  out.atlas = std::move(built->atlas);
+  const vk::GpuBuild* build = gpuBackend->lastBuild();
+  EXPECT_NE(build, nullptr);
+  if (!build) return out;
+
+  out.camera = scene.camera ? *scene.camera : render::defaultCamera(out.atlas, kWidth, kHeight);
+  render::RenderOptions ro;
+  ro.width = kWidth;
+  ro.height = kHeight;
+  ro.camera = out.camera;
+  ro.view = view;
+  out.cpu = render::renderAtlas(out.atlas, ro);
+
+  render::RenderStepInput in;
+  in.width = kWidth;
+  in.height = kHeight;
+  in.camera = out.camera;
+  in.view = view;
+  in.shadows = ro.shadows;
+  in.maxStepsPerRay = ro.maxStepsPerRay;
+  in.origin = out.atlas.origin;
+  in.voxelSize = out.atlas.voxelSize;
+  in.band = out.atlas.band;
+  in.atlasSlots = build->plan.atlasSlots;
+  in.atlasExtent = build->atlas.extent();
+  in.leafBricks = build->leafBrickCount;
+  in.bounds = render::atlasBounds(out.atlas);
+  auto step = render::planRenderStep(in);
+  EXPECT_TRUE(step.ok()) << (step.ok() ? "" : step.error());
+  if (!step.ok()) return out;
+  auto renderer = vk::RayQueryRenderer::create(gpuBackend->device());
+  EXPECT_TRUE(renderer.ok()) << (renderer.ok() ? "" : renderer.error());
+  if (!renderer.ok()) return out;
+  auto gpu = (*renderer)->render(*build, *step);
+  EXPECT_TRUE(gpu.ok()) << (gpu.ok() ? "" : gpu.error());
+  if (!gpu.ok()) return out;
+  out.gpu = std::move(*gpu);
+  out.ok = true;
+  return out;
+}
+
+// Hit masks agree on >= 99.9% of pixels; depths within half a voxel on common hits.
+void expectSameHits(const BothImages& r, const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.gpu.pixels.size(), r.cpu.depth.size());
+  const float halfVoxel = float(0.5 * r.atlas.voxelSize);
+  size_t disagree = 0, cpuOnly = 0, common = 0, farDepth = 0;
+  float worst = 0;
+  for (size_t i = 0; i < r.cpu.depth.size(); ++i) {
+    const bool gpuHit = r.gpu.pixels[i].flags & 1u;
+    const bool cpuHit = std::isfinite(r.cpu.depth[i]);
+    if (gpuHit != cpuHit) {
+      ++disagree;
+      cpuOnly += cpuHit;
+      continue;
+    }
+    if (!gpuHit) continue;
+    ++common;
+    const float e = std::fabs(r.gpu.pixels[i].t - r.cpu.depth[i]);
+    worst = std::max(worst, e);
+    if (!(e <= halfVoxel)) ++farDepth;
+  }
+  const size_t n = r.cpu.depth.size();
+  EXPECT_GT(common, n / 20) << "the view should show the surface";
+  EXPECT_LE(double(disagree), 0.001 * double(n))
+      << disagree << " of " << n << " pixels differ in hit/miss";
+  EXPECT_EQ(farDepth, 0u) << "worst depth difference " << worst << " (half a voxel: " << halfVoxel
+                          << ")";
+  EXPECT_EQ(r.gpu.hitPixels, uint64_t(common + (disagree - cpuOnly)));
+  std::printf(
+      "[ render ] %s: %zu bricks, %dx%d, %zu hit pixels, %zu hit/miss differences, worst "
+      "depth %.3g voxel, AS build %.2f ms, trace %.2f ms, BLAS %llu bytes\n",
+      what.c_str(), r.atlas.brickCount(), r.gpu.width, r.gpu.height, common, disagree,
+      double(worst / float(r.atlas.voxelSize)), r.gpu.asBuildMs, r.gpu.traceMs,
+      (unsigned long long)r.gpu.accelSizes.blasBytes);
+}
+
+TEST(Render, DefaultSceneMatchesCpu) {
+  ValidationScope validation;
+  auto scene = loadScene(BL_SOURCE_DIR "/scenes/default.json");
+  ASSERT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error());
+  BothImages r = renderBoth(*scene);
+  expectSameHits(r, "scenes/default.json");
+  // The shaded images differ only where the sRGB curve (pow) or a shadow ray differs.
+  size_t close = 0;
+  for (size_t i = 0; i < r.gpu.rgba.size(); ++i)
+    close += std::abs(int(r.gpu.rgba[i]) - int(r.cpu.rgba[i])) <= 2;
+  EXPECT_GE(double(close), 0.99 * double(r.gpu.rgba.size()));
+}
+
+TEST(Render, SphereMatchesCpu) {
+  ValidationScope validation;
+  Scene scene;
+  scene.voxelSize = 0.02;
+  scene.edits.push_back(makeEdit(Shape::Sphere, {0.6, 0, 0, 0}, {0.1, -0.2, 0.3}));
+  expectSameHits(renderBoth(scene), "sphere");
+}
+
+TEST(Render, DepthViewMatchesCpu) {
+  ValidationScope validation;
+  Scene scene;
+  scene.voxelSize = 0.025;
+  scene.edits.push_back(makeEdit(Shape::Torus, {0.5, 0.15, 0, 0}, {0, 0, 0}, Op::Union, 0, 1,
+                                 quatFromEulerDegrees(30, 0, 20)));
+  BothImages r = renderBoth(scene, render::View::Depth);
+  expectSameHits(r, "torus, depth view");
+  size_t close = 0;
+  for (size_t i = 0; i < r.gpu.rgba.size(); ++i)
+    close += std::abs(int(r.gpu.rgba[i]) - int(r.cpu.rgba[i])) <= 1;
+  EXPECT_GE(double(close), 0.999 * double(r.gpu.rgba.size()));
+}
+
+// v rotated by the inverse of the unit quaternion q (x, y, z, w): world -> local.
+dvec3 rotateInverse(const dquat& q, const dvec3& v) {
+  const dvec3 u{-q[0], -q[1], -q[2]};
+  const double w = q[3];
+  auto cross = [](const dvec3& a, const dvec3& b) {
+    return dvec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  const dvec3 t = cross(u, v);
+  const dvec3 t2{2 * t[0], 2 * t[1], 2 * t[2]};
+  const dvec3 c = cross(u, t2);
+  return {v[0] + w * t2[0] + c[0], v[1] + w * t2[1] + c[1], v[2] + w * t2[2] + c[2]};
+}
+
+// A tilted box: its faces cross brick faces along many lines. Every pixel whose ray hits the
+// box shrunk by two voxels (an analytic silhouette, away from the edges) must be a hit.
+TEST(Render, NoHolesAtBrickSeams) {
+  ValidationScope validation;
+  Scene scene;
+  scene.voxelSize = 0.02;
+  const dvec3 centre{0.03, 0.01, -0.02};
+  const dquat rot = quatFromEulerDegrees(17, 33, 8);
+  const double half = 0.55;
+  scene.edits.push_back(makeEdit(Shape::Box, {half, half, half, 0}, centre, Op::Union, 0, 1, rot));
+  BothImages r = renderBoth(scene);
+  expectSameHits(r, "tilted box");
+  ASSERT_TRUE(r.ok);
+  const render::Pinhole pin = render::makePinhole(r.camera, kWidth, kHeight);
+  const double inner = half - 2 * scene.voxelSize;
+  size_t inside = 0, holes = 0;
+  for (int j = 0; j < kHeight; ++j)
+    for (int i = 0; i < kWidth; ++i) {
+      const dvec3 d = rotateInverse(rot, render::pixelDirection(pin, i, j));
+      const dvec3 o = rotateInverse(
+          rot, {pin.eye[0] - centre[0], pin.eye[1] - centre[1], pin.eye[2] - centre[2]});
+      double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a) {
+        const double ta = (-inner - o[a]) / d[a], tb = (inner - o[a]) / d[a];
+        t0 = std::max(t0, std::min(ta, tb));
+        t1 = std::min(t1, std::max(ta, tb));
+      }
+      if (!(t0 <= t1)) continue;
+      ++inside;
+      holes += (r.gpu.pixels[size_t(j) * kWidth + size_t(i)].flags & 1u) == 0;
+    }
+  EXPECT_GT(inside, size_t(kWidth * kHeight / 10));
+  EXPECT_EQ(holes, 0u) << "miss pixels inside the box's silhouette";
+}
+
+TEST(Render, PlanRejectsBadInput) {
+  render::RenderStepInput in;
+  in.width = 0;
+  in.height = 10;
+  EXPECT_FALSE(render::planRenderStep(in).ok());
+}
+
+}  // namespace
+}  // namespace bl::conformance
