@@ -4,7 +4,8 @@
 # and cross-compiled by spirv-cross into HLSL (build/shaders/hlsl, for the D3D12 backend; the
 # binding scheme of shared/bl_passes.h maps Vulkan bindings to HLSL registers 1:1).
 find_program(BL_GLSLANG glslangValidator REQUIRED)
-find_program(BL_SPIRV_CROSS spirv-cross)
+find_program(BL_SPIRV_CROSS spirv-cross REQUIRED)
+find_program(BL_SPIRV_OPT spirv-opt REQUIRED)
 
 # name | source (without .comp.glsl) | -D defines (; separated). Variants are build-time -D
 # permutations (STYLE.md), never specialization constants.
@@ -63,13 +64,18 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
     COMMENT "glslang ${name}.spv" VERBATIM)
   list(APPEND BL_SPV_FILES ${spv})
   list(APPEND BL_SHADER_NAMES ${name})
-  if(BL_SPIRV_CROSS)
-    set(hlsl ${BL_HLSL_DIR}/${name}.hlsl)
-    add_custom_command(OUTPUT ${hlsl}
-      COMMAND ${BL_SPIRV_CROSS} --hlsl --shader-model 60 --output ${hlsl} ${spv}
-      DEPENDS ${spv} COMMENT "spirv-cross ${name}.hlsl" VERBATIM)
-    list(APPEND BL_HLSL_FILES ${hlsl})
-  endif()
+  # HLSL for the D3D12 backend: spirv-opt -O first (on a copy; the Vulkan SPIR-V stays
+  # unoptimized), spirv-cross to shader model 6.5, then fix_hlsl.cmake (the numeric-argument bug
+  # of CommitProceduralPrimitiveHit; fails the build if it cannot be fixed). Any failure fails
+  # the build.
+  set(hlsl ${BL_HLSL_DIR}/${name}.hlsl)
+  add_custom_command(OUTPUT ${hlsl}
+    COMMAND ${BL_SPIRV_OPT} -O ${spv} -o ${BL_HLSL_DIR}/${name}.opt.spv
+    COMMAND ${BL_SPIRV_CROSS} --hlsl --shader-model 65 --output ${hlsl}.raw ${BL_HLSL_DIR}/${name}.opt.spv
+    COMMAND ${CMAKE_COMMAND} -DIN=${hlsl}.raw -DOUT=${hlsl} -P ${CMAKE_CURRENT_SOURCE_DIR}/fix_hlsl.cmake
+    DEPENDS ${spv} ${CMAKE_CURRENT_SOURCE_DIR}/fix_hlsl.cmake
+    COMMENT "spirv-cross ${name}.hlsl (SM 6.5)" VERBATIM)
+  list(APPEND BL_HLSL_FILES ${hlsl})
 endforeach()
 
 set(BL_SPIRV_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_spirv.cpp)
@@ -82,6 +88,4 @@ add_custom_command(OUTPUT ${BL_SPIRV_CPP}
 add_library(bl_shaders STATIC ${BL_SPIRV_CPP})
 target_include_directories(bl_shaders PUBLIC ${PROJECT_SOURCE_DIR})
 bl_target_defaults(bl_shaders)
-if(BL_HLSL_FILES)
-  add_custom_target(bl_shaders_hlsl ALL DEPENDS ${BL_HLSL_FILES})
-endif()
+add_custom_target(bl_shaders_hlsl ALL DEPENDS ${BL_HLSL_FILES})

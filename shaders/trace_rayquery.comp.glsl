@@ -113,8 +113,14 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
       ++count;
       // A full window needs no box entering beyond its farthest key: committing a generated
       // intersection there lets the traversal cull them (the next window finds them again).
-      if (count == BL_TRACE_WINDOW && keyT[count - 1u] <= rayQueryGetIntersectionTEXT(q, true)) {
-        rayQueryGenerateIntersectionEXT(q, keyT[count - 1u]);
+      // commitT is a phi (two reaching values) so that spirv-cross declares it as a variable _N
+      // in the HLSL: Debian's spirv-cross prints CommitProceduralPrimitiveHit's argument as the
+      // bare SPIR-V id N, which shaders/fix_hlsl.cmake then rewrites into that name. Entry
+      // distances are >= 0, so the -1 only marks "window not full".
+      float commitT = -1.0f;
+      if (count == BL_TRACE_WINDOW) commitT = keyT[count - 1u];
+      if (commitT >= 0.0f && commitT <= rayQueryGetIntersectionTEXT(q, true)) {
+        rayQueryGenerateIntersectionEXT(q, commitT);
         more = true;
       }
     }
