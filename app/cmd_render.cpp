@@ -1,8 +1,9 @@
 // cmd_render.cpp — `bricklayer render SCENE.json|F.brk --out F.png`: sphere-traces the brick
 // atlas and writes a PNG. --backend cpu (default): the scene is built with the CPU reference
 // construction and traced by core/render; a .brk is rendered as stored. --backend vulkan: the
-// scene is built on the GPU and traced there with ray queries over the leaf-brick AABBs
-// (backends/vulkan/render.h, the step described by core/render/render_step.h).
+// scene is built on the GPU and traced there over the leaf-brick AABBs, with ray queries
+// (backends/vulkan/render.h) or a ray-tracing pipeline (backends/vulkan/render_pipeline.h),
+// the step described by core/render/render_step.h.
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,6 +28,7 @@
 #ifdef BL_HAVE_VULKAN
 #include "backends/vulkan/device.h"
 #include "backends/vulkan/render.h"
+#include "backends/vulkan/render_pipeline.h"
 #include "backends/vulkan/vulkan_backend.h"
 #endif
 
@@ -52,12 +54,16 @@ const char* kHelp =
     "  --no-shadows       shaded view without the shadow ray\n"
     "  --threads N        worker threads (default: all cores)\n"
     "  --backend B        cpu | vulkan | auto (default cpu). vulkan: build and trace on the GPU\n"
-    "                     (ray queries over the brick boxes; needs VK_KHR_ray_query);\n"
-    "                     auto: vulkan when the device has ray queries, else cpu\n"
+    "                     (over the brick boxes; needs VK_KHR_ray_query or\n"
+    "                     VK_KHR_ray_tracing_pipeline); auto: vulkan when the device has\n"
+    "                     either, else cpu\n"
+    "  --trace P          rayquery | pipeline | auto (default auto: ray queries if the device\n"
+    "                     has them, else the ray-tracing pipeline); vulkan only\n"
     "  --device N         Vulkan device index (see bricklayer devices)\n"
     "  --validation       enable the Vulkan validation layer\n"
     "  --json             print one JSON object (sizes, hit pixels, rays/s, times; vulkan:\n"
-    "                     as_build_ms, trace_ms from GPU timestamps, blas/tlas/scratch bytes)\n"
+    "                     trace_path, as_build_ms, trace_ms from GPU timestamps,\n"
+    "                     blas/tlas/scratch bytes)\n"
     "\n"
     "exit status: 0 success, 2 error (bad arguments, unreadable scene or atlas, cannot write)\n";
 
@@ -97,10 +103,11 @@ int fail(const std::string& message) {
 }
 
 #ifdef BL_HAVE_VULKAN
-// The ray-query render step over the backend's last build (its atlas also read back as `atlas`).
+// The render step (ray queries or the ray-tracing pipeline: `trace`) over the backend's last
+// build (its atlas also read back as `atlas`).
 int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
                 const render::RenderOptions& ro, const std::string& input, const std::string& out,
-                bool json, double buildMs) {
+                bool json, double buildMs, vk::TracePath trace) {
   const vk::GpuBuild* build = backend.lastBuild();
   if (!build) return fail("internal: the Vulkan backend kept no build");
   render::RenderStepInput in;
@@ -119,11 +126,23 @@ int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
   in.bounds = render::atlasBounds(atlas);
   auto step = render::planRenderStep(in);
   if (!step) return fail(step.error());
-  auto renderer = vk::RayQueryRenderer::create(backend.device());
-  if (!renderer) return fail(renderer.error());
+  auto path = vk::chooseTracePath(backend.device(), trace);
+  if (!path) return fail(path.error());
   auto t0 = std::chrono::steady_clock::now();
-  auto img = (*renderer)->render(*build, *step);
+  Result<vk::GpuRenderResult> img = Error{"internal: no trace path"};
+  if (*path == vk::TracePath::RayQuery) {
+    auto renderer = vk::RayQueryRenderer::create(backend.device());
+    if (!renderer) return fail(renderer.error());
+    t0 = std::chrono::steady_clock::now();
+    img = (*renderer)->render(*build, *step);
+  } else {
+    auto renderer = vk::RtPipelineRenderer::create(backend.device());
+    if (!renderer) return fail(renderer.error());
+    t0 = std::chrono::steady_clock::now();
+    img = (*renderer)->render(*build, *step);
+  }
   if (!img) return fail(img.error());
+  const char* pathName = vk::tracePathName(*path);
   const double wallMs = msSince(t0);
   if (Status s = writePng(out, img->width, img->height, img->rgba); !s) return fail(s.error());
 
@@ -136,6 +155,7 @@ int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
     j["out"] = out;
     j["backend"] = "vulkan";
     j["device"] = backend.device().info().name;
+    j["trace_path"] = pathName;
     j["view"] = render::viewName(ro.view);
     j["width"] = img->width;
     j["height"] = img->height;
@@ -157,9 +177,9 @@ int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
     return 0;
   }
   std::printf(
-      "%s: %dx%d %s (vulkan, %s), %zu bricks, %llu hit pixels (%.1f%%), AS build %.1f ms, "
+      "%s: %dx%d %s (vulkan %s, %s), %zu bricks, %llu hit pixels (%.1f%%), AS build %.1f ms, "
       "trace %.1f ms (%.2f Mrays/s), build %d ms\n",
-      out.c_str(), img->width, img->height, render::viewName(ro.view),
+      out.c_str(), img->width, img->height, render::viewName(ro.view), pathName,
       backend.device().info().name.c_str(), atlas.brickCount(), (unsigned long long)img->hitPixels,
       100.0 * double(img->hitPixels) / pixels, img->asBuildMs, img->traceMs, raysPerSecond / 1e6,
       int(buildMs + 0.5));
@@ -185,6 +205,7 @@ int cmdRender(const Args& args) {
   const auto viewName = r.value("--view");
   const auto voxelSize = r.number("--voxel-size");
   const auto threads = r.count("--threads");
+  const auto traceName = r.value("--trace");
   const bool backendGiven = std::find(args.begin(), args.end(), "--backend") != args.end();
   BackendChoice choice = readBackendChoice(r);
   if (!backendGiven) choice.name = "cpu";  // the GPU render step is new: opt in for now
@@ -222,28 +243,36 @@ int cmdRender(const Args& args) {
     return fail("--backend vulkan renders scene files only (" + input +
                 " is an atlas: use --backend cpu)");
 
+  if (traceName && choice.name == "cpu")
+    return fail("--trace chooses the GPU trace path: use it with --backend vulkan or auto");
 #ifdef BL_HAVE_VULKAN
-  // The GPU path: a Vulkan backend whose device has ray queries (auto falls back to the CPU).
+  vk::TracePath trace = vk::TracePath::Auto;
+  if (traceName) {
+    auto t = vk::parseTracePath(*traceName);
+    if (!t) return fail(t.error());
+    trace = *t;
+  }
+  // The GPU path: a Vulkan backend whose device has ray queries or the ray-tracing pipeline (auto
+  // falls back to the CPU); --trace may force one.
   std::unique_ptr<ConstructionBackend> gpuBackend;
   vk::VulkanBackend* vulkan = nullptr;
   if (!isAtlas && choice.name != "cpu") {
     auto b = vk::makeVulkanBackend({.deviceIndex = choice.device, .validation = choice.validation});
     if (b) {
       auto* vb = static_cast<vk::VulkanBackend*>(b->get());
-      const std::string& missing = vb->device().rayQueryMissing();
-      if (missing.empty()) {
+      auto path = vk::chooseTracePath(vb->device(), trace);
+      if (path) {
         gpuBackend = std::move(*b);
         vulkan = vb;
       } else if (choice.name == "vulkan") {
-        return fail("the Vulkan device " + vb->device().info().name + " lacks " + missing +
-                    ", needed for ray queries (the ray-tracing-pipeline path is a later step; "
-                    "use --backend cpu)");
+        return fail(path.error() + " (use --backend cpu)");
       }
     } else if (choice.name == "vulkan") {
       return fail(b.error());
     }
   }
 #else
+  (void)traceName;
   if (choice.name == "vulkan") return fail("this build has no Vulkan backend");
 #endif
 
@@ -290,7 +319,7 @@ int cmdRender(const Args& args) {
   if (fov) ro.camera.fovDegrees = *fov;
   if (ro.camera.eye == ro.camera.target) return fail("--eye and --target must differ");
 #ifdef BL_HAVE_VULKAN
-  if (vulkan) return renderOnGpu(*vulkan, atlas, ro, input, *out, json, buildMs);
+  if (vulkan) return renderOnGpu(*vulkan, atlas, ro, input, *out, json, buildMs, trace);
 #endif
 
   const bool tty = isatty(2);

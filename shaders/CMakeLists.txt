@@ -23,6 +23,14 @@ set(BL_SHADER_VARIANTS
   "evaluate_bricks_16|evaluate_bricks|BL_ATLAS_BITS=16"
   "write_aabbs|write_aabbs|"
   "trace_rayquery|trace_rayquery|"  # render step (GL_EXT_ray_query: SPIR-V 1.4+, vulkan1.2 gives 1.5)
+  # The render step's ray-tracing pipeline path (GL_EXT_ray_tracing): source NAME.STAGE means
+  # NAME.STAGE.glsl compiled with -S STAGE. No HLSL for these (Debian's spirv-cross cannot
+  # translate ray-tracing stages: "Unsupported builtin in HLSL: 5319", LaunchIdKHR).
+  "trace_pipeline_rgen|trace_pipeline.rgen|"
+  "trace_pipeline_rint|trace_pipeline.rint|"
+  "trace_pipeline_rchit|trace_pipeline.rchit|"
+  "trace_pipeline_rmiss|trace_pipeline.rmiss|"
+  "trace_pipeline_next_rint|trace_pipeline.rint|BL_NEXT_BRICK=1"
 )
 
 file(GLOB BL_SHADER_HEADERS CONFIGURE_DEPENDS
@@ -54,16 +62,25 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
       endif()
     endforeach()
   endif()
-  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${source}.comp.glsl)
+  if(source MATCHES "\\.(rgen|rint|rchit|rmiss)$")
+    set(stage ${CMAKE_MATCH_1})
+    set(src ${CMAKE_CURRENT_SOURCE_DIR}/${source}.glsl)
+  else()
+    set(stage comp)
+    set(src ${CMAKE_CURRENT_SOURCE_DIR}/${source}.comp.glsl)
+  endif()
   set(spv ${BL_SPV_DIR}/${name}.spv)
   add_custom_command(OUTPUT ${spv}
-    COMMAND ${BL_GLSLANG} -S comp --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
+    COMMAND ${BL_GLSLANG} -S ${stage} --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
             ${defines} -o ${spv}.raw ${src}
     COMMAND bl_spirv_no_contraction ${spv}.raw ${spv}
     DEPENDS ${src} ${BL_SHADER_HEADERS} bl_spirv_no_contraction
     COMMENT "glslang ${name}.spv" VERBATIM)
   list(APPEND BL_SPV_FILES ${spv})
   list(APPEND BL_SHADER_NAMES ${name})
+  if(NOT stage STREQUAL "comp")
+    continue()  # ray-tracing stages: no HLSL (see BL_SHADER_VARIANTS)
+  endif()
   # HLSL for the D3D12 backend: spirv-opt -O first (on a copy; the Vulkan SPIR-V stays
   # unoptimized), spirv-cross to shader model 6.5, then fix_hlsl.cmake (the numeric-argument bug
   # of CommitProceduralPrimitiveHit; fails the build if it cannot be fixed). Any failure fails

@@ -135,8 +135,10 @@ Result<VkAccelerationStructureKHR> createAs(const Device& device, const AddressB
 
 Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, const GpuBuild& build,
                                                        const render::AccelBuildDesc& desc) {
-  if (!device.rayQueryMissing().empty())
-    return Error{"the Vulkan device lacks " + device.rayQueryMissing() + " (ray queries)"};
+  if (!device.hasAccelerationStructures())
+    return Error{"the Vulkan device lacks " + device.rayQueryMissing() +
+                 " (ray queries) and " + device.rayTracingPipelineMissing() +
+                 " (ray-tracing pipeline)"};
   std::unique_ptr<BrickAccel> a(new BrickAccel());
   a->m_device = device.handle();
   a->m_sourceAabbs = build.aabbs();

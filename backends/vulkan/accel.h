@@ -48,7 +48,7 @@ struct AccelSizes {
 class BrickAccel {
  public:
   // Creates the buffers and acceleration structure objects for `desc` over `build`'s AABBs.
-  // Requires a device with ray queries enabled (Device::rayQueryMissing() empty).
+  // Requires a device with acceleration structures (Device::hasAccelerationStructures()).
   static Result<std::unique_ptr<BrickAccel>> create(const Device& device, const GpuBuild& build,
                                                     const render::AccelBuildDesc& desc);
   ~BrickAccel();

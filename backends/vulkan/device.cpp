@@ -187,6 +187,27 @@ std::string missingRayQueryFeature(VkPhysicalDevice pd) {
   return "";
 }
 
+std::string missingRayTracingPipelineFeature(VkPhysicalDevice pd) {
+  for (const char* e : {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,
+                        VK_KHR_RAY_TRACING_PIPELINE_EXTENSION_NAME,
+                        VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME})
+    if (!hasDeviceExtension(pd, e)) return std::string("extension ") + e;
+  auto as = vkStruct<VkPhysicalDeviceAccelerationStructureFeaturesKHR>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR);
+  auto rt = vkStruct<VkPhysicalDeviceRayTracingPipelineFeaturesKHR>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_TRACING_PIPELINE_FEATURES_KHR);
+  auto v12 = vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+  auto f2 = vkStruct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2);
+  f2.pNext = &as;
+  as.pNext = &rt;
+  rt.pNext = &v12;
+  vkGetPhysicalDeviceFeatures2(pd, &f2);
+  if (!as.accelerationStructure) return "feature accelerationStructure";
+  if (!rt.rayTracingPipeline) return "feature rayTracingPipeline";
+  if (!v12.bufferDeviceAddress) return "feature bufferDeviceAddress";
+  return "";
+}
+
 std::string missingRequirement(VkPhysicalDevice pd) {
   VkPhysicalDeviceProperties props{};
   vkGetPhysicalDeviceProperties(pd, &props);
@@ -348,25 +369,39 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
   features.shaderStorageImageExtendedFormats = VK_TRUE;
   features.shaderFloat64 = VK_TRUE;
   auto ci = vkStruct<VkDeviceCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO);
-  // Ray queries (the render step) are enabled where the device has them; construction never
-  // needs them.
+  // Ray queries and/or the ray-tracing pipeline (the render step's two trace paths) are
+  // enabled where the device has them; construction never needs them.
   d->m_rayQueryMissing = missingRayQueryFeature(d->m_physical);
-  const char* rayQueryExtensions[] = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,
-                                      VK_KHR_RAY_QUERY_EXTENSION_NAME,
-                                      VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME};
+  d->m_rayTracingPipelineMissing = missingRayTracingPipelineFeature(d->m_physical);
+  std::vector<const char*> rtExtensions;
   auto asOn = vkStruct<VkPhysicalDeviceAccelerationStructureFeaturesKHR>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR);
   auto rqOn = vkStruct<VkPhysicalDeviceRayQueryFeaturesKHR>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR);
+  auto rtOn = vkStruct<VkPhysicalDeviceRayTracingPipelineFeaturesKHR>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_TRACING_PIPELINE_FEATURES_KHR);
   auto v12On = vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
-  if (d->m_rayQueryMissing.empty()) {
+  if (d->m_rayQueryMissing.empty() || d->m_rayTracingPipelineMissing.empty()) {
+    rtExtensions = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,
+                    VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME};
     asOn.accelerationStructure = VK_TRUE;
-    rqOn.rayQuery = VK_TRUE;
     v12On.bufferDeviceAddress = VK_TRUE;
-    asOn.pNext = &rqOn;
-    rqOn.pNext = &v12On;
+    void** tail = &asOn.pNext;
+    if (d->m_rayQueryMissing.empty()) {
+      rtExtensions.push_back(VK_KHR_RAY_QUERY_EXTENSION_NAME);
+      rqOn.rayQuery = VK_TRUE;
+      *tail = &rqOn;
+      tail = &rqOn.pNext;
+    }
+    if (d->m_rayTracingPipelineMissing.empty()) {
+      rtExtensions.push_back(VK_KHR_RAY_TRACING_PIPELINE_EXTENSION_NAME);
+      rtOn.rayTracingPipeline = VK_TRUE;
+      *tail = &rtOn;
+      tail = &rtOn.pNext;
+    }
+    *tail = &v12On;
     ci.pNext = &asOn;
-    ci.enabledExtensionCount = 3;
-    ci.ppEnabledExtensionNames = rayQueryExtensions;
+    ci.enabledExtensionCount = uint32_t(rtExtensions.size());
+    ci.ppEnabledExtensionNames = rtExtensions.data();
   }
   ci.queueCreateInfoCount = 1;
   ci.pQueueCreateInfos = &qi;

@@ -36,6 +36,12 @@ class Device {
   // Ray queries and acceleration structures (the render step): "" when enabled, else the
   // first missing extension or feature.
   const std::string& rayQueryMissing() const { return m_rayQueryMissing; }
+  // The ray-tracing pipeline (the render step's other trace path), the same way.
+  const std::string& rayTracingPipelineMissing() const { return m_rayTracingPipelineMissing; }
+  // Ray queries or the ray-tracing pipeline: acceleration structures are enabled.
+  bool hasAccelerationStructures() const {
+    return m_rayQueryMissing.empty() || m_rayTracingPipelineMissing.empty();
+  }
 
   template <class T>
   void name(VkObjectType type, T handle, const std::string& n) const;
@@ -52,6 +58,7 @@ class Device {
   DeviceLimits m_limits{};
   VkPhysicalDeviceMemoryProperties m_memory{};
   std::string m_rayQueryMissing;
+  std::string m_rayTracingPipelineMissing;
 };
 
 // What a device lacks for construction ("" if nothing): the first missing feature, by name.
@@ -60,6 +67,10 @@ std::string missingRequirement(VkPhysicalDevice physical);
 // VK_KHR_ray_query, VK_KHR_deferred_host_operations, accelerationStructure, rayQuery,
 // bufferDeviceAddress.
 std::string missingRayQueryFeature(VkPhysicalDevice physical);
+// What a device lacks for the ray-tracing pipeline ("" if nothing): VK_KHR_acceleration_structure,
+// VK_KHR_ray_tracing_pipeline, VK_KHR_deferred_host_operations, accelerationStructure,
+// rayTracingPipeline, bufferDeviceAddress.
+std::string missingRayTracingPipelineFeature(VkPhysicalDevice physical);
 
 }  // namespace bl::vk
 

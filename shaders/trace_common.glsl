@@ -1,0 +1,164 @@
+// trace_common.glsl — what the render step's two trace paths share (GLSL only, included after
+// the includer enables GL_EXT_ray_query or GL_EXT_ray_tracing): the bindings and push constants
+// of core/render/render_step.h, hardware-filtered atlas samples, the camera ray, and the shading
+// of core/render/shading.cpp (ported here: that file is C++ only). Includers:
+// trace_rayquery.comp.glsl (ray query in a compute shader) and trace_pipeline.*.glsl (a
+// ray-tracing pipeline). The includer defines shadowRayHits() (declared below) and calls
+// writePixel() with its primary hit.
+#include "shared/bl_render.h"
+// `sample` is a GLSL keyword (LevelConstants.sample in bl_types.h): rename it for GLSL.
+#define sample sampleParams
+#include "shared/bl_types.h"
+#include "lib/trace.h"
+
+layout(push_constant) uniform TraceConstantsBlock { TraceConstants pc; };
+layout(set = 0, binding = BL_TRACE_BINDING_TLAS) uniform accelerationStructureEXT tlas;
+layout(set = 0, binding = BL_TRACE_BINDING_ATLAS) uniform sampler3D atlasTex;
+layout(std430, set = 0, binding = BL_TRACE_BINDING_BRICKS) readonly buffer BricksBuffer { Brick bricks[]; };
+layout(set = 0, binding = BL_TRACE_BINDING_COLOR, rgba8) uniform writeonly image2D colorOut;
+layout(std430, set = 0, binding = BL_TRACE_BINDING_PIXELS) writeonly buffer PixelsBuffer { TracePixel pixels[]; };
+
+#define kInf uintBitsToFloat(0x7f800000u)
+
+// Interpolated distance (world units) of brick b at local sample coordinates u (clamped to the
+// brick, like core/render/atlas_sampler.h). Texel centres sit at slot * 8 + s + 0.5.
+float brickDistance(uint b, vec3 u) {
+  uvec3 slot = uvec3(b % pc.size.z, (b / pc.size.z) % pc.size.w, b / (pc.size.z * pc.size.w));
+  vec3 c = clamp(u, vec3(0.0f), vec3(float(BL_BRICK_CELLS)));
+  vec3 texel = vec3(slot) * float(BL_BRICK_SAMPLES) + c + 0.5f;
+  return textureLod(atlasTex, texel * pc.atlas.xyz, 0.0f).x * pc.depth.z;
+}
+
+vec3 brickNormal(uint b, vec3 u) {
+  const float h = 0.5f;  // half stencil, voxels (as AtlasSampler::normal)
+  vec3 c = gradientStencilCentre(u, h);
+  return normalFromDifferences(
+      brickDistance(b, vec3(c.x + h, c.y, c.z)), brickDistance(b, vec3(c.x - h, c.y, c.z)),
+      brickDistance(b, vec3(c.x, c.y + h, c.z)), brickDistance(b, vec3(c.x, c.y - h, c.z)),
+      brickDistance(b, vec3(c.x, c.y, c.z + h)), brickDistance(b, vec3(c.x, c.y, c.z - h)));
+}
+
+vec3 brickLo(uint b) {
+  return vec3(float(bricks[b].coord.x * BL_BRICK_CELLS), float(bricks[b].coord.y * BL_BRICK_CELLS),
+              float(bricks[b].coord.z * BL_BRICK_CELLS)) * pc.eye.w;
+}
+
+struct TraceHit {
+  float t;      // kInf: no hit
+  uint brick;
+  uint steps;
+};
+
+// The ray through the pixel centre (core/render/camera.cpp: pixelDirection, in float here).
+vec3 pixelRay(uvec2 px) {
+  float x = (2.0f * (float(px.x) + 0.5f) / float(pc.size.x) - 1.0f) * pc.forward.w;
+  float y = (1.0f - 2.0f * (float(px.y) + 0.5f) / float(pc.size.y)) * pc.right.w;
+  vec3 dir = normalize(pc.forward.xyz + x * pc.right.xyz + y * pc.up.xyz);
+  return dir;
+}
+
+// ---- Shading: core/render/shading.cpp in GLSL ----
+const vec3 kLightDir = vec3(-0.5209f, 0.8050f, 0.2841f);
+const float kAmbient = 0.22f;
+const vec3 kAlbedo = vec3(0.72f, 0.70f, 0.66f);
+const float kStepsHeatmapScale = 48.0f;
+
+vec3 skyColor(vec3 dir) {
+  const vec3 horizon = vec3(0.78f, 0.84f, 0.92f), zenith = vec3(0.28f, 0.45f, 0.78f),
+             below = vec3(0.42f, 0.45f, 0.50f);
+  if (dir.y < 0.0f) return mix(horizon, below, min(-dir.y * 2.0f, 1.0f));
+  return mix(horizon, zenith, sqrt(dir.y));
+}
+
+vec3 shadeSurface(vec3 n, float lit) {
+  float diffuse = max(dot(n, kLightDir), 0.0f) * lit;
+  float hemi = 0.5f + 0.5f * n.y;
+  vec3 ambient = mix(vec3(0.6f, 0.55f, 0.5f), vec3(0.8f, 0.9f, 1.1f), hemi) * kAmbient;
+  return kAlbedo * (vec3(1.0f, 0.95f, 0.88f) * diffuse + ambient);
+}
+
+vec3 heatColor(float x) {
+  const vec3 stops[6] = vec3[6](vec3(0.0f), vec3(0.1f, 0.2f, 0.9f), vec3(0.1f, 0.85f, 0.9f),
+                                vec3(0.95f, 0.9f, 0.1f), vec3(0.95f, 0.15f, 0.05f), vec3(1.0f));
+  float s = clamp(x, 0.0f, 1.0f) * 5.0f;
+  int i = min(int(s), 4);
+  return mix(stops[i], stops[i + 1], s - float(i));
+}
+
+uint hash32(uint x) {  // lowbias32, as shading.cpp
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
+vec3 brickColor(uvec3 c, vec3 n, vec3 local) {
+  uint h = hash32(c.x * 73856093u ^ c.y * 19349663u ^ c.z * 83492791u);
+  vec3 base = vec3(0.25f) + 0.7f * vec3(float(h & 255u), float((h >> 8) & 255u),
+                                        float((h >> 16) & 255u)) / 255.0f;
+  float lambert = 0.35f + 0.65f * max(dot(n, kLightDir), 0.0f);
+  const float kEdge = 0.2f;
+  bool edge = any(lessThan(local, vec3(kEdge))) || any(greaterThan(local, vec3(7.0f - kEdge)));
+  return base * (lambert * (edge ? 0.25f : 1.0f));
+}
+
+vec3 toSrgb(vec3 v) {
+  v = clamp(v, 0.0f, 1.0f);
+  vec3 s = mix(1.055f * pow(v, vec3(1.0f / 2.4f)) - 0.055f, 12.92f * v,
+               lessThanEqual(v, vec3(0.0031308f)));
+  return floor(s * 255.0f + 0.5f) / 255.0f;
+}
+
+// True when the ray o + t * dir (t > 0) hits any brick surface: the includer's trace.
+bool shadowRayHits(vec3 o, vec3 dir);
+
+// Shades pixel px (primary ray direction dir, its hit) and writes the colour image and the
+// per-pixel buffer.
+void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
+  vec3 eye = pc.eye.xyz;
+  bool isHit = hit.t < kInf;
+  vec3 n = vec3(0.0f);
+  vec3 local = vec3(0.0f);
+  if (isHit) {
+    local = (eye + dir * hit.t - brickLo(hit.brick)) * pc.atlas.w;
+    n = brickNormal(hit.brick, local);
+  }
+  vec3 color;
+  bool linear = false;
+  bool shadowRay = false;
+  uint view = pc.options.z;
+  if (view == BL_VIEW_SHADED) {
+    if (!isHit) {
+      color = skyColor(dir);
+    } else {
+      float lit = 1.0f;
+      if (pc.options.x != 0u && dot(n, kLightDir) > 0.0f) {
+        shadowRay = true;
+        vec3 so = eye + dir * hit.t + n * pc.up.w;
+        if (shadowRayHits(so, kLightDir)) lit = 0.0f;
+      }
+      color = shadeSurface(n, lit);
+    }
+  } else if (view == BL_VIEW_NORMALS) {
+    linear = true;
+    color = isHit ? n * 0.5f + 0.5f : vec3(0.0f);
+  } else if (view == BL_VIEW_DEPTH) {
+    linear = true;
+    float t01 = (hit.t - pc.depth.x) / (pc.depth.y - pc.depth.x);
+    color = isHit ? vec3(1.0f - 0.85f * clamp(t01, 0.0f, 1.0f)) : vec3(0.0f);
+  } else if (view == BL_VIEW_STEPS) {
+    linear = true;
+    color = heatColor(float(hit.steps) / kStepsHeatmapScale);
+  } else {
+    color = isHit ? brickColor(bricks[hit.brick].coord.xyz, n, local) : skyColor(dir);
+  }
+  vec3 encoded = linear ? floor(clamp(color, 0.0f, 1.0f) * 255.0f + 0.5f) / 255.0f : toSrgb(color);
+  imageStore(colorOut, ivec2(px), vec4(encoded, 1.0f));
+  uint i = px.y * pc.size.x + px.x;
+  pixels[i].t = hit.t;
+  pixels[i].brick = hit.brick;
+  pixels[i].steps = hit.steps;
+  pixels[i].flags = (isHit ? 1u : 0u) | (shadowRay ? 2u : 0u);
+}
