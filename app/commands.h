@@ -15,5 +15,6 @@ int cmdInfo(const Args& args);
 int cmdGen(const Args& args);
 int cmdDevices(const Args& args);
 int cmdBench(const Args& args);
+int cmdView(const Args& args);
 
 }  // namespace bl::app

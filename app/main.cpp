@@ -16,6 +16,7 @@ const char* kUsage =
     "  gen KIND       generate a scene (e.g. the 'drops' benchmark scene)\n"
     "  devices        list the Vulkan devices (for build --backend vulkan --device N)\n"
     "  bench SCENE    time construction at several voxel sizes, culled and not (table)\n"
+    "  view SCENE     open a window showing the scene ray-traced on the Vulkan device\n"
     "\n"
     "Run 'bricklayer COMMAND --help' for a command's options.\n";
 }
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   if (!std::strcmp(cmd, "gen")) return bl::app::cmdGen(args);
   if (!std::strcmp(cmd, "devices")) return bl::app::cmdDevices(args);
   if (!std::strcmp(cmd, "bench")) return bl::app::cmdBench(args);
+  if (!std::strcmp(cmd, "view")) return bl::app::cmdView(args);
   std::fprintf(stderr, "bricklayer: unknown command '%s'\n%s", cmd, kUsage);
   return 2;
 }

@@ -64,7 +64,8 @@ struct Instance {
   bool debugUtils = false;
 };
 
-Result<Instance> createInstance(bool validation) {
+Result<Instance> createInstance(bool validation,
+                                const std::vector<std::string>& surfaceExtensions = {}) {
   if (auto s = initializeLoader(); !s) return Error{s.error()};
   uint32_t loaderVersion = volkGetInstanceVersion();
   if (loaderVersion < VK_API_VERSION_1_2) {
@@ -80,6 +81,11 @@ Result<Instance> createInstance(bool validation) {
   out.debugUtils = hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   std::vector<const char*> extensions;
   if (out.debugUtils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  for (const std::string& e : surfaceExtensions) {
+    if (!hasInstanceExtension(e.c_str()))
+      return Error{"the Vulkan instance lacks " + e + ", needed for a window surface"};
+    extensions.push_back(e.c_str());
+  }
   std::vector<const char*> layers;
   if (validation) layers.push_back(kValidationLayer);
 
@@ -327,7 +333,7 @@ Result<uint32_t> defaultDeviceIndex() {
 }
 
 Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
-  auto inst = createInstance(options.validation);
+  auto inst = createInstance(options.validation, options.surfaceInstanceExtensions);
   if (!inst) return Error{inst.error()};
   std::unique_ptr<Device> d(new Device());
   d->m_instance = inst->instance;
@@ -402,6 +408,17 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
     ci.pNext = &asOn;
     ci.enabledExtensionCount = uint32_t(rtExtensions.size());
     ci.ppEnabledExtensionNames = rtExtensions.data();
+  }
+  // A window (the viewer) presents from the compute queue's family: VK_KHR_swapchain too.
+  std::vector<const char*> withSwapchain(ci.ppEnabledExtensionNames,
+                                         ci.ppEnabledExtensionNames + ci.enabledExtensionCount);
+  if (options.swapchain) {
+    if (!hasDeviceExtension(d->m_physical, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+      return Error{"the Vulkan device " + d->m_info.name + " lacks " +
+                   VK_KHR_SWAPCHAIN_EXTENSION_NAME + ", needed to show a window"};
+    withSwapchain.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    ci.enabledExtensionCount = uint32_t(withSwapchain.size());
+    ci.ppEnabledExtensionNames = withSwapchain.data();
   }
   ci.queueCreateInfoCount = 1;
   ci.pQueueCreateInfos = &qi;

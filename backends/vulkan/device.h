@@ -26,6 +26,7 @@ class Device {
   Device(const Device&) = delete;
   Device& operator=(const Device&) = delete;
 
+  VkInstance instance() const { return m_instance; }
   VkDevice handle() const { return m_device; }
   VkPhysicalDevice physical() const { return m_physical; }
   VkQueue queue() const { return m_queue; }

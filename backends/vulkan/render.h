@@ -5,6 +5,7 @@
 // timestamps around the AS build and the trace.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,15 @@ struct GpuRenderResult {
   AccelSizes accelSizes;
 };
 
+// Where the colour image goes. The viewer skips the host readback and copies the image to a
+// swapchain image on the GPU, in the same command buffer.
+struct RenderTarget {
+  bool readback = true;  // copy colour and per-pixel results to the host (rgba, pixels, hits)
+  // Recorded after the trace with the colour image (w x h, R8G8B8A8_UNORM) in
+  // TRANSFER_SRC_OPTIMAL, its shader writes made visible to transfers.
+  std::function<void(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t h)> recordCopy;
+};
+
 class RayQueryRenderer {
  public:
   // Fails with the missing extension or feature when the device has no ray queries.
@@ -36,7 +46,8 @@ class RayQueryRenderer {
 
   // Rebuilds the acceleration structures from `build` (always: the brick set may have changed)
   // and traces the image.
-  Result<GpuRenderResult> render(const GpuBuild& build, const render::RenderStep& step);
+  Result<GpuRenderResult> render(const GpuBuild& build, const render::RenderStep& step,
+                                 const RenderTarget& target = {});
 
  private:
   RayQueryRenderer() = default;

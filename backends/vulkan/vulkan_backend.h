@@ -16,6 +16,10 @@ namespace bl::vk {
 struct VulkanOptions {
   int deviceIndex = -1;     // -1: best (discrete GPU, else any GPU, else CPU / lavapipe)
   bool validation = false;  // enable VK_LAYER_KHRONOS_validation; each error is printed and counted
+  // A window surface is wanted (the viewer): these instance extensions (from
+  // glfwGetRequiredInstanceExtensions) are enabled, and VK_KHR_swapchain on the device.
+  std::vector<std::string> surfaceInstanceExtensions{};
+  bool swapchain = false;
 };
 
 struct DeviceInfo {

@@ -1,0 +1,151 @@
+// cmd_view.cpp — `bricklayer view SCENE.json`: an interactive window (app/viewer/) showing the
+// scene built and ray-traced on the Vulkan device. Argument parsing only.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+#include "app/backend_choice.h"
+#include "cli_args.h"
+#include "commands.h"
+
+#ifdef BL_HAVE_VIEWER
+#include "viewer/viewer.h"
+#endif
+
+namespace bl::app {
+namespace {
+const char* kHelp =
+    "usage: bricklayer view SCENE.json [options]\n"
+    "\n"
+    "Opens a window that shows the scene built and ray-traced on the Vulkan device (ray\n"
+    "queries), copied to the window's swapchain on the GPU. The title shows the brick count\n"
+    "and the frame time.\n"
+    "\n"
+    "mouse and keys: left-drag orbit, right/middle-drag pan, wheel zoom, F frame the bricks,\n"
+    "R reset the camera, P screenshot (bricklayer-view-N.png), H help, Esc/Q quit\n"
+    "\n"
+    "options:\n"
+    "  --width W, --height H   initial window size (default 960 x 540)\n"
+    "  --vsync on|off          present with vsync (FIFO, default) or without (mailbox/immediate)\n"
+    "  --frames N              run N frames, then exit (with --screenshot: for tests)\n"
+    "  --screenshot F.png      with --frames: write the last frame's window image\n"
+    "  --screenshot-frame K    also write frame K (1-based) to --screenshot-at F.png\n"
+    "  --screenshot-at F.png\n"
+    "  --animate               edits move every frame; the SDF is rebuilt on the GPU each frame\n"
+    "  --resize-at K:WxH       after frame K resize the window to W x H (tests)\n"
+    "  --eye x,y,z --target x,y,z --fov deg   initial camera (default: the scene's)\n"
+    "  --voxel-size V          build at this voxel size\n"
+    "  --device N              Vulkan device index (see bricklayer devices)\n"
+    "  --validation            enable the Vulkan validation layer; any error -> exit 1\n"
+    "\n"
+    "exit status: 0 success, 1 validation errors (with --validation), 2 error\n";
+
+std::optional<dvec3> vec3(ArgReader& r, const std::string& name) {
+  auto v = r.value(name);
+  if (!v) return std::nullopt;
+  dvec3 out;
+  const char* p = v->c_str();
+  for (int i = 0; i < 3; ++i) {
+    char* end = nullptr;
+    out[size_t(i)] = std::strtod(p, &end);
+    if (end == p || (i < 2 ? *end != ',' : *end != '\0') || !std::isfinite(out[size_t(i)])) {
+      r.setError(name + ": '" + *v + "' is not three numbers x,y,z");
+      return std::nullopt;
+    }
+    p = end + 1;
+  }
+  return out;
+}
+}  // namespace
+
+int cmdView(const Args& args) {
+  ArgReader r("view", args);
+  if (r.flag("--help") || r.flag("-h")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  const auto width = r.count("--width");
+  const auto height = r.count("--height");
+  const auto vsync = r.value("--vsync");
+  const auto frames = r.count("--frames");
+  const auto screenshot = r.value("--screenshot");
+  const auto shotFrame = r.count("--screenshot-frame");
+  const auto shotAt = r.value("--screenshot-at");
+  const auto resizeAt = r.value("--resize-at");
+  const bool animate = r.flag("--animate");
+  const auto eye = vec3(r, "--eye");
+  const auto target = vec3(r, "--target");
+  const auto fov = r.number("--fov");
+  const auto voxelSize = r.number("--voxel-size");
+  const BackendChoice choice = readBackendChoice(r);
+  const auto inputs = r.positionals();
+  if (r.failed()) return r.fail();
+  if (inputs.size() != 1)
+    r.setError("expected one SCENE.json, got " + std::to_string(inputs.size()) +
+               " (see bricklayer view --help)");
+  if (width && (*width < 1 || *width > 16384)) r.setError("--width must be 1..16384");
+  if (height && (*height < 1 || *height > 16384)) r.setError("--height must be 1..16384");
+  if (vsync && *vsync != "on" && *vsync != "off") r.setError("--vsync must be on or off");
+  if (screenshot && !frames) r.setError("--screenshot needs --frames N (press P in the window)");
+  if (shotFrame.has_value() != shotAt.has_value())
+    r.setError("--screenshot-frame K and --screenshot-at F.png go together");
+  if (shotFrame && (*shotFrame < 1 || (frames && *shotFrame > *frames)))
+    r.setError("--screenshot-frame must be 1..--frames");
+  if (frames && (*frames < 1 || *frames > 1000000)) r.setError("--frames must be 1..1000000");
+  int resizeFrame = 0, resizeW = 0, resizeH = 0;
+  if (resizeAt &&
+      (std::sscanf(resizeAt->c_str(), "%d:%dx%d", &resizeFrame, &resizeW, &resizeH) != 3 ||
+       resizeFrame < 1 || resizeW < 1 || resizeH < 1 || resizeW > 16384 || resizeH > 16384))
+    r.setError("--resize-at must be K:WxH (frame K >= 1, size in pixels)");
+  if (fov && !(*fov > 0 && *fov < 180)) r.setError("--fov must be between 0 and 180 degrees");
+  if (voxelSize && !(*voxelSize > 0)) r.setError("--voxel-size must be > 0");
+  if (choice.name == "cpu") r.setError("--backend cpu: the viewer runs on Vulkan only");
+  if (r.failed()) return r.fail();
+
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!display || !*display) && (!wayland || !*wayland)) {
+    std::fputs(
+        "bricklayer view: no display (DISPLAY is not set); use 'bricklayer render' for images\n",
+        stderr);
+    return 2;
+  }
+#ifdef BL_HAVE_VIEWER
+  viewer::ViewerOptions o;
+  o.scenePath = inputs[0];
+  if (width) o.width = int(*width);
+  if (height) o.height = int(*height);
+  o.vsync = !vsync || *vsync == "on";
+  if (frames) o.frames = int(*frames);
+  if (screenshot) o.screenshot = *screenshot;
+  if (shotFrame) o.screenshotFrame = int(*shotFrame);
+  if (shotAt) o.screenshotAt = *shotAt;
+  o.animate = animate;
+  o.resizeFrame = resizeFrame;
+  o.resizeWidth = resizeW;
+  o.resizeHeight = resizeH;
+  if (voxelSize) o.voxelSize = *voxelSize;
+  if (eye || target || fov) {
+    Camera c;  // unspecified parts: the defaults of bl::Camera
+    if (eye) c.eye = *eye;
+    if (target) c.target = *target;
+    if (fov) c.fovDegrees = *fov;
+    o.camera = c;
+  }
+  o.device = choice.device;
+  o.validation = choice.validation;
+  return viewer::run(o);
+#else
+  (void)animate, (void)eye, (void)target,
+      (void)resizeFrame;  // parsed (and checked) but unused without a viewer
+  std::fputs(
+      "bricklayer view: this build has no viewer (configure with GLFW: libglfw3-dev, and "
+      "-DBL_WITH_VIEWER=ON)\n",
+      stderr);
+  return 2;
+#endif
+}
+
+}  // namespace bl::app

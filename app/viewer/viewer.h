@@ -1,0 +1,31 @@
+// viewer.h — `bricklayer view`: a GLFW window showing the scene built and ray-traced on the
+// Vulkan device every frame it changes (camera moves, --animate), blitted to the swapchain.
+#pragma once
+#include <optional>
+#include <string>
+
+#include "core/scene.h"
+
+namespace bl::app::viewer {
+
+struct ViewerOptions {
+  std::string scenePath;
+  int width = 960, height = 540;  // initial window size (pixels)
+  bool vsync = true;
+  int frames = 0;                         // > 0: run this many frames, then exit (tests)
+  std::string screenshot;                 // written after the last frame (with frames > 0) or on P
+  int screenshotFrame = 0;                // > 0: also write `screenshot` at this frame (1-based)
+  std::string screenshotAt;               // ... to this path
+  int resizeFrame = 0;                    // > 0: after this frame, resize the window (tests the
+  int resizeWidth = 0, resizeHeight = 0;  // swapchain recreation) to resizeWidth x resizeHeight
+  bool animate = false;                   // edits move every frame; the SDF is rebuilt every frame
+  double voxelSize = 0;                   // 0: the scene's
+  std::optional<Camera> camera;           // overrides the scene's camera
+  int device = -1;
+  bool validation = false;
+};
+
+// Runs the window loop; returns the process exit code (0 ok, 1 validation errors, 2 errors).
+int run(const ViewerOptions& options);
+
+}  // namespace bl::app::viewer
