@@ -47,7 +47,8 @@ const char* kHelp =
     "  --eye x,y,z        camera position     (default: the scene's camera, else a view\n"
     "  --target x,y,z     point looked at      that frames the atlas's bricks)\n"
     "  --fov deg          vertical field of view, 0 < deg < 180 (default: the scene's, else 45)\n"
-    "  --view V           shaded | normals | depth | steps | bricks (default shaded)\n"
+    "  --view V           shaded | normals | depth | steps | bricks | edits (default shaded)\n"
+    "                     edits: how many edits the hit brick evaluates, 0 black .. 64+ white\n"
     "                     steps: sphere-trace samples per pixel, 0 black .. 48+ white;\n"
     "                     bricks: a colour per brick, dark lines where brick faces cross\n"
     "  --voxel-size V     build the scene at this voxel size (scene files only)\n"
@@ -226,17 +227,15 @@ int cmdRender(const Args& args) {
   std::optional<render::View> view = render::View::Shaded;
   if (viewName) {
     view = render::viewFromName(*viewName);
-    if (*viewName == "edits")
-      r.setError(
-          "--view edits is not available: the construction does not report per-brick "
-          "edit counts to the renderer");
-    else if (!view)
+    if (!view)
       r.setError("--view must be one of " + std::string(render::viewNames()) + " (got '" +
                  *viewName + "')");
   }
   if (r.failed()) return r.fail();
   const std::string& input = inputs[0];
   const bool isAtlas = endsWith(input, ".brk");
+  if (isAtlas && view == render::View::Edits)
+    return fail("--view edits needs a SCENE.json: a .brk file does not store per-brick edit counts");
   if (isAtlas && voxelSize)
     return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
   if (isAtlas && choice.name == "vulkan")

@@ -19,6 +19,9 @@ struct BrickAtlas {
   // brickCount * 512 samples of quantBits each; sample (x, y, z) of brick b is at index
   // b * 512 + x + 8 * y + 64 * z (x fastest). Brick b covers voxels 7 * coords[b] .. + 7.
   std::vector<uint8_t> samples;
+  // Per brick: how many edits its list holds (for the renderer's edit-count heatmap). Filled
+  // by a build; not stored in .brk files, so empty for an atlas read from disk.
+  std::vector<uint32_t> editCounts;
 
   size_t brickCount() const { return coords.size(); }
   size_t bytesPerSample() const { return quantBits / 8; }

@@ -6,6 +6,10 @@
 find_program(BL_GLSLANG glslangValidator REQUIRED)
 find_program(BL_SPIRV_CROSS spirv-cross REQUIRED)
 find_program(BL_SPIRV_OPT spirv-opt REQUIRED)
+# 1 (default): correctly rounded sqrt through double — bit-identical to the CPU reference on
+# every device. 0: the driver's sqrt (for measuring what exactness costs; not bit-identical on
+# NVIDIA).
+set(BL_SQRT_MODE 1 CACHE STRING "GLSL sqrt: 1 correctly rounded (via double), 0 driver's")
 
 # name | source (without .comp.glsl) | -D defines (; separated). Variants are build-time -D
 # permutations (STYLE.md), never specialization constants.
@@ -72,7 +76,7 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
   set(spv ${BL_SPV_DIR}/${name}.spv)
   add_custom_command(OUTPUT ${spv}
     COMMAND ${BL_GLSLANG} -S ${stage} --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
-            ${defines} -o ${spv}.raw ${src}
+            ${defines} -DBL_SQRT_MODE=${BL_SQRT_MODE} -o ${spv}.raw ${src}
     COMMAND bl_spirv_no_contraction ${spv}.raw ${spv}
     DEPENDS ${src} ${BL_SHADER_HEADERS} bl_spirv_no_contraction
     COMMENT "glslang ${name}.spv" VERBATIM)

@@ -62,6 +62,7 @@ const vec3 kLightDir = vec3(-0.5209f, 0.8050f, 0.2841f);
 const float kAmbient = 0.22f;
 const vec3 kAlbedo = vec3(0.72f, 0.70f, 0.66f);
 const float kStepsHeatmapScale = 48.0f;
+const float kEditsHeatmapScale = 64.0f;  // core/render/shading.h
 
 vec3 skyColor(vec3 dir) {
   const vec3 horizon = vec3(0.78f, 0.84f, 0.92f), zenith = vec3(0.28f, 0.45f, 0.78f),
@@ -151,6 +152,9 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
   } else if (view == BL_VIEW_STEPS) {
     linear = true;
     color = heatColor(float(hit.steps) / kStepsHeatmapScale);
+  } else if (view == BL_VIEW_EDITS) {
+    linear = true;
+    color = isHit ? heatColor(float(bricks[hit.brick].list.y) / kEditsHeatmapScale) : skyColor(dir);
   } else {
     color = isHit ? brickColor(bricks[hit.brick].coord.xyz, n, local) : skyColor(dir);
   }

@@ -397,7 +397,6 @@ TEST(RenderCpu, CliUsage) {
   const std::string scene = std::string(BL_SOURCE_DIR) + "/scenes/default.json";
   EXPECT_EQ(runCli("render " + scene).code, 2);  // no --out
   EXPECT_EQ(runCli("render " + scene + " --out x.png --view bogus").code, 2);
-  EXPECT_EQ(runCli("render " + scene + " --out x.png --view edits").code, 2);  // not available
   EXPECT_EQ(runCli("render " + scene + " --out x.png --width 0").code, 2);
   EXPECT_EQ(runCli("render " + scene + " --out x.png --eye 1,2").code, 2);
   EXPECT_EQ(runCli("render " + scene + " --out x.png --fov 180").code, 2);

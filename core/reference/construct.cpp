@@ -108,8 +108,11 @@ Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
   atlas.band = grid.band;
   atlas.quantBits = grid.quantBits;
   atlas.coords.resize(level.bricks.size());
-  for (size_t b = 0; b < level.bricks.size(); ++b)
+  atlas.editCounts.resize(level.bricks.size());
+  for (size_t b = 0; b < level.bricks.size(); ++b) {
     atlas.coords[b] = {level.bricks[b].coord.x, level.bricks[b].coord.y, level.bricks[b].coord.z};
+    atlas.editCounts[b] = level.bricks[b].list.y;
+  }
   atlas.samples.assign(level.bricks.size() * BL_BRICK_SAMPLE_COUNT * atlas.bytesPerSample(), 0);
   t0 = Clock::now();
   evaluateBricks(grid.levelConstants(grid.leafLevel), edits, level, atlas, threads);

@@ -118,6 +118,15 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
             linear = true;
             color = heatColor(float(hit.steps) / kStepsHeatmapScale);
             break;
+          case View::Edits: {
+            if (!hit.hit) {
+              color = skyColor(dir);
+              break;
+            }
+            float edits = hit.brick < atlas.editCounts.size() ? float(atlas.editCounts[hit.brick]) : 0.0f;
+            color = heatColor(edits / kEditsHeatmapScale);
+            break;
+          }
           case View::Bricks: {
             if (!hit.hit) {
               color = skyColor(dir);

@@ -1,5 +1,7 @@
 #include "shading.h"
 
+#include <iterator>
+
 #include <cmath>
 
 namespace bl::render {
@@ -7,7 +9,7 @@ namespace bl::render {
 using glsl::vec3;
 
 namespace {
-constexpr const char* kViewNames[] = {"shaded", "normals", "depth", "steps", "bricks"};
+constexpr const char* kViewNames[] = {"shaded", "normals", "depth", "steps", "bricks", "edits"};
 
 vec3 mix(vec3 a, vec3 b, float t) {
   return a + (b - a) * t;
@@ -28,13 +30,13 @@ const char* viewName(View v) {
 }
 
 std::optional<View> viewFromName(const std::string& name) {
-  for (uint32_t i = 0; i < 5; ++i)
+  for (uint32_t i = 0; i < std::size(kViewNames); ++i)
     if (name == kViewNames[i]) return View(i);
   return std::nullopt;
 }
 
 const char* viewNames() {
-  return "shaded|normals|depth|steps|bricks";
+  return "shaded|normals|depth|steps|bricks|edits";
 }
 
 vec3 skyColor(vec3 dir) {

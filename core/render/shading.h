@@ -10,10 +10,11 @@
 
 namespace bl::render {
 
-enum class View : uint32_t { Shaded, Normals, Depth, Steps, Bricks };
+// Values are BL_VIEW_* of shaders/shared/bl_render.h (the GPU trace uses the same numbers).
+enum class View : uint32_t { Shaded, Normals, Depth, Steps, Bricks, Edits };
 const char* viewName(View v);
 std::optional<View> viewFromName(const std::string& name);
-// "shaded|normals|depth|steps|bricks", for usage text.
+// "shaded|normals|depth|steps|bricks|edits", for usage text.
 const char* viewNames();
 
 // The one directional light (unit vector towards the light) and the ambient term.
@@ -24,6 +25,8 @@ constexpr float kAmbient = 0.22f;
 constexpr glsl::vec3 kAlbedo{0.72f, 0.70f, 0.66f};
 // Steps view: step counts map onto the colour ramp from 0 to this many steps (saturating).
 constexpr float kStepsHeatmapScale = 48.0f;
+// Edits view (the seed's heatmap): edits evaluated by the hit brick, 0 .. this many (saturating).
+constexpr float kEditsHeatmapScale = 64.0f;
 
 // Background: a vertical gradient from the horizon to the zenith (below the horizon: ground).
 glsl::vec3 skyColor(glsl::vec3 dir);

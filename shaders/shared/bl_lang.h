@@ -118,7 +118,11 @@ inline float blLength(vec3 a) { return blSqrt(blDot(a, a)); }
 vec3 xyz(vec4 v) { return v.xyz; }
 // See the C++ side: device-independent sqrt / dot / length (every float op of our SPIR-V is
 // also decorated NoContraction at build time, so a*b+c is never fused).
+#if defined(BL_SQRT_MODE) && BL_SQRT_MODE == 0
+float blSqrt(float v) { return sqrt(v); }  // the driver's sqrt: fast, not correctly rounded
+#else
 float blSqrt(float v) { return float(sqrt(double(v))); }
+#endif
 float blDot(vec2 a, vec2 b) { precise float r = a.x * b.x + a.y * b.y; return r; }
 float blDot(vec3 a, vec3 b) { precise float r = a.x * b.x + a.y * b.y + a.z * b.z; return r; }
 float blLength(vec2 a) { return blSqrt(blDot(a, a)); }

@@ -24,6 +24,7 @@
 #define BL_VIEW_DEPTH 2u
 #define BL_VIEW_STEPS 3u
 #define BL_VIEW_BRICKS 4u
+#define BL_VIEW_EDITS 5u   // edit-count heatmap: edits in the hit brick's list
 
 #ifdef __cplusplus
 namespace bl::glsl {
