@@ -7,4 +7,4 @@ cd "$(dirname "$0")/.."
 ./ci/build.sh
 mkdir -p out
 ./build/app/bricklayer build scenes/default.json --out out/default.brk
-./build/app/bricklayer render scenes/default.json --out out/default.png
+./build/app/bricklayer render scenes/default.json --backend auto --out out/default.png
