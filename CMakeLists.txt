@@ -9,19 +9,48 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(BL_BUILD_TESTS "Build the tests" ON)
-option(BL_WITH_VULKAN "Build the Vulkan backend (needs libvulkan-dev, libvulkan-volk-dev, glslang-tools)" ON)
+if(WIN32)
+  set(bl_vulkan_default OFF)  # the Windows build (ci/build-windows.sh, ci/windows.yml) is D3D12's
+else()
+  set(bl_vulkan_default ON)
+endif()
+option(BL_WITH_VULKAN "Build the Vulkan backend (needs libvulkan-dev, libvulkan-volk-dev, glslang-tools)" ${bl_vulkan_default})
+option(BL_WITH_D3D12 "Build the D3D12 backend (Windows only: MSVC, or MinGW-w64 with ci/mingw-w64.cmake)" ${WIN32})
+if(BL_WITH_D3D12 AND NOT WIN32)
+  message(FATAL_ERROR "BL_WITH_D3D12 needs a Windows target (MSVC, or -DCMAKE_TOOLCHAIN_FILE=ci/mingw-w64.cmake)")
+endif()
+# DirectX-Headers: the root holding directx/ and dxguids/ (Debian: /usr/include, but only those
+# two folders go on the include path). Empty: the Windows SDK's own headers (MSVC).
+set(BL_DIRECTX_HEADERS_DIR "" CACHE PATH "Root of DirectX-Headers' include tree (directx/, dxguids/)")
 
 # Our own targets: strict warnings, and no floating-point contraction anywhere. The CPU reference
 # must not fuse a*b+c into FMA (GPU results are compared with it bit for bit); never -ffast-math.
 function(bl_target_defaults target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -ffp-contract=off -fno-fast-math)
+  if(MSVC)
+    # /fp:precise never contracts a*b+c (VS 2022 only does with /fp:contract).
+    target_compile_options(${target} PRIVATE /W3 /WX /fp:precise /utf-8)
+  else()
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -ffp-contract=off -fno-fast-math)
+  endif()
 endfunction()
 
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
-find_package(GTest REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+if(BL_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+# Header-only dependencies. Cross-compiling (ci/build-windows.sh), BL_CROSS_HEADERS_DIR is a
+# folder holding just nlohmann/ and stb/ (links to the host's copies), so that the host's
+# /usr/include, with its Linux C library headers, never reaches the MinGW compiler.
+if(CMAKE_CROSSCOMPILING AND BL_CROSS_HEADERS_DIR)
+  add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+  set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES ${BL_CROSS_HEADERS_DIR})
+  set(STB_INCLUDE_DIR ${BL_CROSS_HEADERS_DIR}/stb)
+else()
+  find_package(nlohmann_json 3 REQUIRED)
+  find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+endif()
 
 # Vulkan: headers only (volk loads libvulkan at run time); volk is compiled from its source.
 if(BL_WITH_VULKAN)
@@ -30,19 +59,28 @@ if(BL_WITH_VULKAN)
   find_file(BL_VOLK_SOURCE volk.c PATHS ${BL_VOLK_INCLUDE_DIR} NO_DEFAULT_PATH REQUIRED)
 endif()
 
-# The viewer (`bricklayer view`): a GLFW window with a Vulkan swapchain; only where GLFW is found.
+# The viewer (`bricklayer view`): a GLFW window with a Vulkan swapchain and a Dear ImGui panel;
+# only where GLFW and Dear ImGui (Debian libimgui-dev, whose GLFW and Vulkan backends ship as
+# sources under BL_IMGUI_BACKENDS_DIR) are found.
 pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
-if(GLFW_FOUND AND BL_WITH_VULKAN)
-  option(BL_WITH_VIEWER "Build the viewer (bricklayer view; needs libglfw3-dev)" ON)
+pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+find_path(BL_IMGUI_BACKENDS_DIR imgui_impl_vulkan.cpp
+  PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH)
+if(GLFW_FOUND AND IMGUI_FOUND AND BL_IMGUI_BACKENDS_DIR AND BL_WITH_VULKAN)
+  option(BL_WITH_VIEWER "Build the viewer (bricklayer view; needs libglfw3-dev, libimgui-dev)" ON)
 else()
-  set(BL_WITH_VIEWER OFF CACHE BOOL "Build the viewer (bricklayer view; needs libglfw3-dev)" FORCE)
+  set(BL_WITH_VIEWER OFF CACHE BOOL
+      "Build the viewer (bricklayer view; needs libglfw3-dev, libimgui-dev)" FORCE)
 endif()
 
 add_subdirectory(core)
-if(BL_WITH_VULKAN)
+if(BL_WITH_VULKAN OR BL_WITH_D3D12)
   add_subdirectory(shaders)
+endif()
+if(BL_WITH_VULKAN)
   add_subdirectory(backends/vulkan)
 endif()
+add_subdirectory(backends/d3d12)  # bl_d3d12_layout everywhere; bl_d3d12 with BL_WITH_D3D12
 add_subdirectory(app)
 if(BL_BUILD_TESTS)
   enable_testing()

@@ -20,11 +20,16 @@ const char* kHelp =
     "usage: bricklayer view SCENE.json [options]\n"
     "\n"
     "Opens a window that shows the scene built and ray-traced on the Vulkan device (ray\n"
-    "queries), copied to the window's swapchain on the GPU. The title shows the brick count\n"
-    "and the frame time.\n"
+    "queries, or the ray-tracing pipeline on devices without them), copied to the window's\n"
+    "swapchain on the GPU, with a panel (Dear ImGui): bricks per level, GPU times per pass,\n"
+    "memory, the view, trace path, culling, voxel size, animation and the edit list (select an\n"
+    "edit and change it: the field is rebuilt on the next frame). The scene is reloaded when its\n"
+    "file changes (checked once a second; a bad file keeps the old scene and shows the error);\n"
+    "drop a .json file on the window to open it.\n"
     "\n"
     "mouse and keys: left-drag orbit, right/middle-drag pan, wheel zoom, F frame the bricks,\n"
-    "R reset the camera, P screenshot (bricklayer-view-N.png), H help, Esc/Q quit\n"
+    "R reset the camera, P screenshot (bricklayer-view-N.png, what the window shows, panel\n"
+    "included), H show/hide the panel, Esc/Q quit\n"
     "\n"
     "options:\n"
     "  --width W, --height H   initial window size (default 960 x 540)\n"
@@ -37,6 +42,9 @@ const char* kHelp =
     "  --resize-at K:WxH       after frame K resize the window to W x H (tests)\n"
     "  --eye x,y,z --target x,y,z --fov deg   initial camera (default: the scene's)\n"
     "  --voxel-size V          build at this voxel size\n"
+    "  --trace auto|rayquery|pipeline   trace path (auto: ray queries if the device has them)\n"
+    "  --no-ui                 start with the panel hidden (screenshots then show only the render)\n"
+    "  --print-stats           print one line per frame (bricks, trace time) to stdout\n"
     "  --device N              Vulkan device index (see bricklayer devices)\n"
     "  --validation            enable the Vulkan validation layer; any error -> exit 1\n"
     "\n"
@@ -79,6 +87,9 @@ int cmdView(const Args& args) {
   const auto target = vec3(r, "--target");
   const auto fov = r.number("--fov");
   const auto voxelSize = r.number("--voxel-size");
+  const auto trace = r.value("--trace");
+  const bool noUi = r.flag("--no-ui");
+  const bool printStats = r.flag("--print-stats");
   const BackendChoice choice = readBackendChoice(r);
   const auto inputs = r.positionals();
   if (r.failed()) return r.fail();
@@ -101,6 +112,8 @@ int cmdView(const Args& args) {
     r.setError("--resize-at must be K:WxH (frame K >= 1, size in pixels)");
   if (fov && !(*fov > 0 && *fov < 180)) r.setError("--fov must be between 0 and 180 degrees");
   if (voxelSize && !(*voxelSize > 0)) r.setError("--voxel-size must be > 0");
+  if (trace && *trace != "auto" && *trace != "rayquery" && *trace != "pipeline")
+    r.setError("--trace must be auto, rayquery or pipeline");
   if (choice.name == "cpu") r.setError("--backend cpu: the viewer runs on Vulkan only");
   if (r.failed()) return r.fail();
 
@@ -136,10 +149,13 @@ int cmdView(const Args& args) {
   }
   o.device = choice.device;
   o.validation = choice.validation;
+  if (trace) o.trace = *trace;
+  o.noUi = noUi;
+  o.printStats = printStats;
   return viewer::run(o);
 #else
-  (void)animate, (void)eye, (void)target,
-      (void)resizeFrame;  // parsed (and checked) but unused without a viewer
+  (void)animate, (void)eye, (void)target, (void)resizeFrame, (void)noUi,
+      (void)printStats;  // parsed (and checked) but unused without a viewer
   std::fputs(
       "bricklayer view: this build has no viewer (configure with GLFW: libglfw3-dev, and "
       "-DBL_WITH_VIEWER=ON)\n",

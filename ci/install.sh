@@ -8,8 +8,8 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-cross spirv-tools vulkan-validationlayers
-  directx-headers-dev libglfw3-dev libglm-dev nlohmann-json3-dev libstb-dev libgtest-dev
-  xvfb xauth
+  directx-headers-dev libglfw3-dev libimgui-dev libglm-dev nlohmann-json3-dev libstb-dev libgtest-dev
+  xvfb xauth g++-mingw-w64-x86-64
 )
 # From bookworm-backports: lavapipe with ray query + AABB acceleration structures.
 backports_packages=(mesa-vulkan-drivers)

@@ -45,12 +45,24 @@ set(BL_HLSL_DIR ${CMAKE_CURRENT_BINARY_DIR}/hlsl)
 file(MAKE_DIRECTORY ${BL_SPV_DIR} ${BL_HLSL_DIR})
 
 # Every float op of every shader is decorated NoContraction (no a*b+c fusing on any driver).
-add_executable(bl_spirv_no_contraction spirv_no_contraction.cpp)
-bl_target_defaults(bl_spirv_no_contraction)
+# Cross-compiling (ci/build-windows.sh), the tool must run on the build machine: the script
+# builds it with the host compiler and passes its path as BL_HOST_SPIRV_NO_CONTRACTION.
+if(CMAKE_CROSSCOMPILING)
+  if(NOT BL_HOST_SPIRV_NO_CONTRACTION)
+    message(FATAL_ERROR "cross-compiling: set BL_HOST_SPIRV_NO_CONTRACTION to a host build of "
+                        "shaders/spirv_no_contraction.cpp (ci/build-windows.sh does)")
+  endif()
+  set(BL_NO_CONTRACTION_TOOL ${BL_HOST_SPIRV_NO_CONTRACTION})
+else()
+  add_executable(bl_spirv_no_contraction spirv_no_contraction.cpp)
+  bl_target_defaults(bl_spirv_no_contraction)
+  set(BL_NO_CONTRACTION_TOOL bl_spirv_no_contraction)
+endif()
 
 set(BL_SPV_FILES)
 set(BL_HLSL_FILES)
 set(BL_SHADER_NAMES)
+set(BL_PASS_HLSL_NAMES)
 foreach(variant IN LISTS BL_SHADER_VARIANTS)
   string(REPLACE "|" ";" parts "${variant}")
   list(GET parts 0 name)
@@ -77,8 +89,8 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
   add_custom_command(OUTPUT ${spv}
     COMMAND ${BL_GLSLANG} -S ${stage} --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
             ${defines} -DBL_SQRT_MODE=${BL_SQRT_MODE} -o ${spv}.raw ${src}
-    COMMAND bl_spirv_no_contraction ${spv}.raw ${spv}
-    DEPENDS ${src} ${BL_SHADER_HEADERS} bl_spirv_no_contraction
+    COMMAND ${BL_NO_CONTRACTION_TOOL} ${spv}.raw ${spv}
+    DEPENDS ${src} ${BL_SHADER_HEADERS} ${BL_NO_CONTRACTION_TOOL}
     COMMENT "glslang ${name}.spv" VERBATIM)
   list(APPEND BL_SPV_FILES ${spv})
   list(APPEND BL_SHADER_NAMES ${name})
@@ -88,13 +100,23 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
   # HLSL for the D3D12 backend: spirv-opt -O first (on a copy; the Vulkan SPIR-V stays
   # unoptimized), spirv-cross to shader model 6.5, then fix_hlsl.cmake (the numeric-argument bug
   # of CommitProceduralPrimitiveHit; fails the build if it cannot be fixed). Any failure fails
-  # the build.
+  # the build. Construction passes then go through check_hlsl_bindings.cmake: every register()
+  # must match the binding scheme of shared/bl_passes.h, or the build fails (the render step's
+  # trace_rayquery uses shared/bl_render.h's scheme and is not checked).
   set(hlsl ${BL_HLSL_DIR}/${name}.hlsl)
+  set(check_cmd)
+  if(NOT name MATCHES "^trace_")
+    set(check_cmd COMMAND ${CMAKE_COMMAND} -DHLSL=${hlsl} -DPASSES_H=${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_passes.h
+                          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake)
+    list(APPEND BL_PASS_HLSL_NAMES ${name})
+  endif()
   add_custom_command(OUTPUT ${hlsl}
     COMMAND ${BL_SPIRV_OPT} -O ${spv} -o ${BL_HLSL_DIR}/${name}.opt.spv
     COMMAND ${BL_SPIRV_CROSS} --hlsl --shader-model 65 --output ${hlsl}.raw ${BL_HLSL_DIR}/${name}.opt.spv
     COMMAND ${CMAKE_COMMAND} -DIN=${hlsl}.raw -DOUT=${hlsl} -P ${CMAKE_CURRENT_SOURCE_DIR}/fix_hlsl.cmake
+    ${check_cmd}
     DEPENDS ${spv} ${CMAKE_CURRENT_SOURCE_DIR}/fix_hlsl.cmake
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake ${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_passes.h
     COMMENT "spirv-cross ${name}.hlsl (SM 6.5)" VERBATIM)
   list(APPEND BL_HLSL_FILES ${hlsl})
 endforeach()
@@ -110,3 +132,18 @@ add_library(bl_shaders STATIC ${BL_SPIRV_CPP})
 target_include_directories(bl_shaders PUBLIC ${PROJECT_SOURCE_DIR})
 bl_target_defaults(bl_shaders)
 add_custom_target(bl_shaders_hlsl ALL DEPENDS ${BL_HLSL_FILES})
+
+# bl_hlsl: the construction passes' HLSL, embedded like the SPIR-V (core/passes/hlsl_sources.h),
+# for the D3D12 backend, which compiles it to DXIL at run time (backends/d3d12/dxc.cpp).
+set(BL_HLSL_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_hlsl.cpp)
+set(BL_PASS_HLSL_FILES ${BL_PASS_HLSL_NAMES})
+list(TRANSFORM BL_PASS_HLSL_FILES PREPEND ${BL_HLSL_DIR}/)
+list(TRANSFORM BL_PASS_HLSL_FILES APPEND .hlsl)
+add_custom_command(OUTPUT ${BL_HLSL_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${BL_HLSL_CPP} -DHLSL_DIR=${BL_HLSL_DIR}
+          "-DNAMES=${BL_PASS_HLSL_NAMES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_hlsl.cmake
+  DEPENDS ${BL_PASS_HLSL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_hlsl.cmake
+  COMMENT "embedding HLSL" VERBATIM)
+add_library(bl_hlsl STATIC ${BL_HLSL_CPP})
+target_include_directories(bl_hlsl PUBLIC ${PROJECT_SOURCE_DIR})
+bl_target_defaults(bl_hlsl)

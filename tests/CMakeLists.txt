@@ -1,7 +1,7 @@
 # Unit + reference tests (no GPU): every tests/test_*.cpp. CLI tests run the built binary.
 file(GLOB BL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(bl_unit_tests ${BL_UNIT_TEST_SOURCES})
-target_link_libraries(bl_unit_tests PRIVATE bl_core GTest::gtest_main)
+target_link_libraries(bl_unit_tests PRIVATE bl_core bl_d3d12_layout GTest::gtest_main)
 target_compile_definitions(bl_unit_tests PRIVATE
   BL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BL_CLI_PATH="$<TARGET_FILE:bricklayer>")

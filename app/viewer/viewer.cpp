@@ -1,15 +1,21 @@
 // viewer.cpp — the window loop of `bricklayer view` (see viewer.h). Per frame: acquire a
-// swapchain image (host waits on a fence), rebuild the SDF if animating, run the ray-query
-// render step whose command buffer also blits the colour image into the swapchain image (and
-// copies it to a host buffer when a screenshot is due), present.
+// swapchain image (host waits on a fence), rebuild the SDF if the scene changed (animation, a
+// panel edit, a reload, a dropped file), run the render step (ray queries, or the ray-tracing
+// pipeline where the device has no ray queries) whose command buffer also blits the colour
+// image into the swapchain image, draws the ImGui panel over it (ui_pass.h) and copies it to a
+// host buffer when a screenshot is due; present.
 #include "viewer.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
+#include <string>
+#include <utility>
 
 #include "backends/vulkan/render.h"
+#include "backends/vulkan/render_pipeline.h"
 #include "backends/vulkan/swapchain.h"
 #include "backends/vulkan/vulkan_backend.h"
 #include "core/image_png.h"
@@ -19,8 +25,12 @@
 #include "core/scene_json.h"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <imgui.h>
 
+#include "file_watch.h"
 #include "orbit_camera.h"
+#include "panel.h"
+#include "ui_pass.h"
 
 namespace bl::app::viewer {
 
@@ -28,7 +38,8 @@ namespace {
 
 const char* kKeys =
     "bricklayer view: left-drag orbit, right/middle-drag pan, wheel zoom, F frame the bricks, "
-    "R reset the camera, P screenshot (PNG), H this help, Esc/Q quit\n";
+    "R reset the camera, P screenshot (PNG), H panel and help, Esc/Q quit; drop a .json file "
+    "on the window to open it; the scene reloads when its file changes\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "bricklayer view: %s\n", message.c_str());
@@ -55,16 +66,32 @@ struct Input {
   double lastX = 0, lastY = 0;
   bool left = false, pan = false;
   bool frameRequested = false, resetRequested = false, screenshotRequested = false;
-  bool dirty = true;  // the image must be traced again
+  bool dirty = true;    // the image must be traced again
+  bool ui = true;       // the panel is shown (H toggles)
+  int uiFrames = 0;     // > 0: draw this many more frames for the panel (hover, typing)
+  std::string dropped;  // a .json file dropped on the window, to open
 };
 
 Input& input(GLFWwindow* w) {
   return *static_cast<Input*>(glfwGetWindowUserPointer(w));
 }
 
+// The panel has the mouse or the keyboard: camera keys and drags are its own.
+bool uiWantsMouse(const Input& in) {
+  return in.ui && ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse;
+}
+bool uiWantsKeyboard(const Input& in) {
+  return in.ui && ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard;
+}
+// ImGui needs a frame or two after each input event to show hover, clicks and typing.
+void uiEvent(Input& in) {
+  if (in.ui) in.uiFrames = 3;
+}
+
 void onKey(GLFWwindow* w, int key, int, int action, int) {
-  if (action != GLFW_PRESS) return;
   Input& in = input(w);
+  uiEvent(in);
+  if (action != GLFW_PRESS || uiWantsKeyboard(in)) return;
   switch (key) {
     case GLFW_KEY_F:
       in.frameRequested = true;
@@ -76,8 +103,12 @@ void onKey(GLFWwindow* w, int key, int, int action, int) {
       in.screenshotRequested = true;
       break;
     case GLFW_KEY_H:
-      std::fputs(kKeys, stdout);
-      std::fflush(stdout);
+      in.ui = !in.ui;
+      in.dirty = true;
+      if (in.ui) {
+        std::fputs(kKeys, stdout);
+        std::fflush(stdout);
+      }
       break;
     case GLFW_KEY_ESCAPE:
     case GLFW_KEY_Q:
@@ -90,7 +121,8 @@ void onKey(GLFWwindow* w, int key, int, int action, int) {
 
 void onButton(GLFWwindow* w, int button, int action, int) {
   Input& in = input(w);
-  const bool down = action == GLFW_PRESS;
+  uiEvent(in);
+  const bool down = action == GLFW_PRESS && !uiWantsMouse(in);
   if (button == GLFW_MOUSE_BUTTON_LEFT) in.left = down;
   if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) in.pan = down;
   glfwGetCursorPos(w, &in.lastX, &in.lastY);
@@ -98,6 +130,7 @@ void onButton(GLFWwindow* w, int button, int action, int) {
 
 void onCursor(GLFWwindow* w, double x, double y) {
   Input& in = input(w);
+  uiEvent(in);
   const double dx = x - in.lastX, dy = y - in.lastY;
   in.lastX = x;
   in.lastY = y;
@@ -113,8 +146,24 @@ void onCursor(GLFWwindow* w, double x, double y) {
 }
 
 void onScroll(GLFWwindow* w, double, double dy) {
-  input(w).orbit->zoom(dy);
-  input(w).dirty = true;
+  Input& in = input(w);
+  uiEvent(in);
+  if (uiWantsMouse(in)) return;
+  in.orbit->zoom(dy);
+  in.dirty = true;
+}
+
+void onDrop(GLFWwindow* w, int count, const char** paths) {
+  Input& in = input(w);
+  for (int i = 0; i < count; ++i) {
+    const std::string p = paths[i];
+    if (p.size() > 5 && p.compare(p.size() - 5, 5, ".json") == 0) {
+      in.dropped = p;  // the last .json wins
+      in.dirty = true;
+    }
+  }
+  if (in.dropped.empty())
+    std::fputs("bricklayer view: drop a scene .json file to open it\n", stderr);
 }
 
 void onFramebufferSize(GLFWwindow* w, int, int) {
@@ -126,9 +175,10 @@ void onGlfwError(int code, const char* message) {
 }
 
 // Records: swapchain image UNDEFINED -> TRANSFER_DST, blit (or copy) colour -> swapchain,
-// optionally -> TRANSFER_SRC and a copy into `shot`, -> PRESENT_SRC.
+// optionally the UI render pass over it (-> COLOR_ATTACHMENT), optionally -> TRANSFER_SRC and a
+// copy into `shot` (the screenshot is what the window shows), -> PRESENT_SRC.
 void recordPresentCopy(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t h, VkImage dst,
-                       VkBuffer shot) {
+                       VkBuffer shot, const UiPass* ui, int index) {
   auto barrier = [&](VkImageLayout from, VkImageLayout to, VkAccessFlags src, VkAccessFlags dstA,
                      VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
     auto ib = vk::vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
@@ -154,9 +204,16 @@ void recordPresentCopy(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t 
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_NEAREST);
   VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
   VkAccessFlags access = VK_ACCESS_TRANSFER_WRITE_BIT;
+  VkPipelineStageFlags stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  if (ui) {
+    ui->record(cmd, index);
+    layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    access = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  }
   if (shot) {
     barrier(layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, access, VK_ACCESS_TRANSFER_READ_BIT,
-            VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+            stage, VK_PIPELINE_STAGE_TRANSFER_BIT);
     VkBufferImageCopy ic{};
     ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     ic.imageExtent = {w, h, 1};
@@ -165,8 +222,9 @@ void recordPresentCopy(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t 
                       VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
     layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     access = VK_ACCESS_TRANSFER_READ_BIT;
+    stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
   }
-  barrier(layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, access, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
+  barrier(layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, access, 0, stage,
           VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
 }
 
@@ -179,13 +237,26 @@ struct GlfwSession {
   }
 };
 
+// The scene being shown and what was built from it.
+struct Shown {
+  std::string path;
+  Scene scene;
+  Aabb bounds;
+  BrickAtlas atlas;  // origin, voxel size, band, brick count
+  BuildReport report;
+  double buildWallMs = 0;
+};
+
 }  // namespace
 
 int run(const ViewerOptions& o) {
-  auto scene = loadScene(o.scenePath);
-  if (!scene) return fail(scene.error());
-  BuildOptions buildOptions;
-  if (o.voxelSize > 0) buildOptions.voxelSize = o.voxelSize;
+  Shown shown;
+  shown.path = o.scenePath;
+  {
+    auto scene = loadScene(o.scenePath);
+    if (!scene) return fail(scene.error());
+    shown.scene = std::move(*scene);
+  }
 
   glfwSetErrorCallback(onGlfwError);
   GlfwSession glfw;
@@ -200,11 +271,13 @@ int run(const ViewerOptions& o) {
   if (!made) return fail(made.error());
   auto& backend = static_cast<vk::VulkanBackend&>(**made);
   const vk::Device& device = backend.device();
-  if (!device.rayQueryMissing().empty())
-    return fail("the Vulkan device " + device.info().name + " lacks " + device.rayQueryMissing() +
-                ", needed for ray queries (the viewer traces with VK_KHR_ray_query)");
-  auto renderer = vk::RayQueryRenderer::create(device);
-  if (!renderer) return fail(renderer.error());
+  auto requested = vk::parseTracePath(o.trace);
+  if (!requested) return fail(requested.error());
+  auto path = vk::chooseTracePath(device, *requested);
+  if (!path) return fail(path.error());
+  // Renderers are made when first used (the panel switches paths where both exist).
+  std::unique_ptr<vk::RayQueryRenderer> rayQuery;
+  std::unique_ptr<vk::RtPipelineRenderer> pipeline;
 
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
@@ -218,40 +291,114 @@ int run(const ViewerOptions& o) {
   OrbitCamera orbit;
   Input in;
   in.orbit = &orbit;
+  in.ui = !o.noUi;
   glfwSetWindowUserPointer(window, &in);
   glfwSetKeyCallback(window, onKey);
   glfwSetMouseButtonCallback(window, onButton);
   glfwSetCursorPosCallback(window, onCursor);
   glfwSetScrollCallback(window, onScroll);
   glfwSetFramebufferSizeCallback(window, onFramebufferSize);
+  glfwSetDropCallback(window, onDrop);
+  // After ours: ImGui chains its callbacks to these.
+  auto ui = UiPass::create(device, window, sc);
+  if (!ui) return fail(ui.error());
   if (o.frames == 0) std::fputs(kKeys, stdout);
 
+  PanelControls controls;
+  controls.voxelSize = o.voxelSize > 0 ? o.voxelSize : shown.scene.voxelSize;
+  controls.animate = o.animate;
+  controls.pipelinePath = *path == vk::TracePath::Pipeline;
+  PanelStats stats;
+  stats.device = device.info().name;
+  stats.rayQuery = device.rayQueryMissing().empty();
+  stats.pipeline = device.rayTracingPipelineMissing().empty();
+  History buildHistory, traceHistory;
+  stats.buildHistory = &buildHistory;
+  stats.traceHistory = &traceHistory;
+  std::string lastPrintedError;
+  // An error the user should see (bad JSON on reload, a failed rebuild): in the panel and the
+  // title, printed to stderr once per distinct message; the shown scene stays.
+  auto reportError = [&](const std::string& message) {
+    stats.error = message;
+    if (message != lastPrintedError) std::fprintf(stderr, "bricklayer view: %s\n", message.c_str());
+    lastPrintedError = message;
+  };
+
+  // Builds `shown.scene` (animated at `frame`); the previous build stays on failure.
+  auto build = [&](int frame) -> Status {
+    BuildOptions options;
+    options.voxelSize = controls.voxelSize;
+    options.cull = controls.cull;
+    const auto t = std::chrono::steady_clock::now();
+    auto b = backend.build(controls.animate ? animated(shown.scene, frame) : shown.scene, options,
+                           {});
+    if (!b) return Error{shown.path + ": " + b.error()};
+    shown.bounds = render::atlasBounds(b->atlas);
+    shown.atlas = std::move(b->atlas);
+    shown.report = std::move(b->report);
+    shown.buildWallMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    double gpuMs = 0;
+    for (const auto& [name, ms] : shown.report.timingsMs) gpuMs += ms;
+    buildHistory.push(float(gpuMs));
+    stats.buildMs = gpuMs;
+    stats.bricks = shown.atlas.brickCount();
+    stats.bricksPerLevel = shown.report.bricksPerLevel;
+    stats.passMs = shown.report.timingsMs;
+    stats.memoryBytes = shown.report.memoryBytes;
+    return Ok{};
+  };
   // The first build: its atlas bounds frame the default camera.
-  auto t0 = std::chrono::steady_clock::now();
-  auto built = backend.build(o.animate ? animated(*scene, 0) : *scene, buildOptions, {});
-  if (!built) return fail(o.scenePath + ": " + built.error());
-  Aabb bounds = render::atlasBounds(built->atlas);
-  BrickAtlas atlasInfo = std::move(built->atlas);  // origin, voxel size, band, brick count
-  double buildMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (Status s = build(0); !s) return fail(s.error());
 
   auto initialCamera = [&] {
     if (o.camera) return *o.camera;
-    if (scene->camera) return *scene->camera;
-    return render::frameBox(bounds, double(sc.width()) / std::max(1u, sc.height()));
+    if (shown.scene.camera) return *shown.scene.camera;
+    return render::frameBox(shown.bounds, double(sc.width()) / std::max(1u, sc.height()));
   };
   orbit.set(initialCamera());
+  FileWatch watch(shown.path);
 
   int shots = 0;
   int frame = 0;
   double frameMs = 0;
+  bool needBuild = false;
   for (; !glfwWindowShouldClose(window);) {
     const auto frameStart = std::chrono::steady_clock::now();
     if (o.frames > 0 && frame >= o.frames) break;
-    if (in.dirty || o.animate || o.frames > 0)
+    if (in.dirty || controls.animate || o.frames > 0 || in.uiFrames > 0)
       glfwPollEvents();
     else
       glfwWaitEventsTimeout(0.25);
+    // A dropped scene file or a change on disk: load it; a bad file keeps the shown scene.
+    bool opened = false;
+    if (!in.dropped.empty()) {
+      const std::string p = std::exchange(in.dropped, {});
+      auto scene = loadScene(p);
+      if (!scene) {
+        reportError(scene.error());
+      } else {
+        shown.path = p;
+        shown.scene = std::move(*scene);
+        watch = FileWatch(p);
+        opened = true;
+      }
+    } else if (watch.changed()) {
+      auto scene = loadScene(shown.path);
+      if (!scene) {
+        reportError("reload failed: " + scene.error());
+      } else {
+        shown.scene = std::move(*scene);
+        opened = true;
+      }
+    }
+    if (opened) {
+      stats.error.clear();
+      lastPrintedError.clear();
+      if (o.voxelSize <= 0) controls.voxelSize = shown.scene.voxelSize;
+      controls.selectedEdit = -1;
+      needBuild = in.dirty = true;
+    }
     if (in.resetRequested) {
       orbit.set(initialCamera());
       in.resetRequested = false;
@@ -259,13 +406,15 @@ int run(const ViewerOptions& o) {
     }
     if (in.frameRequested) {
       const Camera c = orbit.camera();
-      orbit.set(
-          render::frameBox(bounds, double(sc.width()) / std::max(1u, sc.height()), c.fovDegrees));
+      orbit.set(render::frameBox(shown.bounds, double(sc.width()) / std::max(1u, sc.height()),
+                                 c.fovDegrees));
       in.frameRequested = false;
       in.dirty = true;
     }
-    // Idle (nothing moved, no animation): the last presented image stays on screen.
-    if (!in.dirty && !o.animate && o.frames == 0 && !in.screenshotRequested) continue;
+    // Idle (nothing moved, no animation, the panel quiet): the last image stays on screen.
+    if (!in.dirty && !controls.animate && o.frames == 0 && !in.screenshotRequested &&
+        in.uiFrames == 0 && !needBuild)
+      continue;
     auto acquired = sc.acquire();
     if (!acquired) return fail(acquired.error());
     if (*acquired < 0) {  // minimized: no swapchain until the window has an area again
@@ -273,40 +422,51 @@ int run(const ViewerOptions& o) {
       continue;
     }
     const int image = *acquired;
+    if (in.uiFrames > 0) --in.uiFrames;
 
-    if (o.animate && frame > 0) {
-      auto t = std::chrono::steady_clock::now();
-      auto b = backend.build(animated(*scene, frame), buildOptions, {});
-      if (!b) return fail(o.scenePath + ": " + b.error());
-      bounds = render::atlasBounds(b->atlas);
-      atlasInfo = std::move(b->atlas);
-      buildMs =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    // The panel: drawn now, its changes take effect in this frame's build and trace.
+    const bool showUi = in.ui;
+    if (showUi) {
+      if (auto s = (*ui)->prepare(sc); !s) return fail(s.error());
+      stats.scenePath = shown.path;
+      (*ui)->newFrame();
+      const bool wasAnimating = controls.animate;
+      const PanelChange change = drawPanel(stats, controls, shown.scene);
+      ImGui::Render();
+      needBuild |= change.rebuild || wasAnimating != controls.animate;
     }
-    const vk::GpuBuild* build = backend.lastBuild();
-    if (!build) return fail("internal: the Vulkan backend kept no build");
+
+    if (needBuild || (controls.animate && frame > 0)) {
+      if (Status s = build(frame); !s) {
+        if (!showUi && o.frames > 0) return fail(s.error());  // tests: no one would see it
+        reportError(s.error());
+      }
+      needBuild = false;
+    }
+    const vk::GpuBuild* gpuBuild = backend.lastBuild();
+    if (!gpuBuild) return fail("internal: the Vulkan backend kept no build");
 
     render::RenderStepInput rin;
     rin.width = int(sc.width());
     rin.height = int(sc.height());
     rin.camera = orbit.camera();
-    rin.view = render::View::Shaded;
+    rin.view = controls.view;
     rin.shadows = true;
-    rin.origin = atlasInfo.origin;
-    rin.voxelSize = atlasInfo.voxelSize;
-    rin.band = atlasInfo.band;
-    rin.atlasSlots = build->plan.atlasSlots;
-    rin.atlasExtent = build->atlas.extent();
-    rin.leafBricks = build->leafBrickCount;
-    rin.bounds = bounds;
+    rin.origin = shown.atlas.origin;
+    rin.voxelSize = shown.atlas.voxelSize;
+    rin.band = shown.atlas.band;
+    rin.atlasSlots = gpuBuild->plan.atlasSlots;
+    rin.atlasExtent = gpuBuild->atlas.extent();
+    rin.leafBricks = gpuBuild->leafBrickCount;
+    rin.bounds = shown.bounds;
     auto step = render::planRenderStep(rin);
     if (!step) return fail(step.error());
 
-    const int shown = frame + 1;  // 1-based frame number
+    const int number = frame + 1;  // 1-based frame number
     std::string shotPath;
     if (in.screenshotRequested) shotPath = "bricklayer-view-" + std::to_string(++shots) + ".png";
-    if (o.screenshotFrame > 0 && shown == o.screenshotFrame) shotPath = o.screenshotAt;
-    if (o.frames > 0 && shown == o.frames && !o.screenshot.empty()) shotPath = o.screenshot;
+    if (o.screenshotFrame > 0 && number == o.screenshotFrame) shotPath = o.screenshotAt;
+    if (o.frames > 0 && number == o.frames && !o.screenshot.empty()) shotPath = o.screenshot;
     in.screenshotRequested = false;
     const uint64_t shotBytes = uint64_t(sc.width()) * sc.height() * 4;
     std::optional<vk::Buffer> shot;
@@ -320,13 +480,34 @@ int run(const ViewerOptions& o) {
     target.readback = false;
     const VkImage dst = sc.image(image);
     const VkBuffer shotBuffer = shot ? shot->handle() : VK_NULL_HANDLE;
+    const UiPass* uiPass = showUi ? ui->get() : nullptr;
     target.recordCopy = [&](VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t h) {
-      recordPresentCopy(cmd, color, w, h, dst, shotBuffer);
+      recordPresentCopy(cmd, color, w, h, dst, shotBuffer, uiPass, image);
     };
-    auto rendered = (*renderer)->render(*build, *step, target);
+    Result<vk::GpuRenderResult> rendered = Error{"internal: no renderer"};
+    if (controls.pipelinePath && stats.pipeline) {
+      if (!pipeline) {
+        auto r = vk::RtPipelineRenderer::create(device);
+        if (!r) return fail(r.error());
+        pipeline = std::move(*r);
+      }
+      rendered = pipeline->render(*gpuBuild, *step, target);
+    } else {
+      if (!rayQuery) {
+        auto r = vk::RayQueryRenderer::create(device);
+        if (!r) return fail(r.error());
+        rayQuery = std::move(*r);
+      }
+      rendered = rayQuery->render(*gpuBuild, *step, target);
+    }
     if (!rendered) return fail(rendered.error());
     if (auto s = sc.present(image); !s) return fail(s.error());
     in.dirty = false;
+    stats.traceMs = rendered->traceMs;
+    stats.asBuildMs = rendered->asBuildMs;
+    stats.accelBytes = rendered->accelSizes.blasBytes + rendered->accelSizes.tlasBytes +
+                       rendered->accelSizes.scratchBytes + rendered->accelSizes.inputBytes;
+    traceHistory.push(float(rendered->traceMs));
 
     if (shot) {
       std::vector<uint8_t> rgba(shotBytes);
@@ -335,9 +516,9 @@ int run(const ViewerOptions& o) {
         for (size_t i = 0; i < rgba.size(); i += 4) std::swap(rgba[i], rgba[i + 2]);
       if (Status s = writePng(shotPath, int(sc.width()), int(sc.height()), rgba); !s)
         return fail(s.error());
-      std::printf("bricklayer view: wrote %s (frame %d)\n", shotPath.c_str(), shown);
+      std::printf("bricklayer view: wrote %s (frame %d)\n", shotPath.c_str(), number);
     }
-    if (o.resizeFrame > 0 && shown == o.resizeFrame) {
+    if (o.resizeFrame > 0 && number == o.resizeFrame) {
       glfwSetWindowSize(window, o.resizeWidth, o.resizeHeight);
       // The X server answers asynchronously: wait (at most 2 s) for the new framebuffer size.
       for (int i = 0; i < 200; ++i) {
@@ -351,17 +532,28 @@ int run(const ViewerOptions& o) {
     frameMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart)
             .count();
-    char title[256];
+    stats.frameMs = frameMs;
+    if (o.printStats) {
+      std::printf("bricklayer view: frame %d: %zu bricks, trace %.2f ms (%s), frame %.1f ms\n",
+                  number, shown.atlas.brickCount(), rendered->traceMs,
+                  controls.pipelinePath && stats.pipeline ? "pipeline" : "rayquery", frameMs);
+      std::fflush(stdout);
+    }
+    char title[512];
     std::snprintf(
         title, sizeof title,
-        "bricklayer view — %s — %zu bricks — %.1f ms/frame (trace %.1f ms%s) — H: help",
-        o.scenePath.c_str(), atlasInfo.brickCount(), frameMs, rendered->traceMs,
-        o.animate ? (", build " + std::to_string(int(buildMs + 0.5)) + " ms").c_str() : "");
+        "bricklayer view — %s — %zu bricks — %.1f ms/frame (trace %.1f ms%s) — %s",
+        shown.path.c_str(), shown.atlas.brickCount(), frameMs, rendered->traceMs,
+        controls.animate ? (", build " + std::to_string(int(shown.buildWallMs + 0.5)) + " ms").c_str()
+                         : "",
+        stats.error.empty() ? "H: panel" : stats.error.c_str());
     glfwSetWindowTitle(window, title);
   }
   // Destroy every Vulkan object before counting: destruction is validated too.
+  ui->reset();
   swapchain->reset();
-  renderer->reset();
+  rayQuery.reset();
+  pipeline.reset();
   made->reset();
   if (o.validation && vk::validationErrorCount() > 0) {
     std::fprintf(stderr, "bricklayer view: %u Vulkan validation errors\n",
@@ -370,7 +562,7 @@ int run(const ViewerOptions& o) {
   }
   if (o.frames > 0)
     std::printf("bricklayer view: %d frames, %zu bricks, last frame %.1f ms\n", frame,
-                atlasInfo.brickCount(), frameMs);
+                shown.atlas.brickCount(), frameMs);
   return 0;
 }
 

@@ -1,5 +1,6 @@
 // viewer.h — `bricklayer view`: a GLFW window showing the scene built and ray-traced on the
-// Vulkan device every frame it changes (camera moves, --animate), blitted to the swapchain.
+// Vulkan device every frame it changes (camera moves, --animate, panel edits, the file changing
+// on disk, a dropped file), blitted to the swapchain, with a Dear ImGui panel drawn over it.
 #pragma once
 #include <optional>
 #include <string>
@@ -23,6 +24,9 @@ struct ViewerOptions {
   std::optional<Camera> camera;           // overrides the scene's camera
   int device = -1;
   bool validation = false;
+  std::string trace = "auto";  // auto | rayquery | pipeline (vk::parseTracePath)
+  bool noUi = false;           // start with the panel hidden (H shows it)
+  bool printStats = false;     // one stdout line per frame: bricks, trace time (tests)
 };
 
 // Runs the window loop; returns the process exit code (0 ok, 1 validation errors, 2 errors).

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -312,7 +313,8 @@ RtPipelineRenderer::~RtPipelineRenderer() {
 }
 
 Result<GpuRenderResult> RtPipelineRenderer::render(const GpuBuild& build,
-                                                   const render::RenderStep& step) {
+                                                   const render::RenderStep& step,
+                                                   const RenderTarget& target) {
   const Device& device = *m_device;
   VkDevice d = device.handle();
   const glsl::TraceConstants& pc = step.trace.constants;
@@ -329,9 +331,13 @@ Result<GpuRenderResult> RtPipelineRenderer::render(const GpuBuild& build,
                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                      MemoryKind::DeviceLocal);
   if (!pixelBuffer) return Error{pixelBuffer.error()};
-  auto readback = Buffer::create(device, "render readback (pipeline)", pixelBytes + pixels * 4,
-                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
-  if (!readback) return Error{readback.error()};
+  std::optional<Buffer> readback;
+  if (target.readback) {
+    auto rb = Buffer::create(device, "render readback (pipeline)", pixelBytes + pixels * 4,
+                             VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
+    if (!rb) return Error{rb.error()};
+    readback = std::move(*rb);
+  }
 
   DescriptorPool pool(d);
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR, 1},
@@ -442,30 +448,35 @@ Result<GpuRenderResult> RtPipelineRenderer::render(const GpuBuild& build,
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR,
                          VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &mb, 0, nullptr, 1, &ib);
   }
-  VkBufferCopy region{0, 0, pixelBytes};
-  vkCmdCopyBuffer(cmd, pixelBuffer->handle(), readback->handle(), 1, &region);
-  VkBufferImageCopy ic{};
-  ic.bufferOffset = pixelBytes;
-  ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  ic.imageExtent = {w, h, 1};
-  vkCmdCopyImageToBuffer(cmd, color.image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                         readback->handle(), 1, &ic);
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+  if (readback) {
+    VkBufferCopy region{0, 0, pixelBytes};
+    vkCmdCopyBuffer(cmd, pixelBuffer->handle(), readback->handle(), 1, &region);
+    VkBufferImageCopy ic{};
+    ic.bufferOffset = pixelBytes;
+    ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    ic.imageExtent = {w, h, 1};
+    vkCmdCopyImageToBuffer(cmd, color.image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           readback->handle(), 1, &ic);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+  }
+  if (target.recordCopy) target.recordCopy(cmd, color.image(), w, h);
   endLabel(cmd);
   if (auto s = m_commands->submitAndWait(); !s) return Error{s.error()};
 
   GpuRenderResult out;
   out.width = int(w);
   out.height = int(h);
-  out.pixels.resize(pixels);
-  out.rgba.resize(pixels * 4);
-  const uint8_t* bytes = static_cast<const uint8_t*>(readback->mapped());
-  std::memcpy(out.pixels.data(), bytes, pixelBytes);
-  std::memcpy(out.rgba.data(), bytes + pixelBytes, pixels * 4);
-  for (const glsl::TracePixel& p : out.pixels) {
-    out.hitPixels += p.flags & 1u;
-    out.rays += 1 + ((p.flags >> 1) & 1u);
+  if (readback) {
+    out.pixels.resize(pixels);
+    out.rgba.resize(pixels * 4);
+    const uint8_t* bytes = static_cast<const uint8_t*>(readback->mapped());
+    std::memcpy(out.pixels.data(), bytes, pixelBytes);
+    std::memcpy(out.rgba.data(), bytes + pixelBytes, pixels * 4);
+    for (const glsl::TracePixel& p : out.pixels) {
+      out.hitPixels += p.flags & 1u;
+      out.rays += 1 + ((p.flags >> 1) & 1u);
+    }
   }
   out.accelSizes = (*accel)->sizes();
   if (queries) {

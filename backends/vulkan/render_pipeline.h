@@ -33,8 +33,10 @@ class RtPipelineRenderer {
   RtPipelineRenderer& operator=(const RtPipelineRenderer&) = delete;
 
   // Rebuilds the acceleration structures from `build` and traces the image (one launch per
-  // pixel), then reads the image and the per-pixel buffer back.
-  Result<GpuRenderResult> render(const GpuBuild& build, const render::RenderStep& step);
+  // pixel), then reads the image and the per-pixel buffer back (target.readback) and/or hands
+  // the colour image to target.recordCopy, as RayQueryRenderer::render does.
+  Result<GpuRenderResult> render(const GpuBuild& build, const render::RenderStep& step,
+                                 const RenderTarget& target = {});
 
  private:
   RtPipelineRenderer() = default;

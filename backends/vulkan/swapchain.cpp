@@ -73,9 +73,13 @@ Status Swapchain::recreate() {
   vkDeviceWaitIdle(d);
   VkSurfaceCapabilitiesKHR caps{};
   BL_VK_TRY(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(pd, m_surface, &caps));
-  const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  // Transfers: the blit in and screenshots out; colour attachment: the viewer's UI pass draws
+  // over the blitted image.
+  const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                  VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   if ((caps.supportedUsageFlags & usage) != usage)
-    return Error{"the window surface does not allow transfer to and from its images"};
+    return Error{"the window surface does not allow transfers and colour attachments on its images"};
 
   uint32_t n = 0;
   vkGetPhysicalDeviceSurfaceFormatsKHR(pd, m_surface, &n, nullptr);
@@ -143,6 +147,7 @@ Status Swapchain::recreate() {
   vkGetSwapchainImagesKHR(d, m_swapchain, &n, nullptr);
   m_images.resize(n);
   vkGetSwapchainImagesKHR(d, m_swapchain, &n, m_images.data());
+  ++m_generation;
   return Ok{};
 }
 

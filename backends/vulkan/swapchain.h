@@ -1,7 +1,7 @@
 // swapchain.h — a window's Vulkan surface (glfwCreateWindowSurface) and swapchain, presented
 // from the device's compute queue (its family must also do graphics, for vkCmdBlitImage, and
 // present to the surface). The viewer blits the render step's colour image into the acquired
-// image; nothing passes through the host except screenshots.
+// image and draws its UI over it; nothing passes through the host except screenshots.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -41,6 +41,10 @@ class Swapchain {
   VkFormat format() const { return m_format; }  // B8G8R8A8_UNORM or R8G8B8A8_UNORM
   bool bgra() const { return m_format == VK_FORMAT_B8G8R8A8_UNORM; }
   const char* presentModeName() const;
+  uint32_t imageCount() const { return uint32_t(m_images.size()); }
+  // Changes whenever the images are replaced (resize, out of date): views and framebuffers
+  // made for the old ones must be made again.
+  uint64_t generation() const { return m_generation; }
 
  private:
   Swapchain() = default;
@@ -55,7 +59,8 @@ class Swapchain {
   VkFormat m_format = VK_FORMAT_UNDEFINED;
   VkPresentModeKHR m_mode = VK_PRESENT_MODE_FIFO_KHR;
   bool m_vsync = true;
-  bool m_stale = false;  // suboptimal / out of date: recreate before the next acquire
+  bool m_stale = false;
+  uint64_t m_generation = 0;  // suboptimal / out of date: recreate before the next acquire
 };
 
 }  // namespace bl::vk

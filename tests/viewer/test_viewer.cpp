@@ -136,7 +136,7 @@ TEST(Viewer, ScreenshotMatchesRender) {
   const std::string shot = kOut + "/viewer_shot.png", ref = kOut + "/viewer_ref.png";
   std::remove(shot.c_str());
   std::remove(ref.c_str());
-  CliRun v = view("--frames 30 --screenshot " + shot + " --width 320 --height 240 --validation");
+  CliRun v = view("--frames 30 --screenshot " + shot + " --width 320 --height 240 --no-ui --validation");
   ASSERT_EQ(v.exitCode, 0) << v.output;
   EXPECT_EQ(v.output.find("vulkan error"), std::string::npos) << v.output;
   CliRun r =
@@ -157,7 +157,7 @@ TEST(Viewer, ResizeRecreatesTheSwapchain) {
   std::remove(shot.c_str());
   std::remove(ref.c_str());
   CliRun v = view("--frames 4 --screenshot " + shot +
-                  " --width 320 --height 240 --resize-at 2:200x150 --vsync off --validation");
+                  " --width 320 --height 240 --resize-at 2:200x150 --vsync off --no-ui --validation");
   ASSERT_EQ(v.exitCode, 0) << v.output;
   EXPECT_EQ(v.output.find("vulkan error"), std::string::npos) << v.output;
   CliRun r =

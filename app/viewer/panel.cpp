@@ -1,0 +1,199 @@
+// panel.cpp — see panel.h.
+#include "panel.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <imgui.h>
+
+namespace bl::app::viewer {
+
+void History::push(float v) {
+  m_values[size_t(m_next)] = v;
+  m_next = (m_next + 1) % kSize;
+  m_count = std::min(m_count + 1, kSize);
+}
+
+float History::max() const {
+  float m = 0;
+  for (int i = 0; i < m_count; ++i) m = std::max(m, m_values[size_t(i)]);
+  return m;
+}
+
+namespace {
+
+constexpr render::View kViews[] = {render::View::Shaded, render::View::Normals,
+                                   render::View::Depth,  render::View::Steps,
+                                   render::View::Bricks, render::View::Edits};
+
+std::string bytesText(uint64_t b) {
+  char s[32];
+  if (b >= (1ull << 20))
+    std::snprintf(s, sizeof s, "%.1f MiB", double(b) / double(1ull << 20));
+  else
+    std::snprintf(s, sizeof s, "%.1f KiB", double(b) / 1024.0);
+  return s;
+}
+
+void plot(const char* label, const History* h) {
+  if (!h || h->count() == 0) return;
+  char overlay[32];
+  std::snprintf(overlay, sizeof overlay, "max %.2f ms", h->max());
+  ImGui::PlotLines(label, h->data(), h->count(), h->offset(), overlay, 0.0f,
+                   std::max(0.01f, h->max() * 1.1f), ImVec2(0, 40));
+}
+
+// Double-valued drag widgets (the scene stores doubles).
+bool dragDoubles(const char* label, double* v, int n, float speed, double lo = 0, double hi = 0) {
+  return ImGui::DragScalarN(label, ImGuiDataType_Double, v, n, speed, lo < hi ? &lo : nullptr,
+                            lo < hi ? &hi : nullptr, "%.3f");
+}
+
+// The parameter names of each shape, as in the scene file (core/scene.h).
+int shapeParams(Shape s, const char* names[4]) {
+  switch (s) {
+    case Shape::Sphere:
+    case Shape::Octahedron:
+      names[0] = "radius";
+      return 1;
+    case Shape::Box:
+      names[0] = "hx", names[1] = "hy", names[2] = "hz", names[3] = "rounding";
+      return 4;
+    case Shape::BoxFrame:
+      names[0] = "hx", names[1] = "hy", names[2] = "hz", names[3] = "thickness";
+      return 4;
+    case Shape::Torus:
+      names[0] = "major radius", names[1] = "minor radius";
+      return 2;
+    case Shape::Capsule:
+    case Shape::Cylinder:
+      names[0] = "half height", names[1] = "radius";
+      return 2;
+    case Shape::Cone:
+      names[0] = "half height", names[1] = "radius", names[2] = "top radius";
+      return 3;
+  }
+  return 0;
+}
+
+bool editWidgets(Edit& e) {
+  bool changed = false;
+  int shape = int(e.shape);
+  const char* shapes[kShapeCount];
+  for (uint32_t i = 0; i < kShapeCount; ++i) shapes[i] = shapeName(Shape(i));
+  if (ImGui::Combo("shape", &shape, shapes, int(kShapeCount))) {
+    e.shape = Shape(shape);
+    changed = true;
+  }
+  const char* names[4] = {};
+  const int n = shapeParams(e.shape, names);
+  for (int i = 0; i < n; ++i)
+    changed |= dragDoubles(names[i], &e.params[size_t(i)], 1, 0.005f, 0.0, 100.0);
+  changed |= dragDoubles("position", e.position.data(), 3, 0.01f);
+  changed |= dragDoubles("scale", &e.scale, 1, 0.01f, 0.001, 100.0);
+  int op = int(e.op);
+  const char* ops[] = {opName(Op::Union), opName(Op::Subtract), opName(Op::Intersect)};
+  if (ImGui::Combo("op", &op, ops, 3)) {
+    e.op = Op(op);
+    changed = true;
+  }
+  changed |= dragDoubles("blend", &e.blend, 1, 0.002f, 0.0, 10.0);
+  changed |= ImGui::ColorEdit3("colour", e.color.data());
+  return changed;
+}
+
+}  // namespace
+
+PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
+  PanelChange change;
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("bricklayer");
+  ImGui::TextWrapped("%s", s.scenePath.c_str());
+  ImGui::TextDisabled("%s", s.device.c_str());
+  if (!s.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", s.error.c_str());
+
+  if (ImGui::CollapsingHeader("build", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::Text("%llu leaf bricks, build %.2f ms (GPU)", (unsigned long long)s.bricks, s.buildMs);
+    plot("build ms", s.buildHistory);
+    if (ImGui::TreeNode("bricks per level")) {
+      for (size_t l = 0; l < s.bricksPerLevel.size(); ++l)
+        ImGui::Text("level %zu: %llu", l, (unsigned long long)s.bricksPerLevel[l]);
+      ImGui::TreePop();
+    }
+    if (ImGui::TreeNode("passes (GPU ms)")) {
+      for (const auto& [name, ms] : s.passMs) ImGui::Text("%-20s %8.3f", name.c_str(), ms);
+      ImGui::TreePop();
+    }
+    if (ImGui::TreeNode("memory")) {
+      uint64_t total = s.accelBytes;
+      for (const auto& [name, b] : s.memoryBytes) {
+        ImGui::Text("%-20s %s", name.c_str(), bytesText(b).c_str());
+        total += b;
+      }
+      ImGui::Text("%-20s %s", "accel structures", bytesText(s.accelBytes).c_str());
+      ImGui::Text("%-20s %s", "total", bytesText(total).c_str());
+      ImGui::TreePop();
+    }
+  }
+  if (ImGui::CollapsingHeader("render", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::Text("trace %.2f ms, accel %.2f ms (GPU); frame %.1f ms", s.traceMs, s.asBuildMs,
+                s.frameMs);
+    plot("trace ms", s.traceHistory);
+    int view = 0;
+    for (int i = 0; i < int(std::size(kViews)); ++i)
+      if (kViews[i] == c.view) view = i;
+    const char* viewNames[std::size(kViews)];
+    for (size_t i = 0; i < std::size(kViews); ++i) viewNames[i] = render::viewName(kViews[i]);
+    if (ImGui::Combo("view", &view, viewNames, int(std::size(kViews)))) {
+      c.view = kViews[view];
+      change.retrace = true;
+    }
+    int path = c.pipelinePath ? 1 : 0;
+    ImGui::BeginDisabled(!(s.rayQuery && s.pipeline));  // nothing to choose between
+    bool pathChanged = ImGui::RadioButton("ray query", &path, 0);
+    ImGui::SameLine();
+    pathChanged |= ImGui::RadioButton("pipeline", &path, 1);
+    ImGui::SameLine();
+    ImGui::TextUnformatted("trace path");
+    if (pathChanged) {
+      c.pipelinePath = path == 1;
+      change.retrace = true;
+    }
+    ImGui::EndDisabled();
+    if (ImGui::Checkbox("cull edits", &c.cull)) change.rebuild = true;
+    double voxel = c.voxelSize;
+    if (dragDoubles("voxel size", &voxel, 1, 0.0005f, 0.002, 1.0) && voxel > 0) {
+      c.voxelSize = voxel;
+      change.rebuild = true;
+    }
+    ImGui::Checkbox("animate", &c.animate);
+  }
+  if (ImGui::CollapsingHeader("edits")) {
+    const int n = int(scene.edits.size());
+    if (ImGui::BeginListBox("##edits", ImVec2(-1, 6 * ImGui::GetTextLineHeightWithSpacing()))) {
+      ImGuiListClipper clipper;
+      clipper.Begin(n);
+      while (clipper.Step())
+        for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+          const Edit& e = scene.edits[size_t(i)];
+          char label[96];
+          std::snprintf(label, sizeof label, "%d: %s %s", i, opName(e.op), shapeName(e.shape));
+          if (ImGui::Selectable(label, c.selectedEdit == i)) c.selectedEdit = i;
+        }
+      ImGui::EndListBox();
+    }
+    if (c.selectedEdit >= 0 && c.selectedEdit < n) {
+      ImGui::PushID(c.selectedEdit);
+      change.rebuild |= editWidgets(scene.edits[size_t(c.selectedEdit)]);
+      ImGui::PopID();
+    }
+  }
+  ImGui::Separator();
+  ImGui::TextDisabled("H: hide   F: frame   R: reset camera   P: screenshot");
+  ImGui::End();
+  return change;
+}
+
+}  // namespace bl::app::viewer

@@ -1,0 +1,64 @@
+// panel.h — the viewer's Dear ImGui panel: what was built (bricks, bricks per level, memory),
+// GPU times per pass with a history plot, the render controls (culling, debug view, trace path,
+// voxel size, animation) and the edit list with the selected edit's parameters. Widgets only:
+// the viewer decides what a change costs (a rebuild or just a new trace).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/render/shading.h"
+#include "core/scene.h"
+
+namespace bl::app::viewer {
+
+// The last N values of a per-frame figure, oldest first once full (ImGui::PlotLines' offset).
+class History {
+ public:
+  static constexpr int kSize = 120;  // frames shown in the plot
+  void push(float v);
+  const float* data() const { return m_values.data(); }
+  int count() const { return m_count; }
+  int offset() const { return m_count < kSize ? 0 : m_next; }
+  float max() const;
+
+ private:
+  std::array<float, kSize> m_values{};
+  int m_next = 0, m_count = 0;
+};
+
+struct PanelStats {
+  std::string scenePath, device, error;  // error: the last failed reload ("" if none)
+  uint64_t bricks = 0;
+  std::vector<uint64_t> bricksPerLevel;
+  std::vector<std::pair<std::string, double>> passMs;  // construction, per pass (GPU, ms)
+  std::vector<std::pair<std::string, uint64_t>> memoryBytes;
+  double buildMs = 0;                       // sum of passMs, last build
+  double asBuildMs = 0, traceMs = 0;        // render step, last frame (GPU)
+  double frameMs = 0;                       // wall time of the last frame
+  uint64_t accelBytes = 0;                  // acceleration structures of the last frame
+  const History* buildHistory = nullptr;    // buildMs per build
+  const History* traceHistory = nullptr;    // traceMs per frame
+  bool rayQuery = false, pipeline = false;  // which trace paths the device has
+};
+
+struct PanelControls {
+  bool cull = true;
+  render::View view = render::View::Shaded;
+  bool pipelinePath = false;  // trace with the ray-tracing pipeline instead of ray queries
+  double voxelSize = 0.02;    // world units
+  bool animate = false;
+  int selectedEdit = -1;
+};
+
+struct PanelChange {
+  bool rebuild = false;  // the scene or the build options changed: build again
+  bool retrace = false;  // only the render changed (view, trace path): trace again
+};
+
+// Draws the panel window; edits `controls` and `scene` in place.
+PanelChange drawPanel(const PanelStats& stats, PanelControls& controls, Scene& scene);
+
+}  // namespace bl::app::viewer

@@ -1,0 +1,25 @@
+# bl_d3d12_layout: the backend's translation of the pass list (root signature, command signature,
+# resource states) with no D3D12 header, built everywhere so the Linux unit tests check it.
+add_library(bl_d3d12_layout STATIC ${CMAKE_CURRENT_SOURCE_DIR}/layout.cpp)
+target_include_directories(bl_d3d12_layout PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bl_d3d12_layout PUBLIC bl_core)
+bl_target_defaults(bl_d3d12_layout)
+
+# bl_d3d12: the D3D12 construction backend, Windows only (MSVC, or MinGW-w64 with
+# ci/mingw-w64.cmake). HLSL from shaders/ is embedded (bl_hlsl) and compiled to DXIL at run
+# time by dxcompiler.dll (dxc.cpp).
+if(BL_WITH_D3D12)
+  set(BL_D3D12_SOURCES adapter.cpp buffer.cpp commands.cpp construction.cpp d3d12_backend.cpp
+      debug.cpp device.cpp dxc.cpp image.cpp pipeline.cpp)
+  list(TRANSFORM BL_D3D12_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  add_library(bl_d3d12 STATIC ${BL_D3D12_SOURCES})
+  target_link_libraries(bl_d3d12 PUBLIC bl_d3d12_layout bl_core PRIVATE bl_hlsl d3d12 dxgi ole32)
+  if(BL_DIRECTX_HEADERS_DIR)
+    # DirectX-Headers (Debian directx-headers-dev): directx/ and dxguids/, never all of
+    # /usr/include (MinGW's own d3d12.h is older and has no DXR types).
+    target_include_directories(bl_d3d12 SYSTEM PRIVATE ${BL_DIRECTX_HEADERS_DIR}/directx
+                                                       ${BL_DIRECTX_HEADERS_DIR}/dxguids)
+    target_compile_definitions(bl_d3d12 PRIVATE BL_USE_DXGUIDS=1)
+  endif()
+  bl_target_defaults(bl_d3d12)
+endif()

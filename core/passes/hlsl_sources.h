@@ -1,0 +1,24 @@
+// hlsl_sources.h — the HLSL of every construction pass variant, generated at build time from
+// the SPIR-V by spirv-cross (shaders/CMakeLists.txt: SM 6.5, fix_hlsl.cmake, register check) and
+// embedded by shaders/embed_hlsl.cmake (library bl_hlsl). The D3D12 backend compiles it to
+// DXIL at run time with dxcompiler.dll (backends/d3d12/dxc.h); core itself does not link it.
+#pragma once
+#include <span>
+#include <string_view>
+
+namespace bl::passes {
+
+struct HlslSource {
+  const char* name;       // the variant name, as shaderVariantName(): "count_children", ...
+  std::string_view text;  // entry point `main`, cs_6_5
+};
+
+std::span<const HlslSource> embeddedHlsl();
+
+inline const HlslSource* findHlsl(std::string_view name) {
+  for (const HlslSource& s : embeddedHlsl())
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+}  // namespace bl::passes

@@ -1,0 +1,207 @@
+// test_d3d12_translation.cpp — the D3D12 backend's translation of the pass list (root
+// signature, command signature, resource states; backends/d3d12/layout.h), checked on Linux
+// with no D3D12 anywhere: the backend itself only builds for Windows and never runs here.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "backends/d3d12/layout.h"
+#include "core/grid.h"
+#include "core/scene.h"
+
+namespace bl {
+namespace {
+
+using d3d12::RootParameterKind;
+using d3d12::ViewKind;
+
+passes::ConstructionPlan makePlan(bool cull, uint32_t bits) {
+  Scene s;
+  s.voxelSize = 0.05;
+  Edit e;
+  e.shape = Shape::Sphere;
+  e.params = {1, 0, 0, 0};
+  s.edits.push_back(e);
+  BuildOptions o;
+  o.cull = cull;
+  o.quantBits = bits;
+  auto grid = makeGrid(s, o);
+  EXPECT_TRUE(grid.ok()) << grid.error();
+  auto plan = passes::planConstruction(*grid, o, gpuEdits(s, *grid), {5000, 50000},
+                                       passes::PlanLimits{256, 1ull << 31});
+  EXPECT_TRUE(plan.ok()) << plan.error();
+  return std::move(*plan);
+}
+
+TEST(D3D12Translation, RootLayoutFollowsTheBindingScheme) {
+  const d3d12::RootLayout layout = d3d12::constructionRootLayout();
+  ASSERT_EQ(layout.parameters.size(), 3u);
+  const auto& constants = layout.parameter(RootParameterKind::Constants);
+  EXPECT_EQ(constants.baseRegister, 0u);  // cbuffer b0
+  EXPECT_EQ(constants.space, 0u);
+  EXPECT_EQ(constants.constantCount * 4, sizeof(glsl::PassConstants));
+  EXPECT_EQ(constants.constantCount, 20u);
+
+  const auto& srv = layout.parameter(RootParameterKind::SrvTable);
+  const auto& uav = layout.parameter(RootParameterKind::UavTable);
+  EXPECT_EQ(srv.baseRegister, uint32_t(BL_SLOT_EDITS));  // t0
+  EXPECT_EQ(srv.entries.size(), 3u);                     // t0..t2
+  EXPECT_EQ(uav.baseRegister, uint32_t(BL_SLOT_COUNTERS));  // u16
+  EXPECT_EQ(uav.entries.size(), 8u);                        // u16..u23
+  EXPECT_EQ(srv.heapOffset, 0u);
+  EXPECT_EQ(uav.heapOffset, 3u);
+  EXPECT_EQ(layout.descriptorsPerPass, 11u);
+  EXPECT_LE(layout.costInDwords(), 64u);  // D3D12's root-signature limit
+  EXPECT_EQ(layout.costInDwords(), 22u);
+
+  // Every slot of the scheme has exactly one descriptor, in its class's table, at its register.
+  std::set<uint32_t> indices;
+  for (const passes::SlotInfo& s : passes::bindingSlots()) {
+    const auto& table = s.slotClass() == passes::SlotClass::Srv ? srv : uav;
+    ASSERT_GE(s.binding, table.baseRegister) << s.role;
+    const d3d12::TableEntry& e = table.entries[s.binding - table.baseRegister];
+    EXPECT_EQ(e.binding, s.binding) << s.role;
+    EXPECT_TRUE(e.used) << s.role;
+    EXPECT_EQ(e.view, s.type == passes::SlotType::StorageImage ? ViewKind::Texture3DSint : ViewKind::RawBuffer)
+        << s.role;
+    uint32_t index = layout.descriptorIndex(s.binding);
+    EXPECT_EQ(index, table.heapOffset + s.binding - table.baseRegister) << s.role;
+    EXPECT_TRUE(indices.insert(index).second) << s.role << ": descriptor shared with another slot";
+  }
+  EXPECT_EQ(layout.descriptorIndex(BL_SLOT_ATLAS), 3u + 6u);
+  EXPECT_EQ(uav.entries[BL_SLOT_ATLAS - BL_SLOT_COUNTERS].view, ViewKind::Texture3DSint);
+}
+
+TEST(D3D12Translation, RootLayoutHasGapsAsNullEntriesAndSkipsEmptyClasses) {
+  const passes::SlotInfo slots[] = {{BL_SRV(1), "a", passes::SlotType::StorageBuffer},
+                                    {BL_SRV(4), "b", passes::SlotType::StorageBuffer},
+                                    {BL_UAV(2), "img", passes::SlotType::StorageImage}};
+  const d3d12::RootLayout layout = d3d12::rootLayout(slots);
+  ASSERT_EQ(layout.parameters.size(), 3u);
+  const auto& srv = layout.parameter(RootParameterKind::SrvTable);
+  EXPECT_EQ(srv.baseRegister, 1u);
+  ASSERT_EQ(srv.entries.size(), 4u);  // t1..t4: t2, t3 are gaps
+  EXPECT_TRUE(srv.entries[0].used);
+  EXPECT_FALSE(srv.entries[1].used);
+  EXPECT_FALSE(srv.entries[2].used);
+  EXPECT_TRUE(srv.entries[3].used);
+  EXPECT_EQ(layout.descriptorIndex(BL_SRV(4)), 3u);
+  EXPECT_EQ(layout.descriptorIndex(BL_UAV(2)), 4u);
+  EXPECT_EQ(layout.descriptorsPerPass, 5u);
+
+  const passes::SlotInfo uavOnly[] = {{BL_UAV(0), "c", passes::SlotType::StorageBuffer}};
+  const d3d12::RootLayout small = d3d12::rootLayout(uavOnly);
+  ASSERT_EQ(small.parameters.size(), 2u);  // constants + the UAV table: no empty SRV table
+  EXPECT_EQ(small.parameters[1].kind, RootParameterKind::UavTable);
+  EXPECT_EQ(small.parameterIndex(RootParameterKind::UavTable), 1u);
+}
+
+TEST(D3D12Translation, CommandSignatureReadsDispatchArgs) {
+  const d3d12::CommandSignatureLayout sig = d3d12::dispatchCommandSignature();
+  EXPECT_EQ(sig.byteStride, sizeof(glsl::DispatchArgs));
+  EXPECT_EQ(sig.byteStride, 16u);
+  EXPECT_EQ(sig.dispatchArgumentsOffset, 0u);
+  EXPECT_EQ(sig.dispatchArgumentsBytes, 12u);  // D3D12_DISPATCH_ARGUMENTS: 3 UINTs
+  EXPECT_FALSE(sig.needsRootSignature);
+  // Every indirect pass of a plan reads a whole command inside the arguments buffer, at an
+  // offset ExecuteIndirect accepts (a multiple of 4).
+  for (bool cull : {true, false}) {
+    const passes::ConstructionPlan plan = makePlan(cull, 8);
+    size_t indirect = 0;
+    for (const passes::Pass& p : plan.passes) {
+      if (!p.dispatch.indirect()) continue;
+      ++indirect;
+      EXPECT_EQ(p.dispatch.argsOffset % 4, 0u) << p.label;
+      EXPECT_EQ(p.dispatch.argsOffset % sig.byteStride, 0u) << p.label;
+      EXPECT_LE(p.dispatch.argsOffset + sig.dispatchArgumentsBytes,
+                plan.resource(p.dispatch.argsBuffer).bytes)
+          << p.label;
+      EXPECT_TRUE(plan.resource(p.dispatch.argsBuffer).indirectArgs) << p.label;
+    }
+    EXPECT_GT(indirect, 0u);
+  }
+}
+
+TEST(D3D12Translation, StatesFollowThePassList) {
+  for (bool cull : {true, false})
+    for (uint32_t bits : {8u, 16u}) {
+      const passes::ConstructionPlan plan = makePlan(cull, bits);
+      auto sp = d3d12::planStates(plan);
+      ASSERT_TRUE(sp.ok()) << sp.error();
+      ASSERT_EQ(sp->passes.size(), plan.passes.size());
+      ASSERT_EQ(sp->initial.size(), plan.resources.size());
+      for (uint32_t s : sp->initial) EXPECT_EQ(s, uint32_t(d3d12::StateCommon));
+
+      // Replaying the transitions gives every pass exactly the states its bindings need, and
+      // every transition starts from the state the resource is really in.
+      std::vector<uint32_t> state = sp->initial;
+      auto apply = [&](const std::vector<d3d12::Transition>& ts, const std::string& where) {
+        for (const d3d12::Transition& t : ts) {
+          EXPECT_EQ(state[t.resource.index], t.before) << where << ": " << plan.resource(t.resource).name;
+          EXPECT_NE(t.before, t.after) << where << ": a transition that changes nothing";
+          state[t.resource.index] = t.after;
+        }
+      };
+      apply(sp->upload, "upload");
+      for (size_t i = 0; i < plan.resources.size(); ++i) {
+        const auto& d = plan.resources[i];
+        bool uploaded = d.initial == passes::InitialData::Upload && !d.data.empty();
+        EXPECT_EQ(state[i], uploaded ? uint32_t(d3d12::StateCopyDest) : uint32_t(d3d12::StateCommon)) << d.name;
+      }
+      size_t uavToSrv = 0;
+      for (size_t i = 0; i < plan.passes.size(); ++i) {
+        const passes::Pass& p = plan.passes[i];
+        apply(sp->passes[i].transitions, p.label);
+        for (const passes::Binding& b : p.bindings) {
+          bool srv = passes::findSlot(b.slot)->slotClass() == passes::SlotClass::Srv;
+          EXPECT_EQ(state[b.resource.index] & (srv ? d3d12::StateNonPixelShaderResource : d3d12::StateUnorderedAccess),
+                    srv ? uint32_t(d3d12::StateNonPixelShaderResource) : uint32_t(d3d12::StateUnorderedAccess))
+              << p.label << " slot " << b.slot << ": " << d3d12::stateName(state[b.resource.index]);
+        }
+        if (p.dispatch.indirect()) {
+          EXPECT_EQ(state[p.dispatch.argsBuffer.index], uint32_t(d3d12::StateIndirectArgument)) << p.label;
+        }
+        EXPECT_EQ(sp->passes[i].uavBarrier, p.barrier != passes::Barrier::None) << p.label;
+        for (const d3d12::Transition& t : sp->passes[i].transitions)
+          if (t.before == d3d12::StateUnorderedAccess && t.after == d3d12::StateNonPixelShaderResource) ++uavToSrv;
+      }
+      // Ping-pong bricks: written as UAV at one level, read as SRV at the next.
+      EXPECT_GT(uavToSrv, 0u);
+      // The dispatch arguments alternate between write_args (UAV) and the indirect dispatches.
+      const passes::ResourceId args = plan.passes[1].dispatch.argsBuffer;
+      ASSERT_TRUE(args.valid());
+      size_t argsTransitions = 0;
+      for (const auto& pb : sp->passes)
+        for (const d3d12::Transition& t : pb.transitions) argsTransitions += t.resource == args;
+      EXPECT_GE(argsTransitions, 2u * plan.leafLevel);
+
+      apply(sp->readback, "readback");
+      EXPECT_EQ(state, sp->final);
+      EXPECT_EQ(state[plan.counters.index], uint32_t(d3d12::StateCopySource));
+      EXPECT_EQ(state[plan.atlas.index], uint32_t(d3d12::StateCopySource));
+      EXPECT_EQ(state[plan.leafBricks.index], uint32_t(d3d12::StateCopySource));
+    }
+}
+
+TEST(D3D12Translation, ReadAndWriteOfOneResourceInOnePassIsAnError) {
+  passes::Pass p;
+  p.label = "bad";
+  p.bindings = {{BL_SLOT_SRC_BRICKS, passes::ResourceId{3}}, {BL_SLOT_BRICKS, passes::ResourceId{3}}};
+  auto states = d3d12::passStates(p);
+  ASSERT_FALSE(states.ok());
+  EXPECT_NE(states.error().find("bad"), std::string::npos);
+
+  // Two read states combine (an SRV that is also the indirect-argument buffer).
+  passes::Pass q;
+  q.label = "reads";
+  q.bindings = {{BL_SLOT_EDITS, passes::ResourceId{1}}};
+  q.dispatch.argsBuffer = passes::ResourceId{1};
+  auto ok = d3d12::passStates(q);
+  ASSERT_TRUE(ok.ok());
+  ASSERT_EQ(ok->size(), 1u);
+  EXPECT_EQ((*ok)[0].second, uint32_t(d3d12::StateNonPixelShaderResource | d3d12::StateIndirectArgument));
+  EXPECT_EQ(d3d12::stateName((*ok)[0].second), "NON_PIXEL_SHADER_RESOURCE|INDIRECT_ARGUMENT");
+}
+
+}  // namespace
+}  // namespace bl
