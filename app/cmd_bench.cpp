@@ -12,7 +12,13 @@
 #include "app/backend_choice.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "core/image_png.h"
+#include "core/render/camera.h"
 #include "core/scene_json.h"
+
+#ifdef BL_HAVE_VULKAN
+#include "app/gpu_render.h"
+#endif
 
 namespace bl::app {
 
@@ -31,6 +37,10 @@ const char* kHelp =
     "  --no-uncull           skip the --no-cull builds\n"
     "  --backend B / --device N / --validation   as for build\n"
     "  --brick-budget N / --list-budget N        as for build\n"
+    "  --render WxH          vulkan: also time the render step on each culled build at W x H\n"
+    "                        (AS build + trace, shaded view, the scene's camera or one framing\n"
+    "                        the bricks), same runs; --trace P picks the path (as for render)\n"
+    "  --render-out PREFIX   with --render: write each voxel size's image to PREFIX<voxel>.png\n"
     "  --json                one JSON object instead of the table\n";
 
 struct Stat {
@@ -49,6 +59,9 @@ struct Config {
   uint64_t bricks = 0;
   double meanEdits = 0;
   Stat buildMs, evalMs;
+  bool rendered = false;
+  Stat asMs, traceMs;
+  std::string tracePath;
 };
 }  // namespace
 
@@ -65,6 +78,9 @@ int cmdBench(const Args& args) {
   bool json = r.flag("--json");
   auto brickBudget = r.count("--brick-budget");
   auto listBudget = r.count("--list-budget");
+  auto renderSize = r.value("--render");
+  auto renderOut = r.value("--render-out");
+  auto traceName = r.value("--trace");
   auto pos = r.positionals();
   if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
   std::vector<double> voxels;
@@ -81,6 +97,15 @@ int cmdBench(const Args& args) {
     }
   }
   if (!r.failed() && runs && *runs == 0) r.setError("--runs must be > 0");
+  int renderW = 0, renderH = 0;
+  if (!r.failed() && renderSize) {
+    char x = 0, rest = 0;
+    if (std::sscanf(renderSize->c_str(), "%d%c%d%c", &renderW, &x, &renderH, &rest) != 3 ||
+        x != 'x' || renderW < 1 || renderH < 1 || renderW > 16384 || renderH > 16384)
+      r.setError("--render: '" + *renderSize + "' is not WxH (1..16384 each, e.g. 3840x2160)");
+  }
+  if (!r.failed() && renderOut && !renderSize) r.setError("--render-out needs --render WxH");
+  if (!r.failed() && traceName && !renderSize) r.setError("--trace needs --render WxH");
   if (r.failed()) return r.fail();
   const std::string& path = pos[0];
   auto scene = loadScene(path);
@@ -95,6 +120,32 @@ int cmdBench(const Args& args) {
     return 2;
   }
   const uint64_t n = runs ? *runs : 5;
+#ifdef BL_HAVE_VULKAN
+  auto* vulkan = dynamic_cast<vk::VulkanBackend*>(backend->get());
+  vk::TracePath trace = vk::TracePath::Auto;
+  if (traceName) {
+    auto t = vk::parseTracePath(*traceName);
+    if (!t) {
+      std::fprintf(stderr, "bricklayer bench: %s\n", t.error().c_str());
+      return 2;
+    }
+    trace = *t;
+  }
+#else
+  (void)traceName;
+  (void)renderOut;
+#endif
+  if (renderSize) {
+#ifdef BL_HAVE_VULKAN
+    if (!vulkan) {
+      std::fprintf(stderr, "bricklayer bench: --render times the Vulkan render step: use --backend vulkan\n");
+      return 2;
+    }
+#else
+    std::fprintf(stderr, "bricklayer bench: --render needs the Vulkan backend, which this build lacks\n");
+    return 2;
+#endif
+  }
   std::vector<Config> configs;
   std::string deviceName;
   const bool tty = isatty(2);
@@ -117,6 +168,40 @@ int cmdBench(const Args& args) {
           return 2;
         }
         deviceName = out->report.device;
+#ifdef BL_HAVE_VULKAN
+        if (renderSize && cull && i == n) {  // the render step over the last culled build
+          render::RenderOptions ro;
+          ro.width = renderW;
+          ro.height = renderH;
+          ro.camera = scene->camera ? *scene->camera
+                                    : render::defaultCamera(out->atlas, renderW, renderH,
+                                                            render::kDefaultFovDegrees);
+          if (tty) std::fprintf(stderr, "\rbench: voxel %g render %dx%d          ", v, renderW, renderH);
+          auto img = renderOnVulkan(*vulkan, out->atlas, ro, trace, int(n) + 1);
+          if (!img) {
+            std::fprintf(stderr, "bricklayer bench: render at voxel %g: %s\n", v, img.error().c_str());
+            return 2;
+          }
+          std::vector<double> as, tr;
+          for (size_t k = 1; k < img->runs.size(); ++k) {  // run 0 is the warm-up
+            as.push_back(img->runs[k].asBuildMs);
+            tr.push_back(img->runs[k].traceMs);
+          }
+          c.rendered = true;
+          c.asMs = stat(as);
+          c.traceMs = stat(tr);
+          c.tracePath = vk::tracePathName(img->path);
+          if (renderOut) {
+            char name[64];
+            std::snprintf(name, sizeof name, "%g.png", v);
+            const vk::GpuRenderResult& last = img->runs.back();
+            if (Status st = writePng(*renderOut + name, last.width, last.height, last.rgba); !st) {
+              std::fprintf(stderr, "bricklayer bench: %s\n", st.error().c_str());
+              return 2;
+            }
+          }
+        }
+#endif
         c.bricks = out->atlas.brickCount();
         c.meanEdits = out->report.editsPerBrick.mean;
         double b = 0, e = 0;
@@ -149,6 +234,12 @@ int cmdBench(const Args& args) {
                               {"edits_per_brick", c.meanEdits},
                               {"build_ms_min", c.buildMs.min}, {"build_ms_median", c.buildMs.median},
                               {"eval_ms_min", c.evalMs.min}, {"eval_ms_median", c.evalMs.median}});
+    for (const Config& c : configs)
+      if (c.rendered)
+        j["render"].push_back({{"voxel_size", c.voxel}, {"bricks", c.bricks}, {"width", renderW},
+                               {"height", renderH}, {"trace_path", c.tracePath},
+                               {"as_build_ms_min", c.asMs.min}, {"as_build_ms_median", c.asMs.median},
+                               {"trace_ms_min", c.traceMs.min}, {"trace_ms_median", c.traceMs.median}});
     std::printf("%s\n", j.dump(1).c_str());
     return 0;
   }
@@ -176,6 +267,16 @@ int cmdBench(const Args& args) {
     std::printf("| %g | %llu | %.1f | %s | %s | %.3f / %.3f | %.3f / %.3f | %s |\n", c.voxel,
                 (unsigned long long)c.bricks, c.meanEdits, ub, ue, c.buildMs.min, c.buildMs.median,
                 c.evalMs.min, c.evalMs.median, sp);
+  }
+  if (renderSize) {
+    std::printf("\nRender step at %d x %d (shaded, shadow rays; every run rebuilds the BLAS + TLAS):\n\n",
+                renderW, renderH);
+    std::printf("| voxel | bricks | trace path | AS build ms | trace ms |\n|---|---|---|---|---|\n");
+    for (const Config& c : configs)
+      if (c.rendered)
+        std::printf("| %g | %llu | %s | %.3f / %.3f | %.3f / %.3f |\n", c.voxel,
+                    (unsigned long long)c.bricks, c.tracePath.c_str(), c.asMs.min, c.asMs.median,
+                    c.traceMs.min, c.traceMs.median);
   }
   return 0;
 }

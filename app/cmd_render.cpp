@@ -27,9 +27,8 @@
 
 #ifdef BL_HAVE_VULKAN
 #include "backends/vulkan/device.h"
-#include "backends/vulkan/render.h"
-#include "backends/vulkan/render_pipeline.h"
-#include "backends/vulkan/vulkan_backend.h"
+#include "app/gpu_render.h"
+#include "backends/vulkan/device.h"
 #endif
 
 namespace bl::app {
@@ -62,6 +61,8 @@ const char* kHelp =
     "                     has them, else the ray-tracing pipeline); vulkan only\n"
     "  --device N         Vulkan device index (see bricklayer devices)\n"
     "  --validation       enable the Vulkan validation layer\n"
+    "  --runs N           vulkan: one warm-up render, then N timed renders (each rebuilds the\n"
+    "                     acceleration structures); reports min / median GPU times\n"
     "  --json             print one JSON object (sizes, hit pixels, rays/s, times; vulkan:\n"
     "                     trace_path, as_build_ms, trace_ms from GPU timestamps,\n"
     "                     blas/tlas/scratch bytes)\n"
@@ -104,52 +105,45 @@ int fail(const std::string& message) {
 }
 
 #ifdef BL_HAVE_VULKAN
+std::string fixed(double v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+struct MinMedian {
+  double min = 0, median = 0;
+};
+MinMedian minMedian(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  if (v.empty()) return {};
+  const size_t n = v.size();
+  return {v[0], n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2])};
+}
+
 // The render step (ray queries or the ray-tracing pipeline: `trace`) over the backend's last
-// build (its atlas also read back as `atlas`).
+// build (its atlas also read back as `atlas`). With runs > 0: one warm-up, then `runs` timed
+// renders (each rebuilds the acceleration structures); times are min / median of those.
 int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
                 const render::RenderOptions& ro, const std::string& input, const std::string& out,
-                bool json, double buildMs, vk::TracePath trace) {
-  const vk::GpuBuild* build = backend.lastBuild();
-  if (!build) return fail("internal: the Vulkan backend kept no build");
-  render::RenderStepInput in;
-  in.width = ro.width;
-  in.height = ro.height;
-  in.camera = ro.camera;
-  in.view = ro.view;
-  in.shadows = ro.shadows;
-  in.maxStepsPerRay = ro.maxStepsPerRay;
-  in.origin = atlas.origin;
-  in.voxelSize = atlas.voxelSize;
-  in.band = atlas.band;
-  in.atlasSlots = build->plan.atlasSlots;
-  in.atlasExtent = build->atlas.extent();
-  in.leafBricks = build->leafBrickCount;
-  in.bounds = render::atlasBounds(atlas);
-  auto step = render::planRenderStep(in);
-  if (!step) return fail(step.error());
-  auto path = vk::chooseTracePath(backend.device(), trace);
-  if (!path) return fail(path.error());
+                bool json, double buildMs, vk::TracePath trace, int runs) {
   auto t0 = std::chrono::steady_clock::now();
-  Result<vk::GpuRenderResult> img = Error{"internal: no trace path"};
-  if (*path == vk::TracePath::RayQuery) {
-    auto renderer = vk::RayQueryRenderer::create(backend.device());
-    if (!renderer) return fail(renderer.error());
-    t0 = std::chrono::steady_clock::now();
-    img = (*renderer)->render(*build, *step);
-  } else {
-    auto renderer = vk::RtPipelineRenderer::create(backend.device());
-    if (!renderer) return fail(renderer.error());
-    t0 = std::chrono::steady_clock::now();
-    img = (*renderer)->render(*build, *step);
-  }
-  if (!img) return fail(img.error());
-  const char* pathName = vk::tracePathName(*path);
-  const double wallMs = msSince(t0);
-  if (Status s = writePng(out, img->width, img->height, img->rgba); !s) return fail(s.error());
+  auto rendered = renderOnVulkan(backend, atlas, ro, trace, runs > 0 ? runs + 1 : 1);
+  if (!rendered) return fail(rendered.error());
+  const double wallMs = msSince(t0) / double(rendered->runs.size());
+  const vk::GpuRenderResult& img = rendered->runs.back();
+  const char* pathName = vk::tracePathName(rendered->path);
+  if (Status s = writePng(out, img.width, img.height, img.rgba); !s) return fail(s.error());
 
-  const double pixels = double(img->width) * double(img->height);
-  const double traceMs = img->traceMs > 0 ? img->traceMs : wallMs;
-  const double raysPerSecond = traceMs > 0 ? double(img->rays) / (traceMs / 1000) : 0;
+  std::vector<double> asMs, traceMsRuns;
+  for (size_t i = runs > 0 ? 1 : 0; i < rendered->runs.size(); ++i) {
+    asMs.push_back(rendered->runs[i].asBuildMs);
+    traceMsRuns.push_back(rendered->runs[i].traceMs);
+  }
+  const MinMedian as = minMedian(asMs), tr = minMedian(traceMsRuns);
+  const double pixels = double(img.width) * double(img.height);
+  const double traceMs = tr.median > 0 ? tr.median : wallMs;
+  const double raysPerSecond = traceMs > 0 ? double(img.rays) / (traceMs / 1000) : 0;
   if (json) {
     nlohmann::json j;
     j["input"] = input;
@@ -158,32 +152,41 @@ int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
     j["device"] = backend.device().info().name;
     j["trace_path"] = pathName;
     j["view"] = render::viewName(ro.view);
-    j["width"] = img->width;
-    j["height"] = img->height;
+    j["width"] = img.width;
+    j["height"] = img.height;
     j["bricks"] = atlas.brickCount();
-    j["hit_pixels"] = img->hitPixels;
-    j["hit_fraction"] = double(img->hitPixels) / pixels;
-    j["rays"] = img->rays;
+    j["hit_pixels"] = img.hitPixels;
+    j["hit_fraction"] = double(img.hitPixels) / pixels;
+    j["rays"] = img.rays;
     j["rays_per_s"] = raysPerSecond;
-    j["as_build_ms"] = img->asBuildMs;
-    j["trace_ms"] = img->traceMs;
+    j["as_build_ms"] = as.median;
+    j["trace_ms"] = tr.median;
+    if (runs > 0) {
+      j["runs"] = runs;
+      j["as_build_ms_min"] = as.min;
+      j["trace_ms_min"] = tr.min;
+    }
     j["wall_ms"] = wallMs;
     j["build_ms"] = buildMs;
-    j["blas_bytes"] = img->accelSizes.blasBytes;
-    j["tlas_bytes"] = img->accelSizes.tlasBytes;
-    j["scratch_bytes"] = img->accelSizes.scratchBytes;
+    j["blas_bytes"] = img.accelSizes.blasBytes;
+    j["tlas_bytes"] = img.accelSizes.tlasBytes;
+    j["scratch_bytes"] = img.accelSizes.scratchBytes;
     j["camera"] = {
         {"eye", ro.camera.eye}, {"target", ro.camera.target}, {"fov", ro.camera.fovDegrees}};
     std::printf("%s\n", j.dump().c_str());
     return 0;
   }
-  std::printf(
-      "%s: %dx%d %s (vulkan %s, %s), %zu bricks, %llu hit pixels (%.1f%%), AS build %.1f ms, "
-      "trace %.1f ms (%.2f Mrays/s), build %d ms\n",
-      out.c_str(), img->width, img->height, render::viewName(ro.view), pathName,
-      backend.device().info().name.c_str(), atlas.brickCount(), (unsigned long long)img->hitPixels,
-      100.0 * double(img->hitPixels) / pixels, img->asBuildMs, img->traceMs, raysPerSecond / 1e6,
-      int(buildMs + 0.5));
+  std::string times = "AS build " + fixed(as.median, 2) + " ms, trace " + fixed(tr.median, 2) + " ms";
+  if (runs > 0)
+    times = "AS build " + fixed(as.min, 2) + " / " + fixed(as.median, 2) + " ms, trace " +
+            fixed(tr.min, 2) + " / " + fixed(tr.median, 2) + " ms (min / median of " +
+            std::to_string(runs) + " runs)";
+  std::printf("%s: %dx%d %s (vulkan %s, %s), %zu bricks, %llu hit pixels (%.1f%%), %s, "
+              "%.2f Mrays/s, build %d ms\n",
+              out.c_str(), img.width, img.height, render::viewName(ro.view), pathName,
+              backend.device().info().name.c_str(), atlas.brickCount(),
+              (unsigned long long)img.hitPixels, 100.0 * double(img.hitPixels) / pixels,
+              times.c_str(), raysPerSecond / 1e6, int(buildMs + 0.5));
   return 0;
 }
 #endif
@@ -207,6 +210,7 @@ int cmdRender(const Args& args) {
   const auto voxelSize = r.number("--voxel-size");
   const auto threads = r.count("--threads");
   const auto traceName = r.value("--trace");
+  const auto runs = r.count("--runs");
   const bool backendGiven = std::find(args.begin(), args.end(), "--backend") != args.end();
   BackendChoice choice = readBackendChoice(r);
   if (!backendGiven) choice.name = "cpu";  // the GPU render step is new: opt in for now
@@ -242,6 +246,9 @@ int cmdRender(const Args& args) {
     return fail("--backend vulkan renders scene files only (" + input +
                 " is an atlas: use --backend cpu)");
 
+  if (runs && (*runs < 1 || *runs > 1000)) return fail("--runs must be 1..1000");
+  if (runs && choice.name == "cpu")
+    return fail("--runs times the GPU render step: use it with --backend vulkan");
   if (traceName && choice.name == "cpu")
     return fail("--trace chooses the GPU trace path: use it with --backend vulkan or auto");
 #ifdef BL_HAVE_VULKAN
@@ -270,9 +277,12 @@ int cmdRender(const Args& args) {
       return fail(b.error());
     }
   }
+  if (runs && !vulkan)
+    return fail("--runs times the GPU render step, and no Vulkan device that can trace was found");
 #else
   (void)traceName;
   if (choice.name == "vulkan") return fail("this build has no Vulkan backend");
+  if (runs) return fail("--runs times the GPU render step: this build has no Vulkan backend");
 #endif
 
   // The atlas: read, or built from the scene.
@@ -318,7 +328,8 @@ int cmdRender(const Args& args) {
   if (fov) ro.camera.fovDegrees = *fov;
   if (ro.camera.eye == ro.camera.target) return fail("--eye and --target must differ");
 #ifdef BL_HAVE_VULKAN
-  if (vulkan) return renderOnGpu(*vulkan, atlas, ro, input, *out, json, buildMs, trace);
+  if (vulkan)
+    return renderOnGpu(*vulkan, atlas, ro, input, *out, json, buildMs, trace, runs ? int(*runs) : 0);
 #endif
 
   const bool tty = isatty(2);

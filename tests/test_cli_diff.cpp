@@ -7,34 +7,18 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_run.h"
 #include "core/atlas_file.h"
 
 using namespace bl;
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CliRun run(const std::string& args) {
-  CliRun r;
-  std::string cmd = std::string("'") + BL_CLI_PATH + "' " + args + " 2>&1";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using testing_cli::CliRun;
+CliRun run(const std::string& args) { return testing_cli::runCli(args); }
 
 // Only stdout (for JSON).
-CliRun runStdout(const std::string& args) {
-  return run(args + " 2>/dev/null");
-}
+CliRun runStdout(const std::string& args) { return testing_cli::runCli(args, true); }
 
 std::string tempDir() {
   std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_cli_diff_tests";

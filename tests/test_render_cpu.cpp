@@ -21,6 +21,7 @@
 #include <stb/stb_image.h>  // tests do not get bl_core's private stb include dir
 #pragma GCC diagnostic pop
 
+#include "cli_run.h"
 #include "core/atlas_file.h"
 #include "core/image_png.h"
 #include "core/reference/reference.h"
@@ -99,16 +100,8 @@ struct CliResult {
 };
 
 CliResult runCli(const std::string& args) {
-  std::string cmd = std::string(BL_CLI_PATH) + " " + args + " 2>/dev/null";
-  CliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  testing_cli::CliRun r = testing_cli::runCli(args, true);
+  return {r.code, r.output};
 }
 
 }  // namespace

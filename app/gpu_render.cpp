@@ -1,0 +1,59 @@
+// gpu_render.cpp — see gpu_render.h.
+#ifdef BL_HAVE_VULKAN
+#include "app/gpu_render.h"
+
+#include <memory>
+
+#include "backends/vulkan/device.h"
+
+namespace bl::app {
+
+namespace {
+template <class Renderer>
+Status runAll(const vk::Device& device, const vk::GpuBuild& build, const render::RenderStep& step,
+              int runs, std::vector<vk::GpuRenderResult>& out) {
+  auto renderer = Renderer::create(device);
+  if (!renderer) return Error{renderer.error()};
+  for (int i = 0; i < runs; ++i) {
+    auto img = (*renderer)->render(build, step);
+    if (!img) return Error{img.error()};
+    out.push_back(std::move(*img));
+  }
+  return Ok{};
+}
+}  // namespace
+
+Result<GpuRenderRuns> renderOnVulkan(vk::VulkanBackend& backend, const BrickAtlas& atlas,
+                                     const render::RenderOptions& ro, vk::TracePath trace,
+                                     int runs) {
+  const vk::GpuBuild* build = backend.lastBuild();
+  if (!build) return Error{"internal: the Vulkan backend kept no build"};
+  render::RenderStepInput in;
+  in.width = ro.width;
+  in.height = ro.height;
+  in.camera = ro.camera;
+  in.view = ro.view;
+  in.shadows = ro.shadows;
+  in.maxStepsPerRay = ro.maxStepsPerRay;
+  in.origin = atlas.origin;
+  in.voxelSize = atlas.voxelSize;
+  in.band = atlas.band;
+  in.atlasSlots = build->plan.atlasSlots;
+  in.atlasExtent = build->atlas.extent();
+  in.leafBricks = build->leafBrickCount;
+  in.bounds = render::atlasBounds(atlas);
+  auto step = render::planRenderStep(in);
+  if (!step) return Error{step.error()};
+  auto path = vk::chooseTracePath(backend.device(), trace);
+  if (!path) return Error{path.error()};
+  GpuRenderRuns result;
+  result.path = *path;
+  Status s = *path == vk::TracePath::RayQuery
+                 ? runAll<vk::RayQueryRenderer>(backend.device(), *build, *step, runs, result.runs)
+                 : runAll<vk::RtPipelineRenderer>(backend.device(), *build, *step, runs, result.runs);
+  if (!s) return Error{s.error()};
+  return result;
+}
+
+}  // namespace bl::app
+#endif

@@ -1,0 +1,28 @@
+// gpu_render.h — the render step on the Vulkan backend, shared by `render` and `bench
+// --render`: plans the step (core/render/render_step.h) over the backend's last build and runs
+// it on the chosen trace path (ray queries or the ray-tracing pipeline) one or more times.
+#pragma once
+#ifdef BL_HAVE_VULKAN
+#include <vector>
+
+#include "backends/vulkan/render.h"
+#include "backends/vulkan/render_pipeline.h"
+#include "backends/vulkan/vulkan_backend.h"
+#include "core/atlas.h"
+#include "core/render/render_image.h"
+
+namespace bl::app {
+
+struct GpuRenderRuns {
+  vk::TracePath path = vk::TracePath::Auto;  // the path taken (never Auto)
+  std::vector<vk::GpuRenderResult> runs;     // one per run, in order; each rebuilds the AS
+};
+
+// Renders `atlas` (the backend's last build, read back) `runs` times with one renderer; every
+// run rebuilds the acceleration structures and traces the whole image (GPU timestamps).
+Result<GpuRenderRuns> renderOnVulkan(vk::VulkanBackend& backend, const BrickAtlas& atlas,
+                                     const render::RenderOptions& options, vk::TracePath trace,
+                                     int runs = 1);
+
+}  // namespace bl::app
+#endif

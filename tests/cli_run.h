@@ -1,0 +1,31 @@
+// cli_run.h — runs the built `bricklayer` binary (BL_CLI_PATH) for CLI tests: exit code and
+// output. POSIX popen: CLI tests run on the Linux CI.
+#pragma once
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace bl::testing_cli {
+
+struct CliRun {
+  int code = -1;
+  std::string output;
+};
+
+// `args` go to the shell after the binary's path; stderr is merged into the output unless
+// `stdoutOnly` (for JSON).
+inline CliRun runCli(const std::string& args, bool stdoutOnly = false) {
+  CliRun r;
+  std::string cmd = std::string("'") + BL_CLI_PATH + "' " + args + (stdoutOnly ? " 2>/dev/null" : " 2>&1");
+  std::FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace bl::testing_cli
