@@ -1,37 +1,85 @@
 #include "backend_choice.h"
 
+#include <cstdlib>
+
 #ifdef BL_HAVE_VULKAN
 #include "backends/vulkan/vulkan_backend.h"
+#endif
+#ifdef BL_HAVE_D3D12
+#include "backends/d3d12/d3d12_backend.h"
 #endif
 
 namespace bl::app {
 
-BackendChoice readBackendChoice(ArgReader& r) {
+BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12) {
   BackendChoice c;
   if (auto b = r.value("--backend")) {
-    if (*b != "auto" && *b != "cpu" && *b != "vulkan")
-      r.setError("--backend must be auto, cpu or vulkan (got '" + *b + "')");
+    const bool known = *b == "auto" || *b == "cpu" || *b == "vulkan" || (allowD3d12 && *b == "d3d12");
+    if (!known)
+      r.setError(std::string("--backend must be auto, cpu, vulkan") + (allowD3d12 ? " or d3d12" : "") +
+                 " (got '" + *b + "')");
     c.name = *b;
   }
-  if (auto d = r.count("--device")) c.device = int(*d);
+  if (auto d = r.value("--device")) {
+    char* end = nullptr;
+    const unsigned long n = std::strtoul(d->c_str(), &end, 10);
+    if (*d == "warp" && allowD3d12)
+      c.warp = true;
+    else if (!d->empty() && *end == '\0' && (*d)[0] >= '0' && (*d)[0] <= '9' && n < 1000000)
+      c.device = int(n);
+    else
+      r.setError("--device must be a device index" + std::string(allowD3d12 ? " or warp" : "") + " (got '" +
+                 *d + "')");
+  }
   c.validation = r.flag("--validation");
+  if (c.warp && c.name != "d3d12" && c.name != "auto")
+    r.setError("--device warp is D3D12's software adapter: use it with --backend d3d12");
   return c;
+}
+
+bool backendCompiledIn(const std::string& name) {
+  if (name == "cpu") return true;
+#ifdef BL_HAVE_VULKAN
+  if (name == "vulkan") return true;
+#endif
+#ifdef BL_HAVE_D3D12
+  if (name == "d3d12") return true;
+#endif
+  return false;
+}
+
+std::string notCompiledInError(const std::string& name) {
+  if (name == "d3d12")
+    return "this build has no D3D12 backend (D3D12 is built for Windows only: see docs/WINDOWS.md)";
+  if (name == "vulkan") return "this build has no Vulkan backend";
+  return "unknown backend '" + name + "' (cpu, vulkan or d3d12)";
 }
 
 Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& choice) {
   if (choice.name == "cpu") return makeCpuBackend();
+  if (choice.name != "auto" && !backendCompiledIn(choice.name)) return Error{notCompiledInError(choice.name)};
 #ifdef BL_HAVE_VULKAN
-  vk::VulkanOptions o;
-  o.deviceIndex = choice.device;
-  o.validation = choice.validation;
-  auto v = vk::makeVulkanBackend(o);
-  if (v) return std::move(*v);
-  if (choice.name == "vulkan") return Error{v.error()};
-  return makeCpuBackend();  // auto: no usable Vulkan device
-#else
-  if (choice.name == "vulkan") return Error{"this build has no Vulkan backend"};
-  return makeCpuBackend();
+  if ((choice.name == "vulkan" || choice.name == "auto") && !choice.warp) {
+    vk::VulkanOptions o;
+    o.deviceIndex = choice.device;
+    o.validation = choice.validation;
+    auto v = vk::makeVulkanBackend(o);
+    if (v) return std::move(*v);
+    if (choice.name == "vulkan") return Error{v.error()};
+  }
 #endif
+#ifdef BL_HAVE_D3D12
+  if (choice.name == "d3d12" || choice.name == "auto") {
+    d3d12::D3d12Options o;
+    o.deviceIndex = choice.device;
+    o.warp = choice.warp;
+    o.validation = choice.validation;
+    auto d = d3d12::makeD3d12Backend(o);
+    if (d) return std::move(*d);
+    if (choice.name == "d3d12") return Error{d.error()};
+  }
+#endif
+  return makeCpuBackend();  // auto: no usable GPU backend
 }
 
 }  // namespace bl::app

@@ -21,9 +21,12 @@ const char* kHelp =
     "Constructs the sparse SDF brick atlas of a scene and prints a summary.\n"
     "\n"
     "options:\n"
-    "  --backend B        cpu | vulkan | auto (default auto: vulkan if a device exists, else cpu)\n"
-    "  --device N         Vulkan device index (see 'bricklayer devices')\n"
-    "  --validation       enable the Vulkan validation layer\n"
+    "  --backend B        cpu | vulkan | d3d12 | auto (default auto: vulkan if a device exists,\n"
+    "                     else d3d12 where built (Windows) and an adapter exists, else cpu)\n"
+    "  --device N         Vulkan device index (see 'bricklayer devices'); d3d12: DXGI adapter\n"
+    "                     index, or 'warp' (default: the adapter with the most video memory)\n"
+    "  --validation       enable the Vulkan validation layer / the D3D12 debug layer with\n"
+    "                     GPU-based validation\n"
     "  --voxel-size V     override the scene's voxel_size (world units)\n"
     "  --no-cull          every brick evaluates every edit (the reference for culling)\n"
     "  --out F.brk        write the atlas (format: docs/FORMATS.md)\n"
@@ -42,7 +45,7 @@ int cmdBuild(const Args& args) {
     std::fputs(kHelp, stdout);
     return 0;
   }
-  BackendChoice choice = readBackendChoice(r);
+  BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
   BuildOptions options;
   bool json = r.flag("--json");
   bool quiet = r.flag("--quiet");

@@ -22,3 +22,6 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 set(BL_DIRECTX_HEADERS_DIR /usr/include CACHE PATH "Root of DirectX-Headers' include tree (directx/, dxguids/)")
 # A self-contained bricklayer.exe: no libstdc++/libgcc/winpthread DLLs to ship beside it.
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-static")
+# pkg-config must not find the Linux host's packages (glfw3, imgui): only the MinGW sysroot's.
+set(ENV{PKG_CONFIG_LIBDIR} /usr/${BL_MINGW_TRIPLE}/lib/pkgconfig)
+set(ENV{PKG_CONFIG_PATH} "")

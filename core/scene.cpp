@@ -1,6 +1,7 @@
 #include "scene.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace bl {
 
@@ -33,7 +34,7 @@ static dquat quatMul(const dquat& a, const dquat& b) {
 }
 
 dquat quatFromEulerDegrees(double rx, double ry, double rz) {
-  const double k = M_PI / 360.0;  // half angle in radians per degree
+  const double k = std::numbers::pi / 360.0;  // half angle in radians per degree
   dquat qx{std::sin(rx * k), 0, 0, std::cos(rx * k)};
   dquat qy{0, std::sin(ry * k), 0, std::cos(ry * k)};
   dquat qz{0, 0, std::sin(rz * k), std::cos(rz * k)};

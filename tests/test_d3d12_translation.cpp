@@ -6,6 +6,7 @@
 #include <set>
 
 #include "backends/d3d12/layout.h"
+#include "core/render/render_step.h"
 #include "core/grid.h"
 #include "core/scene.h"
 
@@ -201,6 +202,67 @@ TEST(D3D12Translation, ReadAndWriteOfOneResourceInOnePassIsAnError) {
   ASSERT_EQ(ok->size(), 1u);
   EXPECT_EQ((*ok)[0].second, uint32_t(d3d12::StateNonPixelShaderResource | d3d12::StateIndirectArgument));
   EXPECT_EQ(d3d12::stateName((*ok)[0].second), "NON_PIXEL_SHADER_RESOURCE|INDIRECT_ARGUMENT");
+}
+
+TEST(D3D12Translation, TraceRootLayoutMatchesTheGeneratedHlsl) {
+  // shaders/trace_rayquery.comp.glsl through spirv-cross: tlas t0, atlas Texture3D t1 (+ s1),
+  // bricks ByteAddressBuffer t2, colour RWTexture2D u3, pixels RWByteAddressBuffer u4, and the
+  // TraceConstants cbuffer b0.
+  const d3d12::TraceRootLayout layout = d3d12::traceRootLayout();
+  ASSERT_EQ(layout.parameters.size(), 3u);
+  const auto& constants = layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::Constants)];
+  EXPECT_EQ(constants.baseRegister, 0u);
+  EXPECT_EQ(constants.constantCount, sizeof(glsl::TraceConstants) / 4);
+  EXPECT_EQ(constants.constantCount, 32u);
+  const auto& srv = layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::SrvTable)];
+  EXPECT_EQ(srv.baseRegister, BL_TRACE_BINDING_TLAS);
+  ASSERT_EQ(srv.entries.size(), 3u);
+  EXPECT_EQ(srv.entries[0].view, d3d12::TraceView::AccelerationStructure);
+  EXPECT_EQ(srv.entries[1].view, d3d12::TraceView::Texture3DSnorm);
+  EXPECT_EQ(srv.entries[2].view, d3d12::TraceView::RawBuffer);
+  EXPECT_EQ(srv.entries[2].binding, BL_TRACE_BINDING_BRICKS);
+  const auto& uav = layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::UavTable)];
+  EXPECT_EQ(uav.baseRegister, BL_TRACE_BINDING_COLOR);
+  ASSERT_EQ(uav.entries.size(), 2u);
+  EXPECT_EQ(uav.entries[0].view, d3d12::TraceView::Texture2DUnorm);
+  EXPECT_EQ(uav.entries[1].view, d3d12::TraceView::RawBuffer);
+  EXPECT_EQ(uav.entries[1].binding, BL_TRACE_BINDING_PIXELS);
+  EXPECT_EQ(layout.descriptorsPerPass, 5u);
+  EXPECT_EQ(layout.descriptorIndex(BL_TRACE_BINDING_PIXELS), 4u);
+  ASSERT_EQ(layout.staticSamplers.size(), 1u);
+  EXPECT_EQ(layout.staticSamplers[0], BL_TRACE_BINDING_ATLAS);
+  EXPECT_LE(layout.costInDwords(), 64u);
+}
+
+TEST(D3D12Translation, AdapterChoice) {
+  std::vector<d3d12::AdapterCandidate> list = {
+      {"Intel UHD", 128ull << 20, false, true},
+      {"NVIDIA RTX", 8ull << 30, false, true},
+      {"Old GPU", 16ull << 30, false, false},  // no D3D12: never the default
+      {"Microsoft Basic Render Driver", 0, true, true},
+  };
+  auto best = d3d12::chooseAdapter(list, -1);
+  ASSERT_TRUE(best.ok()) << best.error();
+  EXPECT_EQ(*best, 1u);
+  auto first = d3d12::chooseAdapter(list, 0);
+  ASSERT_TRUE(first.ok());
+  EXPECT_EQ(*first, 0u);
+  auto software = d3d12::chooseAdapter(list, 3);  // asked for by index: allowed
+  ASSERT_TRUE(software.ok());
+  EXPECT_EQ(*software, 3u);
+  auto noD3d12 = d3d12::chooseAdapter(list, 2);
+  ASSERT_FALSE(noD3d12.ok());
+  EXPECT_NE(noD3d12.error().find("Old GPU"), std::string::npos);
+  auto outOfRange = d3d12::chooseAdapter(list, 7);
+  ASSERT_FALSE(outOfRange.ok());
+  EXPECT_NE(outOfRange.error().find("--device 7"), std::string::npos);
+  // Equal memory: the first one; only software adapters: an error that points at WARP.
+  std::vector<d3d12::AdapterCandidate> twins = {{"A", 1 << 30, false, true}, {"B", 1 << 30, false, true}};
+  EXPECT_EQ(*d3d12::chooseAdapter(twins, -1), 0u);
+  std::vector<d3d12::AdapterCandidate> none = {{"Microsoft Basic Render Driver", 0, true, true}};
+  auto err = d3d12::chooseAdapter(none, -1);
+  ASSERT_FALSE(err.ok());
+  EXPECT_NE(err.error().find("warp"), std::string::npos);
 }
 
 }  // namespace

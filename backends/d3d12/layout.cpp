@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/check.h"
+#include "core/render/render_step.h"
 
 namespace bl::d3d12 {
 
@@ -147,6 +148,102 @@ Result<StatePlan> planStates(const ConstructionPlan& plan) {
   if (plan.leafBricks.valid()) to(sp.readback, plan.leafBricks, StateCopySource);
   sp.final = current;
   return sp;
+}
+
+uint32_t TraceRootLayout::parameterIndex(RootParameterKind kind) const {
+  for (size_t i = 0; i < parameters.size(); ++i)
+    if (parameters[i].kind == kind) return uint32_t(i);
+  BL_CHECK(!"root parameter kind not in the trace layout");
+  return 0;
+}
+
+uint32_t TraceRootLayout::descriptorIndex(uint32_t binding) const {
+  for (const TraceRootParameter& p : parameters) {
+    if (p.kind == RootParameterKind::Constants) continue;
+    if (binding >= p.baseRegister && binding < p.baseRegister + p.entries.size()) {
+      BL_CHECK(p.entries[binding - p.baseRegister].used);
+      return p.heapOffset + (binding - p.baseRegister);
+    }
+  }
+  BL_CHECK(!"binding is no slot of the trace root layout");
+  return 0;
+}
+
+uint32_t TraceRootLayout::costInDwords() const {
+  uint32_t cost = 0;
+  for (const TraceRootParameter& p : parameters)
+    cost += p.kind == RootParameterKind::Constants ? p.constantCount : 1;
+  return cost;
+}
+
+TraceRootLayout traceRootLayout() {
+  static_assert(sizeof(glsl::TraceConstants) % 4 == 0);
+  using render::TraceSlotType;
+  TraceRootLayout layout;
+  layout.parameters.push_back(TraceRootParameter{.kind = RootParameterKind::Constants,
+                                                 .baseRegister = 0,
+                                                 .constantCount = uint32_t(sizeof(glsl::TraceConstants) / 4),
+                                                 .entries = {}});
+  const auto slots = render::traceSlots();
+  auto isUav = [](TraceSlotType t) {
+    return t == TraceSlotType::StorageImage2D || t == TraceSlotType::StorageBuffer;
+  };
+  // The bricks buffer is read-only in the shader (an SRV, t register); the pixel buffer is written.
+  auto viewOf = [](const render::TraceSlot& s) {
+    switch (s.type) {
+      case TraceSlotType::AccelerationStructure: return TraceView::AccelerationStructure;
+      case TraceSlotType::SampledImage3D: return TraceView::Texture3DSnorm;
+      case TraceSlotType::StorageImage2D: return TraceView::Texture2DUnorm;
+      case TraceSlotType::StorageBuffer: break;
+    }
+    return TraceView::RawBuffer;
+  };
+  auto classOf = [&](const render::TraceSlot& s) {
+    return s.binding == BL_TRACE_BINDING_BRICKS ? false : isUav(s.type);
+  };
+  for (bool uav : {false, true}) {
+    uint32_t lo = UINT32_MAX, hi = 0;
+    for (const render::TraceSlot& s : slots)
+      if (classOf(s) == uav) lo = std::min(lo, s.binding), hi = std::max(hi, s.binding);
+    if (lo == UINT32_MAX) continue;
+    TraceRootParameter table{.kind = uav ? RootParameterKind::UavTable : RootParameterKind::SrvTable,
+                             .baseRegister = lo,
+                             .entries = {},
+                             .heapOffset = layout.descriptorsPerPass};
+    for (uint32_t b = lo; b <= hi; ++b) {
+      auto it = std::find_if(slots.begin(), slots.end(),
+                             [&](const render::TraceSlot& s) { return s.binding == b && classOf(s) == uav; });
+      table.entries.push_back(TraceTableEntry{
+          .binding = b, .view = it != slots.end() ? viewOf(*it) : TraceView::RawBuffer, .used = it != slots.end()});
+    }
+    layout.descriptorsPerPass += uint32_t(table.entries.size());
+    layout.parameters.push_back(std::move(table));
+  }
+  for (const render::TraceSlot& s : slots)
+    if (s.type == TraceSlotType::SampledImage3D) layout.staticSamplers.push_back(s.binding);
+  return layout;
+}
+
+Result<uint32_t> chooseAdapter(std::span<const AdapterCandidate> candidates, int requested) {
+  if (requested >= 0) {
+    if (size_t(requested) >= candidates.size())
+      return Error{"--device " + std::to_string(requested) + ": there are " +
+                   std::to_string(candidates.size()) + " DXGI adapters (0.." +
+                   std::to_string(int(candidates.size()) - 1) + "; or --device warp)"};
+    const AdapterCandidate& c = candidates[size_t(requested)];
+    if (!c.d3d12)
+      return Error{"--device " + std::to_string(requested) + " (" + c.name +
+                   ") does not support D3D12 at feature level 12_0"};
+    return uint32_t(requested);
+  }
+  int best = -1;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const AdapterCandidate& c = candidates[i];
+    if (c.software || !c.d3d12) continue;
+    if (best < 0 || c.dedicatedVideoMemory > candidates[size_t(best)].dedicatedVideoMemory) best = int(i);
+  }
+  if (best < 0) return Error{"no hardware D3D12 adapter (use --device warp for the WARP software adapter)"};
+  return uint32_t(best);
 }
 
 }  // namespace bl::d3d12

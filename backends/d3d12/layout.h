@@ -112,4 +112,46 @@ Result<std::vector<std::pair<passes::ResourceId, uint32_t>>> passStates(const pa
 // explicit transitions, never implicit promotion, so the debug layer checks each one.
 Result<StatePlan> planStates(const passes::ConstructionPlan& plan);
 
+// ---- Render step root signature ------------------------------------------------------------------
+// The trace pass (shaders/trace_rayquery.comp.glsl, bindings of shared/bl_render.h) as spirv-cross
+// writes it: binding n = register n of its class, the sampler of a combined image sampler at
+// s<n>. Root parameters: constants b0 (glsl::TraceConstants, 32 DWORDs), an SRV table
+// (TLAS, atlas Texture3D<float4>, bricks), a UAV table (colour RWTexture2D, pixels); the atlas's
+// trilinear clamp sampler is a static sampler at s<BL_TRACE_BINDING_ATLAS>.
+enum class TraceView : uint8_t { AccelerationStructure, Texture3DSnorm, RawBuffer, Texture2DUnorm };
+struct TraceTableEntry {
+  uint32_t binding;
+  TraceView view;
+  bool used;
+};
+struct TraceRootParameter {
+  RootParameterKind kind;
+  uint32_t baseRegister;
+  uint32_t constantCount = 0;
+  std::vector<TraceTableEntry> entries;
+  uint32_t heapOffset = 0;
+};
+struct TraceRootLayout {
+  std::vector<TraceRootParameter> parameters;
+  uint32_t descriptorsPerPass = 0;
+  std::vector<uint32_t> staticSamplers;  // s registers of the linear clamp sampler
+  uint32_t parameterIndex(RootParameterKind kind) const;
+  uint32_t descriptorIndex(uint32_t binding) const;
+  uint32_t costInDwords() const;
+};
+TraceRootLayout traceRootLayout();
+
+// ---- Adapter choice --------------------------------------------------------------------------------
+// What adapter.cpp learns of each DXGI adapter, in enumeration order.
+struct AdapterCandidate {
+  std::string name;
+  uint64_t dedicatedVideoMemory = 0;  // bytes
+  bool software = false;              // DXGI_ADAPTER_FLAG_SOFTWARE (WARP, Basic Render Driver)
+  bool d3d12 = false;                 // D3D12CreateDevice at feature level 12_0 succeeds
+};
+// `requested` -1: the hardware D3D12 adapter with the most dedicated video memory (the first
+// of equals); N: adapter N, which must support D3D12. `--device warp` never comes here (the
+// backend asks DXGI for the WARP adapter directly).
+Result<uint32_t> chooseAdapter(std::span<const AdapterCandidate> candidates, int requested);
+
 }  // namespace bl::d3d12

@@ -1,0 +1,64 @@
+// construction.h — replays a core/passes ConstructionPlan on a D3D12 device: creates its
+// resources, uploads the edits, records every pass into one command list (the resource
+// transitions and UAV barriers of layout.h's StatePlan, PIX markers, timestamps), dispatches
+// indirect passes with ExecuteIndirect, submits once, and reads back only the counters at the
+// end. GpuBuild keeps the resources alive for the render step. The D3D12 twin of
+// backends/vulkan/construction.h.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "buffer.h"
+#include "commands.h"
+#include "core/atlas.h"
+#include "core/passes/capacity.h"
+#include "core/passes/pass_list.h"
+#include "image.h"
+#include "pipeline.h"
+
+namespace bl::d3d12 {
+
+// The GPU resources of one build (the render step reads atlas, leaf bricks and AABBs).
+struct GpuBuild {
+  passes::ConstructionPlan plan;
+  std::vector<Buffer> buffers;  // by resource index; empty for the image
+  Image3D atlas;
+  std::vector<uint32_t> counters;  // BL_CTR_* as read back at the end
+  uint32_t leafBrickCount = 0;
+  std::vector<uint32_t> states;  // per resource: its D3D12_RESOURCE_STATES after the last list
+
+  const Buffer& buffer(passes::ResourceId id) const { return buffers[id.index]; }
+  ID3D12Resource* resource(passes::ResourceId id) const;
+  // Records the transition of `id` to `state` (nothing when it is there already).
+  void require(ID3D12GraphicsCommandList* list, passes::ResourceId id, uint32_t state);
+};
+
+struct RunResult {
+  std::unique_ptr<GpuBuild> build;
+  std::optional<passes::Overflow> overflow;               // the first pool overflow, if any
+  std::vector<std::pair<std::string, double>> timingsMs;  // GPU time per pass name
+};
+
+class Construction {
+ public:
+  Construction(const Device& device, const PassPipelines& pipelines, CommandContext& commands)
+      : m_device(device), m_pipelines(pipelines), m_commands(commands) {}
+
+  Result<RunResult> run(const passes::ConstructionPlan& plan);
+
+  // Leaf bricks (coordinates and lists) and the atlas samples, in brick order: the same
+  // BrickAtlas the Vulkan backend and the CPU reference produce.
+  Status readAtlas(GpuBuild& build, std::vector<glsl::Brick>& leaves, BrickAtlas& atlas);
+  Result<std::vector<uint8_t>> readBuffer(GpuBuild& build, passes::ResourceId id, uint64_t offset,
+                                          uint64_t bytes);
+
+ private:
+  const Device& m_device;
+  const PassPipelines& m_pipelines;
+  CommandContext& m_commands;
+};
+
+}  // namespace bl::d3d12

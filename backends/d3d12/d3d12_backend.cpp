@@ -1,0 +1,150 @@
+// d3d12_backend.cpp — the ConstructionBackend over D3D12: grid and pass list from core,
+// replayed by construction.cpp; pools grow and the build is repeated when the GPU reports an
+// overflow, up to the budgets (core/passes/capacity.h) — the same loop as vulkan_backend.cpp.
+#include "d3d12_backend.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "construction.h"
+#include "core/grid.h"
+#include "debug.h"
+
+namespace bl::d3d12 {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+class D3d12BackendImpl final : public D3d12Backend {
+ public:
+  std::string name() const override { return "d3d12"; }
+  const Device& device() const override { return *m_device; }
+  const Dxc& dxc() const override { return *m_dxc; }
+  GpuBuild* lastBuild() override { return m_last.get(); }
+
+  Status init(const D3d12Options& options) {
+    auto d = Device::create({.adapter = {.index = options.deviceIndex, .warp = options.warp},
+                             .validation = options.validation});
+    if (!d) return Error{d.error()};
+    m_device = std::move(*d);
+    auto x = Dxc::load();
+    if (!x) return Error{x.error()};
+    m_dxc = std::move(*x);
+    auto p = PassPipelines::create(*m_device, *m_dxc);
+    if (!p) return Error{p.error()};
+    m_pipelines = std::move(*p);
+    auto c = CommandContext::create(*m_device);
+    if (!c) return Error{c.error()};
+    m_commands = std::move(*c);
+    m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
+    return Ok{};
+  }
+
+  Result<BuildOutput> build(const Scene& scene, const BuildOptions& options,
+                            const ProgressFn& progress) override {
+    auto gridResult = makeGrid(scene, options);
+    if (!gridResult) return Error{gridResult.error()};
+    BuildOutput out;
+    out.grid = *gridResult;
+    const Grid& grid = out.grid;
+    if (grid.quantBits != 8 && grid.quantBits != 16) return Error{"quantization must be 8 or 16 bits"};
+
+    auto t0 = Clock::now();
+    const std::vector<glsl::Edit> edits = gpuEdits(scene, grid);
+    const double convertMs = msSince(t0);
+
+    // D3D12 limits: 2048 texels per 3D-texture axis, and a buffer view addresses at most
+    // 2^27 elements (D3D12_REQ_BUFFER_RESOURCE_TEXEL_COUNT_2_TO_EXP), here 32-bit words of a
+    // raw view: 512 MiB per pool buffer.
+    passes::PlanLimits limits;
+    limits.maxAtlasSlotsPerAxis = D3D12_REQ_TEXTURE3D_U_V_OR_W_DIMENSION / BL_BRICK_SAMPLES;
+    limits.maxBufferBytes = (uint64_t(1) << D3D12_REQ_BUFFER_RESOURCE_TEXEL_COUNT_2_TO_EXP) * 4;
+    passes::Capacities caps = passes::initialCapacities(grid, options);
+    RunResult run;
+    for (;;) {
+      auto plan = passes::planConstruction(grid, options, edits, caps, limits);
+      if (!plan) return Error{plan.error()};
+      m_last.reset();  // free the previous build's memory first
+      auto r = m_construction->run(*plan);
+      if (!r) return Error{r.error()};
+      run = std::move(*r);
+      if (!run.overflow) break;
+      auto grown = passes::grownCapacities(grid, options, caps, *run.overflow);
+      if (!grown) return Error{grown.error()};
+      caps = *grown;
+    }
+    GpuBuild& b = *run.build;
+
+    BuildReport& report = out.report;
+    report.backend = "d3d12";
+    report.device = m_device->info().name + " (" + m_device->info().type + ")";
+    report.addTiming("upload_edits", convertMs);
+    for (const auto& [pass, ms] : run.timingsMs) report.addTiming(pass, ms);
+    const uint32_t n = uint32_t(edits.size());
+    for (uint32_t l = 0; l <= grid.leafLevel; ++l) {
+      uint64_t bricks = b.counters[BL_CTR_BRICKS + l];
+      report.bricksPerLevel.push_back(bricks);
+      report.listEntriesPerLevel.push_back(options.cull || l == 0 ? uint64_t(b.counters[BL_CTR_LISTS + l])
+                                                                  : uint64_t(n) * bricks);
+    }
+    for (const passes::ResourceDesc& d : b.plan.resources)
+      report.memoryBytes.emplace_back(d.name, d.sizeInBytes());
+
+    BrickAtlas& atlas = out.atlas;
+    atlas.voxelSize = grid.voxelSize;
+    atlas.origin = grid.origin;
+    atlas.leafLevel = grid.leafLevel;
+    atlas.band = grid.band;
+    atlas.quantBits = grid.quantBits;
+    std::vector<glsl::Brick> leaves;
+    t0 = Clock::now();
+    if (auto s = m_construction->readAtlas(b, leaves, atlas); !s) return Error{s.error()};
+    report.addTiming("readback", msSince(t0));
+
+    EditsPerBrick& s = report.editsPerBrick;
+    if (!leaves.empty()) {
+      s.min = UINT32_MAX;
+      for (const glsl::Brick& leaf : leaves) {
+        s.min = std::min(s.min, leaf.list.y);
+        s.max = std::max(s.max, leaf.list.y);
+        s.total += leaf.list.y;
+      }
+      s.mean = double(s.total) / double(leaves.size());
+    }
+    if (progress)
+      for (uint32_t l = 1; l <= grid.leafLevel; ++l) progress(l, grid.leafLevel, report.bricksPerLevel[l]);
+    m_last = std::move(run.build);
+    return out;
+  }
+
+  Result<std::vector<uint8_t>> readBuildBuffer(passes::ResourceId id, uint64_t offset,
+                                               uint64_t bytes) override {
+    if (!m_last) return Error{"no build to read from"};
+    return m_construction->readBuffer(*m_last, id, offset, bytes);
+  }
+
+ private:
+  // Destroyed in reverse order: the build's resources before the device.
+  std::unique_ptr<Device> m_device;
+  std::unique_ptr<Dxc> m_dxc;
+  std::unique_ptr<PassPipelines> m_pipelines;
+  std::unique_ptr<CommandContext> m_commands;
+  std::unique_ptr<Construction> m_construction;
+  std::unique_ptr<GpuBuild> m_last;
+};
+
+}  // namespace
+
+uint32_t validationErrorCount() { return bl::d3d12::debugLayerErrorCount(); }
+
+Result<std::unique_ptr<ConstructionBackend>> makeD3d12Backend(const D3d12Options& options) {
+  auto backend = std::make_unique<D3d12BackendImpl>();
+  if (auto s = backend->init(options); !s) return Error{s.error()};
+  return std::unique_ptr<ConstructionBackend>(std::move(backend));
+}
+
+}  // namespace bl::d3d12

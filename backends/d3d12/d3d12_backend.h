@@ -1,0 +1,41 @@
+// d3d12_backend.h — the D3D12 construction backend: `bricklayer build --backend d3d12`.
+// Replays core/passes' pass list (the same list the Vulkan backend replays) on a D3D12 device
+// with the HLSL generated from the same SPIR-V. Windows only (BL_WITH_D3D12). Nothing in this
+// repository's CI can run it: it is compiled and linked with MinGW-w64 on Linux, and the
+// translation logic it uses (layout.h) is unit-tested there.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/backend.h"
+#include "core/passes/resources.h"
+#include "core/result.h"
+
+namespace bl::d3d12 {
+
+struct D3d12Options {
+  int deviceIndex = -1;     // -1: the hardware adapter with the most dedicated video memory
+  bool warp = false;        // the WARP software adapter (`--device warp`)
+  bool validation = false;  // debug layer + GPU-based validation (always on in debug builds)
+};
+
+Result<std::unique_ptr<ConstructionBackend>> makeD3d12Backend(const D3d12Options& options);
+uint32_t validationErrorCount();  // debug-layer errors reported so far in this process
+
+class Device;
+struct GpuBuild;
+class Dxc;
+
+// The concrete backend, for the render step (makeD3d12Backend() returns one of these).
+class D3d12Backend : public ConstructionBackend {
+ public:
+  virtual const Device& device() const = 0;
+  virtual const Dxc& dxc() const = 0;
+  virtual GpuBuild* lastBuild() = 0;  // the last successful build's resources, or null
+  virtual Result<std::vector<uint8_t>> readBuildBuffer(passes::ResourceId id, uint64_t offset,
+                                                       uint64_t bytes) = 0;
+};
+
+}  // namespace bl::d3d12

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Cross-compiles bricklayer.exe for Windows (x86_64, D3D12 backend, no Vulkan, no viewer) with
+# Debian's MinGW-w64 into ./build-win (BL_WIN_BUILD_DIR overrides). The result is compiled and
+# linked only: nothing here can run it (no Windows, no D3D12 device). Quiet unless something
+# fails; prints the errors and exits non-zero then.
+#
+#   1. the SPIR-V post-processing tool (shaders/spirv_no_contraction.cpp) is built with the
+#      host compiler, because the cross build runs it on this machine;
+#   2. a folder of links to the host's header-only dependencies (nlohmann/, stb/) stands in for
+#      /usr/include, which must never reach the MinGW compiler (Linux C library headers);
+#   3. CMake configures with ci/mingw-w64.cmake (DirectX-Headers from directx-headers-dev) and
+#      builds bricklayer.exe, linked -static.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${BL_WIN_BUILD_DIR:-build-win}
+jobs=${BL_JOBS:-2}
+mkdir -p "$build_dir/host" "$build_dir/cross-headers"
+log="$build_dir/build.log"
+: >"$log"
+
+fail() { echo "build-windows.sh: $1 (full log: $log)" >&2; exit 1; }
+
+for tool in x86_64-w64-mingw32-g++-posix glslangValidator spirv-cross spirv-opt; do
+  command -v "$tool" >/dev/null || fail "$tool not found (ci/install.sh installs it)"
+done
+[ -f /usr/include/directx/d3d12.h ] || fail "/usr/include/directx/d3d12.h not found (directx-headers-dev)"
+
+host_tool="$build_dir/host/bl_spirv_no_contraction"
+if [ ! -x "$host_tool" ] || [ shaders/spirv_no_contraction.cpp -nt "$host_tool" ]; then
+  if ! g++ -std=c++20 -O2 -Wall -Wextra -Werror -o "$host_tool" shaders/spirv_no_contraction.cpp >>"$log" 2>&1; then
+    cat "$log"; fail "host build of spirv_no_contraction failed"
+  fi
+fi
+
+for dep in nlohmann stb; do
+  [ -d "/usr/include/$dep" ] || fail "/usr/include/$dep not found (ci/install.sh installs it)"
+  ln -sfn "/usr/include/$dep" "$build_dir/cross-headers/$dep"
+done
+
+if ! cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_TOOLCHAIN_FILE="$PWD/ci/mingw-w64.cmake" \
+      -DBL_BUILD_TESTS=OFF \
+      -DBL_CROSS_HEADERS_DIR="$PWD/$build_dir/cross-headers" \
+      -DBL_HOST_SPIRV_NO_CONTRACTION="$PWD/$host_tool" >>"$log" 2>&1; then
+  cat "$log"; fail "cmake configure failed"
+fi
+if ! cmake --build "$build_dir" --target bricklayer -- -j"$jobs" >>"$log" 2>&1; then
+  grep -E "error|Error|FAILED|undefined reference" "$log" | head -60
+  fail "cross build failed"
+fi
+[ -f "$build_dir/app/bricklayer.exe" ] || fail "no $build_dir/app/bricklayer.exe after the build"
