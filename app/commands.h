@@ -11,6 +11,7 @@ using Args = std::vector<std::string>;  // the arguments after the command name
 int cmdBuild(const Args& args);
 int cmdRender(const Args& args);
 int cmdDiff(const Args& args);
+int cmdCompare(const Args& args);
 int cmdInfo(const Args& args);
 int cmdGen(const Args& args);
 int cmdDevices(const Args& args);

@@ -12,6 +12,7 @@ const char* kUsage =
     "  build SCENE    construct the sparse SDF brick atlas of a scene (writes .brk)\n"
     "  render IN      render a scene or .brk file to PNG\n"
     "  diff A B       compare two .brk atlases sample by sample\n"
+    "  compare SCENE  build a scene on several backends and diff the atlases bit for bit\n"
     "  info F.brk     print what an atlas file holds\n"
     "  gen KIND       generate a scene (e.g. the 'drops' benchmark scene)\n"
     "  devices        list the Vulkan devices (for build --backend vulkan --device N)\n"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   if (!std::strcmp(cmd, "build")) return bl::app::cmdBuild(args);
   if (!std::strcmp(cmd, "render")) return bl::app::cmdRender(args);
   if (!std::strcmp(cmd, "diff")) return bl::app::cmdDiff(args);
+  if (!std::strcmp(cmd, "compare")) return bl::app::cmdCompare(args);
   if (!std::strcmp(cmd, "info")) return bl::app::cmdInfo(args);
   if (!std::strcmp(cmd, "gen")) return bl::app::cmdGen(args);
   if (!std::strcmp(cmd, "devices")) return bl::app::cmdDevices(args);

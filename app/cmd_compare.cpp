@@ -1,0 +1,212 @@
+// cmd_compare.cpp — `bricklayer compare SCENE --backends a,b[,c]`: builds the scene on every
+// listed backend with the same options and diffs every pair of atlases bit for bit with the
+// diff tool's code (core/atlas_diff.h). Exit 0 all identical, 1 some pair differs (or the
+// validation layer reported errors), 2 usage error, unknown backend, or a backend not in this
+// build (e.g. d3d12 on Linux), or a failed build.
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/backend_choice.h"
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "core/atlas_diff.h"
+#include "core/atlas_file.h"
+#include "core/scene_json.h"
+
+#ifdef BL_HAVE_VULKAN
+#include "backends/vulkan/vulkan_backend.h"
+#endif
+#ifdef BL_HAVE_D3D12
+#include "backends/d3d12/d3d12_backend.h"
+#endif
+
+namespace bl::app {
+
+namespace {
+const char* kHelp =
+    "usage: bricklayer compare SCENE.json --backends A,B[,C] [options]\n"
+    "\n"
+    "Builds the scene on every listed backend (cpu, vulkan, d3d12) with the same options and\n"
+    "compares every pair of atlases bit for bit, as 'bricklayer diff' does: bricks by\n"
+    "coordinate, brick order, every sample. A backend this build does not have (d3d12 on\n"
+    "Linux, vulkan in the Windows build) is an error, not a skip.\n"
+    "\n"
+    "options:\n"
+    "  --backends LIST    two or more of cpu, vulkan, d3d12, comma-separated (required)\n"
+    "  --device N         the GPU backends' device: Vulkan device index / DXGI adapter index;\n"
+    "                     'warp' for D3D12's software adapter\n"
+    "  --validation       Vulkan validation layer / D3D12 debug layer on; any error it reports\n"
+    "                     makes the comparison fail (exit 1)\n"
+    "  --voxel-size V     override the scene's voxel_size\n"
+    "  --no-cull          build without edit culling\n"
+    "  --bits 8|16        quantization of stored samples (default 8)\n"
+    "  --out-dir DIR      also write DIR/<backend>.brk\n"
+    "  --max-listed N     list at most N differing bricks / samples per pair (default 10)\n"
+    "  --json             print one JSON object instead of text\n"
+    "\n"
+    "exit status: 0 every pair identical, 1 some pair differs, 2 error\n";
+
+struct Built {
+  std::string backend;
+  std::string device;
+  BrickAtlas atlas;
+  double wallMs = 0;
+};
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(item);
+  if (!s.empty() && s.back() == ',') out.push_back("");
+  return out;
+}
+
+uint32_t validationErrors(const std::string& backend) {
+#ifdef BL_HAVE_VULKAN
+  if (backend == "vulkan") return vk::validationErrorCount();
+#endif
+#ifdef BL_HAVE_D3D12
+  if (backend == "d3d12") return d3d12::validationErrorCount();
+#endif
+  (void)backend;
+  return 0;
+}
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "bricklayer compare: %s\n", message.c_str());
+  return 2;
+}
+}  // namespace
+
+int cmdCompare(const Args& args) {
+  ArgReader r("compare", args);
+  if (r.flag("--help") || r.flag("-h")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  const auto list = r.value("--backends");
+  // --backend is not an option here; reading it through readBackendChoice keeps --device and
+  // --validation parsed exactly as build does.
+  BackendChoice common = readBackendChoice(r, /*allowD3d12=*/true);
+  const bool json = r.flag("--json");
+  BuildOptions options;
+  options.cull = !r.flag("--no-cull");
+  const auto voxel = r.number("--voxel-size");
+  const auto bits = r.count("--bits");
+  const auto outDir = r.value("--out-dir");
+  const auto maxListed = r.count("--max-listed");
+  const auto pos = r.positionals();
+  if (!r.failed() && common.name != "auto") r.setError("use --backends LIST (compare takes no --backend)");
+  if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
+  if (!r.failed() && !list) r.setError("--backends LIST is required (e.g. --backends vulkan,cpu)");
+  if (!r.failed() && voxel && !(*voxel > 0)) r.setError("--voxel-size must be > 0");
+  if (!r.failed() && bits && *bits != 8 && *bits != 16) r.setError("--bits must be 8 or 16");
+  std::vector<std::string> names;
+  if (!r.failed()) {
+    names = splitList(*list);
+    for (size_t i = 0; i < names.size() && !r.failed(); ++i) {
+      const std::string& n = names[i];
+      if (n != "cpu" && n != "vulkan" && n != "d3d12")
+        r.setError("--backends: '" + n + "' is not a backend (cpu, vulkan, d3d12)");
+      for (size_t j = 0; j < i; ++j)
+        if (names[j] == n) r.setError("--backends: '" + n + "' is listed twice");
+    }
+    if (!r.failed() && names.size() < 2) r.setError("--backends needs at least two backends to compare");
+  }
+  if (r.failed()) return r.fail();
+  for (const std::string& n : names)
+    if (!backendCompiledIn(n)) return fail(notCompiledInError(n));
+  if (voxel) options.voxelSize = *voxel;
+  if (bits) options.quantBits = uint32_t(*bits);
+
+  const std::string& path = pos[0];
+  auto scene = loadScene(path);
+  if (!scene) {
+    std::fprintf(stderr, "%s\n", scene.error().c_str());
+    return 2;
+  }
+
+  std::vector<Built> built;
+  for (const std::string& n : names) {
+    BackendChoice choice = common;
+    choice.name = n;
+    auto backend = makeBackend(choice);
+    if (!backend) return fail(n + ": " + backend.error());
+    const auto t0 = std::chrono::steady_clock::now();
+    auto out = (*backend)->build(*scene, options, {});
+    if (!out) return fail(n + ": " + path + ": " + out.error());
+    Built b;
+    b.backend = n;
+    b.device = out->report.device;
+    b.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    b.atlas = std::move(out->atlas);
+    if (outDir) {
+      const std::string file = *outDir + "/" + n + ".brk";
+      if (Status s = writeAtlas(file, b.atlas); !s) return fail(s.error());
+    }
+    built.push_back(std::move(b));
+  }
+
+  bool allIdentical = true;
+  std::vector<uint32_t> errors;
+  for (const Built& b : built) {
+    errors.push_back(common.validation ? validationErrors(b.backend) : 0);
+    if (errors.back()) allIdentical = false;
+  }
+  nlohmann::json jpairs = nlohmann::json::array();
+  std::string text;
+  for (size_t i = 0; i < built.size(); ++i)
+    for (size_t j = i + 1; j < built.size(); ++j) {
+      const AtlasDiff d = diffAtlases(built[i].atlas, built[j].atlas, maxListed ? size_t(*maxListed) : 10);
+      const bool same = d.identical();
+      allIdentical = allIdentical && same;
+      const std::string pair = built[i].backend + " vs " + built[j].backend;
+      if (json) {
+        jpairs.push_back({{"a", built[i].backend},
+                          {"b", built[j].backend},
+                          {"identical", same},
+                          {"diff", nlohmann::json::parse(diffToJson(d))}});
+      } else if (same) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%s: identical (%llu bricks, %llu samples)\n", pair.c_str(),
+                      (unsigned long long)d.common,
+                      (unsigned long long)(d.common * BL_BRICK_SAMPLE_COUNT));
+        text += buf;
+      } else {
+        text += pair + ": different\n";
+        std::stringstream report(diffToText(d));
+        for (std::string line; std::getline(report, line);) text += "  " + line + "\n";
+      }
+    }
+
+  if (json) {
+    nlohmann::json j;
+    j["scene"] = path;
+    j["backends"] = nlohmann::json::array();
+    for (size_t i = 0; i < built.size(); ++i)
+      j["backends"].push_back({{"name", built[i].backend},
+                               {"device", built[i].device},
+                               {"bricks", built[i].atlas.brickCount()},
+                               {"build_ms", built[i].wallMs},
+                               {"validation_errors", errors[i]}});
+    j["pairs"] = std::move(jpairs);
+    j["identical"] = allIdentical;
+    std::printf("%s\n", j.dump().c_str());
+    return allIdentical ? 0 : 1;
+  }
+  std::printf("compare %s (%zu backends)\n", path.c_str(), built.size());
+  for (size_t i = 0; i < built.size(); ++i)
+    std::printf("  %s: %zu bricks, %.0f ms, %s%s\n", built[i].backend.c_str(), built[i].atlas.brickCount(),
+                built[i].wallMs, built[i].device.c_str(),
+                errors[i] ? (", " + std::to_string(errors[i]) + " validation errors").c_str() : "");
+  std::fputs(text.c_str(), stdout);
+  std::printf("result: %s\n", allIdentical ? "identical" : "different");
+  return allIdentical ? 0 : 1;
+}
+
+}  // namespace bl::app
