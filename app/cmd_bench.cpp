@@ -41,6 +41,7 @@ const char* kHelp =
     "                        (AS build + trace, shaded view, the scene's camera or one framing\n"
     "                        the bricks), same runs; --trace P picks the path (as for render)\n"
     "  --render-out PREFIX   with --render: write each voxel size's image to PREFIX<voxel>.png\n"
+    "  --no-shadows          with --render: primary rays only (no shadow ray), as the seed timed\n"
     "  --json                one JSON object instead of the table\n";
 
 struct Stat {
@@ -81,6 +82,7 @@ int cmdBench(const Args& args) {
   auto renderSize = r.value("--render");
   auto renderOut = r.value("--render-out");
   auto traceName = r.value("--trace");
+  const bool noShadows = r.flag("--no-shadows");
   auto pos = r.positionals();
   if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
   std::vector<double> voxels;
@@ -106,6 +108,7 @@ int cmdBench(const Args& args) {
   }
   if (!r.failed() && renderOut && !renderSize) r.setError("--render-out needs --render WxH");
   if (!r.failed() && traceName && !renderSize) r.setError("--trace needs --render WxH");
+  if (!r.failed() && noShadows && !renderSize) r.setError("--no-shadows needs --render WxH");
   if (r.failed()) return r.fail();
   const std::string& path = pos[0];
   auto scene = loadScene(path);
@@ -173,6 +176,7 @@ int cmdBench(const Args& args) {
           render::RenderOptions ro;
           ro.width = renderW;
           ro.height = renderH;
+          ro.shadows = !noShadows;
           ro.camera = scene->camera ? *scene->camera
                                     : render::defaultCamera(out->atlas, renderW, renderH,
                                                             render::kDefaultFovDegrees);
@@ -237,7 +241,7 @@ int cmdBench(const Args& args) {
     for (const Config& c : configs)
       if (c.rendered)
         j["render"].push_back({{"voxel_size", c.voxel}, {"bricks", c.bricks}, {"width", renderW},
-                               {"height", renderH}, {"trace_path", c.tracePath},
+                               {"height", renderH}, {"shadows", !noShadows}, {"trace_path", c.tracePath},
                                {"as_build_ms_min", c.asMs.min}, {"as_build_ms_median", c.asMs.median},
                                {"trace_ms_min", c.traceMs.min}, {"trace_ms_median", c.traceMs.median}});
     std::printf("%s\n", j.dump(1).c_str());
@@ -269,8 +273,8 @@ int cmdBench(const Args& args) {
                 c.evalMs.min, c.evalMs.median, sp);
   }
   if (renderSize) {
-    std::printf("\nRender step at %d x %d (shaded, shadow rays; every run rebuilds the BLAS + TLAS):\n\n",
-                renderW, renderH);
+    std::printf("\nRender step at %d x %d (shaded, %s; every run rebuilds the BLAS + TLAS):\n\n",
+                renderW, renderH, noShadows ? "primary rays only" : "primary + shadow rays");
     std::printf("| voxel | bricks | trace path | AS build ms | trace ms |\n|---|---|---|---|---|\n");
     for (const Config& c : configs)
       if (c.rendered)

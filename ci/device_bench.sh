@@ -8,11 +8,17 @@
 set -uo pipefail
 for f in .gl/*.deb; do dpkg -x "$f" /; done
 ldconfig
-icd=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
-[ -f "$icd" ] && export VK_DRIVER_FILES=$icd
-out=${OUT:-/tmp/out}
+# The NVIDIA Vulkan ICD: where the lent machines keep it, else wherever it is.
+icd=$(ls /usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json /usr/share/vulkan/icd.d/nvidia_icd.json \
+        /etc/vulkan/icd.d/nvidia_icd.json 2>/dev/null | head -n 1)
+[ -n "$icd" ] || icd=$(find / -xdev -name 'nvidia_icd*.json' 2>/dev/null | head -n 1)
+[ -n "$icd" ] && export VK_DRIVER_FILES=$icd
+echo "Vulkan ICD: ${icd:-none found}"
+# The device tool brings back at most 8 files: logs go to $out/logs, packed at the end.
+dest=${OUT:-/tmp/out}
+out=$dest/logs
 mkdir -p "$out"
-bl=./.device/bricklayer
+bl=${BL:-./.device/bricklayer}
 chmod +x "$bl"
 { ldd --version | head -1; nvidia-smi --query-gpu=name,driver_version --format=csv,noheader; } 2>&1 | tee "$out/machine.txt"
 $bl devices 2>&1 | tee -a "$out/machine.txt"
@@ -36,10 +42,16 @@ cat "$summary"
 # Construction and, at ${RENDER:-3840x2160}, the render step over each culled build.
 $bl bench /tmp/drops.json --backend vulkan --voxel-sizes "$voxels" --runs "${RUNS:-5}" \
   --render "${RENDER:-3840x2160}" --render-out /tmp/bench_drops_ > "$out/bench.md" 2>>"$out/errors.txt"
-cat "$out/bench.md"
+# The seed timed primary rays only: the same sweep without the shadow ray.
+$bl bench /tmp/drops.json --backend vulkan --voxel-sizes "$voxels" --runs "${RUNS:-5}" --no-uncull \
+  --render "${RENDER:-3840x2160}" --no-shadows > "$out/bench_primary.md" 2>>"$out/errors.txt"
+cat "$out/bench.md" "$out/bench_primary.md"
 # Pictures for docs/: the drops scene at 0.014 and the default scene, 1920 x 1080.
 $bl render /tmp/drops.json --backend vulkan --voxel-size 0.014 --width 1920 --height 1080 \
-  --out "$out/drops_h100.png" 2>>"$out/errors.txt"
+  --out "$out/drops_gpu.png" 2>>"$out/errors.txt"
 $bl render scenes/default.json --backend vulkan --width 1920 --height 1080 \
-  --out "$out/default_h100.png" 2>>"$out/errors.txt"
+  --out "$out/default_gpu.png" 2>>"$out/errors.txt"
 tail -5 "$out/errors.txt" 2>/dev/null
+cp "$out/bench.md" "$out/bench_primary.md" "$out/diff_summary.txt" "$dest/" 2>/dev/null
+mv "$out"/*.png "$dest/" 2>/dev/null
+tar -C "$dest" -czf "$dest/logs.tar.gz" logs && rm -rf "$out"

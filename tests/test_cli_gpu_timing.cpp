@@ -42,7 +42,7 @@ TEST(CliGpuTiming, BenchRendersEveryVoxelSize) {
   std::filesystem::remove(prefix + "0.04.png");
   std::filesystem::remove(prefix + "0.03.png");
   auto r = runCli("bench " + kScene + " --backend vulkan --validation --voxel-sizes 0.04,0.03 "
-                  "--runs 2 --no-uncull --render 96x64 --render-out " + prefix + " --json", true);
+                  "--runs 2 --no-uncull --render 96x64 --no-shadows --render-out " + prefix + " --json", true);
   ASSERT_EQ(r.code, 0) << r.output;
   auto j = nlohmann::json::parse(r.output);
   ASSERT_EQ(j["render"].size(), 2u) << r.output;
@@ -51,6 +51,7 @@ TEST(CliGpuTiming, BenchRendersEveryVoxelSize) {
     EXPECT_EQ(e["bricks"], j["results"][i]["bricks"]);
     EXPECT_EQ(e["width"], 96);
     EXPECT_EQ(e["height"], 64);
+    EXPECT_EQ(e["shadows"], false);
     EXPECT_GT(e["trace_ms_min"].get<double>(), 0);
     EXPECT_LE(e["trace_ms_min"].get<double>(), e["trace_ms_median"].get<double>());
     EXPECT_LE(e["as_build_ms_min"].get<double>(), e["as_build_ms_median"].get<double>());
@@ -74,4 +75,7 @@ TEST(CliGpuTiming, MisuseIsAClearError) {
   auto d = runCli("bench " + kScene + " --render-out /tmp/x_");
   EXPECT_EQ(d.code, 2);
   EXPECT_NE(d.output.find("--render-out needs --render WxH"), std::string::npos) << d.output;
+  auto e = runCli("bench " + kScene + " --no-shadows");
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.output.find("--no-shadows needs --render WxH"), std::string::npos) << e.output;
 }
