@@ -22,6 +22,19 @@ float History::max() const {
 
 namespace {
 
+// Mouse and keys, as in common DCC viewers (also in the README).
+constexpr const char* kHelpLines[] = {
+    "left-drag: orbit around the target",
+    "right- or middle-drag: pan",
+    "wheel: zoom (dolly towards the target)",
+    "F: frame the bricks   R: reset the camera",
+    "P: screenshot (bricklayer-view-N.png, panel included)",
+    "V: vsync on / off   H: hide / show this panel",
+    "Esc or Q: quit",
+    "drop a scene .json on the window to open it;",
+    "the scene reloads when its file changes on disk",
+};
+
 constexpr render::View kViews[] = {render::View::Shaded, render::View::Normals,
                                    render::View::Depth,  render::View::Steps,
                                    render::View::Bricks, render::View::Edits};
@@ -107,7 +120,7 @@ bool editWidgets(Edit& e) {
 PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
   PanelChange change;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.85f);
   ImGui::Begin("bricklayer");
   ImGui::TextWrapped("%s", s.scenePath.c_str());
@@ -169,6 +182,10 @@ PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
       change.rebuild = true;
     }
     ImGui::Checkbox("animate", &c.animate);
+    ImGui::SameLine();
+    ImGui::Checkbox("vsync", &c.vsync);
+    ImGui::SameLine();
+    ImGui::TextDisabled("(%s)", s.presentMode);
   }
   if (ImGui::CollapsingHeader("edits")) {
     const int n = int(scene.edits.size());
@@ -190,8 +207,11 @@ PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
       ImGui::PopID();
     }
   }
+  if (ImGui::CollapsingHeader("help")) {
+    for (const char* line : kHelpLines) ImGui::BulletText("%s", line);
+  }
   ImGui::Separator();
-  ImGui::TextDisabled("H: hide   F: frame   R: reset camera   P: screenshot");
+  ImGui::TextDisabled("H: hide   F: frame   R: reset camera   P: screenshot   V: vsync");
   ImGui::End();
   return change;
 }

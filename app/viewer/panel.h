@@ -42,6 +42,7 @@ struct PanelStats {
   const History* buildHistory = nullptr;    // buildMs per build
   const History* traceHistory = nullptr;    // traceMs per frame
   bool rayQuery = false, pipeline = false;  // which trace paths the device has
+  const char* presentMode = "";             // the swapchain's present mode
 };
 
 struct PanelControls {
@@ -50,6 +51,7 @@ struct PanelControls {
   bool pipelinePath = false;  // trace with the ray-tracing pipeline instead of ray queries
   double voxelSize = 0.02;    // world units
   bool animate = false;
+  bool vsync = true;  // present with vsync (V toggles)
   int selectedEdit = -1;
 };
 

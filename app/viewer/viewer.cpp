@@ -38,7 +38,7 @@ namespace {
 
 const char* kKeys =
     "bricklayer view: left-drag orbit, right/middle-drag pan, wheel zoom, F frame the bricks, "
-    "R reset the camera, P screenshot (PNG), H panel and help, Esc/Q quit; drop a .json file "
+    "R reset the camera, P screenshot (PNG), V vsync, H panel and help, Esc/Q quit; drop a .json file "
     "on the window to open it; the scene reloads when its file changes\n";
 
 int fail(const std::string& message) {
@@ -66,6 +66,7 @@ struct Input {
   double lastX = 0, lastY = 0;
   bool left = false, pan = false;
   bool frameRequested = false, resetRequested = false, screenshotRequested = false;
+  bool vsyncToggled = false;
   bool dirty = true;    // the image must be traced again
   bool ui = true;       // the panel is shown (H toggles)
   int uiFrames = 0;     // > 0: draw this many more frames for the panel (hover, typing)
@@ -101,6 +102,10 @@ void onKey(GLFWwindow* w, int key, int, int action, int) {
       break;
     case GLFW_KEY_P:
       in.screenshotRequested = true;
+      break;
+    case GLFW_KEY_V:
+      in.vsyncToggled = true;
+      in.dirty = true;
       break;
     case GLFW_KEY_H:
       in.ui = !in.ui;
@@ -308,6 +313,7 @@ int run(const ViewerOptions& o) {
   controls.voxelSize = o.voxelSize > 0 ? o.voxelSize : shown.scene.voxelSize;
   controls.animate = o.animate;
   controls.pipelinePath = *path == vk::TracePath::Pipeline;
+  controls.vsync = o.vsync;
   PanelStats stats;
   stats.device = device.info().name;
   stats.rayQuery = device.rayQueryMissing().empty();
@@ -399,6 +405,11 @@ int run(const ViewerOptions& o) {
       controls.selectedEdit = -1;
       needBuild = in.dirty = true;
     }
+    if (in.vsyncToggled) {
+      controls.vsync = !controls.vsync;
+      in.vsyncToggled = false;
+    }
+    sc.setVsync(controls.vsync);  // takes effect at the next acquire
     if (in.resetRequested) {
       orbit.set(initialCamera());
       in.resetRequested = false;
@@ -429,6 +440,7 @@ int run(const ViewerOptions& o) {
     if (showUi) {
       if (auto s = (*ui)->prepare(sc); !s) return fail(s.error());
       stats.scenePath = shown.path;
+      stats.presentMode = sc.presentModeName();
       (*ui)->newFrame();
       const bool wasAnimating = controls.animate;
       const PanelChange change = drawPanel(stats, controls, shown.scene);

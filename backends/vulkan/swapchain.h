@@ -41,6 +41,12 @@ class Swapchain {
   VkFormat format() const { return m_format; }  // B8G8R8A8_UNORM or R8G8B8A8_UNORM
   bool bgra() const { return m_format == VK_FORMAT_B8G8R8A8_UNORM; }
   const char* presentModeName() const;
+  // Switches vsync (FIFO) on or off (MAILBOX / IMMEDIATE where offered); the swapchain is made
+  // again before the next acquire.
+  void setVsync(bool vsync) {
+    if (vsync != m_vsync) m_vsync = vsync, m_stale = true;
+  }
+  bool vsync() const { return m_vsync; }
   uint32_t imageCount() const { return uint32_t(m_images.size()); }
   // Changes whenever the images are replaced (resize, out of date): views and framebuffers
   // made for the old ones must be made again.

@@ -185,6 +185,83 @@ TEST(Viewer, AnimatedFramesDiffer) {
   EXPECT_LT(fractionClose(a, b, 2), 0.99) << "frame 2 and frame 10 of --animate look the same";
 }
 
+// Fraction of close pixels inside the rectangle [x0, x1) x [y0, y1).
+double fractionCloseIn(const Png& a, const Png& b, int x0, int y0, int x1, int y1, int tolerance) {
+  size_t close = 0, n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x, ++n) {
+      const size_t i = (size_t(y) * size_t(a.w) + size_t(x)) * 4;
+      bool ok = true;
+      for (size_t c = 0; c < 3; ++c)
+        ok = ok && std::abs(int(a.rgba[i + c]) - int(b.rgba[i + c])) <= tolerance;
+      close += ok;
+    }
+  return n ? double(close) / double(n) : 0;
+}
+
+// The panel is drawn over the render at the top left (ImGui at 8,8, 360 wide); the rest of the
+// window is the render unchanged.
+TEST(Viewer, PanelIsDrawnOverTheRender) {
+  const std::string withUi = kOut + "/viewer_panel.png", without = kOut + "/viewer_nopanel.png";
+  std::remove(withUi.c_str());
+  std::remove(without.c_str());
+  CliRun a = view("--frames 3 --screenshot " + withUi + " --width 640 --height 360 --validation");
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  CliRun b = view("--frames 3 --screenshot " + without +
+                  " --width 640 --height 360 --no-ui --validation");
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  Png p = readPng(withUi), q = readPng(without);
+  ASSERT_EQ(p.w, 640);
+  ASSERT_EQ(q.w, 640);
+  EXPECT_LT(fractionCloseIn(p, q, 10, 10, 330, 60, 2), 0.5) << "no panel at the top left";
+  EXPECT_GE(fractionCloseIn(p, q, 380, 0, 640, 360, 2), 0.99) << "the panel changed the render";
+}
+
+// The scene file changes while the viewer runs: a bad file is reported and the scene stays; a
+// good one is built and shown (the brick count changes).
+TEST(Viewer, ReloadsTheSceneWhenItsFileChanges) {
+  const std::string scene = kOut + "/viewer_reload.json";
+  {
+    std::ifstream in(kScene);
+    std::ofstream out(scene);
+    out << in.rdbuf();
+  }
+  const std::string cmd = "DISPLAY=" + XvfbEnvironment::display() + " " + kCli + " view " + scene +
+                          " --frames 400 --width 96 --height 64 --no-ui --print-stats --validation 2>&1";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string output;
+  char line[1024];
+  long firstBricks = -1, lastBricks = -1;
+  bool wroteBad = false, wroteGood = false, sawError = false;
+  while (std::fgets(line, sizeof line, p)) {
+    output += line;
+    long bricks = -1;
+    if (std::sscanf(line, "bricklayer view: frame %*d: %ld bricks", &bricks) == 1) {
+      if (firstBricks < 0) firstBricks = bricks;
+      lastBricks = bricks;
+    }
+    if (!wroteBad && firstBricks >= 0) {
+      std::ofstream(scene) << "{ \"bricklayer\": 1, \"edits\": [ { \"shape\": \"sphere\" } ] }\n";
+      wroteBad = true;
+    }
+    if (std::string(line).find("reload failed: " + scene) != std::string::npos) sawError = true;
+    if (sawError && !wroteGood) {
+      std::ofstream(scene) << "{ \"bricklayer\": 1, \"voxel_size\": 0.02, \"edits\": [ { \"shape\": "
+                              "\"sphere\", \"radius\": 0.3 } ] }\n";
+      wroteGood = true;
+    }
+  }
+  const int status = pclose(p);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  EXPECT_TRUE(sawError) << "a scene without the sphere's radius was not reported\n" << output;
+  EXPECT_NE(output.find("radius"), std::string::npos) << output;  // the error names the key
+  ASSERT_TRUE(wroteGood) << output;
+  EXPECT_GT(firstBricks, 0) << output;
+  EXPECT_NE(lastBricks, firstBricks) << "the reloaded scene was not built\n" << output;
+  EXPECT_EQ(output.find("vulkan error"), std::string::npos) << output;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
