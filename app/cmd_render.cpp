@@ -25,6 +25,9 @@
 #include "core/render/render_image.h"
 #include "core/scene_json.h"
 
+#ifdef BL_HAVE_D3D12
+#include "app/render_d3d12.h"
+#endif
 #ifdef BL_HAVE_VULKAN
 #include "backends/vulkan/device.h"
 #include "app/gpu_render.h"
@@ -53,13 +56,15 @@ const char* kHelp =
     "  --voxel-size V     build the scene at this voxel size (scene files only)\n"
     "  --no-shadows       shaded view without the shadow ray\n"
     "  --threads N        worker threads (default: all cores)\n"
-    "  --backend B        cpu | vulkan | auto (default cpu). vulkan: build and trace on the GPU\n"
-    "                     (over the brick boxes; needs VK_KHR_ray_query or\n"
+    "  --backend B        cpu | vulkan | d3d12 | auto (default cpu). vulkan: build and trace on\n"
+    "                     the GPU (over the brick boxes; needs VK_KHR_ray_query or\n"
     "                     VK_KHR_ray_tracing_pipeline); auto: vulkan when the device has\n"
-    "                     either, else cpu\n"
+    "                     either, else cpu. d3d12 (Windows builds): DXR 1.1 inline ray\n"
+    "                     queries (backends/d3d12/render.h)\n"
     "  --trace P          rayquery | pipeline | auto (default auto: ray queries if the device\n"
     "                     has them, else the ray-tracing pipeline); vulkan only\n"
-    "  --device N         Vulkan device index (see bricklayer devices)\n"
+    "  --device N         Vulkan device index (see bricklayer devices); d3d12: DXGI adapter\n"
+    "                     index or 'warp'\n"
     "  --validation       enable the Vulkan validation layer\n"
     "  --runs N           vulkan: one warm-up render, then N timed renders (each rebuilds the\n"
     "                     acceleration structures); reports min / median GPU times\n"
@@ -212,7 +217,7 @@ int cmdRender(const Args& args) {
   const auto traceName = r.value("--trace");
   const auto runs = r.count("--runs");
   const bool backendGiven = std::find(args.begin(), args.end(), "--backend") != args.end();
-  BackendChoice choice = readBackendChoice(r);
+  BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
   if (!backendGiven) choice.name = "cpu";  // the GPU render step is new: opt in for now
   const auto inputs = r.positionals();
   if (r.failed()) return r.fail();
@@ -246,6 +251,15 @@ int cmdRender(const Args& args) {
     return fail("--backend vulkan renders scene files only (" + input +
                 " is an atlas: use --backend cpu)");
 
+  // D3D12 (Windows builds): inline ray queries only; no --runs / --trace.
+  if (choice.name == "d3d12") {
+    if (!backendCompiledIn("d3d12")) return fail(notCompiledInError("d3d12"));
+    if (isAtlas)
+      return fail("--backend d3d12 renders scene files only (" + input + " is an atlas: use --backend cpu)");
+    if (traceName && *traceName != "rayquery" && *traceName != "auto")
+      return fail("--trace " + *traceName + ": the D3D12 backend traces with inline ray queries (DXR 1.1) only");
+    if (runs) return fail("--runs times the GPU render step on Vulkan only");
+  }
   if (runs && (*runs < 1 || *runs > 1000)) return fail("--runs must be 1..1000");
   if (runs && choice.name == "cpu")
     return fail("--runs times the GPU render step: use it with --backend vulkan");
@@ -262,7 +276,7 @@ int cmdRender(const Args& args) {
   // falls back to the CPU); --trace may force one.
   std::unique_ptr<ConstructionBackend> gpuBackend;
   vk::VulkanBackend* vulkan = nullptr;
-  if (!isAtlas && choice.name != "cpu") {
+  if (!isAtlas && choice.name != "cpu" && choice.name != "d3d12") {
     auto b = vk::makeVulkanBackend({.deviceIndex = choice.device, .validation = choice.validation});
     if (b) {
       auto* vb = static_cast<vk::VulkanBackend*>(b->get());
@@ -285,6 +299,28 @@ int cmdRender(const Args& args) {
   if (runs) return fail("--runs times the GPU render step: this build has no Vulkan backend");
 #endif
 
+#ifdef BL_HAVE_D3D12
+  // The D3D12 path (--backend d3d12; auto in a build without a usable Vulkan device): an
+  // adapter with DXR 1.1.
+  std::unique_ptr<ConstructionBackend> d3dOwner;
+  d3d12::D3d12Backend* d3d = nullptr;
+#ifdef BL_HAVE_VULKAN
+  const bool haveVulkan = vulkan != nullptr;
+#else
+  const bool haveVulkan = false;
+#endif
+  if (!isAtlas && (choice.name == "d3d12" || (choice.name == "auto" && !haveVulkan))) {
+    auto b = d3d12::makeD3d12Backend({.deviceIndex = choice.device, .warp = choice.warp,
+                                      .validation = choice.validation});
+    if (b) {
+      d3dOwner = std::move(*b);
+      d3d = static_cast<d3d12::D3d12Backend*>(d3dOwner.get());
+    } else if (choice.name == "d3d12") {
+      return fail(b.error());
+    }
+  }
+#endif
+
   // The atlas: read, or built from the scene.
   auto t0 = std::chrono::steady_clock::now();
   BrickAtlas atlas;
@@ -301,12 +337,14 @@ int cmdRender(const Args& args) {
     BuildOptions options;
     if (voxelSize) options.voxelSize = *voxelSize;
     if (threads) options.threads = unsigned(*threads);
+    ConstructionBackend* gpu = nullptr;
 #ifdef BL_HAVE_VULKAN
-    auto built =
-        vulkan ? vulkan->build(*scene, options, {}) : reference::construct(*scene, options);
-#else
-    auto built = reference::construct(*scene, options);
+    if (vulkan) gpu = vulkan;
 #endif
+#ifdef BL_HAVE_D3D12
+    if (d3d) gpu = d3d;
+#endif
+    auto built = gpu ? gpu->build(*scene, options, {}) : reference::construct(*scene, options);
     if (!built) return fail(input + ": " + built.error());
     atlas = std::move(built->atlas);
     buildMs = msSince(t0);
@@ -327,6 +365,9 @@ int cmdRender(const Args& args) {
   if (target) ro.camera.target = *target;
   if (fov) ro.camera.fovDegrees = *fov;
   if (ro.camera.eye == ro.camera.target) return fail("--eye and --target must differ");
+#ifdef BL_HAVE_D3D12
+  if (d3d) return renderOnD3d12(*d3d, atlas, ro, input, *out, json, buildMs);
+#endif
 #ifdef BL_HAVE_VULKAN
   if (vulkan)
     return renderOnGpu(*vulkan, atlas, ro, input, *out, json, buildMs, trace, runs ? int(*runs) : 0);

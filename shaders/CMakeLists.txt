@@ -100,16 +100,18 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
   # HLSL for the D3D12 backend: spirv-opt -O first (on a copy; the Vulkan SPIR-V stays
   # unoptimized), spirv-cross to shader model 6.5, then fix_hlsl.cmake (the numeric-argument bug
   # of CommitProceduralPrimitiveHit; fails the build if it cannot be fixed). Any failure fails
-  # the build. Construction passes then go through check_hlsl_bindings.cmake: every register()
-  # must match the binding scheme of shared/bl_passes.h, or the build fails (the render step's
-  # trace_rayquery uses shared/bl_render.h's scheme and is not checked).
+  # the build. Then check_hlsl_bindings.cmake: every register() must match the binding scheme
+  # (construction passes: shared/bl_passes.h; the render step's trace_rayquery:
+  # shared/bl_render.h), or the build fails. All of them are embedded (bl_hlsl).
   set(hlsl ${BL_HLSL_DIR}/${name}.hlsl)
-  set(check_cmd)
-  if(NOT name MATCHES "^trace_")
+  if(name MATCHES "^trace_")
+    set(check_cmd COMMAND ${CMAKE_COMMAND} -DHLSL=${hlsl} -DRENDER_H=${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_render.h
+                          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake)
+  else()
     set(check_cmd COMMAND ${CMAKE_COMMAND} -DHLSL=${hlsl} -DPASSES_H=${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_passes.h
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake)
-    list(APPEND BL_PASS_HLSL_NAMES ${name})
   endif()
+  list(APPEND BL_PASS_HLSL_NAMES ${name})
   add_custom_command(OUTPUT ${hlsl}
     COMMAND ${BL_SPIRV_OPT} -O ${spv} -o ${BL_HLSL_DIR}/${name}.opt.spv
     COMMAND ${BL_SPIRV_CROSS} --hlsl --shader-model 65 --output ${hlsl}.raw ${BL_HLSL_DIR}/${name}.opt.spv
@@ -117,6 +119,7 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
     ${check_cmd}
     DEPENDS ${spv} ${CMAKE_CURRENT_SOURCE_DIR}/fix_hlsl.cmake
             ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake ${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_passes.h
+            ${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_render.h
     COMMENT "spirv-cross ${name}.hlsl (SM 6.5)" VERBATIM)
   list(APPEND BL_HLSL_FILES ${hlsl})
 endforeach()
@@ -133,8 +136,9 @@ target_include_directories(bl_shaders PUBLIC ${PROJECT_SOURCE_DIR})
 bl_target_defaults(bl_shaders)
 add_custom_target(bl_shaders_hlsl ALL DEPENDS ${BL_HLSL_FILES})
 
-# bl_hlsl: the construction passes' HLSL, embedded like the SPIR-V (core/passes/hlsl_sources.h),
-# for the D3D12 backend, which compiles it to DXIL at run time (backends/d3d12/dxc.cpp).
+# bl_hlsl: the HLSL of the construction passes and of the render step's trace_rayquery,
+# embedded like the SPIR-V (core/passes/hlsl_sources.h), for the D3D12 backend, which compiles
+# it to DXIL at run time (backends/d3d12/dxc.cpp).
 set(BL_HLSL_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_hlsl.cpp)
 set(BL_PASS_HLSL_FILES ${BL_PASS_HLSL_NAMES})
 list(TRANSFORM BL_PASS_HLSL_FILES PREPEND ${BL_HLSL_DIR}/)

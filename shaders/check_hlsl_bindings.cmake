@@ -9,9 +9,76 @@
 #         comment says "image" (BL_SLOT_ATLAS);
 #   b0:  only `cbuffer PassConstantsBlock` (the push constants = root constants);
 #   anything else (samplers, other spaces, a cbuffer or resource without a register) fails.
-# The render step's trace_rayquery.hlsl uses the render scheme (shared/bl_render.h) and is not
-# checked here; only the construction passes the D3D12 backend compiles are.
+# The render step's trace_rayquery.hlsl uses the render scheme instead:
+#   cmake -DHLSL=<trace_rayquery.hlsl> -DRENDER_H=<bl_render.h> -P check_hlsl_bindings.cmake
+# Every register must be the one backends/d3d12/layout.h's traceRootLayout() binds, read from
+# the BL_TRACE_BINDING_* #defines: t<TLAS> RaytracingAccelerationStructure, t<ATLAS>
+# Texture3D<float4> with its sampler at s<ATLAS>, t<BRICKS> ByteAddressBuffer (readonly),
+# u<COLOR> RWTexture2D<unorm float4>, u<PIXELS> RWByteAddressBuffer, b0 only
+# `cbuffer TraceConstantsBlock`; each of them present exactly once.
 cmake_minimum_required(VERSION 3.25)
+if(RENDER_H)
+  file(STRINGS "${RENDER_H}" defines REGEX "^#define BL_TRACE_BINDING_[A-Z]+ [0-9]+u")
+  foreach(line IN LISTS defines)
+    if(line MATCHES "^#define BL_TRACE_BINDING_([A-Z]+) ([0-9]+)u")
+      set(trace_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+    endif()
+  endforeach()
+  foreach(role TLAS ATLAS BRICKS COLOR PIXELS)
+    if(NOT DEFINED trace_${role})
+      message(FATAL_ERROR "${RENDER_H}: no `#define BL_TRACE_BINDING_${role} <n>u`; the header format changed?")
+    endif()
+  endforeach()
+  set(expected
+    "t${trace_TLAS}=RaytracingAccelerationStructure"
+    "t${trace_ATLAS}=Texture3D<float4>"
+    "s${trace_ATLAS}=SamplerState"
+    "t${trace_BRICKS}=ByteAddressBuffer"
+    "u${trace_COLOR}=RWTexture2D<unorm float4>"
+    "u${trace_PIXELS}=RWByteAddressBuffer")
+  file(STRINGS "${HLSL}" lines)
+  set(errors "")
+  set(seen "")
+  set(cbuffers 0)
+  foreach(line IN LISTS lines)
+    if(line MATCHES "register\\(")
+      if(line MATCHES "^cbuffer ([A-Za-z0-9_]+) : register\\(b([0-9]+), space([0-9]+)\\)$")
+        math(EXPR cbuffers "${cbuffers} + 1")
+        if(NOT CMAKE_MATCH_1 STREQUAL "TraceConstantsBlock" OR NOT CMAKE_MATCH_2 EQUAL 0 OR NOT CMAKE_MATCH_3 EQUAL 0)
+          string(APPEND errors "  ${line}: only cbuffer TraceConstantsBlock at b0, space0\n")
+        endif()
+      elseif(line MATCHES "^(uniform )?([A-Za-z0-9_]+(<[a-z0-9 ]+>)?) [A-Za-z0-9_]+ : register\\(([tus])([0-9]+), space([0-9]+)\\);$")
+        set(reg "${CMAKE_MATCH_4}${CMAKE_MATCH_5}")
+        set(entry "${reg}=${CMAKE_MATCH_2}")
+        if(NOT CMAKE_MATCH_6 EQUAL 0)
+          string(APPEND errors "  ${line}: not space0\n")
+        elseif(NOT entry IN_LIST expected)
+          string(APPEND errors "  ${line}: ${reg} as ${CMAKE_MATCH_2} is not in the render scheme (${expected})\n")
+        elseif(reg IN_LIST seen)
+          string(APPEND errors "  ${line}: ${reg} bound twice\n")
+        endif()
+        list(APPEND seen ${reg})
+      else()
+        string(APPEND errors "  ${line}: a register the check does not recognize\n")
+      endif()
+    elseif(line MATCHES "^cbuffer " OR line MATCHES "^(uniform )?(RW)?(ByteAddressBuffer|Buffer|StructuredBuffer|Texture[123]D|SamplerState|RaytracingAccelerationStructure)")
+      string(APPEND errors "  ${line}: no explicit register (DXC would assign one implicitly)\n")
+    endif()
+  endforeach()
+  foreach(entry IN LISTS expected)
+    string(REGEX REPLACE "=.*" "" reg "${entry}")
+    if(NOT reg IN_LIST seen)
+      string(APPEND errors "  ${entry}: missing (every trace binding is used)\n")
+    endif()
+  endforeach()
+  if(NOT cbuffers EQUAL 1)
+    string(APPEND errors "  ${cbuffers} cbuffers with a register (TraceConstantsBlock at b0 expected)\n")
+  endif()
+  if(NOT errors STREQUAL "")
+    message(FATAL_ERROR "${HLSL} does not follow the render scheme of ${RENDER_H}:\n${errors}")
+  endif()
+  return()
+endif()
 file(STRINGS "${PASSES_H}" defines REGEX "^#define BL_(SLOT_[A-Z_]+ BL_(SRV|UAV)\\(|UAV\\(n\\))")
 set(uav_base "")
 set(srv_slots)

@@ -5,9 +5,10 @@
 # shader makes that value a variable (shaders/trace_rayquery.comp.glsl), which spirv-cross
 # declares as `_<id>`; this script rewrites the call to use that name, and fails the build if a
 # numeric argument remains or the name is not declared.
-# spirv-cross gives the push-constant block (`cbuffer PassConstantsBlock`) no register; the
-# binding scheme (shared/bl_passes.h) puts it at b0, space0 (the D3D12 root constants), so
-# this script pins it there rather than leaving the choice to DXC's implicit assignment.
+# spirv-cross gives the push-constant block (`cbuffer PassConstantsBlock`, and the render
+# step's `cbuffer TraceConstantsBlock`) no register; the binding schemes (shared/bl_passes.h,
+# shared/bl_render.h) put it at b0, space0 (the D3D12 root constants), so this script pins it
+# there rather than leaving the choice to DXC's implicit assignment.
 file(READ "${IN}" text)
 string(REGEX MATCHALL "CommitProceduralPrimitiveHit\\([0-9]+\\)" calls "${text}")
 foreach(call IN LISTS calls)
@@ -20,6 +21,6 @@ endforeach()
 if(text MATCHES "CommitProceduralPrimitiveHit\\([0-9]")
   message(FATAL_ERROR "${IN}: CommitProceduralPrimitiveHit still has a numeric argument")
 endif()
-string(REGEX REPLACE "cbuffer PassConstantsBlock[ \t]*\n" "cbuffer PassConstantsBlock : register(b0, space0)\n"
+string(REGEX REPLACE "cbuffer (PassConstantsBlock|TraceConstantsBlock)[ \t]*\n" "cbuffer \\1 : register(b0, space0)\n"
        text "${text}")
 file(WRITE "${OUT}" "${text}")

@@ -9,6 +9,7 @@
 #include "construction.h"
 #include "core/grid.h"
 #include "debug.h"
+#include "render.h"
 
 namespace bl::d3d12 {
 
@@ -25,6 +26,46 @@ class D3d12BackendImpl final : public D3d12Backend {
   const Device& device() const override { return *m_device; }
   const Dxc& dxc() const override { return *m_dxc; }
   GpuBuild* lastBuild() override { return m_last.get(); }
+  std::string deviceName() const override { return m_device->info().name; }
+
+  Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas, const render::RenderOptions& ro) override {
+    if (!m_last) return Error{"internal: the D3D12 backend kept no build to render"};
+    render::RenderStepInput in;
+    in.width = ro.width;
+    in.height = ro.height;
+    in.camera = ro.camera;
+    in.view = ro.view;
+    in.shadows = ro.shadows;
+    in.maxStepsPerRay = ro.maxStepsPerRay;
+    in.origin = atlas.origin;
+    in.voxelSize = atlas.voxelSize;
+    in.band = atlas.band;
+    in.atlasSlots = m_last->plan.atlasSlots;
+    in.atlasExtent = m_last->atlas.extent();
+    in.leafBricks = m_last->leafBrickCount;
+    in.bounds = render::atlasBounds(atlas);
+    auto step = render::planRenderStep(in);
+    if (!step) return Error{step.error()};
+    if (!m_renderer) {
+      auto r = RayQueryRenderer::create(*m_device, *m_dxc);
+      if (!r) return Error{r.error()};
+      m_renderer = std::move(*r);
+    }
+    auto img = m_renderer->render(*m_last, *step);
+    if (!img) return Error{img.error()};
+    RenderOutput out;
+    out.width = img->width;
+    out.height = img->height;
+    out.rgba = std::move(img->rgba);
+    out.hitPixels = img->hitPixels;
+    out.rays = img->rays;
+    out.asBuildMs = img->asBuildMs;
+    out.traceMs = img->traceMs;
+    out.blasBytes = img->accelSizes.blasBytes;
+    out.tlasBytes = img->accelSizes.tlasBytes;
+    out.scratchBytes = img->accelSizes.scratchBytes;
+    return out;
+  }
 
   Status init(const D3d12Options& options) {
     auto d = Device::create({.adapter = {.index = options.deviceIndex, .warp = options.warp},
@@ -135,6 +176,7 @@ class D3d12BackendImpl final : public D3d12Backend {
   std::unique_ptr<CommandContext> m_commands;
   std::unique_ptr<Construction> m_construction;
   std::unique_ptr<GpuBuild> m_last;
+  std::unique_ptr<RayQueryRenderer> m_renderer;  // created on the first render
 };
 
 }  // namespace

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "core/atlas.h"
 #include "core/backend.h"
+#include "core/render/render_image.h"
 #include "core/passes/resources.h"
 #include "core/result.h"
 
@@ -28,14 +30,29 @@ class Device;
 struct GpuBuild;
 class Dxc;
 
+// The render step's result, without D3D12 types (the CLI includes only this header).
+struct RenderOutput {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgba;  // width * height * 4, row 0 at the top
+  uint64_t hitPixels = 0, rays = 0;
+  double asBuildMs = 0, traceMs = 0;  // GPU timestamps
+  uint64_t blasBytes = 0, tlasBytes = 0, scratchBytes = 0;
+};
+
 // The concrete backend, for the render step (makeD3d12Backend() returns one of these).
 class D3d12Backend : public ConstructionBackend {
  public:
   virtual const Device& device() const = 0;
   virtual const Dxc& dxc() const = 0;
+  virtual std::string deviceName() const = 0;
   virtual GpuBuild* lastBuild() = 0;  // the last successful build's resources, or null
   virtual Result<std::vector<uint8_t>> readBuildBuffer(passes::ResourceId id, uint64_t offset,
                                                        uint64_t bytes) = 0;
+  // The render step (backends/d3d12/render.h) over the last build, whose read-back atlas is
+  // `atlas`: DXR 1.1 AABB BLAS + TLAS, inline ray-query trace. Fails with one line without
+  // DXR 1.1 or without a build.
+  virtual Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas,
+                                               const render::RenderOptions& options) = 0;
 };
 
 }  // namespace bl::d3d12

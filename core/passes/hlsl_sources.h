@@ -1,4 +1,5 @@
-// hlsl_sources.h — the HLSL of every construction pass variant, generated at build time from
+// hlsl_sources.h — the HLSL of every construction pass variant and of the render step's
+// trace_rayquery (compute, inline ray queries), generated at build time from
 // the SPIR-V by spirv-cross (shaders/CMakeLists.txt: SM 6.5, fix_hlsl.cmake, register check) and
 // embedded by shaders/embed_hlsl.cmake (library bl_hlsl). The D3D12 backend compiles it to
 // DXIL at run time with dxcompiler.dll (backends/d3d12/dxc.h); core itself does not link it.
@@ -9,7 +10,8 @@
 namespace bl::passes {
 
 struct HlslSource {
-  const char* name;       // the variant name, as shaderVariantName(): "count_children", ...
+  const char* name;       // the variant name, as shaderVariantName(): "count_children", ...,
+                          // or "trace_rayquery" (render::TracePassDesc::shader)
   std::string_view text;  // entry point `main`, cs_6_5
 };
 

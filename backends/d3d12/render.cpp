@@ -1,0 +1,239 @@
+// render.cpp — the ray-query render step (see render.h).
+#include "render.h"
+
+#include <cstring>
+
+#include "core/passes/hlsl_sources.h"
+#include "debug.h"
+#include "pipeline.h"
+
+namespace bl::d3d12 {
+
+namespace {
+uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+
+// The colour target: a 2D R8G8B8A8_UNORM texture the trace pass writes as a UAV.
+Result<ComPtr<ID3D12Resource>> createColor(const Device& device, uint32_t w, uint32_t h) {
+  D3D12_HEAP_PROPERTIES heap{};
+  heap.Type = D3D12_HEAP_TYPE_DEFAULT;
+  D3D12_RESOURCE_DESC desc{};
+  desc.Dimension = D3D12_RESOURCE_DIMENSION_TEXTURE2D;
+  desc.Width = w;
+  desc.Height = h;
+  desc.DepthOrArraySize = 1;
+  desc.MipLevels = 1;
+  desc.Format = DXGI_FORMAT_R8G8B8A8_UNORM;
+  desc.SampleDesc.Count = 1;
+  desc.Layout = D3D12_TEXTURE_LAYOUT_UNKNOWN;
+  desc.Flags = D3D12_RESOURCE_FLAG_ALLOW_UNORDERED_ACCESS;
+  ComPtr<ID3D12Resource> color;
+  BL_D3D_TRY(device.handle()->CreateCommittedResource(&heap, D3D12_HEAP_FLAG_NONE, &desc,
+                                                      D3D12_RESOURCE_STATE_UNORDERED_ACCESS, nullptr,
+                                                      IID_PPV_ARGS(&color)));
+  setName(color.Get(), "render color");
+  return color;
+}
+}  // namespace
+
+Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device& device, const Dxc& dxc) {
+  if (!device.info().rayQuery)
+    return Error{"D3D12: " + device.info().name +
+                 " has no DXR 1.1 (D3D12_RAYTRACING_TIER_1_1: inline ray queries); use --backend cpu"};
+  std::unique_ptr<RayQueryRenderer> r(new RayQueryRenderer());
+  r->m_device = &device;
+  auto c = CommandContext::create(device);
+  if (!c) return Error{c.error()};
+  r->m_commands = std::move(*c);
+  r->m_layout = traceRootLayout();
+  const TraceRootLayout& layout = r->m_layout;
+
+  std::vector<std::vector<D3D12_DESCRIPTOR_RANGE1>> ranges(layout.parameters.size());
+  std::vector<D3D12_ROOT_PARAMETER1> params(layout.parameters.size());
+  for (size_t i = 0; i < layout.parameters.size(); ++i) {
+    const TraceRootParameter& rp = layout.parameters[i];
+    D3D12_ROOT_PARAMETER1& out = params[i];
+    out.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
+    if (rp.kind == RootParameterKind::Constants) {
+      out.ParameterType = D3D12_ROOT_PARAMETER_TYPE_32BIT_CONSTANTS;
+      out.Constants = {rp.baseRegister, 0, rp.constantCount};
+      continue;
+    }
+    D3D12_DESCRIPTOR_RANGE1 range{};
+    range.RangeType = rp.kind == RootParameterKind::SrvTable ? D3D12_DESCRIPTOR_RANGE_TYPE_SRV
+                                                             : D3D12_DESCRIPTOR_RANGE_TYPE_UAV;
+    range.NumDescriptors = UINT(rp.entries.size());
+    range.BaseShaderRegister = rp.baseRegister;
+    range.RegisterSpace = 0;
+    range.Flags = rp.kind == RootParameterKind::SrvTable ? D3D12_DESCRIPTOR_RANGE_FLAG_DATA_STATIC_WHILE_SET_AT_EXECUTE
+                                                         : D3D12_DESCRIPTOR_RANGE_FLAG_DATA_VOLATILE;
+    range.OffsetInDescriptorsFromTableStart = 0;
+    ranges[i].push_back(range);
+    out.ParameterType = D3D12_ROOT_PARAMETER_TYPE_DESCRIPTOR_TABLE;
+    out.DescriptorTable = {1, ranges[i].data()};
+  }
+  // Trilinear, clamped (as the Vulkan sampler): the shader keeps coordinates inside a brick.
+  std::vector<D3D12_STATIC_SAMPLER_DESC> samplers;
+  for (uint32_t reg : layout.staticSamplers) {
+    D3D12_STATIC_SAMPLER_DESC s{};
+    s.Filter = D3D12_FILTER_MIN_MAG_LINEAR_MIP_POINT;
+    s.AddressU = s.AddressV = s.AddressW = D3D12_TEXTURE_ADDRESS_MODE_CLAMP;
+    s.MaxLOD = 0.0f;
+    s.MaxAnisotropy = 1;
+    s.ComparisonFunc = D3D12_COMPARISON_FUNC_NEVER;
+    s.ShaderRegister = reg;
+    s.RegisterSpace = 0;
+    s.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
+    samplers.push_back(s);
+  }
+  D3D12_ROOT_SIGNATURE_DESC1 rs{};
+  rs.NumParameters = UINT(params.size());
+  rs.pParameters = params.data();
+  rs.NumStaticSamplers = UINT(samplers.size());
+  rs.pStaticSamplers = samplers.data();
+  auto root = createRootSignature(device, "trace root signature", rs);
+  if (!root) return Error{root.error()};
+  r->m_root = *root;
+
+  const render::TracePassDesc pass;
+  const passes::HlslSource* src = passes::findHlsl(pass.shader);
+  if (!src) return Error{std::string("internal: no embedded HLSL for ") + pass.shader};
+  auto dxil = dxc.compile(pass.shader, src->text, L"cs_6_5");
+  if (!dxil) return Error{dxil.error()};
+  auto pso = createComputePipeline(device, pass.shader, r->m_root.Get(), *dxil);
+  if (!pso) return Error{pso.error()};
+  r->m_pipeline = *pso;
+  return r;
+}
+
+Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::RenderStep& step) {
+  const Device& device = *m_device;
+  ID3D12Device5* d = device.handle();
+  const glsl::TraceConstants& pc = step.trace.constants;
+  const uint32_t w = pc.size.x, h = pc.size.y;
+  const uint64_t pixels = uint64_t(w) * h;
+
+  auto accel = BrickAccel::create(device, build, step.accel);
+  if (!accel) return Error{accel.error()};
+  auto color = createColor(device, w, h);
+  if (!color) return Error{color.error()};
+  const uint64_t pixelBytes = pixels * sizeof(glsl::TracePixel);
+  auto pixelBuffer = Buffer::create(device, "render pixels", pixelBytes, MemoryKind::DeviceLocal);
+  if (!pixelBuffer) return Error{pixelBuffer.error()};
+  const uint64_t rowPitch = alignUp(uint64_t(w) * 4, D3D12_TEXTURE_DATA_PITCH_ALIGNMENT);
+  const uint64_t colorOffset = alignUp(pixelBytes, D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT);
+  auto readback = Buffer::create(device, "render readback", colorOffset + rowPitch * h, MemoryKind::Readback);
+  if (!readback) return Error{readback.error()};
+
+  // Descriptors: one block of m_layout.descriptorsPerPass, every entry written.
+  ComPtr<ID3D12DescriptorHeap> heap;
+  D3D12_DESCRIPTOR_HEAP_DESC hd{};
+  hd.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;
+  hd.NumDescriptors = m_layout.descriptorsPerPass;
+  hd.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;
+  BL_D3D_TRY(d->CreateDescriptorHeap(&hd, IID_PPV_ARGS(&heap)));
+  setName(heap.Get(), step.trace.label + " descriptors");
+  const uint32_t inc = d->GetDescriptorHandleIncrementSize(D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV);
+  auto at = [&](uint32_t binding) {
+    return D3D12_CPU_DESCRIPTOR_HANDLE{cpuHeapStart(heap.Get()).ptr + m_layout.descriptorIndex(binding) * inc};
+  };
+  {
+    D3D12_SHADER_RESOURCE_VIEW_DESC tlas{};
+    tlas.ViewDimension = D3D12_SRV_DIMENSION_RAYTRACING_ACCELERATION_STRUCTURE;
+    tlas.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;
+    tlas.RaytracingAccelerationStructure.Location = (*accel)->tlas();
+    d->CreateShaderResourceView(nullptr, &tlas, at(BL_TRACE_BINDING_TLAS));
+    const D3D12_SHADER_RESOURCE_VIEW_DESC atlas = build.atlas.sampledViewDesc();
+    d->CreateShaderResourceView(build.atlas.handle(), &atlas, at(BL_TRACE_BINDING_ATLAS));
+    const Buffer& bricks = build.buffer(build.plan.leafBricks);
+    const D3D12_SHADER_RESOURCE_VIEW_DESC bricksView = rawSrvDesc(bricks.size());
+    d->CreateShaderResourceView(bricks.handle(), &bricksView, at(BL_TRACE_BINDING_BRICKS));
+    D3D12_UNORDERED_ACCESS_VIEW_DESC colorView{};
+    colorView.Format = DXGI_FORMAT_R8G8B8A8_UNORM;
+    colorView.ViewDimension = D3D12_UAV_DIMENSION_TEXTURE2D;
+    d->CreateUnorderedAccessView(color->Get(), nullptr, &colorView, at(BL_TRACE_BINDING_COLOR));
+    const D3D12_UNORDERED_ACCESS_VIEW_DESC pixelView = rawUavDesc(pixelBytes);
+    d->CreateUnorderedAccessView(pixelBuffer->handle(), nullptr, &pixelView, at(BL_TRACE_BINDING_PIXELS));
+  }
+  // Every table entry is a slot of the trace scheme (no gaps to fill with null descriptors).
+  for (const TraceRootParameter& p : m_layout.parameters)
+    for (const TraceTableEntry& e : p.entries) BL_CHECK(e.used);
+
+  std::unique_ptr<TimestampQueries> queries;
+  if (device.timestampFrequency() > 0) {
+    auto q = TimestampQueries::create(device, 3);
+    if (!q) return Error{q.error()};
+    queries = std::move(*q);
+  }
+
+  // ---- Record: AS build, trace, readback ----
+  auto listResult = m_commands->begin();
+  if (!listResult) return Error{listResult.error()};
+  ID3D12GraphicsCommandList4* list = *listResult;
+  build.require(list, build.plan.aabbs, StateNonPixelShaderResource);
+  build.require(list, build.plan.leafBricks, StateNonPixelShaderResource);
+  build.require(list, build.plan.atlas, StateNonPixelShaderResource);
+  transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_COMMON, D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
+  if (queries) queries->write(list, 0);
+  beginEvent(list, step.accel.label);
+  (*accel)->record(list);
+  endEvent(list);
+  if (queries) queries->write(list, 1);
+
+  beginEvent(list, step.trace.label);
+  ID3D12DescriptorHeap* heaps[] = {heap.Get()};
+  list->SetDescriptorHeaps(1, heaps);
+  list->SetComputeRootSignature(m_root.Get());
+  list->SetPipelineState(m_pipeline.Get());
+  list->SetComputeRoot32BitConstants(m_layout.parameterIndex(RootParameterKind::Constants),
+                                     UINT(sizeof(glsl::TraceConstants) / 4), &pc, 0);
+  const D3D12_GPU_DESCRIPTOR_HANDLE base = gpuHeapStart(heap.Get());
+  for (RootParameterKind kind : {RootParameterKind::SrvTable, RootParameterKind::UavTable}) {
+    const uint32_t index = m_layout.parameterIndex(kind);
+    list->SetComputeRootDescriptorTable(index, {base.ptr + m_layout.parameters[index].heapOffset * inc});
+  }
+  list->Dispatch(step.trace.groups[0], step.trace.groups[1], step.trace.groups[2]);
+  endEvent(list);
+  if (queries) queries->write(list, 2);
+
+  beginEvent(list, "read image");
+  transition(list, color->Get(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS, D3D12_RESOURCE_STATE_COPY_SOURCE);
+  transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS, D3D12_RESOURCE_STATE_COPY_SOURCE);
+  list->CopyBufferRegion(readback->handle(), 0, pixelBuffer->handle(), 0, pixelBytes);
+  D3D12_TEXTURE_COPY_LOCATION src{};
+  src.pResource = color->Get();
+  src.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
+  src.SubresourceIndex = 0;
+  D3D12_TEXTURE_COPY_LOCATION dst{};
+  dst.pResource = readback->handle();
+  dst.Type = D3D12_TEXTURE_COPY_TYPE_PLACED_FOOTPRINT;
+  dst.PlacedFootprint.Offset = colorOffset;
+  dst.PlacedFootprint.Footprint = {DXGI_FORMAT_R8G8B8A8_UNORM, w, h, 1, UINT(rowPitch)};
+  list->CopyTextureRegion(&dst, 0, 0, 0, &src, nullptr);
+  if (queries) queries->resolve(list);
+  endEvent(list);
+  if (auto s = m_commands->submitAndWait(); !s) return Error{s.error()};
+
+  GpuRenderResult out;
+  out.width = int(w);
+  out.height = int(h);
+  out.pixels.resize(pixels);
+  out.rgba.resize(pixels * 4);
+  const uint8_t* mapped = static_cast<const uint8_t*>(readback->mapped());
+  std::memcpy(out.pixels.data(), mapped, pixelBytes);
+  for (uint32_t y = 0; y < h; ++y)
+    std::memcpy(out.rgba.data() + size_t(y) * w * 4, mapped + colorOffset + y * rowPitch, size_t(w) * 4);
+  for (const glsl::TracePixel& p : out.pixels) {
+    out.hitPixels += p.flags & 1u;
+    out.rays += 1 + ((p.flags >> 1) & 1u);
+  }
+  out.accelSizes = (*accel)->sizes();
+  if (queries) {
+    const std::vector<uint64_t> ticks = queries->read();
+    const double msPerTick = 1000.0 / double(device.timestampFrequency());
+    out.asBuildMs = double(ticks[1] - ticks[0]) * msPerTick;
+    out.traceMs = double(ticks[2] - ticks[1]) * msPerTick;
+  }
+  return out;
+}
+
+}  // namespace bl::d3d12

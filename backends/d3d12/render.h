@@ -1,0 +1,51 @@
+// render.h — the render step on D3D12 with DXR 1.1 inline ray queries: replays a core/render
+// RenderStep over the resources of a GpuBuild (atlas texture, leaf bricks, AABBs): the
+// acceleration structures (accel.h), then the trace pass — the HLSL spirv-cross generates from
+// shaders/trace_rayquery.comp.glsl, compiled by dxc.h — into an R8G8B8A8_UNORM texture and a
+// per-pixel buffer (depth, brick, steps), both read back. Root signature from layout.h's
+// traceRootLayout(); the atlas is sampled through its SNORM view with a trilinear clamp
+// static sampler. One submission, timestamps around the AS build and the trace. The D3D12
+// twin of backends/vulkan/render.h.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "accel.h"
+#include "commands.h"
+#include "construction.h"
+#include "core/render/render_step.h"
+#include "device.h"
+#include "dxc.h"
+
+namespace bl::d3d12 {
+
+struct GpuRenderResult {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgba;             // width * height * 4, row 0 at the top
+  std::vector<glsl::TracePixel> pixels;  // per pixel: depth, brick, steps, flags
+  uint64_t hitPixels = 0;
+  uint64_t rays = 0;                  // primary + shadow rays
+  double asBuildMs = 0, traceMs = 0;  // GPU timestamps (0 without timestamps)
+  AccelSizes accelSizes;
+};
+
+class RayQueryRenderer {
+ public:
+  // Fails with one line when the device has no DXR 1.1 or the shader does not compile.
+  static Result<std::unique_ptr<RayQueryRenderer>> create(const Device& device, const Dxc& dxc);
+
+  // Rebuilds the acceleration structures from `build` (always: the brick set may have changed)
+  // and traces the image.
+  Result<GpuRenderResult> render(GpuBuild& build, const render::RenderStep& step);
+
+ private:
+  RayQueryRenderer() = default;
+  const Device* m_device = nullptr;
+  std::unique_ptr<CommandContext> m_commands;
+  TraceRootLayout m_layout;
+  ComPtr<ID3D12RootSignature> m_root;
+  ComPtr<ID3D12PipelineState> m_pipeline;
+};
+
+}  // namespace bl::d3d12
