@@ -34,7 +34,11 @@ function(bl_target_defaults target)
   endif()
 endfunction()
 
-find_package(PkgConfig REQUIRED)
+if(WIN32)
+  find_package(PkgConfig)  # only for the viewer's GLFW / Dear ImGui, which Windows builds lack
+else()
+  find_package(PkgConfig REQUIRED)
+endif()
 find_package(Threads REQUIRED)
 if(BL_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -62,8 +66,10 @@ endif()
 # The viewer (`bricklayer view`): a GLFW window with a Vulkan swapchain and a Dear ImGui panel;
 # only where GLFW and Dear ImGui (Debian libimgui-dev, whose GLFW and Vulkan backends ship as
 # sources under BL_IMGUI_BACKENDS_DIR) are found.
-pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
-pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
+  pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+endif()
 find_path(BL_IMGUI_BACKENDS_DIR imgui_impl_vulkan.cpp
   PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH)
 if(GLFW_FOUND AND IMGUI_FOUND AND BL_IMGUI_BACKENDS_DIR AND BL_WITH_VULKAN)
@@ -91,4 +97,14 @@ if(BL_BUILD_TESTS)
   if(BL_WITH_VIEWER)
     add_subdirectory(tests/viewer)
   endif()
+endif()
+# D3D12 compute conformance on WARP through `bricklayer compare` (tests/d3d12; Windows, no
+# GoogleTest needed, so it also works with BL_BUILD_TESTS=OFF as in ci/windows.yml).
+option(BL_D3D12_CONFORMANCE "ctest: bricklayer compare --backends d3d12,cpu on WARP (Windows)" OFF)
+if(BL_D3D12_CONFORMANCE)
+  if(NOT BL_WITH_D3D12)
+    message(FATAL_ERROR "BL_D3D12_CONFORMANCE needs BL_WITH_D3D12 (a Windows build)")
+  endif()
+  enable_testing()
+  add_subdirectory(tests/d3d12)
 endif()

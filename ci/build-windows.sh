@@ -9,7 +9,8 @@
 #   2. a folder of links to the host's header-only dependencies (nlohmann/, stb/) stands in for
 #      /usr/include, which must never reach the MinGW compiler (Linux C library headers);
 #   3. CMake configures with ci/mingw-w64.cmake (DirectX-Headers from directx-headers-dev) and
-#      builds bricklayer.exe, linked -static.
+#      builds bricklayer.exe, linked -static; the D3D12 conformance tests (tests/d3d12) are
+#      registered and listed, not run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BL_WIN_BUILD_DIR:-build-win}
@@ -39,7 +40,7 @@ done
 
 if ! cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_TOOLCHAIN_FILE="$PWD/ci/mingw-w64.cmake" \
-      -DBL_BUILD_TESTS=OFF \
+      -DBL_BUILD_TESTS=OFF -DBL_D3D12_CONFORMANCE=ON \
       -DBL_CROSS_HEADERS_DIR="$PWD/$build_dir/cross-headers" \
       -DBL_HOST_SPIRV_NO_CONTRACTION="$PWD/$host_tool" >>"$log" 2>&1; then
   cat "$log"; fail "cmake configure failed"
@@ -49,3 +50,7 @@ if ! cmake --build "$build_dir" --target bricklayer -- -j"$jobs" >>"$log" 2>&1; 
   fail "cross build failed"
 fi
 [ -f "$build_dir/app/bricklayer.exe" ] || fail "no $build_dir/app/bricklayer.exe after the build"
+# The D3D12 conformance tests (tests/d3d12, run on WARP by ci/windows.yml) are only registered
+# here, never run: check that CTest sees them.
+tests=$(cd "$build_dir" && ctest -N -L d3d12 | sed -n 's/^Total Tests: //p')
+[ "${tests:-0}" -ge 13 ] || fail "ctest -N -L d3d12 lists ${tests:-no} tests, expected 13 (tests/d3d12)"
