@@ -44,8 +44,9 @@ if(BL_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 # Header-only dependencies. Cross-compiling (ci/build-windows.sh), BL_CROSS_HEADERS_DIR is a
-# folder holding just nlohmann/ and stb/ (links to the host's copies), so that the host's
-# /usr/include, with its Linux C library headers, never reaches the MinGW compiler.
+# folder holding just nlohmann/ and stb/ (and vulkan/, vk_video/, volk.h, volk.c for the Vulkan
+# backend: links to the host's copies), so that the host's /usr/include, with its Linux C
+# library headers, never reaches the MinGW compiler.
 if(CMAKE_CROSSCOMPILING AND BL_CROSS_HEADERS_DIR)
   add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
   set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
@@ -57,7 +58,13 @@ else()
 endif()
 
 # Vulkan: headers only (volk loads libvulkan at run time); volk is compiled from its source.
-if(BL_WITH_VULKAN)
+if(BL_WITH_VULKAN AND CMAKE_CROSSCOMPILING AND BL_CROSS_HEADERS_DIR)
+  # Cross-compiling with Vulkan too (ci/build-windows.sh): the headers and volk come from the
+  # cross-headers folder (links to vulkan/, vk_video/, volk.h, volk.c); nothing links libvulkan.
+  set(Vulkan_INCLUDE_DIRS ${BL_CROSS_HEADERS_DIR})
+  set(BL_VOLK_INCLUDE_DIR ${BL_CROSS_HEADERS_DIR})
+  set(BL_VOLK_SOURCE ${BL_CROSS_HEADERS_DIR}/volk.c)
+elseif(BL_WITH_VULKAN)
   find_package(Vulkan REQUIRED)
   find_path(BL_VOLK_INCLUDE_DIR volk.h REQUIRED)
   find_file(BL_VOLK_SOURCE volk.c PATHS ${BL_VOLK_INCLUDE_DIR} NO_DEFAULT_PATH REQUIRED)

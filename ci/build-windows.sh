@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# Cross-compiles bricklayer.exe for Windows (x86_64, D3D12 backend, no Vulkan, no viewer) with
+# Cross-compiles bricklayer.exe for Windows (x86_64: the D3D12 and the Vulkan backend, no viewer) with
 # Debian's MinGW-w64 into ./build-win (BL_WIN_BUILD_DIR overrides). The result is compiled and
 # linked only: nothing here can run it (no Windows, no D3D12 device). Quiet unless something
 # fails; prints the errors and exits non-zero then.
 #
 #   1. the SPIR-V post-processing tool (shaders/spirv_no_contraction.cpp) is built with the
 #      host compiler, because the cross build runs it on this machine;
-#   2. a folder of links to the host's header-only dependencies (nlohmann/, stb/) stands in for
-#      /usr/include, which must never reach the MinGW compiler (Linux C library headers);
+#   2. a folder of links to the host's header-only dependencies (nlohmann/, stb/, the Vulkan
+#      headers and volk's source: volk loads vulkan-1.dll at run time, nothing links it) stands
+#      in for /usr/include, which must never reach the MinGW compiler (Linux C library headers);
 #   3. CMake configures with ci/mingw-w64.cmake (DirectX-Headers from directx-headers-dev) and
 #      builds bricklayer.exe, linked -static; the D3D12 conformance tests (tests/d3d12) are
 #      registered and listed, not run.
@@ -33,14 +34,14 @@ if [ ! -x "$host_tool" ] || [ shaders/spirv_no_contraction.cpp -nt "$host_tool" 
   fi
 fi
 
-for dep in nlohmann stb; do
-  [ -d "/usr/include/$dep" ] || fail "/usr/include/$dep not found (ci/install.sh installs it)"
+for dep in nlohmann stb vulkan vk_video volk.h volk.c; do
+  [ -e "/usr/include/$dep" ] || fail "/usr/include/$dep not found (ci/install.sh installs it)"
   ln -sfn "/usr/include/$dep" "$build_dir/cross-headers/$dep"
 done
 
 if ! cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_TOOLCHAIN_FILE="$PWD/ci/mingw-w64.cmake" \
-      -DBL_BUILD_TESTS=OFF -DBL_D3D12_CONFORMANCE=ON \
+      -DBL_WITH_VULKAN=ON -DBL_BUILD_TESTS=OFF -DBL_D3D12_CONFORMANCE=ON \
       -DBL_CROSS_HEADERS_DIR="$PWD/$build_dir/cross-headers" \
       -DBL_HOST_SPIRV_NO_CONTRACTION="$PWD/$host_tool" >>"$log" 2>&1; then
   cat "$log"; fail "cmake configure failed"
