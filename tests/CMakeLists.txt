@@ -1,7 +1,13 @@
 # Unit + reference tests (no GPU): every tests/test_*.cpp. CLI tests run the built binary.
 file(GLOB BL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+if(NOT TARGET bl_hlsl)  # no shaders in this build: no embedded HLSL to check
+  list(REMOVE_ITEM BL_UNIT_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_d3d12_hlsl.cpp)
+endif()
 add_executable(bl_unit_tests ${BL_UNIT_TEST_SOURCES})
 target_link_libraries(bl_unit_tests PRIVATE bl_core bl_d3d12_layout GTest::gtest_main)
+if(TARGET bl_hlsl)
+  target_link_libraries(bl_unit_tests PRIVATE bl_hlsl)  # test_d3d12_hlsl.cpp: the embedded HLSL
+endif()
 target_compile_definitions(bl_unit_tests PRIVATE
   BL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BL_CLI_PATH="$<TARGET_FILE:bricklayer>")

@@ -1,0 +1,99 @@
+// test_d3d12_hlsl.cpp — the embedded HLSL the D3D12 backend compiles at run time (bl_hlsl,
+// core/passes/hlsl_sources.h), checked against what the backend binds: every shader variant of
+// the pass list and the render step's trace_rayquery is embedded, and every pass of a
+// construction plan declares registers only for slots it binds (D3D12 would read a null
+// descriptor, silently, where Vulkan's validation layer would complain). Linux only reads text:
+// no DXC, no D3D12.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <set>
+#include <string>
+
+#include "backends/d3d12/layout.h"
+#include "core/grid.h"
+#include "core/passes/hlsl_sources.h"
+#include "core/render/render_step.h"
+#include "core/scene.h"
+
+namespace bl {
+namespace {
+
+// "t1", "u16", "b0", "s1" of every register(...) in the text.
+std::set<std::string> registers(std::string_view hlsl) {
+  std::set<std::string> out;
+  static const std::regex re(R"(register\(([tubs][0-9]+), space0\))");
+  const std::string text(hlsl);
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
+    out.insert((*it)[1].str());
+  return out;
+}
+
+// "u16" (built with append: GCC 12's -Wrestrict misfires on "t" + std::to_string(n)).
+std::string reg(char cls, uint32_t n) {
+  std::string s(1, cls);
+  s.append(std::to_string(n));
+  return s;
+}
+
+passes::ConstructionPlan plan(bool cull, uint32_t bits) {
+  Scene s;
+  s.voxelSize = 0.05;
+  Edit e;
+  e.shape = Shape::Box;
+  e.params = {1, 0.5, 0.25, 0};
+  s.edits.push_back(e);
+  BuildOptions o;
+  o.cull = cull;
+  o.quantBits = bits;
+  auto grid = makeGrid(s, o);
+  EXPECT_TRUE(grid.ok()) << grid.error();
+  auto p = passes::planConstruction(*grid, o, gpuEdits(s, *grid), {5000, 50000}, passes::PlanLimits{256, 1ull << 31});
+  EXPECT_TRUE(p.ok()) << p.error();
+  return std::move(*p);
+}
+
+TEST(D3D12Hlsl, EveryShaderTheBackendCompilesIsEmbedded) {
+  for (uint32_t i = 0; i < passes::kShaderCount; ++i) {
+    const char* name = passes::shaderVariantName(passes::ShaderId(i));
+    const passes::HlslSource* src = passes::findHlsl(name);
+    ASSERT_NE(src, nullptr) << name;
+    EXPECT_NE(src->text.find("void main("), std::string_view::npos) << name;
+    EXPECT_NE(src->text.find("cbuffer PassConstantsBlock : register(b0, space0)"), std::string_view::npos) << name;
+  }
+  const passes::HlslSource* trace = passes::findHlsl(render::TracePassDesc{}.shader);
+  ASSERT_NE(trace, nullptr);
+  EXPECT_NE(trace->text.find("cbuffer TraceConstantsBlock : register(b0, space0)"), std::string_view::npos);
+  EXPECT_NE(trace->text.find("RayQuery<"), std::string_view::npos);
+  EXPECT_NE(trace->text.find("CommitProceduralPrimitiveHit(_"), std::string_view::npos);
+}
+
+TEST(D3D12Hlsl, PassesDeclareOnlyTheRegistersTheyBind) {
+  for (bool cull : {true, false})
+    for (uint32_t bits : {8u, 16u}) {
+      const passes::ConstructionPlan p = plan(cull, bits);
+      for (const passes::Pass& pass : p.passes) {
+        const passes::HlslSource* src = passes::findHlsl(passes::shaderVariantName(pass.shader));
+        ASSERT_NE(src, nullptr);
+        EXPECT_GE(registers(src->text).size(), 2u) << pass.label;  // b0 and at least one slot
+        std::set<std::string> bound = {"b0"};
+        for (const passes::Binding& b : pass.bindings)
+          bound.insert(reg(b.slot < 16 ? 't' : 'u', b.slot));
+        for (const std::string& r : registers(src->text))
+          EXPECT_TRUE(bound.count(r)) << pass.label << ": the HLSL declares " << r << ", which the pass does not bind";
+      }
+    }
+}
+
+TEST(D3D12Hlsl, TraceRegistersAreTheTraceRootLayout) {
+  const d3d12::TraceRootLayout layout = d3d12::traceRootLayout();
+  std::set<std::string> expected = {"b0"};
+  for (const d3d12::TraceRootParameter& p : layout.parameters)
+    for (const d3d12::TraceTableEntry& e : p.entries)
+      expected.insert(reg(p.kind == d3d12::RootParameterKind::SrvTable ? 't' : 'u', e.binding));
+  for (uint32_t s : layout.staticSamplers) expected.insert(reg('s', s));
+  EXPECT_EQ(registers(passes::findHlsl("trace_rayquery")->text), expected);
+}
+
+}  // namespace
+}  // namespace bl
