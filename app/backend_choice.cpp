@@ -58,6 +58,11 @@ std::string notCompiledInError(const std::string& name) {
 Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& choice) {
   if (choice.name == "cpu") return makeCpuBackend();
   if (choice.name != "auto" && !backendCompiledIn(choice.name)) return Error{notCompiledInError(choice.name)};
+  // --device warp names D3D12's software adapter: never a silent fallback to another backend.
+  if (choice.warp && !backendCompiledIn("d3d12"))
+    return Error{"--device warp: " + notCompiledInError("d3d12")};
+  if (choice.warp && choice.name == "vulkan")
+    return Error{"--device warp is D3D12's software adapter: use it with --backend d3d12"};
 #ifdef BL_HAVE_VULKAN
   if ((choice.name == "vulkan" || choice.name == "auto") && !choice.warp) {
     vk::VulkanOptions o;

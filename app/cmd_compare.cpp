@@ -3,6 +3,7 @@
 // diff tool's code (core/atlas_diff.h). Exit 0 all identical, 1 some pair differs (or the
 // validation layer reported errors), 2 usage error, unknown backend, or a backend not in this
 // build (e.g. d3d12 on Linux), or a failed build.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -117,6 +118,8 @@ int cmdCompare(const Args& args) {
         if (names[j] == n) r.setError("--backends: '" + n + "' is listed twice");
     }
     if (!r.failed() && names.size() < 2) r.setError("--backends needs at least two backends to compare");
+    if (!r.failed() && common.warp && std::find(names.begin(), names.end(), "d3d12") == names.end())
+      r.setError("--device warp is D3D12's software adapter, and d3d12 is not in --backends");
   }
   if (r.failed()) return r.fail();
   for (const std::string& n : names)
@@ -135,6 +138,8 @@ int cmdCompare(const Args& args) {
   for (const std::string& n : names) {
     BackendChoice choice = common;
     choice.name = n;
+    // --device warp is D3D12's adapter; the other GPU backend then takes its default device.
+    if (common.warp && n != "d3d12") choice.warp = false;
     auto backend = makeBackend(choice);
     if (!backend) return fail(n + ": " + backend.error());
     const auto t0 = std::chrono::steady_clock::now();

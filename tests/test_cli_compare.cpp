@@ -65,6 +65,20 @@ TEST(CliCompare, JsonListsEveryPairAndWritesAtlases) {
   EXPECT_TRUE(bl::diffAtlases(*a, *b).identical());
 }
 
+TEST(CliBuild, DeviceWarpWithoutD3d12IsAnErrorNotAFallback) {
+  auto r = runCli("build " + kScene + " --device warp --voxel-size 0.05");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(lineCount(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find("no D3D12 backend"), std::string::npos) << r.output;
+  auto d3d12 = runCli("build " + kScene + " --backend d3d12");
+  EXPECT_EQ(d3d12.code, 2) << d3d12.output;
+  EXPECT_EQ(lineCount(d3d12.output), 1u) << d3d12.output;
+  EXPECT_NE(d3d12.output.find("this build has no D3D12 backend"), std::string::npos) << d3d12.output;
+  auto render = runCli("render " + kScene + " --backend d3d12 --out " + tempDir() + "/x.png");
+  EXPECT_EQ(render.code, 2) << render.output;
+  EXPECT_NE(render.output.find("this build has no D3D12 backend"), std::string::npos) << render.output;
+}
+
 TEST(CliCompare, BackendNotInThisBuildIsAOneLineError) {
   auto r = runCli("compare " + kScene + " --backends vulkan,d3d12");
   EXPECT_EQ(r.code, 2) << r.output;
@@ -83,4 +97,10 @@ TEST(CliCompare, BadBackendListsAreUsageErrors) {
   EXPECT_NE(missing.output.find("--backends"), std::string::npos) << missing.output;
   auto single = runCli("compare " + kScene + " --backend vulkan --backends vulkan,cpu");
   EXPECT_EQ(single.code, 2) << single.output;
+  auto warp = runCli("compare " + kScene + " --backends vulkan,cpu --device warp");
+  EXPECT_EQ(warp.code, 2) << warp.output;
+  EXPECT_NE(warp.output.find("d3d12 is not in --backends"), std::string::npos) << warp.output;
+  auto warpD3d12 = runCli("compare " + kScene + " --backends d3d12,cpu --device warp");
+  EXPECT_EQ(warpD3d12.code, 2) << warpD3d12.output;
+  EXPECT_NE(warpD3d12.output.find("this build has no D3D12 backend"), std::string::npos) << warpD3d12.output;
 }

@@ -63,15 +63,18 @@ void setName(ID3D12Object* object, const std::string& name) {
 }
 
 Result<bool> enableDebugLayer(bool requested) {
+  bool wanted = requested;
 #ifndef NDEBUG
-  requested = true;  // debug builds always validate
+  wanted = true;  // debug builds validate whenever the layer is installed
 #endif
-  if (!requested) return false;
+  if (!wanted) return false;
   ComPtr<ID3D12Debug> debug;
   HRESULT hr = D3D12GetDebugInterface(IID_PPV_ARGS(&debug));
-  if (FAILED(hr))
-    return Error{"the D3D12 debug layer is not installed (Settings > Optional features > "
-                 "Graphics Tools): " + hresultText(hr)};
+  if (FAILED(hr)) {
+    if (!requested) return false;  // a debug build without the layer: run without it
+    return Error{"--validation: the D3D12 debug layer is not installed (Settings > Optional "
+                 "features > Graphics Tools): " + hresultText(hr)};
+  }
   debug->EnableDebugLayer();
   ComPtr<ID3D12Debug1> debug1;
   if (SUCCEEDED(debug.As(&debug1))) debug1->SetEnableGPUBasedValidation(TRUE);

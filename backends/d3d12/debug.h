@@ -10,9 +10,9 @@
 
 namespace bl::d3d12 {
 
-// Enables ID3D12Debug (+ SetEnableGPUBasedValidation) when `requested`, or always in a debug
-// build (NDEBUG undefined). Returns whether the layer is on; a missing layer (the Graphics
-// Tools optional feature is not installed) is an error only when it was requested.
+// Enables ID3D12Debug (+ SetEnableGPUBasedValidation) when `requested` (--validation), or in a
+// debug build (NDEBUG undefined) whenever it is installed. Returns whether the layer is on; a
+// missing layer (the Graphics Tools optional feature) is an error only when requested.
 Result<bool> enableDebugLayer(bool requested);
 
 // After the device exists: break-on-error off, messages of the info queue printed and counted
