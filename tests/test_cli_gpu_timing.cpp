@@ -3,6 +3,7 @@
 // report what they say, and their misuse is a clear error.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -60,6 +61,14 @@ TEST(CliGpuTiming, BenchRendersEveryVoxelSize) {
   EXPECT_LT(j["render"][0]["bricks"].get<uint64_t>(), j["render"][1]["bricks"].get<uint64_t>());
   EXPECT_TRUE(std::filesystem::exists(prefix + "0.04.png"));
   EXPECT_TRUE(std::filesystem::exists(prefix + "0.03.png"));
+}
+
+TEST(CliGpuTiming, NoVulkanDriverIsAClearError) {
+  ::setenv("VK_DRIVER_FILES", "/nonexistent/icd.json", 1);
+  auto r = runCli("render " + kScene + " --backend vulkan --out " + tempPath("none.png"));
+  ::unsetenv("VK_DRIVER_FILES");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("bricklayer render: no Vulkan driver found"), std::string::npos) << r.output;
 }
 
 TEST(CliGpuTiming, MisuseIsAClearError) {

@@ -102,7 +102,12 @@ Result<Instance> createInstance(bool validation,
   // Also report problems of vkCreateInstance / vkDestroyInstance themselves.
   VkDebugUtilsMessengerCreateInfoEXT messenger = messengerCreateInfo();
   if (out.debugUtils && validation) ci.pNext = &messenger;
-  BL_VK_TRY(vkCreateInstance(&ci, nullptr, &out.instance));
+  if (VkResult r = vkCreateInstance(&ci, nullptr, &out.instance); r != VK_SUCCESS) {
+    if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
+      return Error{"no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER); install "
+                   "a GPU driver or mesa-vulkan-drivers (lavapipe), or use --backend cpu"};
+    return vkError("vkCreateInstance", r);
+  }
   volkLoadInstance(out.instance);
   return out;
 }

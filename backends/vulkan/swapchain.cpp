@@ -14,7 +14,8 @@ Result<std::vector<std::string>> surfaceInstanceExtensions() {
     return Error{"GLFW found no Vulkan loader (libvulkan.so.1) for window surfaces"};
   uint32_t n = 0;
   const char** names = glfwGetRequiredInstanceExtensions(&n);
-  if (!names) return Error{"GLFW reports no Vulkan instance extensions for window surfaces"};
+  if (!names) return Error{"no Vulkan driver can present to this display (GLFW found no window-surface "
+                 "instance extensions); 'bricklayer render' writes images without one"};
   return std::vector<std::string>(names, names + n);
 }
 

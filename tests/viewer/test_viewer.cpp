@@ -132,6 +132,15 @@ TEST(Viewer, NoDisplayIsAClearError) {
       << r.output;
 }
 
+TEST(Viewer, NoVulkanDriverIsAClearError) {
+  CliRun r = run("view " + kScene + " --frames 1",
+                 "DISPLAY=" + XvfbEnvironment::display() + " VK_DRIVER_FILES=/nonexistent/icd.json");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("bricklayer view: no Vulkan driver can present to this display"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST(Viewer, ScreenshotMatchesRender) {
   const std::string shot = kOut + "/viewer_shot.png", ref = kOut + "/viewer_ref.png";
   std::remove(shot.c_str());
