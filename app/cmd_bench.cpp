@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/backend_choice.h"
+#include "app/min_median.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "core/image_png.h"
@@ -44,15 +45,8 @@ const char* kHelp =
     "  --no-shadows          with --render: primary rays only (no shadow ray), as the seed timed\n"
     "  --json                one JSON object instead of the table\n";
 
-struct Stat {
-  double min = 0, median = 0;
-};
-Stat stat(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  if (v.empty()) return {};
-  size_t n = v.size();
-  return {v[0], n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2])};
-}
+using Stat = MinMedian;
+Stat stat(std::vector<double> v) { return minMedian(std::move(v)); }
 
 struct Config {
   double voxel = 0;

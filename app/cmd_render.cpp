@@ -16,6 +16,7 @@
 #include <string>
 
 #include "app/backend_choice.h"
+#include "app/min_median.h"
 #include "cli_args.h"
 #include "commands.h"
 #include "core/atlas_file.h"
@@ -114,16 +115,6 @@ std::string fixed(double v, int digits) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
   return b;
-}
-
-struct MinMedian {
-  double min = 0, median = 0;
-};
-MinMedian minMedian(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  if (v.empty()) return {};
-  const size_t n = v.size();
-  return {v[0], n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2])};
 }
 
 // The render step (ray queries or the ray-tracing pipeline: `trace`) over the backend's last
