@@ -6,6 +6,10 @@
 // no DXC, no D3D12.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <random>
 #include <regex>
 #include <set>
 #include <string>
@@ -93,6 +97,63 @@ TEST(D3D12Hlsl, TraceRegistersAreTheTraceRootLayout) {
       expected.insert(reg(p.kind == d3d12::RootParameterKind::SrvTable ? 't' : 'u', e.binding));
   for (uint32_t s : layout.staticSamplers) expected.insert(reg('s', s));
   EXPECT_EQ(registers(passes::findHlsl("trace_rayquery")->text), expected);
+}
+
+// shaders/fix_hlsl.cmake's bl_sqrt_rn, line for line in C++, over a "device" float sqrt that is
+// off by `error` ulps (D3D does not promise a correctly rounded float sqrt).
+float deviceSqrt(float x, int error) {
+  float s = std::sqrt(x);
+  for (; error > 0; --error) s = std::nextafter(s, INFINITY);
+  for (; error < 0; ++error) s = std::nextafter(s, 0.0f);
+  return s;
+}
+float blSqrtRn(float x, int error) {
+  const double v = double(x);
+  if (!(x > 0.0f) || std::isinf(x)) return std::sqrt(x);
+  const bool tiny = x < 1.17549435082228750797e-38f;
+  float s = deviceSqrt(tiny ? x * 16777216.0f : x, error) * (tiny ? 0.000244140625f : 1.0f);
+  for (int i = 0; i < 3; i++) {
+    const float up = std::bit_cast<float>(std::bit_cast<uint32_t>(s) + 1u);
+    const float down = std::bit_cast<float>(std::bit_cast<uint32_t>(s) - 1u);
+    const double hi = (double(s) + double(up)) * 0.5;
+    const double lo = (double(down) + double(s)) * 0.5;
+    if (v >= hi * hi)
+      s = up;
+    else if (v < lo * lo)
+      s = down;
+  }
+  return s;
+}
+
+TEST(D3D12Hlsl, DoubleSqrtReplacementIsCorrectlyRounded) {
+  std::mt19937 rng(7);
+  uint64_t checked = 0;
+  auto check = [&](float x) {
+    for (int error = -2; error <= 2; ++error) {
+      const float want = std::sqrt(x), got = blSqrtRn(x, error);
+      ASSERT_EQ(std::bit_cast<uint32_t>(got), std::bit_cast<uint32_t>(want))
+          << "x = " << x << " (0x" << std::hex << std::bit_cast<uint32_t>(x) << "), device error " << std::dec << error;
+      ++checked;
+    }
+  };
+  for (int i = 0; i < 200000; ++i) check(std::bit_cast<float>(uint32_t(rng()) & 0x7f7fffffu));  // finite >= 0
+  for (uint32_t bits = 1; bits < 4096; ++bits) check(std::bit_cast<float>(bits));              // denormals
+  for (float x : {0.0f, -0.0f, 1.0f, 2.0f, 4.0f, 1.17549435e-38f, 3.40282347e38f, 1e-45f}) check(x);
+  EXPECT_TRUE(std::isnan(blSqrtRn(-1.0f, 1)));
+  EXPECT_EQ(blSqrtRn(INFINITY, 1), INFINITY);
+  EXPECT_GT(checked, 1000000u);
+}
+
+TEST(D3D12Hlsl, NoDoubleSqrtReachesDxc) {
+  size_t using_ = 0;
+  for (const passes::HlslSource& src : passes::embeddedHlsl()) {
+    EXPECT_EQ(src.text.find("sqrt(double"), std::string_view::npos) << src.name;
+    if (src.text.find("bl_sqrt_rn(double(") != std::string_view::npos) {
+      ++using_;
+      EXPECT_NE(src.text.find("double bl_sqrt_rn(double v)"), std::string_view::npos) << src.name;
+    }
+  }
+  EXPECT_GE(using_, 4u);  // count_children, cull_edits_*, evaluate_bricks_*
 }
 
 }  // namespace

@@ -80,9 +80,10 @@ Result<std::vector<uint8_t>> Dxc::compile(const std::string& name, std::string_v
                                           const wchar_t* target) const {
   // -Gis: IEEE strictness — no reassociation or a*b+c contraction, which would break the
   //       bit-for-bit match with the CPU reference (spirv-cross keeps GLSL's `precise` too).
+  // -denorm preserve: float denormals are kept (IEEE, as on the CPU), not flushed to zero.
   // -HV 2018: the language version spirv-cross writes for.
   // -O3: DXC's default optimisation level, spelled out.
-  LPCWSTR args[] = {L"-E", L"main", L"-T", target, L"-HV", L"2018", L"-Gis", L"-O3"};
+  LPCWSTR args[] = {L"-E", L"main", L"-T", target, L"-HV", L"2018", L"-Gis", L"-denorm", L"preserve", L"-O3"};
   DxcBuffer source{hlsl.data(), hlsl.size(), kDxcCpUtf8};
   ComPtr<IDxcOperationResult> result;
   HRESULT hr = m_impl->compiler->Compile(&source, args, UINT32(std::size(args)), nullptr,

@@ -30,7 +30,8 @@ class Dxc {
   Dxc& operator=(const Dxc&) = delete;
 
   // Compiles `hlsl` (entry `main`) for `target` ("cs_6_5") with the flags every bricklayer
-  // shader needs (see dxc.cpp: IEEE-strict float math, HLSL 2018, -O3). `name` labels errors.
+  // shader needs (see dxc.cpp: IEEE-strict float math, denormals preserved, HLSL 2018, -O3).
+  // `name` labels errors.
   Result<std::vector<uint8_t>> compile(const std::string& name, std::string_view hlsl,
                                        const wchar_t* target) const;
 
