@@ -17,5 +17,6 @@ int cmdGen(const Args& args);
 int cmdDevices(const Args& args);
 int cmdBench(const Args& args);
 int cmdView(const Args& args);
+int cmdViewD3d12(const Args& args);  // view --backend d3d12 (app/cmd_view_d3d12.cpp)
 
 }  // namespace bl::app

@@ -18,6 +18,7 @@ const char* kUsage =
     "  devices        list the Vulkan devices (for build --backend vulkan --device N)\n"
     "  bench SCENE    time construction at several voxel sizes, culled and not (table)\n"
     "  view SCENE     open a window showing the scene ray-traced on the Vulkan device\n"
+    "                 (--backend d3d12: on the D3D12 device, Windows builds)\n"
     "\n"
     "Run 'bricklayer COMMAND --help' for a command's options.\n";
 }
@@ -38,7 +39,12 @@ int main(int argc, char** argv) {
   if (!std::strcmp(cmd, "gen")) return bl::app::cmdGen(args);
   if (!std::strcmp(cmd, "devices")) return bl::app::cmdDevices(args);
   if (!std::strcmp(cmd, "bench")) return bl::app::cmdBench(args);
-  if (!std::strcmp(cmd, "view")) return bl::app::cmdView(args);
+  if (!std::strcmp(cmd, "view")) {
+    // `view --backend d3d12` is the D3D12 viewer (Windows builds); every other view is Vulkan's.
+    for (size_t i = 0; i + 1 < args.size(); ++i)
+      if (args[i] == "--backend" && args[i + 1] == "d3d12") return bl::app::cmdViewD3d12(args);
+    return bl::app::cmdView(args);
+  }
   std::fprintf(stderr, "bricklayer: unknown command '%s'\n%s", cmd, kUsage);
   return 2;
 }

@@ -10,7 +10,8 @@
 # What it does: an MSVC build of bricklayer.exe with the D3D12 backend (no Vulkan, no viewer),
 # then the D3D12 compute conformance tests on WARP (tests/d3d12: `bricklayer compare --backends
 # d3d12,cpu --device warp --validation` on the bundled, drops and random scenes — byte-identical
-# atlases, no debug-layer error), and a D3D12 render on WARP kept as an artifact.
+# atlases, no debug-layer error), a D3D12 render on WARP and a 3-frame D3D12 viewer screenshot
+# (allowed to fail: a runner's desktop may not present), kept as artifacts.
 name: windows
 
 on:
@@ -82,6 +83,12 @@ jobs:
           .\build\app\Release\bricklayer.exe render scenes\default.json --backend d3d12 --device warp --validation --width 480 --height 270 --out out\default_d3d12.png
           if ($LASTEXITCODE -ne 0) { exit $LASTEXITCODE }
           .\build\app\Release\bricklayer.exe render scenes\default.json --backend cpu --width 480 --height 270 --out out\default_cpu.png
+          if ($LASTEXITCODE -ne 0) { exit $LASTEXITCODE }
+
+      - name: "D3D12 viewer smoke test (WARP, 3 frames; runners may lack a usable desktop)"
+        continue-on-error: true
+        run: |
+          .\build\app\Release\bricklayer.exe view scenes\default.json --backend d3d12 --device warp --width 320 --height 180 --frames 3 --screenshot out\view_d3d12.png
           if ($LASTEXITCODE -ne 0) { exit $LASTEXITCODE }
 
       - uses: actions/upload-artifact@v4

@@ -65,7 +65,7 @@ TEST(CliCompare, JsonListsEveryPairAndWritesAtlases) {
   EXPECT_TRUE(bl::diffAtlases(*a, *b).identical());
 }
 
-TEST(CliBuild, DeviceWarpWithoutD3d12IsAnErrorNotAFallback) {
+TEST(CliD3d12, WithoutD3d12InTheBuildEveryCommandSaysSoInOneLine) {
   auto r = runCli("build " + kScene + " --device warp --voxel-size 0.05");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_EQ(lineCount(r.output), 1u) << r.output;
@@ -77,6 +77,10 @@ TEST(CliBuild, DeviceWarpWithoutD3d12IsAnErrorNotAFallback) {
   auto render = runCli("render " + kScene + " --backend d3d12 --out " + tempDir() + "/x.png");
   EXPECT_EQ(render.code, 2) << render.output;
   EXPECT_NE(render.output.find("this build has no D3D12 backend"), std::string::npos) << render.output;
+  auto view = runCli("view " + kScene + " --backend d3d12 --frames 1");
+  EXPECT_EQ(view.code, 2) << view.output;
+  EXPECT_EQ(lineCount(view.output), 1u) << view.output;
+  EXPECT_NE(view.output.find("this build has no D3D12 backend"), std::string::npos) << view.output;
 }
 
 TEST(CliCompare, BackendNotInThisBuildIsAOneLineError) {

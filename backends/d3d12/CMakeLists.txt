@@ -10,7 +10,7 @@ bl_target_defaults(bl_d3d12_layout)
 # time by dxcompiler.dll (dxc.cpp).
 if(BL_WITH_D3D12)
   set(BL_D3D12_SOURCES accel.cpp adapter.cpp buffer.cpp commands.cpp construction.cpp d3d12_backend.cpp
-      debug.cpp device.cpp dxc.cpp image.cpp pipeline.cpp render.cpp)
+      debug.cpp device.cpp dxc.cpp image.cpp pipeline.cpp render.cpp swapchain.cpp)
   list(TRANSFORM BL_D3D12_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
   add_library(bl_d3d12 STATIC ${BL_D3D12_SOURCES})
   target_link_libraries(bl_d3d12 PUBLIC bl_d3d12_layout bl_core PRIVATE bl_hlsl d3d12 dxgi ole32)

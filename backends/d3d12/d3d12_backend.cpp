@@ -28,7 +28,8 @@ class D3d12BackendImpl final : public D3d12Backend {
   GpuBuild* lastBuild() override { return m_last.get(); }
   std::string deviceName() const override { return m_device->info().name; }
 
-  Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas, const render::RenderOptions& ro) override {
+  Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas, const render::RenderOptions& ro,
+                                       const RenderTarget* target) override {
     if (!m_last) return Error{"internal: the D3D12 backend kept no build to render"};
     render::RenderStepInput in;
     in.width = ro.width;
@@ -51,7 +52,7 @@ class D3d12BackendImpl final : public D3d12Backend {
       if (!r) return Error{r.error()};
       m_renderer = std::move(*r);
     }
-    auto img = m_renderer->render(*m_last, *step);
+    auto img = m_renderer->render(*m_last, *step, target ? *target : RenderTarget{});
     if (!img) return Error{img.error()};
     RenderOutput out;
     out.width = img->width;

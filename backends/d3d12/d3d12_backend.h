@@ -29,6 +29,7 @@ uint32_t validationErrorCount();  // debug-layer errors reported so far in this 
 class Device;
 struct GpuBuild;
 class Dxc;
+struct RenderTarget;
 
 // The render step's result, without D3D12 types (the CLI includes only this header).
 struct RenderOutput {
@@ -51,8 +52,24 @@ class D3d12Backend : public ConstructionBackend {
   // The render step (backends/d3d12/render.h) over the last build, whose read-back atlas is
   // `atlas`: DXR 1.1 AABB BLAS + TLAS, inline ray-query trace. Fails with one line without
   // DXR 1.1 or without a build.
-  virtual Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas,
-                                               const render::RenderOptions& options) = 0;
+  // `target` (render.h; null: read everything back) may also present the image to a window.
+  virtual Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas, const render::RenderOptions& options,
+                                               const RenderTarget* target = nullptr) = 0;
 };
+
+// The D3D12 viewer's presentation (`bricklayer view --backend d3d12`): a DXGI flip-model
+// swapchain on a Win32 window (swapchain.h); each frame is the render step over the backend's
+// last build, its colour image copied into the back buffer on the GPU and presented.
+class WindowPresenter {
+ public:
+  virtual ~WindowPresenter() = default;
+  // options.width x height is the window's client size (the swapchain follows it). With
+  // `readback` the frame is also read back (RenderOutput::rgba, for screenshots).
+  virtual Result<RenderOutput> renderAndPresent(const BrickAtlas& atlas, const render::RenderOptions& options,
+                                                bool readback) = 0;
+};
+// `window` is the HWND.
+Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(D3d12Backend& backend, void* window, int width,
+                                                             int height, bool vsync);
 
 }  // namespace bl::d3d12

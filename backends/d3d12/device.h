@@ -33,6 +33,7 @@ class Device {
 
   ID3D12Device5* handle() const { return m_device.Get(); }
   ID3D12CommandQueue* queue() const { return m_queue.Get(); }
+  IDXGIFactory4* factory() const { return m_factory.Get(); }  // swapchains (swapchain.h)
   const DeviceInfo& info() const { return m_info; }
   uint64_t timestampFrequency() const { return m_timestampFrequency; }  // ticks per second; 0: none
   // The info queue's messages so far, printed (errors counted, debug.h).

@@ -6,6 +6,7 @@
 #include "core/passes/hlsl_sources.h"
 #include "debug.h"
 #include "pipeline.h"
+#include "swapchain.h"
 
 namespace bl::d3d12 {
 
@@ -105,7 +106,8 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
   return r;
 }
 
-Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::RenderStep& step) {
+Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::RenderStep& step,
+                                                 const RenderTarget& target) {
   const Device& device = *m_device;
   ID3D12Device5* d = device.handle();
   const glsl::TraceConstants& pc = step.trace.constants;
@@ -198,17 +200,20 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   beginEvent(list, "read image");
   transition(list, color->Get(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS, D3D12_RESOURCE_STATE_COPY_SOURCE);
   transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS, D3D12_RESOURCE_STATE_COPY_SOURCE);
-  list->CopyBufferRegion(readback->handle(), 0, pixelBuffer->handle(), 0, pixelBytes);
-  D3D12_TEXTURE_COPY_LOCATION src{};
-  src.pResource = color->Get();
-  src.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
-  src.SubresourceIndex = 0;
-  D3D12_TEXTURE_COPY_LOCATION dst{};
-  dst.pResource = readback->handle();
-  dst.Type = D3D12_TEXTURE_COPY_TYPE_PLACED_FOOTPRINT;
-  dst.PlacedFootprint.Offset = colorOffset;
-  dst.PlacedFootprint.Footprint = {DXGI_FORMAT_R8G8B8A8_UNORM, w, h, 1, UINT(rowPitch)};
-  list->CopyTextureRegion(&dst, 0, 0, 0, &src, nullptr);
+  if (target.readback) {
+    list->CopyBufferRegion(readback->handle(), 0, pixelBuffer->handle(), 0, pixelBytes);
+    D3D12_TEXTURE_COPY_LOCATION src{};
+    src.pResource = color->Get();
+    src.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
+    src.SubresourceIndex = 0;
+    D3D12_TEXTURE_COPY_LOCATION dst{};
+    dst.pResource = readback->handle();
+    dst.Type = D3D12_TEXTURE_COPY_TYPE_PLACED_FOOTPRINT;
+    dst.PlacedFootprint.Offset = colorOffset;
+    dst.PlacedFootprint.Footprint = {DXGI_FORMAT_R8G8B8A8_UNORM, w, h, 1, UINT(rowPitch)};
+    list->CopyTextureRegion(&dst, 0, 0, 0, &src, nullptr);
+  }
+  if (target.present) target.present->recordCopy(list, color->Get());
   if (queries) queries->resolve(list);
   endEvent(list);
   if (auto s = m_commands->submitAndWait(); !s) return Error{s.error()};
@@ -216,6 +221,14 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   GpuRenderResult out;
   out.width = int(w);
   out.height = int(h);
+  out.accelSizes = (*accel)->sizes();
+  if (queries) {
+    const std::vector<uint64_t> ticks = queries->read();
+    const double msPerTick = 1000.0 / double(device.timestampFrequency());
+    out.asBuildMs = double(ticks[1] - ticks[0]) * msPerTick;
+    out.traceMs = double(ticks[2] - ticks[1]) * msPerTick;
+  }
+  if (!target.readback) return out;
   out.pixels.resize(pixels);
   out.rgba.resize(pixels * 4);
   const uint8_t* mapped = static_cast<const uint8_t*>(readback->mapped());
@@ -225,13 +238,6 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   for (const glsl::TracePixel& p : out.pixels) {
     out.hitPixels += p.flags & 1u;
     out.rays += 1 + ((p.flags >> 1) & 1u);
-  }
-  out.accelSizes = (*accel)->sizes();
-  if (queries) {
-    const std::vector<uint64_t> ticks = queries->read();
-    const double msPerTick = 1000.0 / double(device.timestampFrequency());
-    out.asBuildMs = double(ticks[1] - ticks[0]) * msPerTick;
-    out.traceMs = double(ticks[2] - ticks[1]) * msPerTick;
   }
   return out;
 }

@@ -30,6 +30,15 @@ struct GpuRenderResult {
   AccelSizes accelSizes;
 };
 
+class Swapchain;
+
+// Where the colour image goes. The viewer skips the host readback and copies the image into a
+// swapchain buffer on the GPU, in the same command list.
+struct RenderTarget {
+  bool readback = true;               // colour and per-pixel results to the host
+  const Swapchain* present = nullptr;  // also copy the colour image into its back buffer
+};
+
 class RayQueryRenderer {
  public:
   // Fails with one line when the device has no DXR 1.1 or the shader does not compile.
@@ -37,7 +46,8 @@ class RayQueryRenderer {
 
   // Rebuilds the acceleration structures from `build` (always: the brick set may have changed)
   // and traces the image.
-  Result<GpuRenderResult> render(GpuBuild& build, const render::RenderStep& step);
+  Result<GpuRenderResult> render(GpuBuild& build, const render::RenderStep& step,
+                                 const RenderTarget& target = {});
 
  private:
   RayQueryRenderer() = default;

@@ -1,0 +1,280 @@
+// cmd_view_d3d12.cpp — `bricklayer view SCENE --backend d3d12`: the D3D12 viewer (Windows
+// builds). A plain Win32 window (the Windows builds have no GLFW, see docs/WINDOWS.md) whose
+// DXGI flip-model swapchain shows the render step over the scene built on D3D12, traced with
+// DXR 1.1 inline ray queries and copied to the back buffer on the GPU
+// (backends/d3d12/swapchain.h). Orbit camera; no panel (the Vulkan viewer's Dear ImGui panel
+// is not ported). main.cpp routes `view ... --backend d3d12` here; without D3D12 in the build
+// this is a one-line error.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+#include "app/backend_choice.h"
+#include "app/cli_args.h"
+#include "app/commands.h"
+
+#ifdef BL_HAVE_D3D12
+#ifndef WIN32_LEAN_AND_MEAN
+#define WIN32_LEAN_AND_MEAN
+#endif
+#ifndef NOMINMAX
+#define NOMINMAX
+#endif
+#include <windows.h>
+#include <windowsx.h>
+
+#include <chrono>
+
+#include "backends/d3d12/d3d12_backend.h"
+#include "core/image_png.h"
+#include "core/render/camera.h"
+#include "core/render/render_image.h"
+#include "core/scene_json.h"
+#endif
+
+namespace bl::app {
+
+namespace {
+const char* kHelp =
+    "usage: bricklayer view SCENE.json --backend d3d12 [options]   (Windows builds)\n"
+    "\n"
+    "Opens a window showing the scene built on the D3D12 device and ray-traced there with DXR 1.1\n"
+    "inline ray queries, presented through a DXGI flip-model swapchain. No panel (the Vulkan\n"
+    "viewer's is not ported).\n"
+    "\n"
+    "mouse and keys: left-drag orbit, wheel zoom, R reset the camera, Esc/Q quit\n"
+    "\n"
+    "options:\n"
+    "  --width W, --height H   window size (default 960 x 540; resizable)\n"
+    "  --vsync on|off          present with vsync (default) or without (tearing where allowed)\n"
+    "  --frames N              run N frames, then exit\n"
+    "  --screenshot F.png      with --frames: write the last frame\n"
+    "  --eye x,y,z --target x,y,z --fov deg   initial camera (default: the scene's)\n"
+    "  --voxel-size V          build at this voxel size\n"
+    "  --print-stats           one line per frame (AS build and trace GPU times) on stdout\n"
+    "  --device N|warp         DXGI adapter index, or the WARP software adapter\n"
+    "  --validation            D3D12 debug layer with GPU-based validation\n"
+    "\n"
+    "exit status: 0 success, 2 error\n";
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "bricklayer view: %s\n", message.c_str());
+  return 2;
+}
+
+std::optional<dvec3> vec3(ArgReader& r, const std::string& name) {
+  auto v = r.value(name);
+  if (!v) return std::nullopt;
+  dvec3 out;
+  const char* p = v->c_str();
+  for (int i = 0; i < 3; ++i) {
+    char* end = nullptr;
+    out[size_t(i)] = std::strtod(p, &end);
+    if (end == p || (i < 2 ? *end != ',' : *end != '\0') || !std::isfinite(out[size_t(i)])) {
+      r.setError(name + ": '" + *v + "' is not three numbers x,y,z");
+      return std::nullopt;
+    }
+    p = end + 1;
+  }
+  return out;
+}
+
+#ifdef BL_HAVE_D3D12
+// Orbit camera state, changed by the window procedure.
+struct Orbit {
+  dvec3 target{0, 0, 0};
+  double yaw = 0, pitch = 0, distance = 1;  // radians, world units
+  dvec3 eye() const {
+    return {target[0] + distance * std::cos(pitch) * std::sin(yaw), target[1] + distance * std::sin(pitch),
+            target[2] + distance * std::cos(pitch) * std::cos(yaw)};
+  }
+  static Orbit from(const Camera& c) {
+    Orbit o;
+    o.target = c.target;
+    const double dx = c.eye[0] - c.target[0], dy = c.eye[1] - c.target[1], dz = c.eye[2] - c.target[2];
+    o.distance = std::sqrt(dx * dx + dy * dy + dz * dz);
+    o.yaw = std::atan2(dx, dz);
+    o.pitch = std::asin(std::clamp(dy / o.distance, -1.0, 1.0));
+    return o;
+  }
+};
+
+struct WindowState {
+  Orbit orbit, initial;
+  bool quit = false, dragging = false;
+  int lastX = 0, lastY = 0;
+};
+
+LRESULT CALLBACK windowProc(HWND hwnd, UINT msg, WPARAM wp, LPARAM lp) {
+  auto* s = reinterpret_cast<WindowState*>(GetWindowLongPtrW(hwnd, GWLP_USERDATA));
+  if (s) switch (msg) {
+      case WM_CLOSE:
+        s->quit = true;
+        return 0;
+      case WM_KEYDOWN:
+        if (wp == VK_ESCAPE || wp == 'Q') s->quit = true;
+        if (wp == 'R') s->orbit = s->initial;
+        return 0;
+      case WM_LBUTTONDOWN:
+        s->dragging = true;
+        s->lastX = GET_X_LPARAM(lp);
+        s->lastY = GET_Y_LPARAM(lp);
+        SetCapture(hwnd);
+        return 0;
+      case WM_LBUTTONUP:
+        s->dragging = false;
+        ReleaseCapture();
+        return 0;
+      case WM_MOUSEMOVE:
+        if (s->dragging) {
+          const int x = GET_X_LPARAM(lp), y = GET_Y_LPARAM(lp);
+          s->orbit.yaw -= 0.01 * (x - s->lastX);
+          s->orbit.pitch = std::clamp(s->orbit.pitch + 0.01 * (y - s->lastY), -1.55, 1.55);
+          s->lastX = x;
+          s->lastY = y;
+        }
+        return 0;
+      case WM_MOUSEWHEEL:
+        s->orbit.distance *= std::pow(0.9, double(GET_WHEEL_DELTA_WPARAM(wp)) / WHEEL_DELTA);
+        return 0;
+      default:
+        break;
+    }
+  return DefWindowProcW(hwnd, msg, wp, lp);
+}
+#endif
+}  // namespace
+
+int cmdViewD3d12(const Args& args) {
+  ArgReader r("view", args);
+  if (r.flag("--help") || r.flag("-h")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  const auto width = r.count("--width");
+  const auto height = r.count("--height");
+  const auto vsync = r.value("--vsync");
+  const auto frames = r.count("--frames");
+  const auto screenshot = r.value("--screenshot");
+  const auto eye = vec3(r, "--eye");
+  const auto target = vec3(r, "--target");
+  const auto fov = r.number("--fov");
+  const auto voxelSize = r.number("--voxel-size");
+  const bool printStats = r.flag("--print-stats");
+  const BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
+  const auto inputs = r.positionals();
+  if (r.failed()) return r.fail();
+  if (choice.name != "d3d12") r.setError("internal: cmdViewD3d12 without --backend d3d12");
+  if (inputs.size() != 1) r.setError("expected one SCENE.json, got " + std::to_string(inputs.size()));
+  if (width && (*width < 1 || *width > 16384)) r.setError("--width must be 1..16384");
+  if (height && (*height < 1 || *height > 16384)) r.setError("--height must be 1..16384");
+  if (vsync && *vsync != "on" && *vsync != "off") r.setError("--vsync must be on or off");
+  if (screenshot && !frames) r.setError("--screenshot needs --frames N");
+  if (frames && (*frames < 1 || *frames > 1000000)) r.setError("--frames must be 1..1000000");
+  if (fov && !(*fov > 0 && *fov < 180)) r.setError("--fov must be between 0 and 180 degrees");
+  if (voxelSize && !(*voxelSize > 0)) r.setError("--voxel-size must be > 0");
+  if (r.failed()) return r.fail();
+#ifndef BL_HAVE_D3D12
+  (void)printStats, (void)eye, (void)target;
+  return fail(notCompiledInError("d3d12"));
+#else
+  auto scene = loadScene(inputs[0]);
+  if (!scene) return fail(scene.error());
+  auto backendResult = makeBackend(choice);
+  if (!backendResult) return fail(backendResult.error());
+  auto* backend = static_cast<d3d12::D3d12Backend*>(backendResult->get());
+  BuildOptions options;
+  if (voxelSize) options.voxelSize = *voxelSize;
+  auto built = backend->build(*scene, options, {});
+  if (!built) return fail(inputs[0] + ": " + built.error());
+  const BrickAtlas& atlas = built->atlas;
+
+  render::RenderOptions ro;
+  ro.width = width ? int(*width) : 960;
+  ro.height = height ? int(*height) : 540;
+  ro.camera = scene->camera ? *scene->camera
+                            : render::defaultCamera(atlas, ro.width, ro.height, fov ? *fov : render::kDefaultFovDegrees);
+  if (eye) ro.camera.eye = *eye;
+  if (target) ro.camera.target = *target;
+  if (fov) ro.camera.fovDegrees = *fov;
+  if (ro.camera.eye == ro.camera.target) return fail("--eye and --target must differ");
+
+  // The window: client area ro.width x ro.height.
+  HINSTANCE instance = GetModuleHandleW(nullptr);
+  WNDCLASSEXW wc{};
+  wc.cbSize = sizeof wc;
+  wc.style = CS_HREDRAW | CS_VREDRAW;
+  wc.lpfnWndProc = windowProc;
+  wc.hInstance = instance;
+  wc.hCursor = LoadCursor(nullptr, IDC_ARROW);
+  wc.lpszClassName = L"bricklayer_view_d3d12";
+  if (!RegisterClassExW(&wc)) return fail("RegisterClassEx failed (error " + std::to_string(GetLastError()) + ")");
+  RECT rect{0, 0, ro.width, ro.height};
+  AdjustWindowRect(&rect, WS_OVERLAPPEDWINDOW, FALSE);
+  WindowState state;
+  state.orbit = state.initial = Orbit::from(ro.camera);
+  HWND hwnd = CreateWindowExW(0, wc.lpszClassName, L"bricklayer (D3D12)", WS_OVERLAPPEDWINDOW, CW_USEDEFAULT,
+                              CW_USEDEFAULT, rect.right - rect.left, rect.bottom - rect.top, nullptr, nullptr,
+                              instance, nullptr);
+  if (!hwnd) return fail("CreateWindowEx failed (error " + std::to_string(GetLastError()) + ")");
+  SetWindowLongPtrW(hwnd, GWLP_USERDATA, reinterpret_cast<LONG_PTR>(&state));
+  ShowWindow(hwnd, SW_SHOW);
+
+  int code = 0;
+  {
+    auto presenter = d3d12::makeWindowPresenter(*backend, hwnd, ro.width, ro.height, !vsync || *vsync == "on");
+    if (!presenter) {
+      DestroyWindow(hwnd);
+      return fail(presenter.error());
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    uint64_t frame = 0;
+    while (!state.quit) {
+      MSG msg;
+      while (PeekMessageW(&msg, nullptr, 0, 0, PM_REMOVE)) {
+        TranslateMessage(&msg);
+        DispatchMessageW(&msg);
+      }
+      if (state.quit) break;
+      RECT client{};
+      GetClientRect(hwnd, &client);
+      if (client.right - client.left < 1 || client.bottom - client.top < 1) {
+        Sleep(10);  // minimized
+        continue;
+      }
+      ro.width = client.right - client.left;
+      ro.height = client.bottom - client.top;
+      ro.camera.target = state.orbit.target;
+      ro.camera.eye = state.orbit.eye();
+      const bool last = frames && frame + 1 == *frames;
+      auto out = (*presenter)->renderAndPresent(atlas, ro, last && screenshot.has_value());
+      if (!out) {
+        code = fail(out.error());
+        break;
+      }
+      ++frame;
+      if (printStats)
+        std::printf("frame %llu: %dx%d, %zu bricks, AS build %.3f ms, trace %.3f ms\n", (unsigned long long)frame,
+                    out->width, out->height, atlas.brickCount(), out->asBuildMs, out->traceMs);
+      if (last) {
+        if (screenshot)
+          if (Status s = writePng(*screenshot, out->width, out->height, out->rgba); !s) code = fail(s.error());
+        break;
+      }
+      if (frame % 30 == 0) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const std::wstring title = L"bricklayer (D3D12) - " + std::to_wstring(int(double(frame) / s + 0.5)) + L" fps";
+        SetWindowTextW(hwnd, title.c_str());
+      }
+    }
+  }
+  DestroyWindow(hwnd);
+  UnregisterClassW(wc.lpszClassName, instance);
+  return code;
+#endif
+}
+
+}  // namespace bl::app

@@ -1,0 +1,110 @@
+// swapchain.cpp — DXGI flip-model swapchain, and the window presenter of d3d12_backend.h.
+#include "swapchain.h"
+
+#include "commands.h"
+#include "construction.h"
+#include "d3d12_backend.h"
+#include "render.h"
+
+namespace bl::d3d12 {
+
+namespace {
+constexpr UINT kBufferCount = 2;
+}
+
+Result<std::unique_ptr<Swapchain>> Swapchain::create(const Device& device, HWND window, uint32_t width,
+                                                     uint32_t height, bool vsync) {
+  std::unique_ptr<Swapchain> s(new Swapchain());
+  s->m_width = width;
+  s->m_height = height;
+  s->m_vsync = vsync;
+  ComPtr<IDXGIFactory5> factory5;
+  if (SUCCEEDED(device.factory()->QueryInterface(IID_PPV_ARGS(&factory5)))) {
+    BOOL tearing = FALSE;
+    if (SUCCEEDED(factory5->CheckFeatureSupport(DXGI_FEATURE_PRESENT_ALLOW_TEARING, &tearing, sizeof tearing)))
+      s->m_tearing = tearing == TRUE;
+  }
+  DXGI_SWAP_CHAIN_DESC1 desc{};
+  desc.Width = width;
+  desc.Height = height;
+  desc.Format = DXGI_FORMAT_R8G8B8A8_UNORM;  // the trace writes sRGB-encoded bytes already
+  desc.SampleDesc.Count = 1;
+  desc.BufferUsage = DXGI_USAGE_RENDER_TARGET_OUTPUT;
+  desc.BufferCount = kBufferCount;
+  desc.Scaling = DXGI_SCALING_STRETCH;
+  desc.SwapEffect = DXGI_SWAP_EFFECT_FLIP_DISCARD;
+  desc.AlphaMode = DXGI_ALPHA_MODE_UNSPECIFIED;
+  desc.Flags = s->m_tearing ? DXGI_SWAP_CHAIN_FLAG_ALLOW_TEARING : 0;
+  ComPtr<IDXGISwapChain1> sc1;
+  BL_D3D_TRY(device.factory()->CreateSwapChainForHwnd(device.queue(), window, &desc, nullptr, nullptr, &sc1));
+  BL_D3D_TRY(sc1.As(&s->m_swapchain));
+  device.factory()->MakeWindowAssociation(window, DXGI_MWA_NO_ALT_ENTER);
+  if (auto g = s->getBuffers(); !g) return Error{g.error()};
+  return s;
+}
+
+Status Swapchain::getBuffers() {
+  m_buffers.assign(kBufferCount, nullptr);
+  for (UINT i = 0; i < kBufferCount; ++i) {
+    BL_D3D_TRY(m_swapchain->GetBuffer(i, IID_PPV_ARGS(&m_buffers[i])));
+    setName(m_buffers[i].Get(), "swapchain buffer " + std::to_string(i));
+  }
+  return Ok{};
+}
+
+Status Swapchain::resize(uint32_t width, uint32_t height) {
+  if (width == m_width && height == m_height) return Ok{};
+  m_buffers.clear();
+  BL_D3D_TRY(m_swapchain->ResizeBuffers(kBufferCount, width, height, DXGI_FORMAT_R8G8B8A8_UNORM,
+                                        m_tearing ? DXGI_SWAP_CHAIN_FLAG_ALLOW_TEARING : 0));
+  m_width = width;
+  m_height = height;
+  return getBuffers();
+}
+
+void Swapchain::recordCopy(ID3D12GraphicsCommandList* list, ID3D12Resource* color) const {
+  ID3D12Resource* back = m_buffers[m_swapchain->GetCurrentBackBufferIndex()].Get();
+  transition(list, back, D3D12_RESOURCE_STATE_PRESENT, D3D12_RESOURCE_STATE_COPY_DEST);
+  list->CopyResource(back, color);
+  transition(list, back, D3D12_RESOURCE_STATE_COPY_DEST, D3D12_RESOURCE_STATE_PRESENT);
+}
+
+Status Swapchain::present() {
+  const UINT flags = !m_vsync && m_tearing ? DXGI_PRESENT_ALLOW_TEARING : 0;
+  BL_D3D_TRY(m_swapchain->Present(m_vsync ? 1 : 0, flags));
+  return Ok{};
+}
+
+// ---- The window presenter (d3d12_backend.h) ----
+namespace {
+class WindowPresenterImpl final : public WindowPresenter {
+ public:
+  WindowPresenterImpl(D3d12Backend& backend, std::unique_ptr<Swapchain> swapchain)
+      : m_backend(backend), m_swapchain(std::move(swapchain)) {}
+
+  Result<RenderOutput> renderAndPresent(const BrickAtlas& atlas, const render::RenderOptions& options,
+                                        bool readback) override {
+    if (auto s = m_swapchain->resize(uint32_t(options.width), uint32_t(options.height)); !s)
+      return Error{s.error()};
+    const RenderTarget target{.readback = readback, .present = m_swapchain.get()};
+    auto out = m_backend.renderLastBuild(atlas, options, &target);
+    if (!out) return out;
+    if (auto s = m_swapchain->present(); !s) return Error{s.error()};
+    return out;
+  }
+
+ private:
+  D3d12Backend& m_backend;
+  std::unique_ptr<Swapchain> m_swapchain;
+};
+}  // namespace
+
+Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(D3d12Backend& backend, void* window, int width,
+                                                             int height, bool vsync) {
+  if (width < 1 || height < 1) return Error{"the window has no area"};
+  auto s = Swapchain::create(backend.device(), static_cast<HWND>(window), uint32_t(width), uint32_t(height), vsync);
+  if (!s) return Error{s.error()};
+  return std::unique_ptr<WindowPresenter>(new WindowPresenterImpl(backend, std::move(*s)));
+}
+
+}  // namespace bl::d3d12

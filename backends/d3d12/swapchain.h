@@ -1,0 +1,40 @@
+// swapchain.h — a window's DXGI flip-model swapchain (FLIP_DISCARD, two R8G8B8A8_UNORM
+// buffers) on the device's queue, for the D3D12 viewer (`bricklayer view --backend d3d12`).
+// The render step's colour image is copied into the current back buffer on the GPU, in the
+// render's own command list (render.h: RenderTarget::present); nothing passes through the host
+// except screenshots. The D3D12 twin of backends/vulkan/swapchain.h (there a GLFW window;
+// here a plain Win32 HWND, since the Windows builds have no GLFW).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "device.h"
+
+namespace bl::d3d12 {
+
+class Swapchain {
+ public:
+  // vsync off presents with DXGI_PRESENT_ALLOW_TEARING where the display supports it.
+  static Result<std::unique_ptr<Swapchain>> create(const Device& device, HWND window, uint32_t width,
+                                                   uint32_t height, bool vsync);
+  // The buffers are resized (the window's client area changed); the GPU must be idle.
+  Status resize(uint32_t width, uint32_t height);
+  // Records the copy of `color` (w x h R8G8B8A8_UNORM, in COPY_SOURCE) into the current back
+  // buffer: PRESENT -> COPY_DEST, CopyResource, -> PRESENT.
+  void recordCopy(ID3D12GraphicsCommandList* list, ID3D12Resource* color) const;
+  Status present();
+
+  uint32_t width() const { return m_width; }
+  uint32_t height() const { return m_height; }
+
+ private:
+  Swapchain() = default;
+  Status getBuffers();
+  ComPtr<IDXGISwapChain3> m_swapchain;
+  std::vector<ComPtr<ID3D12Resource>> m_buffers;
+  uint32_t m_width = 0, m_height = 0;
+  bool m_vsync = true, m_tearing = false;
+};
+
+}  // namespace bl::d3d12
