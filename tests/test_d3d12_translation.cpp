@@ -265,5 +265,56 @@ TEST(D3D12Translation, AdapterChoice) {
   EXPECT_NE(err.error().find("warp"), std::string::npos);
 }
 
+// The readback buffer as D3D12's CopyTextureRegion fills a placed footprint (rows rowPitch
+// apart, slices rowPitch * height apart, from textureOffset), then unpacked: every brick's
+// samples come out in BrickAtlas order, for both texel sizes and partially filled atlases.
+TEST(D3D12Translation, AtlasReadbackRoundTrip) {
+  struct Case {
+    uint32_t count;
+    std::array<uint32_t, 3> slots;
+    uint32_t texelBytes;
+  };
+  for (const Case& c : {Case{1, {4, 3, 5}, 1}, Case{3, {4, 3, 5}, 1}, Case{4, {4, 3, 5}, 2}, Case{13, {4, 3, 5}, 1},
+                        Case{37, {4, 3, 5}, 2}, Case{60, {4, 3, 5}, 1}, Case{100, {33, 3, 2}, 1}}) {
+    const d3d12::AtlasReadbackLayout l = d3d12::atlasReadbackLayout(c.count, c.slots, c.texelBytes);
+    EXPECT_EQ(l.rowPitch % d3d12::kTexturePitchAlignment, 0u);
+    EXPECT_EQ(l.textureOffset % d3d12::kTexturePlacementAlignment, 0u);
+    EXPECT_GE(l.textureOffset, l.brickBytes);
+    EXPECT_GE(l.rowPitch, uint64_t(l.width) * c.texelBytes);
+    EXPECT_EQ(l.brickBytes, uint64_t(c.count) * sizeof(glsl::Brick));
+    // Every brick's slot lies inside the copied box.
+    const uint32_t nx = c.slots[0], ny = c.slots[1];
+    for (uint32_t b = 0; b < c.count; ++b) {
+      EXPECT_LE((b % nx + 1) * 8, l.width);
+      EXPECT_LE((b / nx % ny + 1) * 8, l.height);
+      EXPECT_LE((b / (nx * ny) + 1) * 8, l.depth);
+    }
+    auto texel = [&](uint32_t x, uint32_t y, uint32_t z, uint32_t byte) {
+      return uint8_t((x * 7 + y * 131 + z * 31 + byte * 101) & 0xff);
+    };
+    std::vector<uint8_t> buffer(l.totalBytes, 0xcd);
+    for (uint32_t z = 0; z < l.depth; ++z)
+      for (uint32_t y = 0; y < l.height; ++y)
+        for (uint32_t x = 0; x < l.width; ++x)
+          for (uint32_t k = 0; k < c.texelBytes; ++k)
+            buffer[l.textureOffset + (uint64_t(z) * l.height + y) * l.rowPitch + uint64_t(x) * c.texelBytes + k] =
+                texel(x, y, z, k);
+    std::vector<uint8_t> samples(size_t(c.count) * 512 * c.texelBytes);
+    d3d12::unpackAtlasSamples(l, buffer.data(), samples.data());
+    for (uint32_t b = 0; b < c.count; ++b) {
+      const uint32_t sx = b % nx, sy = b / nx % ny, sz = b / (nx * ny);
+      for (uint32_t z = 0; z < 8; ++z)
+        for (uint32_t y = 0; y < 8; ++y)
+          for (uint32_t x = 0; x < 8; ++x)
+            for (uint32_t k = 0; k < c.texelBytes; ++k)
+              ASSERT_EQ(samples[((size_t(b) * 512 + z * 64 + y * 8 + x) * c.texelBytes) + k],
+                        texel(sx * 8 + x, sy * 8 + y, sz * 8 + z, k))
+                  << "count " << c.count << " brick " << b << " sample " << x << "," << y << "," << z;
+    }
+  }
+  const d3d12::AtlasReadbackLayout empty = d3d12::atlasReadbackLayout(0, {4, 3, 5}, 1);
+  EXPECT_EQ(empty.totalBytes, 0u);
+}
+
 }  // namespace
 }  // namespace bl

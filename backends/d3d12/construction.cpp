@@ -264,27 +264,20 @@ Result<std::vector<uint8_t>> Construction::readBuffer(GpuBuild& build, ResourceI
 
 Status Construction::readAtlas(GpuBuild& build, std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) {
   const uint32_t count = build.leafBrickCount;
-  const auto [nx, ny, nz] = build.plan.atlasSlots;
-  (void)nz;
   leaves.resize(count);
   const uint32_t texelBytes = build.atlas.texelBytes();
   atlas.coords.resize(count);
   atlas.samples.assign(size_t(count) * BL_BRICK_SAMPLE_COUNT * texelBytes, 0);
   if (count == 0) return Ok{};
 
-  // The smallest box of slots holding bricks 0 .. count-1 (slots fill x, then y, then z).
-  const uint32_t ux = std::min(count, nx);
-  const uint32_t uy = count >= nx * ny ? ny : (count + nx - 1) / nx;
-  const uint32_t uz = (count + nx * ny - 1) / (nx * ny);
-  const uint32_t w = ux * BL_BRICK_SAMPLES, h = uy * BL_BRICK_SAMPLES, d = uz * BL_BRICK_SAMPLES;
-  // Texture rows in a buffer are D3D12_TEXTURE_DATA_PITCH_ALIGNMENT (256) bytes apart, and the
-  // texture data starts at a D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT (512) offset.
-  const uint64_t rowPitch = alignUp(uint64_t(w) * texelBytes, D3D12_TEXTURE_DATA_PITCH_ALIGNMENT);
-  const uint64_t brickBytes = uint64_t(count) * sizeof(glsl::Brick);
-  const uint64_t textureOffset = alignUp(brickBytes, D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT);
-  const uint64_t imageBytes = rowPitch * h * d;
+  // The buffer's layout (bricks, then the texture's used box as a placed footprint): layout.h.
+  static_assert(kTexturePitchAlignment == D3D12_TEXTURE_DATA_PITCH_ALIGNMENT);
+  static_assert(kTexturePlacementAlignment == D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT);
+  const AtlasReadbackLayout l = atlasReadbackLayout(count, build.plan.atlasSlots, texelBytes);
+  const uint64_t brickBytes = l.brickBytes;
+  const uint32_t w = l.width, h = l.height, d = l.depth;
 
-  auto rb = Buffer::create(m_device, "atlas readback", textureOffset + imageBytes, MemoryKind::Readback);
+  auto rb = Buffer::create(m_device, "atlas readback", l.totalBytes, MemoryKind::Readback);
   if (!rb) return Error{rb.error()};
   auto listResult = m_commands.begin();
   if (!listResult) return Error{listResult.error()};
@@ -300,8 +293,8 @@ Status Construction::readAtlas(GpuBuild& build, std::vector<glsl::Brick>& leaves
   D3D12_TEXTURE_COPY_LOCATION dst{};
   dst.pResource = rb->handle();
   dst.Type = D3D12_TEXTURE_COPY_TYPE_PLACED_FOOTPRINT;
-  dst.PlacedFootprint.Offset = textureOffset;
-  dst.PlacedFootprint.Footprint = {build.atlas.typelessFormat(), w, h, d, UINT(rowPitch)};
+  dst.PlacedFootprint.Offset = l.textureOffset;
+  dst.PlacedFootprint.Footprint = {build.atlas.typelessFormat(), w, h, d, UINT(l.rowPitch)};
   D3D12_BOX box{0, 0, 0, w, h, d};
   list->CopyTextureRegion(&dst, 0, 0, 0, &src, &box);
   endEvent(list);
@@ -309,19 +302,8 @@ Status Construction::readAtlas(GpuBuild& build, std::vector<glsl::Brick>& leaves
 
   const uint8_t* base = static_cast<const uint8_t*>(rb->mapped());
   std::memcpy(leaves.data(), base, brickBytes);
-  const uint8_t* texels = base + textureOffset;
-  const size_t row = BL_BRICK_SAMPLES * texelBytes;
-  for (uint32_t b = 0; b < count; ++b) {
-    atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
-    const uint32_t sx = b % nx, sy = (b / nx) % ny, sz = b / (nx * ny);
-    uint8_t* out = atlas.samples.data() + size_t(b) * BL_BRICK_SAMPLE_COUNT * texelBytes;
-    for (uint32_t z = 0; z < BL_BRICK_SAMPLES; ++z)
-      for (uint32_t y = 0; y < BL_BRICK_SAMPLES; ++y) {
-        uint64_t tz = sz * BL_BRICK_SAMPLES + z, ty = sy * BL_BRICK_SAMPLES + y;
-        uint64_t src0 = (tz * h + ty) * rowPitch + uint64_t(sx) * BL_BRICK_SAMPLES * texelBytes;
-        std::memcpy(out + (z * BL_BRICK_SAMPLES + y) * row, texels + src0, row);
-      }
-  }
+  for (uint32_t b = 0; b < count; ++b) atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
+  unpackAtlasSamples(l, base, atlas.samples.data());
   return Ok{};
 }
 

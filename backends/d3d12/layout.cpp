@@ -2,6 +2,7 @@
 #include "layout.h"
 
 #include <algorithm>
+#include <cstring>
 #include <map>
 
 #include "core/check.h"
@@ -244,6 +245,48 @@ Result<uint32_t> chooseAdapter(std::span<const AdapterCandidate> candidates, int
   }
   if (best < 0) return Error{"no hardware D3D12 adapter (use --device warp for the WARP software adapter)"};
   return uint32_t(best);
+}
+
+namespace {
+uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+}  // namespace
+
+AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> slots, uint32_t texelBytes) {
+  AtlasReadbackLayout l;
+  l.count = count;
+  l.slots = slots;
+  l.texelBytes = texelBytes;
+  l.brickBytes = uint64_t(count) * sizeof(glsl::Brick);
+  if (count == 0) return l;
+  const uint32_t nx = slots[0], ny = slots[1];
+  // The smallest box of slots holding bricks 0 .. count-1 (slots fill x, then y, then z).
+  const uint32_t ux = std::min(count, nx);
+  const uint32_t uy = count >= nx * ny ? ny : (count + nx - 1) / nx;
+  const uint32_t uz = (count + nx * ny - 1) / (nx * ny);
+  l.width = ux * BL_BRICK_SAMPLES;
+  l.height = uy * BL_BRICK_SAMPLES;
+  l.depth = uz * BL_BRICK_SAMPLES;
+  l.rowPitch = alignUp(uint64_t(l.width) * texelBytes, kTexturePitchAlignment);
+  l.textureOffset = alignUp(l.brickBytes, kTexturePlacementAlignment);
+  l.totalBytes = l.textureOffset + l.rowPitch * l.height * l.depth;
+  return l;
+}
+
+uint64_t AtlasReadbackLayout::rowOffset(uint32_t brick, uint32_t y, uint32_t z) const {
+  const uint32_t nx = slots[0], ny = slots[1];
+  const uint64_t sx = brick % nx, sy = (brick / nx) % ny, sz = brick / (nx * ny);
+  const uint64_t tz = sz * BL_BRICK_SAMPLES + z, ty = sy * BL_BRICK_SAMPLES + y;
+  return textureOffset + (tz * height + ty) * rowPitch + sx * BL_BRICK_SAMPLES * texelBytes;
+}
+
+void unpackAtlasSamples(const AtlasReadbackLayout& l, const uint8_t* buffer, uint8_t* samples) {
+  const size_t row = BL_BRICK_SAMPLES * l.texelBytes;
+  for (uint32_t b = 0; b < l.count; ++b) {
+    uint8_t* out = samples + size_t(b) * BL_BRICK_SAMPLE_COUNT * l.texelBytes;
+    for (uint32_t z = 0; z < BL_BRICK_SAMPLES; ++z)
+      for (uint32_t y = 0; y < BL_BRICK_SAMPLES; ++y)
+        std::memcpy(out + (z * BL_BRICK_SAMPLES + y) * row, buffer + l.rowOffset(b, y, z), row);
+  }
 }
 
 }  // namespace bl::d3d12

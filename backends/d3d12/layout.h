@@ -5,6 +5,7 @@
 // tests/test_d3d12_translation.cpp checks it with the unit tests; backends/d3d12/*.cpp turn
 // these descriptions into D3D12 structs one to one.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -111,6 +112,29 @@ Result<std::vector<std::pair<passes::ResourceId, uint32_t>>> passStates(const pa
 // Every resource is created in COMMON (D3D12 ignores a buffer's creation state anyway);
 // explicit transitions, never implicit promotion, so the debug layer checks each one.
 Result<StatePlan> planStates(const passes::ConstructionPlan& plan);
+
+// ---- Atlas readback ---------------------------------------------------------------------------------
+// Construction::readAtlas copies the leaf bricks and the used box of the atlas texture into one
+// readback buffer: the bricks at 0, the texture as a placed footprint at textureOffset
+// (D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT), rows rowPitch apart
+// (D3D12_TEXTURE_DATA_PITCH_ALIGNMENT), slices rowPitch * height apart.
+constexpr uint64_t kTexturePitchAlignment = 256;
+constexpr uint64_t kTexturePlacementAlignment = 512;
+
+struct AtlasReadbackLayout {
+  uint32_t count = 0;                 // leaf bricks
+  std::array<uint32_t, 3> slots{};    // bricks per atlas axis (ConstructionPlan::atlasSlots)
+  uint32_t texelBytes = 1;
+  uint32_t width = 0, height = 0, depth = 0;  // texels of the copied box (slots in use, x 8)
+  uint64_t brickBytes = 0;            // count * sizeof(glsl::Brick)
+  uint64_t rowPitch = 0, textureOffset = 0, totalBytes = 0;
+
+  // Where in the buffer row (y, z) of brick b's 8 x 8 x 8 block starts (8 texels follow).
+  uint64_t rowOffset(uint32_t brick, uint32_t y, uint32_t z) const;
+};
+AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> slots, uint32_t texelBytes);
+// The samples of every brick, in BrickAtlas::samples order, from a buffer laid out as above.
+void unpackAtlasSamples(const AtlasReadbackLayout& layout, const uint8_t* buffer, uint8_t* samples);
 
 // ---- Render step root signature ------------------------------------------------------------------
 // The trace pass (shaders/trace_rayquery.comp.glsl, bindings of shared/bl_render.h) as spirv-cross
