@@ -28,20 +28,8 @@ Result<GpuRenderRuns> renderOnVulkan(vk::VulkanBackend& backend, const BrickAtla
                                      int runs) {
   const vk::GpuBuild* build = backend.lastBuild();
   if (!build) return Error{"internal: the Vulkan backend kept no build"};
-  render::RenderStepInput in;
-  in.width = ro.width;
-  in.height = ro.height;
-  in.camera = ro.camera;
-  in.view = ro.view;
-  in.shadows = ro.shadows;
-  in.maxStepsPerRay = ro.maxStepsPerRay;
-  in.origin = atlas.origin;
-  in.voxelSize = atlas.voxelSize;
-  in.band = atlas.band;
-  in.atlasSlots = build->plan.atlasSlots;
-  in.atlasExtent = build->atlas.extent();
-  in.leafBricks = build->leafBrickCount;
-  in.bounds = render::atlasBounds(atlas);
+  const render::RenderStepInput in = render::renderStepInput(
+      atlas, ro, build->plan.atlasSlots, build->atlas.extent(), build->leafBrickCount);
   auto step = render::planRenderStep(in);
   if (!step) return Error{step.error()};
   auto path = vk::chooseTracePath(backend.device(), trace);

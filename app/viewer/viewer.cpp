@@ -458,19 +458,14 @@ int run(const ViewerOptions& o) {
     const vk::GpuBuild* gpuBuild = backend.lastBuild();
     if (!gpuBuild) return fail("internal: the Vulkan backend kept no build");
 
-    render::RenderStepInput rin;
-    rin.width = int(sc.width());
-    rin.height = int(sc.height());
-    rin.camera = orbit.camera();
-    rin.view = controls.view;
-    rin.shadows = true;
-    rin.origin = shown.atlas.origin;
-    rin.voxelSize = shown.atlas.voxelSize;
-    rin.band = shown.atlas.band;
-    rin.atlasSlots = gpuBuild->plan.atlasSlots;
-    rin.atlasExtent = gpuBuild->atlas.extent();
-    rin.leafBricks = gpuBuild->leafBrickCount;
-    rin.bounds = shown.bounds;
+    render::RenderOptions ro;
+    ro.width = int(sc.width());
+    ro.height = int(sc.height());
+    ro.camera = orbit.camera();
+    ro.view = controls.view;
+    const render::RenderStepInput rin = render::renderStepInput(
+        shown.atlas, ro, gpuBuild->plan.atlasSlots, gpuBuild->atlas.extent(),
+        gpuBuild->leafBrickCount);
     auto step = render::planRenderStep(rin);
     if (!step) return fail(step.error());
 

@@ -74,4 +74,24 @@ Result<RenderStep> planRenderStep(const RenderStepInput& in) {
   return step;
 }
 
+RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& o,
+                                std::array<uint32_t, 3> atlasSlots,
+                                std::array<uint32_t, 3> atlasExtent, uint32_t leafBricks) {
+  RenderStepInput in;
+  in.width = o.width;
+  in.height = o.height;
+  in.camera = o.camera;
+  in.view = o.view;
+  in.shadows = o.shadows;
+  in.maxStepsPerRay = o.maxStepsPerRay;
+  in.origin = atlas.origin;
+  in.voxelSize = atlas.voxelSize;
+  in.band = atlas.band;
+  in.atlasSlots = atlasSlots;
+  in.atlasExtent = atlasExtent;
+  in.leafBricks = leafBricks;
+  in.bounds = atlasBounds(atlas);
+  return in;
+}
+
 }  // namespace bl::render

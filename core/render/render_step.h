@@ -16,6 +16,7 @@
 #include "../shapes.h"
 #include "camera.h"
 #include "cpu_tracer.h"
+#include "render_image.h"
 #include "shading.h"
 
 namespace bl::render {
@@ -73,6 +74,13 @@ struct RenderStep {
   AccelBuildDesc accel;
   TracePassDesc trace;
 };
+
+// The input for rendering `atlas` (grid origin, voxel size, band, bounds) as `options` says
+// (size, camera, view, shadows, step limit) on a GPU whose construction placed the leaf bricks
+// in an atlas of `atlasSlots` bricks and `atlasExtent` texels per axis.
+RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& options,
+                                std::array<uint32_t, 3> atlasSlots,
+                                std::array<uint32_t, 3> atlasExtent, uint32_t leafBricks);
 
 // The step for one image; errors: image size, a degenerate camera, an empty atlas description.
 Result<RenderStep> planRenderStep(const RenderStepInput& input);
