@@ -14,10 +14,11 @@ namespace bl::app {
 BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12) {
   BackendChoice c;
   if (auto b = r.value("--backend")) {
-    const bool known = *b == "auto" || *b == "cpu" || *b == "vulkan" || (allowD3d12 && *b == "d3d12");
+    const bool known =
+        *b == "auto" || *b == "cpu" || *b == "vulkan" || (allowD3d12 && *b == "d3d12");
     if (!known)
-      r.setError(std::string("--backend must be auto, cpu, vulkan") + (allowD3d12 ? " or d3d12" : "") +
-                 " (got '" + *b + "')");
+      r.setError(std::string("--backend must be auto, cpu, vulkan") +
+                 (allowD3d12 ? " or d3d12" : "") + " (got '" + *b + "')");
     c.name = *b;
   }
   if (auto d = r.value("--device")) {
@@ -28,8 +29,8 @@ BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12) {
     else if (!d->empty() && *end == '\0' && (*d)[0] >= '0' && (*d)[0] <= '9' && n < 1000000)
       c.device = int(n);
     else
-      r.setError("--device must be a device index" + std::string(allowD3d12 ? " or warp" : "") + " (got '" +
-                 *d + "')");
+      r.setError("--device must be a device index" + std::string(allowD3d12 ? " or warp" : "") +
+                 " (got '" + *d + "')");
   }
   c.validation = r.flag("--validation");
   if (c.warp && c.name != "d3d12" && c.name != "auto")
@@ -57,7 +58,8 @@ std::string notCompiledInError(const std::string& name) {
 
 Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& choice) {
   if (choice.name == "cpu") return makeCpuBackend();
-  if (choice.name != "auto" && !backendCompiledIn(choice.name)) return Error{notCompiledInError(choice.name)};
+  if (choice.name != "auto" && !backendCompiledIn(choice.name))
+    return Error{notCompiledInError(choice.name)};
   // --device warp names D3D12's software adapter: never a silent fallback to another backend.
   if (choice.warp && !backendCompiledIn("d3d12"))
     return Error{"--device warp: " + notCompiledInError("d3d12")};

@@ -102,7 +102,8 @@ int cmdCompare(const Args& args) {
   const auto outDir = r.value("--out-dir");
   const auto maxListed = r.count("--max-listed");
   const auto pos = r.positionals();
-  if (!r.failed() && common.name != "auto") r.setError("use --backends LIST (compare takes no --backend)");
+  if (!r.failed() && common.name != "auto")
+    r.setError("use --backends LIST (compare takes no --backend)");
   if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
   if (!r.failed() && !list) r.setError("--backends LIST is required (e.g. --backends vulkan,cpu)");
   if (!r.failed() && voxel && !(*voxel > 0)) r.setError("--voxel-size must be > 0");
@@ -117,7 +118,8 @@ int cmdCompare(const Args& args) {
       for (size_t j = 0; j < i; ++j)
         if (names[j] == n) r.setError("--backends: '" + n + "' is listed twice");
     }
-    if (!r.failed() && names.size() < 2) r.setError("--backends needs at least two backends to compare");
+    if (!r.failed() && names.size() < 2)
+      r.setError("--backends needs at least two backends to compare");
     if (!r.failed() && common.warp && std::find(names.begin(), names.end(), "d3d12") == names.end())
       r.setError("--device warp is D3D12's software adapter, and d3d12 is not in --backends");
   }
@@ -148,7 +150,8 @@ int cmdCompare(const Args& args) {
     Built b;
     b.backend = n;
     b.device = out->report.device;
-    b.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    b.wallMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     b.atlas = std::move(out->atlas);
     if (outDir) {
       const std::string file = *outDir + "/" + n + ".brk";
@@ -167,7 +170,8 @@ int cmdCompare(const Args& args) {
   std::string text;
   for (size_t i = 0; i < built.size(); ++i)
     for (size_t j = i + 1; j < built.size(); ++j) {
-      const AtlasDiff d = diffAtlases(built[i].atlas, built[j].atlas, maxListed ? size_t(*maxListed) : 10);
+      const AtlasDiff d =
+          diffAtlases(built[i].atlas, built[j].atlas, maxListed ? size_t(*maxListed) : 10);
       const bool same = d.identical();
       allIdentical = allIdentical && same;
       const std::string pair = built[i].backend + " vs " + built[j].backend;
@@ -206,8 +210,8 @@ int cmdCompare(const Args& args) {
   }
   std::printf("compare %s (%zu backends)\n", path.c_str(), built.size());
   for (size_t i = 0; i < built.size(); ++i)
-    std::printf("  %s: %zu bricks, %.0f ms, %s%s\n", built[i].backend.c_str(), built[i].atlas.brickCount(),
-                built[i].wallMs, built[i].device.c_str(),
+    std::printf("  %s: %zu bricks, %.0f ms, %s%s\n", built[i].backend.c_str(),
+                built[i].atlas.brickCount(), built[i].wallMs, built[i].device.c_str(),
                 errors[i] ? (", " + std::to_string(errors[i]) + " validation errors").c_str() : "");
   std::fputs(text.c_str(), stdout);
   std::printf("result: %s\n", allIdentical ? "identical" : "different");

@@ -23,8 +23,11 @@
 #ifndef NOMINMAX
 #define NOMINMAX
 #endif
+// <windows.h> before <windowsx.h>.
+// clang-format off
 #include <windows.h>
 #include <windowsx.h>
+// clang-format on
 
 #include <chrono>
 
@@ -88,13 +91,15 @@ struct Orbit {
   dvec3 target{0, 0, 0};
   double yaw = 0, pitch = 0, distance = 1;  // radians, world units
   dvec3 eye() const {
-    return {target[0] + distance * std::cos(pitch) * std::sin(yaw), target[1] + distance * std::sin(pitch),
+    return {target[0] + distance * std::cos(pitch) * std::sin(yaw),
+            target[1] + distance * std::sin(pitch),
             target[2] + distance * std::cos(pitch) * std::cos(yaw)};
   }
   static Orbit from(const Camera& c) {
     Orbit o;
     o.target = c.target;
-    const double dx = c.eye[0] - c.target[0], dy = c.eye[1] - c.target[1], dz = c.eye[2] - c.target[2];
+    const double dx = c.eye[0] - c.target[0], dy = c.eye[1] - c.target[1],
+                 dz = c.eye[2] - c.target[2];
     o.distance = std::sqrt(dx * dx + dy * dy + dz * dz);
     o.yaw = std::atan2(dx, dz);
     o.pitch = std::asin(std::clamp(dy / o.distance, -1.0, 1.0));
@@ -168,7 +173,8 @@ int cmdViewD3d12(const Args& args) {
   const auto inputs = r.positionals();
   if (r.failed()) return r.fail();
   if (choice.name != "d3d12") r.setError("internal: cmdViewD3d12 without --backend d3d12");
-  if (inputs.size() != 1) r.setError("expected one SCENE.json, got " + std::to_string(inputs.size()));
+  if (inputs.size() != 1)
+    r.setError("expected one SCENE.json, got " + std::to_string(inputs.size()));
   if (width && (*width < 1 || *width > 16384)) r.setError("--width must be 1..16384");
   if (height && (*height < 1 || *height > 16384)) r.setError("--height must be 1..16384");
   if (vsync && *vsync != "on" && *vsync != "off") r.setError("--vsync must be on or off");
@@ -196,7 +202,8 @@ int cmdViewD3d12(const Args& args) {
   ro.width = width ? int(*width) : 960;
   ro.height = height ? int(*height) : 540;
   ro.camera = scene->camera ? *scene->camera
-                            : render::defaultCamera(atlas, ro.width, ro.height, fov ? *fov : render::kDefaultFovDegrees);
+                            : render::defaultCamera(atlas, ro.width, ro.height,
+                                                    fov ? *fov : render::kDefaultFovDegrees);
   if (eye) ro.camera.eye = *eye;
   if (target) ro.camera.target = *target;
   if (fov) ro.camera.fovDegrees = *fov;
@@ -211,21 +218,23 @@ int cmdViewD3d12(const Args& args) {
   wc.hInstance = instance;
   wc.hCursor = LoadCursor(nullptr, IDC_ARROW);
   wc.lpszClassName = L"bricklayer_view_d3d12";
-  if (!RegisterClassExW(&wc)) return fail("RegisterClassEx failed (error " + std::to_string(GetLastError()) + ")");
+  if (!RegisterClassExW(&wc))
+    return fail("RegisterClassEx failed (error " + std::to_string(GetLastError()) + ")");
   RECT rect{0, 0, ro.width, ro.height};
   AdjustWindowRect(&rect, WS_OVERLAPPEDWINDOW, FALSE);
   WindowState state;
   state.orbit = state.initial = Orbit::from(ro.camera);
-  HWND hwnd = CreateWindowExW(0, wc.lpszClassName, L"bricklayer (D3D12)", WS_OVERLAPPEDWINDOW, CW_USEDEFAULT,
-                              CW_USEDEFAULT, rect.right - rect.left, rect.bottom - rect.top, nullptr, nullptr,
-                              instance, nullptr);
+  HWND hwnd = CreateWindowExW(0, wc.lpszClassName, L"bricklayer (D3D12)", WS_OVERLAPPEDWINDOW,
+                              CW_USEDEFAULT, CW_USEDEFAULT, rect.right - rect.left,
+                              rect.bottom - rect.top, nullptr, nullptr, instance, nullptr);
   if (!hwnd) return fail("CreateWindowEx failed (error " + std::to_string(GetLastError()) + ")");
   SetWindowLongPtrW(hwnd, GWLP_USERDATA, reinterpret_cast<LONG_PTR>(&state));
   ShowWindow(hwnd, SW_SHOW);
 
   int code = 0;
   {
-    auto presenter = d3d12::makeWindowPresenter(*backend, hwnd, ro.width, ro.height, !vsync || *vsync == "on");
+    auto presenter =
+        d3d12::makeWindowPresenter(*backend, hwnd, ro.width, ro.height, !vsync || *vsync == "on");
     if (!presenter) {
       DestroyWindow(hwnd);
       return fail(presenter.error());
@@ -257,16 +266,20 @@ int cmdViewD3d12(const Args& args) {
       }
       ++frame;
       if (printStats)
-        std::printf("frame %llu: %dx%d, %zu bricks, AS build %.3f ms, trace %.3f ms\n", (unsigned long long)frame,
-                    out->width, out->height, atlas.brickCount(), out->asBuildMs, out->traceMs);
+        std::printf("frame %llu: %dx%d, %zu bricks, AS build %.3f ms, trace %.3f ms\n",
+                    (unsigned long long)frame, out->width, out->height, atlas.brickCount(),
+                    out->asBuildMs, out->traceMs);
       if (last) {
         if (screenshot)
-          if (Status s = writePng(*screenshot, out->width, out->height, out->rgba); !s) code = fail(s.error());
+          if (Status s = writePng(*screenshot, out->width, out->height, out->rgba); !s)
+            code = fail(s.error());
         break;
       }
       if (frame % 30 == 0) {
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const std::wstring title = L"bricklayer (D3D12) - " + std::to_wstring(int(double(frame) / s + 0.5)) + L" fps";
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const std::wstring title =
+            L"bricklayer (D3D12) - " + std::to_wstring(int(double(frame) / s + 0.5)) + L" fps";
         SetWindowTextW(hwnd, title.c_str());
       }
     }

@@ -11,8 +11,9 @@
 
 namespace bl::app {
 
-int renderOnD3d12(d3d12::D3d12Backend& backend, const BrickAtlas& atlas, const render::RenderOptions& ro,
-                  const std::string& input, const std::string& out, bool json, double buildMs) {
+int renderOnD3d12(d3d12::D3d12Backend& backend, const BrickAtlas& atlas,
+                  const render::RenderOptions& ro, const std::string& input, const std::string& out,
+                  bool json, double buildMs) {
   auto fail = [](const std::string& m) {
     std::fprintf(stderr, "bricklayer render: %s\n", m.c_str());
     return 2;
@@ -20,7 +21,8 @@ int renderOnD3d12(d3d12::D3d12Backend& backend, const BrickAtlas& atlas, const r
   const auto t0 = std::chrono::steady_clock::now();
   auto img = backend.renderLastBuild(atlas, ro);
   if (!img) return fail(img.error());
-  const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double wallMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (Status s = writePng(out, img->width, img->height, img->rgba); !s) return fail(s.error());
 
   const double pixels = double(img->width) * double(img->height);
@@ -49,15 +51,18 @@ int renderOnD3d12(d3d12::D3d12Backend& backend, const BrickAtlas& atlas, const r
     j["blas_bytes"] = img->blasBytes;
     j["tlas_bytes"] = img->tlasBytes;
     j["scratch_bytes"] = img->scratchBytes;
-    j["camera"] = {{"eye", ro.camera.eye}, {"target", ro.camera.target}, {"fov", ro.camera.fovDegrees}};
+    j["camera"] = {
+        {"eye", ro.camera.eye}, {"target", ro.camera.target}, {"fov", ro.camera.fovDegrees}};
     std::printf("%s\n", j.dump().c_str());
     return 0;
   }
-  std::printf("%s: %dx%d %s (d3d12 rayquery, %s), %zu bricks, %llu hit pixels (%.1f%%), AS build %.2f ms, "
-              "trace %.2f ms, %.2f Mrays/s, build %d ms\n",
-              out.c_str(), img->width, img->height, render::viewName(ro.view), device.c_str(), atlas.brickCount(),
-              (unsigned long long)img->hitPixels, 100.0 * double(img->hitPixels) / pixels, img->asBuildMs,
-              img->traceMs, raysPerSecond / 1e6, int(buildMs + 0.5));
+  std::printf(
+      "%s: %dx%d %s (d3d12 rayquery, %s), %zu bricks, %llu hit pixels (%.1f%%), AS build %.2f ms, "
+      "trace %.2f ms, %.2f Mrays/s, build %d ms\n",
+      out.c_str(), img->width, img->height, render::viewName(ro.view), device.c_str(),
+      atlas.brickCount(), (unsigned long long)img->hitPixels,
+      100.0 * double(img->hitPixels) / pixels, img->asBuildMs, img->traceMs, raysPerSecond / 1e6,
+      int(buildMs + 0.5));
   return 0;
 }
 

@@ -12,8 +12,9 @@
 namespace bl::app {
 
 // Returns the exit code (0, or 2 with one line on stderr).
-int renderOnD3d12(d3d12::D3d12Backend& backend, const BrickAtlas& atlas, const render::RenderOptions& ro,
-                  const std::string& input, const std::string& out, bool json, double buildMs);
+int renderOnD3d12(d3d12::D3d12Backend& backend, const BrickAtlas& atlas,
+                  const render::RenderOptions& ro, const std::string& input, const std::string& out,
+                  bool json, double buildMs);
 
 }  // namespace bl::app
 #endif

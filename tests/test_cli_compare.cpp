@@ -40,8 +40,11 @@ TEST(CliCompare, JsonListsEveryPairAndWritesAtlases) {
   const std::string dir = tempDir();
   std::filesystem::remove(dir + "/cpu.brk");
   std::filesystem::remove(dir + "/vulkan.brk");
-  auto r = runCli("compare " + kScene + " --backends cpu,vulkan --validation --voxel-size 0.05 --bits 16 --json "
-                  "--out-dir " + dir, true);
+  auto r = runCli("compare " + kScene +
+                      " --backends cpu,vulkan --validation --voxel-size 0.05 --bits 16 --json "
+                      "--out-dir " +
+                      dir,
+                  true);
   ASSERT_EQ(r.code, 0) << r.output;
   auto j = nlohmann::json::parse(r.output);
   EXPECT_TRUE(j["identical"].get<bool>());
@@ -73,10 +76,12 @@ TEST(CliD3d12, WithoutD3d12InTheBuildEveryCommandSaysSoInOneLine) {
   auto d3d12 = runCli("build " + kScene + " --backend d3d12");
   EXPECT_EQ(d3d12.code, 2) << d3d12.output;
   EXPECT_EQ(lineCount(d3d12.output), 1u) << d3d12.output;
-  EXPECT_NE(d3d12.output.find("this build has no D3D12 backend"), std::string::npos) << d3d12.output;
+  EXPECT_NE(d3d12.output.find("this build has no D3D12 backend"), std::string::npos)
+      << d3d12.output;
   auto render = runCli("render " + kScene + " --backend d3d12 --out " + tempDir() + "/x.png");
   EXPECT_EQ(render.code, 2) << render.output;
-  EXPECT_NE(render.output.find("this build has no D3D12 backend"), std::string::npos) << render.output;
+  EXPECT_NE(render.output.find("this build has no D3D12 backend"), std::string::npos)
+      << render.output;
   auto view = runCli("view " + kScene + " --backend d3d12 --frames 1");
   EXPECT_EQ(view.code, 2) << view.output;
   EXPECT_EQ(lineCount(view.output), 1u) << view.output;
@@ -106,5 +111,6 @@ TEST(CliCompare, BadBackendListsAreUsageErrors) {
   EXPECT_NE(warp.output.find("d3d12 is not in --backends"), std::string::npos) << warp.output;
   auto warpD3d12 = runCli("compare " + kScene + " --backends d3d12,cpu --device warp");
   EXPECT_EQ(warpD3d12.code, 2) << warpD3d12.output;
-  EXPECT_NE(warpD3d12.output.find("this build has no D3D12 backend"), std::string::npos) << warpD3d12.output;
+  EXPECT_NE(warpD3d12.output.find("this build has no D3D12 backend"), std::string::npos)
+      << warpD3d12.output;
 }

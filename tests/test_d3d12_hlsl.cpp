@@ -28,7 +28,8 @@ std::set<std::string> registers(std::string_view hlsl) {
   std::set<std::string> out;
   static const std::regex re(R"(register\(([tubs][0-9]+), space0\))");
   const std::string text(hlsl);
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+       ++it)
     out.insert((*it)[1].str());
   return out;
 }
@@ -52,7 +53,8 @@ passes::ConstructionPlan plan(bool cull, uint32_t bits) {
   o.quantBits = bits;
   auto grid = makeGrid(s, o);
   EXPECT_TRUE(grid.ok()) << grid.error();
-  auto p = passes::planConstruction(*grid, o, gpuEdits(s, *grid), {5000, 50000}, passes::PlanLimits{256, 1ull << 31});
+  auto p = passes::planConstruction(*grid, o, gpuEdits(s, *grid), {5000, 50000},
+                                    passes::PlanLimits{256, 1ull << 31});
   EXPECT_TRUE(p.ok()) << p.error();
   return std::move(*p);
 }
@@ -63,11 +65,14 @@ TEST(D3D12Hlsl, EveryShaderTheBackendCompilesIsEmbedded) {
     const passes::HlslSource* src = passes::findHlsl(name);
     ASSERT_NE(src, nullptr) << name;
     EXPECT_NE(src->text.find("void main("), std::string_view::npos) << name;
-    EXPECT_NE(src->text.find("cbuffer PassConstantsBlock : register(b0, space0)"), std::string_view::npos) << name;
+    EXPECT_NE(src->text.find("cbuffer PassConstantsBlock : register(b0, space0)"),
+              std::string_view::npos)
+        << name;
   }
   const passes::HlslSource* trace = passes::findHlsl(render::TracePassDesc{}.shader);
   ASSERT_NE(trace, nullptr);
-  EXPECT_NE(trace->text.find("cbuffer TraceConstantsBlock : register(b0, space0)"), std::string_view::npos);
+  EXPECT_NE(trace->text.find("cbuffer TraceConstantsBlock : register(b0, space0)"),
+            std::string_view::npos);
   EXPECT_NE(trace->text.find("RayQuery<"), std::string_view::npos);
   EXPECT_NE(trace->text.find("CommitProceduralPrimitiveHit(_"), std::string_view::npos);
 }
@@ -84,7 +89,8 @@ TEST(D3D12Hlsl, PassesDeclareOnlyTheRegistersTheyBind) {
         for (const passes::Binding& b : pass.bindings)
           bound.insert(reg(b.slot < 16 ? 't' : 'u', b.slot));
         for (const std::string& r : registers(src->text))
-          EXPECT_TRUE(bound.count(r)) << pass.label << ": the HLSL declares " << r << ", which the pass does not bind";
+          EXPECT_TRUE(bound.count(r))
+              << pass.label << ": the HLSL declares " << r << ", which the pass does not bind";
       }
     }
 }
@@ -132,12 +138,14 @@ TEST(D3D12Hlsl, DoubleSqrtReplacementIsCorrectlyRounded) {
     for (int error = -2; error <= 2; ++error) {
       const float want = std::sqrt(x), got = blSqrtRn(x, error);
       ASSERT_EQ(std::bit_cast<uint32_t>(got), std::bit_cast<uint32_t>(want))
-          << "x = " << x << " (0x" << std::hex << std::bit_cast<uint32_t>(x) << "), device error " << std::dec << error;
+          << "x = " << x << " (0x" << std::hex << std::bit_cast<uint32_t>(x) << "), device error "
+          << std::dec << error;
       ++checked;
     }
   };
-  for (int i = 0; i < 200000; ++i) check(std::bit_cast<float>(uint32_t(rng()) & 0x7f7fffffu));  // finite >= 0
-  for (uint32_t bits = 1; bits < 4096; ++bits) check(std::bit_cast<float>(bits));              // denormals
+  for (int i = 0; i < 200000; ++i)
+    check(std::bit_cast<float>(uint32_t(rng()) & 0x7f7fffffu));                    // finite >= 0
+  for (uint32_t bits = 1; bits < 4096; ++bits) check(std::bit_cast<float>(bits));  // denormals
   for (float x : {0.0f, -0.0f, 1.0f, 2.0f, 4.0f, 1.17549435e-38f, 3.40282347e38f, 1e-45f}) check(x);
   EXPECT_TRUE(std::isnan(blSqrtRn(-1.0f, 1)));
   EXPECT_EQ(blSqrtRn(INFINITY, 1), INFINITY);

@@ -6,8 +6,8 @@
 #include <set>
 
 #include "backends/d3d12/layout.h"
-#include "core/render/render_step.h"
 #include "core/grid.h"
+#include "core/render/render_step.h"
 #include "core/scene.h"
 
 namespace bl {
@@ -45,8 +45,8 @@ TEST(D3D12Translation, RootLayoutFollowsTheBindingScheme) {
 
   const auto& srv = layout.parameter(RootParameterKind::SrvTable);
   const auto& uav = layout.parameter(RootParameterKind::UavTable);
-  EXPECT_EQ(srv.baseRegister, uint32_t(BL_SLOT_EDITS));  // t0
-  EXPECT_EQ(srv.entries.size(), 3u);                     // t0..t2
+  EXPECT_EQ(srv.baseRegister, uint32_t(BL_SLOT_EDITS));     // t0
+  EXPECT_EQ(srv.entries.size(), 3u);                        // t0..t2
   EXPECT_EQ(uav.baseRegister, uint32_t(BL_SLOT_COUNTERS));  // u16
   EXPECT_EQ(uav.entries.size(), 8u);                        // u16..u23
   EXPECT_EQ(srv.heapOffset, 0u);
@@ -63,7 +63,8 @@ TEST(D3D12Translation, RootLayoutFollowsTheBindingScheme) {
     const d3d12::TableEntry& e = table.entries[s.binding - table.baseRegister];
     EXPECT_EQ(e.binding, s.binding) << s.role;
     EXPECT_TRUE(e.used) << s.role;
-    EXPECT_EQ(e.view, s.type == passes::SlotType::StorageImage ? ViewKind::Texture3DSint : ViewKind::RawBuffer)
+    EXPECT_EQ(e.view, s.type == passes::SlotType::StorageImage ? ViewKind::Texture3DSint
+                                                               : ViewKind::RawBuffer)
         << s.role;
     uint32_t index = layout.descriptorIndex(s.binding);
     EXPECT_EQ(index, table.heapOffset + s.binding - table.baseRegister) << s.role;
@@ -138,7 +139,8 @@ TEST(D3D12Translation, StatesFollowThePassList) {
       std::vector<uint32_t> state = sp->initial;
       auto apply = [&](const std::vector<d3d12::Transition>& ts, const std::string& where) {
         for (const d3d12::Transition& t : ts) {
-          EXPECT_EQ(state[t.resource.index], t.before) << where << ": " << plan.resource(t.resource).name;
+          EXPECT_EQ(state[t.resource.index], t.before)
+              << where << ": " << plan.resource(t.resource).name;
           EXPECT_NE(t.before, t.after) << where << ": a transition that changes nothing";
           state[t.resource.index] = t.after;
         }
@@ -147,7 +149,9 @@ TEST(D3D12Translation, StatesFollowThePassList) {
       for (size_t i = 0; i < plan.resources.size(); ++i) {
         const auto& d = plan.resources[i];
         bool uploaded = d.initial == passes::InitialData::Upload && !d.data.empty();
-        EXPECT_EQ(state[i], uploaded ? uint32_t(d3d12::StateCopyDest) : uint32_t(d3d12::StateCommon)) << d.name;
+        EXPECT_EQ(state[i],
+                  uploaded ? uint32_t(d3d12::StateCopyDest) : uint32_t(d3d12::StateCommon))
+            << d.name;
       }
       size_t uavToSrv = 0;
       for (size_t i = 0; i < plan.passes.size(); ++i) {
@@ -155,16 +159,21 @@ TEST(D3D12Translation, StatesFollowThePassList) {
         apply(sp->passes[i].transitions, p.label);
         for (const passes::Binding& b : p.bindings) {
           bool srv = passes::findSlot(b.slot)->slotClass() == passes::SlotClass::Srv;
-          EXPECT_EQ(state[b.resource.index] & (srv ? d3d12::StateNonPixelShaderResource : d3d12::StateUnorderedAccess),
-                    srv ? uint32_t(d3d12::StateNonPixelShaderResource) : uint32_t(d3d12::StateUnorderedAccess))
+          EXPECT_EQ(state[b.resource.index] &
+                        (srv ? d3d12::StateNonPixelShaderResource : d3d12::StateUnorderedAccess),
+                    srv ? uint32_t(d3d12::StateNonPixelShaderResource)
+                        : uint32_t(d3d12::StateUnorderedAccess))
               << p.label << " slot " << b.slot << ": " << d3d12::stateName(state[b.resource.index]);
         }
         if (p.dispatch.indirect()) {
-          EXPECT_EQ(state[p.dispatch.argsBuffer.index], uint32_t(d3d12::StateIndirectArgument)) << p.label;
+          EXPECT_EQ(state[p.dispatch.argsBuffer.index], uint32_t(d3d12::StateIndirectArgument))
+              << p.label;
         }
         EXPECT_EQ(sp->passes[i].uavBarrier, p.barrier != passes::Barrier::None) << p.label;
         for (const d3d12::Transition& t : sp->passes[i].transitions)
-          if (t.before == d3d12::StateUnorderedAccess && t.after == d3d12::StateNonPixelShaderResource) ++uavToSrv;
+          if (t.before == d3d12::StateUnorderedAccess &&
+              t.after == d3d12::StateNonPixelShaderResource)
+            ++uavToSrv;
       }
       // Ping-pong bricks: written as UAV at one level, read as SRV at the next.
       EXPECT_GT(uavToSrv, 0u);
@@ -187,7 +196,8 @@ TEST(D3D12Translation, StatesFollowThePassList) {
 TEST(D3D12Translation, ReadAndWriteOfOneResourceInOnePassIsAnError) {
   passes::Pass p;
   p.label = "bad";
-  p.bindings = {{BL_SLOT_SRC_BRICKS, passes::ResourceId{3}}, {BL_SLOT_BRICKS, passes::ResourceId{3}}};
+  p.bindings = {{BL_SLOT_SRC_BRICKS, passes::ResourceId{3}},
+                {BL_SLOT_BRICKS, passes::ResourceId{3}}};
   auto states = d3d12::passStates(p);
   ASSERT_FALSE(states.ok());
   EXPECT_NE(states.error().find("bad"), std::string::npos);
@@ -200,7 +210,8 @@ TEST(D3D12Translation, ReadAndWriteOfOneResourceInOnePassIsAnError) {
   auto ok = d3d12::passStates(q);
   ASSERT_TRUE(ok.ok());
   ASSERT_EQ(ok->size(), 1u);
-  EXPECT_EQ((*ok)[0].second, uint32_t(d3d12::StateNonPixelShaderResource | d3d12::StateIndirectArgument));
+  EXPECT_EQ((*ok)[0].second,
+            uint32_t(d3d12::StateNonPixelShaderResource | d3d12::StateIndirectArgument));
   EXPECT_EQ(d3d12::stateName((*ok)[0].second), "NON_PIXEL_SHADER_RESOURCE|INDIRECT_ARGUMENT");
 }
 
@@ -210,7 +221,8 @@ TEST(D3D12Translation, TraceRootLayoutMatchesTheGeneratedHlsl) {
   // TraceConstants cbuffer b0.
   const d3d12::TraceRootLayout layout = d3d12::traceRootLayout();
   ASSERT_EQ(layout.parameters.size(), 3u);
-  const auto& constants = layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::Constants)];
+  const auto& constants =
+      layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::Constants)];
   EXPECT_EQ(constants.baseRegister, 0u);
   EXPECT_EQ(constants.constantCount, sizeof(glsl::TraceConstants) / 4);
   EXPECT_EQ(constants.constantCount, 32u);
@@ -257,7 +269,8 @@ TEST(D3D12Translation, AdapterChoice) {
   ASSERT_FALSE(outOfRange.ok());
   EXPECT_NE(outOfRange.error().find("--device 7"), std::string::npos);
   // Equal memory: the first one; only software adapters: an error that points at WARP.
-  std::vector<d3d12::AdapterCandidate> twins = {{"A", 1 << 30, false, true}, {"B", 1 << 30, false, true}};
+  std::vector<d3d12::AdapterCandidate> twins = {{"A", 1 << 30, false, true},
+                                                {"B", 1 << 30, false, true}};
   EXPECT_EQ(*d3d12::chooseAdapter(twins, -1), 0u);
   std::vector<d3d12::AdapterCandidate> none = {{"Microsoft Basic Render Driver", 0, true, true}};
   auto err = d3d12::chooseAdapter(none, -1);
@@ -274,8 +287,9 @@ TEST(D3D12Translation, AtlasReadbackRoundTrip) {
     std::array<uint32_t, 3> slots;
     uint32_t texelBytes;
   };
-  for (const Case& c : {Case{1, {4, 3, 5}, 1}, Case{3, {4, 3, 5}, 1}, Case{4, {4, 3, 5}, 2}, Case{13, {4, 3, 5}, 1},
-                        Case{37, {4, 3, 5}, 2}, Case{60, {4, 3, 5}, 1}, Case{100, {33, 3, 2}, 1}}) {
+  for (const Case& c :
+       {Case{1, {4, 3, 5}, 1}, Case{3, {4, 3, 5}, 1}, Case{4, {4, 3, 5}, 2}, Case{13, {4, 3, 5}, 1},
+        Case{37, {4, 3, 5}, 2}, Case{60, {4, 3, 5}, 1}, Case{100, {33, 3, 2}, 1}}) {
     const d3d12::AtlasReadbackLayout l = d3d12::atlasReadbackLayout(c.count, c.slots, c.texelBytes);
     EXPECT_EQ(l.rowPitch % d3d12::kTexturePitchAlignment, 0u);
     EXPECT_EQ(l.textureOffset % d3d12::kTexturePlacementAlignment, 0u);
@@ -297,8 +311,8 @@ TEST(D3D12Translation, AtlasReadbackRoundTrip) {
       for (uint32_t y = 0; y < l.height; ++y)
         for (uint32_t x = 0; x < l.width; ++x)
           for (uint32_t k = 0; k < c.texelBytes; ++k)
-            buffer[l.textureOffset + (uint64_t(z) * l.height + y) * l.rowPitch + uint64_t(x) * c.texelBytes + k] =
-                texel(x, y, z, k);
+            buffer[l.textureOffset + (uint64_t(z) * l.height + y) * l.rowPitch +
+                   uint64_t(x) * c.texelBytes + k] = texel(x, y, z, k);
     std::vector<uint8_t> samples(size_t(c.count) * 512 * c.texelBytes);
     d3d12::unpackAtlasSamples(l, buffer.data(), samples.data());
     for (uint32_t b = 0; b < c.count; ++b) {
@@ -309,7 +323,8 @@ TEST(D3D12Translation, AtlasReadbackRoundTrip) {
             for (uint32_t k = 0; k < c.texelBytes; ++k)
               ASSERT_EQ(samples[((size_t(b) * 512 + z * 64 + y * 8 + x) * c.texelBytes) + k],
                         texel(sx * 8 + x, sy * 8 + y, sz * 8 + z, k))
-                  << "count " << c.count << " brick " << b << " sample " << x << "," << y << "," << z;
+                  << "count " << c.count << " brick " << b << " sample " << x << "," << y << ","
+                  << z;
     }
   }
   const d3d12::AtlasReadbackLayout empty = d3d12::atlasReadbackLayout(0, {4, 3, 5}, 1);

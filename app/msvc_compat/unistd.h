@@ -3,4 +3,6 @@
 // POSIX systems have the real header; the UCRT spells the function _isatty (<io.h>).
 #pragma once
 #include <io.h>
-inline int isatty(int fd) { return _isatty(fd); }
+inline int isatty(int fd) {
+  return _isatty(fd);
+}

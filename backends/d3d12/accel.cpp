@@ -9,9 +9,12 @@
 namespace bl::d3d12 {
 
 namespace {
-uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+uint64_t alignUp(uint64_t v, uint64_t a) {
+  return (v + a - 1) / a * a;
+}
 
-D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_INPUTS blasInputs(const D3D12_RAYTRACING_GEOMETRY_DESC* geometry) {
+D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_INPUTS blasInputs(
+    const D3D12_RAYTRACING_GEOMETRY_DESC* geometry) {
   D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_INPUTS in{};
   in.Type = D3D12_RAYTRACING_ACCELERATION_STRUCTURE_TYPE_BOTTOM_LEVEL;
   in.Flags = D3D12_RAYTRACING_ACCELERATION_STRUCTURE_BUILD_FLAG_PREFER_FAST_TRACE;
@@ -21,7 +24,8 @@ D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_INPUTS blasInputs(const D3D12_RAYT
   return in;
 }
 
-D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_INPUTS tlasInputs(D3D12_GPU_VIRTUAL_ADDRESS instances) {
+D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_INPUTS tlasInputs(
+    D3D12_GPU_VIRTUAL_ADDRESS instances) {
   D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_INPUTS in{};
   in.Type = D3D12_RAYTRACING_ACCELERATION_STRUCTURE_TYPE_TOP_LEVEL;
   in.Flags = D3D12_RAYTRACING_ACCELERATION_STRUCTURE_BUILD_FLAG_PREFER_FAST_TRACE;
@@ -33,9 +37,10 @@ D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_INPUTS tlasInputs(D3D12_GPU_VIRTUA
 }  // namespace
 
 Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, const GpuBuild& build,
-                                                      const render::AccelBuildDesc& desc) {
+                                                       const render::AccelBuildDesc& desc) {
   if (!device.info().rayQuery)
-    return Error{"D3D12: " + device.info().name + " has no DXR 1.1 (D3D12_RAYTRACING_TIER_1_1: inline ray queries)"};
+    return Error{"D3D12: " + device.info().name +
+                 " has no DXR 1.1 (D3D12_RAYTRACING_TIER_1_1: inline ray queries)"};
   static_assert(sizeof(D3D12_RAYTRACING_AABB) == 24, "the AABB buffer's layout");
   BL_CHECK(desc.strideBytes % D3D12_RAYTRACING_AABB_BYTE_ALIGNMENT == 0);
   std::unique_ptr<BrickAccel> a(new BrickAccel());
@@ -49,7 +54,8 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
   a->m_sizes.inputBytes = uint64_t(desc.primitiveCount) * desc.strideBytes;
 
   // One instance: identity rotation, translation world -> grid-relative (row-major 3 x 4).
-  auto inst = Buffer::create(device, desc.label + " instance", sizeof(D3D12_RAYTRACING_INSTANCE_DESC), MemoryKind::Upload);
+  auto inst = Buffer::create(device, desc.label + " instance",
+                             sizeof(D3D12_RAYTRACING_INSTANCE_DESC), MemoryKind::Upload);
   if (!inst) return Error{inst.error()};
   a->m_instances = std::move(*inst);
 
@@ -64,15 +70,19 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
   a->m_sizes.tlasBytes = alignUp(std::max<uint64_t>(tlasInfo.ResultDataMaxSizeInBytes, 16), align);
   // One scratch buffer for both builds (the UAV barrier after the BLAS build orders the reuse).
   a->m_sizes.scratchBytes = alignUp(
-      std::max<uint64_t>({blasInfo.ScratchDataSizeInBytes, tlasInfo.ScratchDataSizeInBytes, 16}), align);
+      std::max<uint64_t>({blasInfo.ScratchDataSizeInBytes, tlasInfo.ScratchDataSizeInBytes, 16}),
+      align);
 
-  auto blas = Buffer::create(device, desc.label + " BLAS", a->m_sizes.blasBytes, MemoryKind::DeviceLocal, true);
+  auto blas = Buffer::create(device, desc.label + " BLAS", a->m_sizes.blasBytes,
+                             MemoryKind::DeviceLocal, true);
   if (!blas) return Error{blas.error()};
   a->m_blas = std::move(*blas);
-  auto tlas = Buffer::create(device, desc.label + " TLAS", a->m_sizes.tlasBytes, MemoryKind::DeviceLocal, true);
+  auto tlas = Buffer::create(device, desc.label + " TLAS", a->m_sizes.tlasBytes,
+                             MemoryKind::DeviceLocal, true);
   if (!tlas) return Error{tlas.error()};
   a->m_tlas = std::move(*tlas);
-  auto scratch = Buffer::create(device, desc.label + " scratch", a->m_sizes.scratchBytes, MemoryKind::DeviceLocal);
+  auto scratch = Buffer::create(device, desc.label + " scratch", a->m_sizes.scratchBytes,
+                                MemoryKind::DeviceLocal);
   if (!scratch) return Error{scratch.error()};
   a->m_scratch = std::move(*scratch);
 
@@ -92,7 +102,8 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
 
 void BrickAccel::record(ID3D12GraphicsCommandList4* list) const {
   // The scratch buffer was created in COMMON; AS builds need it in UNORDERED_ACCESS.
-  transition(list, m_scratch.handle(), D3D12_RESOURCE_STATE_COMMON, D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
+  transition(list, m_scratch.handle(), D3D12_RESOURCE_STATE_COMMON,
+             D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
   D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_DESC b{};
   b.Inputs = blasInputs(&m_geometry);
   b.DestAccelerationStructureData = m_blas.address();

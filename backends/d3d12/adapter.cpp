@@ -12,7 +12,8 @@ AdapterCandidate describe(IDXGIAdapter1* adapter) {
   c.dedicatedVideoMemory = uint64_t(desc.DedicatedVideoMemory);
   c.software = (desc.Flags & DXGI_ADAPTER_FLAG_SOFTWARE) != 0;
   // nullptr device: only asks whether a device could be created.
-  c.d3d12 = SUCCEEDED(D3D12CreateDevice(adapter, D3D_FEATURE_LEVEL_12_0, __uuidof(ID3D12Device), nullptr));
+  c.d3d12 = SUCCEEDED(
+      D3D12CreateDevice(adapter, D3D_FEATURE_LEVEL_12_0, __uuidof(ID3D12Device), nullptr));
   return c;
 }
 }  // namespace

@@ -24,12 +24,14 @@ Result<Buffer> Buffer::create(const Device& device, const std::string& name, uin
                                                : D3D12_RESOURCE_FLAG_NONE;
   D3D12_RESOURCE_STATES state = kind == MemoryKind::Upload     ? D3D12_RESOURCE_STATE_GENERIC_READ
                                 : kind == MemoryKind::Readback ? D3D12_RESOURCE_STATE_COPY_DEST
-                                : accelerationStructure ? D3D12_RESOURCE_STATE_RAYTRACING_ACCELERATION_STRUCTURE
-                                                        : D3D12_RESOURCE_STATE_COMMON;
-  HRESULT hr = device.handle()->CreateCommittedResource(&heap, D3D12_HEAP_FLAG_NONE, &desc, state, nullptr,
-                                                        IID_PPV_ARGS(&b.m_resource));
-  if (FAILED(hr)) return Error{"D3D12: cannot create the " + name + " buffer (" + std::to_string(bytes) +
-                               " bytes): " + hresultText(hr)};
+                                : accelerationStructure
+                                    ? D3D12_RESOURCE_STATE_RAYTRACING_ACCELERATION_STRUCTURE
+                                    : D3D12_RESOURCE_STATE_COMMON;
+  HRESULT hr = device.handle()->CreateCommittedResource(&heap, D3D12_HEAP_FLAG_NONE, &desc, state,
+                                                        nullptr, IID_PPV_ARGS(&b.m_resource));
+  if (FAILED(hr))
+    return Error{"D3D12: cannot create the " + name + " buffer (" + std::to_string(bytes) +
+                 " bytes): " + hresultText(hr)};
   setName(b.m_resource.Get(), name);
   if (kind != MemoryKind::DeviceLocal) {
     D3D12_RANGE none{0, 0};  // upload: the CPU reads nothing; readback: mapped once, read later

@@ -9,7 +9,8 @@ Result<std::unique_ptr<CommandContext>> CommandContext::create(const Device& dev
   std::unique_ptr<CommandContext> c(new CommandContext());
   c->m_device = &device;
   ID3D12Device5* d = device.handle();
-  BL_D3D_TRY(d->CreateCommandAllocator(D3D12_COMMAND_LIST_TYPE_DIRECT, IID_PPV_ARGS(&c->m_allocator)));
+  BL_D3D_TRY(
+      d->CreateCommandAllocator(D3D12_COMMAND_LIST_TYPE_DIRECT, IID_PPV_ARGS(&c->m_allocator)));
   setName(c->m_allocator.Get(), "bricklayer command allocator");
   BL_D3D_TRY(d->CreateCommandList1(0, D3D12_COMMAND_LIST_TYPE_DIRECT, D3D12_COMMAND_LIST_FLAG_NONE,
                                    IID_PPV_ARGS(&c->m_list)));  // created closed
@@ -17,7 +18,8 @@ Result<std::unique_ptr<CommandContext>> CommandContext::create(const Device& dev
   BL_D3D_TRY(d->CreateFence(0, D3D12_FENCE_FLAG_NONE, IID_PPV_ARGS(&c->m_fence)));
   setName(c->m_fence.Get(), "bricklayer fence");
   c->m_event = CreateEventW(nullptr, FALSE, FALSE, nullptr);
-  if (!c->m_event) return Error{"CreateEvent failed (error " + std::to_string(GetLastError()) + ")"};
+  if (!c->m_event)
+    return Error{"CreateEvent failed (error " + std::to_string(GetLastError()) + ")"};
   return c;
 }
 
@@ -46,8 +48,8 @@ Status CommandContext::submitAndWait() {
   return Ok{};
 }
 
-void transition(ID3D12GraphicsCommandList* list, ID3D12Resource* resource, D3D12_RESOURCE_STATES before,
-                D3D12_RESOURCE_STATES after) {
+void transition(ID3D12GraphicsCommandList* list, ID3D12Resource* resource,
+                D3D12_RESOURCE_STATES before, D3D12_RESOURCE_STATES after) {
   if (before == after) return;
   D3D12_RESOURCE_BARRIER b{};
   b.Type = D3D12_RESOURCE_BARRIER_TYPE_TRANSITION;
@@ -65,7 +67,8 @@ void uavBarrier(ID3D12GraphicsCommandList* list, ID3D12Resource* resource) {
   list->ResourceBarrier(1, &b);
 }
 
-Result<std::unique_ptr<TimestampQueries>> TimestampQueries::create(const Device& device, uint32_t count) {
+Result<std::unique_ptr<TimestampQueries>> TimestampQueries::create(const Device& device,
+                                                                   uint32_t count) {
   std::unique_ptr<TimestampQueries> q(new TimestampQueries());
   q->m_count = count;
   D3D12_QUERY_HEAP_DESC hd{};
@@ -73,7 +76,8 @@ Result<std::unique_ptr<TimestampQueries>> TimestampQueries::create(const Device&
   hd.Count = count;
   BL_D3D_TRY(device.handle()->CreateQueryHeap(&hd, IID_PPV_ARGS(&q->m_heap)));
   setName(q->m_heap.Get(), "timestamps");
-  auto rb = Buffer::create(device, "timestamps readback", uint64_t(count) * 8, MemoryKind::Readback);
+  auto rb =
+      Buffer::create(device, "timestamps readback", uint64_t(count) * 8, MemoryKind::Readback);
   if (!rb) return Error{rb.error()};
   q->m_readback = std::move(*rb);
   return q;
@@ -84,7 +88,8 @@ void TimestampQueries::write(ID3D12GraphicsCommandList* list, uint32_t index) {
 }
 
 void TimestampQueries::resolve(ID3D12GraphicsCommandList* list) {
-  list->ResolveQueryData(m_heap.Get(), D3D12_QUERY_TYPE_TIMESTAMP, 0, m_count, m_readback.handle(), 0);
+  list->ResolveQueryData(m_heap.Get(), D3D12_QUERY_TYPE_TIMESTAMP, 0, m_count, m_readback.handle(),
+                         0);
 }
 
 std::vector<uint64_t> TimestampQueries::read() const {

@@ -32,9 +32,10 @@ class CommandContext {
   HANDLE m_event = nullptr;
 };
 
-void transition(ID3D12GraphicsCommandList* list, ID3D12Resource* resource, D3D12_RESOURCE_STATES before,
-                D3D12_RESOURCE_STATES after);
-void uavBarrier(ID3D12GraphicsCommandList* list, ID3D12Resource* resource = nullptr);  // null: every UAV
+void transition(ID3D12GraphicsCommandList* list, ID3D12Resource* resource,
+                D3D12_RESOURCE_STATES before, D3D12_RESOURCE_STATES after);
+void uavBarrier(ID3D12GraphicsCommandList* list,
+                ID3D12Resource* resource = nullptr);  // null: every UAV
 
 class TimestampQueries {
  public:

@@ -15,7 +15,8 @@ using passes::ResourceId;
 using passes::ResourceKind;
 
 static_assert(uint32_t(StateUnorderedAccess) == uint32_t(D3D12_RESOURCE_STATE_UNORDERED_ACCESS));
-static_assert(uint32_t(StateNonPixelShaderResource) == uint32_t(D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE));
+static_assert(uint32_t(StateNonPixelShaderResource) ==
+              uint32_t(D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE));
 static_assert(uint32_t(StateIndirectArgument) == uint32_t(D3D12_RESOURCE_STATE_INDIRECT_ARGUMENT));
 static_assert(uint32_t(StateCopyDest) == uint32_t(D3D12_RESOURCE_STATE_COPY_DEST));
 static_assert(uint32_t(StateCopySource) == uint32_t(D3D12_RESOURCE_STATE_COPY_SOURCE));
@@ -23,7 +24,9 @@ static_assert(uint32_t(StateCommon) == uint32_t(D3D12_RESOURCE_STATE_COMMON));
 
 namespace {
 
-uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+uint64_t alignUp(uint64_t v, uint64_t a) {
+  return (v + a - 1) / a * a;
+}
 
 // One shader-visible CBV/SRV/UAV heap per build: a block of RootLayout::descriptorsPerPass
 // descriptors per pass, every entry written (null descriptors where the pass binds nothing).
@@ -52,9 +55,11 @@ class PassDescriptors {
         if (rp.kind == RootParameterKind::Constants) continue;
         for (size_t e = 0; e < rp.entries.size(); ++e) {
           const TableEntry& entry = rp.entries[e];
-          D3D12_CPU_DESCRIPTOR_HANDLE h{base.ptr + (i * m_perPass + rp.heapOffset + e) * m_increment};
-          auto bound = std::find_if(p.bindings.begin(), p.bindings.end(),
-                                    [&](const passes::Binding& b) { return b.slot == entry.binding; });
+          D3D12_CPU_DESCRIPTOR_HANDLE h{base.ptr +
+                                        (i * m_perPass + rp.heapOffset + e) * m_increment};
+          auto bound =
+              std::find_if(p.bindings.begin(), p.bindings.end(),
+                           [&](const passes::Binding& b) { return b.slot == entry.binding; });
           const bool has = entry.used && bound != p.bindings.end();
           if (rp.kind == RootParameterKind::SrvTable) {
             if (has) {
@@ -94,7 +99,8 @@ class PassDescriptors {
   uint32_t m_perPass = 0, m_increment = 0;
 };
 
-void applyTransitions(ID3D12GraphicsCommandList* list, GpuBuild& build, const std::vector<Transition>& ts) {
+void applyTransitions(ID3D12GraphicsCommandList* list, GpuBuild& build,
+                      const std::vector<Transition>& ts) {
   std::vector<D3D12_RESOURCE_BARRIER> barriers;
   for (const Transition& t : ts) {
     BL_CHECK(build.states[t.resource.index] == t.before);
@@ -113,7 +119,8 @@ void applyTransitions(ID3D12GraphicsCommandList* list, GpuBuild& build, const st
 }  // namespace
 
 ID3D12Resource* GpuBuild::resource(ResourceId id) const {
-  return plan.resource(id).kind == ResourceKind::Image3D ? atlas.handle() : buffers[id.index].handle();
+  return plan.resource(id).kind == ResourceKind::Image3D ? atlas.handle()
+                                                         : buffers[id.index].handle();
 }
 
 void GpuBuild::require(ID3D12GraphicsCommandList* list, ResourceId id, uint32_t state) {
@@ -153,11 +160,13 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
     if (!s) return Error{s.error()};
     staging = std::move(*s);
   }
-  auto counterReadback = Buffer::create(m_device, "counters readback", BL_CTR_COUNT * 4, MemoryKind::Readback);
+  auto counterReadback =
+      Buffer::create(m_device, "counters readback", BL_CTR_COUNT * 4, MemoryKind::Readback);
   if (!counterReadback) return Error{counterReadback.error()};
 
   PassDescriptors descriptors;
-  if (auto s = descriptors.create(m_device, m_pipelines.layout(), plan, *build); !s) return Error{s.error()};
+  if (auto s = descriptors.create(m_device, m_pipelines.layout(), plan, *build); !s)
+    return Error{s.error()};
   const RootLayout& layout = m_pipelines.layout();
   const uint32_t constantsIndex = layout.parameterIndex(RootParameterKind::Constants);
   const uint32_t srvIndex = layout.parameterIndex(RootParameterKind::SrvTable);
@@ -200,12 +209,14 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
     if (pb.uavBarrier) uavBarrier(list);
     beginEvent(list, p.label);
     list->SetPipelineState(m_pipelines.pipeline(p.shader));
-    list->SetComputeRoot32BitConstants(constantsIndex, UINT(sizeof(glsl::PassConstants) / 4), &p.constants, 0);
+    list->SetComputeRoot32BitConstants(constantsIndex, UINT(sizeof(glsl::PassConstants) / 4),
+                                       &p.constants, 0);
     list->SetComputeRootDescriptorTable(srvIndex, descriptors.table(i, srvOffset));
     list->SetComputeRootDescriptorTable(uavIndex, descriptors.table(i, uavOffset));
     if (p.dispatch.indirect())
-      list->ExecuteIndirect(m_pipelines.dispatchSignature(), 1, build->buffer(p.dispatch.argsBuffer).handle(),
-                            p.dispatch.argsOffset, nullptr, 0);
+      list->ExecuteIndirect(m_pipelines.dispatchSignature(), 1,
+                            build->buffer(p.dispatch.argsBuffer).handle(), p.dispatch.argsOffset,
+                            nullptr, 0);
     else
       list->Dispatch(p.dispatch.groups[0], p.dispatch.groups[1], p.dispatch.groups[2]);
     endEvent(list);
@@ -214,7 +225,8 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
 
   beginEvent(list, "read counters");
   applyTransitions(list, *build, statePlan->readback);
-  list->CopyBufferRegion(counterReadback->handle(), 0, build->buffer(plan.counters).handle(), 0, BL_CTR_COUNT * 4);
+  list->CopyBufferRegion(counterReadback->handle(), 0, build->buffer(plan.counters).handle(), 0,
+                         BL_CTR_COUNT * 4);
   if (queries) queries->resolve(list);
   endEvent(list);
   if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
@@ -246,12 +258,13 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
   return result;
 }
 
-Result<std::vector<uint8_t>> Construction::readBuffer(GpuBuild& build, ResourceId id, uint64_t offset,
-                                                      uint64_t bytes) {
+Result<std::vector<uint8_t>> Construction::readBuffer(GpuBuild& build, ResourceId id,
+                                                      uint64_t offset, uint64_t bytes) {
   std::vector<uint8_t> out(bytes);
   if (!bytes) return out;
   BL_CHECK(build.plan.resource(id).kind == ResourceKind::Buffer);
-  auto rb = Buffer::create(m_device, "readback " + build.plan.resource(id).name, bytes, MemoryKind::Readback);
+  auto rb = Buffer::create(m_device, "readback " + build.plan.resource(id).name, bytes,
+                           MemoryKind::Readback);
   if (!rb) return Error{rb.error()};
   auto list = m_commands.begin();
   if (!list) return Error{list.error()};
@@ -262,7 +275,8 @@ Result<std::vector<uint8_t>> Construction::readBuffer(GpuBuild& build, ResourceI
   return out;
 }
 
-Status Construction::readAtlas(GpuBuild& build, std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) {
+Status Construction::readAtlas(GpuBuild& build, std::vector<glsl::Brick>& leaves,
+                               BrickAtlas& atlas) {
   const uint32_t count = build.leafBrickCount;
   leaves.resize(count);
   const uint32_t texelBytes = build.atlas.texelBytes();
@@ -285,7 +299,8 @@ Status Construction::readAtlas(GpuBuild& build, std::vector<glsl::Brick>& leaves
   beginEvent(list, "read atlas");
   build.require(list, build.plan.leafBricks, StateCopySource);
   build.require(list, build.plan.atlas, StateCopySource);
-  list->CopyBufferRegion(rb->handle(), 0, build.buffer(build.plan.leafBricks).handle(), 0, brickBytes);
+  list->CopyBufferRegion(rb->handle(), 0, build.buffer(build.plan.leafBricks).handle(), 0,
+                         brickBytes);
   D3D12_TEXTURE_COPY_LOCATION src{};
   src.pResource = build.atlas.handle();
   src.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
@@ -302,7 +317,8 @@ Status Construction::readAtlas(GpuBuild& build, std::vector<glsl::Brick>& leaves
 
   const uint8_t* base = static_cast<const uint8_t*>(rb->mapped());
   std::memcpy(leaves.data(), base, brickBytes);
-  for (uint32_t b = 0; b < count; ++b) atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
+  for (uint32_t b = 0; b < count; ++b)
+    atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
   unpackAtlasSamples(l, base, atlas.samples.data());
   return Ok{};
 }

@@ -93,7 +93,8 @@ class D3d12BackendImpl final : public D3d12Backend {
     BuildOutput out;
     out.grid = *gridResult;
     const Grid& grid = out.grid;
-    if (grid.quantBits != 8 && grid.quantBits != 16) return Error{"quantization must be 8 or 16 bits"};
+    if (grid.quantBits != 8 && grid.quantBits != 16)
+      return Error{"quantization must be 8 or 16 bits"};
 
     auto t0 = Clock::now();
     const std::vector<glsl::Edit> edits = gpuEdits(scene, grid);
@@ -130,8 +131,8 @@ class D3d12BackendImpl final : public D3d12Backend {
     for (uint32_t l = 0; l <= grid.leafLevel; ++l) {
       uint64_t bricks = b.counters[BL_CTR_BRICKS + l];
       report.bricksPerLevel.push_back(bricks);
-      report.listEntriesPerLevel.push_back(options.cull || l == 0 ? uint64_t(b.counters[BL_CTR_LISTS + l])
-                                                                  : uint64_t(n) * bricks);
+      report.listEntriesPerLevel.push_back(
+          options.cull || l == 0 ? uint64_t(b.counters[BL_CTR_LISTS + l]) : uint64_t(n) * bricks);
     }
     for (const passes::ResourceDesc& d : b.plan.resources)
       report.memoryBytes.emplace_back(d.name, d.sizeInBytes());
@@ -158,7 +159,8 @@ class D3d12BackendImpl final : public D3d12Backend {
       s.mean = double(s.total) / double(leaves.size());
     }
     if (progress)
-      for (uint32_t l = 1; l <= grid.leafLevel; ++l) progress(l, grid.leafLevel, report.bricksPerLevel[l]);
+      for (uint32_t l = 1; l <= grid.leafLevel; ++l)
+        progress(l, grid.leafLevel, report.bricksPerLevel[l]);
     m_last = std::move(run.build);
     return out;
   }
@@ -182,7 +184,9 @@ class D3d12BackendImpl final : public D3d12Backend {
 
 }  // namespace
 
-uint32_t validationErrorCount() { return bl::d3d12::debugLayerErrorCount(); }
+uint32_t validationErrorCount() {
+  return bl::d3d12::debugLayerErrorCount();
+}
 
 Result<std::unique_ptr<ConstructionBackend>> makeD3d12Backend(const D3d12Options& options) {
   auto backend = std::make_unique<D3d12BackendImpl>();

@@ -11,8 +11,8 @@
 
 #include "core/atlas.h"
 #include "core/backend.h"
-#include "core/render/render_image.h"
 #include "core/passes/resources.h"
+#include "core/render/render_image.h"
 #include "core/result.h"
 
 namespace bl::d3d12 {
@@ -53,7 +53,8 @@ class D3d12Backend : public ConstructionBackend {
   // `atlas`: DXR 1.1 AABB BLAS + TLAS, inline ray-query trace. Fails with one line without
   // DXR 1.1 or without a build.
   // `target` (render.h; null: read everything back) may also present the image to a window.
-  virtual Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas, const render::RenderOptions& options,
+  virtual Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas,
+                                               const render::RenderOptions& options,
                                                const RenderTarget* target = nullptr) = 0;
 };
 
@@ -65,11 +66,12 @@ class WindowPresenter {
   virtual ~WindowPresenter() = default;
   // options.width x height is the window's client size (the swapchain follows it). With
   // `readback` the frame is also read back (RenderOutput::rgba, for screenshots).
-  virtual Result<RenderOutput> renderAndPresent(const BrickAtlas& atlas, const render::RenderOptions& options,
+  virtual Result<RenderOutput> renderAndPresent(const BrickAtlas& atlas,
+                                                const render::RenderOptions& options,
                                                 bool readback) = 0;
 };
 // `window` is the HWND.
-Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(D3d12Backend& backend, void* window, int width,
-                                                             int height, bool vsync);
+Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(D3d12Backend& backend, void* window,
+                                                             int width, int height, bool vsync);
 
 }  // namespace bl::d3d12

@@ -8,6 +8,8 @@
 #ifndef NOMINMAX
 #define NOMINMAX
 #endif
+// <windows.h> first, then the DirectX headers, then dxguids: the order matters.
+// clang-format off
 #include <windows.h>
 #include <wrl/client.h>
 
@@ -17,6 +19,7 @@
 // DirectX-Headers with MinGW: __uuidof for the d3d12.h interfaces.
 #include <dxguids.h>
 #endif
+// clang-format on
 
 #include <cstdint>
 #include <string>
@@ -63,8 +66,8 @@ inline D3D12_GPU_DESCRIPTOR_HANDLE gpuHeapStart(ID3D12DescriptorHeap* heap) {
 }  // namespace bl::d3d12
 
 // Returns the error from the enclosing function (Result<T> or Status) when `call` fails.
-#define BL_D3D_TRY(call)                                      \
-  do {                                                        \
-    HRESULT bl_hr_ = (call);                                  \
+#define BL_D3D_TRY(call)                                            \
+  do {                                                              \
+    HRESULT bl_hr_ = (call);                                        \
     if (FAILED(bl_hr_)) return ::bl::d3d12::hrError(#call, bl_hr_); \
   } while (0)

@@ -12,7 +12,8 @@ std::atomic<uint32_t> g_errors{0};
 
 void report(D3D12_MESSAGE_SEVERITY severity, const char* text) {
   if (severity == D3D12_MESSAGE_SEVERITY_INFO || severity == D3D12_MESSAGE_SEVERITY_MESSAGE) return;
-  const bool error = severity == D3D12_MESSAGE_SEVERITY_ERROR || severity == D3D12_MESSAGE_SEVERITY_CORRUPTION;
+  const bool error =
+      severity == D3D12_MESSAGE_SEVERITY_ERROR || severity == D3D12_MESSAGE_SEVERITY_CORRUPTION;
   if (error) ++g_errors;
   std::fprintf(stderr, "D3D12 debug layer %s: %s\n", error ? "error" : "warning", text);
 }
@@ -26,16 +27,35 @@ void CALLBACK onMessage(D3D12_MESSAGE_CATEGORY, D3D12_MESSAGE_SEVERITY severity,
 std::string hresultText(HRESULT hr) {
   const char* name = nullptr;
   switch (hr) {
-    case E_OUTOFMEMORY: name = "E_OUTOFMEMORY"; break;
-    case E_INVALIDARG: name = "E_INVALIDARG"; break;
-    case E_NOINTERFACE: name = "E_NOINTERFACE"; break;
-    case E_FAIL: name = "E_FAIL"; break;
-    case DXGI_ERROR_DEVICE_REMOVED: name = "DXGI_ERROR_DEVICE_REMOVED"; break;
-    case DXGI_ERROR_DEVICE_HUNG: name = "DXGI_ERROR_DEVICE_HUNG"; break;
-    case DXGI_ERROR_DEVICE_RESET: name = "DXGI_ERROR_DEVICE_RESET"; break;
-    case DXGI_ERROR_UNSUPPORTED: name = "DXGI_ERROR_UNSUPPORTED"; break;
-    case DXGI_ERROR_NOT_FOUND: name = "DXGI_ERROR_NOT_FOUND"; break;
-    default: break;
+    case E_OUTOFMEMORY:
+      name = "E_OUTOFMEMORY";
+      break;
+    case E_INVALIDARG:
+      name = "E_INVALIDARG";
+      break;
+    case E_NOINTERFACE:
+      name = "E_NOINTERFACE";
+      break;
+    case E_FAIL:
+      name = "E_FAIL";
+      break;
+    case DXGI_ERROR_DEVICE_REMOVED:
+      name = "DXGI_ERROR_DEVICE_REMOVED";
+      break;
+    case DXGI_ERROR_DEVICE_HUNG:
+      name = "DXGI_ERROR_DEVICE_HUNG";
+      break;
+    case DXGI_ERROR_DEVICE_RESET:
+      name = "DXGI_ERROR_DEVICE_RESET";
+      break;
+    case DXGI_ERROR_UNSUPPORTED:
+      name = "DXGI_ERROR_UNSUPPORTED";
+      break;
+    case DXGI_ERROR_NOT_FOUND:
+      name = "DXGI_ERROR_NOT_FOUND";
+      break;
+    default:
+      break;
   }
   char buf[64];
   std::snprintf(buf, sizeof buf, "0x%08lx", static_cast<unsigned long>(hr));
@@ -72,8 +92,10 @@ Result<bool> enableDebugLayer(bool requested) {
   HRESULT hr = D3D12GetDebugInterface(IID_PPV_ARGS(&debug));
   if (FAILED(hr)) {
     if (!requested) return false;  // a debug build without the layer: run without it
-    return Error{"--validation: the D3D12 debug layer is not installed (Settings > Optional "
-                 "features > Graphics Tools): " + hresultText(hr)};
+    return Error{
+        "--validation: the D3D12 debug layer is not installed (Settings > Optional "
+        "features > Graphics Tools): " +
+        hresultText(hr)};
   }
   debug->EnableDebugLayer();
   ComPtr<ID3D12Debug1> debug1;
@@ -89,7 +111,8 @@ void installMessageHandler(ID3D12Device* device) {
   ComPtr<ID3D12InfoQueue1> queue1;
   if (SUCCEEDED(queue.As(&queue1))) {
     DWORD cookie = 0;
-    if (SUCCEEDED(queue1->RegisterMessageCallback(onMessage, D3D12_MESSAGE_CALLBACK_FLAG_NONE, nullptr, &cookie)))
+    if (SUCCEEDED(queue1->RegisterMessageCallback(onMessage, D3D12_MESSAGE_CALLBACK_FLAG_NONE,
+                                                  nullptr, &cookie)))
       return;
   }
 }
@@ -105,17 +128,22 @@ void drainMessages(ID3D12Device* device) {
     if (FAILED(queue->GetMessage(i, nullptr, &bytes)) || bytes == 0) continue;
     std::vector<uint8_t> storage(bytes);
     auto* message = reinterpret_cast<D3D12_MESSAGE*>(storage.data());
-    if (SUCCEEDED(queue->GetMessage(i, message, &bytes))) report(message->Severity, message->pDescription);
+    if (SUCCEEDED(queue->GetMessage(i, message, &bytes)))
+      report(message->Severity, message->pDescription);
   }
   queue->ClearStoredMessages();
 }
 
-uint32_t debugLayerErrorCount() { return g_errors.load(); }
+uint32_t debugLayerErrorCount() {
+  return g_errors.load();
+}
 
 // PIX reads BeginEvent(metadata 1 = ANSI string, data, size) markers.
 void beginEvent(ID3D12GraphicsCommandList* list, const std::string& label) {
   list->BeginEvent(1, label.c_str(), UINT(label.size() + 1));
 }
-void endEvent(ID3D12GraphicsCommandList* list) { list->EndEvent(); }
+void endEvent(ID3D12GraphicsCommandList* list) {
+  list->EndEvent();
+}
 
 }  // namespace bl::d3d12

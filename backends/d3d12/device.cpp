@@ -10,7 +10,8 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
   auto debug = enableDebugLayer(options.validation);
   if (!debug) return Error{debug.error()};
   d->m_info.validation = *debug;
-  BL_D3D_TRY(CreateDXGIFactory2(*debug ? DXGI_CREATE_FACTORY_DEBUG : 0, IID_PPV_ARGS(&d->m_factory)));
+  BL_D3D_TRY(
+      CreateDXGIFactory2(*debug ? DXGI_CREATE_FACTORY_DEBUG : 0, IID_PPV_ARGS(&d->m_factory)));
   auto adapter = pickAdapter(d->m_factory.Get(), options.adapter);
   if (!adapter) return Error{adapter.error()};
   d->m_adapter = adapter->adapter;
@@ -21,7 +22,8 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
   ComPtr<ID3D12Device> base;
   BL_D3D_TRY(D3D12CreateDevice(d->m_adapter.Get(), D3D_FEATURE_LEVEL_12_0, IID_PPV_ARGS(&base)));
   if (FAILED(base.As(&d->m_device)))
-    return Error{"D3D12: " + d->m_info.name + " has no ID3D12Device5 (Windows 10 1809 or later is needed)"};
+    return Error{"D3D12: " + d->m_info.name +
+                 " has no ID3D12Device5 (Windows 10 1809 or later is needed)"};
   setName(d->m_device.Get(), "bricklayer device");
   if (*debug) installMessageHandler(d->m_device.Get());
 
@@ -29,7 +31,8 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
   D3D12_FEATURE_DATA_SHADER_MODEL sm{D3D_SHADER_MODEL_6_5};
   if (FAILED(d->m_device->CheckFeatureSupport(D3D12_FEATURE_SHADER_MODEL, &sm, sizeof sm)) ||
       sm.HighestShaderModel < D3D_SHADER_MODEL_6_5)
-    return Error{"D3D12: " + d->m_info.name + " does not support shader model 6.5 (update the driver)"};
+    return Error{"D3D12: " + d->m_info.name +
+                 " does not support shader model 6.5 (update the driver)"};
   D3D12_FEATURE_DATA_D3D12_OPTIONS o{};
   BL_D3D_TRY(d->m_device->CheckFeatureSupport(D3D12_FEATURE_D3D12_OPTIONS, &o, sizeof o));
   if (!o.DoublePrecisionFloatShaderOps)
@@ -52,6 +55,8 @@ Device::~Device() {
   if (m_device) bl::d3d12::drainMessages(m_device.Get());
 }
 
-void Device::drainMessages() const { bl::d3d12::drainMessages(m_device.Get()); }
+void Device::drainMessages() const {
+  bl::d3d12::drainMessages(m_device.Get());
+}
 
 }  // namespace bl::d3d12

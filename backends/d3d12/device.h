@@ -17,8 +17,8 @@ struct DeviceOptions {
 };
 
 struct DeviceInfo {
-  std::string name;     // the adapter's description
-  std::string type;     // "hardware" | "warp" | "software"
+  std::string name;  // the adapter's description
+  std::string type;  // "hardware" | "warp" | "software"
   uint64_t dedicatedVideoMemory = 0;
   bool rayQuery = false;  // D3D12_RAYTRACING_TIER_1_1
   bool validation = false;

@@ -8,9 +8,12 @@ namespace bl::d3d12 {
 namespace {
 
 // ---- The part of dxcapi.h that is used (same IIDs and vtable order as the Windows SDK) ----
-constexpr GUID kClsidDxcCompiler = {0x73e22d93, 0xe6ce, 0x47f3, {0xb5, 0xbf, 0xf0, 0x66, 0x4f, 0x39, 0xc1, 0xb0}};
-constexpr GUID kIidDxcCompiler3 = {0x228b4687, 0x5a6a, 0x4730, {0x90, 0x0c, 0x97, 0x02, 0xb2, 0x20, 0x3f, 0x54}};
-constexpr GUID kIidDxcOperationResult = {0xcedb484a, 0xd4e9, 0x445a, {0xb9, 0x91, 0xca, 0x21, 0xca, 0x15, 0x7d, 0xc2}};
+constexpr GUID kClsidDxcCompiler = {
+    0x73e22d93, 0xe6ce, 0x47f3, {0xb5, 0xbf, 0xf0, 0x66, 0x4f, 0x39, 0xc1, 0xb0}};
+constexpr GUID kIidDxcCompiler3 = {
+    0x228b4687, 0x5a6a, 0x4730, {0x90, 0x0c, 0x97, 0x02, 0xb2, 0x20, 0x3f, 0x54}};
+constexpr GUID kIidDxcOperationResult = {
+    0xcedb484a, 0xd4e9, 0x445a, {0xb9, 0x91, 0xca, 0x21, 0xca, 0x15, 0x7d, 0xc2}};
 constexpr UINT kDxcCpUtf8 = 65001;
 
 struct DxcBuffer {
@@ -33,9 +36,11 @@ struct IDxcOperationResult : public IUnknown {
 };
 struct IDxcIncludeHandler;  // never used: the generated HLSL has no #include
 struct IDxcCompiler3 : public IUnknown {
-  virtual HRESULT STDMETHODCALLTYPE Compile(const DxcBuffer* source, LPCWSTR* arguments, UINT32 argCount,
-                                            IDxcIncludeHandler* includeHandler, REFIID riid, LPVOID* result) = 0;
-  virtual HRESULT STDMETHODCALLTYPE Disassemble(const DxcBuffer* object, REFIID riid, LPVOID* result) = 0;
+  virtual HRESULT STDMETHODCALLTYPE Compile(const DxcBuffer* source, LPCWSTR* arguments,
+                                            UINT32 argCount, IDxcIncludeHandler* includeHandler,
+                                            REFIID riid, LPVOID* result) = 0;
+  virtual HRESULT STDMETHODCALLTYPE Disassemble(const DxcBuffer* object, REFIID riid,
+                                                LPVOID* result) = 0;
 };
 using DxcCreateInstanceProc = HRESULT(WINAPI*)(REFCLSID clsid, REFIID iid, LPVOID* out);
 
@@ -65,9 +70,10 @@ Result<std::unique_ptr<Dxc>> Dxc::load() {
   dxc->m_impl = new Impl();
   dxc->m_impl->module = LoadLibraryW(L"dxcompiler.dll");
   if (!dxc->m_impl->module)
-    return Error{"cannot load dxcompiler.dll (the DirectX Shader Compiler: from the Windows SDK, the "
-                 "Vulkan SDK or a DirectXShaderCompiler release; put dxcompiler.dll and dxil.dll "
-                 "beside bricklayer.exe or on PATH)"};
+    return Error{
+        "cannot load dxcompiler.dll (the DirectX Shader Compiler: from the Windows SDK, the "
+        "Vulkan SDK or a DirectXShaderCompiler release; put dxcompiler.dll and dxil.dll "
+        "beside bricklayer.exe or on PATH)"};
   auto create = reinterpret_cast<DxcCreateInstanceProc>(
       reinterpret_cast<void*>(GetProcAddress(dxc->m_impl->module, "DxcCreateInstance")));
   if (!create) return Error{"dxcompiler.dll has no DxcCreateInstance export"};
@@ -83,7 +89,8 @@ Result<std::vector<uint8_t>> Dxc::compile(const std::string& name, std::string_v
   // -denorm preserve: float denormals are kept (IEEE, as on the CPU), not flushed to zero.
   // -HV 2018: the language version spirv-cross writes for.
   // -O3: DXC's default optimisation level, spelled out.
-  LPCWSTR args[] = {L"-E", L"main", L"-T", target, L"-HV", L"2018", L"-Gis", L"-denorm", L"preserve", L"-O3"};
+  LPCWSTR args[] = {L"-E",   L"main", L"-T",      target,      L"-HV",
+                    L"2018", L"-Gis", L"-denorm", L"preserve", L"-O3"};
   DxcBuffer source{hlsl.data(), hlsl.size(), kDxcCpUtf8};
   ComPtr<IDxcOperationResult> result;
   HRESULT hr = m_impl->compiler->Compile(&source, args, UINT32(std::size(args)), nullptr,
@@ -95,8 +102,10 @@ Result<std::vector<uint8_t>> Dxc::compile(const std::string& name, std::string_v
   if (FAILED(status)) {
     std::string message = hresultText(status);
     ComPtr<IDxcBlobEncoding> errors;
-    if (SUCCEEDED(result->GetErrorBuffer(errors.GetAddressOf())) && errors && errors->GetBufferSize())
-      message = std::string(static_cast<const char*>(errors->GetBufferPointer()), errors->GetBufferSize());
+    if (SUCCEEDED(result->GetErrorBuffer(errors.GetAddressOf())) && errors &&
+        errors->GetBufferSize())
+      message = std::string(static_cast<const char*>(errors->GetBufferPointer()),
+                            errors->GetBufferSize());
     return Error{"dxc: " + name + ".hlsl: " + firstLine(message)};
   }
   ComPtr<IDxcBlob> object;

@@ -10,10 +10,12 @@ Result<Image3D> Image3D::create(const Device& device, const std::string& name,
   Image3D im;
   im.m_extent = extent;
   im.m_format = format;
-  if (extent[0] > D3D12_REQ_TEXTURE3D_U_V_OR_W_DIMENSION || extent[1] > D3D12_REQ_TEXTURE3D_U_V_OR_W_DIMENSION ||
+  if (extent[0] > D3D12_REQ_TEXTURE3D_U_V_OR_W_DIMENSION ||
+      extent[1] > D3D12_REQ_TEXTURE3D_U_V_OR_W_DIMENSION ||
       extent[2] > D3D12_REQ_TEXTURE3D_U_V_OR_W_DIMENSION)
-    return Error{"D3D12: the atlas (" + std::to_string(extent[0]) + " x " + std::to_string(extent[1]) + " x " +
-                 std::to_string(extent[2]) + ") exceeds 2048 texels per axis"};
+    return Error{"D3D12: the atlas (" + std::to_string(extent[0]) + " x " +
+                 std::to_string(extent[1]) + " x " + std::to_string(extent[2]) +
+                 ") exceeds 2048 texels per axis"};
   D3D12_HEAP_PROPERTIES heap{};
   heap.Type = D3D12_HEAP_TYPE_DEFAULT;
   D3D12_RESOURCE_DESC desc{};
@@ -26,8 +28,9 @@ Result<Image3D> Image3D::create(const Device& device, const std::string& name,
   desc.SampleDesc.Count = 1;
   desc.Layout = D3D12_TEXTURE_LAYOUT_UNKNOWN;
   desc.Flags = D3D12_RESOURCE_FLAG_ALLOW_UNORDERED_ACCESS;
-  HRESULT hr = device.handle()->CreateCommittedResource(&heap, D3D12_HEAP_FLAG_NONE, &desc, D3D12_RESOURCE_STATE_COMMON,
-                                                        nullptr, IID_PPV_ARGS(&im.m_resource));
+  HRESULT hr = device.handle()->CreateCommittedResource(&heap, D3D12_HEAP_FLAG_NONE, &desc,
+                                                        D3D12_RESOURCE_STATE_COMMON, nullptr,
+                                                        IID_PPV_ARGS(&im.m_resource));
   if (FAILED(hr)) return Error{"D3D12: cannot create the " + name + " texture: " + hresultText(hr)};
   setName(im.m_resource.Get(), name);
   return im;

@@ -43,35 +43,40 @@ uint32_t RootLayout::descriptorIndex(uint32_t binding) const {
 
 uint32_t RootLayout::costInDwords() const {
   uint32_t cost = 0;
-  for (const RootParameter& p : parameters) cost += p.kind == RootParameterKind::Constants ? p.constantCount : 1;
+  for (const RootParameter& p : parameters)
+    cost += p.kind == RootParameterKind::Constants ? p.constantCount : 1;
   return cost;
 }
 
 RootLayout rootLayout(std::span<const SlotInfo> slots) {
   static_assert(sizeof(glsl::PassConstants) % 4 == 0);
   RootLayout layout;
-  layout.parameters.push_back(RootParameter{.kind = RootParameterKind::Constants,
-                                            .baseRegister = 0,
-                                            .constantCount = uint32_t(sizeof(glsl::PassConstants) / 4),
-                                            .entries = {}});
+  layout.parameters.push_back(
+      RootParameter{.kind = RootParameterKind::Constants,
+                    .baseRegister = 0,
+                    .constantCount = uint32_t(sizeof(glsl::PassConstants) / 4),
+                    .entries = {}});
   for (SlotClass cls : {SlotClass::Srv, SlotClass::Uav}) {
     uint32_t lo = UINT32_MAX, hi = 0;
     for (const SlotInfo& s : slots)
       if (s.slotClass() == cls) lo = std::min(lo, s.binding), hi = std::max(hi, s.binding);
     if (lo == UINT32_MAX) continue;  // no slot of this class: no table
-    RootParameter table{.kind = cls == SlotClass::Srv ? RootParameterKind::SrvTable : RootParameterKind::UavTable,
-                        .baseRegister = lo,
-                        .entries = {},
-                        .heapOffset = layout.descriptorsPerPass};
+    RootParameter table{
+        .kind = cls == SlotClass::Srv ? RootParameterKind::SrvTable : RootParameterKind::UavTable,
+        .baseRegister = lo,
+        .entries = {},
+        .heapOffset = layout.descriptorsPerPass};
     for (uint32_t b = lo; b <= hi; ++b) {
-      auto it = std::find_if(slots.begin(), slots.end(), [&](const SlotInfo& s) { return s.binding == b; });
+      auto it = std::find_if(slots.begin(), slots.end(),
+                             [&](const SlotInfo& s) { return s.binding == b; });
       bool used = it != slots.end();
       // Only UAV slots may be images (RWTexture3D); an SRV image would need a different view.
       BL_CHECK(!used || it->type != SlotType::StorageImage || cls == SlotClass::Uav);
-      table.entries.push_back(TableEntry{
-          .binding = b,
-          .view = used && it->type == SlotType::StorageImage ? ViewKind::Texture3DSint : ViewKind::RawBuffer,
-          .used = used});
+      table.entries.push_back(TableEntry{.binding = b,
+                                         .view = used && it->type == SlotType::StorageImage
+                                                     ? ViewKind::Texture3DSint
+                                                     : ViewKind::RawBuffer,
+                                         .used = used});
     }
     layout.descriptorsPerPass += uint32_t(table.entries.size());
     layout.parameters.push_back(std::move(table));
@@ -101,7 +106,8 @@ std::string stateName(uint32_t state) {
       if (!out.empty()) out += '|';
       out += name;
     }
-  if (state & ~(StateUnorderedAccess | kReadStates | StateCopyDest)) out += out.empty() ? "?" : "|?";
+  if (state & ~(StateUnorderedAccess | kReadStates | StateCopyDest))
+    out += out.empty() ? "?" : "|?";
   return out;
 }
 
@@ -110,7 +116,8 @@ Result<std::vector<std::pair<ResourceId, uint32_t>>> passStates(const passes::Pa
   for (const passes::Binding& b : pass.bindings) {
     const SlotInfo* slot = passes::findSlot(b.slot);
     BL_CHECK(slot != nullptr);
-    need[b.resource.index] |= slot->slotClass() == SlotClass::Srv ? StateNonPixelShaderResource : StateUnorderedAccess;
+    need[b.resource.index] |=
+        slot->slotClass() == SlotClass::Srv ? StateNonPixelShaderResource : StateUnorderedAccess;
   }
   if (pass.dispatch.indirect()) need[pass.dispatch.argsBuffer.index] |= StateIndirectArgument;
   std::vector<std::pair<ResourceId, uint32_t>> out;
@@ -181,10 +188,11 @@ TraceRootLayout traceRootLayout() {
   static_assert(sizeof(glsl::TraceConstants) % 4 == 0);
   using render::TraceSlotType;
   TraceRootLayout layout;
-  layout.parameters.push_back(TraceRootParameter{.kind = RootParameterKind::Constants,
-                                                 .baseRegister = 0,
-                                                 .constantCount = uint32_t(sizeof(glsl::TraceConstants) / 4),
-                                                 .entries = {}});
+  layout.parameters.push_back(
+      TraceRootParameter{.kind = RootParameterKind::Constants,
+                         .baseRegister = 0,
+                         .constantCount = uint32_t(sizeof(glsl::TraceConstants) / 4),
+                         .entries = {}});
   const auto slots = render::traceSlots();
   auto isUav = [](TraceSlotType t) {
     return t == TraceSlotType::StorageImage2D || t == TraceSlotType::StorageBuffer;
@@ -192,10 +200,14 @@ TraceRootLayout traceRootLayout() {
   // The bricks buffer is read-only in the shader (an SRV, t register); the pixel buffer is written.
   auto viewOf = [](const render::TraceSlot& s) {
     switch (s.type) {
-      case TraceSlotType::AccelerationStructure: return TraceView::AccelerationStructure;
-      case TraceSlotType::SampledImage3D: return TraceView::Texture3DSnorm;
-      case TraceSlotType::StorageImage2D: return TraceView::Texture2DUnorm;
-      case TraceSlotType::StorageBuffer: break;
+      case TraceSlotType::AccelerationStructure:
+        return TraceView::AccelerationStructure;
+      case TraceSlotType::SampledImage3D:
+        return TraceView::Texture3DSnorm;
+      case TraceSlotType::StorageImage2D:
+        return TraceView::Texture2DUnorm;
+      case TraceSlotType::StorageBuffer:
+        break;
     }
     return TraceView::RawBuffer;
   };
@@ -207,15 +219,19 @@ TraceRootLayout traceRootLayout() {
     for (const render::TraceSlot& s : slots)
       if (classOf(s) == uav) lo = std::min(lo, s.binding), hi = std::max(hi, s.binding);
     if (lo == UINT32_MAX) continue;
-    TraceRootParameter table{.kind = uav ? RootParameterKind::UavTable : RootParameterKind::SrvTable,
-                             .baseRegister = lo,
-                             .entries = {},
-                             .heapOffset = layout.descriptorsPerPass};
+    TraceRootParameter table{
+        .kind = uav ? RootParameterKind::UavTable : RootParameterKind::SrvTable,
+        .baseRegister = lo,
+        .entries = {},
+        .heapOffset = layout.descriptorsPerPass};
     for (uint32_t b = lo; b <= hi; ++b) {
-      auto it = std::find_if(slots.begin(), slots.end(),
-                             [&](const render::TraceSlot& s) { return s.binding == b && classOf(s) == uav; });
-      table.entries.push_back(TraceTableEntry{
-          .binding = b, .view = it != slots.end() ? viewOf(*it) : TraceView::RawBuffer, .used = it != slots.end()});
+      auto it = std::find_if(slots.begin(), slots.end(), [&](const render::TraceSlot& s) {
+        return s.binding == b && classOf(s) == uav;
+      });
+      table.entries.push_back(
+          TraceTableEntry{.binding = b,
+                          .view = it != slots.end() ? viewOf(*it) : TraceView::RawBuffer,
+                          .used = it != slots.end()});
     }
     layout.descriptorsPerPass += uint32_t(table.entries.size());
     layout.parameters.push_back(std::move(table));
@@ -241,17 +257,22 @@ Result<uint32_t> chooseAdapter(std::span<const AdapterCandidate> candidates, int
   for (size_t i = 0; i < candidates.size(); ++i) {
     const AdapterCandidate& c = candidates[i];
     if (c.software || !c.d3d12) continue;
-    if (best < 0 || c.dedicatedVideoMemory > candidates[size_t(best)].dedicatedVideoMemory) best = int(i);
+    if (best < 0 || c.dedicatedVideoMemory > candidates[size_t(best)].dedicatedVideoMemory)
+      best = int(i);
   }
-  if (best < 0) return Error{"no hardware D3D12 adapter (use --device warp for the WARP software adapter)"};
+  if (best < 0)
+    return Error{"no hardware D3D12 adapter (use --device warp for the WARP software adapter)"};
   return uint32_t(best);
 }
 
 namespace {
-uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+uint64_t alignUp(uint64_t v, uint64_t a) {
+  return (v + a - 1) / a * a;
+}
 }  // namespace
 
-AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> slots, uint32_t texelBytes) {
+AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> slots,
+                                        uint32_t texelBytes) {
   AtlasReadbackLayout l;
   l.count = count;
   l.slots = slots;

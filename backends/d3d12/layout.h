@@ -55,7 +55,9 @@ struct RootLayout {
 };
 
 RootLayout rootLayout(std::span<const passes::SlotInfo> slots);
-inline RootLayout constructionRootLayout() { return rootLayout(passes::bindingSlots()); }
+inline RootLayout constructionRootLayout() {
+  return rootLayout(passes::bindingSlots());
+}
 
 // ---- Command signature (ExecuteIndirect) --------------------------------------------------------
 // One D3D12_INDIRECT_ARGUMENT_TYPE_DISPATCH per command, read from a glsl::DispatchArgs: the
@@ -69,8 +71,9 @@ struct CommandSignatureLayout {
 };
 CommandSignatureLayout dispatchCommandSignature();
 
-// ---- Resource states -----------------------------------------------------------------------------
-// Bits with the values of D3D12_RESOURCE_STATES (checked by a static_assert in the backend).
+// ---- Resource states
+// ----------------------------------------------------------------------------- Bits with the
+// values of D3D12_RESOURCE_STATES (checked by a static_assert in the backend).
 enum ResourceState : uint32_t {
   StateCommon = 0,
   StateUnorderedAccess = 0x8,
@@ -79,7 +82,8 @@ enum ResourceState : uint32_t {
   StateCopyDest = 0x400,
   StateCopySource = 0x800,
 };
-constexpr uint32_t kReadStates = StateNonPixelShaderResource | StateIndirectArgument | StateCopySource;
+constexpr uint32_t kReadStates =
+    StateNonPixelShaderResource | StateIndirectArgument | StateCopySource;
 std::string stateName(uint32_t state);  // "UNORDERED_ACCESS|...", for tests and debug names
 
 struct Transition {
@@ -97,11 +101,11 @@ struct PassBarriers {
 };
 
 struct StatePlan {
-  std::vector<uint32_t> initial;      // per resource: its state at creation (always COMMON)
-  std::vector<Transition> upload;     // before the upload copies: uploaded buffers -> COPY_DEST
-  std::vector<PassBarriers> passes;   // per pass
-  std::vector<Transition> readback;   // after the last pass: readback resources -> COPY_SOURCE
-  std::vector<uint32_t> final;        // per resource: the state after `readback`
+  std::vector<uint32_t> initial;     // per resource: its state at creation (always COMMON)
+  std::vector<Transition> upload;    // before the upload copies: uploaded buffers -> COPY_DEST
+  std::vector<PassBarriers> passes;  // per pass
+  std::vector<Transition> readback;  // after the last pass: readback resources -> COPY_SOURCE
+  std::vector<uint32_t> final;       // per resource: the state after `readback`
 };
 
 // The state each binding of a pass needs: SRV slots NON_PIXEL_SHADER_RESOURCE, UAV slots
@@ -113,7 +117,8 @@ Result<std::vector<std::pair<passes::ResourceId, uint32_t>>> passStates(const pa
 // explicit transitions, never implicit promotion, so the debug layer checks each one.
 Result<StatePlan> planStates(const passes::ConstructionPlan& plan);
 
-// ---- Atlas readback ---------------------------------------------------------------------------------
+// ---- Atlas readback
+// ---------------------------------------------------------------------------------
 // Construction::readAtlas copies the leaf bricks and the used box of the atlas texture into one
 // readback buffer: the bricks at 0, the texture as a placed footprint at textureOffset
 // (D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT), rows rowPitch apart
@@ -122,26 +127,28 @@ constexpr uint64_t kTexturePitchAlignment = 256;
 constexpr uint64_t kTexturePlacementAlignment = 512;
 
 struct AtlasReadbackLayout {
-  uint32_t count = 0;                 // leaf bricks
-  std::array<uint32_t, 3> slots{};    // bricks per atlas axis (ConstructionPlan::atlasSlots)
+  uint32_t count = 0;               // leaf bricks
+  std::array<uint32_t, 3> slots{};  // bricks per atlas axis (ConstructionPlan::atlasSlots)
   uint32_t texelBytes = 1;
   uint32_t width = 0, height = 0, depth = 0;  // texels of the copied box (slots in use, x 8)
-  uint64_t brickBytes = 0;            // count * sizeof(glsl::Brick)
+  uint64_t brickBytes = 0;                    // count * sizeof(glsl::Brick)
   uint64_t rowPitch = 0, textureOffset = 0, totalBytes = 0;
 
   // Where in the buffer row (y, z) of brick b's 8 x 8 x 8 block starts (8 texels follow).
   uint64_t rowOffset(uint32_t brick, uint32_t y, uint32_t z) const;
 };
-AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> slots, uint32_t texelBytes);
+AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> slots,
+                                        uint32_t texelBytes);
 // The samples of every brick, in BrickAtlas::samples order, from a buffer laid out as above.
 void unpackAtlasSamples(const AtlasReadbackLayout& layout, const uint8_t* buffer, uint8_t* samples);
 
-// ---- Render step root signature ------------------------------------------------------------------
-// The trace pass (shaders/trace_rayquery.comp.glsl, bindings of shared/bl_render.h) as spirv-cross
-// writes it: binding n = register n of its class, the sampler of a combined image sampler at
-// s<n>. Root parameters: constants b0 (glsl::TraceConstants, 32 DWORDs), an SRV table
-// (TLAS, atlas Texture3D<float4>, bricks), a UAV table (colour RWTexture2D, pixels); the atlas's
-// trilinear clamp sampler is a static sampler at s<BL_TRACE_BINDING_ATLAS>.
+// ---- Render step root signature
+// ------------------------------------------------------------------ The trace pass
+// (shaders/trace_rayquery.comp.glsl, bindings of shared/bl_render.h) as spirv-cross writes it:
+// binding n = register n of its class, the sampler of a combined image sampler at s<n>. Root
+// parameters: constants b0 (glsl::TraceConstants, 32 DWORDs), an SRV table (TLAS, atlas
+// Texture3D<float4>, bricks), a UAV table (colour RWTexture2D, pixels); the atlas's trilinear clamp
+// sampler is a static sampler at s<BL_TRACE_BINDING_ATLAS>.
 enum class TraceView : uint8_t { AccelerationStructure, Texture3DSnorm, RawBuffer, Texture2DUnorm };
 struct TraceTableEntry {
   uint32_t binding;
@@ -165,8 +172,9 @@ struct TraceRootLayout {
 };
 TraceRootLayout traceRootLayout();
 
-// ---- Adapter choice --------------------------------------------------------------------------------
-// What adapter.cpp learns of each DXGI adapter, in enumeration order.
+// ---- Adapter choice
+// -------------------------------------------------------------------------------- What adapter.cpp
+// learns of each DXGI adapter, in enumeration order.
 struct AdapterCandidate {
   std::string name;
   uint64_t dedicatedVideoMemory = 0;  // bytes

@@ -5,7 +5,8 @@
 
 namespace bl::d3d12 {
 
-Result<ComPtr<ID3D12RootSignature>> createRootSignature(const Device& device, const std::string& name,
+Result<ComPtr<ID3D12RootSignature>> createRootSignature(const Device& device,
+                                                        const std::string& name,
                                                         const D3D12_ROOT_SIGNATURE_DESC1& desc) {
   D3D12_VERSIONED_ROOT_SIGNATURE_DESC versioned{};
   versioned.Version = D3D_ROOT_SIGNATURE_VERSION_1_1;
@@ -20,13 +21,14 @@ Result<ComPtr<ID3D12RootSignature>> createRootSignature(const Device& device, co
     return Error{"D3D12: cannot serialize the " + name + ": " + why};
   }
   ComPtr<ID3D12RootSignature> root;
-  BL_D3D_TRY(device.handle()->CreateRootSignature(0, blob->GetBufferPointer(), blob->GetBufferSize(),
-                                                  IID_PPV_ARGS(&root)));
+  BL_D3D_TRY(device.handle()->CreateRootSignature(0, blob->GetBufferPointer(),
+                                                  blob->GetBufferSize(), IID_PPV_ARGS(&root)));
   setName(root.Get(), name);
   return root;
 }
 
-Result<ComPtr<ID3D12PipelineState>> createComputePipeline(const Device& device, const std::string& name,
+Result<ComPtr<ID3D12PipelineState>> createComputePipeline(const Device& device,
+                                                          const std::string& name,
                                                           ID3D12RootSignature* root,
                                                           const std::vector<uint8_t>& dxil) {
   D3D12_COMPUTE_PIPELINE_STATE_DESC pd{};
@@ -34,7 +36,8 @@ Result<ComPtr<ID3D12PipelineState>> createComputePipeline(const Device& device, 
   pd.CS = {dxil.data(), dxil.size()};
   ComPtr<ID3D12PipelineState> pso;
   HRESULT hr = device.handle()->CreateComputePipelineState(&pd, IID_PPV_ARGS(&pso));
-  if (FAILED(hr)) return Error{"D3D12: CreateComputePipelineState(" + name + ") failed: " + hresultText(hr)};
+  if (FAILED(hr))
+    return Error{"D3D12: CreateComputePipelineState(" + name + ") failed: " + hresultText(hr)};
   setName(pso.Get(), name);
   return pso;
 }
@@ -64,8 +67,9 @@ Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& devic
     r.NumDescriptors = UINT(rp.entries.size());
     r.BaseShaderRegister = rp.baseRegister;
     r.RegisterSpace = rp.space;
-    r.Flags = rp.kind == RootParameterKind::SrvTable ? D3D12_DESCRIPTOR_RANGE_FLAG_DATA_STATIC_WHILE_SET_AT_EXECUTE
-                                                     : D3D12_DESCRIPTOR_RANGE_FLAG_DATA_VOLATILE;
+    r.Flags = rp.kind == RootParameterKind::SrvTable
+                  ? D3D12_DESCRIPTOR_RANGE_FLAG_DATA_STATIC_WHILE_SET_AT_EXECUTE
+                  : D3D12_DESCRIPTOR_RANGE_FLAG_DATA_VOLATILE;
     r.OffsetInDescriptorsFromTableStart = 0;
     ranges[i].push_back(r);
     out.ParameterType = D3D12_ROOT_PARAMETER_TYPE_DESCRIPTOR_TABLE;
@@ -92,15 +96,16 @@ Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& devic
 
   const CommandSignatureLayout cs = dispatchCommandSignature();
   static_assert(sizeof(D3D12_DISPATCH_ARGUMENTS) == 12, "DispatchArgs.groups.xyz");
-  BL_CHECK(cs.dispatchArgumentsOffset == 0 && cs.dispatchArgumentsBytes == sizeof(D3D12_DISPATCH_ARGUMENTS));
+  BL_CHECK(cs.dispatchArgumentsOffset == 0 &&
+           cs.dispatchArgumentsBytes == sizeof(D3D12_DISPATCH_ARGUMENTS));
   D3D12_INDIRECT_ARGUMENT_DESC arg{};
   arg.Type = D3D12_INDIRECT_ARGUMENT_TYPE_DISPATCH;
   D3D12_COMMAND_SIGNATURE_DESC sd{};
   sd.ByteStride = cs.byteStride;
   sd.NumArgumentDescs = 1;
   sd.pArgumentDescs = &arg;
-  BL_D3D_TRY(device.handle()->CreateCommandSignature(&sd, cs.needsRootSignature ? p->m_root.Get() : nullptr,
-                                                     IID_PPV_ARGS(&p->m_dispatch)));
+  BL_D3D_TRY(device.handle()->CreateCommandSignature(
+      &sd, cs.needsRootSignature ? p->m_root.Get() : nullptr, IID_PPV_ARGS(&p->m_dispatch)));
   setName(p->m_dispatch.Get(), "dispatch command signature");
   return p;
 }

@@ -15,10 +15,12 @@
 namespace bl::d3d12 {
 
 // Serializes a version 1.1 root signature and creates it.
-Result<ComPtr<ID3D12RootSignature>> createRootSignature(const Device& device, const std::string& name,
+Result<ComPtr<ID3D12RootSignature>> createRootSignature(const Device& device,
+                                                        const std::string& name,
                                                         const D3D12_ROOT_SIGNATURE_DESC1& desc);
 // A compute PSO from DXIL.
-Result<ComPtr<ID3D12PipelineState>> createComputePipeline(const Device& device, const std::string& name,
+Result<ComPtr<ID3D12PipelineState>> createComputePipeline(const Device& device,
+                                                          const std::string& name,
                                                           ID3D12RootSignature* root,
                                                           const std::vector<uint8_t>& dxil);
 
@@ -28,7 +30,9 @@ class PassPipelines {
 
   const RootLayout& layout() const { return m_layout; }
   ID3D12RootSignature* rootSignature() const { return m_root.Get(); }
-  ID3D12PipelineState* pipeline(passes::ShaderId id) const { return m_pipelines[uint32_t(id)].Get(); }
+  ID3D12PipelineState* pipeline(passes::ShaderId id) const {
+    return m_pipelines[uint32_t(id)].Get();
+  }
   ID3D12CommandSignature* dispatchSignature() const { return m_dispatch.Get(); }
 
  private:

@@ -11,7 +11,9 @@
 namespace bl::d3d12 {
 
 namespace {
-uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+uint64_t alignUp(uint64_t v, uint64_t a) {
+  return (v + a - 1) / a * a;
+}
 
 // The colour target: a 2D R8G8B8A8_UNORM texture the trace pass writes as a UAV.
 Result<ComPtr<ID3D12Resource>> createColor(const Device& device, uint32_t w, uint32_t h) {
@@ -29,17 +31,19 @@ Result<ComPtr<ID3D12Resource>> createColor(const Device& device, uint32_t w, uin
   desc.Flags = D3D12_RESOURCE_FLAG_ALLOW_UNORDERED_ACCESS;
   ComPtr<ID3D12Resource> color;
   BL_D3D_TRY(device.handle()->CreateCommittedResource(&heap, D3D12_HEAP_FLAG_NONE, &desc,
-                                                      D3D12_RESOURCE_STATE_UNORDERED_ACCESS, nullptr,
-                                                      IID_PPV_ARGS(&color)));
+                                                      D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
+                                                      nullptr, IID_PPV_ARGS(&color)));
   setName(color.Get(), "render color");
   return color;
 }
 }  // namespace
 
-Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device& device, const Dxc& dxc) {
+Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device& device,
+                                                                   const Dxc& dxc) {
   if (!device.info().rayQuery)
-    return Error{"D3D12: " + device.info().name +
-                 " has no DXR 1.1 (D3D12_RAYTRACING_TIER_1_1: inline ray queries); use --backend cpu"};
+    return Error{
+        "D3D12: " + device.info().name +
+        " has no DXR 1.1 (D3D12_RAYTRACING_TIER_1_1: inline ray queries); use --backend cpu"};
   std::unique_ptr<RayQueryRenderer> r(new RayQueryRenderer());
   r->m_device = &device;
   auto c = CommandContext::create(device);
@@ -65,8 +69,9 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
     range.NumDescriptors = UINT(rp.entries.size());
     range.BaseShaderRegister = rp.baseRegister;
     range.RegisterSpace = 0;
-    range.Flags = rp.kind == RootParameterKind::SrvTable ? D3D12_DESCRIPTOR_RANGE_FLAG_DATA_STATIC_WHILE_SET_AT_EXECUTE
-                                                         : D3D12_DESCRIPTOR_RANGE_FLAG_DATA_VOLATILE;
+    range.Flags = rp.kind == RootParameterKind::SrvTable
+                      ? D3D12_DESCRIPTOR_RANGE_FLAG_DATA_STATIC_WHILE_SET_AT_EXECUTE
+                      : D3D12_DESCRIPTOR_RANGE_FLAG_DATA_VOLATILE;
     range.OffsetInDescriptorsFromTableStart = 0;
     ranges[i].push_back(range);
     out.ParameterType = D3D12_ROOT_PARAMETER_TYPE_DESCRIPTOR_TABLE;
@@ -123,7 +128,8 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   if (!pixelBuffer) return Error{pixelBuffer.error()};
   const uint64_t rowPitch = alignUp(uint64_t(w) * 4, D3D12_TEXTURE_DATA_PITCH_ALIGNMENT);
   const uint64_t colorOffset = alignUp(pixelBytes, D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT);
-  auto readback = Buffer::create(device, "render readback", colorOffset + rowPitch * h, MemoryKind::Readback);
+  auto readback =
+      Buffer::create(device, "render readback", colorOffset + rowPitch * h, MemoryKind::Readback);
   if (!readback) return Error{readback.error()};
 
   // Descriptors: one block of m_layout.descriptorsPerPass, every entry written.
@@ -136,7 +142,8 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   setName(heap.Get(), step.trace.label + " descriptors");
   const uint32_t inc = d->GetDescriptorHandleIncrementSize(D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV);
   auto at = [&](uint32_t binding) {
-    return D3D12_CPU_DESCRIPTOR_HANDLE{cpuHeapStart(heap.Get()).ptr + m_layout.descriptorIndex(binding) * inc};
+    return D3D12_CPU_DESCRIPTOR_HANDLE{cpuHeapStart(heap.Get()).ptr +
+                                       m_layout.descriptorIndex(binding) * inc};
   };
   {
     D3D12_SHADER_RESOURCE_VIEW_DESC tlas{};
@@ -154,7 +161,8 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
     colorView.ViewDimension = D3D12_UAV_DIMENSION_TEXTURE2D;
     d->CreateUnorderedAccessView(color->Get(), nullptr, &colorView, at(BL_TRACE_BINDING_COLOR));
     const D3D12_UNORDERED_ACCESS_VIEW_DESC pixelView = rawUavDesc(pixelBytes);
-    d->CreateUnorderedAccessView(pixelBuffer->handle(), nullptr, &pixelView, at(BL_TRACE_BINDING_PIXELS));
+    d->CreateUnorderedAccessView(pixelBuffer->handle(), nullptr, &pixelView,
+                                 at(BL_TRACE_BINDING_PIXELS));
   }
   // Every table entry is a slot of the trace scheme (no gaps to fill with null descriptors).
   for (const TraceRootParameter& p : m_layout.parameters)
@@ -174,7 +182,8 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   build.require(list, build.plan.aabbs, StateNonPixelShaderResource);
   build.require(list, build.plan.leafBricks, StateNonPixelShaderResource);
   build.require(list, build.plan.atlas, StateNonPixelShaderResource);
-  transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_COMMON, D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
+  transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_COMMON,
+             D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
   if (queries) queries->write(list, 0);
   beginEvent(list, step.accel.label);
   (*accel)->record(list);
@@ -191,15 +200,18 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   const D3D12_GPU_DESCRIPTOR_HANDLE base = gpuHeapStart(heap.Get());
   for (RootParameterKind kind : {RootParameterKind::SrvTable, RootParameterKind::UavTable}) {
     const uint32_t index = m_layout.parameterIndex(kind);
-    list->SetComputeRootDescriptorTable(index, {base.ptr + m_layout.parameters[index].heapOffset * inc});
+    list->SetComputeRootDescriptorTable(index,
+                                        {base.ptr + m_layout.parameters[index].heapOffset * inc});
   }
   list->Dispatch(step.trace.groups[0], step.trace.groups[1], step.trace.groups[2]);
   endEvent(list);
   if (queries) queries->write(list, 2);
 
   beginEvent(list, "read image");
-  transition(list, color->Get(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS, D3D12_RESOURCE_STATE_COPY_SOURCE);
-  transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS, D3D12_RESOURCE_STATE_COPY_SOURCE);
+  transition(list, color->Get(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
+             D3D12_RESOURCE_STATE_COPY_SOURCE);
+  transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
+             D3D12_RESOURCE_STATE_COPY_SOURCE);
   if (target.readback) {
     list->CopyBufferRegion(readback->handle(), 0, pixelBuffer->handle(), 0, pixelBytes);
     D3D12_TEXTURE_COPY_LOCATION src{};
@@ -234,7 +246,8 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   const uint8_t* mapped = static_cast<const uint8_t*>(readback->mapped());
   std::memcpy(out.pixels.data(), mapped, pixelBytes);
   for (uint32_t y = 0; y < h; ++y)
-    std::memcpy(out.rgba.data() + size_t(y) * w * 4, mapped + colorOffset + y * rowPitch, size_t(w) * 4);
+    std::memcpy(out.rgba.data() + size_t(y) * w * 4, mapped + colorOffset + y * rowPitch,
+                size_t(w) * 4);
   for (const glsl::TracePixel& p : out.pixels) {
     out.hitPixels += p.flags & 1u;
     out.rays += 1 + ((p.flags >> 1) & 1u);

@@ -35,7 +35,7 @@ class Swapchain;
 // Where the colour image goes. The viewer skips the host readback and copies the image into a
 // swapchain buffer on the GPU, in the same command list.
 struct RenderTarget {
-  bool readback = true;               // colour and per-pixel results to the host
+  bool readback = true;                // colour and per-pixel results to the host
   const Swapchain* present = nullptr;  // also copy the colour image into its back buffer
 };
 

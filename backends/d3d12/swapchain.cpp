@@ -12,8 +12,8 @@ namespace {
 constexpr UINT kBufferCount = 2;
 }
 
-Result<std::unique_ptr<Swapchain>> Swapchain::create(const Device& device, HWND window, uint32_t width,
-                                                     uint32_t height, bool vsync) {
+Result<std::unique_ptr<Swapchain>> Swapchain::create(const Device& device, HWND window,
+                                                     uint32_t width, uint32_t height, bool vsync) {
   std::unique_ptr<Swapchain> s(new Swapchain());
   s->m_width = width;
   s->m_height = height;
@@ -21,7 +21,8 @@ Result<std::unique_ptr<Swapchain>> Swapchain::create(const Device& device, HWND 
   ComPtr<IDXGIFactory5> factory5;
   if (SUCCEEDED(device.factory()->QueryInterface(IID_PPV_ARGS(&factory5)))) {
     BOOL tearing = FALSE;
-    if (SUCCEEDED(factory5->CheckFeatureSupport(DXGI_FEATURE_PRESENT_ALLOW_TEARING, &tearing, sizeof tearing)))
+    if (SUCCEEDED(factory5->CheckFeatureSupport(DXGI_FEATURE_PRESENT_ALLOW_TEARING, &tearing,
+                                                sizeof tearing)))
       s->m_tearing = tearing == TRUE;
   }
   DXGI_SWAP_CHAIN_DESC1 desc{};
@@ -36,7 +37,8 @@ Result<std::unique_ptr<Swapchain>> Swapchain::create(const Device& device, HWND 
   desc.AlphaMode = DXGI_ALPHA_MODE_UNSPECIFIED;
   desc.Flags = s->m_tearing ? DXGI_SWAP_CHAIN_FLAG_ALLOW_TEARING : 0;
   ComPtr<IDXGISwapChain1> sc1;
-  BL_D3D_TRY(device.factory()->CreateSwapChainForHwnd(device.queue(), window, &desc, nullptr, nullptr, &sc1));
+  BL_D3D_TRY(device.factory()->CreateSwapChainForHwnd(device.queue(), window, &desc, nullptr,
+                                                      nullptr, &sc1));
   BL_D3D_TRY(sc1.As(&s->m_swapchain));
   device.factory()->MakeWindowAssociation(window, DXGI_MWA_NO_ALT_ENTER);
   if (auto g = s->getBuffers(); !g) return Error{g.error()};
@@ -82,7 +84,8 @@ class WindowPresenterImpl final : public WindowPresenter {
   WindowPresenterImpl(D3d12Backend& backend, std::unique_ptr<Swapchain> swapchain)
       : m_backend(backend), m_swapchain(std::move(swapchain)) {}
 
-  Result<RenderOutput> renderAndPresent(const BrickAtlas& atlas, const render::RenderOptions& options,
+  Result<RenderOutput> renderAndPresent(const BrickAtlas& atlas,
+                                        const render::RenderOptions& options,
                                         bool readback) override {
     if (auto s = m_swapchain->resize(uint32_t(options.width), uint32_t(options.height)); !s)
       return Error{s.error()};
@@ -99,10 +102,11 @@ class WindowPresenterImpl final : public WindowPresenter {
 };
 }  // namespace
 
-Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(D3d12Backend& backend, void* window, int width,
-                                                             int height, bool vsync) {
+Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(D3d12Backend& backend, void* window,
+                                                             int width, int height, bool vsync) {
   if (width < 1 || height < 1) return Error{"the window has no area"};
-  auto s = Swapchain::create(backend.device(), static_cast<HWND>(window), uint32_t(width), uint32_t(height), vsync);
+  auto s = Swapchain::create(backend.device(), static_cast<HWND>(window), uint32_t(width),
+                             uint32_t(height), vsync);
   if (!s) return Error{s.error()};
   return std::unique_ptr<WindowPresenter>(new WindowPresenterImpl(backend, std::move(*s)));
 }

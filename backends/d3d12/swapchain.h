@@ -16,8 +16,8 @@ namespace bl::d3d12 {
 class Swapchain {
  public:
   // vsync off presents with DXGI_PRESENT_ALLOW_TEARING where the display supports it.
-  static Result<std::unique_ptr<Swapchain>> create(const Device& device, HWND window, uint32_t width,
-                                                   uint32_t height, bool vsync);
+  static Result<std::unique_ptr<Swapchain>> create(const Device& device, HWND window,
+                                                   uint32_t width, uint32_t height, bool vsync);
   // The buffers are resized (the window's client area changed); the GPU must be idle.
   Status resize(uint32_t width, uint32_t height);
   // Records the copy of `color` (w x h R8G8B8A8_UNORM, in COPY_SOURCE) into the current back
