@@ -17,8 +17,9 @@ BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12) {
     const bool known =
         *b == "auto" || *b == "cpu" || *b == "vulkan" || (allowD3d12 && *b == "d3d12");
     if (!known)
-      r.setError(std::string("--backend must be auto, cpu, vulkan") +
-                 (allowD3d12 ? " or d3d12" : "") + " (got '" + *b + "')");
+      r.setError(std::string("--backend must be ") +
+                 (allowD3d12 ? "auto, cpu, vulkan or d3d12" : "auto, cpu or vulkan") + " (got '" +
+                 *b + "')");
     c.name = *b;
   }
   if (auto d = r.value("--device")) {
