@@ -10,6 +10,9 @@
 # shared/bl_render.h) put it at b0, space0 (the D3D12 root constants), so this script pins it
 # there rather than leaving the choice to DXC's implicit assignment.
 file(READ "${IN}" text)
+# spirv-cross writes its output in text mode: CRLF on Windows. Every rule below (and
+# check_hlsl_bindings.cmake's line patterns) expects LF, so normalize first.
+string(REPLACE "\r\n" "\n" text "${text}")
 string(REGEX MATCHALL "CommitProceduralPrimitiveHit\\([0-9]+\\)" calls "${text}")
 foreach(call IN LISTS calls)
   string(REGEX REPLACE "CommitProceduralPrimitiveHit\\(([0-9]+)\\)" "\\1" id "${call}")
