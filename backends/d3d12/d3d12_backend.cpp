@@ -31,20 +31,8 @@ class D3d12BackendImpl final : public D3d12Backend {
   Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas, const render::RenderOptions& ro,
                                        const RenderTarget* target) override {
     if (!m_last) return Error{"internal: the D3D12 backend kept no build to render"};
-    render::RenderStepInput in;
-    in.width = ro.width;
-    in.height = ro.height;
-    in.camera = ro.camera;
-    in.view = ro.view;
-    in.shadows = ro.shadows;
-    in.maxStepsPerRay = ro.maxStepsPerRay;
-    in.origin = atlas.origin;
-    in.voxelSize = atlas.voxelSize;
-    in.band = atlas.band;
-    in.atlasSlots = m_last->plan.atlasSlots;
-    in.atlasExtent = m_last->atlas.extent();
-    in.leafBricks = m_last->leafBrickCount;
-    in.bounds = render::atlasBounds(atlas);
+    const render::RenderStepInput in = render::renderStepInput(
+        atlas, ro, m_last->plan.atlasSlots, m_last->atlas.extent(), m_last->leafBrickCount);
     auto step = render::planRenderStep(in);
     if (!step) return Error{step.error()};
     if (!m_renderer) {
