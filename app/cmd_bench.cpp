@@ -36,7 +36,7 @@ const char* kHelp =
     "  --voxel-sizes a,b,..  voxel sizes (default: the scene's)\n"
     "  --runs N              runs per configuration after one warm-up (default 5)\n"
     "  --no-uncull           skip the --no-cull builds\n"
-    "  --backend B / --device N / --validation   as for build\n"
+    "  --backend B / --device N / --validation   as for build (d3d12 in Windows builds)\n"
     "  --brick-budget N / --list-budget N        as for build\n"
     "  --render WxH          vulkan: also time the render step on each culled build at W x H\n"
     "                        (AS build + trace, shaded view, the scene's camera or one framing\n"
@@ -66,7 +66,7 @@ int cmdBench(const Args& args) {
     std::fputs(kHelp, stdout);
     return 0;
   }
-  BackendChoice choice = readBackendChoice(r);
+  BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
   auto sizes = r.value("--voxel-sizes");
   auto runs = r.count("--runs");
   bool skipUncull = r.flag("--no-uncull");

@@ -30,6 +30,12 @@ Result<std::vector<AdapterCandidate>> listAdapters(IDXGIFactory4* factory) {
   return out;
 }
 
+Result<std::vector<AdapterCandidate>> listAdapters() {
+  ComPtr<IDXGIFactory4> factory;
+  BL_D3D_TRY(CreateDXGIFactory2(0, IID_PPV_ARGS(&factory)));
+  return listAdapters(factory.Get());
+}
+
 Result<Adapter> pickAdapter(IDXGIFactory4* factory, const AdapterChoice& choice) {
   Adapter a;
   if (choice.warp) {

@@ -22,6 +22,8 @@ struct Adapter {
 
 // Every adapter DXGI enumerates, with whether it can create a D3D12 device.
 Result<std::vector<AdapterCandidate>> listAdapters(IDXGIFactory4* factory);
+// The same with a factory of its own (`bricklayer devices`).
+Result<std::vector<AdapterCandidate>> listAdapters();
 Result<Adapter> pickAdapter(IDXGIFactory4* factory, const AdapterChoice& choice);
 
 }  // namespace bl::d3d12
