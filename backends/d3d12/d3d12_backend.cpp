@@ -8,6 +8,7 @@
 
 #include "construction.h"
 #include "core/grid.h"
+#include "core/passes/gpu_report.h"
 #include "debug.h"
 #include "render.h"
 
@@ -115,40 +116,17 @@ class D3d12BackendImpl final : public D3d12Backend {
     report.device = m_device->info().name + " (" + m_device->info().type + ")";
     report.addTiming("upload_edits", convertMs);
     for (const auto& [pass, ms] : run.timingsMs) report.addTiming(pass, ms);
-    const uint32_t n = uint32_t(edits.size());
-    for (uint32_t l = 0; l <= grid.leafLevel; ++l) {
-      uint64_t bricks = b.counters[BL_CTR_BRICKS + l];
-      report.bricksPerLevel.push_back(bricks);
-      report.listEntriesPerLevel.push_back(
-          options.cull || l == 0 ? uint64_t(b.counters[BL_CTR_LISTS + l]) : uint64_t(n) * bricks);
-    }
-    for (const passes::ResourceDesc& d : b.plan.resources)
-      report.memoryBytes.emplace_back(d.name, d.sizeInBytes());
+    passes::reportCounters(report, grid, options, uint32_t(edits.size()), b.counters, b.plan);
 
     BrickAtlas& atlas = out.atlas;
-    atlas.voxelSize = grid.voxelSize;
-    atlas.origin = grid.origin;
-    atlas.leafLevel = grid.leafLevel;
-    atlas.band = grid.band;
-    atlas.quantBits = grid.quantBits;
+    passes::setAtlasHeader(atlas, grid);
     std::vector<glsl::Brick> leaves;
     t0 = Clock::now();
     if (auto s = m_construction->readAtlas(b, leaves, atlas); !s) return Error{s.error()};
     report.addTiming("readback", msSince(t0));
 
-    EditsPerBrick& s = report.editsPerBrick;
-    if (!leaves.empty()) {
-      s.min = UINT32_MAX;
-      for (const glsl::Brick& leaf : leaves) {
-        s.min = std::min(s.min, leaf.list.y);
-        s.max = std::max(s.max, leaf.list.y);
-        s.total += leaf.list.y;
-      }
-      s.mean = double(s.total) / double(leaves.size());
-    }
-    if (progress)
-      for (uint32_t l = 1; l <= grid.leafLevel; ++l)
-        progress(l, grid.leafLevel, report.bricksPerLevel[l]);
+    report.editsPerBrick = passes::editsPerBrick(leaves);
+    passes::reportProgress(progress, report, grid);
     m_last = std::move(run.build);
     return out;
   }

@@ -1,0 +1,46 @@
+// gpu_report.cpp — see gpu_report.h.
+#include "gpu_report.h"
+
+#include <algorithm>
+
+namespace bl::passes {
+
+void reportCounters(BuildReport& report, const Grid& grid, const BuildOptions& options,
+                    uint32_t editCount, std::span<const uint32_t> counters,
+                    const ConstructionPlan& plan) {
+  for (uint32_t l = 0; l <= grid.leafLevel; ++l) {
+    const uint64_t bricks = counters[BL_CTR_BRICKS + l];
+    report.bricksPerLevel.push_back(bricks);
+    report.listEntriesPerLevel.push_back(options.cull || l == 0 ? uint64_t(counters[BL_CTR_LISTS + l])
+                                                                : uint64_t(editCount) * bricks);
+  }
+  for (const ResourceDesc& d : plan.resources) report.memoryBytes.emplace_back(d.name, d.sizeInBytes());
+}
+
+void setAtlasHeader(BrickAtlas& atlas, const Grid& grid) {
+  atlas.voxelSize = grid.voxelSize;
+  atlas.origin = grid.origin;
+  atlas.leafLevel = grid.leafLevel;
+  atlas.band = grid.band;
+  atlas.quantBits = grid.quantBits;
+}
+
+EditsPerBrick editsPerBrick(std::span<const glsl::Brick> leaves) {
+  EditsPerBrick s;
+  if (leaves.empty()) return s;
+  s.min = UINT32_MAX;
+  for (const glsl::Brick& leaf : leaves) {
+    s.min = std::min(s.min, leaf.list.y);
+    s.max = std::max(s.max, leaf.list.y);
+    s.total += leaf.list.y;
+  }
+  s.mean = double(s.total) / double(leaves.size());
+  return s;
+}
+
+void reportProgress(const ProgressFn& progress, const BuildReport& report, const Grid& grid) {
+  if (!progress) return;
+  for (uint32_t l = 1; l <= grid.leafLevel; ++l) progress(l, grid.leafLevel, report.bricksPerLevel[l]);
+}
+
+}  // namespace bl::passes

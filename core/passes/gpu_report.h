@@ -1,0 +1,25 @@
+// gpu_report.h — what a GPU backend's build reports (core/build_report.h), from what it read
+// back at the end: the BL_CTR_* counters, the plan's resources and the leaf bricks. Shared by
+// backends/vulkan and backends/d3d12, so both report the same figures in the same way.
+#pragma once
+#include <cstdint>
+#include <span>
+
+#include "../build_report.h"
+#include "pass_list.h"
+
+namespace bl::passes {
+
+// Bricks and stored edit indices per level (unculled levels store every edit for every brick)
+// and the memory of every resource of the plan.
+void reportCounters(BuildReport& report, const Grid& grid, const BuildOptions& options,
+                    uint32_t editCount, std::span<const uint32_t> counters,
+                    const ConstructionPlan& plan);
+// The atlas header of a build on `grid`: voxel size, origin, leaf level, band, quantization.
+void setAtlasHeader(BrickAtlas& atlas, const Grid& grid);
+// Min / max / mean / total of the leaf bricks' edit-list lengths.
+EditsPerBrick editsPerBrick(std::span<const glsl::Brick> leaves);
+// The GPU ran every level in one submission: report them all once it is done.
+void reportProgress(const ProgressFn& progress, const BuildReport& report, const Grid& grid);
+
+}  // namespace bl::passes
