@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "app/backend_choice.h"
-#include "app/min_median.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/min_median.h"
 #include "core/image_png.h"
 #include "core/render/camera.h"
 #include "core/scene_json.h"
@@ -46,7 +46,9 @@ const char* kHelp =
     "  --json                one JSON object instead of the table\n";
 
 using Stat = MinMedian;
-Stat stat(std::vector<double> v) { return minMedian(std::move(v)); }
+Stat stat(std::vector<double> v) {
+  return minMedian(std::move(v));
+}
 
 struct Config {
   double voxel = 0;
@@ -135,11 +137,14 @@ int cmdBench(const Args& args) {
   if (renderSize) {
 #ifdef BL_HAVE_VULKAN
     if (!vulkan) {
-      std::fprintf(stderr, "bricklayer bench: --render times the Vulkan render step: use --backend vulkan\n");
+      std::fprintf(
+          stderr,
+          "bricklayer bench: --render times the Vulkan render step: use --backend vulkan\n");
       return 2;
     }
 #else
-    std::fprintf(stderr, "bricklayer bench: --render needs the Vulkan backend, which this build lacks\n");
+    std::fprintf(stderr,
+                 "bricklayer bench: --render needs the Vulkan backend, which this build lacks\n");
     return 2;
 #endif
   }
@@ -174,10 +179,12 @@ int cmdBench(const Args& args) {
           ro.camera = scene->camera ? *scene->camera
                                     : render::defaultCamera(out->atlas, renderW, renderH,
                                                             render::kDefaultFovDegrees);
-          if (tty) std::fprintf(stderr, "\rbench: voxel %g render %dx%d          ", v, renderW, renderH);
+          if (tty)
+            std::fprintf(stderr, "\rbench: voxel %g render %dx%d          ", v, renderW, renderH);
           auto img = renderOnVulkan(*vulkan, out->atlas, ro, trace, int(n) + 1);
           if (!img) {
-            std::fprintf(stderr, "bricklayer bench: render at voxel %g: %s\n", v, img.error().c_str());
+            std::fprintf(stderr, "bricklayer bench: render at voxel %g: %s\n", v,
+                         img.error().c_str());
             return 2;
           }
           std::vector<double> as, tr;
@@ -204,16 +211,18 @@ int cmdBench(const Args& args) {
         c.meanEdits = out->report.editsPerBrick.mean;
         double b = 0, e = 0;
         for (const auto& [pass, ms] : out->report.timingsMs) {
-          if (pass == "evaluate_bricks") e += ms;
-          else if (pass != "upload_edits" && pass != "readback") b += ms;
+          if (pass == "evaluate_bricks")
+            e += ms;
+          else if (pass != "upload_edits" && pass != "readback")
+            b += ms;
         }
         if (i > 0) {
           buildMs.push_back(b);
           evalMs.push_back(e);
         }
         if (tty)
-          std::fprintf(stderr, "\rbench: voxel %g %s run %llu/%llu   ", v, cull ? "cull" : "no-cull",
-                       (unsigned long long)i, (unsigned long long)n);
+          std::fprintf(stderr, "\rbench: voxel %g %s run %llu/%llu   ", v,
+                       cull ? "cull" : "no-cull", (unsigned long long)i, (unsigned long long)n);
       }
       if (tty) std::fprintf(stderr, "\r%50s\r", "");
       c.buildMs = stat(buildMs);
@@ -228,28 +237,40 @@ int cmdBench(const Args& args) {
     j["device"] = deviceName;
     j["runs"] = n;
     for (const Config& c : configs)
-      j["results"].push_back({{"voxel_size", c.voxel}, {"culled", c.cull}, {"bricks", c.bricks},
+      j["results"].push_back({{"voxel_size", c.voxel},
+                              {"culled", c.cull},
+                              {"bricks", c.bricks},
                               {"edits_per_brick", c.meanEdits},
-                              {"build_ms_min", c.buildMs.min}, {"build_ms_median", c.buildMs.median},
-                              {"eval_ms_min", c.evalMs.min}, {"eval_ms_median", c.evalMs.median}});
+                              {"build_ms_min", c.buildMs.min},
+                              {"build_ms_median", c.buildMs.median},
+                              {"eval_ms_min", c.evalMs.min},
+                              {"eval_ms_median", c.evalMs.median}});
     for (const Config& c : configs)
       if (c.rendered)
-        j["render"].push_back({{"voxel_size", c.voxel}, {"bricks", c.bricks}, {"width", renderW},
-                               {"height", renderH}, {"shadows", !noShadows}, {"trace_path", c.tracePath},
-                               {"as_build_ms_min", c.asMs.min}, {"as_build_ms_median", c.asMs.median},
-                               {"trace_ms_min", c.traceMs.min}, {"trace_ms_median", c.traceMs.median}});
+        j["render"].push_back({{"voxel_size", c.voxel},
+                               {"bricks", c.bricks},
+                               {"width", renderW},
+                               {"height", renderH},
+                               {"shadows", !noShadows},
+                               {"trace_path", c.tracePath},
+                               {"as_build_ms_min", c.asMs.min},
+                               {"as_build_ms_median", c.asMs.median},
+                               {"trace_ms_min", c.traceMs.min},
+                               {"trace_ms_median", c.traceMs.median}});
     std::printf("%s\n", j.dump(1).c_str());
     return 0;
   }
   char date[32];
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
-  std::printf("Scene `%s`, %zu edits, backend %s, device %s, %s; %llu runs after a warm-up, "
-              "times as min / median ms.\n\n",
-              path.c_str(), scene->edits.size(), (*backend)->name().c_str(), deviceName.c_str(), date,
-              (unsigned long long)n);
-  std::printf("| voxel | bricks | edits/brick (cull) | build ms (no cull) | eval ms (no cull) | "
-              "build ms (cull) | eval ms (cull) | eval speed-up |\n");
+  std::printf(
+      "Scene `%s`, %zu edits, backend %s, device %s, %s; %llu runs after a warm-up, "
+      "times as min / median ms.\n\n",
+      path.c_str(), scene->edits.size(), (*backend)->name().c_str(), deviceName.c_str(), date,
+      (unsigned long long)n);
+  std::printf(
+      "| voxel | bricks | edits/brick (cull) | build ms (no cull) | eval ms (no cull) | "
+      "build ms (cull) | eval ms (cull) | eval speed-up |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const Config& c : configs) {
     if (!c.cull) continue;
@@ -260,7 +281,8 @@ int cmdBench(const Args& args) {
     if (u) {
       std::snprintf(ub, sizeof ub, "%.3f / %.3f", u->buildMs.min, u->buildMs.median);
       std::snprintf(ue, sizeof ue, "%.3f / %.3f", u->evalMs.min, u->evalMs.median);
-      if (c.evalMs.median > 0) std::snprintf(sp, sizeof sp, "%.1f×", u->evalMs.median / c.evalMs.median);
+      if (c.evalMs.median > 0)
+        std::snprintf(sp, sizeof sp, "%.1f×", u->evalMs.median / c.evalMs.median);
     }
     std::printf("| %g | %llu | %.1f | %s | %s | %.3f / %.3f | %.3f / %.3f | %s |\n", c.voxel,
                 (unsigned long long)c.bricks, c.meanEdits, ub, ue, c.buildMs.min, c.buildMs.median,
@@ -269,7 +291,8 @@ int cmdBench(const Args& args) {
   if (renderSize) {
     std::printf("\nRender step at %d x %d (shaded, %s; every run rebuilds the BLAS + TLAS):\n\n",
                 renderW, renderH, noShadows ? "primary rays only" : "primary + shadow rays");
-    std::printf("| voxel | bricks | trace path | AS build ms | trace ms |\n|---|---|---|---|---|\n");
+    std::printf(
+        "| voxel | bricks | trace path | AS build ms | trace ms |\n|---|---|---|---|---|\n");
     for (const Config& c : configs)
       if (c.rendered)
         std::printf("| %g | %llu | %s | %.3f / %.3f | %.3f / %.3f |\n", c.voxel,

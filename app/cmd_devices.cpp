@@ -17,11 +17,12 @@ namespace bl::app {
 int cmdDevices(const Args& args) {
   for (const std::string& a : args) {
     if (a == "--help" || a == "-h") {
-      std::puts("usage: bricklayer devices\n\n"
-                "Lists the Vulkan devices. 'build --backend vulkan --device N' uses device N;\n"
-                "without --device the best usable one is chosen (discrete GPU, then any GPU,\n"
-                "then the CPU / lavapipe). Windows builds also list the D3D12 adapters\n"
-                "('--backend d3d12 --device N', or --device warp for the software adapter).");
+      std::puts(
+          "usage: bricklayer devices\n\n"
+          "Lists the Vulkan devices. 'build --backend vulkan --device N' uses device N;\n"
+          "without --device the best usable one is chosen (discrete GPU, then any GPU,\n"
+          "then the CPU / lavapipe). Windows builds also list the D3D12 adapters\n"
+          "('--backend d3d12 --device N', or --device warp for the software adapter).");
       return 0;
     }
     std::fprintf(stderr, "bricklayer devices: unknown argument '%s'\n", a.c_str());
@@ -56,9 +57,9 @@ int cmdDevices(const Args& args) {
   auto best = vk::defaultDeviceIndex();
   for (const vk::DeviceInfo& d : *devices) {
     std::printf("%u%s %s [%s] Vulkan %u.%u.%u, driver %s%s%s\n", d.index,
-                best.ok() && *best == d.index ? ": (default)" : ":", d.name.c_str(),
-                d.type.c_str(), (d.apiVersion >> 22) & 0x7f, (d.apiVersion >> 12) & 0x3ff,
-                d.apiVersion & 0xfff, d.driver.c_str(), d.rayQuery ? ", ray query" : "",
+                best.ok() && *best == d.index ? ": (default)" : ":", d.name.c_str(), d.type.c_str(),
+                (d.apiVersion >> 22) & 0x7f, (d.apiVersion >> 12) & 0x3ff, d.apiVersion & 0xfff,
+                d.driver.c_str(), d.rayQuery ? ", ray query" : "",
                 d.rayTracingPipeline ? ", ray tracing pipeline" : "");
   }
   if (!best) std::printf("none is usable for construction: %s\n", best.error().c_str());

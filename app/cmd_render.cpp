@@ -30,7 +30,6 @@
 #include "app/render_d3d12.h"
 #endif
 #ifdef BL_HAVE_VULKAN
-#include "backends/vulkan/device.h"
 #include "app/gpu_render.h"
 #include "backends/vulkan/device.h"
 #endif
@@ -172,17 +171,19 @@ int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
     std::printf("%s\n", j.dump().c_str());
     return 0;
   }
-  std::string times = "AS build " + fixed(as.median, 2) + " ms, trace " + fixed(tr.median, 2) + " ms";
+  std::string times =
+      "AS build " + fixed(as.median, 2) + " ms, trace " + fixed(tr.median, 2) + " ms";
   if (runs > 0)
     times = "AS build " + fixed(as.min, 2) + " / " + fixed(as.median, 2) + " ms, trace " +
             fixed(tr.min, 2) + " / " + fixed(tr.median, 2) + " ms (min / median of " +
             std::to_string(runs) + " runs)";
-  std::printf("%s: %dx%d %s (vulkan %s, %s), %zu bricks, %llu hit pixels (%.1f%%), %s, "
-              "%.2f Mrays/s, build %d ms\n",
-              out.c_str(), img.width, img.height, render::viewName(ro.view), pathName,
-              backend.device().info().name.c_str(), atlas.brickCount(),
-              (unsigned long long)img.hitPixels, 100.0 * double(img.hitPixels) / pixels,
-              times.c_str(), raysPerSecond / 1e6, int(buildMs + 0.5));
+  std::printf(
+      "%s: %dx%d %s (vulkan %s, %s), %zu bricks, %llu hit pixels (%.1f%%), %s, "
+      "%.2f Mrays/s, build %d ms\n",
+      out.c_str(), img.width, img.height, render::viewName(ro.view), pathName,
+      backend.device().info().name.c_str(), atlas.brickCount(), (unsigned long long)img.hitPixels,
+      100.0 * double(img.hitPixels) / pixels, times.c_str(), raysPerSecond / 1e6,
+      int(buildMs + 0.5));
   return 0;
 }
 #endif
@@ -235,7 +236,8 @@ int cmdRender(const Args& args) {
   const std::string& input = inputs[0];
   const bool isAtlas = endsWith(input, ".brk");
   if (isAtlas && view == render::View::Edits)
-    return fail("--view edits needs a SCENE.json: a .brk file does not store per-brick edit counts");
+    return fail(
+        "--view edits needs a SCENE.json: a .brk file does not store per-brick edit counts");
   if (isAtlas && voxelSize)
     return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
   if (isAtlas && choice.name == "vulkan")
@@ -246,9 +248,11 @@ int cmdRender(const Args& args) {
   if (choice.name == "d3d12") {
     if (!backendCompiledIn("d3d12")) return fail(notCompiledInError("d3d12"));
     if (isAtlas)
-      return fail("--backend d3d12 renders scene files only (" + input + " is an atlas: use --backend cpu)");
+      return fail("--backend d3d12 renders scene files only (" + input +
+                  " is an atlas: use --backend cpu)");
     if (traceName && *traceName != "rayquery" && *traceName != "auto")
-      return fail("--trace " + *traceName + ": the D3D12 backend traces with inline ray queries (DXR 1.1) only");
+      return fail("--trace " + *traceName +
+                  ": the D3D12 backend traces with inline ray queries (DXR 1.1) only");
     if (runs) return fail("--runs times the GPU render step on Vulkan only");
   }
   if (runs && (*runs < 1 || *runs > 1000)) return fail("--runs must be 1..1000");
@@ -301,8 +305,8 @@ int cmdRender(const Args& args) {
   const bool haveVulkan = false;
 #endif
   if (!isAtlas && (choice.name == "d3d12" || (choice.name == "auto" && !haveVulkan))) {
-    auto b = d3d12::makeD3d12Backend({.deviceIndex = choice.device, .warp = choice.warp,
-                                      .validation = choice.validation});
+    auto b = d3d12::makeD3d12Backend(
+        {.deviceIndex = choice.device, .warp = choice.warp, .validation = choice.validation});
     if (b) {
       d3dOwner = std::move(*b);
       d3d = static_cast<d3d12::D3d12Backend*>(d3dOwner.get());
@@ -361,7 +365,8 @@ int cmdRender(const Args& args) {
 #endif
 #ifdef BL_HAVE_VULKAN
   if (vulkan)
-    return renderOnGpu(*vulkan, atlas, ro, input, *out, json, buildMs, trace, runs ? int(*runs) : 0);
+    return renderOnGpu(*vulkan, atlas, ro, input, *out, json, buildMs, trace,
+                       runs ? int(*runs) : 0);
 #endif
 
   const bool tty = isatty(2);

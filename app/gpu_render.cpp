@@ -36,9 +36,10 @@ Result<GpuRenderRuns> renderOnVulkan(vk::VulkanBackend& backend, const BrickAtla
   if (!path) return Error{path.error()};
   GpuRenderRuns result;
   result.path = *path;
-  Status s = *path == vk::TracePath::RayQuery
-                 ? runAll<vk::RayQueryRenderer>(backend.device(), *build, *step, runs, result.runs)
-                 : runAll<vk::RtPipelineRenderer>(backend.device(), *build, *step, runs, result.runs);
+  Status s =
+      *path == vk::TracePath::RayQuery
+          ? runAll<vk::RayQueryRenderer>(backend.device(), *build, *step, runs, result.runs)
+          : runAll<vk::RtPipelineRenderer>(backend.device(), *build, *step, runs, result.runs);
   if (!s) return Error{s.error()};
   return result;
 }

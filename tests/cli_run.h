@@ -17,7 +17,8 @@ struct CliRun {
 // `stdoutOnly` (for JSON).
 inline CliRun runCli(const std::string& args, bool stdoutOnly = false) {
   CliRun r;
-  std::string cmd = std::string("'") + BL_CLI_PATH + "' " + args + (stdoutOnly ? " 2>/dev/null" : " 2>&1");
+  std::string cmd =
+      std::string("'") + BL_CLI_PATH + "' " + args + (stdoutOnly ? " 2>/dev/null" : " 2>&1");
   std::FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   char buf[4096];

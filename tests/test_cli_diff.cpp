@@ -15,10 +15,14 @@ using namespace bl;
 namespace {
 
 using testing_cli::CliRun;
-CliRun run(const std::string& args) { return testing_cli::runCli(args); }
+CliRun run(const std::string& args) {
+  return testing_cli::runCli(args);
+}
 
 // Only stdout (for JSON).
-CliRun runStdout(const std::string& args) { return testing_cli::runCli(args, true); }
+CliRun runStdout(const std::string& args) {
+  return testing_cli::runCli(args, true);
+}
 
 std::string tempDir() {
   std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_cli_diff_tests";

@@ -25,8 +25,11 @@ std::string tempPath(const std::string& name) {
 TEST(CliGpuTiming, RenderRunsReportsMinAndMedian) {
   const std::string png = tempPath("runs.png");
   std::filesystem::remove(png);
-  auto r = runCli("render " + kScene + " --backend vulkan --validation --voxel-size 0.03 --width 96 "
-                  "--height 64 --runs 3 --json --out " + png, true);
+  auto r = runCli("render " + kScene +
+                      " --backend vulkan --validation --voxel-size 0.03 --width 96 "
+                      "--height 64 --runs 3 --json --out " +
+                      png,
+                  true);
   ASSERT_EQ(r.code, 0) << r.output;
   auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["runs"], 3);
@@ -42,8 +45,11 @@ TEST(CliGpuTiming, BenchRendersEveryVoxelSize) {
   const std::string prefix = tempPath("bench_");
   std::filesystem::remove(prefix + "0.04.png");
   std::filesystem::remove(prefix + "0.03.png");
-  auto r = runCli("bench " + kScene + " --backend vulkan --validation --voxel-sizes 0.04,0.03 "
-                  "--runs 2 --no-uncull --render 96x64 --no-shadows --render-out " + prefix + " --json", true);
+  auto r = runCli("bench " + kScene +
+                      " --backend vulkan --validation --voxel-sizes 0.04,0.03 "
+                      "--runs 2 --no-uncull --render 96x64 --no-shadows --render-out " +
+                      prefix + " --json",
+                  true);
   ASSERT_EQ(r.code, 0) << r.output;
   auto j = nlohmann::json::parse(r.output);
   ASSERT_EQ(j["render"].size(), 2u) << r.output;
@@ -68,7 +74,8 @@ TEST(CliGpuTiming, NoVulkanDriverIsAClearError) {
   auto r = runCli("render " + kScene + " --backend vulkan --out " + tempPath("none.png"));
   ::unsetenv("VK_DRIVER_FILES");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("bricklayer render: no Vulkan driver found"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bricklayer render: no Vulkan driver found"), std::string::npos)
+      << r.output;
 }
 
 TEST(CliGpuTiming, MisuseIsAClearError) {

@@ -1,10 +1,10 @@
 // panel.cpp — see panel.h.
 #include "panel.h"
 
+#include <imgui.h>
+
 #include <algorithm>
 #include <cstdio>
-
-#include <imgui.h>
 
 namespace bl::app::viewer {
 

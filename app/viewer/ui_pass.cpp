@@ -60,7 +60,8 @@ Result<std::unique_ptr<UiPass>> UiPass::create(const vk::Device& device, GLFWwin
 
   // ImGui needs one combined image sampler (its font atlas).
   const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
-  auto dpi = vk::vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
+  auto dpi =
+      vk::vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
   dpi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
   dpi.maxSets = 4;
   dpi.poolSizeCount = 1;

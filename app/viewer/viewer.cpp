@@ -38,7 +38,8 @@ namespace {
 
 const char* kKeys =
     "bricklayer view: left-drag orbit, right/middle-drag pan, wheel zoom, F frame the bricks, "
-    "R reset the camera, P screenshot (PNG), V vsync, H panel and help, Esc/Q quit; drop a .json file "
+    "R reset the camera, P screenshot (PNG), V vsync, H panel and help, Esc/Q quit; drop a .json "
+    "file "
     "on the window to open it; the scene reloads when its file changes\n";
 
 int fail(const std::string& message) {
@@ -336,8 +337,8 @@ int run(const ViewerOptions& o) {
     options.voxelSize = controls.voxelSize;
     options.cull = controls.cull;
     const auto t = std::chrono::steady_clock::now();
-    auto b = backend.build(controls.animate ? animated(shown.scene, frame) : shown.scene, options,
-                           {});
+    auto b =
+        backend.build(controls.animate ? animated(shown.scene, frame) : shown.scene, options, {});
     if (!b) return Error{shown.path + ": " + b.error()};
     shown.bounds = render::atlasBounds(b->atlas);
     shown.atlas = std::move(b->atlas);
@@ -463,9 +464,9 @@ int run(const ViewerOptions& o) {
     ro.height = int(sc.height());
     ro.camera = orbit.camera();
     ro.view = controls.view;
-    const render::RenderStepInput rin = render::renderStepInput(
-        shown.atlas, ro, gpuBuild->plan.atlasSlots, gpuBuild->atlas.extent(),
-        gpuBuild->leafBrickCount);
+    const render::RenderStepInput rin =
+        render::renderStepInput(shown.atlas, ro, gpuBuild->plan.atlasSlots,
+                                gpuBuild->atlas.extent(), gpuBuild->leafBrickCount);
     auto step = render::planRenderStep(rin);
     if (!step) return fail(step.error());
 
@@ -547,13 +548,13 @@ int run(const ViewerOptions& o) {
       std::fflush(stdout);
     }
     char title[512];
-    std::snprintf(
-        title, sizeof title,
-        "bricklayer view — %s — %zu bricks — %.1f ms/frame (trace %.1f ms%s) — %s",
-        shown.path.c_str(), shown.atlas.brickCount(), frameMs, rendered->traceMs,
-        controls.animate ? (", build " + std::to_string(int(shown.buildWallMs + 0.5)) + " ms").c_str()
-                         : "",
-        stats.error.empty() ? "H: panel" : stats.error.c_str());
+    std::snprintf(title, sizeof title,
+                  "bricklayer view — %s — %zu bricks — %.1f ms/frame (trace %.1f ms%s) — %s",
+                  shown.path.c_str(), shown.atlas.brickCount(), frameMs, rendered->traceMs,
+                  controls.animate
+                      ? (", build " + std::to_string(int(shown.buildWallMs + 0.5)) + " ms").c_str()
+                      : "",
+                  stats.error.empty() ? "H: panel" : stats.error.c_str());
     glfwSetWindowTitle(window, title);
   }
   // Destroy every Vulkan object before counting: destruction is validated too.

@@ -24,8 +24,9 @@ Status initializeLoader() {
   static VkResult result = VK_SUCCESS;
   std::call_once(once, [] { result = volkInitialize(); });
   if (result != VK_SUCCESS)
-    return Error{"the Vulkan loader (libvulkan.so.1) was not found; install libvulkan1 and a "
-                 "driver (mesa-vulkan-drivers provides lavapipe)"};
+    return Error{
+        "the Vulkan loader (libvulkan.so.1) was not found; install libvulkan1 and a "
+        "driver (mesa-vulkan-drivers provides lavapipe)"};
   return Ok{};
 }
 
@@ -104,8 +105,9 @@ Result<Instance> createInstance(bool validation,
   if (out.debugUtils && validation) ci.pNext = &messenger;
   if (VkResult r = vkCreateInstance(&ci, nullptr, &out.instance); r != VK_SUCCESS) {
     if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
-      return Error{"no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER); install "
-                   "a GPU driver or mesa-vulkan-drivers (lavapipe), or use --backend cpu"};
+      return Error{
+          "no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER); install "
+          "a GPU driver or mesa-vulkan-drivers (lavapipe), or use --backend cpu"};
     return vkError("vkCreateInstance", r);
   }
   volkLoadInstance(out.instance);
@@ -114,22 +116,32 @@ Result<Instance> createInstance(bool validation,
 
 const char* typeName(VkPhysicalDeviceType t) {
   switch (t) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete";
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual";
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
-    default: return "other";
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return "discrete";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return "integrated";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return "virtual";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return "cpu";
+    default:
+      return "other";
   }
 }
 
 // Higher is better: discrete GPU, then any other GPU, then the CPU (lavapipe).
 int typeScore(VkPhysicalDeviceType t) {
   switch (t) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
-    default: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return 1;
+    default:
+      return 0;
   }
 }
 
@@ -142,7 +154,8 @@ DeviceInfo describe(VkPhysicalDevice pd, uint32_t index) {
   info.type = typeName(props.deviceType);
   info.apiVersion = props.apiVersion;
   if (props.apiVersion >= VK_API_VERSION_1_2) {
-    auto driver = vkStruct<VkPhysicalDeviceDriverProperties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES);
+    auto driver = vkStruct<VkPhysicalDeviceDriverProperties>(
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES);
     auto p2 = vkStruct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
     p2.pNext = &driver;
     vkGetPhysicalDeviceProperties2(pd, &p2);
@@ -180,13 +193,16 @@ int computeQueueFamily(VkPhysicalDevice pd) {
 }  // namespace
 
 std::string missingRayQueryFeature(VkPhysicalDevice pd) {
-  for (const char* e : {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_RAY_QUERY_EXTENSION_NAME,
-                        VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME})
+  for (const char* e :
+       {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_RAY_QUERY_EXTENSION_NAME,
+        VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME})
     if (!hasDeviceExtension(pd, e)) return std::string("extension ") + e;
   auto as = vkStruct<VkPhysicalDeviceAccelerationStructureFeaturesKHR>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR);
-  auto rq = vkStruct<VkPhysicalDeviceRayQueryFeaturesKHR>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR);
-  auto v12 = vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+  auto rq = vkStruct<VkPhysicalDeviceRayQueryFeaturesKHR>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR);
+  auto v12 = vkStruct<VkPhysicalDeviceVulkan12Features>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
   auto f2 = vkStruct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2);
   f2.pNext = &as;
   as.pNext = &rq;
@@ -199,15 +215,16 @@ std::string missingRayQueryFeature(VkPhysicalDevice pd) {
 }
 
 std::string missingRayTracingPipelineFeature(VkPhysicalDevice pd) {
-  for (const char* e : {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,
-                        VK_KHR_RAY_TRACING_PIPELINE_EXTENSION_NAME,
-                        VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME})
+  for (const char* e :
+       {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_RAY_TRACING_PIPELINE_EXTENSION_NAME,
+        VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME})
     if (!hasDeviceExtension(pd, e)) return std::string("extension ") + e;
   auto as = vkStruct<VkPhysicalDeviceAccelerationStructureFeaturesKHR>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR);
   auto rt = vkStruct<VkPhysicalDeviceRayTracingPipelineFeaturesKHR>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_TRACING_PIPELINE_FEATURES_KHR);
-  auto v12 = vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+  auto v12 = vkStruct<VkPhysicalDeviceVulkan12Features>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
   auto f2 = vkStruct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2);
   f2.pNext = &as;
   as.pNext = &rt;
@@ -266,7 +283,8 @@ std::string missingRequirement(VkPhysicalDevice pd) {
       {VK_FORMAT_R16_SINT, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT, "R16_SINT storage images"},
       {VK_FORMAT_R8_SNORM, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
        "R8_SNORM sampled images"},
-      {VK_FORMAT_R16_SNORM, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
+      {VK_FORMAT_R16_SNORM,
+       VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
        "R16_SNORM sampled images"},
   };
   for (const FormatCheck& c : formats) {
@@ -280,7 +298,8 @@ std::string missingRequirement(VkPhysicalDevice pd) {
 
 // The device index to use: `requested` if it is usable, else (requested < 0) the best usable.
 static Result<int> chooseDevice(const std::vector<VkPhysicalDevice>& pds, int requested) {
-  if (pds.empty()) return Error{"no Vulkan device found (install mesa-vulkan-drivers for lavapipe)"};
+  if (pds.empty())
+    return Error{"no Vulkan device found (install mesa-vulkan-drivers for lavapipe)"};
   if (requested >= 0) {
     if (requested >= int(pds.size()))
       return Error{"--device " + std::to_string(requested) + ": there are only " +
@@ -387,10 +406,12 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
   std::vector<const char*> rtExtensions;
   auto asOn = vkStruct<VkPhysicalDeviceAccelerationStructureFeaturesKHR>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR);
-  auto rqOn = vkStruct<VkPhysicalDeviceRayQueryFeaturesKHR>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR);
+  auto rqOn = vkStruct<VkPhysicalDeviceRayQueryFeaturesKHR>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR);
   auto rtOn = vkStruct<VkPhysicalDeviceRayTracingPipelineFeaturesKHR>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_TRACING_PIPELINE_FEATURES_KHR);
-  auto v12On = vkStruct<VkPhysicalDeviceVulkan12Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+  auto v12On = vkStruct<VkPhysicalDeviceVulkan12Features>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
   if (d->m_rayQueryMissing.empty() || d->m_rayTracingPipelineMissing.empty()) {
     rtExtensions = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,
                     VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME};

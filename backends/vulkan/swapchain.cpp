@@ -14,8 +14,10 @@ Result<std::vector<std::string>> surfaceInstanceExtensions() {
     return Error{"GLFW found no Vulkan loader (libvulkan.so.1) for window surfaces"};
   uint32_t n = 0;
   const char** names = glfwGetRequiredInstanceExtensions(&n);
-  if (!names) return Error{"no Vulkan driver can present to this display (GLFW found no window-surface "
-                 "instance extensions); 'bricklayer render' writes images without one"};
+  if (!names)
+    return Error{
+        "no Vulkan driver can present to this display (GLFW found no window-surface "
+        "instance extensions); 'bricklayer render' writes images without one"};
   return std::vector<std::string>(names, names + n);
 }
 
@@ -80,7 +82,8 @@ Status Swapchain::recreate() {
                                   VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   if ((caps.supportedUsageFlags & usage) != usage)
-    return Error{"the window surface does not allow transfers and colour attachments on its images"};
+    return Error{
+        "the window surface does not allow transfers and colour attachments on its images"};
 
   uint32_t n = 0;
   vkGetPhysicalDeviceSurfaceFormatsKHR(pd, m_surface, &n, nullptr);

@@ -46,7 +46,8 @@ class VulkanBackendImpl final : public VulkanBackend {
     BuildOutput out;
     out.grid = *gridResult;
     const Grid& grid = out.grid;
-    if (grid.quantBits != 8 && grid.quantBits != 16) return Error{"quantization must be 8 or 16 bits"};
+    if (grid.quantBits != 8 && grid.quantBits != 16)
+      return Error{"quantization must be 8 or 16 bits"};
 
     auto t0 = Clock::now();
     const std::vector<glsl::Edit> edits = gpuEdits(scene, grid);

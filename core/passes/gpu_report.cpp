@@ -11,10 +11,12 @@ void reportCounters(BuildReport& report, const Grid& grid, const BuildOptions& o
   for (uint32_t l = 0; l <= grid.leafLevel; ++l) {
     const uint64_t bricks = counters[BL_CTR_BRICKS + l];
     report.bricksPerLevel.push_back(bricks);
-    report.listEntriesPerLevel.push_back(options.cull || l == 0 ? uint64_t(counters[BL_CTR_LISTS + l])
-                                                                : uint64_t(editCount) * bricks);
+    report.listEntriesPerLevel.push_back(options.cull || l == 0
+                                             ? uint64_t(counters[BL_CTR_LISTS + l])
+                                             : uint64_t(editCount) * bricks);
   }
-  for (const ResourceDesc& d : plan.resources) report.memoryBytes.emplace_back(d.name, d.sizeInBytes());
+  for (const ResourceDesc& d : plan.resources)
+    report.memoryBytes.emplace_back(d.name, d.sizeInBytes());
 }
 
 void setAtlasHeader(BrickAtlas& atlas, const Grid& grid) {
@@ -40,7 +42,8 @@ EditsPerBrick editsPerBrick(std::span<const glsl::Brick> leaves) {
 
 void reportProgress(const ProgressFn& progress, const BuildReport& report, const Grid& grid) {
   if (!progress) return;
-  for (uint32_t l = 1; l <= grid.leafLevel; ++l) progress(l, grid.leafLevel, report.bricksPerLevel[l]);
+  for (uint32_t l = 1; l <= grid.leafLevel; ++l)
+    progress(l, grid.leafLevel, report.bricksPerLevel[l]);
 }
 
 }  // namespace bl::passes

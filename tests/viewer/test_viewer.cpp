@@ -133,8 +133,8 @@ TEST(Viewer, NoDisplayIsAClearError) {
 }
 
 TEST(Viewer, NoVulkanDriverIsAClearError) {
-  CliRun r = run("view " + kScene + " --frames 1",
-                 "DISPLAY=" + XvfbEnvironment::display() + " VK_DRIVER_FILES=/nonexistent/icd.json");
+  CliRun r = run("view " + kScene + " --frames 1", "DISPLAY=" + XvfbEnvironment::display() +
+                                                       " VK_DRIVER_FILES=/nonexistent/icd.json");
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("bricklayer view: no Vulkan driver can present to this display"),
             std::string::npos)
@@ -145,7 +145,8 @@ TEST(Viewer, ScreenshotMatchesRender) {
   const std::string shot = kOut + "/viewer_shot.png", ref = kOut + "/viewer_ref.png";
   std::remove(shot.c_str());
   std::remove(ref.c_str());
-  CliRun v = view("--frames 30 --screenshot " + shot + " --width 320 --height 240 --no-ui --validation");
+  CliRun v =
+      view("--frames 30 --screenshot " + shot + " --width 320 --height 240 --no-ui --validation");
   ASSERT_EQ(v.exitCode, 0) << v.output;
   EXPECT_EQ(v.output.find("vulkan error"), std::string::npos) << v.output;
   CliRun r =
@@ -165,8 +166,9 @@ TEST(Viewer, ResizeRecreatesTheSwapchain) {
   const std::string shot = kOut + "/viewer_resized.png", ref = kOut + "/viewer_resized_ref.png";
   std::remove(shot.c_str());
   std::remove(ref.c_str());
-  CliRun v = view("--frames 4 --screenshot " + shot +
-                  " --width 320 --height 240 --resize-at 2:200x150 --vsync off --no-ui --validation");
+  CliRun v =
+      view("--frames 4 --screenshot " + shot +
+           " --width 320 --height 240 --resize-at 2:200x150 --vsync off --no-ui --validation");
   ASSERT_EQ(v.exitCode, 0) << v.output;
   EXPECT_EQ(v.output.find("vulkan error"), std::string::npos) << v.output;
   CliRun r =
@@ -216,8 +218,8 @@ TEST(Viewer, PanelIsDrawnOverTheRender) {
   std::remove(without.c_str());
   CliRun a = view("--frames 3 --screenshot " + withUi + " --width 640 --height 360 --validation");
   ASSERT_EQ(a.exitCode, 0) << a.output;
-  CliRun b = view("--frames 3 --screenshot " + without +
-                  " --width 640 --height 360 --no-ui --validation");
+  CliRun b =
+      view("--frames 3 --screenshot " + without + " --width 640 --height 360 --no-ui --validation");
   ASSERT_EQ(b.exitCode, 0) << b.output;
   Png p = readPng(withUi), q = readPng(without);
   ASSERT_EQ(p.w, 640);
@@ -235,8 +237,9 @@ TEST(Viewer, ReloadsTheSceneWhenItsFileChanges) {
     std::ofstream out(scene);
     out << in.rdbuf();
   }
-  const std::string cmd = "DISPLAY=" + XvfbEnvironment::display() + " " + kCli + " view " + scene +
-                          " --frames 400 --width 96 --height 64 --no-ui --print-stats --validation 2>&1";
+  const std::string cmd =
+      "DISPLAY=" + XvfbEnvironment::display() + " " + kCli + " view " + scene +
+      " --frames 400 --width 96 --height 64 --no-ui --print-stats --validation 2>&1";
   std::FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string output;
@@ -256,8 +259,9 @@ TEST(Viewer, ReloadsTheSceneWhenItsFileChanges) {
     }
     if (std::string(line).find("reload failed: " + scene) != std::string::npos) sawError = true;
     if (sawError && !wroteGood) {
-      std::ofstream(scene) << "{ \"bricklayer\": 1, \"voxel_size\": 0.02, \"edits\": [ { \"shape\": "
-                              "\"sphere\", \"radius\": 0.3 } ] }\n";
+      std::ofstream(scene)
+          << "{ \"bricklayer\": 1, \"voxel_size\": 0.02, \"edits\": [ { \"shape\": "
+             "\"sphere\", \"radius\": 0.3 } ] }\n";
       wroteGood = true;
     }
   }
