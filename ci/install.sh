@@ -2,7 +2,8 @@
 # Installs every build/test dependency of bricklayer from Debian 12 (bookworm) and
 # bookworm-backports. Idempotent and quiet when everything is already there.
 # bookworm-backports is added only if absent, reusing the URI of the machine's own bookworm
-# source (never a hard-coded mirror). No other suite is ever added: trixie would upgrade libc.
+# source (never a hard-coded mirror). No other suite is ever added: a newer
+# release's packages would upgrade libc.
 set -euo pipefail
 
 packages=(

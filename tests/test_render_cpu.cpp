@@ -340,10 +340,10 @@ TEST(RenderCpu, WritePng) {
   EXPECT_FALSE(writePng(path, 36, 21, rgba).ok());  // size mismatch
 }
 
-// trace.h is valid GLSL too (when glslangValidator is installed).
+// trace.h is valid GLSL too (glslangValidator is a build dependency: ci/install.sh has it).
 TEST(RenderCpu, TraceHeaderCompilesAsGlsl) {
-  if (std::system("command -v glslangValidator >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "no glslangValidator";
+  ASSERT_EQ(std::system("command -v glslangValidator >/dev/null 2>&1"), 0)
+      << "no glslangValidator on PATH (ci/install.sh installs glslang-tools)";
   const std::string shader = tempPath("trace.comp");
   std::ofstream(shader) << R"(#version 460
 #extension GL_GOOGLE_include_directive : require
@@ -422,7 +422,7 @@ TEST(RenderCpu, CliRendersAtlasFile) {
 // The bundled default scene gives a non-trivial image.
 TEST(RenderCpu, CliRendersDefaultScene) {
   const std::string scene = std::string(BL_SOURCE_DIR) + "/scenes/default.json";
-  if (!std::filesystem::exists(scene)) GTEST_SKIP() << "no scenes/default.json yet";
+  ASSERT_TRUE(std::filesystem::exists(scene)) << scene;
   const std::string png = tempPath("default.png");
   const CliResult r =
       runCli("render " + scene + " --out " + png + " --width 192 --height 108 --json");
