@@ -8,6 +8,7 @@
 
 #include "construction.h"
 #include "core/grid.h"
+#include "core/passes/capacity.h"
 #include "core/passes/gpu_report.h"
 #include "debug.h"
 #include "render.h"
@@ -95,20 +96,13 @@ class D3d12BackendImpl final : public D3d12Backend {
     passes::PlanLimits limits;
     limits.maxAtlasSlotsPerAxis = D3D12_REQ_TEXTURE3D_U_V_OR_W_DIMENSION / BL_BRICK_SAMPLES;
     limits.maxBufferBytes = (uint64_t(1) << D3D12_REQ_BUFFER_RESOURCE_TEXEL_COUNT_2_TO_EXP) * 4;
-    passes::Capacities caps = passes::initialCapacities(grid, options);
-    RunResult run;
-    for (;;) {
-      auto plan = passes::planConstruction(grid, options, edits, caps, limits);
-      if (!plan) return Error{plan.error()};
-      m_last.reset();  // free the previous build's memory first
-      auto r = m_construction->run(*plan);
-      if (!r) return Error{r.error()};
-      run = std::move(*r);
-      if (!run.overflow) break;
-      auto grown = passes::grownCapacities(grid, options, caps, *run.overflow);
-      if (!grown) return Error{grown.error()};
-      caps = *grown;
-    }
+    auto ran = passes::runGrowing<RunResult>(grid, options, edits, limits,
+                                             [&](const passes::ConstructionPlan& plan) {
+                                               m_last.reset();  // free the previous build first
+                                               return m_construction->run(plan);
+                                             });
+    if (!ran) return Error{ran.error()};
+    RunResult run = std::move(*ran);
     GpuBuild& b = *run.build;
 
     BuildReport& report = out.report;

@@ -8,6 +8,7 @@
 
 #include "construction.h"
 #include "core/grid.h"
+#include "core/passes/capacity.h"
 #include "core/passes/gpu_report.h"
 
 namespace bl::vk {
@@ -56,20 +57,13 @@ class VulkanBackendImpl final : public VulkanBackend {
     passes::PlanLimits limits;
     limits.maxAtlasSlotsPerAxis = m_device->limits().maxImageDimension3D / BL_BRICK_SAMPLES;
     limits.maxBufferBytes = m_device->limits().maxStorageBufferRange;
-    passes::Capacities caps = passes::initialCapacities(grid, options);
-    RunResult run;
-    for (;;) {
-      auto plan = passes::planConstruction(grid, options, edits, caps, limits);
-      if (!plan) return Error{plan.error()};
-      m_last.reset();  // free the previous build's memory first
-      auto r = m_construction->run(*plan);
-      if (!r) return Error{r.error()};
-      run = std::move(*r);
-      if (!run.overflow) break;
-      auto grown = passes::grownCapacities(grid, options, caps, *run.overflow);
-      if (!grown) return Error{grown.error()};
-      caps = *grown;
-    }
+    auto ran = passes::runGrowing<RunResult>(grid, options, edits, limits,
+                                             [&](const passes::ConstructionPlan& plan) {
+                                               m_last.reset();  // free the previous build first
+                                               return m_construction->run(plan);
+                                             });
+    if (!ran) return Error{ran.error()};
+    RunResult run = std::move(*ran);
     const GpuBuild& b = *run.build;
 
     BuildReport& report = out.report;

@@ -4,6 +4,8 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../grid.h"
 #include "../result.h"
@@ -13,9 +15,9 @@ namespace bl::passes {
 
 // The first overflow of a GPU build, as recorded in the counters buffer.
 struct Overflow {
-  uint32_t kind = 0;   // BL_OVERFLOW_BRICKS or BL_OVERFLOW_LISTS
+  uint32_t kind = 0;  // BL_OVERFLOW_BRICKS or BL_OVERFLOW_LISTS
   uint32_t level = 0;
-  uint64_t need = 0;   // saturates at 0xffffffff
+  uint64_t need = 0;  // saturates at 0xffffffff
 };
 
 // A first guess from the size of the surface bounds, at most the budgets.
@@ -24,6 +26,24 @@ Capacities initialCapacities(const Grid& grid, const BuildOptions& options);
 // The pools for the next try after `overflow`, or the budget error when a budget is exceeded.
 Result<Capacities> grownCapacities(const Grid& grid, const BuildOptions& options,
                                    const Capacities& current, const Overflow& overflow);
+
+// Grow-and-rebuild, for any GPU backend: plans the construction, runs it with `run` (plan ->
+// Result<R>, R with `std::optional<Overflow> overflow`), and while the GPU reports an overflow
+// grows the pools and runs again; the budget error once a budget is exceeded.
+template <class R, class RunFn>
+Result<R> runGrowing(const Grid& grid, const BuildOptions& options,
+                     const std::vector<glsl::Edit>& edits, const PlanLimits& limits, RunFn&& run) {
+  Capacities caps = initialCapacities(grid, options);
+  for (;;) {
+    auto plan = planConstruction(grid, options, edits, caps, limits);
+    if (!plan) return Error{plan.error()};
+    Result<R> r = run(*plan);
+    if (!r || !r->overflow) return r;
+    auto grown = grownCapacities(grid, options, caps, *r->overflow);
+    if (!grown) return Error{grown.error()};
+    caps = *grown;
+  }
+}
 
 // The CPU reference's wording: "voxel_size V needs N WHAT at level L, more than the budget of B
 // (raise OPTION or use a larger voxel size)".
