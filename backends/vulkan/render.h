@@ -36,6 +36,8 @@ struct RenderTarget {
   std::function<void(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t h)> recordCopy;
 };
 
+class TraceLayout;
+
 class RayQueryRenderer {
  public:
   // Fails with the missing extension or feature when the device has no ray queries.
@@ -53,10 +55,8 @@ class RayQueryRenderer {
   RayQueryRenderer() = default;
   const Device* m_device = nullptr;
   std::unique_ptr<CommandContext> m_commands;
-  VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
-  VkPipelineLayout m_layout = VK_NULL_HANDLE;
+  std::unique_ptr<TraceLayout> m_traceLayout;
   VkPipeline m_pipeline = VK_NULL_HANDLE;
-  VkSampler m_sampler = VK_NULL_HANDLE;
 };
 
 }  // namespace bl::vk

@@ -10,6 +10,7 @@
 #include "buffer.h"
 #include "core/passes/spirv_blobs.h"
 #include "debug.h"
+#include "trace_frame.h"
 
 namespace bl::vk {
 
@@ -20,92 +21,9 @@ constexpr VkShaderStageFlags kStages =
     VK_SHADER_STAGE_RAYGEN_BIT_KHR | VK_SHADER_STAGE_INTERSECTION_BIT_KHR |
     VK_SHADER_STAGE_CLOSEST_HIT_BIT_KHR | VK_SHADER_STAGE_MISS_BIT_KHR;
 
-uint64_t alignUp(uint64_t v, uint64_t a) { return a ? (v + a - 1) / a * a : v; }
-
-VkDescriptorType descriptorType(render::TraceSlotType t) {
-  switch (t) {
-    case render::TraceSlotType::AccelerationStructure:
-      return VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR;
-    case render::TraceSlotType::SampledImage3D:
-      return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    case render::TraceSlotType::StorageBuffer:
-      return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    case render::TraceSlotType::StorageImage2D:
-      return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  }
-  return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+uint64_t alignUp(uint64_t v, uint64_t a) {
+  return a ? (v + a - 1) / a * a : v;
 }
-
-// The colour target: a 2D RGBA8 storage image (as render.cpp's; move-only, owns its memory).
-class ColorImage {
- public:
-  ColorImage() = default;
-  ~ColorImage() {
-    if (m_view) vkDestroyImageView(m_device, m_view, nullptr);
-    if (m_image) vkDestroyImage(m_device, m_image, nullptr);
-    if (m_memory) vkFreeMemory(m_device, m_memory, nullptr);
-  }
-  ColorImage(const ColorImage&) = delete;
-  ColorImage& operator=(const ColorImage&) = delete;
-
-  Status create(const Device& device, uint32_t w, uint32_t h) {
-    m_device = device.handle();
-    auto ci = vkStruct<VkImageCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO);
-    ci.imageType = VK_IMAGE_TYPE_2D;
-    ci.format = VK_FORMAT_R8G8B8A8_UNORM;
-    ci.extent = {w, h, 1};
-    ci.mipLevels = 1;
-    ci.arrayLayers = 1;
-    ci.samples = VK_SAMPLE_COUNT_1_BIT;
-    ci.tiling = VK_IMAGE_TILING_OPTIMAL;
-    ci.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    BL_VK_TRY(vkCreateImage(m_device, &ci, nullptr, &m_image));
-    device.name(VK_OBJECT_TYPE_IMAGE, m_image, "render color (pipeline)");
-    VkMemoryRequirements req{};
-    vkGetImageMemoryRequirements(m_device, m_image, &req);
-    int type = findMemoryType(device, req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (type < 0) return Error{"no suitable Vulkan memory type for the render image"};
-    auto ai = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = uint32_t(type);
-    BL_VK_TRY(vkAllocateMemory(m_device, &ai, nullptr, &m_memory));
-    BL_VK_TRY(vkBindImageMemory(m_device, m_image, m_memory, 0));
-    auto vi = vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
-    vi.image = m_image;
-    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    vi.format = VK_FORMAT_R8G8B8A8_UNORM;
-    vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    BL_VK_TRY(vkCreateImageView(m_device, &vi, nullptr, &m_view));
-    device.name(VK_OBJECT_TYPE_IMAGE_VIEW, m_view, "render color view (pipeline)");
-    return Ok{};
-  }
-  VkImage image() const { return m_image; }
-  VkImageView view() const { return m_view; }
-
- private:
-  VkDevice m_device = VK_NULL_HANDLE;
-  VkImage m_image = VK_NULL_HANDLE;
-  VkDeviceMemory m_memory = VK_NULL_HANDLE;
-  VkImageView m_view = VK_NULL_HANDLE;
-};
-
-class DescriptorPool {
- public:
-  explicit DescriptorPool(VkDevice d) : m_device(d) {}
-  ~DescriptorPool() {
-    if (m_pool) vkDestroyDescriptorPool(m_device, m_pool, nullptr);
-  }
-  DescriptorPool(const DescriptorPool&) = delete;
-  DescriptorPool& operator=(const DescriptorPool&) = delete;
-  VkDescriptorPool* out() { return &m_pool; }
-  VkDescriptorPool get() const { return m_pool; }
-
- private:
-  VkDevice m_device;
-  VkDescriptorPool m_pool = VK_NULL_HANDLE;
-};
 
 // Shader modules for the pipeline's stages, destroyed once the pipeline exists.
 class Modules {
@@ -137,9 +55,12 @@ class Modules {
 
 const char* tracePathName(TracePath p) {
   switch (p) {
-    case TracePath::Auto: return "auto";
-    case TracePath::RayQuery: return "rayquery";
-    case TracePath::Pipeline: return "pipeline";
+    case TracePath::Auto:
+      return "auto";
+    case TracePath::RayQuery:
+      return "rayquery";
+    case TracePath::Pipeline:
+      return "pipeline";
   }
   return "auto";
 }
@@ -182,33 +103,14 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
 
   auto rtProps = vkStruct<VkPhysicalDeviceRayTracingPipelinePropertiesKHR>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_TRACING_PIPELINE_PROPERTIES_KHR);
-  auto props2 = vkStruct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
+  auto props2 =
+      vkStruct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
   props2.pNext = &rtProps;
   vkGetPhysicalDeviceProperties2(device.physical(), &props2);
 
-  std::vector<VkDescriptorSetLayoutBinding> bindings;
-  for (const render::TraceSlot& s : render::traceSlots()) {
-    VkDescriptorSetLayoutBinding b{};
-    b.binding = s.binding;
-    b.descriptorType = descriptorType(s.type);
-    b.descriptorCount = 1;
-    b.stageFlags = kStages;
-    bindings.push_back(b);
-  }
-  auto sci = vkStruct<VkDescriptorSetLayoutCreateInfo>(
-      VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
-  sci.bindingCount = uint32_t(bindings.size());
-  sci.pBindings = bindings.data();
-  BL_VK_TRY(vkCreateDescriptorSetLayout(d, &sci, nullptr, &r->m_setLayout));
-  device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, r->m_setLayout, "trace pipeline set layout");
-  VkPushConstantRange range{kStages, 0, sizeof(glsl::TraceConstants)};
-  auto lci = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
-  lci.setLayoutCount = 1;
-  lci.pSetLayouts = &r->m_setLayout;
-  lci.pushConstantRangeCount = 1;
-  lci.pPushConstantRanges = &range;
-  BL_VK_TRY(vkCreatePipelineLayout(d, &lci, nullptr, &r->m_layout));
-  device.name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, r->m_layout, "trace pipeline layout (rt)");
+  auto layout = TraceLayout::create(device, kStages, "trace_pipeline");
+  if (!layout) return Error{layout.error()};
+  r->m_traceLayout = std::move(*layout);
 
   // Stages 0..4 and groups: 0 raygen, 1 miss, 2 and 3 the procedural hit groups 0 and 1 of
   // trace_pipeline.glsl (closest hit + intersection: the brick march, the next brick; opaque
@@ -257,7 +159,7 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   pci.groupCount = kGroupCount;
   pci.pGroups = groups;
   pci.maxPipelineRayRecursionDepth = 1;  // raygen traces; hit and miss shaders do not
-  pci.layout = r->m_layout;
+  pci.layout = r->m_traceLayout->pipelineLayout();
   BL_VK_TRY(vkCreateRayTracingPipelinesKHR(d, VK_NULL_HANDLE, VK_NULL_HANDLE, 1, &pci, nullptr,
                                            &r->m_pipeline));
   device.name(VK_OBJECT_TYPE_PIPELINE, r->m_pipeline, "trace_pipeline");
@@ -272,8 +174,8 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   const uint64_t missBytes = alignUp(handleStride, base);
   const uint64_t hitBytes = alignUp(2 * handleStride, base);
   std::vector<uint8_t> handles(size_t(handleSize) * kGroupCount);
-  BL_VK_TRY(vkGetRayTracingShaderGroupHandlesKHR(d, r->m_pipeline, 0, kGroupCount,
-                                                 handles.size(), handles.data()));
+  BL_VK_TRY(vkGetRayTracingShaderGroupHandlesKHR(d, r->m_pipeline, 0, kGroupCount, handles.size(),
+                                                 handles.data()));
   // base extra bytes: the buffer's address is aligned up to shaderGroupBaseAlignment.
   auto sbt = AddressBuffer::create(device, "shader binding table",
                                    raygenBytes + missBytes + hitBytes + base,
@@ -293,202 +195,29 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   r->m_hitRegion = {start + raygenBytes + missBytes, handleStride, hitBytes};
   r->m_callableRegion = {0, 0, 0};
 
-  auto smp = vkStruct<VkSamplerCreateInfo>(VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO);
-  smp.magFilter = VK_FILTER_LINEAR;
-  smp.minFilter = VK_FILTER_LINEAR;
-  smp.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  smp.addressModeU = smp.addressModeV = smp.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  smp.maxLod = 0.0f;
-  BL_VK_TRY(vkCreateSampler(d, &smp, nullptr, &r->m_sampler));
-  device.name(VK_OBJECT_TYPE_SAMPLER, r->m_sampler, "atlas trilinear sampler (pipeline)");
   return r;
 }
 
 RtPipelineRenderer::~RtPipelineRenderer() {
   VkDevice d = m_device ? m_device->handle() : VK_NULL_HANDLE;
-  if (m_sampler) vkDestroySampler(d, m_sampler, nullptr);
   if (m_pipeline) vkDestroyPipeline(d, m_pipeline, nullptr);
-  if (m_layout) vkDestroyPipelineLayout(d, m_layout, nullptr);
-  if (m_setLayout) vkDestroyDescriptorSetLayout(d, m_setLayout, nullptr);
 }
 
 Result<GpuRenderResult> RtPipelineRenderer::render(const GpuBuild& build,
                                                    const render::RenderStep& step,
                                                    const RenderTarget& target) {
-  const Device& device = *m_device;
-  VkDevice d = device.handle();
-  const glsl::TraceConstants& pc = step.trace.constants;
-  const uint32_t w = pc.size.x, h = pc.size.y;
-  const uint64_t pixels = uint64_t(w) * h;
-
-  auto accel = BrickAccel::create(device, build, step.accel);
-  if (!accel) return Error{accel.error()};
-  ColorImage color;
-  if (auto s = color.create(device, w, h); !s) return Error{s.error()};
-  const uint64_t pixelBytes = pixels * sizeof(glsl::TracePixel);
-  auto pixelBuffer =
-      Buffer::create(device, "render pixels (pipeline)", pixelBytes,
-                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                     MemoryKind::DeviceLocal);
-  if (!pixelBuffer) return Error{pixelBuffer.error()};
-  std::optional<Buffer> readback;
-  if (target.readback) {
-    auto rb = Buffer::create(device, "render readback (pipeline)", pixelBytes + pixels * 4,
-                             VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
-    if (!rb) return Error{rb.error()};
-    readback = std::move(*rb);
-  }
-
-  DescriptorPool pool(d);
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR, 1},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
-  auto dpci = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
-  dpci.maxSets = 1;
-  dpci.poolSizeCount = 4;
-  dpci.pPoolSizes = sizes;
-  BL_VK_TRY(vkCreateDescriptorPool(d, &dpci, nullptr, pool.out()));
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  auto dai = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
-  dai.descriptorPool = pool.get();
-  dai.descriptorSetCount = 1;
-  dai.pSetLayouts = &m_setLayout;
-  BL_VK_TRY(vkAllocateDescriptorSets(d, &dai, &set));
-  device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET, set, "trace_pipeline");
-
-  VkAccelerationStructureKHR tlas = (*accel)->tlas();
-  auto asWrite = vkStruct<VkWriteDescriptorSetAccelerationStructureKHR>(
-      VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_ACCELERATION_STRUCTURE_KHR);
-  asWrite.accelerationStructureCount = 1;
-  asWrite.pAccelerationStructures = &tlas;
-  const VkDescriptorImageInfo atlasInfo{m_sampler, build.atlas.sampledView(),
-                                        VK_IMAGE_LAYOUT_GENERAL};
-  const VkDescriptorImageInfo colorInfo{VK_NULL_HANDLE, color.view(), VK_IMAGE_LAYOUT_GENERAL};
-  const VkDescriptorBufferInfo bricksInfo{build.leafBricks(), 0, VK_WHOLE_SIZE};
-  const VkDescriptorBufferInfo pixelsInfo{pixelBuffer->handle(), 0, VK_WHOLE_SIZE};
-  VkWriteDescriptorSet writes[5];
-  for (const render::TraceSlot& s : render::traceSlots()) {
-    auto& wr = writes[s.binding];
-    wr = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
-    wr.dstSet = set;
-    wr.dstBinding = s.binding;
-    wr.descriptorCount = 1;
-    wr.descriptorType = descriptorType(s.type);
-  }
-  writes[BL_TRACE_BINDING_TLAS].pNext = &asWrite;
-  writes[BL_TRACE_BINDING_ATLAS].pImageInfo = &atlasInfo;
-  writes[BL_TRACE_BINDING_BRICKS].pBufferInfo = &bricksInfo;
-  writes[BL_TRACE_BINDING_COLOR].pImageInfo = &colorInfo;
-  writes[BL_TRACE_BINDING_PIXELS].pBufferInfo = &pixelsInfo;
-  static_assert(BL_TRACE_BINDING_PIXELS == 4u);
-  vkUpdateDescriptorSets(d, 5, writes, 0, nullptr);
-
-  std::unique_ptr<TimestampQueries> queries;
-  if (device.limits().timestampPeriodNs > 0) {
-    auto q = TimestampQueries::create(device, 3);
-    if (!q) return Error{q.error()};
-    queries = std::move(*q);
-  }
-
-  auto cmdResult = m_commands->begin();
-  if (!cmdResult) return Error{cmdResult.error()};
-  VkCommandBuffer cmd = *cmdResult;
-  if (queries) queries->reset(cmd);
-  if (queries) queries->write(cmd, 0);
-  beginLabel(cmd, step.accel.label.c_str());
-  (*accel)->record(cmd);
-  // (record() ends with TLAS -> compute shaders; the ray-tracing stages need their own.)
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_ACCELERATION_STRUCTURE_BUILD_BIT_KHR,
-                VK_ACCESS_ACCELERATION_STRUCTURE_WRITE_BIT_KHR,
-                VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR,
-                VK_ACCESS_ACCELERATION_STRUCTURE_READ_BIT_KHR);
-  endLabel(cmd);
-  if (queries) queries->write(cmd, 1);
-
-  beginLabel(cmd, "trace_pipeline");
-  {
-    auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
-    ib.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    ib.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    ib.newLayout = VK_IMAGE_LAYOUT_GENERAL;
-    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    ib.image = color.image();
-    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    // Also: the construction's atlas writes (an earlier submission) -> sampling.
-    auto mb = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
-    mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, 0, 1, &mb, 0, nullptr, 1,
-                         &ib);
-  }
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR, m_pipeline);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR, m_layout, 0, 1, &set, 0,
-                          nullptr);
-  vkCmdPushConstants(cmd, m_layout, kStages, 0, sizeof pc, &pc);
-  vkCmdTraceRaysKHR(cmd, &m_raygenRegion, &m_missRegion, &m_hitRegion, &m_callableRegion, w, h,
-                    1);
-  endLabel(cmd);
-  if (queries) queries->write(cmd, 2);
-
-  beginLabel(cmd, "read image");
-  {
-    auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
-    ib.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    ib.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    ib.oldLayout = VK_IMAGE_LAYOUT_GENERAL;
-    ib.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    ib.image = color.image();
-    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    auto mb = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
-    mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    mb.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR,
-                         VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &mb, 0, nullptr, 1, &ib);
-  }
-  if (readback) {
-    VkBufferCopy region{0, 0, pixelBytes};
-    vkCmdCopyBuffer(cmd, pixelBuffer->handle(), readback->handle(), 1, &region);
-    VkBufferImageCopy ic{};
-    ic.bufferOffset = pixelBytes;
-    ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    ic.imageExtent = {w, h, 1};
-    vkCmdCopyImageToBuffer(cmd, color.image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           readback->handle(), 1, &ic);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
-  }
-  if (target.recordCopy) target.recordCopy(cmd, color.image(), w, h);
-  endLabel(cmd);
-  if (auto s = m_commands->submitAndWait(); !s) return Error{s.error()};
-
-  GpuRenderResult out;
-  out.width = int(w);
-  out.height = int(h);
-  if (readback) {
-    out.pixels.resize(pixels);
-    out.rgba.resize(pixels * 4);
-    const uint8_t* bytes = static_cast<const uint8_t*>(readback->mapped());
-    std::memcpy(out.pixels.data(), bytes, pixelBytes);
-    std::memcpy(out.rgba.data(), bytes + pixelBytes, pixels * 4);
-    for (const glsl::TracePixel& p : out.pixels) {
-      out.hitPixels += p.flags & 1u;
-      out.rays += 1 + ((p.flags >> 1) & 1u);
-    }
-  }
-  out.accelSizes = (*accel)->sizes();
-  if (queries) {
-    auto ticks = queries->read();
-    if (!ticks) return Error{ticks.error()};
-    const uint32_t bits = device.limits().timestampValidBits;
-    const uint64_t mask = bits >= 64 ? ~0ull : (1ull << bits) - 1;
-    const double period = device.limits().timestampPeriodNs;
-    out.asBuildMs = double(((*ticks)[1] - (*ticks)[0]) & mask) * period * 1e-6;
-    out.traceMs = double(((*ticks)[2] - (*ticks)[1]) & mask) * period * 1e-6;
-  }
-  return out;
+  const TraceLayout& layout = *m_traceLayout;
+  return traceFrame(*m_device, *m_commands, layout, build, step, target,
+                    VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, "trace_pipeline",
+                    [&](VkCommandBuffer cmd, VkDescriptorSet set) {
+                      const glsl::TraceConstants& pc = step.trace.constants;
+                      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR, m_pipeline);
+                      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR,
+                                              layout.pipelineLayout(), 0, 1, &set, 0, nullptr);
+                      vkCmdPushConstants(cmd, layout.pipelineLayout(), kStages, 0, sizeof pc, &pc);
+                      vkCmdTraceRaysKHR(cmd, &m_raygenRegion, &m_missRegion, &m_hitRegion,
+                                        &m_callableRegion, pc.size.x, pc.size.y, 1);
+                    });
 }
 
 }  // namespace bl::vk

@@ -42,10 +42,8 @@ class RtPipelineRenderer {
   RtPipelineRenderer() = default;
   const Device* m_device = nullptr;
   std::unique_ptr<CommandContext> m_commands;
-  VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
-  VkPipelineLayout m_layout = VK_NULL_HANDLE;
+  std::unique_ptr<TraceLayout> m_traceLayout;
   VkPipeline m_pipeline = VK_NULL_HANDLE;
-  VkSampler m_sampler = VK_NULL_HANDLE;
   // The shader binding table: raygen, miss, hit group regions (one record each).
   AddressBuffer m_sbt;
   VkStridedDeviceAddressRegionKHR m_raygenRegion{}, m_missRegion{}, m_hitRegion{},

@@ -1,0 +1,329 @@
+// trace_frame.cpp — see trace_frame.h.
+#include "trace_frame.h"
+
+#include <cstring>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "buffer.h"
+#include "debug.h"
+
+namespace bl::vk {
+
+namespace {
+
+VkDescriptorType descriptorType(render::TraceSlotType t) {
+  switch (t) {
+    case render::TraceSlotType::AccelerationStructure:
+      return VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR;
+    case render::TraceSlotType::SampledImage3D:
+      return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    case render::TraceSlotType::StorageBuffer:
+      return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    case render::TraceSlotType::StorageImage2D:
+      return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+  }
+  return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
+
+// The colour target: a 2D RGBA8 storage image (move-only, owns its memory and view).
+class ColorImage {
+ public:
+  ColorImage() = default;
+  ~ColorImage() {
+    if (m_view) vkDestroyImageView(m_device, m_view, nullptr);
+    if (m_image) vkDestroyImage(m_device, m_image, nullptr);
+    if (m_memory) vkFreeMemory(m_device, m_memory, nullptr);
+  }
+  ColorImage(const ColorImage&) = delete;
+  ColorImage& operator=(const ColorImage&) = delete;
+
+  Status create(const Device& device, uint32_t w, uint32_t h, const std::string& label) {
+    m_device = device.handle();
+    auto ci = vkStruct<VkImageCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO);
+    ci.imageType = VK_IMAGE_TYPE_2D;
+    ci.format = VK_FORMAT_R8G8B8A8_UNORM;
+    ci.extent = {w, h, 1};
+    ci.mipLevels = 1;
+    ci.arrayLayers = 1;
+    ci.samples = VK_SAMPLE_COUNT_1_BIT;
+    ci.tiling = VK_IMAGE_TILING_OPTIMAL;
+    ci.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    BL_VK_TRY(vkCreateImage(m_device, &ci, nullptr, &m_image));
+    device.name(VK_OBJECT_TYPE_IMAGE, m_image, label + " color");
+    VkMemoryRequirements req{};
+    vkGetImageMemoryRequirements(m_device, m_image, &req);
+    int type = findMemoryType(device, req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (type < 0) return Error{"no suitable Vulkan memory type for the render image"};
+    auto ai = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = uint32_t(type);
+    BL_VK_TRY(vkAllocateMemory(m_device, &ai, nullptr, &m_memory));
+    BL_VK_TRY(vkBindImageMemory(m_device, m_image, m_memory, 0));
+    auto vi = vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
+    vi.image = m_image;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = VK_FORMAT_R8G8B8A8_UNORM;
+    vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    BL_VK_TRY(vkCreateImageView(m_device, &vi, nullptr, &m_view));
+    device.name(VK_OBJECT_TYPE_IMAGE_VIEW, m_view, label + " color view");
+    return Ok{};
+  }
+  VkImage image() const { return m_image; }
+  VkImageView view() const { return m_view; }
+
+ private:
+  VkDevice m_device = VK_NULL_HANDLE;
+  VkImage m_image = VK_NULL_HANDLE;
+  VkDeviceMemory m_memory = VK_NULL_HANDLE;
+  VkImageView m_view = VK_NULL_HANDLE;
+};
+
+// The descriptor pool of one frame (one set).
+class DescriptorPool {
+ public:
+  explicit DescriptorPool(VkDevice d) : m_device(d) {}
+  ~DescriptorPool() {
+    if (m_pool) vkDestroyDescriptorPool(m_device, m_pool, nullptr);
+  }
+  DescriptorPool(const DescriptorPool&) = delete;
+  DescriptorPool& operator=(const DescriptorPool&) = delete;
+  VkDescriptorPool* out() { return &m_pool; }
+  VkDescriptorPool get() const { return m_pool; }
+
+ private:
+  VkDevice m_device;
+  VkDescriptorPool m_pool = VK_NULL_HANDLE;
+};
+
+// The colour image from `from` to `to`, with a global barrier from `src` (access, stage) to
+// `dst` (access, stage) beside it.
+void colorBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
+                  VkAccessFlags srcAccess, VkAccessFlags dstAccess, VkPipelineStageFlags srcStage,
+                  VkPipelineStageFlags dstStage) {
+  auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
+  ib.srcAccessMask = from == VK_IMAGE_LAYOUT_UNDEFINED ? 0 : srcAccess;
+  ib.dstAccessMask = dstAccess;
+  ib.oldLayout = from;
+  ib.newLayout = to;
+  ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  ib.image = image;
+  ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  auto mb = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
+  mb.srcAccessMask = srcAccess;
+  mb.dstAccessMask = dstAccess;
+  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 1, &mb, 0, nullptr, 1, &ib);
+}
+
+}  // namespace
+
+Result<std::unique_ptr<TraceLayout>> TraceLayout::create(const Device& device,
+                                                         VkShaderStageFlags stages,
+                                                         const std::string& label) {
+  std::unique_ptr<TraceLayout> t(new TraceLayout());
+  t->m_device = &device;
+  t->m_stages = stages;
+  VkDevice d = device.handle();
+  std::vector<VkDescriptorSetLayoutBinding> bindings;
+  for (const render::TraceSlot& s : render::traceSlots()) {
+    VkDescriptorSetLayoutBinding b{};
+    b.binding = s.binding;
+    b.descriptorType = descriptorType(s.type);
+    b.descriptorCount = 1;
+    b.stageFlags = stages;
+    bindings.push_back(b);
+  }
+  auto sci = vkStruct<VkDescriptorSetLayoutCreateInfo>(
+      VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
+  sci.bindingCount = uint32_t(bindings.size());
+  sci.pBindings = bindings.data();
+  BL_VK_TRY(vkCreateDescriptorSetLayout(d, &sci, nullptr, &t->m_setLayout));
+  device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, t->m_setLayout, label + " set layout");
+  VkPushConstantRange range{stages, 0, sizeof(glsl::TraceConstants)};
+  auto lci = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
+  lci.setLayoutCount = 1;
+  lci.pSetLayouts = &t->m_setLayout;
+  lci.pushConstantRangeCount = 1;
+  lci.pPushConstantRanges = &range;
+  BL_VK_TRY(vkCreatePipelineLayout(d, &lci, nullptr, &t->m_layout));
+  device.name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, t->m_layout, label + " pipeline layout");
+
+  // Trilinear, clamped: the shaders keep coordinates inside the brick's texels anyway.
+  auto smp = vkStruct<VkSamplerCreateInfo>(VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO);
+  smp.magFilter = VK_FILTER_LINEAR;
+  smp.minFilter = VK_FILTER_LINEAR;
+  smp.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  smp.addressModeU = smp.addressModeV = smp.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  smp.maxLod = 0.0f;
+  BL_VK_TRY(vkCreateSampler(d, &smp, nullptr, &t->m_sampler));
+  device.name(VK_OBJECT_TYPE_SAMPLER, t->m_sampler, label + " atlas trilinear sampler");
+  return t;
+}
+
+TraceLayout::~TraceLayout() {
+  VkDevice d = m_device ? m_device->handle() : VK_NULL_HANDLE;
+  if (m_sampler) vkDestroySampler(d, m_sampler, nullptr);
+  if (m_layout) vkDestroyPipelineLayout(d, m_layout, nullptr);
+  if (m_setLayout) vkDestroyDescriptorSetLayout(d, m_setLayout, nullptr);
+}
+
+Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& commands,
+                                   const TraceLayout& layout, const GpuBuild& build,
+                                   const render::RenderStep& step, const RenderTarget& target,
+                                   VkPipelineStageFlags traceStage, const std::string& label,
+                                   const RecordTrace& recordTrace) {
+  VkDevice d = device.handle();
+  const glsl::TraceConstants& pc = step.trace.constants;
+  const uint32_t w = pc.size.x, h = pc.size.y;
+  const uint64_t pixels = uint64_t(w) * h;
+
+  auto accel = BrickAccel::create(device, build, step.accel);
+  if (!accel) return Error{accel.error()};
+  ColorImage color;
+  if (auto s = color.create(device, w, h, label); !s) return Error{s.error()};
+  const uint64_t pixelBytes = pixels * sizeof(glsl::TracePixel);
+  auto pixelBuffer =
+      Buffer::create(device, label + " pixels", pixelBytes,
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                     MemoryKind::DeviceLocal);
+  if (!pixelBuffer) return Error{pixelBuffer.error()};
+  std::optional<Buffer> readback;
+  if (target.readback) {
+    auto rb = Buffer::create(device, label + " readback", pixelBytes + pixels * 4,
+                             VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
+    if (!rb) return Error{rb.error()};
+    readback = std::move(*rb);
+  }
+
+  // Descriptors: one set of the trace bindings.
+  DescriptorPool pool(d);
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR, 1},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
+  auto pci = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
+  pci.maxSets = 1;
+  pci.poolSizeCount = 4;
+  pci.pPoolSizes = sizes;
+  BL_VK_TRY(vkCreateDescriptorPool(d, &pci, nullptr, pool.out()));
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  const VkDescriptorSetLayout setLayout = layout.setLayout();
+  auto dai = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
+  dai.descriptorPool = pool.get();
+  dai.descriptorSetCount = 1;
+  dai.pSetLayouts = &setLayout;
+  BL_VK_TRY(vkAllocateDescriptorSets(d, &dai, &set));
+  device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET, set, label);
+
+  VkAccelerationStructureKHR tlas = (*accel)->tlas();
+  auto asWrite = vkStruct<VkWriteDescriptorSetAccelerationStructureKHR>(
+      VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_ACCELERATION_STRUCTURE_KHR);
+  asWrite.accelerationStructureCount = 1;
+  asWrite.pAccelerationStructures = &tlas;
+  const VkDescriptorImageInfo atlasInfo{layout.sampler(), build.atlas.sampledView(),
+                                        VK_IMAGE_LAYOUT_GENERAL};
+  const VkDescriptorImageInfo colorInfo{VK_NULL_HANDLE, color.view(), VK_IMAGE_LAYOUT_GENERAL};
+  const VkDescriptorBufferInfo bricksInfo{build.leafBricks(), 0, VK_WHOLE_SIZE};
+  const VkDescriptorBufferInfo pixelsInfo{pixelBuffer->handle(), 0, VK_WHOLE_SIZE};
+  VkWriteDescriptorSet writes[5];
+  for (const render::TraceSlot& s : render::traceSlots()) {
+    auto& wr = writes[s.binding];
+    wr = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+    wr.dstSet = set;
+    wr.dstBinding = s.binding;
+    wr.descriptorCount = 1;
+    wr.descriptorType = descriptorType(s.type);
+  }
+  writes[BL_TRACE_BINDING_TLAS].pNext = &asWrite;
+  writes[BL_TRACE_BINDING_ATLAS].pImageInfo = &atlasInfo;
+  writes[BL_TRACE_BINDING_BRICKS].pBufferInfo = &bricksInfo;
+  writes[BL_TRACE_BINDING_COLOR].pImageInfo = &colorInfo;
+  writes[BL_TRACE_BINDING_PIXELS].pBufferInfo = &pixelsInfo;
+  static_assert(BL_TRACE_BINDING_PIXELS == 4u);
+  vkUpdateDescriptorSets(d, 5, writes, 0, nullptr);
+
+  std::unique_ptr<TimestampQueries> queries;
+  if (device.limits().timestampPeriodNs > 0) {
+    auto q = TimestampQueries::create(device, 3);
+    if (!q) return Error{q.error()};
+    queries = std::move(*q);
+  }
+
+  // ---- Record: AS build, trace, readback ----
+  auto cmdResult = commands.begin();
+  if (!cmdResult) return Error{cmdResult.error()};
+  VkCommandBuffer cmd = *cmdResult;
+  if (queries) queries->reset(cmd);
+  if (queries) queries->write(cmd, 0);
+  beginLabel(cmd, step.accel.label.c_str());
+  (*accel)->record(cmd);
+  // record() ends with TLAS -> compute shaders; other trace stages need their own barrier.
+  if (traceStage != VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT)
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_ACCELERATION_STRUCTURE_BUILD_BIT_KHR,
+                  VK_ACCESS_ACCELERATION_STRUCTURE_WRITE_BIT_KHR, traceStage,
+                  VK_ACCESS_ACCELERATION_STRUCTURE_READ_BIT_KHR);
+  endLabel(cmd);
+  if (queries) queries->write(cmd, 1);
+
+  beginLabel(cmd, label.c_str());
+  // The colour image to GENERAL for the shader's writes; also the construction's atlas writes
+  // (an earlier submission) -> sampling.
+  colorBarrier(cmd, color.image(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+               VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+               VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, traceStage);
+  recordTrace(cmd, set);
+  endLabel(cmd);
+  if (queries) queries->write(cmd, 2);
+
+  beginLabel(cmd, "read image");
+  // Shader writes -> copies; the image to TRANSFER_SRC_OPTIMAL for its copy.
+  colorBarrier(cmd, color.image(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+               VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT, traceStage,
+               VK_PIPELINE_STAGE_TRANSFER_BIT);
+  if (readback) {
+    VkBufferCopy region{0, 0, pixelBytes};
+    vkCmdCopyBuffer(cmd, pixelBuffer->handle(), readback->handle(), 1, &region);
+    VkBufferImageCopy ic{};
+    ic.bufferOffset = pixelBytes;
+    ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    ic.imageExtent = {w, h, 1};
+    vkCmdCopyImageToBuffer(cmd, color.image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           readback->handle(), 1, &ic);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+  }
+  if (target.recordCopy) target.recordCopy(cmd, color.image(), w, h);
+  endLabel(cmd);
+  if (auto s = commands.submitAndWait(); !s) return Error{s.error()};
+
+  GpuRenderResult out;
+  out.width = int(w);
+  out.height = int(h);
+  if (readback) {
+    out.pixels.resize(pixels);
+    out.rgba.resize(pixels * 4);
+    const uint8_t* base = static_cast<const uint8_t*>(readback->mapped());
+    std::memcpy(out.pixels.data(), base, pixelBytes);
+    std::memcpy(out.rgba.data(), base + pixelBytes, pixels * 4);
+    for (const glsl::TracePixel& p : out.pixels) {
+      out.hitPixels += p.flags & 1u;
+      out.rays += 1 + ((p.flags >> 1) & 1u);
+    }
+  }
+  out.accelSizes = (*accel)->sizes();
+  if (queries) {
+    auto ticks = queries->read();
+    if (!ticks) return Error{ticks.error()};
+    const uint32_t bits = device.limits().timestampValidBits;
+    const uint64_t mask = bits >= 64 ? ~0ull : (1ull << bits) - 1;
+    const double period = device.limits().timestampPeriodNs;
+    out.asBuildMs = double(((*ticks)[1] - (*ticks)[0]) & mask) * period * 1e-6;
+    out.traceMs = double(((*ticks)[2] - (*ticks)[1]) & mask) * period * 1e-6;
+  }
+  return out;
+}
+
+}  // namespace bl::vk
