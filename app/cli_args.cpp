@@ -54,6 +54,23 @@ std::optional<uint64_t> ArgReader::count(const std::string& name) {
   return uint64_t(n);
 }
 
+std::optional<std::array<double, 3>> ArgReader::vec3(const std::string& name) {
+  auto v = value(name);
+  if (!v) return std::nullopt;
+  std::array<double, 3> out{};
+  const char* p = v->c_str();
+  for (size_t i = 0; i < 3; ++i) {
+    char* end = nullptr;
+    out[i] = std::strtod(p, &end);
+    if (end == p || (i < 2 ? *end != ',' : *end != '\0') || !std::isfinite(out[i])) {
+      setError(name + ": '" + *v + "' is not three numbers x,y,z");
+      return std::nullopt;
+    }
+    p = end + 1;
+  }
+  return out;
+}
+
 std::vector<std::string> ArgReader::positionals() {
   std::vector<std::string> out;
   for (const auto& a : m_args) {

@@ -1,6 +1,7 @@
 // cli_args.h — a small, strict argument reader shared by the commands: unknown flags and
 // missing or malformed values are one-line errors (exit 2), never ignored.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@ class ArgReader {
   std::optional<std::string> value(const std::string& name);
   std::optional<double> number(const std::string& name);          // finite number
   std::optional<uint64_t> count(const std::string& name);         // non-negative integer
+  std::optional<std::array<double, 3>> vec3(const std::string& name);  // "x,y,z", finite
   // Remaining positional arguments; sets an error if an unknown --flag remains.
   std::vector<std::string> positionals();
   bool failed() const { return !m_error.empty(); }

@@ -81,24 +81,6 @@ bool endsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// "x,y,z" -> three finite numbers.
-std::optional<dvec3> parseVec3(ArgReader& r, const std::string& name) {
-  auto v = r.value(name);
-  if (!v) return std::nullopt;
-  dvec3 out;
-  const char* p = v->c_str();
-  for (int i = 0; i < 3; ++i) {
-    char* end = nullptr;
-    out[size_t(i)] = std::strtod(p, &end);
-    bool sepOk = i < 2 ? *end == ',' : *end == '\0';
-    if (end == p || !sepOk || !std::isfinite(out[size_t(i)])) {
-      r.setError(name + ": '" + *v + "' is not three numbers x,y,z");
-      return std::nullopt;
-    }
-    p = end + 1;
-  }
-  return out;
-}
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -200,8 +182,8 @@ int cmdRender(const Args& args) {
   const auto out = r.value("--out");
   const auto width = r.count("--width");
   const auto height = r.count("--height");
-  const auto eye = parseVec3(r, "--eye");
-  const auto target = parseVec3(r, "--target");
+  const auto eye = r.vec3("--eye");
+  const auto target = r.vec3("--target");
   const auto fov = r.number("--fov");
   const auto viewName = r.value("--view");
   const auto voxelSize = r.number("--voxel-size");

@@ -50,22 +50,6 @@ const char* kHelp =
     "\n"
     "exit status: 0 success, 1 validation errors (with --validation), 2 error\n";
 
-std::optional<dvec3> vec3(ArgReader& r, const std::string& name) {
-  auto v = r.value(name);
-  if (!v) return std::nullopt;
-  dvec3 out;
-  const char* p = v->c_str();
-  for (int i = 0; i < 3; ++i) {
-    char* end = nullptr;
-    out[size_t(i)] = std::strtod(p, &end);
-    if (end == p || (i < 2 ? *end != ',' : *end != '\0') || !std::isfinite(out[size_t(i)])) {
-      r.setError(name + ": '" + *v + "' is not three numbers x,y,z");
-      return std::nullopt;
-    }
-    p = end + 1;
-  }
-  return out;
-}
 }  // namespace
 
 int cmdView(const Args& args) {
@@ -83,8 +67,8 @@ int cmdView(const Args& args) {
   const auto shotAt = r.value("--screenshot-at");
   const auto resizeAt = r.value("--resize-at");
   const bool animate = r.flag("--animate");
-  const auto eye = vec3(r, "--eye");
-  const auto target = vec3(r, "--target");
+  const auto eye = r.vec3("--eye");
+  const auto target = r.vec3("--target");
   const auto fov = r.number("--fov");
   const auto voxelSize = r.number("--voxel-size");
   const auto trace = r.value("--trace");

@@ -68,22 +68,6 @@ int fail(const std::string& message) {
   return 2;
 }
 
-std::optional<dvec3> vec3(ArgReader& r, const std::string& name) {
-  auto v = r.value(name);
-  if (!v) return std::nullopt;
-  dvec3 out;
-  const char* p = v->c_str();
-  for (int i = 0; i < 3; ++i) {
-    char* end = nullptr;
-    out[size_t(i)] = std::strtod(p, &end);
-    if (end == p || (i < 2 ? *end != ',' : *end != '\0') || !std::isfinite(out[size_t(i)])) {
-      r.setError(name + ": '" + *v + "' is not three numbers x,y,z");
-      return std::nullopt;
-    }
-    p = end + 1;
-  }
-  return out;
-}
 
 #ifdef BL_HAVE_D3D12
 // Orbit camera state, changed by the window procedure.
@@ -164,8 +148,8 @@ int cmdViewD3d12(const Args& args) {
   const auto vsync = r.value("--vsync");
   const auto frames = r.count("--frames");
   const auto screenshot = r.value("--screenshot");
-  const auto eye = vec3(r, "--eye");
-  const auto target = vec3(r, "--target");
+  const auto eye = r.vec3("--eye");
+  const auto target = r.vec3("--target");
   const auto fov = r.number("--fov");
   const auto voxelSize = r.number("--voxel-size");
   const bool printStats = r.flag("--print-stats");
