@@ -5,125 +5,24 @@
 #include <cmath>
 #include <limits>
 
-#include "backends/vulkan/device.h"
-#include "backends/vulkan/render.h"
-#include "conformance.h"
-#include "core/render/render_image.h"
 #include "core/render/render_step.h"
 #include "core/scene_json.h"
+#include "render_compare.h"
 
 namespace bl::conformance {
 namespace {
 
-constexpr int kWidth = 256, kHeight = 192;
-
-struct BothImages {
-  BrickAtlas atlas;
-  render::RenderResult cpu;
-  vk::GpuRenderResult gpu;
-  Camera camera;
-  bool ok = false;
-};
-
-// Builds on the GPU, renders with the ray-query step and with the CPU tracer (same atlas: the
-// GPU build's, read back; byte-identical to the CPU reference's per the other tests).
-BothImages renderBoth(const Scene& scene, render::View view = render::View::Shaded) {
-  BothImages out;
-  vk::VulkanBackend* gpuBackend = backend();
-  if (!gpuBackend) return out;
-  EXPECT_EQ(gpuBackend->device().rayQueryMissing(), "") << "lavapipe has ray queries";
-  auto built = gpuBackend->build(scene, BuildOptions{}, {});
-  EXPECT_TRUE(built.ok()) << (built.ok() ? "" : built.error());
-  if (!built.ok()) return out;
-  out.atlas = std::move(built->atlas);
-  const vk::GpuBuild* build = gpuBackend->lastBuild();
-  EXPECT_NE(build, nullptr);
-  if (!build) return out;
-
-  out.camera = scene.camera ? *scene.camera : render::defaultCamera(out.atlas, kWidth, kHeight);
-  render::RenderOptions ro;
-  ro.width = kWidth;
-  ro.height = kHeight;
-  ro.camera = out.camera;
-  ro.view = view;
-  out.cpu = render::renderAtlas(out.atlas, ro);
-
-  render::RenderStepInput in;
-  in.width = kWidth;
-  in.height = kHeight;
-  in.camera = out.camera;
-  in.view = view;
-  in.shadows = ro.shadows;
-  in.maxStepsPerRay = ro.maxStepsPerRay;
-  in.origin = out.atlas.origin;
-  in.voxelSize = out.atlas.voxelSize;
-  in.band = out.atlas.band;
-  in.atlasSlots = build->plan.atlasSlots;
-  in.atlasExtent = build->atlas.extent();
-  in.leafBricks = build->leafBrickCount;
-  in.bounds = render::atlasBounds(out.atlas);
-  auto step = render::planRenderStep(in);
-  EXPECT_TRUE(step.ok()) << (step.ok() ? "" : step.error());
-  if (!step.ok()) return out;
-  auto renderer = vk::RayQueryRenderer::create(gpuBackend->device());
-  EXPECT_TRUE(renderer.ok()) << (renderer.ok() ? "" : renderer.error());
-  if (!renderer.ok()) return out;
-  auto gpu = (*renderer)->render(*build, *step);
-  EXPECT_TRUE(gpu.ok()) << (gpu.ok() ? "" : gpu.error());
-  if (!gpu.ok()) return out;
-  out.gpu = std::move(*gpu);
-  out.ok = true;
-  return out;
-}
-
-// Hit masks agree on >= 99.9% of pixels; depths within half a voxel on common hits.
-void expectSameHits(const BothImages& r, const std::string& what) {
-  SCOPED_TRACE(what);
-  ASSERT_TRUE(r.ok);
-  ASSERT_EQ(r.gpu.pixels.size(), r.cpu.depth.size());
-  const float halfVoxel = float(0.5 * r.atlas.voxelSize);
-  size_t disagree = 0, cpuOnly = 0, common = 0, farDepth = 0;
-  float worst = 0;
-  for (size_t i = 0; i < r.cpu.depth.size(); ++i) {
-    const bool gpuHit = r.gpu.pixels[i].flags & 1u;
-    const bool cpuHit = std::isfinite(r.cpu.depth[i]);
-    if (gpuHit != cpuHit) {
-      ++disagree;
-      cpuOnly += cpuHit;
-      continue;
-    }
-    if (!gpuHit) continue;
-    ++common;
-    const float e = std::fabs(r.gpu.pixels[i].t - r.cpu.depth[i]);
-    worst = std::max(worst, e);
-    if (!(e <= halfVoxel)) ++farDepth;
-  }
-  const size_t n = r.cpu.depth.size();
-  EXPECT_GT(common, n / 20) << "the view should show the surface";
-  EXPECT_LE(double(disagree), 0.001 * double(n))
-      << disagree << " of " << n << " pixels differ in hit/miss";
-  EXPECT_EQ(farDepth, 0u) << "worst depth difference " << worst << " (half a voxel: " << halfVoxel
-                          << ")";
-  EXPECT_EQ(r.gpu.hitPixels, uint64_t(common + (disagree - cpuOnly)));
-  std::printf(
-      "[ render ] %s: %zu bricks, %dx%d, %zu hit pixels, %zu hit/miss differences, worst "
-      "depth %.3g voxel, AS build %.2f ms, trace %.2f ms, BLAS %llu bytes\n",
-      what.c_str(), r.atlas.brickCount(), r.gpu.width, r.gpu.height, common, disagree,
-      double(worst / float(r.atlas.voxelSize)), r.gpu.asBuildMs, r.gpu.traceMs,
-      (unsigned long long)r.gpu.accelSizes.blasBytes);
-}
+constexpr int kWidth = kRenderWidth, kHeight = kRenderHeight;
+constexpr vk::TracePath kPath = vk::TracePath::RayQuery;
 
 TEST(Render, DefaultSceneMatchesCpu) {
   ValidationScope validation;
   auto scene = loadScene(BL_SOURCE_DIR "/scenes/default.json");
   ASSERT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error());
-  BothImages r = renderBoth(*scene);
+  BothImages r = renderBoth(*scene, kPath);
   expectSameHits(r, "scenes/default.json");
   // The shaded images differ only where the sRGB curve (pow) or a shadow ray differs.
-  size_t close = 0;
-  for (size_t i = 0; i < r.gpu.rgba.size(); ++i)
-    close += std::abs(int(r.gpu.rgba[i]) - int(r.cpu.rgba[i])) <= 2;
-  EXPECT_GE(double(close), 0.99 * double(r.gpu.rgba.size()));
+  EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size()));
 }
 
 TEST(Render, SphereMatchesCpu) {
@@ -131,7 +30,7 @@ TEST(Render, SphereMatchesCpu) {
   Scene scene;
   scene.voxelSize = 0.02;
   scene.edits.push_back(makeEdit(Shape::Sphere, {0.6, 0, 0, 0}, {0.1, -0.2, 0.3}));
-  expectSameHits(renderBoth(scene), "sphere");
+  expectSameHits(renderBoth(scene, kPath), "sphere");
 }
 
 TEST(Render, DepthViewMatchesCpu) {
@@ -140,12 +39,9 @@ TEST(Render, DepthViewMatchesCpu) {
   scene.voxelSize = 0.025;
   scene.edits.push_back(makeEdit(Shape::Torus, {0.5, 0.15, 0, 0}, {0, 0, 0}, Op::Union, 0, 1,
                                  quatFromEulerDegrees(30, 0, 20)));
-  BothImages r = renderBoth(scene, render::View::Depth);
+  BothImages r = renderBoth(scene, kPath, render::View::Depth);
   expectSameHits(r, "torus, depth view");
-  size_t close = 0;
-  for (size_t i = 0; i < r.gpu.rgba.size(); ++i)
-    close += std::abs(int(r.gpu.rgba[i]) - int(r.cpu.rgba[i])) <= 1;
-  EXPECT_GE(double(close), 0.999 * double(r.gpu.rgba.size()));
+  EXPECT_GE(double(closeBytes(r, 1)), 0.999 * double(r.gpu.rgba.size()));
 }
 
 // v rotated by the inverse of the unit quaternion q (x, y, z, w): world -> local.
@@ -171,7 +67,7 @@ TEST(Render, NoHolesAtBrickSeams) {
   const dquat rot = quatFromEulerDegrees(17, 33, 8);
   const double half = 0.55;
   scene.edits.push_back(makeEdit(Shape::Box, {half, half, half, 0}, centre, Op::Union, 0, 1, rot));
-  BothImages r = renderBoth(scene);
+  BothImages r = renderBoth(scene, kPath);
   expectSameHits(r, "tilted box");
   ASSERT_TRUE(r.ok);
   const render::Pinhole pin = render::makePinhole(r.camera, kWidth, kHeight);

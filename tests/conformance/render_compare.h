@@ -1,0 +1,35 @@
+// render_compare.h — the render conformance tests' shared half: build a scene on the GPU, render
+// it with one of the Vulkan trace paths and with the CPU renderer (core/render) on the same
+// atlas (the GPU build's, read back), camera and image size, and compare the two.
+#pragma once
+#include <string>
+
+#include "backends/vulkan/render.h"
+#include "backends/vulkan/render_pipeline.h"
+#include "conformance.h"
+#include "core/render/render_image.h"
+
+namespace bl::conformance {
+
+constexpr int kRenderWidth = 256, kRenderHeight = 192;
+
+struct BothImages {
+  BrickAtlas atlas;
+  render::RenderResult cpu;
+  vk::GpuRenderResult gpu;
+  Camera camera;
+  bool ok = false;
+};
+
+// `path` RayQuery or Pipeline (the device must have it: lavapipe has both).
+BothImages renderBoth(const Scene& scene, vk::TracePath path,
+                      render::View view = render::View::Shaded);
+
+// Hit masks agree on >= 99.9% of pixels; depths within half a voxel on common hits; the GPU's
+// hit count is its own mask's.
+void expectSameHits(const BothImages& r, const std::string& what);
+
+// RGBA bytes of the two images within `tolerance` of each other.
+size_t closeBytes(const BothImages& r, int tolerance);
+
+}  // namespace bl::conformance
