@@ -574,6 +574,14 @@ Result<Scene> loadScene(const std::string& path) {
   return parseScene(text, path);
 }
 
+Status validateScene(const Scene& scene, const std::string& name) {
+  // One validator: the scene written out exactly (sceneToJson round-trips every value bit for
+  // bit) and read back.
+  auto parsed = parseScene(sceneToJson(scene), name);
+  if (!parsed) return Error{parsed.error()};
+  return Ok{};
+}
+
 std::string sceneToJson(const Scene& scene) {
   std::string s = "{\n  \"bricklayer\": " + std::to_string(kFormatVersion) + ",\n";
   s += "  \"voxel_size\": " + formatDouble(scene.voxelSize) + ",\n";

@@ -555,3 +555,28 @@ TEST(SceneJson, RotationConvention) {
                               std::to_string(h) + ", 0, " + std::to_string(h) + "] }"));
   expectNear3(rotate(t.edits[0].rotation, {1, 0, 0}), {0, 0, -1});
 }
+
+// A scene changed in memory (the viewer's panel) gets the file's checks and wording.
+TEST(SceneJson, ValidateSceneInMemory) {
+  auto scene = bl::parseScene(R"({ "bricklayer": 1, "edits": [
+      { "shape": "sphere", "radius": 0.5 },
+      { "shape": "box", "half_extents": [0.3, 0.2, 0.4], "rounding": 0.1 } ] })",
+                              "mem.json");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  EXPECT_TRUE(bl::validateScene(*scene, "mem.json").ok());
+  bl::Scene bad = *scene;
+  bad.edits[1].params[3] = 0.25;  // rounding above the smallest half extent (0.2)
+  auto r = bl::validateScene(bad, "mem.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().rfind("mem.json: edits[1].rounding: must be <= the smallest half extent", 0),
+            0u)
+      << r.error();
+  bad = *scene;
+  bad.edits[0].params[0] = 0;  // zero radius
+  r = bl::validateScene(bad, "mem.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("edits[0].radius: must be > 0"), std::string::npos) << r.error();
+  bad = *scene;
+  bad.edits[0].blend = 1e-9;  // neither hard nor a usable blend
+  EXPECT_FALSE(bl::validateScene(bad, "mem.json").ok());
+}

@@ -332,7 +332,9 @@ int run(const ViewerOptions& o) {
   };
 
   // Builds `shown.scene` (animated at `frame`); the previous build stays on failure.
+  std::string sceneInvalid;  // why a panel edit made the scene invalid ("" when it is valid)
   auto build = [&](int frame) -> Status {
+    if (!sceneInvalid.empty()) return Error{sceneInvalid};
     BuildOptions options;
     options.voxelSize = controls.voxelSize;
     options.cull = controls.cull;
@@ -400,6 +402,7 @@ int run(const ViewerOptions& o) {
       }
     }
     if (opened) {
+      sceneInvalid.clear();
       stats.error.clear();
       lastPrintedError.clear();
       if (o.voxelSize <= 0) controls.voxelSize = shown.scene.voxelSize;
@@ -447,6 +450,18 @@ int run(const ViewerOptions& o) {
       const PanelChange change = drawPanel(stats, controls, shown.scene);
       ImGui::Render();
       needBuild |= change.rebuild || wasAnimating != controls.animate;
+      // A panel edit must pass the scene file's checks (no silent clamp): until it does, the
+      // last good build stays and the panel shows why.
+      if (change.rebuild) {
+        if (Status valid = validateScene(shown.scene, shown.path); !valid) {
+          sceneInvalid = valid.error();
+          reportError(sceneInvalid);
+        } else if (!sceneInvalid.empty()) {  // valid again: its message goes
+          sceneInvalid.clear();
+          stats.error.clear();
+          lastPrintedError.clear();
+        }
+      }
     }
 
     if (needBuild || (controls.animate && frame > 0)) {
