@@ -557,9 +557,11 @@ int run(const ViewerOptions& o) {
             .count();
     stats.frameMs = frameMs;
     if (o.printStats) {
-      std::printf("bricklayer view: frame %d: %zu bricks, trace %.2f ms (%s), frame %.1f ms\n",
-                  number, shown.atlas.brickCount(), rendered->traceMs,
-                  controls.pipelinePath && stats.pipeline ? "pipeline" : "rayquery", frameMs);
+      std::printf(
+          "bricklayer view: frame %d: %zu bricks, trace %.2f ms (%s), frame %.1f ms, present %s\n",
+          number, shown.atlas.brickCount(), rendered->traceMs,
+          controls.pipelinePath && stats.pipeline ? "pipeline" : "rayquery", frameMs,
+          sc.presentModeName());
       std::fflush(stdout);
     }
     char title[512];

@@ -210,6 +210,22 @@ double fractionCloseIn(const Png& a, const Png& b, int x0, int y0, int x1, int y
   return n ? double(close) / double(n) : 0;
 }
 
+// --vsync on presents FIFO; off, a mode without vsync (lavapipe's X11 surface offers MAILBOX).
+TEST(Viewer, VsyncOffPresentsWithoutVsync) {
+  CliRun on =
+      view("--frames 2 --width 96 --height 64 --no-ui --print-stats --vsync on --validation");
+  ASSERT_EQ(on.exitCode, 0) << on.output;
+  EXPECT_NE(on.output.find("frame 2: "), std::string::npos) << on.output;
+  EXPECT_NE(on.output.find("present fifo"), std::string::npos) << on.output;
+  CliRun off =
+      view("--frames 2 --width 96 --height 64 --no-ui --print-stats --vsync off --validation");
+  ASSERT_EQ(off.exitCode, 0) << off.output;
+  EXPECT_EQ(off.output.find("present fifo"), std::string::npos) << off.output;
+  EXPECT_TRUE(off.output.find("present mailbox") != std::string::npos ||
+              off.output.find("present immediate") != std::string::npos)
+      << off.output;
+}
+
 // The panel is drawn over the render at the top left (ImGui at 8,8, 360 wide); the rest of the
 // window is the render unchanged.
 TEST(Viewer, PanelIsDrawnOverTheRender) {
