@@ -19,64 +19,11 @@ uint64_t alignUp(uint64_t v, uint64_t a) {
 }
 }  // namespace
 
-Result<AddressBuffer> AddressBuffer::create(const Device& device, const std::string& name,
-                                            uint64_t bytes, VkBufferUsageFlags usage,
-                                            bool hostVisible) {
-  AddressBuffer b;
-  b.m_device = device.handle();
-  b.m_size = std::max(bytes, kMinBufferBytes);
-  auto ci = vkStruct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
-  ci.size = b.m_size;
-  ci.usage = usage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
-  ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  BL_VK_TRY(vkCreateBuffer(b.m_device, &ci, nullptr, &b.m_buffer));
-  device.name(VK_OBJECT_TYPE_BUFFER, b.m_buffer, name);
-  VkMemoryRequirements req{};
-  vkGetBufferMemoryRequirements(b.m_device, b.m_buffer, &req);
-  const VkMemoryPropertyFlags required =
-      hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT : 0;
-  const VkMemoryPropertyFlags preferred =
-      hostVisible ? required : VkMemoryPropertyFlags(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  int type = findMemoryType(device, req.memoryTypeBits, required, preferred);
-  if (type < 0) return Error{"no suitable Vulkan memory type for buffer " + name};
-  auto flags = vkStruct<VkMemoryAllocateFlagsInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO);
-  flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
-  auto ai = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
-  ai.pNext = &flags;
-  ai.allocationSize = req.size;
-  ai.memoryTypeIndex = uint32_t(type);
-  VkResult r = vkAllocateMemory(b.m_device, &ai, nullptr, &b.m_memory);
-  if (r != VK_SUCCESS)
-    return Error{"allocating " + std::to_string(req.size) + " bytes for buffer " + name +
-                 " failed: " + resultName(r)};
-  device.name(VK_OBJECT_TYPE_DEVICE_MEMORY, b.m_memory, name + " memory");
-  BL_VK_TRY(vkBindBufferMemory(b.m_device, b.m_buffer, b.m_memory, 0));
-  if (hostVisible) BL_VK_TRY(vkMapMemory(b.m_device, b.m_memory, 0, VK_WHOLE_SIZE, 0, &b.m_mapped));
-  auto di = vkStruct<VkBufferDeviceAddressInfo>(VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO);
-  di.buffer = b.m_buffer;
-  b.m_address = vkGetBufferDeviceAddress(b.m_device, &di);
-  return b;
-}
-
-AddressBuffer& AddressBuffer::operator=(AddressBuffer&& o) noexcept {
-  if (this != &o) {
-    reset();
-    m_device = std::exchange(o.m_device, VK_NULL_HANDLE);
-    m_buffer = std::exchange(o.m_buffer, VK_NULL_HANDLE);
-    m_memory = std::exchange(o.m_memory, VK_NULL_HANDLE);
-    m_address = std::exchange(o.m_address, 0);
-    m_size = std::exchange(o.m_size, 0);
-    m_mapped = std::exchange(o.m_mapped, nullptr);
-  }
-  return *this;
-}
-
-void AddressBuffer::reset() {
-  if (m_buffer) vkDestroyBuffer(m_device, m_buffer, nullptr);
-  if (m_memory) vkFreeMemory(m_device, m_memory, nullptr);
-  m_buffer = VK_NULL_HANDLE;
-  m_memory = VK_NULL_HANDLE;
-  m_mapped = nullptr;
+Result<Buffer> createAddressBuffer(const Device& device, const std::string& name, uint64_t bytes,
+                                   VkBufferUsageFlags usage, bool hostVisible) {
+  return Buffer::create(device, name, std::max(bytes, kMinBufferBytes),
+                        usage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
+                        hostVisible ? MemoryKind::Upload : MemoryKind::DeviceLocal);
 }
 
 namespace {
@@ -117,7 +64,7 @@ VkAccelerationStructureBuildGeometryInfoKHR buildInfo(VkAccelerationStructureTyp
   return bi;
 }
 
-Result<VkAccelerationStructureKHR> createAs(const Device& device, const AddressBuffer& storage,
+Result<VkAccelerationStructureKHR> createAs(const Device& device, const Buffer& storage,
                                             uint64_t bytes, VkAccelerationStructureTypeKHR type,
                                             const std::string& name) {
   auto ci = vkStruct<VkAccelerationStructureCreateInfoKHR>(
@@ -136,9 +83,8 @@ Result<VkAccelerationStructureKHR> createAs(const Device& device, const AddressB
 Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, const GpuBuild& build,
                                                        const render::AccelBuildDesc& desc) {
   if (!device.hasAccelerationStructures())
-    return Error{"the Vulkan device lacks " + device.rayQueryMissing() +
-                 " (ray queries) and " + device.rayTracingPipelineMissing() +
-                 " (ray-tracing pipeline)"};
+    return Error{"the Vulkan device lacks " + device.rayQueryMissing() + " (ray queries) and " +
+                 device.rayTracingPipelineMissing() + " (ray-tracing pipeline)"};
   std::unique_ptr<BrickAccel> a(new BrickAccel());
   a->m_device = device.handle();
   a->m_sourceAabbs = build.aabbs();
@@ -157,13 +103,13 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
 
   const uint64_t inputBytes = uint64_t(desc.primitiveCount) * desc.strideBytes;
   auto input =
-      AddressBuffer::create(device, desc.label + " aabbs", inputBytes,
-                            VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR |
-                                VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                            false);
+      createAddressBuffer(device, desc.label + " aabbs", inputBytes,
+                          VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR |
+                              VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          false);
   if (!input) return Error{input.error()};
   a->m_input = std::move(*input);
-  auto instances = AddressBuffer::create(
+  auto instances = createAddressBuffer(
       device, desc.label + " instance", sizeof(VkAccelerationStructureInstanceKHR),
       VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR, true);
   if (!instances) return Error{instances.error()};
@@ -191,19 +137,19 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
 
   // One scratch buffer for both builds (a barrier separates them).
   const uint64_t scratchBytes = std::max(blasSizes.buildScratchSize, tlasSizes.buildScratchSize);
-  auto scratch = AddressBuffer::create(device, desc.label + " scratch", scratchBytes + scratchAlign,
-                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
+  auto scratch = createAddressBuffer(device, desc.label + " scratch", scratchBytes + scratchAlign,
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
   if (!scratch) return Error{scratch.error()};
   a->m_scratch = std::move(*scratch);
   a->m_scratchAddress = alignUp(a->m_scratch.address(), scratchAlign);
 
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_STORAGE_BIT_KHR;
-  auto blasBuffer = AddressBuffer::create(device, desc.label + " blas",
-                                          blasSizes.accelerationStructureSize, storage, false);
+  auto blasBuffer = createAddressBuffer(device, desc.label + " blas",
+                                        blasSizes.accelerationStructureSize, storage, false);
   if (!blasBuffer) return Error{blasBuffer.error()};
   a->m_blasBuffer = std::move(*blasBuffer);
-  auto tlasBuffer = AddressBuffer::create(device, desc.label + " tlas",
-                                          tlasSizes.accelerationStructureSize, storage, false);
+  auto tlasBuffer = createAddressBuffer(device, desc.label + " tlas",
+                                        tlasSizes.accelerationStructureSize, storage, false);
   if (!tlasBuffer) return Error{tlasBuffer.error()};
   a->m_tlasBuffer = std::move(*tlasBuffer);
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "buffer.h"
 #include "construction.h"
 #include "core/render/render_step.h"
 #include "device.h"
@@ -15,31 +16,11 @@
 namespace bl::vk {
 
 // A buffer with a device address (acceleration structure storage, build inputs, scratch).
-class AddressBuffer {
- public:
-  AddressBuffer() = default;
-  static Result<AddressBuffer> create(const Device& device, const std::string& name, uint64_t bytes,
-                                      VkBufferUsageFlags usage, bool hostVisible);
-  ~AddressBuffer() { reset(); }
-  AddressBuffer(AddressBuffer&& o) noexcept { *this = std::move(o); }
-  AddressBuffer& operator=(AddressBuffer&& o) noexcept;
-  AddressBuffer(const AddressBuffer&) = delete;
-  AddressBuffer& operator=(const AddressBuffer&) = delete;
-
-  VkBuffer handle() const { return m_buffer; }
-  VkDeviceAddress address() const { return m_address; }
-  uint64_t size() const { return m_size; }
-  void* mapped() const { return m_mapped; }
-
- private:
-  void reset();
-  VkDevice m_device = VK_NULL_HANDLE;
-  VkBuffer m_buffer = VK_NULL_HANDLE;
-  VkDeviceMemory m_memory = VK_NULL_HANDLE;
-  VkDeviceAddress m_address = 0;
-  uint64_t m_size = 0;
-  void* m_mapped = nullptr;
-};
+// A device-address buffer for acceleration-structure builds and shader binding tables: at
+// least 256 bytes (never empty: an atlas without bricks still gets a valid, empty BLAS),
+// host-visible (mapped) or device-local.
+Result<Buffer> createAddressBuffer(const Device& device, const std::string& name, uint64_t bytes,
+                                   VkBufferUsageFlags usage, bool hostVisible);
 
 struct AccelSizes {
   uint64_t blasBytes = 0, tlasBytes = 0, scratchBytes = 0, inputBytes = 0;
@@ -68,7 +49,7 @@ class BrickAccel {
   VkBuffer m_sourceAabbs = VK_NULL_HANDLE;  // the construction's AABB buffer
   uint32_t m_primitives = 0;
   uint32_t m_stride = 24;
-  AddressBuffer m_input, m_instances, m_scratch, m_blasBuffer, m_tlasBuffer;
+  Buffer m_input, m_instances, m_scratch, m_blasBuffer, m_tlasBuffer;
   VkDeviceAddress m_scratchAddress =
       0;  // aligned to minAccelerationStructureScratchOffsetAlignment
   VkAccelerationStructureKHR m_blas = VK_NULL_HANDLE, m_tlas = VK_NULL_HANDLE;

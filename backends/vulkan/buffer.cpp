@@ -35,7 +35,9 @@ Result<Buffer> Buffer::create(const Device& device, const std::string& name, uin
   vkGetBufferMemoryRequirements(b.m_device, b.m_buffer, &req);
   VkMemoryPropertyFlags required = 0, preferred = 0;
   switch (kind) {
-    case MemoryKind::DeviceLocal: preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
+    case MemoryKind::DeviceLocal:
+      preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+      break;
     case MemoryKind::Upload:
       required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
       break;
@@ -46,7 +48,11 @@ Result<Buffer> Buffer::create(const Device& device, const std::string& name, uin
   }
   int type = findMemoryType(device, req.memoryTypeBits, required, preferred | required);
   if (type < 0) return Error{"no suitable Vulkan memory type for buffer " + name};
+  const bool addressed = usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+  auto flags = vkStruct<VkMemoryAllocateFlagsInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO);
+  flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
   auto ai = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
+  if (addressed) ai.pNext = &flags;
   ai.allocationSize = req.size;
   ai.memoryTypeIndex = uint32_t(type);
   VkResult r = vkAllocateMemory(b.m_device, &ai, nullptr, &b.m_memory);
@@ -57,6 +63,11 @@ Result<Buffer> Buffer::create(const Device& device, const std::string& name, uin
   BL_VK_TRY(vkBindBufferMemory(b.m_device, b.m_buffer, b.m_memory, 0));
   if (kind != MemoryKind::DeviceLocal)
     BL_VK_TRY(vkMapMemory(b.m_device, b.m_memory, 0, VK_WHOLE_SIZE, 0, &b.m_mapped));
+  if (addressed) {
+    auto di = vkStruct<VkBufferDeviceAddressInfo>(VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO);
+    di.buffer = b.m_buffer;
+    b.m_address = vkGetBufferDeviceAddress(b.m_device, &di);
+  }
   return b;
 }
 
@@ -68,6 +79,7 @@ Buffer& Buffer::operator=(Buffer&& o) noexcept {
     m_memory = std::exchange(o.m_memory, VK_NULL_HANDLE);
     m_size = std::exchange(o.m_size, 0);
     m_mapped = std::exchange(o.m_mapped, nullptr);
+    m_address = std::exchange(o.m_address, 0);
   }
   return *this;
 }

@@ -17,6 +17,8 @@ enum class MemoryKind {
 class Buffer {
  public:
   Buffer() = default;
+  // With VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT in `usage` the memory is allocated for device
+  // addresses and address() is the buffer's.
   static Result<Buffer> create(const Device& device, const std::string& name, uint64_t bytes,
                                VkBufferUsageFlags usage, MemoryKind kind);
   ~Buffer() { reset(); }
@@ -27,7 +29,8 @@ class Buffer {
 
   VkBuffer handle() const { return m_buffer; }
   uint64_t size() const { return m_size; }
-  void* mapped() const { return m_mapped; }  // host-visible kinds only
+  void* mapped() const { return m_mapped; }              // host-visible kinds only
+  VkDeviceAddress address() const { return m_address; }  // device-address buffers only
 
  private:
   void reset();
@@ -36,6 +39,7 @@ class Buffer {
   VkDeviceMemory m_memory = VK_NULL_HANDLE;
   uint64_t m_size = 0;
   void* m_mapped = nullptr;
+  VkDeviceAddress m_address = 0;
 };
 
 // A memory type index with `required` flags (preferring `preferred` too), or -1.

@@ -177,10 +177,10 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   BL_VK_TRY(vkGetRayTracingShaderGroupHandlesKHR(d, r->m_pipeline, 0, kGroupCount, handles.size(),
                                                  handles.data()));
   // base extra bytes: the buffer's address is aligned up to shaderGroupBaseAlignment.
-  auto sbt = AddressBuffer::create(device, "shader binding table",
-                                   raygenBytes + missBytes + hitBytes + base,
-                                   VK_BUFFER_USAGE_SHADER_BINDING_TABLE_BIT_KHR,
-                                   /*hostVisible=*/true);
+  auto sbt =
+      createAddressBuffer(device, "shader binding table", raygenBytes + missBytes + hitBytes + base,
+                          VK_BUFFER_USAGE_SHADER_BINDING_TABLE_BIT_KHR,
+                          /*hostVisible=*/true);
   if (!sbt) return Error{sbt.error()};
   r->m_sbt = std::move(*sbt);
   const VkDeviceAddress start = alignUp(r->m_sbt.address(), base);

@@ -45,7 +45,7 @@ class RtPipelineRenderer {
   std::unique_ptr<TraceLayout> m_traceLayout;
   VkPipeline m_pipeline = VK_NULL_HANDLE;
   // The shader binding table: raygen, miss, hit group regions (one record each).
-  AddressBuffer m_sbt;
+  Buffer m_sbt;
   VkStridedDeviceAddressRegionKHR m_raygenRegion{}, m_missRegion{}, m_hitRegion{},
       m_callableRegion{};
 };
