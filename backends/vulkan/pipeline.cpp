@@ -8,6 +8,38 @@
 
 namespace bl::vk {
 
+Result<VkShaderModule> createShaderModule(const Device& device, const char* name) {
+  const passes::SpirvBlob* blob = passes::findSpirv(name);
+  if (!blob) return Error{std::string("internal: no embedded SPIR-V for shader ") + name};
+  auto mci = vkStruct<VkShaderModuleCreateInfo>(VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
+  mci.codeSize = blob->wordCount * 4;
+  mci.pCode = blob->words;
+  VkShaderModule module = VK_NULL_HANDLE;
+  BL_VK_TRY(vkCreateShaderModule(device.handle(), &mci, nullptr, &module));
+  device.name(VK_OBJECT_TYPE_SHADER_MODULE, module, name);
+  return module;
+}
+
+Result<VkPipeline> createComputePipeline(const Device& device, const char* name,
+                                         VkPipelineLayout layout) {
+  auto module = createShaderModule(device, name);
+  if (!module) return Error{module.error()};
+  auto ci = vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
+  ci.stage = vkStruct<VkPipelineShaderStageCreateInfo>(
+      VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
+  ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  ci.stage.module = *module;
+  ci.stage.pName = "main";
+  ci.layout = layout;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VkResult r =
+      vkCreateComputePipelines(device.handle(), VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline);
+  vkDestroyShaderModule(device.handle(), *module, nullptr);
+  if (r != VK_SUCCESS) return vkError("vkCreateComputePipelines", r);
+  device.name(VK_OBJECT_TYPE_PIPELINE, pipeline, name);
+  return pipeline;
+}
+
 Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& device) {
   std::unique_ptr<PassPipelines> p(new PassPipelines());
   p->m_device = device.handle();
@@ -17,12 +49,13 @@ Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& devic
     VkDescriptorSetLayoutBinding b{};
     b.binding = s.binding;
     b.descriptorType = s.type == passes::SlotType::StorageImage ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
-                                                               : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+                                                                : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     b.descriptorCount = 1;
     b.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
     bindings.push_back(b);
   }
-  auto sci = vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
+  auto sci = vkStruct<VkDescriptorSetLayoutCreateInfo>(
+      VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
   sci.bindingCount = uint32_t(bindings.size());
   sci.pBindings = bindings.data();
   BL_VK_TRY(vkCreateDescriptorSetLayout(p->m_device, &sci, nullptr, &p->m_setLayout));
@@ -38,25 +71,10 @@ Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& devic
   device.name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, p->m_layout, "pass pipeline layout");
 
   for (uint32_t i = 0; i < passes::kShaderCount; ++i) {
-    const char* name = passes::shaderVariantName(passes::ShaderId(i));
-    const passes::SpirvBlob* blob = passes::findSpirv(name);
-    if (!blob) return Error{std::string("internal: no embedded SPIR-V for shader ") + name};
-    auto mci = vkStruct<VkShaderModuleCreateInfo>(VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
-    mci.codeSize = blob->wordCount * 4;
-    mci.pCode = blob->words;
-    VkShaderModule module = VK_NULL_HANDLE;
-    BL_VK_TRY(vkCreateShaderModule(p->m_device, &mci, nullptr, &module));
-    device.name(VK_OBJECT_TYPE_SHADER_MODULE, module, name);
-    auto ci = vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
-    ci.stage = vkStruct<VkPipelineShaderStageCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
-    ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    ci.stage.module = module;
-    ci.stage.pName = "main";
-    ci.layout = p->m_layout;
-    VkResult r = vkCreateComputePipelines(p->m_device, VK_NULL_HANDLE, 1, &ci, nullptr, &p->m_pipelines[i]);
-    vkDestroyShaderModule(p->m_device, module, nullptr);
-    if (r != VK_SUCCESS) return vkError("vkCreateComputePipelines", r);
-    device.name(VK_OBJECT_TYPE_PIPELINE, p->m_pipelines[i], name);
+    auto pipeline =
+        createComputePipeline(device, passes::shaderVariantName(passes::ShaderId(i)), p->m_layout);
+    if (!pipeline) return Error{pipeline.error()};
+    p->m_pipelines[i] = *pipeline;
   }
   return p;
 }

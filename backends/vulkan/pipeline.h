@@ -9,6 +9,13 @@
 
 namespace bl::vk {
 
+// A shader module of the embedded SPIR-V `name` (core/passes/spirv_blobs.h), named after it;
+// the caller destroys it.
+Result<VkShaderModule> createShaderModule(const Device& device, const char* name);
+// A compute pipeline of the embedded shader `name` ("main") over `layout`, named after it.
+Result<VkPipeline> createComputePipeline(const Device& device, const char* name,
+                                         VkPipelineLayout layout);
+
 class PassPipelines {
  public:
   static Result<std::unique_ptr<PassPipelines>> create(const Device& device);

@@ -8,6 +8,7 @@
 #include "buffer.h"
 #include "core/passes/spirv_blobs.h"
 #include "debug.h"
+#include "pipeline.h"
 #include "trace_frame.h"
 
 namespace bl::vk {
@@ -19,7 +20,6 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
                  "); the ray-tracing-pipeline fallback of the render step is not implemented yet"};
   std::unique_ptr<RayQueryRenderer> r(new RayQueryRenderer());
   r->m_device = &device;
-  VkDevice d = device.handle();
   auto c = CommandContext::create(device);
   if (!c) return Error{c.error()};
   r->m_commands = std::move(*c);
@@ -28,25 +28,10 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
   if (!layout) return Error{layout.error()};
   r->m_traceLayout = std::move(*layout);
 
-  const char* name = render::TracePassDesc{}.shader;
-  const passes::SpirvBlob* blob = passes::findSpirv(name);
-  if (!blob) return Error{std::string("internal: no embedded SPIR-V for shader ") + name};
-  auto mci = vkStruct<VkShaderModuleCreateInfo>(VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
-  mci.codeSize = blob->wordCount * 4;
-  mci.pCode = blob->words;
-  VkShaderModule module = VK_NULL_HANDLE;
-  BL_VK_TRY(vkCreateShaderModule(d, &mci, nullptr, &module));
-  auto ci = vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
-  ci.stage = vkStruct<VkPipelineShaderStageCreateInfo>(
-      VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
-  ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  ci.stage.module = module;
-  ci.stage.pName = "main";
-  ci.layout = r->m_traceLayout->pipelineLayout();
-  VkResult res = vkCreateComputePipelines(d, VK_NULL_HANDLE, 1, &ci, nullptr, &r->m_pipeline);
-  vkDestroyShaderModule(d, module, nullptr);
-  if (res != VK_SUCCESS) return vkError("vkCreateComputePipelines", res);
-  device.name(VK_OBJECT_TYPE_PIPELINE, r->m_pipeline, name);
+  auto pipeline = createComputePipeline(device, render::TracePassDesc{}.shader,
+                                        r->m_traceLayout->pipelineLayout());
+  if (!pipeline) return Error{pipeline.error()};
+  r->m_pipeline = *pipeline;
 
   return r;
 }

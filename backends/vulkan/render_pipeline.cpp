@@ -10,6 +10,7 @@
 #include "buffer.h"
 #include "core/passes/spirv_blobs.h"
 #include "debug.h"
+#include "pipeline.h"
 #include "trace_frame.h"
 
 namespace bl::vk {
@@ -34,16 +35,12 @@ class Modules {
   }
   Modules(const Modules&) = delete;
   Modules& operator=(const Modules&) = delete;
-  Result<VkShaderModule> load(const char* name) {
-    const passes::SpirvBlob* blob = passes::findSpirv(name);
-    if (!blob) return Error{std::string("internal: no embedded SPIR-V for shader ") + name};
-    auto mci = vkStruct<VkShaderModuleCreateInfo>(VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
-    mci.codeSize = blob->wordCount * 4;
-    mci.pCode = blob->words;
-    VkShaderModule module = VK_NULL_HANDLE;
-    BL_VK_TRY(vkCreateShaderModule(m_device, &mci, nullptr, &module));
-    m_modules.push_back(module);
-    return module;
+  Result<VkShaderModule> load(const Device& device, const char* name) {
+    auto module = createShaderModule(device, name);
+    if (!module) return Error{module.error()};
+    VkShaderModule m = *module;
+    m_modules.push_back(m);
+    return m;
   }
 
  private:
@@ -127,7 +124,7 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   constexpr uint32_t kStageCount = 5, kGroupCount = 4;
   VkPipelineShaderStageCreateInfo stages[kStageCount];
   for (uint32_t i = 0; i < kStageCount; ++i) {
-    auto m = modules.load(stageList[i].blob);
+    auto m = modules.load(device, stageList[i].blob);
     if (!m) return Error{m.error()};
     stages[i] = vkStruct<VkPipelineShaderStageCreateInfo>(
         VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
