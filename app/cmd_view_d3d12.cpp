@@ -15,6 +15,7 @@
 #include "app/backend_choice.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/orbit_camera.h"
 
 #ifdef BL_HAVE_D3D12
 #ifndef WIN32_LEAN_AND_MEAN
@@ -48,7 +49,8 @@ const char* kHelp =
     "inline ray queries, presented through a DXGI flip-model swapchain. No panel (the Vulkan\n"
     "viewer's is not ported).\n"
     "\n"
-    "mouse and keys: left-drag orbit, wheel zoom, R reset the camera, Esc/Q quit\n"
+    "mouse and keys: left-drag orbit, right/middle-drag pan, wheel zoom, R reset the camera,\n"
+    "Esc/Q quit\n"
     "\n"
     "options:\n"
     "  --width W, --height H   window size (default 960 x 540; resizable)\n"
@@ -68,32 +70,11 @@ int fail(const std::string& message) {
   return 2;
 }
 
-
 #ifdef BL_HAVE_D3D12
-// Orbit camera state, changed by the window procedure.
-struct Orbit {
-  dvec3 target{0, 0, 0};
-  double yaw = 0, pitch = 0, distance = 1;  // radians, world units
-  dvec3 eye() const {
-    return {target[0] + distance * std::cos(pitch) * std::sin(yaw),
-            target[1] + distance * std::sin(pitch),
-            target[2] + distance * std::cos(pitch) * std::cos(yaw)};
-  }
-  static Orbit from(const Camera& c) {
-    Orbit o;
-    o.target = c.target;
-    const double dx = c.eye[0] - c.target[0], dy = c.eye[1] - c.target[1],
-                 dz = c.eye[2] - c.target[2];
-    o.distance = std::sqrt(dx * dx + dy * dy + dz * dz);
-    o.yaw = std::atan2(dx, dz);
-    o.pitch = std::asin(std::clamp(dy / o.distance, -1.0, 1.0));
-    return o;
-  }
-};
-
 struct WindowState {
-  Orbit orbit, initial;
-  bool quit = false, dragging = false;
+  OrbitCamera orbit;
+  Camera initial;
+  bool quit = false, dragging = false, panning = false;
   int lastX = 0, lastY = 0;
 };
 
@@ -105,29 +86,37 @@ LRESULT CALLBACK windowProc(HWND hwnd, UINT msg, WPARAM wp, LPARAM lp) {
         return 0;
       case WM_KEYDOWN:
         if (wp == VK_ESCAPE || wp == 'Q') s->quit = true;
-        if (wp == 'R') s->orbit = s->initial;
+        if (wp == 'R') s->orbit.set(s->initial);
         return 0;
       case WM_LBUTTONDOWN:
-        s->dragging = true;
+      case WM_RBUTTONDOWN:
+      case WM_MBUTTONDOWN:
+        (msg == WM_LBUTTONDOWN ? s->dragging : s->panning) = true;
         s->lastX = GET_X_LPARAM(lp);
         s->lastY = GET_Y_LPARAM(lp);
         SetCapture(hwnd);
         return 0;
       case WM_LBUTTONUP:
-        s->dragging = false;
-        ReleaseCapture();
+      case WM_RBUTTONUP:
+      case WM_MBUTTONUP:
+        (msg == WM_LBUTTONUP ? s->dragging : s->panning) = false;
+        if (!s->dragging && !s->panning) ReleaseCapture();
         return 0;
       case WM_MOUSEMOVE:
-        if (s->dragging) {
+        if (s->dragging || s->panning) {
           const int x = GET_X_LPARAM(lp), y = GET_Y_LPARAM(lp);
-          s->orbit.yaw -= 0.01 * (x - s->lastX);
-          s->orbit.pitch = std::clamp(s->orbit.pitch + 0.01 * (y - s->lastY), -1.55, 1.55);
+          RECT client{};
+          GetClientRect(hwnd, &client);
+          if (s->dragging)
+            s->orbit.orbit(x - s->lastX, y - s->lastY);
+          else
+            s->orbit.pan(x - s->lastX, y - s->lastY, double(client.bottom - client.top));
           s->lastX = x;
           s->lastY = y;
         }
         return 0;
       case WM_MOUSEWHEEL:
-        s->orbit.distance *= std::pow(0.9, double(GET_WHEEL_DELTA_WPARAM(wp)) / WHEEL_DELTA);
+        s->orbit.zoom(double(GET_WHEEL_DELTA_WPARAM(wp)) / WHEEL_DELTA);
         return 0;
       default:
         break;
@@ -207,7 +196,8 @@ int cmdViewD3d12(const Args& args) {
   RECT rect{0, 0, ro.width, ro.height};
   AdjustWindowRect(&rect, WS_OVERLAPPEDWINDOW, FALSE);
   WindowState state;
-  state.orbit = state.initial = Orbit::from(ro.camera);
+  state.initial = ro.camera;
+  state.orbit.set(ro.camera);
   HWND hwnd = CreateWindowExW(0, wc.lpszClassName, L"bricklayer (D3D12)", WS_OVERLAPPEDWINDOW,
                               CW_USEDEFAULT, CW_USEDEFAULT, rect.right - rect.left,
                               rect.bottom - rect.top, nullptr, nullptr, instance, nullptr);
@@ -240,8 +230,7 @@ int cmdViewD3d12(const Args& args) {
       }
       ro.width = client.right - client.left;
       ro.height = client.bottom - client.top;
-      ro.camera.target = state.orbit.target;
-      ro.camera.eye = state.orbit.eye();
+      ro.camera = state.orbit.camera();
       const bool last = frames && frame + 1 == *frames;
       auto out = (*presenter)->renderAndPresent(atlas, ro, last && screenshot.has_value());
       if (!out) {

@@ -27,8 +27,8 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "app/orbit_camera.h"
 #include "file_watch.h"
-#include "orbit_camera.h"
 #include "panel.h"
 #include "ui_pass.h"
 

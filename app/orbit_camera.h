@@ -1,11 +1,11 @@
-// orbit_camera.h — the viewer's camera: yaw/pitch/distance around a target point (world up
-// +Y). Left-drag orbits, right/middle-drag pans, the wheel zooms; converts to bl::Camera.
+// orbit_camera.h — the viewers' camera (Vulkan and D3D12): yaw/pitch/distance around a target point
+// (world up +Y). Left-drag orbits, right/middle-drag pans, the wheel zooms; converts to bl::Camera.
 #pragma once
 #include <optional>
 
 #include "core/scene.h"
 
-namespace bl::app::viewer {
+namespace bl::app {
 
 class OrbitCamera {
  public:
@@ -24,4 +24,4 @@ class OrbitCamera {
   std::optional<Camera> m_exact;  // the camera given to set(), until the first move
 };
 
-}  // namespace bl::app::viewer
+}  // namespace bl::app

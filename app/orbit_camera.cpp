@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace bl::app::viewer {
+namespace bl::app {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -57,4 +57,4 @@ void OrbitCamera::zoom(double wheelSteps) {
   m_distance = std::max(1e-4, m_distance * std::pow(0.9, wheelSteps));
 }
 
-}  // namespace bl::app::viewer
+}  // namespace bl::app
