@@ -18,15 +18,19 @@ struct EditsPerBrick {
 };
 
 struct BuildReport {
-  std::string backend;                            // "cpu", "vulkan"
-  std::string device;                             // device name ("cpu: N threads")
-  std::vector<uint64_t> bricksPerLevel;           // index = level (0 = the single top brick)
-  std::vector<uint64_t> listEntriesPerLevel;      // edit indices stored per level
-  std::vector<std::pair<std::string, double>> timingsMs;     // per pass, summed over levels
-  std::vector<std::pair<std::string, uint64_t>> memoryBytes; // per resource
+  std::string backend;                        // "cpu", "vulkan"
+  std::string device;                         // device name ("cpu: N threads")
+  std::vector<uint64_t> bricksPerLevel;       // index = level (0 = the single top brick)
+  std::vector<uint64_t> listEntriesPerLevel;  // edit indices stored per level
+  std::vector<std::pair<std::string, double>> timingsMs;      // per pass, summed over levels
+  std::vector<std::pair<std::string, uint64_t>> memoryBytes;  // per resource
   EditsPerBrick editsPerBrick;
   void addTiming(const std::string& pass, double ms);
 };
+
+// Adds `ms` to `pass`'s entry of `timings` (a new entry, in first-seen order, if none).
+void addTiming(std::vector<std::pair<std::string, double>>& timings, const std::string& pass,
+               double ms);
 
 struct BuildOutput {
   Grid grid;

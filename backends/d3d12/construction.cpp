@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/build_report.h"
 #include "debug.h"
 
 namespace bl::d3d12 {
@@ -245,13 +246,7 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
     const double msPerTick = 1000.0 / double(m_device.timestampFrequency());
     for (size_t i = 0; i < plan.passes.size(); ++i) {
       const double ms = double(ticks[i + 1] - ticks[i]) * msPerTick;
-      const char* name = passes::passName(plan.passes[i].shader);
-      auto it = std::find_if(result.timingsMs.begin(), result.timingsMs.end(),
-                             [&](const auto& e) { return e.first == name; });
-      if (it == result.timingsMs.end())
-        result.timingsMs.emplace_back(name, ms);
-      else
-        it->second += ms;
+      addTiming(result.timingsMs, passes::passName(plan.passes[i].shader), ms);
     }
   }
   result.build = std::move(build);

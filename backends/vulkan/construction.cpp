@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/build_report.h"
 #include "debug.h"
 
 namespace bl::vk {
@@ -67,7 +68,8 @@ class DescriptorSets {
         w.descriptorCount = 1;
         if (passes::findSlot(b.slot)->type == SlotType::StorageImage) {
           BL_CHECK(plan.resource(b.resource).kind == ResourceKind::Image3D);
-          imageInfos.push_back({VK_NULL_HANDLE, build.atlas.storageView(), VK_IMAGE_LAYOUT_GENERAL});
+          imageInfos.push_back(
+              {VK_NULL_HANDLE, build.atlas.storageView(), VK_IMAGE_LAYOUT_GENERAL});
           w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
           w.pImageInfo = &imageInfos.back();
         } else {
@@ -90,7 +92,9 @@ class DescriptorSets {
   std::vector<VkDescriptorSet> m_sets;
 };
 
-uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+uint64_t alignUp(uint64_t v, uint64_t a) {
+  return (v + a - 1) / a * a;
+}
 
 }  // namespace
 
@@ -111,8 +115,8 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
       build->atlas = std::move(*im);
       continue;
     }
-    VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                               VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                               VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     if (d.indirectArgs) usage |= VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
     auto b = Buffer::create(m_device, d.name, d.bytes, usage, MemoryKind::DeviceLocal);
     if (!b) return Error{b.error()};
@@ -121,8 +125,8 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
   }
   Buffer staging;
   if (uploadBytes) {
-    auto s = Buffer::create(m_device, "upload staging", uploadBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                            MemoryKind::Upload);
+    auto s = Buffer::create(m_device, "upload staging", uploadBytes,
+                            VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryKind::Upload);
     if (!s) return Error{s.error()};
     staging = std::move(*s);
   }
@@ -191,12 +195,13 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
     beginLabel(cmd, p.label.c_str());
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelines.pipeline(p.shader));
     VkDescriptorSet set = sets.set(i);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelines.layout(), 0, 1, &set, 0,
-                            nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelines.layout(), 0, 1, &set,
+                            0, nullptr);
     vkCmdPushConstants(cmd, m_pipelines.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
                        sizeof(glsl::PassConstants), &p.constants);
     if (p.dispatch.indirect())
-      vkCmdDispatchIndirect(cmd, build->buffer(p.dispatch.argsBuffer).handle(), p.dispatch.argsOffset);
+      vkCmdDispatchIndirect(cmd, build->buffer(p.dispatch.argsBuffer).handle(),
+                            p.dispatch.argsOffset);
     else
       vkCmdDispatch(cmd, p.dispatch.groups[0], p.dispatch.groups[1], p.dispatch.groups[2]);
     endLabel(cmd);
@@ -207,7 +212,8 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
   memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
   VkBufferCopy region{0, 0, BL_CTR_COUNT * 4};
-  vkCmdCopyBuffer(cmd, build->buffer(plan.counters).handle(), counterReadback->handle(), 1, &region);
+  vkCmdCopyBuffer(cmd, build->buffer(plan.counters).handle(), counterReadback->handle(), 1,
+                  &region);
   memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
   endLabel(cmd);
@@ -228,15 +234,9 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
     const uint64_t mask = bits >= 64 ? ~0ull : (1ull << bits) - 1;
     const double period = m_device.limits().timestampPeriodNs;
     for (size_t i = 0; i < plan.passes.size(); ++i) {
-      uint64_t d = ((*ticks)[i + 1] - (*ticks)[i]) & mask;
-      double ms = double(d) * period * 1e-6;
-      const char* name = passes::passName(plan.passes[i].shader);
-      auto it = std::find_if(result.timingsMs.begin(), result.timingsMs.end(),
-                             [&](const auto& e) { return e.first == name; });
-      if (it == result.timingsMs.end())
-        result.timingsMs.emplace_back(name, ms);
-      else
-        it->second += ms;
+      const uint64_t d = ((*ticks)[i + 1] - (*ticks)[i]) & mask;
+      addTiming(result.timingsMs, passes::passName(plan.passes[i].shader),
+                double(d) * period * 1e-6);
     }
   }
   result.build = std::move(build);
@@ -290,7 +290,8 @@ Status Construction::readAtlas(const GpuBuild& build, std::vector<glsl::Brick>& 
   vkCmdCopyBuffer(*cmd, build.buffer(build.plan.leafBricks).handle(), rb->handle(), 1, &region);
   // GENERAL (storage writes, later sampling) -> TRANSFER_SRC_OPTIMAL for the copy, and back.
   auto layoutBarrier = [&](VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
-                           VkAccessFlags dstAccess, VkPipelineStageFlags src, VkPipelineStageFlags dst) {
+                           VkAccessFlags dstAccess, VkPipelineStageFlags src,
+                           VkPipelineStageFlags dst) {
     auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
     ib.srcAccessMask = srcAccess;
     ib.dstAccessMask = dstAccess;
@@ -301,9 +302,9 @@ Status Construction::readAtlas(const GpuBuild& build, std::vector<glsl::Brick>& 
     ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     vkCmdPipelineBarrier(*cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &ib);
   };
-  layoutBarrier(VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_SHADER_WRITE_BIT,
-                VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                VK_PIPELINE_STAGE_TRANSFER_BIT);
+  layoutBarrier(VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
   VkBufferImageCopy ic{};
   ic.bufferOffset = brickBytes;  // a multiple of 32, so of the texel size too
   ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
