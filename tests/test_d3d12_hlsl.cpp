@@ -19,6 +19,7 @@
 #include "core/passes/hlsl_sources.h"
 #include "core/render/render_step.h"
 #include "core/scene.h"
+#include "small_plan.h"
 
 namespace bl {
 namespace {
@@ -42,21 +43,7 @@ std::string reg(char cls, uint32_t n) {
 }
 
 passes::ConstructionPlan plan(bool cull, uint32_t bits) {
-  Scene s;
-  s.voxelSize = 0.05;
-  Edit e;
-  e.shape = Shape::Box;
-  e.params = {1, 0.5, 0.25, 0};
-  s.edits.push_back(e);
-  BuildOptions o;
-  o.cull = cull;
-  o.quantBits = bits;
-  auto grid = makeGrid(s, o);
-  EXPECT_TRUE(grid.ok()) << grid.error();
-  auto p = passes::planConstruction(*grid, o, gpuEdits(s, *grid), {5000, 50000},
-                                    passes::PlanLimits{256, 1ull << 31});
-  EXPECT_TRUE(p.ok()) << p.error();
-  return std::move(*p);
+  return testing_plan::smallPlan(Shape::Box, {1, 0.5, 0.25, 0}, cull, bits);
 }
 
 TEST(D3D12Hlsl, EveryShaderTheBackendCompilesIsEmbedded) {

@@ -9,6 +9,7 @@
 #include "core/grid.h"
 #include "core/render/render_step.h"
 #include "core/scene.h"
+#include "small_plan.h"
 
 namespace bl {
 namespace {
@@ -17,21 +18,7 @@ using d3d12::RootParameterKind;
 using d3d12::ViewKind;
 
 passes::ConstructionPlan makePlan(bool cull, uint32_t bits) {
-  Scene s;
-  s.voxelSize = 0.05;
-  Edit e;
-  e.shape = Shape::Sphere;
-  e.params = {1, 0, 0, 0};
-  s.edits.push_back(e);
-  BuildOptions o;
-  o.cull = cull;
-  o.quantBits = bits;
-  auto grid = makeGrid(s, o);
-  EXPECT_TRUE(grid.ok()) << grid.error();
-  auto plan = passes::planConstruction(*grid, o, gpuEdits(s, *grid), {5000, 50000},
-                                       passes::PlanLimits{256, 1ull << 31});
-  EXPECT_TRUE(plan.ok()) << plan.error();
-  return std::move(*plan);
+  return testing_plan::smallPlan(Shape::Sphere, {1, 0, 0, 0}, cull, bits);
 }
 
 TEST(D3D12Translation, RootLayoutFollowsTheBindingScheme) {
