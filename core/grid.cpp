@@ -42,6 +42,12 @@ Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options) {
   double maxBlend = 0;
   for (const Edit& e : scene.edits) maxBlend = std::max(maxBlend, e.blend);
   g.saturation = float(options.bandVoxels * v + 2.0 * maxBlend + g.eps);
+  // The margin of every pruning test and brick test (docs/DESIGN.md, "Float rounding"): twice
+  // the float error of the running field (each smooth combine rounds by at most 3 ulp of the
+  // saturation; hard ones are exact) plus the rounding of a test's own few float operations.
+  uint32_t smoothEdits = 0;
+  for (const Edit& e : scene.edits) smoothEdits += e.blend > 0 ? 1u : 0u;
+  const double ulp = std::ldexp(1.0, -24);
   g.cells.resize(levels + 1);
   g.testRadius.resize(levels + 1);
   for (uint32_t l = 0; l <= levels; ++l) {
@@ -49,6 +55,9 @@ Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options) {
     double halfDiagonal = g.cells[l] * v * std::sqrt(3.0) * 0.5;
     g.testRadius[l] = float(halfDiagonal + g.eps);
   }
+  const double saturation = g.saturation;
+  g.pruneMargin = float(6.0 * ulp * saturation * smoothEdits + g.eps +
+                        std::ldexp(saturation + double(g.testRadius[0]), -19));
   return g;
 }
 
@@ -58,7 +67,7 @@ glsl::LevelConstants Grid::levelConstants(uint32_t level) const {
   float childTest = level < leafLevel ? testRadius[level + 1] : 0.0f;
   c.sizes = {level, cells[level], childCells, editCount};
   c.radii = {childTest, testRadius[level], saturation, eps};
-  c.sample = {halfVoxel, 1.0f / band, qmax, 0.0f};
+  c.sample = {halfVoxel, 1.0f / band, qmax, pruneMargin};
   return c;
 }
 

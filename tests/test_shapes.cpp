@@ -200,23 +200,35 @@ TEST(Ops, CombineFollowsTheDocumentedFormulas) {
   EXPECT_EQ(combineEdit(1.0f, -7.0f, BL_OP_SUBTRACT, 0, 0, sat), sat);
 }
 
-TEST(Cull, NoOpAndResetEditsAreExactForEveryRunningValue) {
-  // For every running value in [-sat, sat], a no-op edit returns it unchanged bit for bit and
-  // a reset edit returns exactly -sat or +sat: the facts culling stands on.
-  const float sat = 0.5f, r = 0.2f, inv = 0.25f / 0.2f, eps = 1e-4f;
+TEST(Cull, DroppedAndRestartEditsAreExactOnTheirBounds) {
+  // pruneEdit's facts, checked on every (running value, distance) pair of the ranges it was
+  // given: a dropped edit returns the running value bit for bit; after a restart the result
+  // is the same as from +sat (what the culled list starts from).
+  const float sat = 0.5f, r = 0.2f, inv = 0.25f / 0.2f, m = 1e-4f, rho = 0.03f;
+  uint32_t drops = 0, restarts = 0;
   for (uint32_t op : {BL_OP_UNION, BL_OP_SUBTRACT, BL_OP_INTERSECT})
-    for (float blend : {0.0f, r}) {
-      float farD = op == BL_OP_INTERSECT ? -(sat + blend + 2 * eps) : sat + blend + 2 * eps;
-      ASSERT_TRUE(glsl::editIsNoOp(op, blend, farD, 0.0f, sat, eps));
-      float resetD = -farD;
-      ASSERT_TRUE(glsl::editResets(op, blend, resetD, 0.0f, sat, eps));
-      float expectReset = op == BL_OP_UNION ? -sat : sat;
-      for (int i = -1000; i <= 1000; ++i) {
-        float f = sat * float(i) / 1000.0f;
-        ASSERT_EQ(glsl::combineEdit(f, farD, op, blend, blend > 0 ? inv : 0, sat), f) << op << " " << f;
-        ASSERT_EQ(glsl::combineEdit(f, resetD, op, blend, blend > 0 ? inv : 0, sat), expectReset);
-      }
-    }
+    for (float blend : {0.0f, r})
+      for (int gi = -10; gi <= 10; ++gi)
+        for (int di = -40; di <= 40; ++di) {
+          float g = sat * float(gi) / 10.0f, dc = 2.0f * sat * float(di) / 40.0f;
+          glsl::vec2 f = gi == 0 ? glsl::unknownBounds(sat) : glsl::runningBounds(g, rho, sat, m);
+          uint32_t act = glsl::pruneEdit(op, blend, dc, rho, f, sat, m);
+          if (act == BL_PRUNE_KEEP) continue;
+          (act == BL_PRUNE_DROP ? drops : restarts)++;
+          for (int fi = 0; fi <= 100; ++fi)
+            for (int ri = 0; ri <= 20; ++ri) {
+              float fv = f.x + (f.y - f.x) * float(fi) / 100.0f;
+              float d = dc - rho + 2.0f * rho * float(ri) / 20.0f;
+              float out = glsl::combineEdit(fv, d, op, blend, blend > 0 ? inv : 0, sat);
+              if (act == BL_PRUNE_DROP)
+                ASSERT_EQ(out, fv) << op << " " << g << " " << dc;
+              else
+                ASSERT_EQ(out, glsl::combineEdit(sat, d, op, blend, blend > 0 ? inv : 0, sat))
+                    << op << " " << g << " " << dc;
+            }
+        }
+  EXPECT_GT(drops, 100u);  // both rules fire, or the test proves nothing
+  EXPECT_GT(restarts, 100u);
 }
 
 TEST(Quantize, RoundsAndClamps) {

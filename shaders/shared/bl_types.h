@@ -35,7 +35,8 @@ struct LevelConstants {
   vec4 radii;   // x: child test radius (child half diagonal + eps), y: cull region radius of
                 // the bricks being culled (their half diagonal + eps), z: field saturation
                 // (the running field is clamped to [-z, z]), w: eps
-  vec4 sample;  // x: half voxel size, y: 1 / storage band, z: qmax (127 or 32767), w: 0
+  vec4 sample;  // x: half voxel size, y: 1 / storage band, z: qmax (127 or 32767), w: margin
+                // of the pruning and brick tests (Grid::pruneMargin, shaders/lib/cull.h)
 };
 
 #ifdef __cplusplus
