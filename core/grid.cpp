@@ -42,9 +42,10 @@ Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options) {
   double maxBlend = 0;
   for (const Edit& e : scene.edits) maxBlend = std::max(maxBlend, e.blend);
   g.saturation = float(options.bandVoxels * v + 2.0 * maxBlend + g.eps);
-  // The margin of every pruning test and brick test (docs/DESIGN.md, "Float rounding"): twice
-  // the float error of the running field (each smooth combine rounds by at most 3 ulp of the
-  // saturation; hard ones are exact) plus the rounding of a test's own few float operations.
+  // The margin of every pruning test (docs/DESIGN.md, "Float rounding"): four times the float
+  // error of the running field (each smooth combine rounds by at most 3 ulp of the saturation;
+  // hard ones are exact): twice for two point values, twice more for the interval ends of the
+  // brick test; plus eps and the rounding of a test's own few float operations.
   uint32_t smoothEdits = 0;
   for (const Edit& e : scene.edits) smoothEdits += e.blend > 0 ? 1u : 0u;
   const double ulp = std::ldexp(1.0, -24);
@@ -55,8 +56,10 @@ Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options) {
     double halfDiagonal = g.cells[l] * v * std::sqrt(3.0) * 0.5;
     g.testRadius[l] = float(halfDiagonal + g.eps);
   }
+  // A leaf's 8 octants of 4^3 samples (3 voxels across): half diagonal + eps.
+  g.octantRadius = float(1.5 * v * std::sqrt(3.0) + g.eps);
   const double saturation = g.saturation;
-  g.pruneMargin = float(6.0 * ulp * saturation * smoothEdits + g.eps +
+  g.pruneMargin = float(12.0 * ulp * saturation * smoothEdits + g.eps +
                         std::ldexp(saturation + double(g.testRadius[0]), -19));
   return g;
 }
@@ -64,7 +67,8 @@ Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options) {
 glsl::LevelConstants Grid::levelConstants(uint32_t level) const {
   glsl::LevelConstants c{};
   uint32_t childCells = level < leafLevel ? cells[level + 1] : 0;
-  float childTest = level < leafLevel ? testRadius[level + 1] : 0.0f;
+  // The leaf level has no children: radii.x is the radius of its sample octants.
+  float childTest = level < leafLevel ? testRadius[level + 1] : octantRadius;
   c.sizes = {level, cells[level], childCells, editCount};
   c.radii = {childTest, testRadius[level], saturation, eps};
   c.sample = {halfVoxel, 1.0f / band, qmax, pruneMargin};

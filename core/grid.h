@@ -34,6 +34,7 @@ struct Grid {
   // The running field is clamped to [-saturation, saturation] after every edit:
   // band + 2 x the largest blend radius (so far-field values stay above the band) + eps.
   float saturation = 0;
+  float octantRadius = 0; // radius of a leaf's 8 sample octants (leaf cull_edits)
   float pruneMargin = 0;  // margin of the pruning and brick tests (docs/DESIGN.md)
   float qmax = 127.0f;
   uint32_t quantBits = 8;

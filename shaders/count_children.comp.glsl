@@ -27,13 +27,12 @@ void main() {
   Brick b = bricks[i];
   vec3 p = brickCentre(childCoord(uvec3(b.coord.x, b.coord.y, b.coord.z), m), pc.level.sizes.z,
                        pc.level.sampleParams.x);
-  // The field at the child's centre from its parent's list (exact there), then the
-  // 1-Lipschitz test over the child's bounding sphere (shaders/lib/cull.h).
+  // The field's interval over the child's bounding sphere (shaders/lib/cull.h).
   float sat = pc.level.radii.z;
-  float g = sat;
-  for (uint k = 0u; k < b.list.y; ++k) g = applyEdit(g, edits[srcLists[b.list.x + k]], p, sat);
-  if (regionMayContainSurface(g, pc.level.radii.x, pc.level.sampleParams.w))
-    atomicOr(maskWords[m >> 5u], 1u << (m & 31u));
+  vec2 f = vec2(sat, sat);
+  for (uint k = 0u; k < b.list.y; ++k)
+    f = applyEditInterval(f, edits[srcLists[b.list.x + k]], p, pc.level.radii.x, sat);
+  if (intervalMayContainSurface(f, pc.level.radii.w)) atomicOr(maskWords[m >> 5u], 1u << (m & 31u));
   barrier();
 
   if (m == 0u) {

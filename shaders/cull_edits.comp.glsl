@@ -10,6 +10,10 @@
 //   cull_edits_write (-DBL_CULL_WRITE=1): after the scan, scan[j] is the offset; walks again
 //     from that restart, writes the kept edits in edit order at lists[offset ..],
 //     bricks[j].list.x = offset, and clears bricks[j].list.z.
+// Leaf variants cull_edits_count_leaf / cull_edits_write_leaf (-DBL_CULL_LEAF=1): a leaf's
+// list must be exact only at its 8^3 samples, so the test runs on the 8 octants of samples
+// (4^3 each, radius radii.x of levelConstants(leaf)) and an edit is dropped (restarts) only if
+// it is dropped (restarts) in all 8.
 // pc.level = levelConstants(l + 1). params: x = capacity of the list pool (write variant).
 #define BL_USE_EDITS
 #define BL_USE_SRC_BRICKS
@@ -26,14 +30,33 @@
 
 layout(local_size_x = BL_WG_LINEAR) in;
 
+#if BL_CULL_LEAF
+#define BL_CULL_REGIONS 8u
+#else
+#define BL_CULL_REGIONS 1u
+#endif
+
 void main() {
   uint j = linearThreadIndex(BL_WG_LINEAR);
   if (j >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;
   Brick child = bricks[j];
   Brick parent = srcBricks[child.coord.w];
-  vec3 centre = brickCentre(uvec3(child.coord.x, child.coord.y, child.coord.z), pc.level.sizes.y,
-                            pc.level.sampleParams.x);
+  uvec3 c = uvec3(child.coord.x, child.coord.y, child.coord.z);
+  vec3 centres[BL_CULL_REGIONS];
+  float g[BL_CULL_REGIONS];  // the running value at each region's centre
+  for (uint o = 0u; o < BL_CULL_REGIONS; ++o) {
+#if BL_CULL_LEAF
+    centres[o] = leafOctantCentre(c, o, pc.level.sampleParams.x);
+#else
+    centres[o] = brickCentre(c, pc.level.sizes.y, pc.level.sampleParams.x);
+#endif
+    g[o] = pc.level.radii.z;
+  }
+#if BL_CULL_LEAF
+  float rho = pc.level.radii.x;
+#else
   float rho = pc.level.radii.y;
+#endif
   float sat = pc.level.radii.z;
   float m = pc.level.sampleParams.w;
 #if BL_CULL_WRITE
@@ -42,31 +65,33 @@ void main() {
 #else
   uint start = 0u;
 #endif
-  float g = sat;  // the running value at the centre
   uint kept = 0u, restart = start;
   for (uint i = start; i < parent.list.y; ++i) {
     uint index = srcLists[parent.list.x + i];
     Edit e = edits[index];
-    float dc = editDistance(e, centre);
     uint op = e.kind.y;
     float r = e.transform.z;
-    uint act = BL_PRUNE_KEEP;
-    if (i != start || start == 0u) {
-      vec2 f = i == 0u ? unknownBounds(sat) : runningBounds(g, rho, sat, m);
-      act = pruneEdit(op, r, dc, rho, f, sat, m);
+    bool test = i != start || start == 0u;
+    bool allDrop = test, allRestart = test;
+    for (uint o = 0u; o < BL_CULL_REGIONS; ++o) {
+      float dc = editDistance(e, centres[o]);
+      vec2 f = i == 0u ? unknownBounds(sat) : runningBounds(g[o], rho, sat, m);
+      uint act = pruneEdit(op, r, dc, rho, f, sat, m);
+      allDrop = allDrop && act == BL_PRUNE_DROP;
+      allRestart = allRestart && act == BL_PRUNE_RESTART;
+      g[o] = combineEdit(g[o], dc, op, r, e.transform.w, sat);
     }
-    if (act == BL_PRUNE_RESTART) {
+    if (allRestart) {
       kept = 0u;
       restart = i;
     }
-    if (act != BL_PRUNE_DROP) {
+    if (!allDrop) {
 #if BL_CULL_WRITE
       uint at = offset + kept;
       if (at < pc.params.x) lists[at] = index;
 #endif
       ++kept;
     }
-    g = combineEdit(g, dc, op, r, e.transform.w, sat);
   }
 #if BL_CULL_WRITE
   bricks[j].list.x = offset;

@@ -33,6 +33,8 @@ constexpr VariantInfo kVariants[kShaderCount] = {
     {"evaluate_bricks_8", "evaluate_bricks"},
     {"evaluate_bricks_16", "evaluate_bricks"},
     {"write_aabbs", "write_aabbs"},
+    {"cull_edits_count_leaf", "cull_edits"},
+    {"cull_edits_write_leaf", "cull_edits"},
 };
 
 constexpr SlotInfo kSlots[] = {
@@ -279,7 +281,9 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
           {BL_SLOT_EDITS, plan.edits},         {BL_SLOT_SRC_BRICKS, parents},
           {BL_SLOT_SRC_LISTS, srcLists(l)},    {BL_SLOT_COUNTERS, plan.counters},
           {BL_SLOT_BRICKS, children},          {BL_SLOT_SCAN, pl.m_scan[0]}};
-      Pass& cullCount = pl.pass(ShaderId::CullEditsCount, levelLabel("cull_edits_count", l + 1),
+      const bool leafCull = l + 1 == leaf;  // octant tests (shaders/cull_edits.comp.glsl)
+      Pass& cullCount = pl.pass(leafCull ? ShaderId::CullEditsCountLeaf : ShaderId::CullEditsCount,
+                                levelLabel("cull_edits_count", l + 1),
                                 cullBindings, cc, uvec4(0, 0, 0, 0));
       pl.indirect(cullCount, argsOfChildren, BL_ARGS_PER_THREAD);
       pl.scan(BL_CTR_BRICKS + l + 1, BL_CTR_LISTS + l + 1, argsOfChildren, l + 1);
@@ -287,7 +291,8 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
       // Written after the list check, so that an overflow stops everything that follows.
       argsOfChildren = pl.writeArgs(BL_CTR_BRICKS + l + 1, levelLabel("write_args", l + 1));
       cullBindings.push_back({BL_SLOT_LISTS, lists[(l + 1) % 2]});
-      Pass& cullWrite = pl.pass(ShaderId::CullEditsWrite, levelLabel("cull_edits_write", l + 1),
+      Pass& cullWrite = pl.pass(leafCull ? ShaderId::CullEditsWriteLeaf : ShaderId::CullEditsWrite,
+                                levelLabel("cull_edits_write", l + 1),
                                 cullBindings, cc, uvec4(caps.listEntries, 0, 0, 0));
       pl.indirect(cullWrite, argsOfChildren, BL_ARGS_PER_THREAD);
     }

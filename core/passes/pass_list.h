@@ -36,8 +36,10 @@ enum class ShaderId : uint32_t {
   EvaluateBricks8,
   EvaluateBricks16,
   WriteAabbs,
+  CullEditsCountLeaf,
+  CullEditsWriteLeaf,
 };
-constexpr uint32_t kShaderCount = 12;
+constexpr uint32_t kShaderCount = 14;
 
 const char* shaderVariantName(ShaderId id);  // "cull_edits_write", ...
 // The pass a variant belongs to, the key of BuildReport::timingsMs: "count_children", "scan",

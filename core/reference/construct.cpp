@@ -80,14 +80,14 @@ Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
     if (options.cull) {
       t0 = Clock::now();
       std::vector<uint32_t> counts, offsets;
-      cullEditsCount(cc, edits, level, next.bricks, counts, threads);
+      cullEditsCount(cc, l + 1 == grid.leafLevel, edits, level, next.bricks, counts, threads);
       uint64_t listTotal = exclusiveScan(counts, offsets);
       if (listTotal > options.listBudget)
         return Error{budgetError("edit-list entries", l + 1, listTotal, options.listBudget,
                                  grid.voxelSize, "--list-budget")};
       for (size_t j = 0; j < next.bricks.size(); ++j) next.bricks[j].list.y = counts[j];
       next.lists.resize(listTotal);
-      cullEditsWrite(cc, edits, level, next, offsets, threads);
+      cullEditsWrite(cc, l + 1 == grid.leafLevel, edits, level, next, offsets, threads);
       report.addTiming("cull_edits", msSince(t0));
     } else {
       next.lists = level.lists;  // the identity list

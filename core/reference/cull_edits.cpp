@@ -8,48 +8,59 @@ using namespace glsl;
 using glsl::Edit;  // the evaluation form, not bl::Edit
 
 namespace {
-// Walks the parent's list forward from position `start` at the child's centre
-// (shaders/lib/cull.h), keeping the running value there; calls keep(k, editIndex) for the
+// Walks the parent's list forward from position `start` at the child's centre, or at the
+// centres of a leaf's 8 sample octants (shaders/lib/cull.h), keeping the running values there; calls keep(k, editIndex) for the
 // k-th kept edit after the last restart. Returns (kept count, position of the last restart in
 // the parent's list, 0 if none). With start > 0 (the write half) the edit at `start` is the
 // last restart the count half found: it is kept, and no restart follows it.
 template <class Keep>
-std::pair<uint32_t, uint32_t> walkList(const LevelConstants& c, const std::vector<Edit>& edits,
-                                       const uint32_t* list, uint32_t count, uint32_t start,
-                                       const Brick& child, Keep&& keep) {
-  vec3 centre = brickCentre(uvec3(child.coord.x, child.coord.y, child.coord.z), c.sizes.y, c.sample.x);
-  float rho = c.radii.y, sat = c.radii.z, m = c.sample.w;
-  float g = sat;  // the running value at the centre
+std::pair<uint32_t, uint32_t> walkList(const LevelConstants& c, bool leaf,
+                                       const std::vector<Edit>& edits, const uint32_t* list,
+                                       uint32_t count, uint32_t start, const Brick& child,
+                                       Keep&& keep) {
+  // The regions tested: the brick's bounding sphere, or for a leaf the 8 octants of its samples.
+  const uint32_t regions = leaf ? 8 : 1;
+  uvec3 coord(child.coord.x, child.coord.y, child.coord.z);
+  vec3 centres[8];
+  float g[8];  // the running value at each region's centre
+  for (uint32_t o = 0; o < regions; ++o) {
+    centres[o] = leaf ? leafOctantCentre(coord, o, c.sample.x) : brickCentre(coord, c.sizes.y, c.sample.x);
+    g[o] = c.radii.z;
+  }
+  float rho = leaf ? c.radii.x : c.radii.y, sat = c.radii.z, m = c.sample.w;
   uint32_t kept = 0, restart = start;
   for (uint32_t i = start; i < count; ++i) {
     const Edit& e = edits[list[i]];
-    float dc = editDistance(e, centre);
     uint op = e.kind.y;
     float r = e.transform.z;
-    uint act = BL_PRUNE_KEEP;
-    if (i != start || start == 0) {
-      vec2 f = i == 0 ? unknownBounds(sat) : runningBounds(g, rho, sat, m);
-      act = pruneEdit(op, r, dc, rho, f, sat, m);
+    bool test = i != start || start == 0;
+    bool allDrop = test, allRestart = test;
+    for (uint32_t o = 0; o < regions; ++o) {
+      float dc = editDistance(e, centres[o]);
+      vec2 f = i == 0 ? unknownBounds(sat) : runningBounds(g[o], rho, sat, m);
+      uint act = pruneEdit(op, r, dc, rho, f, sat, m);
+      allDrop = allDrop && act == BL_PRUNE_DROP;
+      allRestart = allRestart && act == BL_PRUNE_RESTART;
+      g[o] = combineEdit(g[o], dc, op, r, e.transform.w, sat);
     }
-    if (act == BL_PRUNE_RESTART) {
+    if (allRestart) {
       kept = 0;
       restart = i;
     }
-    if (act != BL_PRUNE_DROP) keep(kept++, list[i]);
-    g = combineEdit(g, dc, op, r, e.transform.w, sat);
+    if (!allDrop) keep(kept++, list[i]);
   }
   return {kept, restart};
 }
 }  // namespace
 
-void cullEditsCount(const LevelConstants& c, const std::vector<Edit>& edits,
+void cullEditsCount(const LevelConstants& c, bool leaf, const std::vector<Edit>& edits,
                     const LevelData& parents, std::vector<Brick>& children,
                     std::vector<uint32_t>& counts, unsigned threads) {
   counts.resize(children.size());
   parallelFor(children.size(), threads, [&](size_t begin, size_t end) {
     for (size_t j = begin; j < end; ++j) {
       const Brick& p = parents.bricks[children[j].coord.w];
-      auto [kept, restart] = walkList(c, edits, parents.lists.data() + p.list.x, p.list.y, 0,
+      auto [kept, restart] = walkList(c, leaf, edits, parents.lists.data() + p.list.x, p.list.y, 0,
                                       children[j], [](uint32_t, uint32_t) {});
       counts[j] = kept;
       children[j].list.y = kept;
@@ -58,7 +69,7 @@ void cullEditsCount(const LevelConstants& c, const std::vector<Edit>& edits,
   });
 }
 
-void cullEditsWrite(const LevelConstants& c, const std::vector<Edit>& edits,
+void cullEditsWrite(const LevelConstants& c, bool leaf, const std::vector<Edit>& edits,
                     const LevelData& parents, LevelData& children,
                     const std::vector<uint32_t>& offsets, unsigned threads) {
   parallelFor(children.bricks.size(), threads, [&](size_t begin, size_t end) {
@@ -66,7 +77,7 @@ void cullEditsWrite(const LevelConstants& c, const std::vector<Edit>& edits,
       Brick& child = children.bricks[j];
       const Brick& p = parents.bricks[child.coord.w];
       uint32_t* out = children.lists.data() + offsets[j];
-      walkList(c, edits, parents.lists.data() + p.list.x, p.list.y, child.list.z, child,
+      walkList(c, leaf, edits, parents.lists.data() + p.list.x, p.list.y, child.list.z, child,
                [&](uint32_t k, uint32_t index) { out[k] = index; });
       child.list.x = offsets[j];
       child.list.z = 0;

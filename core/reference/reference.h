@@ -17,9 +17,8 @@ struct LevelData {
   std::vector<uint32_t> lists;
 };
 
-// count_children: for every brick of level l, evaluate its list at the centres of its 64
-// children; child m exists iff the field can be 0 on its bounding sphere (1-Lipschitz:
-// |f(centre)| <= radius + margin, shaders/lib/cull.h). Writes the 64-bit child mask into
+// count_children: for every brick of level l, evaluate its list in interval form over the
+// bounding spheres of its 64 children; child m exists iff the interval contains 0. Writes the 64-bit child mask into
 // brick.list.z (bits 0-31) and brick.list.w (bits 32-63).
 void countChildren(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
                    LevelData& level, unsigned threads);
@@ -39,13 +38,14 @@ void buildChildren(const LevelData& parents, const std::vector<uint32_t>& offset
 // shaders/lib/cull.h: identities are dropped, and a restart drops everything before it).
 // Writes the count into counts[j] and child.list.y, and the position of the last restart in
 // the parent's list into child.list.z (for the write half). `c` = constants of the child level.
-void cullEditsCount(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
+// leaf: the children are leaf bricks, tested on the 8 octants of their samples.
+void cullEditsCount(const glsl::LevelConstants& c, bool leaf, const std::vector<glsl::Edit>& edits,
                     const LevelData& parents, std::vector<glsl::Brick>& children,
                     std::vector<uint32_t>& counts, unsigned threads);
 
 // cull_edits (write half): writes each child's list at its offset, in edit order, walking
 // from the restart the count half recorded; clears child.list.z.
-void cullEditsWrite(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
+void cullEditsWrite(const glsl::LevelConstants& c, bool leaf, const std::vector<glsl::Edit>& edits,
                     const LevelData& parents, LevelData& children,
                     const std::vector<uint32_t>& offsets, unsigned threads);
 

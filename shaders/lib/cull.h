@@ -50,8 +50,10 @@ BL_FN uint pruneEdit(uint op, float r, float dc, float rho, vec2 f, float sat, f
   return BL_PRUNE_KEEP;
 }
 
-// Brick test: a region may contain surface only if the field can be 0 on it.
-BL_FN bool regionMayContainSurface(float g, float rho, float m) { return abs(g) <= rho + m; }
+// Brick test: a region may contain surface only if the field's interval over it (from
+// applyEditInterval, shaders/lib/sdf_ops.h) contains 0. Its ends stay inside the bounds the
+// pruning assumed (docs/DESIGN.md), so a pruned list gives the very same interval.
+BL_FN bool intervalMayContainSurface(vec2 f, float eps) { return f.x <= eps && f.y >= -eps; }
 
 BL_END
 #endif  // BL_CULL_H

@@ -30,5 +30,13 @@ BL_FN vec3 leafSamplePosition(uvec3 c, uint x, uint y, uint z, float halfVoxel) 
                            halfVoxel);
 }
 
+// Centre of octant o (bit 0: x, bit 1: y, bit 2: z) of the samples of the leaf brick at c: the
+// octant holds samples 4*o_axis .. 4*o_axis + 3 per axis, so its centre is 1.5 voxels in.
+BL_FN vec3 leafOctantCentre(uvec3 c, uint o, float halfVoxel) {
+  uvec3 h = uvec3((c.x * 7u + 4u * (o & 1u)) * 2u + 3u, (c.y * 7u + 4u * ((o >> 1u) & 1u)) * 2u + 3u,
+                  (c.z * 7u + 4u * ((o >> 2u) & 1u)) * 2u + 3u);
+  return halfVoxelPosition(h.x, h.y, h.z, halfVoxel);
+}
+
 BL_END
 #endif  // BL_HIERARCHY_H

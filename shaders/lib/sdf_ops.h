@@ -50,6 +50,19 @@ BL_FN float applyEdit(float f, Edit e, vec3 p, float sat) {
   return combineEdit(f, editDistance(e, p), e.kind.y, e.transform.z, e.transform.w, sat);
 }
 
+// Interval form: f = (lo, hi) encloses the running field on a ball of radius `radius` around p,
+// where the edit's distance lies in [d(p) - radius, d(p) + radius] (1-Lipschitz). Every combine
+// op is monotone (non-decreasing in f; in d for union/intersect, non-increasing for subtract),
+// so the ends map to the ends.
+BL_FN vec2 applyEditInterval(vec2 f, Edit e, vec3 p, float radius, float sat) {
+  float d = editDistance(e, p);
+  uint op = e.kind.y;
+  float dLo = op == BL_OP_SUBTRACT ? d + radius : d - radius;
+  float dHi = op == BL_OP_SUBTRACT ? d - radius : d + radius;
+  return vec2(combineEdit(f.x, dLo, op, e.transform.z, e.transform.w, sat),
+              combineEdit(f.y, dHi, op, e.transform.z, e.transform.w, sat));
+}
+
 // Position of an integer half-voxel index (grid-relative). Exact while the index is < 2^24.
 BL_FN vec3 halfVoxelPosition(uint hx, uint hy, uint hz, float halfVoxel) {
   return vec3(float(hx), float(hy), float(hz)) * halfVoxel;

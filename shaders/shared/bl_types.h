@@ -32,7 +32,8 @@ struct Brick {
 struct LevelConstants {
   uvec4 sizes;  // x: level l of the bricks read, y: voxels per side of a level-l brick,
                 // z: voxels per side of a child (level l+1) brick, w: edit count of the scene
-  vec4 radii;   // x: child test radius (child half diagonal + eps), y: cull region radius of
+  vec4 radii;   // x: child test radius (child half diagonal + eps; at the leaf level the
+                // radius of a leaf's 8 sample octants), y: cull region radius of
                 // the bricks being culled (their half diagonal + eps), z: field saturation
                 // (the running field is clamped to [-z, z]), w: eps
   vec4 sample;  // x: half voxel size, y: 1 / storage band, z: qmax (127 or 32767), w: margin
