@@ -6,6 +6,21 @@
 
 namespace bl {
 
+namespace {
+constexpr const char* kEvalKernelNames[] = {"column", "column-shared", "half-shared", "sample-shared"};
+}
+
+const char* evalKernelName(EvalKernel k) { return kEvalKernelNames[uint32_t(k)]; }
+
+bool parseEvalKernel(const std::string& name, EvalKernel& out) {
+  for (uint32_t i = 0; i < 4; ++i)
+    if (name == kEvalKernelNames[i]) {
+      out = EvalKernel(i);
+      return true;
+    }
+  return false;
+}
+
 Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options) {
   Grid g;
   g.voxelSize = options.voxelSize > 0 ? options.voxelSize : scene.voxelSize;

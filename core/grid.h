@@ -2,6 +2,7 @@
 // and every per-level constant the passes use (computed once, in double, rounded to float).
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "gpu_types.h"
@@ -11,6 +12,13 @@
 
 namespace bl {
 
+// How evaluate_bricks maps threads to a brick's 8^3 samples (shaders/evaluate_bricks.comp.glsl):
+// 8 x 8 threads of a z column each, or staged edits in shared memory with 8, 4 or 1 samples per
+// thread. Every kernel stores the same bytes; which is fastest is measured per device.
+enum class EvalKernel : uint32_t { Column, ColumnShared, HalfShared, SampleShared };
+const char* evalKernelName(EvalKernel k);                   // "column", "column-shared", ...
+bool parseEvalKernel(const std::string& name, EvalKernel& out);
+
 struct BuildOptions {
   double voxelSize = 0;            // 0: the scene's voxel_size
   bool cull = true;                // false: every brick evaluates every edit (--no-cull)
@@ -19,6 +27,7 @@ struct BuildOptions {
   uint64_t brickBudget = 1u << 20; // most bricks allowed in any level
   uint64_t listBudget = 1u << 28;  // most edit-list entries allowed in any level
   unsigned threads = 0;            // 0: hardware concurrency
+  EvalKernel evalKernel = EvalKernel::Column;  // GPU backends only
 };
 
 // Level 0 is one brick covering the whole scene (its list is every edit); levels 1..leafLevel

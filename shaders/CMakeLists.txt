@@ -27,6 +27,12 @@ set(BL_SHADER_VARIANTS
   "cull_edits_write_leaf|cull_edits|BL_CULL_WRITE=1,BL_CULL_LEAF=1"
   "evaluate_bricks_8|evaluate_bricks|BL_ATLAS_BITS=8"
   "evaluate_bricks_16|evaluate_bricks|BL_ATLAS_BITS=16"
+  "evaluate_bricks_8_column_shared|evaluate_bricks|BL_ATLAS_BITS=8,BL_EVAL_SHARED=1"
+  "evaluate_bricks_16_column_shared|evaluate_bricks|BL_ATLAS_BITS=16,BL_EVAL_SHARED=1"
+  "evaluate_bricks_8_half_shared|evaluate_bricks|BL_ATLAS_BITS=8,BL_EVAL_SHARED=1,BL_EVAL_SPT=4u"
+  "evaluate_bricks_16_half_shared|evaluate_bricks|BL_ATLAS_BITS=16,BL_EVAL_SHARED=1,BL_EVAL_SPT=4u"
+  "evaluate_bricks_8_sample_shared|evaluate_bricks|BL_ATLAS_BITS=8,BL_EVAL_SHARED=1,BL_EVAL_SPT=1u"
+  "evaluate_bricks_16_sample_shared|evaluate_bricks|BL_ATLAS_BITS=16,BL_EVAL_SHARED=1,BL_EVAL_SPT=1u"
   "write_aabbs|write_aabbs|"
   "trace_rayquery|trace_rayquery|"  # render step (GL_EXT_ray_query: SPIR-V 1.4+, vulkan1.2 gives 1.5)
   # The render step's ray-tracing pipeline path (GL_EXT_ray_tracing): source NAME.STAGE means

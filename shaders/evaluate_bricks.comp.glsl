@@ -2,15 +2,17 @@
 #extension GL_GOOGLE_include_directive : require
 // evaluate_bricks — every sample of every leaf brick from its edit list, quantized and stored
 // in the atlas image (CPU reference: bl::reference::evaluateBricks,
-// core/reference/evaluate_bricks.cpp). One workgroup of 8x8 = 64 threads per leaf brick (args
-// BL_ARGS_PER_ITEM of bricks[leaf]); thread (x, y) computes the column of samples (x, y, 0..7),
-// so each edit is loaded once per 8 samples. Measured on lavapipe (drops scene, 256 edits,
-// 18k bricks): 2.5 s this way, 7.3 s with 512 threads (one per sample) and 9.6 s with 512
-// threads staging the edits in shared memory. The edits of one brick are applied in list
-// order, exactly as the CPU reference does.
+// core/reference/evaluate_bricks.cpp). One workgroup per leaf brick (args BL_ARGS_PER_ITEM of
+// bricks[leaf]) of 8 x 8 x (8 / BL_EVAL_SPT) threads; thread (x, y, g) computes the samples
+// (x, y, g * BL_EVAL_SPT + i), i < BL_EVAL_SPT. With BL_EVAL_SHARED the workgroup first stages
+// up to BL_EVAL_CHUNK edits of the list in shared memory (one load per edit per brick instead
+// of one per thread). The edits of one brick are applied in list order, exactly as the CPU
+// reference does, whatever the mapping.
+// Kernels (BuildOptions::evalKernel, `--eval-kernel`): column (BL_EVAL_SPT 8, no staging),
+// column_shared (8, staged), half_shared (4, staged), sample_shared (1, staged). Each in two
+// storage variants: evaluate_bricks_<8|16>[_<kernel>] (-DBL_ATLAS_BITS=8 / 16).
 // Brick b goes to atlas slot (b % nx, (b / nx) % ny, b / (nx ny)), 8 texels per axis, through
 // an integer view (r8i / r16i) so the stored bits are exactly the quantized value.
-// Variants: evaluate_bricks_8 / evaluate_bricks_16 (-DBL_ATLAS_BITS=8 / 16).
 // pc.level = levelConstants(leaf). params: x = nx, y = ny (atlas slots per axis).
 #define BL_USE_EDITS
 #define BL_USE_SRC_BRICKS
@@ -20,7 +22,20 @@
 #include "pass_common.glsl"
 #include "lib/hierarchy.h"
 
-layout(local_size_x = BL_BRICK_SAMPLES, local_size_y = BL_BRICK_SAMPLES) in;  // BL_WG_EVALUATE
+#ifndef BL_EVAL_SPT
+#define BL_EVAL_SPT 8u
+#endif
+#ifndef BL_EVAL_SHARED
+#define BL_EVAL_SHARED 0
+#endif
+#define BL_EVAL_CHUNK 64u
+
+layout(local_size_x = BL_BRICK_SAMPLES, local_size_y = BL_BRICK_SAMPLES,
+       local_size_z = BL_BRICK_SAMPLES / BL_EVAL_SPT) in;
+
+#if BL_EVAL_SHARED
+shared Edit chunkEdits[BL_EVAL_CHUNK];
+#endif
 
 void main() {
   uint b = linearGroupIndex();
@@ -28,18 +43,35 @@ void main() {
   Brick brick = srcBricks[b];
   uvec3 c = uvec3(brick.coord.x, brick.coord.y, brick.coord.z);
   uvec2 s = gl_LocalInvocationID.xy;
-  float f[BL_BRICK_SAMPLES];
+  uint z0 = gl_LocalInvocationID.z * BL_EVAL_SPT;
+  float f[BL_EVAL_SPT];
   float sat = pc.level.radii.z;  // the running field starts at +sat, saturated to [-sat, sat]
-  for (uint z = 0u; z < BL_BRICK_SAMPLES; ++z) f[z] = sat;
+  for (uint i = 0u; i < BL_EVAL_SPT; ++i) f[i] = sat;
+#if BL_EVAL_SHARED
+  uint count = brick.list.y;  // uniform per workgroup: the barriers below are too
+  for (uint base = 0u; base < count; base += BL_EVAL_CHUNK) {
+    uint n = min(BL_EVAL_CHUNK, count - base);
+    barrier();  // the previous chunk is no longer read
+    if (gl_LocalInvocationIndex < n)
+      chunkEdits[gl_LocalInvocationIndex] = edits[srcLists[brick.list.x + base + gl_LocalInvocationIndex]];
+    barrier();
+    for (uint k = 0u; k < n; ++k) {
+      Edit e = chunkEdits[k];
+      for (uint i = 0u; i < BL_EVAL_SPT; ++i)
+        f[i] = applyEdit(f[i], e, leafSamplePosition(c, s.x, s.y, z0 + i, pc.level.sampleParams.x), sat);
+    }
+  }
+#else
   for (uint k = 0u; k < brick.list.y; ++k) {
     Edit e = edits[srcLists[brick.list.x + k]];
-    for (uint z = 0u; z < BL_BRICK_SAMPLES; ++z)
-      f[z] = applyEdit(f[z], e, leafSamplePosition(c, s.x, s.y, z, pc.level.sampleParams.x), sat);
+    for (uint i = 0u; i < BL_EVAL_SPT; ++i)
+      f[i] = applyEdit(f[i], e, leafSamplePosition(c, s.x, s.y, z0 + i, pc.level.sampleParams.x), sat);
   }
+#endif
   uint nx = pc.params.x, ny = pc.params.y;
   uvec3 slot = uvec3(b % nx, (b / nx) % ny, b / (nx * ny));
-  for (uint z = 0u; z < BL_BRICK_SAMPLES; ++z) {
-    int q = quantizeDistance(f[z], pc.level.sampleParams.y, pc.level.sampleParams.z);
-    imageStore(atlas, ivec3(slot * BL_BRICK_SAMPLES + uvec3(s, z)), ivec4(q, 0, 0, 0));
+  for (uint i = 0u; i < BL_EVAL_SPT; ++i) {
+    int q = quantizeDistance(f[i], pc.level.sampleParams.y, pc.level.sampleParams.z);
+    imageStore(atlas, ivec3(slot * BL_BRICK_SAMPLES + uvec3(s, z0 + i)), ivec4(q, 0, 0, 0));
   }
 }

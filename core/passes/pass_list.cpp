@@ -35,6 +35,12 @@ constexpr VariantInfo kVariants[kShaderCount] = {
     {"write_aabbs", "write_aabbs"},
     {"cull_edits_count_leaf", "cull_edits"},
     {"cull_edits_write_leaf", "cull_edits"},
+    {"evaluate_bricks_8_column_shared", "evaluate_bricks"},
+    {"evaluate_bricks_16_column_shared", "evaluate_bricks"},
+    {"evaluate_bricks_8_half_shared", "evaluate_bricks"},
+    {"evaluate_bricks_16_half_shared", "evaluate_bricks"},
+    {"evaluate_bricks_8_sample_shared", "evaluate_bricks"},
+    {"evaluate_bricks_16_sample_shared", "evaluate_bricks"},
 };
 
 constexpr SlotInfo kSlots[] = {
@@ -151,6 +157,21 @@ class Planner {
 }  // namespace
 
 const char* shaderVariantName(ShaderId id) { return kVariants[uint32_t(id)].variant; }
+
+ShaderId evaluateBricksShader(EvalKernel kernel, uint32_t quantBits) {
+  const bool wide = quantBits == 16;
+  switch (kernel) {
+    case EvalKernel::ColumnShared:
+      return wide ? ShaderId::EvaluateBricks16ColumnShared : ShaderId::EvaluateBricks8ColumnShared;
+    case EvalKernel::HalfShared:
+      return wide ? ShaderId::EvaluateBricks16HalfShared : ShaderId::EvaluateBricks8HalfShared;
+    case EvalKernel::SampleShared:
+      return wide ? ShaderId::EvaluateBricks16SampleShared : ShaderId::EvaluateBricks8SampleShared;
+    case EvalKernel::Column:
+      break;
+  }
+  return wide ? ShaderId::EvaluateBricks16 : ShaderId::EvaluateBricks8;
+}
 const char* passName(ShaderId id) { return kVariants[uint32_t(id)].pass; }
 
 std::span<const SlotInfo> bindingSlots() { return kSlots; }
@@ -301,7 +322,7 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
 
   const LevelConstants lc = grid.levelConstants(leaf);
   plan.leafBricks = bricks[leaf % 2];
-  Pass& eval = pl.pass(grid.quantBits == 16 ? ShaderId::EvaluateBricks16 : ShaderId::EvaluateBricks8,
+  Pass& eval = pl.pass(evaluateBricksShader(options.evalKernel, grid.quantBits),
                        levelLabel("evaluate_bricks", leaf),
                        {{BL_SLOT_EDITS, plan.edits}, {BL_SLOT_SRC_BRICKS, plan.leafBricks},
                         {BL_SLOT_SRC_LISTS, srcLists(leaf)}, {BL_SLOT_COUNTERS, plan.counters},

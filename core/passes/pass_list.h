@@ -38,8 +38,18 @@ enum class ShaderId : uint32_t {
   WriteAabbs,
   CullEditsCountLeaf,
   CullEditsWriteLeaf,
+  // evaluate_bricks kernels other than the column (BuildOptions::evalKernel), 8 / 16 bits.
+  EvaluateBricks8ColumnShared,
+  EvaluateBricks16ColumnShared,
+  EvaluateBricks8HalfShared,
+  EvaluateBricks16HalfShared,
+  EvaluateBricks8SampleShared,
+  EvaluateBricks16SampleShared,
 };
-constexpr uint32_t kShaderCount = 14;
+constexpr uint32_t kShaderCount = 20;
+
+// The evaluate_bricks variant of a kernel and storage width.
+ShaderId evaluateBricksShader(EvalKernel kernel, uint32_t quantBits);
 
 const char* shaderVariantName(ShaderId id);  // "cull_edits_write", ...
 // The pass a variant belongs to, the key of BuildReport::timingsMs: "count_children", "scan",

@@ -60,10 +60,13 @@ TEST(Passes, BindingsMatchShaderReflection) {
   s.voxelSize = 0.05;
   s.edits.push_back(makeEdit(Shape::Sphere, {1, 0, 0, 0}, {0, 0, 0}));
   for (bool cull : {true, false})
-    for (uint32_t bits : {8u, 16u}) {
+    for (uint32_t bits : {8u, 16u})
+      for (EvalKernel kernel : {EvalKernel::Column, EvalKernel::ColumnShared, EvalKernel::HalfShared,
+                                EvalKernel::SampleShared}) {
       BuildOptions o;
       o.cull = cull;
       o.quantBits = bits;
+      o.evalKernel = kernel;
       auto grid = makeGrid(s, o);
       ASSERT_TRUE(grid.ok());
       auto plan = passes::planConstruction(*grid, o, gpuEdits(s, *grid), {5000, 50000},

@@ -53,6 +53,29 @@ BuildOptions options(bool cull, uint32_t bits = 8) {
   return o;
 }
 
+// Every evaluate_bricks kernel (thread mapping, shared-memory staging) stores the same bytes,
+// 8- and 16-bit; the 80-edit chain built --no-cull has lists longer than one shared-memory
+// chunk (64 edits).
+TEST(Scenes, EveryEvalKernel) {
+  ValidationScope v;
+  Scene chain;
+  chain.voxelSize = 0.04;
+  for (int i = 0; i < 80; ++i)
+    chain.edits.push_back(makeEdit(i % 2 ? Shape::Sphere : Shape::Box, {0.2, 0.15, 0.12, 0.02},
+                                   {-0.8 + 0.02 * i, 0.05 * (i % 3), -0.04 * (i % 5)}, Op::Union, 0.1));
+  for (EvalKernel kernel : {EvalKernel::Column, EvalKernel::ColumnShared, EvalKernel::HalfShared,
+                            EvalKernel::SampleShared})
+    for (uint32_t bits : {8u, 16u}) {
+      BuildOptions o = options(true, bits);
+      o.evalKernel = kernel;
+      std::string what = std::string(evalKernelName(kernel)) + " " + std::to_string(bits);
+      EXPECT_GT(expectSameBuild(carvedScene(), o, "carved " + what), 100u);
+      BuildOptions full = options(false, bits);
+      full.evalKernel = kernel;
+      EXPECT_GT(expectSameBuild(chain, full, "chain no-cull " + what), 50u);
+    }
+}
+
 TEST(Scenes, Sphere) {
   ValidationScope v;
   EXPECT_GT(expectSameBuild(sphereScene(), options(true), "sphere culled"), 100u);
