@@ -6,10 +6,11 @@
 find_program(BL_GLSLANG glslangValidator REQUIRED)
 find_program(BL_SPIRV_CROSS spirv-cross REQUIRED)
 find_program(BL_SPIRV_OPT spirv-opt REQUIRED)
-# 1 (default): correctly rounded sqrt through double — bit-identical to the CPU reference on
-# every device. 0: the driver's sqrt (for measuring what exactness costs; not bit-identical on
-# NVIDIA).
-set(BL_SQRT_MODE 1 CACHE STRING "GLSL sqrt: 1 correctly rounded (via double), 0 driver's")
+# 1 (default): the correctly rounded sqrt of lib/sqrt_rn.h (the driver's sqrt corrected with
+# 32-bit integer arithmetic, no double) — bit-identical to the CPU reference on every device.
+# 0: the driver's sqrt (for measuring what exactness costs; not bit-identical on NVIDIA).
+set(BL_SQRT_MODE 1 CACHE STRING
+    "GLSL sqrt: 1 correctly rounded (driver's sqrt corrected in integers), 0 driver's")
 
 # name | source (without .comp.glsl) | -D defines (; separated). Variants are build-time -D
 # permutations (STYLE.md), never specialization constants.
@@ -99,7 +100,8 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
   endif()
   # HLSL for the D3D12 backend: spirv-opt -O first (on a copy; the Vulkan SPIR-V stays
   # unoptimized), spirv-cross to shader model 6.5, then fix_hlsl.cmake (the numeric-argument bug
-  # of CommitProceduralPrimitiveHit; fails the build if it cannot be fixed). Any failure fails
+  # of CommitProceduralPrimitiveHit; fails the build if it cannot be fixed, or on any `double`:
+  # the shaders are FP32 only). Any failure fails
   # the build. Then check_hlsl_bindings.cmake: every register() must match the binding scheme
   # (construction passes: shared/bl_passes.h; the render step's trace_rayquery:
   # shared/bl_render.h), or the build fails. All of them are embedded (bl_hlsl).
@@ -134,6 +136,8 @@ add_custom_command(OUTPUT ${BL_SPIRV_CPP}
 add_library(bl_shaders STATIC ${BL_SPIRV_CPP})
 target_include_directories(bl_shaders PUBLIC ${PROJECT_SOURCE_DIR})
 bl_target_defaults(bl_shaders)
+# Every embedded module, for tests/CMakeLists.txt's check that none declares a 64-bit float.
+set_property(TARGET bl_shaders PROPERTY BL_SPV_FILES ${BL_SPV_FILES})
 add_custom_target(bl_shaders_hlsl ALL DEPENDS ${BL_HLSL_FILES})
 
 # bl_hlsl: the HLSL of the construction passes and of the render step's trace_rayquery,

@@ -26,53 +26,10 @@ if(text MATCHES "CommitProceduralPrimitiveHit\\([0-9]")
 endif()
 string(REGEX REPLACE "cbuffer (PassConstantsBlock|TraceConstantsBlock)[ \t]*\n" "cbuffer \\1 : register(b0, space0)\n"
        text "${text}")
-# HLSL has no double-precision sqrt (DXC's sqrt takes floats only), but the GLSL's correctly
-# rounded float sqrt (shaders/shared/bl_lang.h, BL_SQRT_MODE 1) is float(sqrt(double(x))). Every
-# sqrt(double( becomes bl_sqrt_rn(double(, defined at the top of the file: the float sqrt
-# corrected to the correctly rounded result with exact double arithmetic (add, multiply,
-# compare: DoublePrecisionFloatShaderOps). tests/test_d3d12_hlsl.cpp checks the algorithm
-# against std::sqrt with a device sqrt that is wrong by up to 2 ulp.
-if(text MATCHES "sqrt\\(double\\(")
-  string(REPLACE "sqrt(double(" "bl_sqrt_rn(double(" text "${text}")
-  set(helper [=[
-// Added by shaders/fix_hlsl.cmake: the correctly rounded float sqrt of v (a float value held
-// in a double), as the GLSL's sqrt through double computes it. HLSL has no double sqrt: start
-// from the device's float sqrt and step to the neighbour whose rounding interval holds v.
-// The interval ends are the midpoints between floats (25 significant bits), whose squares
-// (50 bits) are exact in double, so each comparison is exact. No float sqrt is a tie.
-double bl_sqrt_rn(double v)
-{
-    float x = float(v);
-    if (!(x > 0.0f) || isinf(x))
-    {
-        return double(sqrt(x)); // +-0, negative, NaN, +inf
-    }
-    // A denormal x is scaled by 2^24 (exactly) first: its root is normal (>= 2^-74.5).
-    bool tiny = x < 1.17549435082228750797e-38f;
-    precise float s = sqrt(tiny ? x * 16777216.0f : x) * (tiny ? 0.000244140625f : 1.0f);
-    [unroll]
-    for (int i = 0; i < 3; i++)
-    {
-        float up = asfloat(asuint(s) + 1u);
-        float down = asfloat(asuint(s) - 1u);
-        precise double hi = (double(s) + double(up)) * 0.5;
-        precise double lo = (double(down) + double(s)) * 0.5;
-        if (v >= hi * hi)
-        {
-            s = up;
-        }
-        else if (v < lo * lo)
-        {
-            s = down;
-        }
-    }
-    return double(s);
-}
-
-]=])
-  string(PREPEND text "${helper}")
-endif()
-if(text MATCHES "sqrt\\(double")
-  message(FATAL_ERROR "${IN}: a double-precision sqrt remains (HLSL has none)")
+# No double anywhere: the shaders use only 32-bit floats and integers (the correctly rounded sqrt
+# of shaders/lib/sqrt_rn.h is integer arithmetic; FP64 is slow or missing on consumer GPUs, and
+# HLSL has no double sqrt). A `double` in the generated HLSL means one crept into the GLSL.
+if(text MATCHES "double")
+  message(FATAL_ERROR "${IN}: the HLSL uses double (the shaders must be FP32 only)")
 endif()
 file(WRITE "${OUT}" "${text}")

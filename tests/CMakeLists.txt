@@ -16,3 +16,29 @@ add_dependencies(bl_unit_tests bricklayer)
 bl_target_defaults(bl_unit_tests)
 include(GoogleTest)
 gtest_discover_tests(bl_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+# No SPIR-V module declares a 64-bit float (shaders/check_spirv_fp32.cmake over every module
+# bl_shaders embeds), and the check does catch one: fp64_probe.comp.glsl uses a double.
+if(TARGET bl_shaders)
+  find_program(BL_SPIRV_DIS spirv-dis REQUIRED)
+  get_target_property(bl_spv_files bl_shaders BL_SPV_FILES)
+  list(JOIN bl_spv_files "|" bl_spv_arg)  # a ; would split the test's command line
+  add_test(NAME spirv_no_fp64
+           COMMAND ${CMAKE_COMMAND} -DSPIRV_DIS=${BL_SPIRV_DIS} "-DSPV_FILES=${bl_spv_arg}"
+                   -P ${PROJECT_SOURCE_DIR}/shaders/check_spirv_fp32.cmake)
+  set(bl_probe_spv ${CMAKE_CURRENT_BINARY_DIR}/fp64_probe.spv)
+  add_custom_command(OUTPUT ${bl_probe_spv}
+    COMMAND ${BL_GLSLANG} -S comp --target-env vulkan1.2 -o ${bl_probe_spv}
+            ${CMAKE_CURRENT_SOURCE_DIR}/fp64_probe.comp.glsl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fp64_probe.comp.glsl
+    COMMENT "glslang fp64_probe.spv (a module with a double, for the spirv_no_fp64 check)" VERBATIM)
+  add_custom_target(bl_fp64_probe ALL DEPENDS ${bl_probe_spv})
+  add_test(NAME spirv_no_fp64_catches_a_double
+           COMMAND ${CMAKE_COMMAND} -DSPIRV_DIS=${BL_SPIRV_DIS} -DSPV_FILES=${bl_probe_spv}
+                   -P ${PROJECT_SOURCE_DIR}/shaders/check_spirv_fp32.cmake)
+  # Passes only on the check's own message (the exit code is ignored): a failure for another
+  # reason, e.g. spirv-dis missing, does not count.
+  set_tests_properties(spirv_no_fp64_catches_a_double PROPERTIES
+    PASS_REGULAR_EXPRESSION "modules that declare a 64-bit float:.*fp64_probe\\.spv")
+  set_tests_properties(spirv_no_fp64 spirv_no_fp64_catches_a_double PROPERTIES LABELS "unit")
+endif()

@@ -2,17 +2,16 @@
 // core/passes/hlsl_sources.h), checked against what the backend binds: every shader variant of
 // the pass list and the render step's trace_rayquery is embedded, and every pass of a
 // construction plan declares registers only for slots it binds (D3D12 would read a null
-// descriptor, silently, where Vulkan's validation layer would complain). Linux only reads text:
+// descriptor, silently, where Vulkan's validation layer would complain); no HLSL uses double,
+// and blSqrt arrives as the integer correction of shaders/lib/sqrt_rn.h. Linux only reads text:
 // no DXC, no D3D12.
 #include <gtest/gtest.h>
 
-#include <bit>
-#include <cmath>
 #include <cstring>
-#include <random>
 #include <regex>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include "backends/d3d12/layout.h"
 #include "core/grid.h"
@@ -92,63 +91,38 @@ TEST(D3D12Hlsl, TraceRegistersAreTheTraceRootLayout) {
   EXPECT_EQ(registers(passes::findHlsl("trace_rayquery")->text), expected);
 }
 
-// shaders/fix_hlsl.cmake's bl_sqrt_rn, line for line in C++, over a "device" float sqrt that is
-// off by `error` ulps (D3D does not promise a correctly rounded float sqrt).
-float deviceSqrt(float x, int error) {
-  float s = std::sqrt(x);
-  for (; error > 0; --error) s = std::nextafter(s, INFINITY);
-  for (; error < 0; ++error) s = std::nextafter(s, 0.0f);
-  return s;
+// How often `what` occurs in the text.
+size_t count(std::string_view text, std::string_view what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string_view::npos; at = text.find(what, at + 1)) ++n;
+  return n;
 }
-float blSqrtRn(float x, int error) {
-  const double v = double(x);
-  if (!(x > 0.0f) || std::isinf(x)) return std::sqrt(x);
-  const bool tiny = x < 1.17549435082228750797e-38f;
-  float s = deviceSqrt(tiny ? x * 16777216.0f : x, error) * (tiny ? 0.000244140625f : 1.0f);
-  for (int i = 0; i < 3; i++) {
-    const float up = std::bit_cast<float>(std::bit_cast<uint32_t>(s) + 1u);
-    const float down = std::bit_cast<float>(std::bit_cast<uint32_t>(s) - 1u);
-    const double hi = (double(s) + double(up)) * 0.5;
-    const double lo = (double(down) + double(s)) * 0.5;
-    if (v >= hi * hi)
-      s = up;
-    else if (v < lo * lo)
-      s = down;
+
+// The shaders are FP32 only (shaders/fix_hlsl.cmake fails the build on a `double`; this checks
+// what was embedded), and the double-sqrt rewrite of earlier builds is gone.
+TEST(D3D12Hlsl, NoDoubleReachesDxc) {
+  for (const passes::HlslSource& src : passes::embeddedHlsl()) {
+    EXPECT_EQ(src.text.find("double"), std::string_view::npos) << src.name;
+    EXPECT_EQ(src.text.find("bl_sqrt_rn"), std::string_view::npos) << src.name;
   }
-  return s;
 }
 
-TEST(D3D12Hlsl, DoubleSqrtReplacementIsCorrectlyRounded) {
-  std::mt19937 rng(7);
-  uint64_t checked = 0;
-  auto check = [&](float x) {
-    for (int error = -2; error <= 2; ++error) {
-      const float want = std::sqrt(x), got = blSqrtRn(x, error);
-      ASSERT_EQ(std::bit_cast<uint32_t>(got), std::bit_cast<uint32_t>(want))
-          << "x = " << x << " (0x" << std::hex << std::bit_cast<uint32_t>(x) << "), device error "
-          << std::dec << error;
-      ++checked;
-    }
-  };
-  for (int i = 0; i < 200000; ++i)
-    check(std::bit_cast<float>(uint32_t(rng()) & 0x7f7fffffu));                    // finite >= 0
-  for (uint32_t bits = 1; bits < 4096; ++bits) check(std::bit_cast<float>(bits));  // denormals
-  for (float x : {0.0f, -0.0f, 1.0f, 2.0f, 4.0f, 1.17549435e-38f, 3.40282347e38f, 1e-45f}) check(x);
-  EXPECT_TRUE(std::isnan(blSqrtRn(-1.0f, 1)));
-  EXPECT_EQ(blSqrtRn(INFINITY, 1), INFINITY);
-  EXPECT_GT(checked, 1000000u);
-}
-
-TEST(D3D12Hlsl, NoDoubleSqrtReachesDxc) {
+// blSqrt reaches HLSL as shaders/lib/sqrt_rn.h's integer algorithm (inlined by spirv-opt): in
+// every construction pass, each device sqrt is only read as bits (asuint(sqrt(...)), the guess
+// of blSqrtFromGuess), next to the subnormal normalization (firstbithigh) and the quiet NaN of
+// a negative input. The render step's trace_rayquery uses a plain sqrt for the sky colour only.
+TEST(D3D12Hlsl, BlSqrtIsTheIntegerAlgorithm) {
   size_t using_ = 0;
   for (const passes::HlslSource& src : passes::embeddedHlsl()) {
-    EXPECT_EQ(src.text.find("sqrt(double"), std::string_view::npos) << src.name;
-    if (src.text.find("bl_sqrt_rn(double(") != std::string_view::npos) {
-      ++using_;
-      EXPECT_NE(src.text.find("double bl_sqrt_rn(double v)"), std::string_view::npos) << src.name;
-    }
+    if (std::string_view(src.name).starts_with("trace_")) continue;
+    const size_t sqrts = count(src.text, "sqrt(");
+    EXPECT_EQ(count(src.text, "asuint(sqrt("), sqrts) << src.name;
+    if (sqrts == 0) continue;
+    ++using_;
+    EXPECT_NE(src.text.find("firstbithigh("), std::string_view::npos) << src.name;
+    EXPECT_NE(src.text.find("0x7fc00000u"), std::string_view::npos) << src.name;
   }
-  EXPECT_GE(using_, 4u);  // count_children, cull_edits_*, evaluate_bricks_*
+  EXPECT_GE(using_, 5u);  // count_children, cull_edits_*, evaluate_bricks_*
 }
 
 }  // namespace

@@ -250,8 +250,6 @@ std::string missingRequirement(VkPhysicalDevice pd) {
   vkGetPhysicalDeviceFeatures(pd, &f);
   if (!f.shaderStorageImageExtendedFormats)
     return "feature shaderStorageImageExtendedFormats (r8i / r16i storage images)";
-  if (!f.shaderFloat64)
-    return "feature shaderFloat64 (the correctly rounded sqrt of shaders/shared/bl_lang.h)";
   const VkPhysicalDeviceLimits& l = props.limits;
   struct LimitCheck {
     const char* name;
@@ -397,7 +395,6 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
   qi.pQueuePriorities = &priority;
   VkPhysicalDeviceFeatures features{};
   features.shaderStorageImageExtendedFormats = VK_TRUE;
-  features.shaderFloat64 = VK_TRUE;
   auto ci = vkStruct<VkDeviceCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO);
   // Ray queries and/or the ray-tracing pipeline (the render step's two trace paths) are
   // enabled where the device has them; construction never needs them.

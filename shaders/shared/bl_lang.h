@@ -15,6 +15,7 @@
 #define BL_LANG_H
 
 #ifdef __cplusplus
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -67,6 +68,9 @@ inline float sqrt(float v) { return std::sqrt(v); }
 inline float floor(float v) { return std::floor(v); }
 inline uint min(uint a, uint b) { return b < a ? b : a; }
 inline uint max(uint a, uint b) { return a < b ? b : a; }
+inline uint floatBitsToUint(float v) { return std::bit_cast<uint>(v); }
+inline float uintBitsToFloat(uint v) { return std::bit_cast<float>(v); }
+inline int findMSB(uint v) { return int(std::bit_width(v)) - 1; }  // -1 for 0, as in GLSL
 
 inline vec2 operator+(vec2 a, vec2 b) { return {a.x + b.x, a.y + b.y}; }
 inline vec2 operator-(vec2 a, vec2 b) { return {a.x - b.x, a.y - b.y}; }
@@ -97,15 +101,6 @@ inline float length(vec2 a) { return sqrt(dot(a, a)); }
 inline float length(vec3 a) { return sqrt(dot(a, a)); }
 inline vec3 xyz(vec4 v) { return {v.x, v.y, v.z}; }
 
-// Device-independent forms of the built-ins whose last bit differs between GPUs: sqrt is
-// correctly rounded in C++ (IEEE); the GLSL side gets the same result through a double sqrt
-// (double rounding is harmless for sqrt: 53 >= 2 * 24 + 2 bits). dot and length are spelled
-// out so no driver reorders or fuses them.
-inline float blSqrt(float v) { return std::sqrt(v); }
-inline float blDot(vec2 a, vec2 b) { return a.x * b.x + a.y * b.y; }
-inline float blDot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline float blLength(vec2 a) { return blSqrt(blDot(a, a)); }
-inline float blLength(vec3 a) { return blSqrt(blDot(a, a)); }
 }  // namespace bl::glsl
 
 #else  // GLSL
@@ -116,17 +111,36 @@ inline float blLength(vec3 a) { return blSqrt(blDot(a, a)); }
 #define BL_BEGIN
 #define BL_END
 vec3 xyz(vec4 v) { return v.xyz; }
-// See the C++ side: device-independent sqrt / dot / length (every float op of our SPIR-V is
-// also decorated NoContraction at build time, so a*b+c is never fused).
+
+#endif
+
+// blSqrtGuessInput / blSqrtFromGuess: the correctly rounded sqrt from the device's, in the
+// common subset above (32-bit integer arithmetic only).
+#include "../lib/sqrt_rn.h"
+
+// Device-independent forms of the built-ins whose last bit differs between GPUs: sqrt is
+// correctly rounded in C++ (IEEE) and on the GLSL side corrected from the driver's sqrt by
+// lib/sqrt_rn.h (no double: FP64 is slow or missing on consumer GPUs). dot and length are
+// spelled out so no driver reorders or fuses them (every float op of our SPIR-V is also
+// decorated NoContraction at build time, so a*b+c is never fused).
+#ifdef __cplusplus
+namespace bl::glsl {
+inline float blSqrt(float v) { return std::sqrt(v); }
+inline float blDot(vec2 a, vec2 b) { return a.x * b.x + a.y * b.y; }
+inline float blDot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline float blLength(vec2 a) { return blSqrt(blDot(a, a)); }
+inline float blLength(vec3 a) { return blSqrt(blDot(a, a)); }
+}  // namespace bl::glsl
+#else  // GLSL
 #if defined(BL_SQRT_MODE) && BL_SQRT_MODE == 0
 float blSqrt(float v) { return sqrt(v); }  // the driver's sqrt: fast, not correctly rounded
 #else
-float blSqrt(float v) { return float(sqrt(double(v))); }
+float blSqrt(float v) { return blSqrtFromGuess(v, sqrt(blSqrtGuessInput(v))); }
 #endif
 float blDot(vec2 a, vec2 b) { precise float r = a.x * b.x + a.y * b.y; return r; }
 float blDot(vec3 a, vec3 b) { precise float r = a.x * b.x + a.y * b.y + a.z * b.z; return r; }
 float blLength(vec2 a) { return blSqrt(blDot(a, a)); }
 float blLength(vec3 a) { return blSqrt(blDot(a, a)); }
-
 #endif
+
 #endif  // BL_LANG_H
