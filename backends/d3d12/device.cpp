@@ -27,17 +27,13 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
   setName(d->m_device.Get(), "bricklayer device");
   if (*debug) installMessageHandler(d->m_device.Get());
 
-  // Shader model 6.5 (the generated HLSL's target) and doubles (the exact sqrt).
+  // Shader model 6.5 (the generated HLSL's target). No doubles: the HLSL is FP32 only (the
+  // correctly rounded sqrt is integer arithmetic, shaders/lib/sqrt_rn.h).
   D3D12_FEATURE_DATA_SHADER_MODEL sm{D3D_SHADER_MODEL_6_5};
   if (FAILED(d->m_device->CheckFeatureSupport(D3D12_FEATURE_SHADER_MODEL, &sm, sizeof sm)) ||
       sm.HighestShaderModel < D3D_SHADER_MODEL_6_5)
     return Error{"D3D12: " + d->m_info.name +
                  " does not support shader model 6.5 (update the driver)"};
-  D3D12_FEATURE_DATA_D3D12_OPTIONS o{};
-  BL_D3D_TRY(d->m_device->CheckFeatureSupport(D3D12_FEATURE_D3D12_OPTIONS, &o, sizeof o));
-  if (!o.DoublePrecisionFloatShaderOps)
-    return Error{"D3D12: " + d->m_info.name +
-                 " has no double-precision shader ops (needed for the correctly rounded sqrt)"};
   D3D12_FEATURE_DATA_D3D12_OPTIONS5 o5{};
   if (SUCCEEDED(d->m_device->CheckFeatureSupport(D3D12_FEATURE_D3D12_OPTIONS5, &o5, sizeof o5)))
     d->m_info.rayQuery = o5.RaytracingTier >= D3D12_RAYTRACING_TIER_1_1;

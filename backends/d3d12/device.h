@@ -1,7 +1,7 @@
 // device.h — the D3D12 device: DXGI factory, the chosen adapter (adapter.h), an ID3D12Device5
 // (DXR 1.1's interface; construction needs only ID3D12Device), one direct queue, and what the
-// backend checks before it builds: double-precision shader ops (the correctly rounded sqrt,
-// shaders/shared/bl_lang.h), shader model 6.5, and whether DXR 1.1 (inline ray queries) exists.
+// backend checks before it builds: shader model 6.5, and whether DXR 1.1 (inline ray queries)
+// exists.
 #pragma once
 #include <memory>
 #include <string>
