@@ -8,8 +8,8 @@
 // number, made by the caller; everything else is integer work on the bits.
 //
 // Usage: blSqrtFromGuess(x, sqrt(blSqrtGuessInput(x))) == std::sqrt(x), bit for bit, for every
-// non-NaN x whenever the device sqrt is within BL_SQRT_GUESS_ULPS floats of the correctly
-// rounded root.
+// x >= 0 (and NaN where std::sqrt is NaN) whenever the device sqrt is within
+// BL_SQRT_GUESS_ULPS floats of the correctly rounded root.
 //
 // The argument (docs/DESIGN.md, "Correctly rounded sqrt"): for a positive normal x and a
 // positive normal guess s, write s = S * 2^q with S its 24-bit integer significand and
@@ -28,16 +28,20 @@
 // and the result, within N = BL_SQRT_GUESS_ULPS ulps of it, so |S - sqrt(X)| <= 2N + 1 (ulps of
 // an upper binade are 2^(q+1)) and |X - S^2| <= (2N + 1) * (2^25 + 2N + 1) < 2^30 for N = 8
 // (the modular form is exact up to N = 30).
+//
+// shared/bl_lang.h includes this file after its language prelude (which this code needs) and
+// before its blSqrt; the include below comes before the guard, so including this file first
+// also works.
+#include "../shared/bl_lang.h"
 #ifndef BL_SQRT_RN_H
 #define BL_SQRT_RN_H
-#include "../shared/bl_lang.h"
 
 // How far the guess may be from the correctly rounded root, in floats (ulps): the loop makes at
 // most this many one-ulp steps. A device sqrt within N - 1/2 ulps of the exact root qualifies.
 // Vulkan's bound for sqrt is "inherited from 1.0 / inversesqrt()" (inversesqrt 2 ulp, division
 // 2.5 ulp): about 4 ulp from inversesqrt's relative error, plus 2.5, so 8. D3D's tolerance was
-// not checked here. NVIDIA was measured 1 ulp off on 14% of inputs (shared/GPU_FACTS.md), so
-// the loop there ends at its first or second check.
+// not checked here. An H100's sqrt was measured 1 ulp off on 14% of inputs, so the loop there
+// ends at its first or second check.
 #define BL_SQRT_GUESS_ULPS 8
 
 BL_BEGIN
