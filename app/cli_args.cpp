@@ -88,4 +88,12 @@ int ArgReader::fail() const {
   return 2;
 }
 
+void readEvalKernel(ArgReader& r, EvalKernel& out) {
+  auto name = r.value("--eval-kernel");
+  if (!name || r.failed()) return;
+  if (!parseEvalKernel(*name, out))
+    r.setError("--eval-kernel: '" + *name +
+               "' is not one of column, column-shared, half-shared, sample-shared");
+}
+
 }  // namespace bl::app

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/grid.h"
+
 namespace bl::app {
 
 class ArgReader {
@@ -32,5 +34,9 @@ class ArgReader {
   std::vector<std::string> m_args;
   std::string m_error;
 };
+
+// `--eval-kernel NAME` (column, column-shared, half-shared, sample-shared) into `out`; an
+// unknown name is an error naming the choices. Leaves `out` alone when the flag is absent.
+void readEvalKernel(ArgReader& r, EvalKernel& out);
 
 }  // namespace bl::app

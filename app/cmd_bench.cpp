@@ -38,6 +38,7 @@ const char* kHelp =
     "  --no-uncull           skip the --no-cull builds\n"
     "  --backend B / --device N / --validation   as for build (d3d12 in Windows builds)\n"
     "  --brick-budget N / --list-budget N        as for build\n"
+    "  --eval-kernel K       as for build: the GPU evaluation kernel timed\n"
     "  --render WxH          vulkan: also time the render step on each culled build at W x H\n"
     "                        (AS build + trace, shaded view, the scene's camera or one framing\n"
     "                        the bricks), same runs; --trace P picks the path (as for render)\n"
@@ -79,6 +80,8 @@ int cmdBench(const Args& args) {
   auto renderOut = r.value("--render-out");
   auto traceName = r.value("--trace");
   const bool noShadows = r.flag("--no-shadows");
+  EvalKernel evalKernel = EvalKernel::Column;
+  readEvalKernel(r, evalKernel);
   auto pos = r.positionals();
   if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
   std::vector<double> voxels;
@@ -157,6 +160,7 @@ int cmdBench(const Args& args) {
       BuildOptions o;
       o.voxelSize = v;
       o.cull = cull;
+      o.evalKernel = evalKernel;
       if (brickBudget) o.brickBudget = *brickBudget;
       if (listBudget) o.listBudget = *listBudget;
       Config c;

@@ -36,6 +36,8 @@ const char* kHelp =
     "  --brick-budget N   most bricks in any level (default 1048576)\n"
     "  --list-budget N    most edit-list entries in any level (default 268435456)\n"
     "  --threads N        CPU threads (default: all cores)\n"
+    "  --eval-kernel K    GPU evaluation kernel: column (default), column-shared, half-shared,\n"
+    "                     sample-shared (same bytes; for measuring which is fastest)\n"
     "  --quiet            no progress output\n";
 }  // namespace
 
@@ -57,6 +59,7 @@ int cmdBuild(const Args& args) {
   auto brickBudget = r.count("--brick-budget");
   auto listBudget = r.count("--list-budget");
   auto threads = r.count("--threads");
+  readEvalKernel(r, options.evalKernel);
   auto pos = r.positionals();
   if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
   if (!r.failed() && voxel && !(*voxel > 0)) r.setError("--voxel-size must be > 0");
