@@ -1,4 +1,6 @@
 // cull_edits — CPU reference (GPU: shaders/cull_edits.comp.glsl, variants count / write).
+#include <bit>
+
 #include "reference.h"
 #include "../parallel.h"
 
@@ -8,13 +10,21 @@ using namespace glsl;
 using glsl::Edit;  // the evaluation form, not bl::Edit
 
 namespace {
+// A parent list of at most this many edits passes the kept positions from the count half to
+// the write half as a mask (Brick.list.zw), so the write half copies instead of walking again.
+constexpr uint32_t kMaskedList = 64;
+
 // Walks the parent's list forward from position `start` at the child's centre, or at the
 // centres of a leaf's 8 sample octants (shaders/lib/cull.h), keeping the running values there; calls keep(k, editIndex) for the
 // k-th kept edit after the last restart. Returns (kept count, position of the last restart in
 // the parent's list, 0 if none). With start > 0 (the write half) the edit at `start` is the
 // last restart the count half found: it is kept, and no restart follows it.
+struct Walk {
+  uint32_t kept = 0, restart = 0;
+  uint64_t mask = 0;  // kept positions < 64
+};
 template <class Keep>
-std::pair<uint32_t, uint32_t> walkList(const LevelConstants& c, bool leaf,
+Walk walkList(const LevelConstants& c, bool leaf,
                                        const std::vector<Edit>& edits, const uint32_t* list,
                                        uint32_t count, uint32_t start, const Brick& child,
                                        Keep&& keep) {
@@ -28,7 +38,7 @@ std::pair<uint32_t, uint32_t> walkList(const LevelConstants& c, bool leaf,
     g[o] = c.radii.z;
   }
   float rho = leaf ? c.radii.x : c.radii.y, sat = c.radii.z, m = c.sample.w;
-  uint32_t kept = 0, restart = start;
+  Walk w{0, start, 0};
   for (uint32_t i = start; i < count; ++i) {
     const Edit& e = edits[list[i]];
     uint op = e.kind.y;
@@ -44,12 +54,16 @@ std::pair<uint32_t, uint32_t> walkList(const LevelConstants& c, bool leaf,
       g[o] = combineEdit(g[o], dc, op, r, e.transform.w, sat);
     }
     if (allRestart) {
-      kept = 0;
-      restart = i;
+      w.kept = 0;
+      w.restart = i;
+      w.mask = 0;
     }
-    if (!allDrop) keep(kept++, list[i]);
+    if (!allDrop) {
+      if (i < 64) w.mask |= uint64_t(1) << i;
+      keep(w.kept++, list[i]);
+    }
   }
-  return {kept, restart};
+  return w;
 }
 }  // namespace
 
@@ -60,11 +74,17 @@ void cullEditsCount(const LevelConstants& c, bool leaf, const std::vector<Edit>&
   parallelFor(children.size(), threads, [&](size_t begin, size_t end) {
     for (size_t j = begin; j < end; ++j) {
       const Brick& p = parents.bricks[children[j].coord.w];
-      auto [kept, restart] = walkList(c, leaf, edits, parents.lists.data() + p.list.x, p.list.y, 0,
-                                      children[j], [](uint32_t, uint32_t) {});
-      counts[j] = kept;
-      children[j].list.y = kept;
-      children[j].list.z = restart;  // read by the write half, then cleared
+      Walk w = walkList(c, leaf, edits, parents.lists.data() + p.list.x, p.list.y, 0, children[j],
+                        [](uint32_t, uint32_t) {});
+      counts[j] = w.kept;
+      children[j].list.y = w.kept;
+      // For the write half, then cleared: the kept positions, or where to walk from.
+      if (p.list.y <= kMaskedList) {
+        children[j].list.z = uint32_t(w.mask);
+        children[j].list.w = uint32_t(w.mask >> 32);
+      } else {
+        children[j].list.z = w.restart;
+      }
     }
   });
 }
@@ -77,10 +97,18 @@ void cullEditsWrite(const LevelConstants& c, bool leaf, const std::vector<Edit>&
       Brick& child = children.bricks[j];
       const Brick& p = parents.bricks[child.coord.w];
       uint32_t* out = children.lists.data() + offsets[j];
-      walkList(c, leaf, edits, parents.lists.data() + p.list.x, p.list.y, child.list.z, child,
-               [&](uint32_t k, uint32_t index) { out[k] = index; });
+      const uint32_t* parentList = parents.lists.data() + p.list.x;
+      if (p.list.y <= kMaskedList) {
+        uint32_t k = 0;
+        for (uint64_t bits = uint64_t(child.list.z) | uint64_t(child.list.w) << 32; bits; bits &= bits - 1)
+          out[k++] = parentList[std::countr_zero(bits)];
+      } else {
+        walkList(c, leaf, edits, parentList, p.list.y, child.list.z, child,
+                 [&](uint32_t k, uint32_t index) { out[k] = index; });
+      }
       child.list.x = offsets[j];
       child.list.z = 0;
+      child.list.w = 0;
     }
   });
 }
