@@ -196,3 +196,22 @@ TEST(Construction, FarFromOriginBuildsTheSame) {
   EXPECT_LE(maxDiff, 1);
   EXPECT_LT(double(differing), 0.01 * double(a.atlas.samples.size()));
 }
+
+// The benchmark's kind of scene: many overlapping smooth blends, lists longer than 64 edits at
+// the upper levels (the write half walks again from the last restart) and at most 64 below
+// (it copies the count half's mask), restarts where a drop swallows its neighbours.
+TEST(Culling, ExactOnDrops) {
+  for (uint64_t seed : {1u, 2u}) {
+    DropsOptions d;
+    d.edits = 160;
+    d.seed = seed;
+    d.voxelSize = 0.06;
+    Scene s = dropsScene(d);
+    BuildOutput culled = buildOrDie(s, true), full = buildOrDie(s, false);
+    ASSERT_EQ(compareAtlases(culled.atlas, full.atlas), "") << "seed " << seed;
+    ASSERT_EQ(culled.report.bricksPerLevel, full.report.bricksPerLevel) << "seed " << seed;
+    EXPECT_GT(culled.report.listEntriesPerLevel[1], 64 * culled.report.bricksPerLevel[1] / 2)
+        << "the upper lists should be long enough to take the walking path";
+    EXPECT_LT(culled.report.editsPerBrick.mean, 0.25 * full.report.editsPerBrick.mean);
+  }
+}
