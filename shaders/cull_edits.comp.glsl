@@ -15,6 +15,11 @@
 // list must be exact only at its 8^3 samples, so the test runs on the 8 octants of samples
 // (4^3 each, radius radii.x of levelConstants(leaf)) and an edit is dropped (restarts) only if
 // it is dropped (restarts) in all 8.
+// Wide variants cull_edits_count_wide / cull_edits_write_wide (-DBL_CULL_WIDE=1), for the top
+// levels, where few bricks walk long lists (1024 edits at level 1) and one thread per child
+// would be a long chain of dependent loads: one workgroup per child (args BL_ARGS_PER_ITEM of
+// bricks[l+1]); its 64 threads evaluate 64 edits of the parent's list at once into shared
+// memory, then thread 0 walks them in order. Same decisions, same results as the others.
 // pc.level = levelConstants(l + 1). params: x = capacity of the list pool (write variant).
 #define BL_USE_EDITS
 #define BL_USE_SRC_BRICKS
@@ -37,6 +42,7 @@ layout(local_size_x = BL_WG_LINEAR) in;
 #define BL_CULL_REGIONS 1u
 #endif
 
+#if !BL_CULL_WIDE
 void main() {
   uint j = linearThreadIndex(BL_WG_LINEAR);
   if (j >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;
@@ -132,3 +138,106 @@ void main() {
   scan[j] = kept;
 #endif
 }
+#endif  // !BL_CULL_WIDE
+
+#if BL_CULL_WIDE
+shared float wideDc[BL_WG_LINEAR];   // the edit's distance at the child's centre
+shared float wideR[BL_WG_LINEAR];    // blend radius
+shared float wideInv[BL_WG_LINEAR];  // 1 / (4 r)
+shared uint wideOp[BL_WG_LINEAR];
+shared uint wideIndex[BL_WG_LINEAR];
+
+void main() {
+  uint j = linearGroupIndex();
+  if (j >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;  // uniform per workgroup
+  uint t = gl_LocalInvocationIndex;
+  Brick child = bricks[j];
+  Brick parent = srcBricks[child.coord.w];
+#if BL_CULL_WRITE
+  uint offset = scan[j];
+  if (parent.list.y <= 64u) {  // the count variant left the kept positions as a mask
+    uint word = t < 32u ? child.list.z : child.list.w;
+    uint bit = 1u << (t & 31u);
+    if ((word & bit) != 0u) {
+      uint rank = t < 32u ? uint(bitCount(child.list.z & (bit - 1u)))
+                          : uint(bitCount(child.list.z)) + uint(bitCount(child.list.w & (bit - 1u)));
+      if (offset + rank < pc.params.x) lists[offset + rank] = srcLists[parent.list.x + t];
+    }
+    barrier();  // every thread has read bricks[j] before thread 0 rewrites it
+    if (t == 0u) bricks[j].list = uvec4(offset, child.list.y, 0u, 0u);
+    return;
+  }
+  uint start = child.list.z;  // the last restart (0: none), found by the count variant
+#else
+  uint start = 0u;
+  uvec2 mask = uvec2(0u, 0u);
+#endif
+  vec3 centre = brickCentre(uvec3(child.coord.x, child.coord.y, child.coord.z), pc.level.sizes.y,
+                            pc.level.sampleParams.x);
+  float rho = pc.level.radii.y;
+  float sat = pc.level.radii.z;
+  float m = pc.level.sampleParams.w;
+  float g = sat;  // thread 0: the running value at the centre
+  uint kept = 0u, restart = start;
+  for (uint base = start; base < parent.list.y; base += BL_WG_LINEAR) {
+    uint n = min(BL_WG_LINEAR, parent.list.y - base);
+    barrier();  // thread 0 has read the previous chunk
+    if (t < n) {
+      uint index = srcLists[parent.list.x + base + t];
+      Edit e = edits[index];
+      wideDc[t] = editDistance(e, centre);
+      wideR[t] = e.transform.z;
+      wideInv[t] = e.transform.w;
+      wideOp[t] = e.kind.y;
+      wideIndex[t] = index;
+    }
+    barrier();
+    if (t == 0u) {
+      for (uint k = 0u; k < n; ++k) {
+        uint i = base + k;
+        float dc = wideDc[k];
+        uint op = wideOp[k];
+        float r = wideR[k];
+        uint act = BL_PRUNE_KEEP;
+        if (i != start || start == 0u) {
+          vec2 f = i == 0u ? unknownBounds(sat) : runningBounds(g, rho, sat, m);
+          act = pruneEdit(op, r, dc, rho, f, sat, m);
+        }
+        if (act == BL_PRUNE_RESTART) {
+          kept = 0u;
+          restart = i;
+#if !BL_CULL_WRITE
+          mask = uvec2(0u, 0u);
+#endif
+        }
+        if (act != BL_PRUNE_DROP) {
+#if BL_CULL_WRITE
+          uint at = offset + kept;
+          if (at < pc.params.x) lists[at] = wideIndex[k];
+#else
+          if (i < 32u) mask.x |= 1u << i;
+          else if (i < 64u) mask.y |= 1u << (i - 32u);
+#endif
+          ++kept;
+        }
+        g = combineEdit(g, dc, op, r, wideInv[k], sat);
+      }
+    }
+  }
+  barrier();  // every thread has read bricks[j] (also when the loop ran no chunk)
+  if (t != 0u) return;
+#if BL_CULL_WRITE
+  bricks[j].list.x = offset;
+  bricks[j].list.z = 0u;
+#else
+  bricks[j].list.y = kept;
+  if (parent.list.y <= 64u) {
+    bricks[j].list.z = mask.x;
+    bricks[j].list.w = mask.y;
+  } else {
+    bricks[j].list.z = restart;
+  }
+  scan[j] = kept;
+#endif
+}
+#endif  // BL_CULL_WIDE

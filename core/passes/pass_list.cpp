@@ -16,6 +16,10 @@ using glsl::uvec4;
 
 namespace {
 
+// Levels 1 .. kWideCullLevels cull with a workgroup per brick (cull_edits_*_wide): they hold at
+// most 64 and 4096 bricks whose parents' lists are the longest (every edit at level 0).
+constexpr uint32_t kWideCullLevels = 2;
+
 struct VariantInfo {
   const char* variant;
   const char* pass;
@@ -41,6 +45,8 @@ constexpr VariantInfo kVariants[kShaderCount] = {
     {"evaluate_bricks_16_half_shared", "evaluate_bricks"},
     {"evaluate_bricks_8_sample_shared", "evaluate_bricks"},
     {"evaluate_bricks_16_sample_shared", "evaluate_bricks"},
+    {"cull_edits_count_wide", "cull_edits"},
+    {"cull_edits_write_wide", "cull_edits"},
 };
 
 constexpr SlotInfo kSlots[] = {
@@ -302,20 +308,28 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
           {BL_SLOT_EDITS, plan.edits},         {BL_SLOT_SRC_BRICKS, parents},
           {BL_SLOT_SRC_LISTS, srcLists(l)},    {BL_SLOT_COUNTERS, plan.counters},
           {BL_SLOT_BRICKS, children},          {BL_SLOT_SCAN, pl.m_scan[0]}};
-      const bool leafCull = l + 1 == leaf;  // octant tests (shaders/cull_edits.comp.glsl)
-      Pass& cullCount = pl.pass(leafCull ? ShaderId::CullEditsCountLeaf : ShaderId::CullEditsCount,
+      // Leaves: octant tests; levels 1 and 2 (at most 64 and 4096 bricks, long parent lists):
+      // a workgroup per brick; below: a thread per brick (shaders/cull_edits.comp.glsl).
+      const bool leafCull = l + 1 == leaf;
+      const bool wideCull = !leafCull && l + 1 <= kWideCullLevels;
+      const uint32_t cullArgs = wideCull ? BL_ARGS_PER_ITEM : BL_ARGS_PER_THREAD;
+      Pass& cullCount = pl.pass(leafCull   ? ShaderId::CullEditsCountLeaf
+                                : wideCull ? ShaderId::CullEditsCountWide
+                                           : ShaderId::CullEditsCount,
                                 levelLabel("cull_edits_count", l + 1),
                                 cullBindings, cc, uvec4(0, 0, 0, 0));
-      pl.indirect(cullCount, argsOfChildren, BL_ARGS_PER_THREAD);
+      pl.indirect(cullCount, argsOfChildren, cullArgs);
       pl.scan(BL_CTR_BRICKS + l + 1, BL_CTR_LISTS + l + 1, argsOfChildren, l + 1);
       pl.checkBudget(BL_CTR_LISTS + l + 1, caps.listEntries, BL_OVERFLOW_LISTS, l + 1, "check_lists");
       // Written after the list check, so that an overflow stops everything that follows.
       argsOfChildren = pl.writeArgs(BL_CTR_BRICKS + l + 1, levelLabel("write_args", l + 1));
       cullBindings.push_back({BL_SLOT_LISTS, lists[(l + 1) % 2]});
-      Pass& cullWrite = pl.pass(leafCull ? ShaderId::CullEditsWriteLeaf : ShaderId::CullEditsWrite,
+      Pass& cullWrite = pl.pass(leafCull   ? ShaderId::CullEditsWriteLeaf
+                                : wideCull ? ShaderId::CullEditsWriteWide
+                                           : ShaderId::CullEditsWrite,
                                 levelLabel("cull_edits_write", l + 1),
                                 cullBindings, cc, uvec4(caps.listEntries, 0, 0, 0));
-      pl.indirect(cullWrite, argsOfChildren, BL_ARGS_PER_THREAD);
+      pl.indirect(cullWrite, argsOfChildren, cullArgs);
     }
     argsOfLevel = argsOfChildren;
   }

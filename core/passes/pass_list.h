@@ -45,8 +45,10 @@ enum class ShaderId : uint32_t {
   EvaluateBricks16HalfShared,
   EvaluateBricks8SampleShared,
   EvaluateBricks16SampleShared,
+  CullEditsCountWide,
+  CullEditsWriteWide,
 };
-constexpr uint32_t kShaderCount = 20;
+constexpr uint32_t kShaderCount = 22;
 
 // The evaluate_bricks variant of a kernel and storage width.
 ShaderId evaluateBricksShader(EvalKernel kernel, uint32_t quantBits);

@@ -62,8 +62,10 @@ TEST(Passes, BindingsMatchShaderReflection) {
   for (bool cull : {true, false})
     for (uint32_t bits : {8u, 16u})
       for (EvalKernel kernel : {EvalKernel::Column, EvalKernel::ColumnShared, EvalKernel::HalfShared,
-                                EvalKernel::SampleShared}) {
+                                EvalKernel::SampleShared})
+        for (double voxel : {0.0, 0.002}) {  // 2 levels; 4 (wide, thread-per-brick, leaf culls)
       BuildOptions o;
+      o.voxelSize = voxel;
       o.cull = cull;
       o.quantBits = bits;
       o.evalKernel = kernel;

@@ -76,6 +76,20 @@ TEST(Scenes, EveryEvalKernel) {
     }
 }
 
+// Four levels: level 1 and 2 cull with a workgroup per brick, level 3 with a thread per brick,
+// the leaves by octants — every cull_edits variant runs.
+TEST(Scenes, FourLevels) {
+  ValidationScope v;
+  Scene s;
+  s.voxelSize = 0.0004;
+  s.edits.push_back(makeEdit(Shape::Sphere, {0.08, 0, 0, 0}, {0, 0, 0}));
+  s.edits.push_back(makeEdit(Shape::Sphere, {0.05, 0, 0, 0}, {0.07, 0.03, 0}, Op::Union, 0.02));
+  s.edits.push_back(makeEdit(Shape::Box, {0.04, 0.04, 0.04, 0.01}, {-0.06, 0, 0.02}, Op::Subtract, 0.01));
+  BuildOutput probe = *reference::construct(s, options(true));
+  ASSERT_EQ(probe.grid.leafLevel, 4u);
+  EXPECT_GT(expectSameBuild(s, options(true), "four levels"), 1000u);
+}
+
 TEST(Scenes, Sphere) {
   ValidationScope v;
   EXPECT_GT(expectSameBuild(sphereScene(), options(true), "sphere culled"), 100u);
