@@ -42,6 +42,50 @@ layout(local_size_x = BL_WG_LINEAR) in;
 #define BL_CULL_REGIONS 1u
 #endif
 
+
+// The walk's bookkeeping, shared by the variants. kept: entries kept since the last restart;
+// restart: its position in the parent's list; mask: the kept positions < 64 (count variant).
+struct Walk {
+  uint kept;
+  uint restart;
+  uvec2 mask;
+};
+
+// Records the decision on entry i (edit `index`) of the parent's list; the write variant writes
+// a kept edit at offset + its rank (offset: the brick's scanned list offset).
+void record(inout Walk w, bool drop, bool restart, uint i, uint index, uint offset) {
+  if (restart) {
+    w.kept = 0u;
+    w.restart = i;
+    w.mask = uvec2(0u, 0u);
+  }
+  if (drop) return;
+#if BL_CULL_WRITE
+  if (offset + w.kept < pc.params.x) lists[offset + w.kept] = index;
+#else
+  if (i < 32u) w.mask.x |= 1u << i;
+  else if (i < 64u) w.mask.y |= 1u << (i - 32u);
+#endif
+  ++w.kept;
+}
+
+// Writes brick j's results: the count, and the mask (parent lists of at most 64 edits) or the
+// restart for the write variant; or, for the write variant, the offset, clearing list.zw.
+void finish(uint j, Walk w, uint parentCount, uint offset) {
+#if BL_CULL_WRITE
+  bricks[j].list = uvec4(offset, bricks[j].list.y, 0u, 0u);
+#else
+  bricks[j].list.y = w.kept;
+  if (parentCount <= 64u) {
+    bricks[j].list.z = w.mask.x;
+    bricks[j].list.w = w.mask.y;
+  } else {
+    bricks[j].list.z = w.restart;
+  }
+  scan[j] = w.kept;
+#endif
+}
+
 #if !BL_CULL_WIDE
 void main() {
   uint j = linearThreadIndex(BL_WG_LINEAR);
@@ -87,10 +131,9 @@ void main() {
 #if BL_CULL_WRITE
   uint start = child.list.z;  // the last restart (0: none), found by the count variant
 #else
-  uint start = 0u;
-  uvec2 mask = uvec2(0u, 0u);  // kept positions (parent lists of at most 64 edits)
+  uint start = 0u, offset = 0u;
 #endif
-  uint kept = 0u, restart = start;
+  Walk w = Walk(0u, start, uvec2(0u, 0u));
   for (uint i = start; i < parent.list.y; ++i) {
     uint index = srcLists[parent.list.x + i];
     Edit e = edits[index];
@@ -106,37 +149,9 @@ void main() {
       allRestart = allRestart && act == BL_PRUNE_RESTART;
       g[o] = combineEdit(g[o], dc, op, r, e.transform.w, sat);
     }
-    if (allRestart) {
-      kept = 0u;
-      restart = i;
-#if !BL_CULL_WRITE
-      mask = uvec2(0u, 0u);
-#endif
-    }
-    if (!allDrop) {
-#if BL_CULL_WRITE
-      uint at = offset + kept;
-      if (at < pc.params.x) lists[at] = index;
-#else
-      if (i < 32u) mask.x |= 1u << i;
-      else if (i < 64u) mask.y |= 1u << (i - 32u);
-#endif
-      ++kept;
-    }
+    record(w, allDrop, allRestart, i, index, offset);
   }
-#if BL_CULL_WRITE
-  bricks[j].list.x = offset;
-  bricks[j].list.z = 0u;
-#else
-  bricks[j].list.y = kept;
-  if (parent.list.y <= 64u) {
-    bricks[j].list.z = mask.x;
-    bricks[j].list.w = mask.y;
-  } else {
-    bricks[j].list.z = restart;
-  }
-  scan[j] = kept;
-#endif
+  finish(j, w, parent.list.y, offset);
 }
 #endif  // !BL_CULL_WIDE
 
@@ -169,8 +184,7 @@ void main() {
   }
   uint start = child.list.z;  // the last restart (0: none), found by the count variant
 #else
-  uint start = 0u;
-  uvec2 mask = uvec2(0u, 0u);
+  uint start = 0u, offset = 0u;
 #endif
   vec3 centre = brickCentre(uvec3(child.coord.x, child.coord.y, child.coord.z), pc.level.sizes.y,
                             pc.level.sampleParams.x);
@@ -178,7 +192,7 @@ void main() {
   float sat = pc.level.radii.z;
   float m = pc.level.sampleParams.w;
   float g = sat;  // thread 0: the running value at the centre
-  uint kept = 0u, restart = start;
+  Walk w = Walk(0u, start, uvec2(0u, 0u));
   for (uint base = start; base < parent.list.y; base += BL_WG_LINEAR) {
     uint n = min(BL_WG_LINEAR, parent.list.y - base);
     barrier();  // thread 0 has read the previous chunk
@@ -203,41 +217,12 @@ void main() {
           vec2 f = i == 0u ? unknownBounds(sat) : runningBounds(g, rho, sat, m);
           act = pruneEdit(op, r, dc, rho, f, sat, m);
         }
-        if (act == BL_PRUNE_RESTART) {
-          kept = 0u;
-          restart = i;
-#if !BL_CULL_WRITE
-          mask = uvec2(0u, 0u);
-#endif
-        }
-        if (act != BL_PRUNE_DROP) {
-#if BL_CULL_WRITE
-          uint at = offset + kept;
-          if (at < pc.params.x) lists[at] = wideIndex[k];
-#else
-          if (i < 32u) mask.x |= 1u << i;
-          else if (i < 64u) mask.y |= 1u << (i - 32u);
-#endif
-          ++kept;
-        }
+        record(w, act == BL_PRUNE_DROP, act == BL_PRUNE_RESTART, i, wideIndex[k], offset);
         g = combineEdit(g, dc, op, r, wideInv[k], sat);
       }
     }
   }
   barrier();  // every thread has read bricks[j] (also when the loop ran no chunk)
-  if (t != 0u) return;
-#if BL_CULL_WRITE
-  bricks[j].list.x = offset;
-  bricks[j].list.z = 0u;
-#else
-  bricks[j].list.y = kept;
-  if (parent.list.y <= 64u) {
-    bricks[j].list.z = mask.x;
-    bricks[j].list.w = mask.y;
-  } else {
-    bricks[j].list.z = restart;
-  }
-  scan[j] = kept;
-#endif
+  if (t == 0u) finish(j, w, parent.list.y, offset);
 }
 #endif  // BL_CULL_WIDE
