@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "core/passes/capacity.h"
+
 #ifdef BL_HAVE_VULKAN
 #include "backends/vulkan/vulkan_backend.h"
 #endif
@@ -37,6 +39,19 @@ BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12) {
   if (c.warp && c.name != "d3d12" && c.name != "auto")
     r.setError("--device warp is D3D12's software adapter: use it with --backend d3d12");
   return c;
+}
+
+void applyBudgets(BuildOptions& options, const ConstructionBackend& backend,
+                  std::optional<uint64_t> brickBudget, std::optional<uint64_t> listBudget) {
+  const bool gpu = backend.name() != "cpu";
+  if (brickBudget)
+    options.brickBudget = *brickBudget;
+  else if (gpu)
+    options.brickBudget = passes::kNoBudget;
+  if (listBudget)
+    options.listBudget = *listBudget;
+  else if (gpu)
+    options.listBudget = passes::kNoBudget;
 }
 
 bool backendCompiledIn(const std::string& name) {

@@ -1,6 +1,8 @@
 // backend_choice.h — `--backend`, `--device`, `--validation`, shared by build/render/bench/compare.
 #pragma once
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/cli_args.h"
@@ -21,6 +23,11 @@ BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12 = false);
 // The backend asked for; "auto" picks Vulkan when a device exists, else D3D12 when this build
 // has it (Windows) and an adapter exists, else the CPU reference.
 Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& choice);
+// --brick-budget / --list-budget: as given; where not given, a GPU backend's pools grow up to
+// what the device's memory holds (passes::kNoBudget) and the CPU reference keeps BuildOptions'
+// defaults (1048576 bricks, 268435456 list entries per level).
+void applyBudgets(BuildOptions& options, const ConstructionBackend& backend,
+                  std::optional<uint64_t> brickBudget, std::optional<uint64_t> listBudget);
 // Whether this build has the backend ("cpu" always; "vulkan" / "d3d12" where compiled in).
 bool backendCompiledIn(const std::string& name);
 // "this build has no D3D12 backend (...)": the one-line error for a backend not compiled in.

@@ -28,6 +28,20 @@ std::string buildReportJson(const BuildOutput& out, const std::string& scenePath
   nlohmann::ordered_json m = nlohmann::ordered_json::object();
   for (const auto& [name, bytes] : r.memoryBytes) m[name] = bytes;
   j["memory_bytes"] = m;
+  if (!r.memoryUsedBytes.empty()) {
+    nlohmann::ordered_json u = nlohmann::ordered_json::object();
+    for (const auto& [name, bytes] : r.memoryUsedBytes) u[name] = bytes;
+    j["memory_used_bytes"] = u;
+  }
+  if (r.atlasReadback) {
+    j["readback_bytes"] = r.atlasReadback->bytes;
+    j["readback_ms"] = r.atlasReadback->ms;
+    j["readback_gb_per_s"] = r.atlasReadback->gbPerSecond();
+  }
+  if (r.leafReadback) {
+    j["leaf_readback_bytes"] = r.leafReadback->bytes;
+    j["leaf_readback_ms"] = r.leafReadback->ms;
+  }
   j["culled"] = culled;
   return j.dump();
 }
@@ -63,6 +77,17 @@ std::string buildSummaryText(const BuildOutput& out, const std::string& scenePat
     s += line;
   }
   s.back() = '\n';
+  if (r.atlasReadback) {
+    std::snprintf(line, sizeof line, "  readback: atlas %.2f MB in %.2f ms (%.2f GB/s)\n",
+                  double(r.atlasReadback->bytes) / 1e6, r.atlasReadback->ms,
+                  r.atlasReadback->gbPerSecond());
+    s += line;
+  } else if (r.leafReadback) {
+    std::snprintf(line, sizeof line,
+                  "  readback: leaf bricks %.2f MB in %.2f ms (the atlas stayed on the GPU)\n",
+                  double(r.leafReadback->bytes) / 1e6, r.leafReadback->ms);
+    s += line;
+  }
   if (!outPath.empty()) s += "  wrote " + outPath + "\n";
   return s;
 }

@@ -1,13 +1,18 @@
 // cmd_bench.cpp — `bricklayer bench SCENE --voxel-sizes a,b,c`: builds a scene at several voxel
 // sizes, culled and not culled, several runs each; prints a table shaped like the seed
-// project's (bricks, brick-building ms, evaluation ms, culling speed-up) with min and median.
+// project's (bricks, brick-building ms, evaluation ms, culling speed-up) with min and median,
+// the evaluation throughput, and the memory of every resource. The atlas stays on the GPU
+// (AtlasReadback::Bricks): no run pays for reading it back.
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <utility>
 
 #include "app/backend_choice.h"
 #include "app/cli_args.h"
@@ -16,6 +21,7 @@
 #include "core/image_png.h"
 #include "core/render/camera.h"
 #include "core/scene_json.h"
+#include "shaders/shared/bl_config.h"
 
 #ifdef BL_HAVE_VULKAN
 #include "app/gpu_render.h"
@@ -29,37 +35,86 @@ const char* kHelp =
     "\n"
     "Builds the scene at each voxel size, culled and --no-cull, and prints a markdown table:\n"
     "bricks, brick-building time (every pass but evaluate_bricks), evaluation time\n"
-    "(evaluate_bricks) and the culling speed-up of evaluation, as min / median over the runs.\n"
-    "GPU backends report GPU timestamps; the CPU backend wall time per pass.\n"
+    "(evaluate_bricks), their sum, the culling speed-up of evaluation, as min / median over\n"
+    "the runs, and the evaluation rate: edit evaluations (leaf bricks' list lengths x 512\n"
+    "samples) per second of evaluate_bricks, in T/s (G/s). A second table gives the memory of\n"
+    "each resource of the culled build (allocated / holding data). GPU backends report GPU\n"
+    "timestamps and keep the atlas on the GPU (nothing but the leaf bricks is read back); the\n"
+    "CPU backend reports wall time per pass.\n"
     "\n"
     "options:\n"
     "  --voxel-sizes a,b,..  voxel sizes (default: the scene's)\n"
     "  --runs N              runs per configuration after one warm-up (default 5)\n"
     "  --no-uncull           skip the --no-cull builds\n"
     "  --backend B / --device N / --validation   as for build (d3d12 in Windows builds)\n"
-    "  --brick-budget N / --list-budget N        as for build\n"
+    "  --brick-budget N / --list-budget N        as for build (GPU default: the device's\n"
+    "                                            memory)\n"
     "  --render WxH          vulkan: also time the render step on each culled build at W x H\n"
     "                        (AS build + trace, shaded view, the scene's camera or one framing\n"
     "                        the bricks), same runs; --trace P picks the path (as for render)\n"
     "  --render-out PREFIX   with --render: write each voxel size's image to PREFIX<voxel>.png\n"
     "  --no-shadows          with --render: primary rays only (no shadow ray), as the seed timed\n"
-    "  --json                one JSON object instead of the table\n";
+    "  --json                one JSON object instead of the tables (keys: docs/PERFORMANCE.md)\n";
 
 using Stat = MinMedian;
 Stat stat(std::vector<double> v) {
   return minMedian(std::move(v));
 }
 
+using Bytes = std::vector<std::pair<std::string, uint64_t>>;
+
 struct Config {
   double voxel = 0;
   bool cull = true;
   uint64_t bricks = 0;
   double meanEdits = 0;
-  Stat buildMs, evalMs;
+  uint64_t evaluations = 0;  // edit evaluations: sum of the leaf lists' lengths x 512 samples
+  Stat buildMs, evalMs, totalMs;
+  std::optional<Stat> leafReadbackMs;  // GPU backends
+  Bytes memory, memoryUsed;            // the last run's (BuildReport::memoryBytes / UsedBytes)
   bool rendered = false;
   Stat asMs, traceMs;
   std::string tracePath;
+  uint64_t blasBytes = 0, tlasBytes = 0, scratchBytes = 0;
 };
+
+uint64_t total(const Bytes& b) {
+  uint64_t t = 0;
+  for (const auto& [name, bytes] : b) t += bytes;
+  return t;
+}
+
+// Evaluations per second of evaluate_bricks taking `ms`.
+double evalRate(uint64_t evaluations, double ms) {
+  return ms > 0 ? double(evaluations) / (ms * 1e-3) : 0;
+}
+
+nlohmann::ordered_json rateJson(double perSecond) {
+  return {{"per_s", perSecond}, {"t_per_s", perSecond / 1e12}, {"g_per_s", perSecond / 1e9}};
+}
+
+nlohmann::ordered_json bytesJson(const Bytes& b) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [name, bytes] : b) j[name] = bytes;
+  return j;
+}
+
+// The memory table's columns: resources grouped by the plan's names (core/passes/pass_list.cpp).
+const char* memoryGroup(const std::string& name) {
+  if (name == "atlas") return "atlas";
+  if (name.rfind("bricks_", 0) == 0) return "bricks";
+  if (name.rfind("lists_", 0) == 0) return "lists";
+  if (name == "aabbs") return "aabbs";
+  return "other";
+}
+constexpr const char* kMemoryGroups[] = {"atlas", "bricks", "lists", "aabbs", "other"};
+
+uint64_t groupBytes(const Bytes& b, const char* group) {
+  uint64_t t = 0;
+  for (const auto& [name, bytes] : b)
+    if (std::string(memoryGroup(name)) == group) t += bytes;
+  return t;
+}
 }  // namespace
 
 int cmdBench(const Args& args) {
@@ -157,14 +212,13 @@ int cmdBench(const Args& args) {
       BuildOptions o;
       o.voxelSize = v;
       o.cull = cull;
-      if (brickBudget) o.brickBudget = *brickBudget;
-      if (listBudget) o.listBudget = *listBudget;
+      applyBudgets(o, **backend, brickBudget, listBudget);
       Config c;
       c.voxel = v;
       c.cull = cull;
-      std::vector<double> buildMs, evalMs;
+      std::vector<double> buildMs, evalMs, totalMs, leafMs;
       for (uint64_t i = 0; i <= n; ++i) {  // run 0 is the warm-up
-        auto out = (*backend)->build(*scene, o, {});
+        auto out = (*backend)->buildWithReadback(*scene, o, {}, AtlasReadback::Bricks);
         if (!out) {
           std::fprintf(stderr, "%s: voxel_size: %s\n", path.c_str(), out.error().c_str());
           return 2;
@@ -196,6 +250,9 @@ int cmdBench(const Args& args) {
           c.asMs = stat(as);
           c.traceMs = stat(tr);
           c.tracePath = vk::tracePathName(img->path);
+          c.blasBytes = img->runs.back().accelSizes.blasBytes;
+          c.tlasBytes = img->runs.back().accelSizes.tlasBytes;
+          c.scratchBytes = img->runs.back().accelSizes.scratchBytes;
           if (renderOut) {
             char name[64];
             std::snprintf(name, sizeof name, "%g.png", v);
@@ -209,6 +266,9 @@ int cmdBench(const Args& args) {
 #endif
         c.bricks = out->atlas.brickCount();
         c.meanEdits = out->report.editsPerBrick.mean;
+        c.evaluations = out->report.editsPerBrick.total * BL_BRICK_SAMPLE_COUNT;
+        c.memory = out->report.memoryBytes;
+        c.memoryUsed = out->report.memoryUsedBytes;
         double b = 0, e = 0;
         for (const auto& [pass, ms] : out->report.timingsMs) {
           if (pass == "evaluate_bricks")
@@ -219,6 +279,8 @@ int cmdBench(const Args& args) {
         if (i > 0) {
           buildMs.push_back(b);
           evalMs.push_back(e);
+          totalMs.push_back(b + e);
+          if (out->report.leafReadback) leafMs.push_back(out->report.leafReadback->ms);
         }
         if (tty)
           std::fprintf(stderr, "\rbench: voxel %g %s run %llu/%llu   ", v,
@@ -227,6 +289,8 @@ int cmdBench(const Args& args) {
       if (tty) std::fprintf(stderr, "\r%50s\r", "");
       c.buildMs = stat(buildMs);
       c.evalMs = stat(evalMs);
+      c.totalMs = stat(totalMs);
+      if (!leafMs.empty()) c.leafReadbackMs = stat(leafMs);
       configs.push_back(c);
     }
 
@@ -236,15 +300,33 @@ int cmdBench(const Args& args) {
     j["backend"] = (*backend)->name();
     j["device"] = deviceName;
     j["runs"] = n;
-    for (const Config& c : configs)
-      j["results"].push_back({{"voxel_size", c.voxel},
-                              {"culled", c.cull},
-                              {"bricks", c.bricks},
-                              {"edits_per_brick", c.meanEdits},
-                              {"build_ms_min", c.buildMs.min},
-                              {"build_ms_median", c.buildMs.median},
-                              {"eval_ms_min", c.evalMs.min},
-                              {"eval_ms_median", c.evalMs.median}});
+    for (const Config& c : configs) {
+      nlohmann::ordered_json e = {{"voxel_size", c.voxel},
+                                  {"culled", c.cull},
+                                  {"bricks", c.bricks},
+                                  {"edits_per_brick", c.meanEdits},
+                                  {"build_ms_min", c.buildMs.min},
+                                  {"build_ms_median", c.buildMs.median},
+                                  {"eval_ms_min", c.evalMs.min},
+                                  {"eval_ms_median", c.evalMs.median},
+                                  {"total_ms_min", c.totalMs.min},
+                                  {"total_ms_median", c.totalMs.median},
+                                  {"edit_evaluations", c.evaluations},
+                                  {"eval_rate_best", rateJson(evalRate(c.evaluations, c.evalMs.min))},
+                                  {"eval_rate_median",
+                                   rateJson(evalRate(c.evaluations, c.evalMs.median))}};
+      if (c.leafReadbackMs) {
+        e["leaf_readback_ms_min"] = c.leafReadbackMs->min;
+        e["leaf_readback_ms_median"] = c.leafReadbackMs->median;
+      }
+      e["memory_bytes"] = bytesJson(c.memory);
+      e["memory_total_bytes"] = total(c.memory);
+      if (!c.memoryUsed.empty()) {
+        e["memory_used_bytes"] = bytesJson(c.memoryUsed);
+        e["memory_used_total_bytes"] = total(c.memoryUsed);
+      }
+      j["results"].push_back(e);
+    }
     for (const Config& c : configs)
       if (c.rendered)
         j["render"].push_back({{"voxel_size", c.voxel},
@@ -256,7 +338,10 @@ int cmdBench(const Args& args) {
                                {"as_build_ms_min", c.asMs.min},
                                {"as_build_ms_median", c.asMs.median},
                                {"trace_ms_min", c.traceMs.min},
-                               {"trace_ms_median", c.traceMs.median}});
+                               {"trace_ms_median", c.traceMs.median},
+                               {"blas_bytes", c.blasBytes},
+                               {"tlas_bytes", c.tlasBytes},
+                               {"scratch_bytes", c.scratchBytes}});
     std::printf("%s\n", j.dump(1).c_str());
     return 0;
   }
@@ -270,8 +355,9 @@ int cmdBench(const Args& args) {
       (unsigned long long)n);
   std::printf(
       "| voxel | bricks | edits/brick (cull) | build ms (no cull) | eval ms (no cull) | "
-      "build ms (cull) | eval ms (cull) | eval speed-up |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+      "build ms (cull) | eval ms (cull) | total ms (cull) | eval speed-up | "
+      "eval rate T/s (G/s), cull |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Config& c : configs) {
     if (!c.cull) continue;
     const Config* u = nullptr;
@@ -284,20 +370,51 @@ int cmdBench(const Args& args) {
       if (c.evalMs.median > 0)
         std::snprintf(sp, sizeof sp, "%.1f×", u->evalMs.median / c.evalMs.median);
     }
-    std::printf("| %g | %llu | %.1f | %s | %s | %.3f / %.3f | %.3f / %.3f | %s |\n", c.voxel,
-                (unsigned long long)c.bricks, c.meanEdits, ub, ue, c.buildMs.min, c.buildMs.median,
-                c.evalMs.min, c.evalMs.median, sp);
+    const double rate = evalRate(c.evaluations, c.evalMs.median);
+    std::printf(
+        "| %g | %llu | %.1f | %s | %s | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s | %.4f (%.1f) "
+        "|\n",
+        c.voxel, (unsigned long long)c.bricks, c.meanEdits, ub, ue, c.buildMs.min,
+        c.buildMs.median, c.evalMs.min, c.evalMs.median, c.totalMs.min, c.totalMs.median, sp,
+        rate / 1e12, rate / 1e9);
+  }
+  std::printf(
+      "\nEval rate: edit evaluations (sum of the leaf bricks' edit lists x 512 samples) per second "
+      "of evaluate_bricks, from the median.\n");
+  std::printf(
+      "\nMemory of the culled build, MB (1e6 bytes) allocated / holding data (bricks and lists: "
+      "both ping-pong pools; other: edits, counters, scans, dispatch args):\n\n");
+  std::printf("| voxel | bricks |");
+  for (const char* g : kMemoryGroups) std::printf(" %s |", g);
+  std::printf(" total |\n|---|---|");
+  for (size_t g = 0; g <= std::size(kMemoryGroups); ++g) std::printf("---|");
+  std::printf("\n");
+  auto mb = [](uint64_t bytes) { return double(bytes) / 1e6; };
+  for (const Config& c : configs) {
+    if (!c.cull) continue;
+    std::printf("| %g | %llu |", c.voxel, (unsigned long long)c.bricks);
+    for (const char* g : kMemoryGroups) {
+      if (c.memoryUsed.empty())
+        std::printf(" %.1f |", mb(groupBytes(c.memory, g)));
+      else
+        std::printf(" %.1f / %.1f |", mb(groupBytes(c.memory, g)), mb(groupBytes(c.memoryUsed, g)));
+    }
+    if (c.memoryUsed.empty())
+      std::printf(" %.1f |\n", mb(total(c.memory)));
+    else
+      std::printf(" %.1f / %.1f |\n", mb(total(c.memory)), mb(total(c.memoryUsed)));
   }
   if (renderSize) {
     std::printf("\nRender step at %d x %d (shaded, %s; every run rebuilds the BLAS + TLAS):\n\n",
                 renderW, renderH, noShadows ? "primary rays only" : "primary + shadow rays");
     std::printf(
-        "| voxel | bricks | trace path | AS build ms | trace ms |\n|---|---|---|---|---|\n");
+        "| voxel | bricks | trace path | AS build ms | trace ms | BLAS + TLAS MB |\n"
+        "|---|---|---|---|---|---|\n");
     for (const Config& c : configs)
       if (c.rendered)
-        std::printf("| %g | %llu | %s | %.3f / %.3f | %.3f / %.3f |\n", c.voxel,
+        std::printf("| %g | %llu | %s | %.3f / %.3f | %.3f / %.3f | %.1f |\n", c.voxel,
                     (unsigned long long)c.bricks, c.tracePath.c_str(), c.asMs.min, c.asMs.median,
-                    c.traceMs.min, c.traceMs.median);
+                    c.traceMs.min, c.traceMs.median, double(c.blasBytes + c.tlasBytes) / 1e6);
   }
   return 0;
 }

@@ -18,7 +18,9 @@ namespace {
 const char* kHelp =
     "usage: bricklayer build SCENE.json [options]\n"
     "\n"
-    "Constructs the sparse SDF brick atlas of a scene and prints a summary.\n"
+    "Constructs the sparse SDF brick atlas of a scene and prints a summary. A GPU build reads\n"
+    "the atlas back to the CPU; the summary gives its time and rate (--json: readback_ms,\n"
+    "readback_gb_per_s).\n"
     "\n"
     "options:\n"
     "  --backend B        cpu | vulkan | d3d12 | auto (default auto: vulkan if a device exists,\n"
@@ -33,8 +35,10 @@ const char* kHelp =
     "  --json             print one JSON object on stdout instead of the summary\n"
     "  --band V           stored distance band in voxels (default 4, at most 6)\n"
     "  --bits 8|16        quantization of stored samples (default 8)\n"
-    "  --brick-budget N   most bricks in any level (default 1048576)\n"
-    "  --list-budget N    most edit-list entries in any level (default 268435456)\n"
+    "  --brick-budget N   most bricks in any level (default: cpu 1048576; GPU backends: as\n"
+    "                     many as the device's memory holds)\n"
+    "  --list-budget N    most edit-list entries in any level (default: cpu 268435456; GPU\n"
+    "                     backends: as many as the device's memory holds)\n"
     "  --threads N        CPU threads (default: all cores)\n"
     "  --quiet            no progress output\n";
 }  // namespace
@@ -68,8 +72,6 @@ int cmdBuild(const Args& args) {
   if (voxel) options.voxelSize = *voxel;
   if (band) options.bandVoxels = *band;
   if (bits) options.quantBits = uint32_t(*bits);
-  if (brickBudget) options.brickBudget = *brickBudget;
-  if (listBudget) options.listBudget = *listBudget;
   if (threads) options.threads = unsigned(*threads);
 
   const std::string& path = pos[0];
@@ -83,6 +85,7 @@ int cmdBuild(const Args& args) {
     std::fprintf(stderr, "bricklayer build: %s\n", backend.error().c_str());
     return 2;
   }
+  applyBudgets(options, **backend, brickBudget, listBudget);
   bool progress = !quiet && isatty(2);
   ProgressFn onLevel;
   if (progress)

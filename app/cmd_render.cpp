@@ -98,7 +98,7 @@ std::string fixed(double v, int digits) {
 }
 
 // The render step (ray queries or the ray-tracing pipeline: `trace`) over the backend's last
-// build (its atlas also read back as `atlas`). With runs > 0: one warm-up, then `runs` timed
+// build (`atlas`: its header and leaf coordinates; the samples stayed on the GPU). With runs > 0: one warm-up, then `runs` timed
 // renders (each rebuilds the acceleration structures); times are min / median of those.
 int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
                 const render::RenderOptions& ro, const std::string& input, const std::string& out,
@@ -320,7 +320,11 @@ int cmdRender(const Args& args) {
 #ifdef BL_HAVE_D3D12
     if (d3d) gpu = d3d;
 #endif
-    auto built = gpu ? gpu->build(*scene, options, {}) : reference::construct(*scene, options);
+    // A GPU build keeps its samples on the GPU, where the render step reads them: only the
+    // leaf bricks come back (the atlas's coordinates frame the default camera).
+    if (gpu) applyBudgets(options, *gpu, std::nullopt, std::nullopt);
+    auto built = gpu ? gpu->buildWithReadback(*scene, options, {}, AtlasReadback::Bricks)
+                     : reference::construct(*scene, options);
     if (!built) return fail(input + ": " + built.error());
     atlas = std::move(built->atlas);
     buildMs = msSince(t0);

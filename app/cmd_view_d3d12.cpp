@@ -167,7 +167,8 @@ int cmdViewD3d12(const Args& args) {
   auto* backend = static_cast<d3d12::D3d12Backend*>(backendResult->get());
   BuildOptions options;
   if (voxelSize) options.voxelSize = *voxelSize;
-  auto built = backend->build(*scene, options, {});
+  applyBudgets(options, *backend, std::nullopt, std::nullopt);
+  auto built = backend->buildWithReadback(*scene, options, {}, AtlasReadback::Bricks);
   if (!built) return fail(inputs[0] + ": " + built.error());
   const BrickAtlas& atlas = built->atlas;
 

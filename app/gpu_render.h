@@ -18,8 +18,11 @@ struct GpuRenderRuns {
   std::vector<vk::GpuRenderResult> runs;     // one per run, in order; each rebuilds the AS
 };
 
-// Renders `atlas` (the backend's last build, read back) `runs` times with one renderer; every
-// run rebuilds the acceleration structures and traces the whole image (GPU timestamps).
+// Renders the backend's last build `runs` times with one renderer; every run rebuilds the
+// acceleration structures and traces the whole image (GPU timestamps). `atlas` is that build's
+// BuildOutput::atlas: its header and leaf coordinates are used, never its samples (the trace
+// samples the GPU's atlas image), so AtlasReadback::Bricks is enough.
+
 Result<GpuRenderRuns> renderOnVulkan(vk::VulkanBackend& backend, const BrickAtlas& atlas,
                                      const render::RenderOptions& options, vk::TracePath trace,
                                      int runs = 1);

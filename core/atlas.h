@@ -3,11 +3,39 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "scene.h"
 
 namespace bl {
+
+// std::allocator, except that resize() default-initializes: new bytes are left as they are, not
+// zeroed. A GPU readback writes every byte of the samples (254 MB at 368K bricks) on all cores;
+// zeroing them first would be one more pass over the memory, on one thread, page faults
+// included, slower than the copy itself. assign(n, 0) still zeroes.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using SampleBytes = std::vector<uint8_t, DefaultInitAllocator<uint8_t>>;
 
 struct BrickAtlas {
   double voxelSize = 0;
@@ -18,12 +46,16 @@ struct BrickAtlas {
   std::vector<std::array<uint32_t, 3>> coords;  // leaf brick coordinates, in brick order
   // brickCount * 512 samples of quantBits each; sample (x, y, z) of brick b is at index
   // b * 512 + x + 8 * y + 64 * z (x fastest). Brick b covers voxels 7 * coords[b] .. + 7.
-  std::vector<uint8_t> samples;
+  // Empty for a GPU build that kept its samples on the GPU (AtlasReadback::Bricks, core/backend.h):
+  // such an atlas describes the bricks (header, coordinates) but cannot be sampled or written.
+  SampleBytes samples;
   // Per brick: how many edits its list holds (for the renderer's edit-count heatmap). Filled
   // by a build; not stored in .brk files, so empty for an atlas read from disk.
   std::vector<uint32_t> editCounts;
 
   size_t brickCount() const { return coords.size(); }
+  // Every brick's samples are here (false: they stayed on the GPU).
+  bool hasSamples() const { return samples.size() == brickCount() * 512 * bytesPerSample(); }
   size_t bytesPerSample() const { return quantBits / 8; }
   float qmax() const { return quantBits == 16 ? 32767.0f : 127.0f; }
   int32_t sample(size_t brick, uint32_t x, uint32_t y, uint32_t z) const {

@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,14 @@ struct EditsPerBrick {
   uint64_t total = 0;  // sum over leaf bricks
 };
 
+// One copy from the GPU to the CPU after the last pass: bytes delivered and host wall time
+// (recording, the copy, the wait and unpacking into the CPU layout).
+struct Readback {
+  uint64_t bytes = 0;
+  double ms = 0;
+  double gbPerSecond() const { return ms > 0 ? double(bytes) / (ms * 1e6) : 0; }  // 1 GB = 1e9 B
+};
+
 struct BuildReport {
   std::string backend;                        // "cpu", "vulkan"
   std::string device;                         // device name ("cpu: N threads")
@@ -25,6 +34,16 @@ struct BuildReport {
   std::vector<std::pair<std::string, double>> timingsMs;      // per pass, summed over levels
   std::vector<std::pair<std::string, uint64_t>> memoryBytes;  // per resource
   EditsPerBrick editsPerBrick;
+  // GPU builds read back the leaf bricks (coordinates and edit lists: the report and the
+  // atlas's coordinates need them), and with AtlasReadback::Samples the atlas in the same
+  // submission. The CPU reference reads nothing back: both absent.
+  // Without the samples: bytes = the leaf bricks (32 a brick).
+  std::optional<Readback> leafReadback;
+  // With the samples: bytes = BrickAtlas::samples; ms includes the leaf bricks.
+  std::optional<Readback> atlasReadback;
+  // GPU builds: bytes of each resource actually holding data after the build (pools are
+  // allocated with headroom: memoryBytes), same keys as memoryBytes.
+  std::vector<std::pair<std::string, uint64_t>> memoryUsedBytes;
   void addTiming(const std::string& pass, double ms);
 };
 

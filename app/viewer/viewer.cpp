@@ -27,6 +27,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "app/backend_choice.h"
 #include "app/orbit_camera.h"
 #include "file_watch.h"
 #include "panel.h"
@@ -248,7 +249,7 @@ struct Shown {
   std::string path;
   Scene scene;
   Aabb bounds;
-  BrickAtlas atlas;  // origin, voxel size, band, brick count
+  BrickAtlas atlas;  // origin, voxel size, band, leaf coordinates (no samples: on the GPU)
   BuildReport report;
   double buildWallMs = 0;
 };
@@ -338,9 +339,13 @@ int run(const ViewerOptions& o) {
     BuildOptions options;
     options.voxelSize = controls.voxelSize;
     options.cull = controls.cull;
+    applyBudgets(options, backend, std::nullopt, std::nullopt);
     const auto t = std::chrono::steady_clock::now();
-    auto b =
-        backend.build(controls.animate ? animated(shown.scene, frame) : shown.scene, options, {});
+    // The samples stay on the GPU (the trace reads them there): per frame with --animate, only
+    // the leaf bricks come back.
+    auto b = backend.buildWithReadback(
+        controls.animate ? animated(shown.scene, frame) : shown.scene, options, {},
+        AtlasReadback::Bricks);
     if (!b) return Error{shown.path + ": " + b.error()};
     shown.bounds = render::atlasBounds(b->atlas);
     shown.atlas = std::move(b->atlas);

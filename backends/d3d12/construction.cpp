@@ -270,51 +270,61 @@ Result<std::vector<uint8_t>> Construction::readBuffer(GpuBuild& build, ResourceI
   return out;
 }
 
-Status Construction::readAtlas(GpuBuild& build, std::vector<glsl::Brick>& leaves,
-                               BrickAtlas& atlas) {
+Status Construction::readBack(GpuBuild& build, bool samples, std::vector<glsl::Brick>& leaves,
+                              BrickAtlas& atlas) {
   const uint32_t count = build.leafBrickCount;
   leaves.resize(count);
-  const uint32_t texelBytes = build.atlas.texelBytes();
   atlas.coords.resize(count);
-  atlas.samples.assign(size_t(count) * BL_BRICK_SAMPLE_COUNT * texelBytes, 0);
+  atlas.samples.clear();
   if (count == 0) return Ok{};
 
   // The buffer's layout (bricks, then the texture's used box as a placed footprint): layout.h.
   static_assert(kTexturePitchAlignment == D3D12_TEXTURE_DATA_PITCH_ALIGNMENT);
   static_assert(kTexturePlacementAlignment == D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT);
+  const uint32_t texelBytes = build.atlas.texelBytes();
   const AtlasReadbackLayout l = atlasReadbackLayout(count, build.plan.atlasSlots, texelBytes);
   const uint64_t brickBytes = l.brickBytes;
-  const uint32_t w = l.width, h = l.height, d = l.depth;
-
-  auto rb = Buffer::create(m_device, "atlas readback", l.totalBytes, MemoryKind::Readback);
-  if (!rb) return Error{rb.error()};
+  const uint64_t needed = samples ? l.totalBytes : brickBytes;
+  if (m_readback.size() < needed) {
+    m_readback = Buffer();  // free the smaller one first
+    const uint64_t size = (needed + (1u << 20) - 1) & ~uint64_t((1u << 20) - 1);  // whole MiB
+    auto rb = Buffer::create(m_device, "readback", size, MemoryKind::Readback);
+    if (!rb) return Error{rb.error()};
+    m_readback = std::move(*rb);
+  }
   auto listResult = m_commands.begin();
   if (!listResult) return Error{listResult.error()};
   ID3D12GraphicsCommandList4* list = *listResult;
-  beginEvent(list, "read atlas");
+  beginEvent(list, samples ? "read atlas" : "read leaf bricks");
   build.require(list, build.plan.leafBricks, StateCopySource);
-  build.require(list, build.plan.atlas, StateCopySource);
-  list->CopyBufferRegion(rb->handle(), 0, build.buffer(build.plan.leafBricks).handle(), 0,
+  list->CopyBufferRegion(m_readback.handle(), 0, build.buffer(build.plan.leafBricks).handle(), 0,
                          brickBytes);
-  D3D12_TEXTURE_COPY_LOCATION src{};
-  src.pResource = build.atlas.handle();
-  src.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
-  src.SubresourceIndex = 0;
-  D3D12_TEXTURE_COPY_LOCATION dst{};
-  dst.pResource = rb->handle();
-  dst.Type = D3D12_TEXTURE_COPY_TYPE_PLACED_FOOTPRINT;
-  dst.PlacedFootprint.Offset = l.textureOffset;
-  dst.PlacedFootprint.Footprint = {build.atlas.typelessFormat(), w, h, d, UINT(l.rowPitch)};
-  D3D12_BOX box{0, 0, 0, w, h, d};
-  list->CopyTextureRegion(&dst, 0, 0, 0, &src, &box);
+  if (samples) {
+    build.require(list, build.plan.atlas, StateCopySource);
+    D3D12_TEXTURE_COPY_LOCATION src{};
+    src.pResource = build.atlas.handle();
+    src.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
+    src.SubresourceIndex = 0;
+    D3D12_TEXTURE_COPY_LOCATION dst{};
+    dst.pResource = m_readback.handle();
+    dst.Type = D3D12_TEXTURE_COPY_TYPE_PLACED_FOOTPRINT;
+    dst.PlacedFootprint.Offset = l.textureOffset;
+    dst.PlacedFootprint.Footprint = {build.atlas.typelessFormat(), l.width, l.height, l.depth,
+                                     UINT(l.rowPitch)};
+    D3D12_BOX box{0, 0, 0, l.width, l.height, l.depth};
+    list->CopyTextureRegion(&dst, 0, 0, 0, &src, &box);
+  }
   endEvent(list);
   if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
 
-  const uint8_t* base = static_cast<const uint8_t*>(rb->mapped());
+  const uint8_t* base = static_cast<const uint8_t*>(m_readback.mapped());
   std::memcpy(leaves.data(), base, brickBytes);
   for (uint32_t b = 0; b < count; ++b)
     atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
-  unpackAtlasSamples(l, base, atlas.samples.data());
+  if (samples) {
+    atlas.samples.resize(size_t(count) * BL_BRICK_SAMPLE_COUNT * texelBytes);  // not zeroed
+    unpackAtlasSamples(l, base, atlas.samples.data());
+  }
   return Ok{};
 }
 

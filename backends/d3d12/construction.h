@@ -49,9 +49,11 @@ class Construction {
 
   Result<RunResult> run(const passes::ConstructionPlan& plan);
 
-  // Leaf bricks (coordinates and lists) and the atlas samples, in brick order: the same
-  // BrickAtlas the Vulkan backend and the CPU reference produce.
-  Status readAtlas(GpuBuild& build, std::vector<glsl::Brick>& leaves, BrickAtlas& atlas);
+  // Leaf bricks (coordinates and lists) and the atlas's coordinates; with `samples` also the
+  // atlas samples, in brick order: the same BrickAtlas the Vulkan backend and the CPU reference
+  // produce. One submission into one readback buffer, kept mapped between builds.
+  Status readBack(GpuBuild& build, bool samples, std::vector<glsl::Brick>& leaves,
+                  BrickAtlas& atlas);
   Result<std::vector<uint8_t>> readBuffer(GpuBuild& build, passes::ResourceId id, uint64_t offset,
                                           uint64_t bytes);
 
@@ -59,6 +61,7 @@ class Construction {
   const Device& m_device;
   const PassPipelines& m_pipelines;
   CommandContext& m_commands;
+  Buffer m_readback;  // grown when a readback needs more
 };
 
 }  // namespace bl::d3d12

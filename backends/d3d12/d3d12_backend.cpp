@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "construction.h"
 #include "core/grid.h"
@@ -78,6 +79,12 @@ class D3d12BackendImpl final : public D3d12Backend {
 
   Result<BuildOutput> build(const Scene& scene, const BuildOptions& options,
                             const ProgressFn& progress) override {
+    return buildWithReadback(scene, options, progress, AtlasReadback::Samples);
+  }
+
+  Result<BuildOutput> buildWithReadback(const Scene& scene, const BuildOptions& options,
+                                        const ProgressFn& progress,
+                                        AtlasReadback readback) override {
     auto gridResult = makeGrid(scene, options);
     if (!gridResult) return Error{gridResult.error()};
     BuildOutput out;
@@ -96,11 +103,17 @@ class D3d12BackendImpl final : public D3d12Backend {
     passes::PlanLimits limits;
     limits.maxAtlasSlotsPerAxis = D3D12_REQ_TEXTURE3D_U_V_OR_W_DIMENSION / BL_BRICK_SAMPLES;
     limits.maxBufferBytes = (uint64_t(1) << D3D12_REQ_BUFFER_RESOURCE_TEXEL_COUNT_2_TO_EXP) * 4;
-    auto ran = passes::runGrowing<RunResult>(grid, options, edits, limits,
-                                             [&](const passes::ConstructionPlan& plan) {
-                                               m_last.reset();  // free the previous build first
-                                               return m_construction->run(plan);
-                                             });
+    // The pools grow up to the adapter's dedicated video memory (its size, not what is free;
+    // 0 for WARP: no limit but the allocations').
+    m_last.reset();  // free the previous build first
+    limits.memoryBytes = m_device->info().dedicatedVideoMemory;
+    char source[160];
+    std::snprintf(source, sizeof source, "%s, dedicated video memory %.2f GB",
+                  m_device->info().name.c_str(), double(limits.memoryBytes) / 1e9);
+    limits.memorySource = source;
+    auto ran = passes::runGrowing<RunResult>(
+        grid, options, edits, limits,
+        [&](const passes::ConstructionPlan& plan) { return m_construction->run(plan); });
     if (!ran) return Error{ran.error()};
     RunResult run = std::move(*ran);
     GpuBuild& b = *run.build;
@@ -115,9 +128,12 @@ class D3d12BackendImpl final : public D3d12Backend {
     BrickAtlas& atlas = out.atlas;
     passes::setAtlasHeader(atlas, grid);
     std::vector<glsl::Brick> leaves;
+    const bool samples = readback == AtlasReadback::Samples;
     t0 = Clock::now();
-    if (auto s = m_construction->readAtlas(b, leaves, atlas); !s) return Error{s.error()};
-    report.addTiming("readback", msSince(t0));
+    if (auto s = m_construction->readBack(b, samples, leaves, atlas); !s) return Error{s.error()};
+    const Readback copied{samples ? atlas.samples.size() : leaves.size() * sizeof(glsl::Brick),
+                          msSince(t0)};
+    (samples ? report.atlasReadback : report.leafReadback) = copied;
 
     report.editsPerBrick = passes::editsPerBrick(leaves);
     passes::reportProgress(progress, report, grid);

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/check.h"
+#include "core/passes/atlas_readback.h"
 #include "core/render/render_step.h"
 
 namespace bl::d3d12 {
@@ -279,35 +280,22 @@ AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> 
   l.texelBytes = texelBytes;
   l.brickBytes = uint64_t(count) * sizeof(glsl::Brick);
   if (count == 0) return l;
-  const uint32_t nx = slots[0], ny = slots[1];
-  // The smallest box of slots holding bricks 0 .. count-1 (slots fill x, then y, then z).
-  const uint32_t ux = std::min(count, nx);
-  const uint32_t uy = count >= nx * ny ? ny : (count + nx - 1) / nx;
-  const uint32_t uz = (count + nx * ny - 1) / (nx * ny);
-  l.width = ux * BL_BRICK_SAMPLES;
-  l.height = uy * BL_BRICK_SAMPLES;
-  l.depth = uz * BL_BRICK_SAMPLES;
+  const passes::AtlasBox box = passes::usedAtlasBox(count, slots);
+  l.width = box.width;
+  l.height = box.height;
+  l.depth = box.depth;
   l.rowPitch = alignUp(uint64_t(l.width) * texelBytes, kTexturePitchAlignment);
   l.textureOffset = alignUp(l.brickBytes, kTexturePlacementAlignment);
   l.totalBytes = l.textureOffset + l.rowPitch * l.height * l.depth;
   return l;
 }
 
-uint64_t AtlasReadbackLayout::rowOffset(uint32_t brick, uint32_t y, uint32_t z) const {
-  const uint32_t nx = slots[0], ny = slots[1];
-  const uint64_t sx = brick % nx, sy = (brick / nx) % ny, sz = brick / (nx * ny);
-  const uint64_t tz = sz * BL_BRICK_SAMPLES + z, ty = sy * BL_BRICK_SAMPLES + y;
-  return textureOffset + (tz * height + ty) * rowPitch + sx * BL_BRICK_SAMPLES * texelBytes;
-}
-
 void unpackAtlasSamples(const AtlasReadbackLayout& l, const uint8_t* buffer, uint8_t* samples) {
-  const size_t row = BL_BRICK_SAMPLES * l.texelBytes;
-  for (uint32_t b = 0; b < l.count; ++b) {
-    uint8_t* out = samples + size_t(b) * BL_BRICK_SAMPLE_COUNT * l.texelBytes;
-    for (uint32_t z = 0; z < BL_BRICK_SAMPLES; ++z)
-      for (uint32_t y = 0; y < BL_BRICK_SAMPLES; ++y)
-        std::memcpy(out + (z * BL_BRICK_SAMPLES + y) * row, buffer + l.rowOffset(b, y, z), row);
-  }
+  passes::unpackAtlasSlots({.texels = buffer + l.textureOffset,
+                            .rowPitch = l.rowPitch,
+                            .slicePitch = l.rowPitch * l.height,
+                            .texelBytes = l.texelBytes},
+                           l.count, l.slots, samples);
 }
 
 }  // namespace bl::d3d12

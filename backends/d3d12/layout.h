@@ -119,7 +119,7 @@ Result<StatePlan> planStates(const passes::ConstructionPlan& plan);
 
 // ---- Atlas readback
 // ---------------------------------------------------------------------------------
-// Construction::readAtlas copies the leaf bricks and the used box of the atlas texture into one
+// Construction::readBack copies the leaf bricks and the used box of the atlas texture into one
 // readback buffer: the bricks at 0, the texture as a placed footprint at textureOffset
 // (D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT), rows rowPitch apart
 // (D3D12_TEXTURE_DATA_PITCH_ALIGNMENT), slices rowPitch * height apart.
@@ -133,13 +133,11 @@ struct AtlasReadbackLayout {
   uint32_t width = 0, height = 0, depth = 0;  // texels of the copied box (slots in use, x 8)
   uint64_t brickBytes = 0;                    // count * sizeof(glsl::Brick)
   uint64_t rowPitch = 0, textureOffset = 0, totalBytes = 0;
-
-  // Where in the buffer row (y, z) of brick b's 8 x 8 x 8 block starts (8 texels follow).
-  uint64_t rowOffset(uint32_t brick, uint32_t y, uint32_t z) const;
 };
 AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> slots,
                                         uint32_t texelBytes);
-// The samples of every brick, in BrickAtlas::samples order, from a buffer laid out as above.
+// The samples of every brick, in BrickAtlas::samples order, from a buffer laid out as above
+// (core/passes/atlas_readback.h's unpackAtlasSlots, on every core).
 void unpackAtlasSamples(const AtlasReadbackLayout& layout, const uint8_t* buffer, uint8_t* samples);
 
 // ---- Render step root signature

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/build_report.h"
+#include "core/passes/atlas_readback.h"
 #include "debug.h"
 
 namespace bl::vk {
@@ -261,77 +262,87 @@ Result<std::vector<uint8_t>> Construction::readBuffer(const GpuBuild& build, Res
   return out;
 }
 
-Status Construction::readAtlas(const GpuBuild& build, std::vector<glsl::Brick>& leaves,
-                               BrickAtlas& atlas) {
+Status Construction::reserveReadback(uint64_t bytes) {
+  if (m_readback.size() >= bytes) return Ok{};
+  m_readback = Buffer();  // free the smaller one first
+  // Whole MiB, so that bench's or the viewer's similar builds reuse it.
+  const uint64_t size = alignUp(std::max<uint64_t>(bytes, 1), uint64_t(1) << 20);
+  auto rb = Buffer::create(m_device, "readback", size, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           MemoryKind::Readback);
+  if (!rb) return Error{rb.error()};
+  m_readback = std::move(*rb);
+  return Ok{};
+}
+
+Status Construction::readBack(const GpuBuild& build, bool samples,
+                              std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) {
   const uint32_t count = build.leafBrickCount;
-  const auto [nx, ny, nz] = build.plan.atlasSlots;
-  (void)nz;
   leaves.resize(count);
-  const uint32_t texelBytes = build.atlas.texelBytes();
   atlas.coords.resize(count);
-  atlas.samples.assign(size_t(count) * BL_BRICK_SAMPLE_COUNT * texelBytes, 0);
+  atlas.samples.clear();
   if (count == 0) return Ok{};
 
-  // The smallest box of slots holding bricks 0 .. count-1 (slots fill x, then y, then z).
-  const uint32_t ux = std::min(count, nx);
-  const uint32_t uy = count >= nx * ny ? ny : (count + nx - 1) / nx;
-  const uint32_t uz = (count + nx * ny - 1) / (nx * ny);
-  const uint32_t w = ux * BL_BRICK_SAMPLES, h = uy * BL_BRICK_SAMPLES, d = uz * BL_BRICK_SAMPLES;
-  const uint64_t imageBytes = uint64_t(w) * h * d * texelBytes;
-  const uint64_t brickBytes = uint64_t(count) * sizeof(glsl::Brick);
+  const uint32_t texelBytes = build.atlas.texelBytes();
+  const uint64_t brickBytes = uint64_t(count) * sizeof(glsl::Brick);  // a multiple of 32
+  const passes::AtlasBox box =
+      samples ? passes::usedAtlasBox(count, build.plan.atlasSlots) : passes::AtlasBox{};
+  const uint64_t imageBytes = uint64_t(box.width) * box.height * box.depth * texelBytes;
+  if (auto s = reserveReadback(brickBytes + imageBytes); !s) return s;
 
-  auto rb = Buffer::create(m_device, "atlas readback", brickBytes + imageBytes,
-                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
-  if (!rb) return Error{rb.error()};
   auto cmd = m_commands.begin();
   if (!cmd) return Error{cmd.error()};
-  beginLabel(*cmd, "read atlas");
+  beginLabel(*cmd, samples ? "read atlas" : "read leaf bricks");
+  // The construction's writes (this submission follows its wait) -> the copies.
+  memoryBarrier(*cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
   VkBufferCopy region{0, 0, brickBytes};
-  vkCmdCopyBuffer(*cmd, build.buffer(build.plan.leafBricks).handle(), rb->handle(), 1, &region);
-  // GENERAL (storage writes, later sampling) -> TRANSFER_SRC_OPTIMAL for the copy, and back.
-  auto layoutBarrier = [&](VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
-                           VkAccessFlags dstAccess, VkPipelineStageFlags src,
-                           VkPipelineStageFlags dst) {
-    auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
-    ib.srcAccessMask = srcAccess;
-    ib.dstAccessMask = dstAccess;
-    ib.oldLayout = from;
-    ib.newLayout = to;
-    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    ib.image = build.atlas.handle();
-    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(*cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &ib);
-  };
-  layoutBarrier(VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
-                VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
-  VkBufferImageCopy ic{};
-  ic.bufferOffset = brickBytes;  // a multiple of 32, so of the texel size too
-  ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  ic.imageExtent = {w, h, d};
-  vkCmdCopyImageToBuffer(*cmd, build.atlas.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                         rb->handle(), 1, &ic);
-  layoutBarrier(VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL, 0, 0,
-                VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+  vkCmdCopyBuffer(*cmd, build.buffer(build.plan.leafBricks).handle(), m_readback.handle(), 1,
+                  &region);
+  if (samples) {
+    // GENERAL (storage writes, later sampling) -> TRANSFER_SRC_OPTIMAL for the copy, and back.
+    auto layoutBarrier = [&](VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
+                             VkAccessFlags dstAccess, VkPipelineStageFlags src,
+                             VkPipelineStageFlags dst) {
+      auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
+      ib.srcAccessMask = srcAccess;
+      ib.dstAccessMask = dstAccess;
+      ib.oldLayout = from;
+      ib.newLayout = to;
+      ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+      ib.image = build.atlas.handle();
+      ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+      vkCmdPipelineBarrier(*cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &ib);
+    };
+    layoutBarrier(VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                  VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    // One region: the used box, rows tightly packed.
+    VkBufferImageCopy ic{};
+    ic.bufferOffset = brickBytes;  // a multiple of 32, so of the texel size too
+    ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    ic.imageExtent = {box.width, box.height, box.depth};
+    vkCmdCopyImageToBuffer(*cmd, build.atlas.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           m_readback.handle(), 1, &ic);
+    layoutBarrier(VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL, 0, 0,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+  }
   memoryBarrier(*cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
   endLabel(*cmd);
   if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
 
-  const uint8_t* base = static_cast<const uint8_t*>(rb->mapped());
+  const uint8_t* base = static_cast<const uint8_t*>(m_readback.mapped());
   std::memcpy(leaves.data(), base, brickBytes);
-  const uint8_t* texels = base + brickBytes;
-  const size_t row = BL_BRICK_SAMPLES * texelBytes;
-  for (uint32_t b = 0; b < count; ++b) {
+  for (uint32_t b = 0; b < count; ++b)
     atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
-    const uint32_t sx = b % nx, sy = (b / nx) % ny, sz = b / (nx * ny);
-    uint8_t* out = atlas.samples.data() + size_t(b) * BL_BRICK_SAMPLE_COUNT * texelBytes;
-    for (uint32_t z = 0; z < BL_BRICK_SAMPLES; ++z)
-      for (uint32_t y = 0; y < BL_BRICK_SAMPLES; ++y) {
-        uint64_t tz = sz * BL_BRICK_SAMPLES + z, ty = sy * BL_BRICK_SAMPLES + y;
-        uint64_t src = ((tz * h + ty) * w + uint64_t(sx) * BL_BRICK_SAMPLES) * texelBytes;
-        std::memcpy(out + (z * BL_BRICK_SAMPLES + y) * row, texels + src, row);
-      }
+  if (samples) {
+    atlas.samples.resize(size_t(count) * BL_BRICK_SAMPLE_COUNT * texelBytes);  // not zeroed
+    const uint64_t row = uint64_t(box.width) * texelBytes;
+    passes::unpackAtlasSlots({.texels = base + brickBytes,
+                              .rowPitch = row,
+                              .slicePitch = row * box.height,
+                              .texelBytes = texelBytes},
+                             count, build.plan.atlasSlots, atlas.samples.data());
   }
   return Ok{};
 }

@@ -45,16 +45,24 @@ class Construction {
 
   Result<RunResult> run(const passes::ConstructionPlan& plan);
 
-  // Leaf bricks (coordinates and lists) and the atlas samples, in brick order.
-  Status readAtlas(const GpuBuild& build, std::vector<glsl::Brick>& leaves, BrickAtlas& atlas);
+  // The leaf bricks (coordinates and lists) and the atlas's coordinates; with `samples` also
+  // the atlas samples, in brick order (core/passes/atlas_readback.h). One submission copies
+  // the leaf bricks and the used box of the atlas image into one persistently mapped buffer.
+  Status readBack(const GpuBuild& build, bool samples, std::vector<glsl::Brick>& leaves,
+                  BrickAtlas& atlas);
   // Any buffer of the build, for tests and diagnostics.
   Result<std::vector<uint8_t>> readBuffer(const GpuBuild& build, passes::ResourceId id,
                                           uint64_t offset, uint64_t bytes);
 
  private:
+  // The readback buffer, at least `bytes`: kept mapped between builds (allocating and mapping
+  // hundreds of MB of host memory for each readback costs more than the copy).
+  Status reserveReadback(uint64_t bytes);
+
   const Device& m_device;
   const PassPipelines& m_pipelines;
   CommandContext& m_commands;
+  Buffer m_readback;
 };
 
 }  // namespace bl::vk

@@ -435,17 +435,21 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
     ci.enabledExtensionCount = uint32_t(rtExtensions.size());
     ci.ppEnabledExtensionNames = rtExtensions.data();
   }
+  std::vector<const char*> extensions(ci.ppEnabledExtensionNames,
+                                      ci.ppEnabledExtensionNames + ci.enabledExtensionCount);
   // A window (the viewer) presents from the compute queue's family: VK_KHR_swapchain too.
-  std::vector<const char*> withSwapchain(ci.ppEnabledExtensionNames,
-                                         ci.ppEnabledExtensionNames + ci.enabledExtensionCount);
   if (options.swapchain) {
     if (!hasDeviceExtension(d->m_physical, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
       return Error{"the Vulkan device " + d->m_info.name + " lacks " +
                    VK_KHR_SWAPCHAIN_EXTENSION_NAME + ", needed to show a window"};
-    withSwapchain.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-    ci.enabledExtensionCount = uint32_t(withSwapchain.size());
-    ci.ppEnabledExtensionNames = withSwapchain.data();
+    extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   }
+  // How much device memory is free (construction's pools grow up to it), where the device says.
+  d->m_memoryBudgetExtension =
+      hasDeviceExtension(d->m_physical, VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
+  if (d->m_memoryBudgetExtension) extensions.push_back(VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
+  ci.enabledExtensionCount = uint32_t(extensions.size());
+  ci.ppEnabledExtensionNames = extensions.data();
   ci.queueCreateInfoCount = 1;
   ci.pQueueCreateInfos = &qi;
   ci.pEnabledFeatures = &features;
@@ -458,6 +462,42 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
   d->name(VK_OBJECT_TYPE_QUEUE, d->m_queue, "compute queue");
   // (The instance and physical device are not device children; lavapipe crashes naming them.)
   return d;
+}
+
+MemoryBudget Device::memoryBudget() const {
+  MemoryBudget m;
+  // The heap of the first device-local memory type: where MemoryKind::DeviceLocal buffers go.
+  for (uint32_t i = 0; i < m_memory.memoryTypeCount; ++i)
+    if (m_memory.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) {
+      m.heap = m_memory.memoryTypes[i].heapIndex;
+      break;
+    }
+  m.heapSize = m_memory.memoryHeaps[m.heap].size;
+  m.budget = m.heapSize;
+  if (m_memoryBudgetExtension) {
+    auto budget = vkStruct<VkPhysicalDeviceMemoryBudgetPropertiesEXT>(
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_BUDGET_PROPERTIES_EXT);
+    auto props = vkStruct<VkPhysicalDeviceMemoryProperties2>(
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_PROPERTIES_2);
+    props.pNext = &budget;
+    vkGetPhysicalDeviceMemoryProperties2(m_physical, &props);
+    m.budget = budget.heapBudget[m.heap];
+    m.usage = budget.heapUsage[m.heap];
+    m.fromExtension = true;
+  }
+  return m;
+}
+
+std::string MemoryBudget::describe() const {
+  char buf[200];
+  if (fromExtension)
+    std::snprintf(buf, sizeof buf, "heap %u: budget %.2f GB, %.2f GB in use (VK_EXT_memory_budget)",
+                  heap, double(budget) / 1e9, double(usage) / 1e9);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "heap %u: %.2f GB in all (no VK_EXT_memory_budget: its size, not what is free)",
+                  heap, double(heapSize) / 1e9);
+  return buf;
 }
 
 Device::~Device() {

@@ -19,6 +19,18 @@ struct DeviceLimits {
   uint32_t timestampValidBits = 0;
 };
 
+// The device-local heap that construction's pools come from, and how much of it is free.
+struct MemoryBudget {
+  uint32_t heap = 0;
+  uint64_t heapSize = 0;
+  uint64_t budget = 0;  // VK_EXT_memory_budget: what this process may use of the heap; else its size
+  uint64_t usage = 0;   // VK_EXT_memory_budget: what this process uses of it now; else 0
+  bool fromExtension = false;
+  uint64_t available() const { return budget > usage ? budget - usage : 0; }
+  // "heap 0: budget 24.60 GB, 0.12 GB in use (VK_EXT_memory_budget)", or the heap's size alone.
+  std::string describe() const;
+};
+
 class Device {
  public:
   static Result<std::unique_ptr<Device>> create(const VulkanOptions& options);
@@ -34,6 +46,8 @@ class Device {
   const DeviceInfo& info() const { return m_info; }
   const DeviceLimits& limits() const { return m_limits; }
   const VkPhysicalDeviceMemoryProperties& memory() const { return m_memory; }
+  // Queried now (the budget changes as memory is allocated, by this process and others).
+  MemoryBudget memoryBudget() const;
   // Ray queries and acceleration structures (the render step): "" when enabled, else the
   // first missing extension or feature.
   const std::string& rayQueryMissing() const { return m_rayQueryMissing; }
@@ -60,6 +74,7 @@ class Device {
   VkPhysicalDeviceMemoryProperties m_memory{};
   std::string m_rayQueryMissing;
   std::string m_rayTracingPipelineMissing;
+  bool m_memoryBudgetExtension = false;  // VK_EXT_memory_budget enabled
 };
 
 // What a device lacks for construction ("" if nothing): the first missing feature, by name.

@@ -42,6 +42,12 @@ class VulkanBackendImpl final : public VulkanBackend {
 
   Result<BuildOutput> build(const Scene& scene, const BuildOptions& options,
                             const ProgressFn& progress) override {
+    return buildWithReadback(scene, options, progress, AtlasReadback::Samples);
+  }
+
+  Result<BuildOutput> buildWithReadback(const Scene& scene, const BuildOptions& options,
+                                        const ProgressFn& progress,
+                                        AtlasReadback readback) override {
     auto gridResult = makeGrid(scene, options);
     if (!gridResult) return Error{gridResult.error()};
     BuildOutput out;
@@ -54,14 +60,16 @@ class VulkanBackendImpl final : public VulkanBackend {
     const std::vector<glsl::Edit> edits = gpuEdits(scene, grid);
     const double convertMs = msSince(t0);
 
+    m_last.reset();  // free the previous build before asking what is free
+    const MemoryBudget memory = m_device->memoryBudget();
     passes::PlanLimits limits;
     limits.maxAtlasSlotsPerAxis = m_device->limits().maxImageDimension3D / BL_BRICK_SAMPLES;
     limits.maxBufferBytes = m_device->limits().maxStorageBufferRange;
-    auto ran = passes::runGrowing<RunResult>(grid, options, edits, limits,
-                                             [&](const passes::ConstructionPlan& plan) {
-                                               m_last.reset();  // free the previous build first
-                                               return m_construction->run(plan);
-                                             });
+    limits.memoryBytes = memory.available();
+    limits.memorySource = m_device->info().name + ", " + memory.describe();
+    auto ran = passes::runGrowing<RunResult>(
+        grid, options, edits, limits,
+        [&](const passes::ConstructionPlan& plan) { return m_construction->run(plan); });
     if (!ran) return Error{ran.error()};
     RunResult run = std::move(*ran);
     const GpuBuild& b = *run.build;
@@ -76,9 +84,12 @@ class VulkanBackendImpl final : public VulkanBackend {
     BrickAtlas& atlas = out.atlas;
     passes::setAtlasHeader(atlas, grid);
     std::vector<glsl::Brick> leaves;
+    const bool samples = readback == AtlasReadback::Samples;
     t0 = Clock::now();
-    if (auto s = m_construction->readAtlas(b, leaves, atlas); !s) return Error{s.error()};
-    report.addTiming("readback", msSince(t0));
+    if (auto s = m_construction->readBack(b, samples, leaves, atlas); !s) return Error{s.error()};
+    const Readback copied{samples ? atlas.samples.size() : leaves.size() * sizeof(glsl::Brick),
+                          msSince(t0)};
+    (samples ? report.atlasReadback : report.leafReadback) = copied;
 
     report.editsPerBrick = passes::editsPerBrick(leaves);
     passes::reportProgress(progress, report, grid);

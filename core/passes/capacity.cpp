@@ -73,4 +73,73 @@ Result<Capacities> grownCapacities(const Grid& grid, const BuildOptions& options
   return c;
 }
 
+uint64_t planBytes(const ConstructionPlan& plan) {
+  uint64_t total = 0;
+  for (const ResourceDesc& d : plan.resources) total += d.sizeInBytes();
+  return total;
+}
+
+namespace {
+// "12.35 GB (12345678901 bytes)": decimal units, as device memory is usually quoted.
+std::string bytesText(uint64_t bytes) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "%.2f GB (%llu bytes)", double(bytes) / 1e9,
+                (unsigned long long)bytes);
+  return buf;
+}
+}  // namespace
+
+std::string memoryError(const Grid& grid, uint64_t needBytes, const Capacities& floor,
+                        const PlanLimits& limits) {
+  const double avail = double(std::max<uint64_t>(limits.memoryBytes, 1));
+  // Two significant digits, rounded up, so the suggestion is not below the estimate.
+  double voxel = grid.voxelSize * std::sqrt(double(needBytes) / avail);
+  const double unit = std::pow(10.0, std::floor(std::log10(voxel)) - 1);
+  voxel = std::ceil(voxel / unit) * unit;
+  char buf[640];
+  std::snprintf(buf, sizeof buf,
+                "voxel_size %g needs at least %s of GPU memory (pools for %u bricks and %u "
+                "edit-list entries per level), more than the %s available (%s); a voxel size of "
+                "at least %.2g or fewer edits should fit",
+                grid.voxelSize, bytesText(needBytes).c_str(), floor.bricks, floor.listEntries,
+                bytesText(limits.memoryBytes).c_str(),
+                limits.memorySource.empty() ? "device memory" : limits.memorySource.c_str(),
+                voxel);
+  return buf;
+}
+
+Result<ConstructionPlan> fittedPlan(const Grid& grid, const BuildOptions& options,
+                                    const std::vector<glsl::Edit>& edits, const Capacities& caps,
+                                    const Capacities& floor, const PlanLimits& limits) {
+  auto fits = [&](const Result<ConstructionPlan>& p) {
+    return p.ok() && (limits.memoryBytes == 0 || planBytes(*p) <= limits.memoryBytes);
+  };
+  auto plan = planConstruction(grid, options, edits, caps, limits);
+  if (fits(plan)) return plan;
+  auto low = planConstruction(grid, options, edits, floor, limits);
+  if (!low) return low;  // a buffer or image limit, already one clear line
+  if (!fits(low)) return Error{memoryError(grid, planBytes(*low), floor, limits)};
+  // Capacities floor + t (caps - floor): the largest t in [0, 1] that fits, by bisection (the
+  // plan's bytes grow with t; 20 steps get within 1e-6 of it).
+  auto at = [&](double t) {
+    Capacities c;
+    c.bricks = floor.bricks + uint32_t(t * double(caps.bricks - std::min(caps.bricks, floor.bricks)));
+    c.listEntries = floor.listEntries +
+                    uint32_t(t * double(caps.listEntries - std::min(caps.listEntries, floor.listEntries)));
+    return c;
+  };
+  double lo = 0, hi = 1;
+  for (int i = 0; i < 20; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    auto p = planConstruction(grid, options, edits, at(mid), limits);
+    if (fits(p)) {
+      lo = mid;
+      low = std::move(p);
+    } else {
+      hi = mid;
+    }
+  }
+  return low;
+}
+
 }  // namespace bl::passes

@@ -2,7 +2,9 @@
 // is repeated with larger pools up to the budgets of BuildOptions (grow-and-rebuild), and a
 // total above a budget is the same error the CPU reference gives (core/reference/construct.cpp).
 #pragma once
+#include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +14,10 @@
 #include "pass_list.h"
 
 namespace bl::passes {
+
+// A budget (BuildOptions::brickBudget / listBudget) that never binds: a GPU build's pools then
+// grow up to what the device's memory holds (PlanLimits::memoryBytes, fittedPlan).
+constexpr uint64_t kNoBudget = UINT64_MAX;
 
 // The first overflow of a GPU build, as recorded in the counters buffer.
 struct Overflow {
@@ -27,20 +33,52 @@ Capacities initialCapacities(const Grid& grid, const BuildOptions& options);
 Result<Capacities> grownCapacities(const Grid& grid, const BuildOptions& options,
                                    const Capacities& current, const Overflow& overflow);
 
+// Bytes of every resource of a plan: what a backend allocates for it.
+uint64_t planBytes(const ConstructionPlan& plan);
+
+// The plan for `caps` if it fits the device (limits: its memory, one storage buffer, one 3D
+// image); else the plan for the largest capacities between `floor` and `caps` that fit (a grown
+// pool may overshoot what the device holds; the floor is what the last run was short of). When
+// not even `floor` fits: the plan's own error, or memoryError.
+Result<ConstructionPlan> fittedPlan(const Grid& grid, const BuildOptions& options,
+                                    const std::vector<glsl::Edit>& edits, const Capacities& caps,
+                                    const Capacities& floor, const PlanLimits& limits);
+
+// "voxel_size V needs at least N bytes of GPU memory (...), more than the M bytes available on
+// <limits.memorySource>; a voxel size of at least V' or fewer edits should fit". `floor` is
+// what was needed (leaf bricks scale with 1/voxel^2, so V' = V * sqrt(N / M), a lower bound
+// when the shortage was found above the leaf level).
+std::string memoryError(const Grid& grid, uint64_t needBytes, const Capacities& floor,
+                        const PlanLimits& limits);
+
 // Grow-and-rebuild, for any GPU backend: plans the construction, runs it with `run` (plan ->
 // Result<R>, R with `std::optional<Overflow> overflow`), and while the GPU reports an overflow
-// grows the pools and runs again; the budget error once a budget is exceeded.
+// grows the pools and runs again; the budget error once a budget is exceeded, the memory error
+// once the device's memory (PlanLimits::memoryBytes) cannot hold what the build needs. Each
+// run's resources are released before the next one's are made.
 template <class R, class RunFn>
 Result<R> runGrowing(const Grid& grid, const BuildOptions& options,
                      const std::vector<glsl::Edit>& edits, const PlanLimits& limits, RunFn&& run) {
   Capacities caps = initialCapacities(grid, options);
+  Capacities floor{1, 1};  // the first guess is only a guess: any size that fits will do
   for (;;) {
-    auto plan = planConstruction(grid, options, edits, caps, limits);
+    auto plan = fittedPlan(grid, options, edits, caps, floor, limits);
     if (!plan) return Error{plan.error()};
-    Result<R> r = run(*plan);
-    if (!r || !r->overflow) return r;
-    auto grown = grownCapacities(grid, options, caps, *r->overflow);
+    caps = plan->capacities;
+    std::optional<Overflow> overflow;
+    {
+      Result<R> r = run(*plan);
+      if (!r || !r->overflow) return r;
+      overflow = r->overflow;
+    }  // the overflowed build's resources are freed here
+    auto grown = grownCapacities(grid, options, caps, *overflow);
     if (!grown) return Error{grown.error()};
+    // At least what the GPU was short of; the rest of the growth only if the device has room.
+    floor = caps;
+    const uint32_t need = uint32_t(std::min<uint64_t>(overflow->need, 0xfffffffeull));
+    (overflow->kind == BL_OVERFLOW_BRICKS ? floor.bricks : floor.listEntries) = need;
+    floor.bricks = std::min(floor.bricks, grown->bricks);
+    floor.listEntries = std::min(floor.listEntries, grown->listEntries);
     caps = *grown;
   }
 }

@@ -17,6 +17,27 @@ void reportCounters(BuildReport& report, const Grid& grid, const BuildOptions& o
   }
   for (const ResourceDesc& d : plan.resources)
     report.memoryBytes.emplace_back(d.name, d.sizeInBytes());
+
+  // In use: the fullest level of each ping-pong pool, the leaf bricks' atlas slots and AABBs;
+  // every other resource is used whole.
+  const uint64_t leaves = report.bricksPerLevel[grid.leafLevel];
+  for (size_t i = 0; i < plan.resources.size(); ++i) {
+    const ResourceId id{uint32_t(i)};
+    uint64_t used = plan.resources[i].sizeInBytes();
+    for (uint32_t parity = 0; parity < 2; ++parity) {
+      uint64_t bricks = 0, lists = 0;
+      for (uint32_t l = parity; l <= grid.leafLevel; l += 2) {
+        bricks = std::max(bricks, report.bricksPerLevel[l]);
+        if (l > 0) lists = std::max<uint64_t>(lists, counters[BL_CTR_LISTS + l]);
+      }
+      if (id == plan.brickPools[parity]) used = bricks * sizeof(glsl::Brick);
+      if (id == plan.listPools[parity]) used = lists * 4;
+    }
+    if (id == plan.atlas) used = leaves * BL_BRICK_SAMPLE_COUNT * (grid.quantBits / 8);
+    if (id == plan.aabbs) used = leaves * 6 * sizeof(float);
+    report.memoryUsedBytes.emplace_back(plan.resources[i].name,
+                                        std::min(used, plan.resources[i].sizeInBytes()));
+  }
 }
 
 void setAtlasHeader(BrickAtlas& atlas, const Grid& grid) {

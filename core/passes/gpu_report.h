@@ -10,8 +10,8 @@
 
 namespace bl::passes {
 
-// Bricks and stored edit indices per level (unculled levels store every edit for every brick)
-// and the memory of every resource of the plan.
+// Bricks and stored edit indices per level (unculled levels store every edit for every brick),
+// the memory of every resource of the plan, and how much of it holds data.
 void reportCounters(BuildReport& report, const Grid& grid, const BuildOptions& options,
                     uint32_t editCount, std::span<const uint32_t> counters,
                     const ConstructionPlan& plan);

@@ -205,10 +205,12 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
     pl.desc(bricks[0]).initial = InitialData::Upload;
     pl.desc(bricks[0]).data = bytesOf(&top, 1);
   }
+  plan.brickPools = {bricks[0], bricks[1]};
   ResourceId lists[2];
   if (options.cull) {
     lists[0] = pl.buffer("lists_even", uint64_t(caps.listEntries) * 4);
     lists[1] = pl.buffer("lists_odd", uint64_t(caps.listEntries) * 4);
+    plan.listPools = {lists[0], lists[1]};
   }
   // Scan levels: level k holds ceil(capacity / 1024^k) values; the top one fits one block.
   {

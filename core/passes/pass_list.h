@@ -95,6 +95,10 @@ struct Capacities {
 struct PlanLimits {
   uint32_t maxAtlasSlotsPerAxis = 32;       // maxImageDimension3D / 8
   uint64_t maxBufferBytes = 1ull << 27;     // maxStorageBufferRange
+  // Device memory the plan's resources may take, in bytes (0: unknown, no limit), and where the
+  // figure comes from, for the error that names it (capacity.h's memoryError).
+  uint64_t memoryBytes = 0;
+  std::string memorySource{};  // e.g. "llvmpipe, heap 0: budget 24.6 GB, 0.1 GB in use"
 };
 
 struct ConstructionPlan {
@@ -110,6 +114,8 @@ struct ConstructionPlan {
   ResourceId atlas;       // the atlas image, read back at the end
   ResourceId aabbs;       // float[6 * bricks]
   ResourceId edits;
+  // The ping-pong pools: level l's bricks and edit lists live in [l % 2] (no lists unculled).
+  std::array<ResourceId, 2> brickPools, listPools;
 
   const ResourceDesc& resource(ResourceId id) const { return resources[id.index]; }
 };
