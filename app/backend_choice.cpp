@@ -36,6 +36,10 @@ BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12) {
                  " (got '" + *d + "')");
   }
   c.validation = r.flag("--validation");
+  if (auto m = r.count("--gpu-memory")) {
+    if (*m == 0) r.setError("--gpu-memory must be > 0 bytes");
+    c.gpuMemory = *m;
+  }
   if (c.warp && c.name != "d3d12" && c.name != "auto")
     r.setError("--device warp is D3D12's software adapter: use it with --backend d3d12");
   return c;
@@ -86,6 +90,7 @@ Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& ch
     vk::VulkanOptions o;
     o.deviceIndex = choice.device;
     o.validation = choice.validation;
+    o.memoryLimitBytes = choice.gpuMemory;
     auto v = vk::makeVulkanBackend(o);
     if (v) return std::move(*v);
     if (choice.name == "vulkan") return Error{v.error()};
@@ -97,6 +102,7 @@ Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& ch
     o.deviceIndex = choice.device;
     o.warp = choice.warp;
     o.validation = choice.validation;
+    o.memoryLimitBytes = choice.gpuMemory;
     auto d = d3d12::makeD3d12Backend(o);
     if (d) return std::move(*d);
     if (choice.name == "d3d12") return Error{d.error()};

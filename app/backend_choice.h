@@ -15,10 +15,13 @@ struct BackendChoice {
   int device = -1;            // Vulkan device index, or DXGI adapter index for d3d12
   bool warp = false;          // --device warp: D3D12's WARP software adapter
   bool validation = false;
+  // --gpu-memory N: the most device memory (bytes) a GPU build's resources may take; 0: what
+  // the device reports free (Vulkan: VK_EXT_memory_budget, else the heap's size).
+  uint64_t gpuMemory = 0;
 };
 
 // `allowD3d12`: whether the command accepts --backend d3d12 and --device warp (the viewer
-// does not).
+// does not). Also reads --validation and --gpu-memory N.
 BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12 = false);
 // The backend asked for; "auto" picks Vulkan when a device exists, else D3D12 when this build
 // has it (Windows) and an adapter exists, else the CPU reference.

@@ -49,6 +49,7 @@ const char* kHelp =
     "  --backend B / --device N / --validation   as for build (d3d12 in Windows builds)\n"
     "  --brick-budget N / --list-budget N        as for build (GPU default: the device's\n"
     "                                            memory)\n"
+    "  --gpu-memory N        as for build\n"
     "  --render WxH          vulkan: also time the render step on each culled build at W x H\n"
     "                        (AS build + trace, shaded view, the scene's camera or one framing\n"
     "                        the bricks), same runs; --trace P picks the path (as for render)\n"
@@ -372,7 +373,7 @@ int cmdBench(const Args& args) {
     }
     const double rate = evalRate(c.evaluations, c.evalMs.median);
     std::printf(
-        "| %g | %llu | %.1f | %s | %s | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s | %.4f (%.1f) "
+        "| %g | %llu | %.1f | %s | %s | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s | %.3g (%.3g) "
         "|\n",
         c.voxel, (unsigned long long)c.bricks, c.meanEdits, ub, ue, c.buildMs.min,
         c.buildMs.median, c.evalMs.min, c.evalMs.median, c.totalMs.min, c.totalMs.median, sp,
@@ -395,14 +396,15 @@ int cmdBench(const Args& args) {
     std::printf("| %g | %llu |", c.voxel, (unsigned long long)c.bricks);
     for (const char* g : kMemoryGroups) {
       if (c.memoryUsed.empty())
-        std::printf(" %.1f |", mb(groupBytes(c.memory, g)));
+        std::printf(" %.2f |", mb(groupBytes(c.memory, g)));
       else
-        std::printf(" %.1f / %.1f |", mb(groupBytes(c.memory, g)), mb(groupBytes(c.memoryUsed, g)));
+        std::printf(" %.2f / %.2f |", mb(groupBytes(c.memory, g)),
+                    mb(groupBytes(c.memoryUsed, g)));
     }
     if (c.memoryUsed.empty())
-      std::printf(" %.1f |\n", mb(total(c.memory)));
+      std::printf(" %.2f |\n", mb(total(c.memory)));
     else
-      std::printf(" %.1f / %.1f |\n", mb(total(c.memory)), mb(total(c.memoryUsed)));
+      std::printf(" %.2f / %.2f |\n", mb(total(c.memory)), mb(total(c.memoryUsed)));
   }
   if (renderSize) {
     std::printf("\nRender step at %d x %d (shaded, %s; every run rebuilds the BLAS + TLAS):\n\n",

@@ -39,6 +39,9 @@ const char* kHelp =
     "                     many as the device's memory holds)\n"
     "  --list-budget N    most edit-list entries in any level (default: cpu 268435456; GPU\n"
     "                     backends: as many as the device's memory holds)\n"
+    "  --gpu-memory N     GPU backends: the most device memory (bytes) the build may take\n"
+    "                     (default: what the device reports free); a build that needs more\n"
+    "                     fails with one line naming both figures (exit 2)\n"
     "  --threads N        CPU threads (default: all cores)\n"
     "  --quiet            no progress output\n";
 }  // namespace

@@ -42,6 +42,7 @@ const char* kHelp =
     "                     'warp' for D3D12's software adapter\n"
     "  --validation       Vulkan validation layer / D3D12 debug layer on; any error it reports\n"
     "                     makes the comparison fail (exit 1)\n"
+    "  --gpu-memory N     the GPU backends: the most device memory (bytes) a build may take\n"
     "  --voxel-size V     override the scene's voxel_size\n"
     "  --no-cull          build without edit culling\n"
     "  --bits 8|16        quantization of stored samples (default 8)\n"

@@ -66,6 +66,7 @@ const char* kHelp =
     "  --device N         Vulkan device index (see bricklayer devices); d3d12: DXGI adapter\n"
     "                     index or 'warp'\n"
     "  --validation       enable the Vulkan validation layer\n"
+    "  --gpu-memory N     GPU builds: the most device memory (bytes) the build may take\n"
     "  --runs N           vulkan: one warm-up render, then N timed renders (each rebuilds the\n"
     "                     acceleration structures); reports min / median GPU times\n"
     "  --json             print one JSON object (sizes, hit pixels, rays/s, times; vulkan:\n"
@@ -253,7 +254,9 @@ int cmdRender(const Args& args) {
   std::unique_ptr<ConstructionBackend> gpuBackend;
   vk::VulkanBackend* vulkan = nullptr;
   if (!isAtlas && choice.name != "cpu" && choice.name != "d3d12") {
-    auto b = vk::makeVulkanBackend({.deviceIndex = choice.device, .validation = choice.validation});
+    auto b = vk::makeVulkanBackend({.deviceIndex = choice.device,
+                                    .validation = choice.validation,
+                                    .memoryLimitBytes = choice.gpuMemory});
     if (b) {
       auto* vb = static_cast<vk::VulkanBackend*>(b->get());
       auto path = vk::chooseTracePath(vb->device(), trace);
@@ -286,8 +289,10 @@ int cmdRender(const Args& args) {
   const bool haveVulkan = false;
 #endif
   if (!isAtlas && (choice.name == "d3d12" || (choice.name == "auto" && !haveVulkan))) {
-    auto b = d3d12::makeD3d12Backend(
-        {.deviceIndex = choice.device, .warp = choice.warp, .validation = choice.validation});
+    auto b = d3d12::makeD3d12Backend({.deviceIndex = choice.device,
+                                      .warp = choice.warp,
+                                      .validation = choice.validation,
+                                      .memoryLimitBytes = choice.gpuMemory});
     if (b) {
       d3dOwner = std::move(*b);
       d3d = static_cast<d3d12::D3d12Backend*>(d3dOwner.get());

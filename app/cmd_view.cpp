@@ -48,6 +48,7 @@ const char* kHelp =
     "  --print-stats           print one line per frame (bricks, trace time) to stdout\n"
     "  --device N              Vulkan device index (see bricklayer devices)\n"
     "  --validation            enable the Vulkan validation layer; any error -> exit 1\n"
+    "  --gpu-memory N          the most device memory (bytes) a build may take\n"
     "\n"
     "exit status: 0 success, 1 validation errors (with --validation), 2 error\n";
 
@@ -134,6 +135,7 @@ int cmdView(const Args& args) {
   }
   o.device = choice.device;
   o.validation = choice.validation;
+  o.gpuMemory = choice.gpuMemory;
   if (trace) o.trace = *trace;
   o.noUi = noUi;
   o.printStats = printStats;

@@ -62,6 +62,7 @@ const char* kHelp =
     "  --print-stats           one line per frame (AS build and trace GPU times) on stdout\n"
     "  --device N|warp         DXGI adapter index, or the WARP software adapter\n"
     "  --validation            D3D12 debug layer with GPU-based validation\n"
+    "  --gpu-memory N          the most device memory (bytes) a build may take\n"
     "\n"
     "exit status: 0 success, 2 error\n";
 

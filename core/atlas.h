@@ -9,16 +9,19 @@
 #include <utility>
 #include <vector>
 
+#include "sample_memory.h"
 #include "scene.h"
 
 namespace bl {
 
-// std::allocator, except that resize() default-initializes: new bytes are left as they are, not
-// zeroed. A GPU readback writes every byte of the samples (254 MB at 368K bricks) on all cores;
-// zeroing them first would be one more pass over the memory, on one thread, page faults
-// included, slower than the copy itself. assign(n, 0) still zeroes.
+// The allocator of BrickAtlas::samples: resize() default-initializes (new bytes are left as
+// they are, not zeroed), and large blocks come from allocateSampleMemory (huge pages where the
+// system offers them). A GPU readback writes every byte of the samples (254 MB at 368K bricks)
+// on all cores; zeroing them first would be one more pass over the memory, on one thread, page
+// faults included, slower than the copy itself. assign(n, 0) still zeroes.
 template <class T>
-struct DefaultInitAllocator : std::allocator<T> {
+struct DefaultInitAllocator {
+  using value_type = T;
   template <class U>
   struct rebind {
     using other = DefaultInitAllocator<U>;
@@ -26,6 +29,12 @@ struct DefaultInitAllocator : std::allocator<T> {
   DefaultInitAllocator() = default;
   template <class U>
   DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  T* allocate(size_t n) { return static_cast<T*>(allocateSampleMemory(n * sizeof(T))); }
+  void deallocate(T* p, size_t n) noexcept { freeSampleMemory(p, n * sizeof(T)); }
+  template <class U>
+  bool operator==(const DefaultInitAllocator<U>&) const noexcept {
+    return true;
+  }
   template <class U>
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
     ::new (static_cast<void*>(p)) U;

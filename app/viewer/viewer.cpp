@@ -273,6 +273,7 @@ int run(const ViewerOptions& o) {
   if (!extensions) return fail(extensions.error());
   auto made = vk::makeVulkanBackend({.deviceIndex = o.device,
                                      .validation = o.validation,
+                                     .memoryLimitBytes = o.gpuMemory,
                                      .surfaceInstanceExtensions = *extensions,
                                      .swapchain = true});
   if (!made) return fail(made.error());

@@ -2,6 +2,7 @@
 // Vulkan device every frame it changes (camera moves, --animate, panel edits, the file changing
 // on disk, a dropped file), blitted to the swapchain, with a Dear ImGui panel drawn over it.
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -24,6 +25,7 @@ struct ViewerOptions {
   std::optional<Camera> camera;           // overrides the scene's camera
   int device = -1;
   bool validation = false;
+  uint64_t gpuMemory = 0;  // --gpu-memory: the most device memory a build may take; 0: all free
   std::string trace = "auto";  // auto | rayquery | pipeline (vk::parseTracePath)
   bool noUi = false;           // start with the panel hidden (H shows it)
   bool printStats = false;     // one stdout line per frame: bricks, trace time (tests)

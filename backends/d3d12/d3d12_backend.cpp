@@ -74,6 +74,7 @@ class D3d12BackendImpl final : public D3d12Backend {
     if (!c) return Error{c.error()};
     m_commands = std::move(*c);
     m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
+    m_memoryLimit = options.memoryLimitBytes;
     return Ok{};
   }
 
@@ -111,6 +112,10 @@ class D3d12BackendImpl final : public D3d12Backend {
     std::snprintf(source, sizeof source, "%s, dedicated video memory %.2f GB",
                   m_device->info().name.c_str(), double(limits.memoryBytes) / 1e9);
     limits.memorySource = source;
+    if (m_memoryLimit && (limits.memoryBytes == 0 || m_memoryLimit < limits.memoryBytes)) {
+      limits.memoryBytes = m_memoryLimit;
+      limits.memorySource = std::string("--gpu-memory; ") + source;
+    }
     auto ran = passes::runGrowing<RunResult>(
         grid, options, edits, limits,
         [&](const passes::ConstructionPlan& plan) { return m_construction->run(plan); });
@@ -156,6 +161,7 @@ class D3d12BackendImpl final : public D3d12Backend {
   std::unique_ptr<Construction> m_construction;
   std::unique_ptr<GpuBuild> m_last;
   std::unique_ptr<RayQueryRenderer> m_renderer;  // created on the first render
+  uint64_t m_memoryLimit = 0;                    // D3d12Options::memoryLimitBytes
 };
 
 }  // namespace

@@ -21,6 +21,7 @@ struct D3d12Options {
   int deviceIndex = -1;     // -1: the hardware adapter with the most dedicated video memory
   bool warp = false;        // the WARP software adapter (`--device warp`)
   bool validation = false;  // debug layer + GPU-based validation (always on in debug builds)
+  uint64_t memoryLimitBytes = 0;  // the most a build's resources may take; 0: video memory
 };
 
 Result<std::unique_ptr<ConstructionBackend>> makeD3d12Backend(const D3d12Options& options);

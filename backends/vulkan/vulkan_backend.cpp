@@ -37,6 +37,7 @@ class VulkanBackendImpl final : public VulkanBackend {
     if (!c) return Error{c.error()};
     m_commands = std::move(*c);
     m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
+    m_memoryLimit = options.memoryLimitBytes;
     return Ok{};
   }
 
@@ -67,6 +68,10 @@ class VulkanBackendImpl final : public VulkanBackend {
     limits.maxBufferBytes = m_device->limits().maxStorageBufferRange;
     limits.memoryBytes = memory.available();
     limits.memorySource = m_device->info().name + ", " + memory.describe();
+    if (m_memoryLimit && (limits.memoryBytes == 0 || m_memoryLimit < limits.memoryBytes)) {
+      limits.memoryBytes = m_memoryLimit;
+      limits.memorySource = "--gpu-memory; " + limits.memorySource;
+    }
     auto ran = passes::runGrowing<RunResult>(
         grid, options, edits, limits,
         [&](const passes::ConstructionPlan& plan) { return m_construction->run(plan); });
@@ -110,6 +115,7 @@ class VulkanBackendImpl final : public VulkanBackend {
   std::unique_ptr<CommandContext> m_commands;
   std::unique_ptr<Construction> m_construction;
   std::unique_ptr<GpuBuild> m_last;
+  uint64_t m_memoryLimit = 0;  // VulkanOptions::memoryLimitBytes
 };
 
 }  // namespace

@@ -16,6 +16,9 @@ namespace bl::vk {
 struct VulkanOptions {
   int deviceIndex = -1;     // -1: best (discrete GPU, else any GPU, else CPU / lavapipe)
   bool validation = false;  // enable VK_LAYER_KHRONOS_validation; each error is printed and counted
+  // The most device memory (bytes) a build's resources may take; 0: what the device reports
+  // free. Pools grow up to the smaller of the two (core/passes/capacity.h).
+  uint64_t memoryLimitBytes = 0;
   // A window surface is wanted (the viewer): these instance extensions (from
   // glfwGetRequiredInstanceExtensions) are enabled, and VK_KHR_swapchain on the device.
   std::vector<std::string> surfaceInstanceExtensions{};

@@ -80,11 +80,13 @@ uint64_t planBytes(const ConstructionPlan& plan) {
 }
 
 namespace {
-// "12.35 GB (12345678901 bytes)": decimal units, as device memory is usually quoted.
+// "12.35 GB (12345678901 bytes)", "3.20 MB (3200000 bytes)": decimal units, as device memory
+// is usually quoted.
 std::string bytesText(uint64_t bytes) {
   char buf[80];
-  std::snprintf(buf, sizeof buf, "%.2f GB (%llu bytes)", double(bytes) / 1e9,
-                (unsigned long long)bytes);
+  const bool gb = bytes >= 1000000000;
+  std::snprintf(buf, sizeof buf, "%.2f %s (%llu bytes)", double(bytes) / (gb ? 1e9 : 1e6),
+                gb ? "GB" : "MB", (unsigned long long)bytes);
   return buf;
 }
 }  // namespace
@@ -95,7 +97,7 @@ std::string memoryError(const Grid& grid, uint64_t needBytes, const Capacities& 
   // Two significant digits, rounded up, so the suggestion is not below the estimate.
   double voxel = grid.voxelSize * std::sqrt(double(needBytes) / avail);
   const double unit = std::pow(10.0, std::floor(std::log10(voxel)) - 1);
-  voxel = std::ceil(voxel / unit) * unit;
+  voxel = std::ceil(voxel / unit - 1e-6) * unit;
   char buf[640];
   std::snprintf(buf, sizeof buf,
                 "voxel_size %g needs at least %s of GPU memory (pools for %u bricks and %u "
