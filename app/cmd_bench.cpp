@@ -55,7 +55,8 @@ const char* kHelp =
     "                        the bricks), same runs; --trace P picks the path (as for render)\n"
     "  --render-out PREFIX   with --render: write each voxel size's image to PREFIX<voxel>.png\n"
     "  --no-shadows          with --render: primary rays only (no shadow ray), as the seed timed\n"
-    "  --json                one JSON object instead of the tables (keys: docs/PERFORMANCE.md)\n";
+    "  --json                one JSON object instead of the tables (keys: docs/PERFORMANCE.md)\n"
+    "  --json-out F          also write that JSON object to F (the tables still print)\n";
 
 using Stat = MinMedian;
 Stat stat(std::vector<double> v) {
@@ -129,6 +130,7 @@ int cmdBench(const Args& args) {
   auto runs = r.count("--runs");
   bool skipUncull = r.flag("--no-uncull");
   bool json = r.flag("--json");
+  auto jsonOut = r.value("--json-out");
   auto brickBudget = r.count("--brick-budget");
   auto listBudget = r.count("--list-budget");
   auto renderSize = r.value("--render");
@@ -162,6 +164,14 @@ int cmdBench(const Args& args) {
   if (!r.failed() && traceName && !renderSize) r.setError("--trace needs --render WxH");
   if (!r.failed() && noShadows && !renderSize) r.setError("--no-shadows needs --render WxH");
   if (r.failed()) return r.fail();
+  if (jsonOut) {  // fail now, not after the runs
+    std::FILE* f = std::fopen(jsonOut->c_str(), "w");
+    if (!f) {
+      std::fprintf(stderr, "bricklayer bench: cannot write %s\n", jsonOut->c_str());
+      return 2;
+    }
+    std::fclose(f);
+  }
   const std::string& path = pos[0];
   auto scene = loadScene(path);
   if (!scene) {
@@ -295,7 +305,7 @@ int cmdBench(const Args& args) {
       configs.push_back(c);
     }
 
-  if (json) {
+  if (json || jsonOut) {
     nlohmann::ordered_json j;
     j["scene"] = path;
     j["backend"] = (*backend)->name();
@@ -343,8 +353,17 @@ int cmdBench(const Args& args) {
                                {"blas_bytes", c.blasBytes},
                                {"tlas_bytes", c.tlasBytes},
                                {"scratch_bytes", c.scratchBytes}});
-    std::printf("%s\n", j.dump(1).c_str());
-    return 0;
+    if (jsonOut) {
+      std::FILE* f = std::fopen(jsonOut->c_str(), "w");
+      if (!f || std::fprintf(f, "%s\n", j.dump(1).c_str()) < 0 || std::fclose(f) != 0) {
+        std::fprintf(stderr, "bricklayer bench: cannot write %s\n", jsonOut->c_str());
+        return 2;
+      }
+    }
+    if (json) {
+      std::printf("%s\n", j.dump(1).c_str());
+      return 0;
+    }
   }
   char date[32];
   std::time_t now = std::time(nullptr);
