@@ -160,7 +160,7 @@ def main():
             x = [g + (2 * k + j) * width - 0.4 + width / 2 for g in range(len(SEED))]
             bars = ax.bar(x, [row[idx] for row in rows], width, color=c, hatch=hatch,
                           edgecolor="black", linewidth=0.4, label="%s: %s" % (label, what))
-            if j == 1:
+            if j == 1 and k > 0:
                 for bar, row in zip(bars, rows):
                     if not row[0]:
                         continue
@@ -170,6 +170,9 @@ def main():
     ax.set_xticks(range(len(SEED)))
     ax.set_xticklabels(["~%s bricks" % format(s[0], ",") for s in SEED])
     ax.set_yscale("log")
+    heights = [row[i] for _, rows in series for row in rows for i in (1, 2)
+               if not math.isnan(row[i])]
+    ax.set_ylim(min(heights) / 2, max(heights) * 10)  # room for the labels above the bars
     ax.set_ylabel("ms (median; culled)")
     ax.set_title("Ours beside the seed's published figures (numbers on bars: our brick counts)")
     ax.grid(True, axis="y", which="both", alpha=0.3)

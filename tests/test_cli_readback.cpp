@@ -139,9 +139,17 @@ TEST(CliBench, JsonHasThroughputMemoryAndNoReadback) {
     EXPECT_GT(e["leaf_readback_ms_median"].get<double>(), 0);
   }
 
-  auto text =
-      runCli("bench " + kScene + " --backend vulkan --validation --voxel-sizes 0.04 --runs 1");
+  const std::string jsonOut = tempPath("bench.json");
+  std::filesystem::remove(jsonOut);
+  auto text = runCli("bench " + kScene +
+                     " --backend vulkan --validation --voxel-sizes 0.04 --runs 1 --json-out " +
+                     jsonOut);
   ASSERT_EQ(text.code, 0) << text.output;
+  // --json-out: the tables print, and the file holds the --json object.
+  auto written = nlohmann::json::parse(fileBytes(jsonOut));
+  ASSERT_EQ(written["results"].size(), 2u);
+  EXPECT_EQ(written["results"][0]["bricks"], j["results"][0]["bricks"]);
+  EXPECT_TRUE(written["results"][0].contains("eval_rate_median"));
   EXPECT_EQ(text.output.find("vulkan error"), std::string::npos) << text.output;
   for (const char* s : {"| total ms (cull) |", "| eval rate T/s (G/s), cull |",
                         "Memory of the culled build", "| voxel | bricks | atlas | bricks | lists |"})
