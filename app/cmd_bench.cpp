@@ -312,20 +312,20 @@ int cmdBench(const Args& args) {
     j["device"] = deviceName;
     j["runs"] = n;
     for (const Config& c : configs) {
-      nlohmann::ordered_json e = {{"voxel_size", c.voxel},
-                                  {"culled", c.cull},
-                                  {"bricks", c.bricks},
-                                  {"edits_per_brick", c.meanEdits},
-                                  {"build_ms_min", c.buildMs.min},
-                                  {"build_ms_median", c.buildMs.median},
-                                  {"eval_ms_min", c.evalMs.min},
-                                  {"eval_ms_median", c.evalMs.median},
-                                  {"total_ms_min", c.totalMs.min},
-                                  {"total_ms_median", c.totalMs.median},
-                                  {"edit_evaluations", c.evaluations},
-                                  {"eval_rate_best", rateJson(evalRate(c.evaluations, c.evalMs.min))},
-                                  {"eval_rate_median",
-                                   rateJson(evalRate(c.evaluations, c.evalMs.median))}};
+      nlohmann::ordered_json e = {
+          {"voxel_size", c.voxel},
+          {"culled", c.cull},
+          {"bricks", c.bricks},
+          {"edits_per_brick", c.meanEdits},
+          {"build_ms_min", c.buildMs.min},
+          {"build_ms_median", c.buildMs.median},
+          {"eval_ms_min", c.evalMs.min},
+          {"eval_ms_median", c.evalMs.median},
+          {"total_ms_min", c.totalMs.min},
+          {"total_ms_median", c.totalMs.median},
+          {"edit_evaluations", c.evaluations},
+          {"eval_rate_best", rateJson(evalRate(c.evaluations, c.evalMs.min))},
+          {"eval_rate_median", rateJson(evalRate(c.evaluations, c.evalMs.median))}};
       if (c.leafReadbackMs) {
         e["leaf_readback_ms_min"] = c.leafReadbackMs->min;
         e["leaf_readback_ms_median"] = c.leafReadbackMs->median;
@@ -394,9 +394,9 @@ int cmdBench(const Args& args) {
     std::printf(
         "| %g | %llu | %.1f | %s | %s | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s | %.3g (%.3g) "
         "|\n",
-        c.voxel, (unsigned long long)c.bricks, c.meanEdits, ub, ue, c.buildMs.min,
-        c.buildMs.median, c.evalMs.min, c.evalMs.median, c.totalMs.min, c.totalMs.median, sp,
-        rate / 1e12, rate / 1e9);
+        c.voxel, (unsigned long long)c.bricks, c.meanEdits, ub, ue, c.buildMs.min, c.buildMs.median,
+        c.evalMs.min, c.evalMs.median, c.totalMs.min, c.totalMs.median, sp, rate / 1e12,
+        rate / 1e9);
   }
   std::printf(
       "\nEval rate: edit evaluations (sum of the leaf bricks' edit lists x 512 samples) per second "
@@ -417,8 +417,7 @@ int cmdBench(const Args& args) {
       if (c.memoryUsed.empty())
         std::printf(" %.2f |", mb(groupBytes(c.memory, g)));
       else
-        std::printf(" %.2f / %.2f |", mb(groupBytes(c.memory, g)),
-                    mb(groupBytes(c.memoryUsed, g)));
+        std::printf(" %.2f / %.2f |", mb(groupBytes(c.memory, g)), mb(groupBytes(c.memoryUsed, g)));
     }
     if (c.memoryUsed.empty())
       std::printf(" %.2f |\n", mb(total(c.memory)));

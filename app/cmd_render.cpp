@@ -99,8 +99,9 @@ std::string fixed(double v, int digits) {
 }
 
 // The render step (ray queries or the ray-tracing pipeline: `trace`) over the backend's last
-// build (`atlas`: its header and leaf coordinates; the samples stayed on the GPU). With runs > 0: one warm-up, then `runs` timed
-// renders (each rebuilds the acceleration structures); times are min / median of those.
+// build (`atlas`: its header and leaf coordinates; the samples stayed on the GPU). With runs > 0:
+// one warm-up, then `runs` timed renders (each rebuilds the acceleration structures); times are min
+// / median of those.
 int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
                 const render::RenderOptions& ro, const std::string& input, const std::string& out,
                 bool json, double buildMs, vk::TracePath trace, int runs) {

@@ -42,8 +42,8 @@ void expectNear(double a, double b, const std::string& what) {
 }  // namespace
 
 TEST(CliReadback, BuildReportsTheAtlasReadback) {
-  auto r = runCli("build " + kScene + " --backend vulkan --validation --voxel-size 0.03 --json",
-                  true);
+  auto r =
+      runCli("build " + kScene + " --backend vulkan --validation --voxel-size 0.03 --json", true);
   ASSERT_EQ(r.code, 0) << r.output;
   auto j = nlohmann::json::parse(r.output);
   const uint64_t bricks = j["bricks"];
@@ -87,9 +87,9 @@ TEST(CliReadback, GpuBrkIsByteIdenticalToCpu) {
 }
 
 TEST(CliBench, JsonHasThroughputMemoryAndNoReadback) {
-  auto r = runCli("bench " + kScene +
-                      " --backend vulkan --validation --voxel-sizes 0.04 --runs 2 --json",
-                  true);
+  auto r = runCli(
+      "bench " + kScene + " --backend vulkan --validation --voxel-sizes 0.04 --runs 2 --json",
+      true);
   ASSERT_EQ(r.code, 0) << r.output;
   auto j = nlohmann::json::parse(r.output);
   ASSERT_EQ(j["results"].size(), 2u) << r.output;  // culled and not
@@ -141,9 +141,9 @@ TEST(CliBench, JsonHasThroughputMemoryAndNoReadback) {
 
   const std::string jsonOut = tempPath("bench.json");
   std::filesystem::remove(jsonOut);
-  auto text = runCli("bench " + kScene +
-                     " --backend vulkan --validation --voxel-sizes 0.04 --runs 1 --json-out " +
-                     jsonOut);
+  auto text =
+      runCli("bench " + kScene +
+             " --backend vulkan --validation --voxel-sizes 0.04 --runs 1 --json-out " + jsonOut);
   ASSERT_EQ(text.code, 0) << text.output;
   // --json-out: the tables print, and the file holds the --json object.
   auto written = nlohmann::json::parse(fileBytes(jsonOut));
@@ -151,14 +151,15 @@ TEST(CliBench, JsonHasThroughputMemoryAndNoReadback) {
   EXPECT_EQ(written["results"][0]["bricks"], j["results"][0]["bricks"]);
   EXPECT_TRUE(written["results"][0].contains("eval_rate_median"));
   EXPECT_EQ(text.output.find("vulkan error"), std::string::npos) << text.output;
-  for (const char* s : {"| total ms (cull) |", "| eval rate T/s (G/s), cull |",
-                        "Memory of the culled build", "| voxel | bricks | atlas | bricks | lists |"})
+  for (const char* s :
+       {"| total ms (cull) |", "| eval rate T/s (G/s), cull |", "Memory of the culled build",
+        "| voxel | bricks | atlas | bricks | lists |"})
     EXPECT_NE(text.output.find(s), std::string::npos) << s << "\n" << text.output;
 }
 
 TEST(CliGpuMemory, TooLittleIsOneClearLine) {
   for (const std::string& cmd : {"build " + kScene + " --backend vulkan --validation",
-                                "bench " + kScene + " --backend vulkan --validation --runs 1"}) {
+                                 "bench " + kScene + " --backend vulkan --validation --runs 1"}) {
     auto r = runCli(cmd + " --gpu-memory 1000000");
     EXPECT_EQ(r.code, 2) << r.output;
     ASSERT_FALSE(r.output.empty());

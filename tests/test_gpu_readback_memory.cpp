@@ -142,7 +142,8 @@ TEST(DeviceMemory, GrowthStopsAtTheLimit) {
   auto big = passes::fittedPlan(s.grid, s.options, s.edits, want, floor, limitsWithMemory(0));
   ASSERT_TRUE(big.ok()) << big.error();
   const uint64_t limit = passes::planBytes(*big) / 3;
-  auto fitted = passes::fittedPlan(s.grid, s.options, s.edits, want, floor, limitsWithMemory(limit));
+  auto fitted =
+      passes::fittedPlan(s.grid, s.options, s.edits, want, floor, limitsWithMemory(limit));
   ASSERT_TRUE(fitted.ok()) << fitted.error();
   const uint64_t bytes = passes::planBytes(*fitted);
   EXPECT_LE(bytes, limit);
@@ -159,8 +160,8 @@ TEST(DeviceMemory, NeedAboveTheLimitIsOneClearLine) {
   auto need = passes::fittedPlan(s.grid, s.options, s.edits, floor, floor, limitsWithMemory(0));
   ASSERT_TRUE(need.ok()) << need.error();
   const uint64_t needBytes = passes::planBytes(*need);
-  auto e = passes::fittedPlan(s.grid, s.options, s.edits, floor, floor,
-                              limitsWithMemory(needBytes / 4));
+  auto e =
+      passes::fittedPlan(s.grid, s.options, s.edits, floor, floor, limitsWithMemory(needBytes / 4));
   ASSERT_FALSE(e.ok());
   const std::string& m = e.error();
   EXPECT_EQ(m.find('\n'), std::string::npos) << m;

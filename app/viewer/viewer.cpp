@@ -344,9 +344,9 @@ int run(const ViewerOptions& o) {
     const auto t = std::chrono::steady_clock::now();
     // The samples stay on the GPU (the trace reads them there): per frame with --animate, only
     // the leaf bricks come back.
-    auto b = backend.buildWithReadback(
-        controls.animate ? animated(shown.scene, frame) : shown.scene, options, {},
-        AtlasReadback::Bricks);
+    auto b =
+        backend.buildWithReadback(controls.animate ? animated(shown.scene, frame) : shown.scene,
+                                  options, {}, AtlasReadback::Bricks);
     if (!b) return Error{shown.path + ": " + b.error()};
     shown.bounds = render::atlasBounds(b->atlas);
     shown.atlas = std::move(b->atlas);

@@ -25,7 +25,7 @@ struct ViewerOptions {
   std::optional<Camera> camera;           // overrides the scene's camera
   int device = -1;
   bool validation = false;
-  uint64_t gpuMemory = 0;  // --gpu-memory: the most device memory a build may take; 0: all free
+  uint64_t gpuMemory = 0;      // --gpu-memory: the most device memory a build may take; 0: all free
   std::string trace = "auto";  // auto | rayquery | pipeline (vk::parseTracePath)
   bool noUi = false;           // start with the panel hidden (H shows it)
   bool printStats = false;     // one stdout line per frame: bricks, trace time (tests)

@@ -51,8 +51,8 @@ class D3d12Backend : public ConstructionBackend {
   virtual Result<std::vector<uint8_t>> readBuildBuffer(passes::ResourceId id, uint64_t offset,
                                                        uint64_t bytes) = 0;
   // The render step (backends/d3d12/render.h) over the last build, whose BuildOutput::atlas
-  // is `atlas` (header and leaf coordinates; its samples may have stayed on the GPU): DXR 1.1 AABB BLAS + TLAS, inline ray-query trace. Fails with one line without
-  // DXR 1.1 or without a build.
+  // is `atlas` (header and leaf coordinates; its samples may have stayed on the GPU): DXR 1.1 AABB
+  // BLAS + TLAS, inline ray-query trace. Fails with one line without DXR 1.1 or without a build.
   // `target` (render.h; null: read everything back) may also present the image to a window.
   virtual Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas,
                                                const render::RenderOptions& options,

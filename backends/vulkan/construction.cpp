@@ -274,8 +274,8 @@ Status Construction::reserveReadback(uint64_t bytes) {
   return Ok{};
 }
 
-Status Construction::readBack(const GpuBuild& build, bool samples,
-                              std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) {
+Status Construction::readBack(const GpuBuild& build, bool samples, std::vector<glsl::Brick>& leaves,
+                              BrickAtlas& atlas) {
   const uint32_t count = build.leafBrickCount;
   leaves.resize(count);
   atlas.coords.resize(count);

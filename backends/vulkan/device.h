@@ -23,8 +23,10 @@ struct DeviceLimits {
 struct MemoryBudget {
   uint32_t heap = 0;
   uint64_t heapSize = 0;
-  uint64_t budget = 0;  // VK_EXT_memory_budget: what this process may use of the heap; else its size
-  uint64_t usage = 0;   // VK_EXT_memory_budget: what this process uses of it now; else 0
+  // VK_EXT_memory_budget: what this process may use of the heap (else the heap's size), and
+  // what it uses of it now (else 0).
+  uint64_t budget = 0;
+  uint64_t usage = 0;
   bool fromExtension = false;
   uint64_t available() const { return budget > usage ? budget - usage : 0; }
   // "heap 0: budget 24.60 GB, 0.12 GB in use (VK_EXT_memory_budget)", or the heap's size alone.

@@ -105,8 +105,7 @@ std::string memoryError(const Grid& grid, uint64_t needBytes, const Capacities& 
                 "at least %.2g or fewer edits should fit",
                 grid.voxelSize, bytesText(needBytes).c_str(), floor.bricks, floor.listEntries,
                 bytesText(limits.memoryBytes).c_str(),
-                limits.memorySource.empty() ? "device memory" : limits.memorySource.c_str(),
-                voxel);
+                limits.memorySource.empty() ? "device memory" : limits.memorySource.c_str(), voxel);
   return buf;
 }
 
@@ -125,9 +124,11 @@ Result<ConstructionPlan> fittedPlan(const Grid& grid, const BuildOptions& option
   // plan's bytes grow with t; 20 steps get within 1e-6 of it).
   auto at = [&](double t) {
     Capacities c;
-    c.bricks = floor.bricks + uint32_t(t * double(caps.bricks - std::min(caps.bricks, floor.bricks)));
-    c.listEntries = floor.listEntries +
-                    uint32_t(t * double(caps.listEntries - std::min(caps.listEntries, floor.listEntries)));
+    c.bricks =
+        floor.bricks + uint32_t(t * double(caps.bricks - std::min(caps.bricks, floor.bricks)));
+    c.listEntries =
+        floor.listEntries +
+        uint32_t(t * double(caps.listEntries - std::min(caps.listEntries, floor.listEntries)));
     return c;
   };
   double lo = 0, hi = 1;

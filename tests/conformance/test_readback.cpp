@@ -37,8 +37,8 @@ TEST(Readback, BricksOnlyKeepsTheReportAndTheImage) {
   render::RenderOptions ro;
   ro.width = kRenderWidth;
   ro.height = kRenderHeight;
-  ro.camera = scene->camera ? *scene->camera
-                            : render::defaultCamera(full->atlas, ro.width, ro.height);
+  ro.camera =
+      scene->camera ? *scene->camera : render::defaultCamera(full->atlas, ro.width, ro.height);
   auto fullImage = renderLast(full->atlas, ro);
   ASSERT_TRUE(fullImage.ok()) << fullImage.error();
 
