@@ -39,15 +39,24 @@ Result<VkCommandBuffer> CommandContext::begin() {
   return m_cmd;
 }
 
-Status CommandContext::submitAndWait() {
+Status CommandContext::submit() {
   BL_VK_TRY(vkEndCommandBuffer(m_cmd));
   auto si = vkStruct<VkSubmitInfo>(VK_STRUCTURE_TYPE_SUBMIT_INFO);
   si.commandBufferCount = 1;
   si.pCommandBuffers = &m_cmd;
   BL_VK_TRY(vkResetFences(m_device->handle(), 1, &m_fence));
   BL_VK_TRY(vkQueueSubmit(m_device->queue(), 1, &si, m_fence));
+  return Ok{};
+}
+
+Status CommandContext::wait() {
   BL_VK_TRY(vkWaitForFences(m_device->handle(), 1, &m_fence, VK_TRUE, UINT64_MAX));
   return Ok{};
+}
+
+Status CommandContext::submitAndWait() {
+  if (auto s = submit(); !s) return s;
+  return wait();
 }
 
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags src, VkAccessFlags srcAccess,

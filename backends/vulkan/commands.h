@@ -20,6 +20,9 @@ class CommandContext {
   Result<VkCommandBuffer> begin();
   // Ends, submits and waits until the GPU is done.
   Status submitAndWait();
+  // The same in two halves, for CPU work while the GPU runs: submit(), then wait().
+  Status submit();
+  Status wait();
 
  private:
   CommandContext() = default;

@@ -99,7 +99,8 @@ uint64_t alignUp(uint64_t v, uint64_t a) {
 
 }  // namespace
 
-Result<RunResult> Construction::run(const ConstructionPlan& plan) {
+Result<RunResult> Construction::run(const ConstructionPlan& plan,
+                                    std::optional<AtlasReadback> readback) {
   static_assert(sizeof(VkDispatchIndirectCommand) == 12, "DispatchArgs.groups.xyz");
   RunResult result;
   auto build = std::make_unique<GpuBuild>();
@@ -218,7 +219,19 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
   memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
   endLabel(cmd);
-  if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
+  if (auto s = m_commands.submit(); !s) return Error{s.error()};
+  // While the GPU builds: the readback buffer, for at most every slot of the atlas.
+  Status reserved = Ok{};
+  if (readback) {
+    uint64_t bytes = uint64_t(plan.capacities.bricks) * sizeof(glsl::Brick);
+    if (*readback == AtlasReadback::Samples) {
+      const passes::ResourceDesc& atlas = plan.resource(plan.atlas);
+      bytes += atlas.sizeInBytes();
+    }
+    reserved = reserveReadback(bytes);
+  }
+  if (auto s = m_commands.wait(); !s) return Error{s.error()};
+  if (!reserved) return Error{reserved.error()};
 
   // ---- Results ----
   build->counters.resize(BL_CTR_COUNT);

@@ -12,6 +12,7 @@
 #include "buffer.h"
 #include "commands.h"
 #include "core/atlas.h"
+#include "core/backend.h"
 #include "core/passes/capacity.h"
 #include "core/passes/pass_list.h"
 #include "image.h"
@@ -43,7 +44,10 @@ class Construction {
   Construction(const Device& device, const PassPipelines& pipelines, CommandContext& commands)
       : m_device(device), m_pipelines(pipelines), m_commands(commands) {}
 
-  Result<RunResult> run(const passes::ConstructionPlan& plan);
+  // With `readback` (what the caller will read back afterwards) the readback buffer is made
+  // large enough for it while the GPU runs, so that allocating and mapping it costs no time.
+  Result<RunResult> run(const passes::ConstructionPlan& plan,
+                        std::optional<AtlasReadback> readback = std::nullopt);
 
   // The leaf bricks (coordinates and lists) and the atlas's coordinates; with `samples` also
   // the atlas samples, in brick order (core/passes/atlas_readback.h). One submission copies

@@ -74,7 +74,7 @@ class VulkanBackendImpl final : public VulkanBackend {
     }
     auto ran = passes::runGrowing<RunResult>(
         grid, options, edits, limits,
-        [&](const passes::ConstructionPlan& plan) { return m_construction->run(plan); });
+        [&](const passes::ConstructionPlan& plan) { return m_construction->run(plan, readback); });
     if (!ran) return Error{ran.error()};
     RunResult run = std::move(*ran);
     const GpuBuild& b = *run.build;
