@@ -101,11 +101,12 @@ nlohmann::ordered_json bytesJson(const Bytes& b) {
   return j;
 }
 
-// The memory table's columns: resources grouped by the plan's names (core/passes/pass_list.cpp).
+// The memory table's columns: resources grouped by the plan's names (core/passes/pass_list.cpp;
+// the CPU reference's bricks_and_lists_peak counts as other).
 const char* memoryGroup(const std::string& name) {
   if (name == "atlas") return "atlas";
-  if (name.rfind("bricks_", 0) == 0) return "bricks";
-  if (name.rfind("lists_", 0) == 0) return "lists";
+  if (name == "bricks_even" || name == "bricks_odd") return "bricks";
+  if (name == "lists_even" || name == "lists_odd") return "lists";
   if (name == "aabbs") return "aabbs";
   return "other";
 }
