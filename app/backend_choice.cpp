@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "core/passes/capacity.h"
+
 #ifdef BL_HAVE_VULKAN
 #include "backends/vulkan/vulkan_backend.h"
 #endif
@@ -34,9 +36,26 @@ BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12) {
                  " (got '" + *d + "')");
   }
   c.validation = r.flag("--validation");
+  if (auto m = r.count("--gpu-memory")) {
+    if (*m == 0) r.setError("--gpu-memory must be > 0 bytes");
+    c.gpuMemory = *m;
+  }
   if (c.warp && c.name != "d3d12" && c.name != "auto")
     r.setError("--device warp is D3D12's software adapter: use it with --backend d3d12");
   return c;
+}
+
+void applyBudgets(BuildOptions& options, const ConstructionBackend& backend,
+                  std::optional<uint64_t> brickBudget, std::optional<uint64_t> listBudget) {
+  const bool gpu = backend.name() != "cpu";
+  if (brickBudget)
+    options.brickBudget = *brickBudget;
+  else if (gpu)
+    options.brickBudget = passes::kNoBudget;
+  if (listBudget)
+    options.listBudget = *listBudget;
+  else if (gpu)
+    options.listBudget = passes::kNoBudget;
 }
 
 bool backendCompiledIn(const std::string& name) {
@@ -71,6 +90,7 @@ Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& ch
     vk::VulkanOptions o;
     o.deviceIndex = choice.device;
     o.validation = choice.validation;
+    o.memoryLimitBytes = choice.gpuMemory;
     auto v = vk::makeVulkanBackend(o);
     if (v) return std::move(*v);
     if (choice.name == "vulkan") return Error{v.error()};
@@ -82,6 +102,7 @@ Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& ch
     o.deviceIndex = choice.device;
     o.warp = choice.warp;
     o.validation = choice.validation;
+    o.memoryLimitBytes = choice.gpuMemory;
     auto d = d3d12::makeD3d12Backend(o);
     if (d) return std::move(*d);
     if (choice.name == "d3d12") return Error{d.error()};

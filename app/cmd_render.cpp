@@ -66,6 +66,7 @@ const char* kHelp =
     "  --device N         Vulkan device index (see bricklayer devices); d3d12: DXGI adapter\n"
     "                     index or 'warp'\n"
     "  --validation       enable the Vulkan validation layer\n"
+    "  --gpu-memory N     GPU builds: the most device memory (bytes) the build may take\n"
     "  --runs N           vulkan: one warm-up render, then N timed renders (each rebuilds the\n"
     "                     acceleration structures); reports min / median GPU times\n"
     "  --json             print one JSON object (sizes, hit pixels, rays/s, times; vulkan:\n"
@@ -98,8 +99,9 @@ std::string fixed(double v, int digits) {
 }
 
 // The render step (ray queries or the ray-tracing pipeline: `trace`) over the backend's last
-// build (its atlas also read back as `atlas`). With runs > 0: one warm-up, then `runs` timed
-// renders (each rebuilds the acceleration structures); times are min / median of those.
+// build (`atlas`: its header and leaf coordinates; the samples stayed on the GPU). With runs > 0:
+// one warm-up, then `runs` timed renders (each rebuilds the acceleration structures); times are min
+// / median of those.
 int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
                 const render::RenderOptions& ro, const std::string& input, const std::string& out,
                 bool json, double buildMs, vk::TracePath trace, int runs) {
@@ -253,7 +255,9 @@ int cmdRender(const Args& args) {
   std::unique_ptr<ConstructionBackend> gpuBackend;
   vk::VulkanBackend* vulkan = nullptr;
   if (!isAtlas && choice.name != "cpu" && choice.name != "d3d12") {
-    auto b = vk::makeVulkanBackend({.deviceIndex = choice.device, .validation = choice.validation});
+    auto b = vk::makeVulkanBackend({.deviceIndex = choice.device,
+                                    .validation = choice.validation,
+                                    .memoryLimitBytes = choice.gpuMemory});
     if (b) {
       auto* vb = static_cast<vk::VulkanBackend*>(b->get());
       auto path = vk::chooseTracePath(vb->device(), trace);
@@ -286,8 +290,10 @@ int cmdRender(const Args& args) {
   const bool haveVulkan = false;
 #endif
   if (!isAtlas && (choice.name == "d3d12" || (choice.name == "auto" && !haveVulkan))) {
-    auto b = d3d12::makeD3d12Backend(
-        {.deviceIndex = choice.device, .warp = choice.warp, .validation = choice.validation});
+    auto b = d3d12::makeD3d12Backend({.deviceIndex = choice.device,
+                                      .warp = choice.warp,
+                                      .validation = choice.validation,
+                                      .memoryLimitBytes = choice.gpuMemory});
     if (b) {
       d3dOwner = std::move(*b);
       d3d = static_cast<d3d12::D3d12Backend*>(d3dOwner.get());
@@ -320,7 +326,11 @@ int cmdRender(const Args& args) {
 #ifdef BL_HAVE_D3D12
     if (d3d) gpu = d3d;
 #endif
-    auto built = gpu ? gpu->build(*scene, options, {}) : reference::construct(*scene, options);
+    // A GPU build keeps its samples on the GPU, where the render step reads them: only the
+    // leaf bricks come back (the atlas's coordinates frame the default camera).
+    if (gpu) applyBudgets(options, *gpu, std::nullopt, std::nullopt);
+    auto built = gpu ? gpu->buildWithReadback(*scene, options, {}, AtlasReadback::Bricks)
+                     : reference::construct(*scene, options);
     if (!built) return fail(input + ": " + built.error());
     atlas = std::move(built->atlas);
     buildMs = msSince(t0);

@@ -62,6 +62,7 @@ const char* kHelp =
     "  --print-stats           one line per frame (AS build and trace GPU times) on stdout\n"
     "  --device N|warp         DXGI adapter index, or the WARP software adapter\n"
     "  --validation            D3D12 debug layer with GPU-based validation\n"
+    "  --gpu-memory N          the most device memory (bytes) a build may take\n"
     "\n"
     "exit status: 0 success, 2 error\n";
 
@@ -167,7 +168,8 @@ int cmdViewD3d12(const Args& args) {
   auto* backend = static_cast<d3d12::D3d12Backend*>(backendResult->get());
   BuildOptions options;
   if (voxelSize) options.voxelSize = *voxelSize;
-  auto built = backend->build(*scene, options, {});
+  applyBudgets(options, *backend, std::nullopt, std::nullopt);
+  auto built = backend->buildWithReadback(*scene, options, {}, AtlasReadback::Bricks);
   if (!built) return fail(inputs[0] + ": " + built.error());
   const BrickAtlas& atlas = built->atlas;
 
