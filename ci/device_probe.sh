@@ -32,8 +32,9 @@ import json, sys
 runs = [json.loads(l) for l in open(sys.argv[2]) if l.strip()]
 t = {k: min(r["timings_ms"][k] for r in runs) for k in runs[0]["timings_ms"]}
 e = runs[0]["edits_per_brick"]
+rb = min((r.get("readback_ms", 0), r.get("readback_gb_per_s", 0)) for r in runs)
 print(f"passes voxel {sys.argv[1]}: bricks {runs[0]['bricks']} edits/brick {e['mean']:.2f} " +
-      " ".join(f"{k} {v:.3f}" for k, v in t.items()))
+      " ".join(f"{k} {v:.3f}" for k, v in t.items()) + f" readback {rb[0]:.1f} ms {rb[1]:.1f} GB/s")
 EOF
 done
 # Every kernel of every binary.
