@@ -6,11 +6,19 @@
 find_program(BL_GLSLANG glslangValidator REQUIRED)
 find_program(BL_SPIRV_CROSS spirv-cross REQUIRED)
 find_program(BL_SPIRV_OPT spirv-opt REQUIRED)
-# 1 (default): the correctly rounded sqrt of lib/sqrt_rn.h (the driver's sqrt corrected with
-# 32-bit integer arithmetic, no double) — bit-identical to the CPU reference on every device.
+# GLSL blSqrt (shaders/lib/sqrt_rn.h): 2 and 1 are correctly rounded — bit-identical to the CPU
+# reference on every device, no double — and give the same bits; 0 is not.
+# 2 (default): the driver's sqrt corrected in float arithmetic (an exact Dekker residual, one
+#   step), falling back to the integer correction of 1 outside [2^-79, 2^127) or for a driver
+#   sqrt more than about 1.5 ulps off.
+# 1: the driver's sqrt corrected with 32-bit integer arithmetic only (for timing against 2).
 # 0: the driver's sqrt (for measuring what exactness costs; not bit-identical on NVIDIA).
-set(BL_SQRT_MODE 1 CACHE STRING
-    "GLSL sqrt: 1 correctly rounded (driver's sqrt corrected in integers), 0 driver's")
+set(BL_SQRT_MODE 2 CACHE STRING "GLSL sqrt: 2 correctly rounded (float fast path, integer \
+fallback), 1 correctly rounded (integers only), 0 driver's")
+set_property(CACHE BL_SQRT_MODE PROPERTY STRINGS 0 1 2)
+if(NOT BL_SQRT_MODE MATCHES "^[012]$")
+  message(FATAL_ERROR "BL_SQRT_MODE must be 0, 1 or 2 (got '${BL_SQRT_MODE}')")
+endif()
 
 # name | source (without .comp.glsl) | -D defines (; separated). Variants are build-time -D
 # permutations (STYLE.md), never specialization constants.

@@ -1,10 +1,10 @@
 # check_spirv_fp32.cmake — fails when a SPIR-V module declares a 64-bit float (cmake -P):
 #   cmake -DSPIRV_DIS=<spirv-dis> "-DSPV_FILES=a.spv|b.spv" -P check_spirv_fp32.cmake
-# The shaders are FP32 only: consumer GPUs run FP64 at 1/64 rate and the Vulkan backend no
-# longer asks for shaderFloat64 (the correctly rounded sqrt is integer work, shaders/lib/
-# sqrt_rn.h). A module fails on `OpTypeFloat 64` or `OpCapability Float64`; one that cannot be
-# disassembled fails too. Run as a ctest (tests/CMakeLists.txt) over every module the shaders
-# build, and once over a module that does use double, to show the check catches it.
+# The shaders are FP32 only: consumer GPUs run FP64 at 1/64 rate and the Vulkan backend no longer
+# asks for shaderFloat64 (the correctly rounded sqrt is float and integer work,
+# shaders/lib/sqrt_rn.h). A module fails on `OpTypeFloat 64` or `OpCapability Float64`; one that
+# cannot be disassembled fails too. Run as a ctest (tests/CMakeLists.txt) over every module the
+# shaders build, and once over a module that does use double, to show the check catches it.
 cmake_minimum_required(VERSION 3.25)
 if(NOT SPV_FILES)
   message(FATAL_ERROR "check_spirv_fp32.cmake: no SPV_FILES given")

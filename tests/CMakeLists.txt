@@ -8,6 +8,8 @@ add_executable(bl_unit_tests ${BL_UNIT_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/app/o
 target_link_libraries(bl_unit_tests PRIVATE bl_core bl_d3d12_layout GTest::gtest_main)
 if(TARGET bl_hlsl)
   target_link_libraries(bl_unit_tests PRIVATE bl_hlsl)  # test_d3d12_hlsl.cpp: the embedded HLSL
+  # test_d3d12_hlsl.cpp: which sqrt correction the shaders were built with (shaders/CMakeLists.txt)
+  target_compile_definitions(bl_unit_tests PRIVATE BL_TEST_SQRT_MODE=${BL_SQRT_MODE})
 endif()
 target_compile_definitions(bl_unit_tests PRIVATE
   BL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

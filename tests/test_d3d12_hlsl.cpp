@@ -3,7 +3,7 @@
 // the pass list and the render step's trace_rayquery is embedded, and every pass of a
 // construction plan declares registers only for slots it binds (D3D12 would read a null
 // descriptor, silently, where Vulkan's validation layer would complain); no HLSL uses double,
-// and blSqrt arrives as the integer correction of shaders/lib/sqrt_rn.h. Linux only reads text:
+// and blSqrt arrives as the correction of shaders/lib/sqrt_rn.h. Linux only reads text:
 // no DXC, no D3D12.
 #include <gtest/gtest.h>
 
@@ -107,16 +107,27 @@ TEST(D3D12Hlsl, NoDoubleReachesDxc) {
   }
 }
 
-// blSqrt reaches HLSL as shaders/lib/sqrt_rn.h's integer algorithm (inlined by spirv-opt): in
-// every construction pass, each device sqrt is only read as bits (asuint(sqrt(...)), the guess
-// of blSqrtFromGuess), next to the subnormal normalization (firstbithigh) and the quiet NaN of
-// a negative input. The render step's trace_rayquery uses a plain sqrt for the sky colour only.
-TEST(D3D12Hlsl, BlSqrtIsTheIntegerAlgorithm) {
+// blSqrt reaches HLSL as shaders/lib/sqrt_rn.h's correction (inlined by spirv-opt), as the
+// build's BL_SQRT_MODE says: in every construction pass, each integer correction reads its
+// device sqrt only as bits (asuint(sqrt(...)), the guess of blSqrtFromGuessInt), next to the
+// subnormal normalization (firstbithigh) and the quiet NaN of a negative input; with the fast
+// path (mode 2, the default), every blSqrt also has a plain device sqrt split by Veltkamp
+// (4097.0f * s) before that fallback. The render step's trace_rayquery uses a plain sqrt for the
+// sky colour only.
+TEST(D3D12Hlsl, BlSqrtIsTheCorrectedAlgorithm) {
+#if BL_TEST_SQRT_MODE == 0
+  GTEST_SKIP() << "BL_SQRT_MODE=0: the driver's sqrt, uncorrected";
+#endif
   size_t using_ = 0;
   for (const passes::HlslSource& src : passes::embeddedHlsl()) {
     if (std::string_view(src.name).starts_with("trace_")) continue;
-    const size_t sqrts = count(src.text, "sqrt(");
-    EXPECT_EQ(count(src.text, "asuint(sqrt("), sqrts) << src.name;
+    const size_t sqrts = count(src.text, "sqrt("), asBits = count(src.text, "asuint(sqrt(");
+    if (BL_TEST_SQRT_MODE == 2) {
+      EXPECT_EQ(sqrts, 2 * asBits) << src.name;
+      EXPECT_EQ(count(src.text, "4097.0f * "), asBits) << src.name;
+    } else {
+      EXPECT_EQ(asBits, sqrts) << src.name;
+    }
     if (sqrts == 0) continue;
     ++using_;
     EXPECT_NE(src.text.find("firstbithigh("), std::string_view::npos) << src.name;

@@ -115,14 +115,16 @@ vec3 xyz(vec4 v) { return v.xyz; }
 #endif
 
 // blSqrtGuessInput / blSqrtFromGuess: the correctly rounded sqrt from the device's, in the
-// common subset above (32-bit integer arithmetic only).
+// common subset above (float arithmetic without fma or subnormals, and 32-bit integers).
 #include "../lib/sqrt_rn.h"
 
 // Device-independent forms of the built-ins whose last bit differs between GPUs: sqrt is
 // correctly rounded in C++ (IEEE) and on the GLSL side corrected from the driver's sqrt by
-// lib/sqrt_rn.h (no double: FP64 is slow or missing on consumer GPUs). dot and length are
-// spelled out so no driver reorders or fuses them (every float op of our SPIR-V is also
-// decorated NoContraction at build time, so a*b+c is never fused).
+// lib/sqrt_rn.h (no double: FP64 is slow or missing on consumer GPUs; BL_SQRT_MODE, from
+// shaders/CMakeLists.txt, picks the correction: 2 float fast path + integer fallback, 1 integer
+// only, 0 none). dot and length are spelled out so no driver reorders or fuses them (every
+// float op of our SPIR-V is also decorated NoContraction at build time, so a*b+c is never
+// fused).
 #ifdef __cplusplus
 namespace bl::glsl {
 inline float blSqrt(float v) { return std::sqrt(v); }
@@ -134,8 +136,16 @@ inline float blLength(vec3 a) { return blSqrt(blDot(a, a)); }
 #else  // GLSL
 #if defined(BL_SQRT_MODE) && BL_SQRT_MODE == 0
 float blSqrt(float v) { return sqrt(v); }  // the driver's sqrt: fast, not correctly rounded
+#elif defined(BL_SQRT_MODE) && BL_SQRT_MODE == 1
+float blSqrt(float v) { return blSqrtFromGuessInt(v, sqrt(blSqrtGuessInput(v))); }
 #else
-float blSqrt(float v) { return blSqrtFromGuess(v, sqrt(blSqrtGuessInput(v))); }
+// blSqrtFromGuess(v, sqrt(blSqrtGuessInput(v))), with the scaled guess only on the fallback:
+// where blSqrtFast decides, v is a normal float, which blSqrtGuessInput returns unchanged.
+float blSqrt(float v) {
+  float fast = blSqrtFast(v, sqrt(v));
+  if (fast > 0.0f) return fast;
+  return blSqrtFromGuessInt(v, sqrt(blSqrtGuessInput(v)));
+}
 #endif
 float blDot(vec2 a, vec2 b) { precise float r = a.x * b.x + a.y * b.y; return r; }
 float blDot(vec3 a, vec3 b) { precise float r = a.x * b.x + a.y * b.y + a.z * b.z; return r; }
