@@ -6,7 +6,8 @@
 # then culled-only sweeps past them: drops 1024 at voxel 0.0045 and 0.003 (about 0.8M and 1.8M
 # leaf bricks, beyond the CPU's default brick budget: the GPU's pools grow up to the device's
 # memory) and drops with 4096, 16384 and 65535 edits (65535: the scene format's limit) at 0.0067.
-# Expects a prebuilt binary in .device/bricklayer and the Vulkan loader .debs in .gl/.
+# Expects a prebuilt binary in .device/bricklayer and the Vulkan loader .debs in .gl/. The
+# evaluation kernel is EVAL_KERNEL, or what ci/device_probe.sh left in $OUT/eval_kernel.
 # Writes under $OUT (the device tool brings back at most 8 files, at most 2 folders deep):
 # bench.md, bench.json (the seed sweep), bench_large.json (the sweeps past it, their tables in
 # bench_large.md inside logs.tar.gz), diff_summary.txt, two pictures, logs.tar.gz.
@@ -32,13 +33,18 @@ chmod +x "$bl"
 { ldd --version | head -1; nvidia-smi --query-gpu=name,driver_version --format=csv,noheader; } 2>&1 | tee "$out/machine.txt"
 $bl devices 2>&1 | tee -a "$out/machine.txt"
 voxels=${VOXELS:-0.05,0.026,0.014,0.0067}
+# The evaluation kernel: EVAL_KERNEL, else the one ci/device_probe.sh found fastest, else column.
+kernel=${EVAL_KERNEL:-$(cat "$dest/eval_kernel" 2>/dev/null)}
+kernel=${kernel:-column}
+echo "eval kernel: $kernel" | tee -a "$out/machine.txt"
+rm -f "$dest/eval_kernel"  # the device tool brings back 8 files: those listed above
 $bl gen drops --edits 1024 --seed 1 > /tmp/drops.json
 summary="$out/diff_summary.txt"
 : > "$summary"
 check() {  # name scene voxel
   local name=$1 scene=$2 voxel=$3 args=()
   [ -n "$voxel" ] && args=(--voxel-size "$voxel")
-  $bl build "$scene" --backend vulkan "${args[@]}" --out "/tmp/$name.gpu.brk" --json > "$out/$name.gpu.json" 2>>"$out/errors.txt"
+  $bl build "$scene" --backend vulkan --eval-kernel "$kernel" "${args[@]}" --out "/tmp/$name.gpu.brk" --json > "$out/$name.gpu.json" 2>>"$out/errors.txt"
   $bl build "$scene" --backend cpu "${args[@]}" --out "/tmp/$name.cpu.brk" --json > "$out/$name.cpu.json" 2>>"$out/errors.txt"
   $bl diff "/tmp/$name.cpu.brk" "/tmp/$name.gpu.brk" > "/tmp/$name.diff.txt" 2>&1
   echo "== $name (voxel ${voxel:-scene}): exit $?" >> "$summary"
@@ -54,21 +60,21 @@ IFS=, read -ra vs <<< "$voxels"
 for v in "${vs[@]}"; do check "drops_$v" /tmp/drops.json "$v"; done
 cat "$summary"
 # Construction and, at ${RENDER:-3840x2160}, the render step over each culled build.
-$bl bench /tmp/drops.json --backend vulkan --voxel-sizes "$voxels" --runs "${RUNS:-5}" \
+$bl bench /tmp/drops.json --backend vulkan --eval-kernel "$kernel" --voxel-sizes "$voxels" --runs "${RUNS:-5}" \
   --render "${RENDER:-3840x2160}" --render-out /tmp/bench_drops_ --json-out "$dest/bench.json" \
   > "$out/bench.md" 2>>"$out/errors.txt"
 # The seed timed primary rays only: the same sweep without the shadow ray.
-$bl bench /tmp/drops.json --backend vulkan --voxel-sizes "$voxels" --runs "${RUNS:-5}" --no-uncull \
+$bl bench /tmp/drops.json --backend vulkan --eval-kernel "$kernel" --voxel-sizes "$voxels" --runs "${RUNS:-5}" --no-uncull \
   --render "${RENDER:-3840x2160}" --no-shadows --json-out "$out/bench_primary.json" \
   > "$out/bench_primary.md" 2>>"$out/errors.txt"
 # Past the seed's table, culled only (unculled evaluation would take seconds to minutes a run:
 # 1.8M bricks x 1024 edits, or 65535 edits a brick), fewer runs.
 large_runs=${LARGE_RUNS:-2}
-$bl bench /tmp/drops.json --backend vulkan --voxel-sizes 0.0045,0.003 --runs "$large_runs" \
+$bl bench /tmp/drops.json --backend vulkan --eval-kernel "$kernel" --voxel-sizes 0.0045,0.003 --runs "$large_runs" \
   --no-uncull --json-out "$out/bench_fine.json" > "$out/bench_large.md" 2>>"$out/errors.txt"
 for n in 4096 16384 65535; do
   $bl gen drops --edits "$n" --seed 1 > "/tmp/drops_$n.json"
-  $bl bench "/tmp/drops_$n.json" --backend vulkan --voxel-sizes 0.0067 --runs "$large_runs" \
+  $bl bench "/tmp/drops_$n.json" --backend vulkan --eval-kernel "$kernel" --voxel-sizes 0.0067 --runs "$large_runs" \
     --no-uncull --json-out "$out/bench_edits_$n.json" >> "$out/bench_large.md" 2>>"$out/errors.txt"
 done
 # One file for the device tool: the large rows' results, each tagged with its scene.
