@@ -19,6 +19,7 @@ mkdir -p "$dest/logs"
 log=$dest/logs/probe.log
 voxels=${VOXELS:-0.05,0.026,0.014,0.0067}
 kernels=${KERNELS:-column column-shared half-shared sample-shared}
+other_kernels=${OTHER_KERNELS:-column}  # for the binaries other than the default one
 runs=${RUNS:-5}
 chmod +x .device/bricklayer*
 bl=.device/bricklayer
@@ -33,7 +34,9 @@ done
 # Every kernel of every binary.
 for b in .device/bricklayer*; do
   tag=$(basename "$b")
-  for k in $kernels; do
+  ks=$kernels
+  [ "$tag" = bricklayer ] || ks=$other_kernels
+  for k in $ks; do
     echo "== $tag --eval-kernel $k" | tee -a "$log"
     $b bench /tmp/drops.json --backend vulkan --voxel-sizes "$voxels" --runs "$runs" --no-uncull \
       --eval-kernel "$k" --json-out "/tmp/kernel_${tag}_$k.json" 2>>"$log" | grep -E '^\| [0-9]' \
