@@ -46,3 +46,10 @@ done
 python3 ci/device_probe_passes.py --winner /tmp/kernel_bricklayer_ $kernels > /tmp/winner.txt
 tee -a "$log" < /tmp/winner.txt
 tail -n 1 /tmp/winner.txt | awk '{print $NF}' > "$dest/eval_kernel"
+# Exactness of this binary on the device: the finest size and the bundled scenes against the
+# CPU reference (ci/device_bench.sh diffs every size).
+for s in "/tmp/drops.json --voxel-size ${voxels##*,}" scenes/*.json; do
+  $bl build $s --backend vulkan --eval-kernel "$(cat "$dest/eval_kernel")" --out /tmp/g.brk >/dev/null 2>>"$log"
+  $bl build $s --backend cpu --out /tmp/c.brk >/dev/null 2>>"$log"
+  echo "diff $s: $($bl diff /tmp/c.brk /tmp/g.brk 2>&1 | tail -n 1)" | tee -a "$log"
+done

@@ -114,13 +114,19 @@ TEST(D3D12Hlsl, NoDoubleReachesDxc) {
 // path (mode 2, the default), every blSqrt also has a plain device sqrt split by Veltkamp
 // (4097.0f * s) before that fallback. The render step's trace_rayquery uses a plain sqrt for the
 // sky colour only.
+// With BL_SQRT_MODE=0 (the driver's sqrt, for timing) no pass may carry a correction.
+// sqrt_check (a self-check with a perturbed device sqrt, not a pass) is left out.
 TEST(D3D12Hlsl, BlSqrtIsTheCorrectedAlgorithm) {
-#if BL_TEST_SQRT_MODE == 0
-  GTEST_SKIP() << "BL_SQRT_MODE=0: the driver's sqrt, uncorrected";
-#endif
   size_t using_ = 0;
   for (const passes::HlslSource& src : passes::embeddedHlsl()) {
-    if (std::string_view(src.name).starts_with("trace_")) continue;
+    const std::string_view name(src.name);
+    if (name.starts_with("trace_") || name == "sqrt_check") continue;
+    if (BL_TEST_SQRT_MODE == 0) {
+      EXPECT_EQ(count(src.text, "asuint(sqrt("), 0u) << src.name;
+      EXPECT_EQ(count(src.text, "4097.0f * "), 0u) << src.name;
+      using_ += count(src.text, "sqrt(") > 0 ? 1 : 0;
+      continue;
+    }
     const size_t sqrts = count(src.text, "sqrt("), asBits = count(src.text, "asuint(sqrt(");
     if (BL_TEST_SQRT_MODE == 2) {
       EXPECT_EQ(sqrts, 2 * asBits) << src.name;

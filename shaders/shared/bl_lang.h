@@ -134,17 +134,23 @@ inline float blLength(vec2 a) { return blSqrt(blDot(a, a)); }
 inline float blLength(vec3 a) { return blSqrt(blDot(a, a)); }
 }  // namespace bl::glsl
 #else  // GLSL
+// The device's sqrt, the guess the correction starts from. shaders/sqrt_check.comp.glsl
+// replaces it with a perturbed one, so lavapipe (whose sqrt is correctly rounded) runs every
+// branch of the correction that a GPU's inexact sqrt takes.
+#ifndef BL_DEVICE_SQRT
+#define BL_DEVICE_SQRT(v) sqrt(v)
+#endif
 #if defined(BL_SQRT_MODE) && BL_SQRT_MODE == 0
-float blSqrt(float v) { return sqrt(v); }  // the driver's sqrt: fast, not correctly rounded
+float blSqrt(float v) { return BL_DEVICE_SQRT(v); }  // the driver's: fast, not correctly rounded
 #elif defined(BL_SQRT_MODE) && BL_SQRT_MODE == 1
-float blSqrt(float v) { return blSqrtFromGuessInt(v, sqrt(blSqrtGuessInput(v))); }
+float blSqrt(float v) { return blSqrtFromGuessInt(v, BL_DEVICE_SQRT(blSqrtGuessInput(v))); }
 #else
 // blSqrtFromGuess(v, sqrt(blSqrtGuessInput(v))), with the scaled guess only on the fallback:
 // where blSqrtFast decides, v is a normal float, which blSqrtGuessInput returns unchanged.
 float blSqrt(float v) {
-  float fast = blSqrtFast(v, sqrt(v));
+  float fast = blSqrtFast(v, BL_DEVICE_SQRT(v));
   if (fast > 0.0f) return fast;
-  return blSqrtFromGuessInt(v, sqrt(blSqrtGuessInput(v)));
+  return blSqrtFromGuessInt(v, BL_DEVICE_SQRT(blSqrtGuessInput(v)));
 }
 #endif
 float blDot(vec2 a, vec2 b) { precise float r = a.x * b.x + a.y * b.y; return r; }

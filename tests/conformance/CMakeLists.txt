@@ -8,4 +8,5 @@ bl_target_defaults(bl_conformance_tests)
 include(GoogleTest)
 gtest_discover_tests(bl_conformance_tests PROPERTIES LABELS "conformance" DISCOVERY_TIMEOUT 60)
 # test_render.cpp reads the bundled scenes.
-target_compile_definitions(bl_conformance_tests PRIVATE BL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(bl_conformance_tests PRIVATE BL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BL_TEST_SQRT_MODE=${BL_SQRT_MODE})  # test_sqrt_check.cpp: what the shaders were built with
