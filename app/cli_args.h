@@ -19,15 +19,17 @@ class ArgReader {
   bool flag(const std::string& name);
   // Value of `--name V` (consumes both); nullopt if absent. Sets an error if V is missing.
   std::optional<std::string> value(const std::string& name);
-  std::optional<double> number(const std::string& name);          // finite number
-  std::optional<uint64_t> count(const std::string& name);         // non-negative integer
+  std::optional<double> number(const std::string& name);               // finite number
+  std::optional<uint64_t> count(const std::string& name);              // non-negative integer
   std::optional<std::array<double, 3>> vec3(const std::string& name);  // "x,y,z", finite
   // Remaining positional arguments; sets an error if an unknown --flag remains.
   std::vector<std::string> positionals();
   bool failed() const { return !m_error.empty(); }
   // Prints "bricklayer CMD: error" to stderr and returns 2.
   int fail() const;
-  void setError(const std::string& e) { if (m_error.empty()) m_error = e; }
+  void setError(const std::string& e) {
+    if (m_error.empty()) m_error = e;
+  }
 
  private:
   std::string m_command;

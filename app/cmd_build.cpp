@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/backend_choice.h"
+#include "app/build_summary.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
-#include "app/build_summary.h"
 #include "core/atlas_file.h"
 #include "core/scene_json.h"
 
@@ -70,7 +70,8 @@ int cmdBuild(const Args& args) {
   auto pos = r.positionals();
   if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
   if (!r.failed() && voxel && !(*voxel > 0)) r.setError("--voxel-size must be > 0");
-  if (!r.failed() && band && !(*band > 0 && *band <= 6)) r.setError("--band must be in (0, 6] voxels");
+  if (!r.failed() && band && !(*band > 0 && *band <= 6))
+    r.setError("--band must be in (0, 6] voxels");
   if (!r.failed() && bits && *bits != 8 && *bits != 16) r.setError("--bits must be 8 or 16");
   if (!r.failed() && brickBudget && *brickBudget == 0) r.setError("--brick-budget must be > 0");
   if (!r.failed() && listBudget && *listBudget == 0) r.setError("--list-budget must be > 0");

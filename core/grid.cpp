@@ -7,10 +7,13 @@
 namespace bl {
 
 namespace {
-constexpr const char* kEvalKernelNames[] = {"column", "column-shared", "half-shared", "sample-shared"};
+constexpr const char* kEvalKernelNames[] = {"column", "column-shared", "half-shared",
+                                            "sample-shared"};
 }
 
-const char* evalKernelName(EvalKernel k) { return kEvalKernelNames[uint32_t(k)]; }
+const char* evalKernelName(EvalKernel k) {
+  return kEvalKernelNames[uint32_t(k)];
+}
 
 bool parseEvalKernel(const std::string& name, EvalKernel& out) {
   for (uint32_t i = 0; i < 4; ++i)

@@ -16,17 +16,17 @@ namespace bl {
 // 8 x 8 threads of a z column each, or staged edits in shared memory with 8, 4 or 1 samples per
 // thread. Every kernel stores the same bytes; which is fastest is measured per device.
 enum class EvalKernel : uint32_t { Column, ColumnShared, HalfShared, SampleShared };
-const char* evalKernelName(EvalKernel k);                   // "column", "column-shared", ...
+const char* evalKernelName(EvalKernel k);  // "column", "column-shared", ...
 bool parseEvalKernel(const std::string& name, EvalKernel& out);
 
 struct BuildOptions {
-  double voxelSize = 0;            // 0: the scene's voxel_size
-  bool cull = true;                // false: every brick evaluates every edit (--no-cull)
-  double bandVoxels = 4.0;         // stored samples clamp to +-band (in voxels)
-  uint32_t quantBits = 8;          // 8 or 16
-  uint64_t brickBudget = 1u << 20; // most bricks allowed in any level
-  uint64_t listBudget = 1u << 28;  // most edit-list entries allowed in any level
-  unsigned threads = 0;            // 0: hardware concurrency
+  double voxelSize = 0;             // 0: the scene's voxel_size
+  bool cull = true;                 // false: every brick evaluates every edit (--no-cull)
+  double bandVoxels = 4.0;          // stored samples clamp to +-band (in voxels)
+  uint32_t quantBits = 8;           // 8 or 16
+  uint64_t brickBudget = 1u << 20;  // most bricks allowed in any level
+  uint64_t listBudget = 1u << 28;   // most edit-list entries allowed in any level
+  unsigned threads = 0;             // 0: hardware concurrency
   EvalKernel evalKernel = EvalKernel::Column;  // GPU backends only
 };
 
@@ -36,21 +36,21 @@ struct Grid {
   dvec3 origin{0, 0, 0};  // world position of grid coordinate 0 (double precision)
   double voxelSize = 0;
   uint32_t leafLevel = 0;
-  Aabb surfaceBounds;     // contains every point where the field can be <= 0
+  Aabb surfaceBounds;  // contains every point where the field can be <= 0
   float halfVoxel = 0;
-  float eps = 0;          // rounding margin (docs/DESIGN.md)
-  float band = 0;         // storage band, world units
+  float eps = 0;   // rounding margin (docs/DESIGN.md)
+  float band = 0;  // storage band, world units
   // The running field is clamped to [-saturation, saturation] after every edit:
   // band + 2 x the largest blend radius (so far-field values stay above the band) + eps.
   float saturation = 0;
-  float octantRadius = 0; // radius of a leaf's 8 sample octants (leaf cull_edits)
-  float pruneMargin = 0;  // margin of the pruning and brick tests (docs/DESIGN.md)
+  float octantRadius = 0;  // radius of a leaf's 8 sample octants (leaf cull_edits)
+  float pruneMargin = 0;   // margin of the pruning and brick tests (docs/DESIGN.md)
   float qmax = 127.0f;
   uint32_t quantBits = 8;
   uint32_t editCount = 0;
   // Per level l = 0..leafLevel:
-  std::vector<uint32_t> cells;       // voxels per brick side: 7 * 4^(leafLevel - l)
-  std::vector<float> testRadius;     // half diagonal + eps: the radius of a brick's region
+  std::vector<uint32_t> cells;    // voxels per brick side: 7 * 4^(leafLevel - l)
+  std::vector<float> testRadius;  // half diagonal + eps: the radius of a brick's region
 
   // Constants of the passes that read level-l bricks (and build level l+1).
   glsl::LevelConstants levelConstants(uint32_t level) const;

@@ -17,8 +17,9 @@ TEST(CliEvalKernel, EveryKernelGivesTheReferenceBytes) {
   ASSERT_EQ(runCli("build " + kScene + " --backend cpu --voxel-size 0.03 --out " + cpu).code, 0);
   for (const char* k : {"column", "column-shared", "half-shared", "sample-shared"}) {
     const std::string gpu = ::testing::TempDir() + "eval_kernel_" + k + ".brk";
-    auto b = runCli("build " + kScene + " --backend vulkan --validation --voxel-size 0.03 --eval-kernel " +
-                    k + " --out " + gpu);
+    auto b = runCli("build " + kScene +
+                    " --backend vulkan --validation --voxel-size 0.03 --eval-kernel " + k +
+                    " --out " + gpu);
     ASSERT_EQ(b.code, 0) << k << "\n" << b.output;
     auto d = runCli("diff " + cpu + " " + gpu);
     EXPECT_EQ(d.code, 0) << k << "\n" << d.output;
@@ -30,8 +31,9 @@ TEST(CliEvalKernel, UnknownNameIsOneLine) {
     auto r = runCli(cmd + " --eval-kernel columns");
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "one line:\n" << r.output;
-    EXPECT_NE(r.output.find("'columns' is not one of column, column-shared, half-shared, sample-shared"),
-              std::string::npos)
+    EXPECT_NE(
+        r.output.find("'columns' is not one of column, column-shared, half-shared, sample-shared"),
+        std::string::npos)
         << r.output;
   }
 }

@@ -23,7 +23,8 @@ BuildOutput buildOrDie(const Scene& s, bool cull, unsigned threads = 0) {
 // Returns an empty string when identical, else a description of the first difference.
 std::string compareAtlases(const BrickAtlas& a, const BrickAtlas& b) {
   if (a.coords.size() != b.coords.size())
-    return "brick counts " + std::to_string(a.coords.size()) + " vs " + std::to_string(b.coords.size());
+    return "brick counts " + std::to_string(a.coords.size()) + " vs " +
+           std::to_string(b.coords.size());
   for (size_t i = 0; i < a.coords.size(); ++i)
     if (a.coords[i] != b.coords[i]) return "brick " + std::to_string(i) + " coordinates differ";
   for (size_t i = 0; i < a.samples.size(); ++i)
@@ -106,9 +107,11 @@ TEST(Construction, NothingIsLost) {
     for (int64_t z = 0; z < m; ++z)
       for (int64_t y = 0; y < m; ++y)
         for (int64_t x = 0; x < m; ++x) {
-          glsl::vec3 p(float(x - margin) * float(g.voxelSize), float(y - margin) * float(g.voxelSize),
+          glsl::vec3 p(float(x - margin) * float(g.voxelSize),
+                       float(y - margin) * float(g.voxelSize),
                        float(z - margin) * float(g.voxelSize));
-          f[size_t((z * m + y) * m + x)] = reference::evaluateList(edits, all.data(), uint32_t(all.size()), p, g.saturation);
+          f[size_t((z * m + y) * m + x)] =
+              reference::evaluateList(edits, all.data(), uint32_t(all.size()), p, g.saturation);
         }
     uint64_t surfaceCells = 0;
     for (int64_t z = 0; z + 1 < m; ++z)
@@ -124,7 +127,8 @@ TEST(Construction, NothingIsLost) {
           ++surfaceCells;
           int64_t cx = x - margin, cy = y - margin, cz = z - margin;
           ASSERT_TRUE(cx >= 0 && cy >= 0 && cz >= 0 && cx < n && cy < n && cz < n)
-              << "seed " << seed << ": surface outside the grid at cell " << cx << "," << cy << "," << cz;
+              << "seed " << seed << ": surface outside the grid at cell " << cx << "," << cy << ","
+              << cz;
           std::array<uint32_t, 3> b{uint32_t(cx / 7), uint32_t(cy / 7), uint32_t(cz / 7)};
           ASSERT_TRUE(bricks.count(b)) << "seed " << seed << ": surface cell " << cx << "," << cy
                                        << "," << cz << " is in no leaf brick";

@@ -137,14 +137,17 @@ class Planner {
     const uint32_t levels = uint32_t(m_scan.size());
     for (uint32_t k = 0; k < levels; ++k) {
       ResourceId sums = k + 1 < levels ? m_scan[k + 1] : m_scan[k];  // top level: unused
-      Pass& p = pass(ShaderId::ScanBlocks, levelLabel("scan_blocks", level) + "." + std::to_string(k),
-                     {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_SCAN, m_scan[k]}, {BL_SLOT_SCAN_SUMS, sums}},
-                     LevelConstants{}, uvec4(countCounter, k, totalCounter, k + 1 == levels ? 1 : 0));
+      Pass& p = pass(
+          ShaderId::ScanBlocks, levelLabel("scan_blocks", level) + "." + std::to_string(k),
+          {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_SCAN, m_scan[k]}, {BL_SLOT_SCAN_SUMS, sums}},
+          LevelConstants{}, uvec4(countCounter, k, totalCounter, k + 1 == levels ? 1 : 0));
       indirect(p, argsBlock, BL_ARGS_SCAN + k);
     }
     for (uint32_t k = levels - 1; k-- > 0;) {
       Pass& p = pass(ShaderId::ScanAdd, levelLabel("scan_add", level) + "." + std::to_string(k),
-                     {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_SCAN, m_scan[k]}, {BL_SLOT_SCAN_SUMS, m_scan[k + 1]}},
+                     {{BL_SLOT_COUNTERS, m_counters},
+                      {BL_SLOT_SCAN, m_scan[k]},
+                      {BL_SLOT_SCAN_SUMS, m_scan[k + 1]}},
                      LevelConstants{}, uvec4(countCounter, k, 0, 0));
       indirect(p, argsBlock, BL_ARGS_SCAN + k);
     }
@@ -162,7 +165,9 @@ class Planner {
 
 }  // namespace
 
-const char* shaderVariantName(ShaderId id) { return kVariants[uint32_t(id)].variant; }
+const char* shaderVariantName(ShaderId id) {
+  return kVariants[uint32_t(id)].variant;
+}
 
 ShaderId evaluateBricksShader(EvalKernel kernel, uint32_t quantBits) {
   const bool wide = quantBits == 16;
@@ -178,9 +183,13 @@ ShaderId evaluateBricksShader(EvalKernel kernel, uint32_t quantBits) {
   }
   return wide ? ShaderId::EvaluateBricks16 : ShaderId::EvaluateBricks8;
 }
-const char* passName(ShaderId id) { return kVariants[uint32_t(id)].pass; }
+const char* passName(ShaderId id) {
+  return kVariants[uint32_t(id)].pass;
+}
 
-std::span<const SlotInfo> bindingSlots() { return kSlots; }
+std::span<const SlotInfo> bindingSlots() {
+  return kSlots;
+}
 
 const SlotInfo* findSlot(uint32_t binding) {
   for (const SlotInfo& s : kSlots)
@@ -249,7 +258,8 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
       if (items <= BL_SCAN_BLOCK) break;
       items = (items + BL_SCAN_BLOCK - 1) / BL_SCAN_BLOCK;
     }
-    if (pl.m_scan.size() > BL_SCAN_MAX_LEVELS) return Error{"brick capacity too large for the scan"};
+    if (pl.m_scan.size() > BL_SCAN_MAX_LEVELS)
+      return Error{"brick capacity too large for the scan"};
   }
   pl.m_args = pl.buffer("dispatch_args", 16);  // sized below, once the blocks are counted
   pl.desc(pl.m_args).indirectArgs = true;
@@ -281,7 +291,9 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   if (!pl.m_error.empty()) return Error{pl.m_error};
 
   // ---- Passes, level by level (core/reference/construct.cpp runs the same steps) ----
-  auto srcLists = [&](uint32_t level) { return level == 0 || !options.cull ? identity : lists[level % 2]; };
+  auto srcLists = [&](uint32_t level) {
+    return level == 0 || !options.cull ? identity : lists[level % 2];
+  };
   uint32_t argsOfLevel = pl.writeArgs(BL_CTR_BRICKS + 0, "write_args L0");
   for (uint32_t l = 0; l < leaf; ++l) {
     const LevelConstants pc = grid.levelConstants(l);
@@ -289,8 +301,10 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
     const ResourceId parents = bricks[l % 2], children = bricks[(l + 1) % 2];
 
     Pass& count = pl.pass(ShaderId::CountChildren, levelLabel("count_children", l),
-                          {{BL_SLOT_EDITS, plan.edits}, {BL_SLOT_SRC_LISTS, srcLists(l)},
-                           {BL_SLOT_COUNTERS, plan.counters}, {BL_SLOT_BRICKS, parents},
+                          {{BL_SLOT_EDITS, plan.edits},
+                           {BL_SLOT_SRC_LISTS, srcLists(l)},
+                           {BL_SLOT_COUNTERS, plan.counters},
+                           {BL_SLOT_BRICKS, parents},
                            {BL_SLOT_SCAN, pl.m_scan[0]}},
                           pc, uvec4(0, 0, 0, 0));
     pl.indirect(count, argsOfLevel, BL_ARGS_PER_ITEM);
@@ -300,37 +314,40 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
 
     Pass& build = pl.pass(options.cull ? ShaderId::BuildChildren : ShaderId::BuildChildrenNoCull,
                           levelLabel("build_children", l),
-                          {{BL_SLOT_SRC_BRICKS, parents}, {BL_SLOT_COUNTERS, plan.counters},
-                           {BL_SLOT_BRICKS, children}, {BL_SLOT_SCAN, pl.m_scan[0]}},
+                          {{BL_SLOT_SRC_BRICKS, parents},
+                           {BL_SLOT_COUNTERS, plan.counters},
+                           {BL_SLOT_BRICKS, children},
+                           {BL_SLOT_SCAN, pl.m_scan[0]}},
                           pc, uvec4(caps.bricks, 0, 0, 0));
     pl.indirect(build, argsOfLevel, BL_ARGS_PER_ITEM);
 
     if (options.cull) {
       std::vector<Binding> cullBindings = {
-          {BL_SLOT_EDITS, plan.edits},         {BL_SLOT_SRC_BRICKS, parents},
-          {BL_SLOT_SRC_LISTS, srcLists(l)},    {BL_SLOT_COUNTERS, plan.counters},
-          {BL_SLOT_BRICKS, children},          {BL_SLOT_SCAN, pl.m_scan[0]}};
+          {BL_SLOT_EDITS, plan.edits},      {BL_SLOT_SRC_BRICKS, parents},
+          {BL_SLOT_SRC_LISTS, srcLists(l)}, {BL_SLOT_COUNTERS, plan.counters},
+          {BL_SLOT_BRICKS, children},       {BL_SLOT_SCAN, pl.m_scan[0]}};
       // Leaves: octant tests; levels 1 and 2 (at most 64 and 4096 bricks, long parent lists):
       // a workgroup per brick; below: a thread per brick (shaders/cull_edits.comp.glsl).
       const bool leafCull = l + 1 == leaf;
       const bool wideCull = !leafCull && l + 1 <= kWideCullLevels;
       const uint32_t cullArgs = wideCull ? BL_ARGS_PER_ITEM : BL_ARGS_PER_THREAD;
-      Pass& cullCount = pl.pass(leafCull   ? ShaderId::CullEditsCountLeaf
-                                : wideCull ? ShaderId::CullEditsCountWide
-                                           : ShaderId::CullEditsCount,
-                                levelLabel("cull_edits_count", l + 1),
-                                cullBindings, cc, uvec4(0, 0, 0, 0));
+      Pass& cullCount =
+          pl.pass(leafCull   ? ShaderId::CullEditsCountLeaf
+                  : wideCull ? ShaderId::CullEditsCountWide
+                             : ShaderId::CullEditsCount,
+                  levelLabel("cull_edits_count", l + 1), cullBindings, cc, uvec4(0, 0, 0, 0));
       pl.indirect(cullCount, argsOfChildren, cullArgs);
       pl.scan(BL_CTR_BRICKS + l + 1, BL_CTR_LISTS + l + 1, argsOfChildren, l + 1);
-      pl.checkBudget(BL_CTR_LISTS + l + 1, caps.listEntries, BL_OVERFLOW_LISTS, l + 1, "check_lists");
+      pl.checkBudget(BL_CTR_LISTS + l + 1, caps.listEntries, BL_OVERFLOW_LISTS, l + 1,
+                     "check_lists");
       // Written after the list check, so that an overflow stops everything that follows.
       argsOfChildren = pl.writeArgs(BL_CTR_BRICKS + l + 1, levelLabel("write_args", l + 1));
       cullBindings.push_back({BL_SLOT_LISTS, lists[(l + 1) % 2]});
       Pass& cullWrite = pl.pass(leafCull   ? ShaderId::CullEditsWriteLeaf
                                 : wideCull ? ShaderId::CullEditsWriteWide
                                            : ShaderId::CullEditsWrite,
-                                levelLabel("cull_edits_write", l + 1),
-                                cullBindings, cc, uvec4(caps.listEntries, 0, 0, 0));
+                                levelLabel("cull_edits_write", l + 1), cullBindings, cc,
+                                uvec4(caps.listEntries, 0, 0, 0));
       pl.indirect(cullWrite, argsOfChildren, cullArgs);
     }
     argsOfLevel = argsOfChildren;
@@ -340,13 +357,16 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   plan.leafBricks = bricks[leaf % 2];
   Pass& eval = pl.pass(evaluateBricksShader(options.evalKernel, grid.quantBits),
                        levelLabel("evaluate_bricks", leaf),
-                       {{BL_SLOT_EDITS, plan.edits}, {BL_SLOT_SRC_BRICKS, plan.leafBricks},
-                        {BL_SLOT_SRC_LISTS, srcLists(leaf)}, {BL_SLOT_COUNTERS, plan.counters},
+                       {{BL_SLOT_EDITS, plan.edits},
+                        {BL_SLOT_SRC_BRICKS, plan.leafBricks},
+                        {BL_SLOT_SRC_LISTS, srcLists(leaf)},
+                        {BL_SLOT_COUNTERS, plan.counters},
                         {BL_SLOT_ATLAS, plan.atlas}},
                        lc, uvec4(plan.atlasSlots[0], plan.atlasSlots[1], 0, 0));
   pl.indirect(eval, argsOfLevel, BL_ARGS_PER_ITEM);
   Pass& aabb = pl.pass(ShaderId::WriteAabbs, levelLabel("write_aabbs", leaf),
-                       {{BL_SLOT_SRC_BRICKS, plan.leafBricks}, {BL_SLOT_COUNTERS, plan.counters},
+                       {{BL_SLOT_SRC_BRICKS, plan.leafBricks},
+                        {BL_SLOT_COUNTERS, plan.counters},
                         {BL_SLOT_AABBS, plan.aabbs}},
                        lc, uvec4(0, 0, 0, 0));
   aabb.constants.origin = {float(grid.origin[0]), float(grid.origin[1]), float(grid.origin[2]),

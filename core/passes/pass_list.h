@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "../../shaders/shared/bl_passes.h"
 #include "../gpu_types.h"
 #include "../grid.h"
 #include "../result.h"
-#include "../../shaders/shared/bl_passes.h"
 #include "resources.h"
 
 namespace bl::passes {
@@ -60,7 +60,7 @@ const char* shaderVariantName(ShaderId id);  // "cull_edits_write", ...
 const char* passName(ShaderId id);
 
 // ---- Binding slots (the scheme is documented in shaders/shared/bl_passes.h) ----
-enum class SlotClass : uint8_t { Srv, Uav };        // HLSL t / u registers
+enum class SlotClass : uint8_t { Srv, Uav };  // HLSL t / u registers
 enum class SlotType : uint8_t { StorageBuffer, StorageImage };
 struct SlotInfo {
   uint32_t binding;  // Vulkan binding in set 0 = HLSL register number in space0
@@ -107,8 +107,8 @@ struct Capacities {
 
 // Device limits the plan must respect.
 struct PlanLimits {
-  uint32_t maxAtlasSlotsPerAxis = 32;       // maxImageDimension3D / 8
-  uint64_t maxBufferBytes = 1ull << 27;     // maxStorageBufferRange
+  uint32_t maxAtlasSlotsPerAxis = 32;    // maxImageDimension3D / 8
+  uint64_t maxBufferBytes = 1ull << 27;  // maxStorageBufferRange
   // Device memory the plan's resources may take, in bytes (0: unknown, no limit), and where the
   // figure comes from, for the error that names it (capacity.h's memoryError).
   uint64_t memoryBytes = 0;
@@ -122,7 +122,8 @@ struct ConstructionPlan {
   uint32_t leafLevel = 0;
   uint32_t editCount = 0;
   bool cull = true;
-  std::array<uint32_t, 3> atlasSlots{};  // nx, ny, nz: brick b at (b % nx, b / nx % ny, b / (nx ny))
+  std::array<uint32_t, 3>
+      atlasSlots{};       // nx, ny, nz: brick b at (b % nx, b / nx % ny, b / (nx ny))
   ResourceId counters;    // uint[BL_CTR_COUNT], read back at the end
   ResourceId leafBricks;  // Brick[]: the leaf level, read back at the end
   ResourceId atlas;       // the atlas image, read back at the end

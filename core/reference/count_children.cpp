@@ -1,6 +1,6 @@
 // count_children — CPU reference (GPU: shaders/count_children.comp.glsl).
-#include "reference.h"
 #include "../parallel.h"
+#include "reference.h"
 
 namespace bl::reference {
 
@@ -27,7 +27,8 @@ void countChildren(const LevelConstants& c, const std::vector<Edit>& edits, Leve
         vec3 p = brickCentre(childCoord(coord, m), c.sizes.z, c.sample.x);
         float sat = c.radii.z;
         vec2 f(sat, sat);
-        for (uint32_t k = 0; k < b.list.y; ++k) f = applyEditInterval(f, edits[list[k]], p, c.radii.x, sat);
+        for (uint32_t k = 0; k < b.list.y; ++k)
+          f = applyEditInterval(f, edits[list[k]], p, c.radii.x, sat);
         if (intervalMayContainSurface(f, c.radii.w)) mask |= uint64_t(1) << m;
       }
       b.list.z = uint32_t(mask);

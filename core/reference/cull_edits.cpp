@@ -1,8 +1,8 @@
 // cull_edits — CPU reference (GPU: shaders/cull_edits.comp.glsl, variants count / write).
 #include <bit>
 
-#include "reference.h"
 #include "../parallel.h"
+#include "reference.h"
 
 namespace bl::reference {
 
@@ -15,26 +15,27 @@ namespace {
 constexpr uint32_t kMaskedList = 64;
 
 // Walks the parent's list forward from position `start` at the child's centre, or at the
-// centres of a leaf's 8 sample octants (shaders/lib/cull.h), keeping the running values there; calls keep(k, editIndex) for the
-// k-th kept edit after the last restart. Returns (kept count, position of the last restart in
-// the parent's list, 0 if none). With start > 0 (the write half) the edit at `start` is the
-// last restart the count half found: it is kept, and no restart follows it.
+// centres of a leaf's 8 sample octants (shaders/lib/cull.h), keeping the running values there;
+// calls keep(k, editIndex) for the k-th kept edit after the last restart. Returns (kept count,
+// position of the last restart in the parent's list, 0 if none). With start > 0 (the write half)
+// the edit at `start` is the last restart the count half found: it is kept, and no restart follows
+// it.
 struct Walk {
   uint32_t kept = 0, restart = 0;
   uint64_t mask = 0;  // kept positions < 64
 };
 template <class Keep>
-Walk walkList(const LevelConstants& c, bool leaf,
-                                       const std::vector<Edit>& edits, const uint32_t* list,
-                                       uint32_t count, uint32_t start, const Brick& child,
-                                       Keep&& keep) {
+Walk walkList(const LevelConstants& c, bool leaf, const std::vector<Edit>& edits,
+              const uint32_t* list, uint32_t count, uint32_t start, const Brick& child,
+              Keep&& keep) {
   // The regions tested: the brick's bounding sphere, or for a leaf the 8 octants of its samples.
   const uint32_t regions = leaf ? 8 : 1;
   uvec3 coord(child.coord.x, child.coord.y, child.coord.z);
   vec3 centres[8];
   float g[8];  // the running value at each region's centre
   for (uint32_t o = 0; o < regions; ++o) {
-    centres[o] = leaf ? leafOctantCentre(coord, o, c.sample.x) : brickCentre(coord, c.sizes.y, c.sample.x);
+    centres[o] =
+        leaf ? leafOctantCentre(coord, o, c.sample.x) : brickCentre(coord, c.sizes.y, c.sample.x);
     g[o] = c.radii.z;
   }
   float rho = leaf ? c.radii.x : c.radii.y, sat = c.radii.z, m = c.sample.w;
@@ -100,7 +101,8 @@ void cullEditsWrite(const LevelConstants& c, bool leaf, const std::vector<Edit>&
       const uint32_t* parentList = parents.lists.data() + p.list.x;
       if (p.list.y <= kMaskedList) {
         uint32_t k = 0;
-        for (uint64_t bits = uint64_t(child.list.z) | uint64_t(child.list.w) << 32; bits; bits &= bits - 1)
+        for (uint64_t bits = uint64_t(child.list.z) | uint64_t(child.list.w) << 32; bits;
+             bits &= bits - 1)
           out[k++] = parentList[std::countr_zero(bits)];
       } else {
         walkList(c, leaf, edits, parentList, p.list.y, child.list.z, child,

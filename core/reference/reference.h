@@ -18,8 +18,8 @@ struct LevelData {
 };
 
 // count_children: for every brick of level l, evaluate its list in interval form over the
-// bounding spheres of its 64 children; child m exists iff the interval contains 0. Writes the 64-bit child mask into
-// brick.list.z (bits 0-31) and brick.list.w (bits 32-63).
+// bounding spheres of its 64 children; child m exists iff the interval contains 0. Writes the
+// 64-bit child mask into brick.list.z (bits 0-31) and brick.list.w (bits 32-63).
 void countChildren(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
                    LevelData& level, unsigned threads);
 

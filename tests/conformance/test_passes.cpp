@@ -20,8 +20,15 @@ struct DeclaredBinding {
 // A minimal SPIR-V reader: descriptor bindings of the module's resource variables.
 std::map<uint32_t, DeclaredBinding> declaredBindings(const passes::SpirvBlob& blob) {
   enum : uint32_t {
-    OpTypeImage = 25, OpTypeStruct = 30, OpTypePointer = 32, OpVariable = 59, OpDecorate = 71,
-    OpMemberDecorate = 72, DecorationNonWritable = 24, DecorationBinding = 33, DecorationSet = 34
+    OpTypeImage = 25,
+    OpTypeStruct = 30,
+    OpTypePointer = 32,
+    OpVariable = 59,
+    OpDecorate = 71,
+    OpMemberDecorate = 72,
+    DecorationNonWritable = 24,
+    DecorationBinding = 33,
+    DecorationSet = 34
   };
   std::map<uint32_t, uint32_t> binding, set, pointee, variableType;
   std::map<uint32_t, std::set<uint32_t>> nonWritableMembers;
@@ -47,8 +54,8 @@ std::map<uint32_t, DeclaredBinding> declaredBindings(const passes::SpirvBlob& bl
     d.set = set[id];
     uint32_t type = pointee[variableType[id]];
     d.image = images.count(type) > 0;
-    d.readOnlyBuffer = !d.image && memberCount[type] > 0 &&
-                       nonWritableMembers[type].size() == memberCount[type];
+    d.readOnlyBuffer =
+        !d.image && memberCount[type] > 0 && nonWritableMembers[type].size() == memberCount[type];
     out[b] = d;
   }
   return out;
@@ -61,27 +68,28 @@ TEST(Passes, BindingsMatchShaderReflection) {
   s.edits.push_back(makeEdit(Shape::Sphere, {1, 0, 0, 0}, {0, 0, 0}));
   for (bool cull : {true, false})
     for (uint32_t bits : {8u, 16u})
-      for (EvalKernel kernel : {EvalKernel::Column, EvalKernel::ColumnShared, EvalKernel::HalfShared,
-                                EvalKernel::SampleShared})
+      for (EvalKernel kernel : {EvalKernel::Column, EvalKernel::ColumnShared,
+                                EvalKernel::HalfShared, EvalKernel::SampleShared})
         for (double voxel : {0.0, 0.002}) {  // 2 levels; 4 (wide, thread-per-brick, leaf culls)
-      BuildOptions o;
-      o.voxelSize = voxel;
-      o.cull = cull;
-      o.quantBits = bits;
-      o.evalKernel = kernel;
-      auto grid = makeGrid(s, o);
-      ASSERT_TRUE(grid.ok());
-      auto plan = passes::planConstruction(*grid, o, gpuEdits(s, *grid), {5000, 50000},
-                                           passes::PlanLimits{256, 1ull << 31});
-      ASSERT_TRUE(plan.ok()) << plan.error();
-      for (const passes::Pass& p : plan->passes) {
-        std::set<uint32_t> slots;
-        for (const passes::Binding& b : p.bindings) slots.insert(b.slot);
-        EXPECT_EQ(slots.size(), p.bindings.size()) << p.label << ": a slot bound twice";
-        auto [it, inserted] = used.emplace(p.shader, slots);
-        EXPECT_EQ(it->second, slots) << p.label << ": bindings differ between passes of one shader";
-      }
-    }
+          BuildOptions o;
+          o.voxelSize = voxel;
+          o.cull = cull;
+          o.quantBits = bits;
+          o.evalKernel = kernel;
+          auto grid = makeGrid(s, o);
+          ASSERT_TRUE(grid.ok());
+          auto plan = passes::planConstruction(*grid, o, gpuEdits(s, *grid), {5000, 50000},
+                                               passes::PlanLimits{256, 1ull << 31});
+          ASSERT_TRUE(plan.ok()) << plan.error();
+          for (const passes::Pass& p : plan->passes) {
+            std::set<uint32_t> slots;
+            for (const passes::Binding& b : p.bindings) slots.insert(b.slot);
+            EXPECT_EQ(slots.size(), p.bindings.size()) << p.label << ": a slot bound twice";
+            auto [it, inserted] = used.emplace(p.shader, slots);
+            EXPECT_EQ(it->second, slots)
+                << p.label << ": bindings differ between passes of one shader";
+          }
+        }
   EXPECT_EQ(used.size(), passes::kShaderCount) << "every shader variant is used by some plan";
 
   for (auto& [shader, slots] : used) {
@@ -169,7 +177,8 @@ TEST(Report, TimingsAndMemory) {
     names.insert(name);
     EXPECT_GE(ms, 0.0) << name;
   }
-  for (const char* want : {"count_children", "scan", "build_children", "cull_edits", "evaluate_bricks"})
+  for (const char* want :
+       {"count_children", "scan", "build_children", "cull_edits", "evaluate_bricks"})
     EXPECT_TRUE(names.count(want)) << "no timing for " << want;
   bool atlas = false;
   for (auto& [name, bytes] : out->report.memoryBytes) atlas |= name == "atlas" && bytes > 0;

@@ -29,12 +29,11 @@ Scene carvedScene() {
 Scene allShapesScene() {
   Scene s;
   s.voxelSize = 0.05;
-  const Shape shapes[] = {Shape::Sphere,   Shape::Box,        Shape::Torus,   Shape::Capsule,
-                          Shape::Cylinder, Shape::Cone,       Shape::Octahedron, Shape::BoxFrame};
-  const std::array<double, 4> params[] = {{0.4, 0, 0, 0},    {0.35, 0.3, 0.25, 0.05},
-                                          {0.35, 0.12, 0, 0}, {0.3, 0.15, 0, 0},
-                                          {0.3, 0.25, 0, 0},  {0.35, 0.3, 0.1, 0},
-                                          {0.45, 0, 0, 0},    {0.35, 0.3, 0.3, 0.05}};
+  const Shape shapes[] = {Shape::Sphere,   Shape::Box,  Shape::Torus,      Shape::Capsule,
+                          Shape::Cylinder, Shape::Cone, Shape::Octahedron, Shape::BoxFrame};
+  const std::array<double, 4> params[] = {
+      {0.4, 0, 0, 0},    {0.35, 0.3, 0.25, 0.05}, {0.35, 0.12, 0, 0}, {0.3, 0.15, 0, 0},
+      {0.3, 0.25, 0, 0}, {0.35, 0.3, 0.1, 0},     {0.45, 0, 0, 0},    {0.35, 0.3, 0.3, 0.05}};
   for (int i = 0; i < 8; ++i) {
     double x = -1.4 + 0.4 * i;
     s.edits.push_back(makeEdit(shapes[i], params[i], {x, 0.1 * (i % 3), -0.1 * (i % 2)}, Op::Union,
@@ -62,7 +61,8 @@ TEST(Scenes, EveryEvalKernel) {
   chain.voxelSize = 0.04;
   for (int i = 0; i < 80; ++i)
     chain.edits.push_back(makeEdit(i % 2 ? Shape::Sphere : Shape::Box, {0.2, 0.15, 0.12, 0.02},
-                                   {-0.8 + 0.02 * i, 0.05 * (i % 3), -0.04 * (i % 5)}, Op::Union, 0.1));
+                                   {-0.8 + 0.02 * i, 0.05 * (i % 3), -0.04 * (i % 5)}, Op::Union,
+                                   0.1));
   for (EvalKernel kernel : {EvalKernel::Column, EvalKernel::ColumnShared, EvalKernel::HalfShared,
                             EvalKernel::SampleShared})
     for (uint32_t bits : {8u, 16u}) {
@@ -84,7 +84,8 @@ TEST(Scenes, FourLevels) {
   s.voxelSize = 0.0004;
   s.edits.push_back(makeEdit(Shape::Sphere, {0.08, 0, 0, 0}, {0, 0, 0}));
   s.edits.push_back(makeEdit(Shape::Sphere, {0.05, 0, 0, 0}, {0.07, 0.03, 0}, Op::Union, 0.02));
-  s.edits.push_back(makeEdit(Shape::Box, {0.04, 0.04, 0.04, 0.01}, {-0.06, 0, 0.02}, Op::Subtract, 0.01));
+  s.edits.push_back(
+      makeEdit(Shape::Box, {0.04, 0.04, 0.04, 0.01}, {-0.06, 0, 0.02}, Op::Subtract, 0.01));
   BuildOutput probe = *reference::construct(s, options(true));
   ASSERT_EQ(probe.grid.leafLevel, 4u);
   EXPECT_GT(expectSameBuild(s, options(true), "four levels"), 1000u);

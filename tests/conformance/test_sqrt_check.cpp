@@ -20,7 +20,8 @@ namespace {
 
 std::vector<uint32_t> inputs() {
   std::vector<uint32_t> v;
-  for (uint32_t b = std::bit_cast<uint32_t>(1.0f); b < std::bit_cast<uint32_t>(4.0f); ++b) v.push_back(b);
+  for (uint32_t b = std::bit_cast<uint32_t>(1.0f); b < std::bit_cast<uint32_t>(4.0f); ++b)
+    v.push_back(b);
   for (uint32_t b = 0; b < 1u << 16; ++b) v.push_back(b);  // 0 and the smallest subnormals
   for (int e = -149; e <= 127; ++e) {  // around every power of two, and of 2^-79 and 2^127
     uint32_t p = std::bit_cast<uint32_t>(std::ldexp(1.0f, e));
@@ -28,7 +29,8 @@ std::vector<uint32_t> inputs() {
   }
   std::mt19937 rng(7);
   for (int i = 0; i < 1 << 20; ++i) v.push_back(rng() & 0x7fffffffu);  // positive, any exponent
-  for (uint32_t b : {0x7f7fffffu, 0x7f800000u, 0x7fc00000u, 0x80000000u, 0xbf800000u}) v.push_back(b);
+  for (uint32_t b : {0x7f7fffffu, 0x7f800000u, 0x7fc00000u, 0x80000000u, 0xbf800000u})
+    v.push_back(b);
   return v;
 }
 
@@ -53,19 +55,22 @@ TEST(SqrtCheck, DeviceSqrtWithPerturbedGuessesIsCorrectlyRounded) {
 
   VkDevice dev = device.handle();
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
-  VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, nullptr, 0, 1, 1, &size};
+  VkDescriptorPoolCreateInfo poolInfo{
+      VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, nullptr, 0, 1, 1, &size};
   VkDescriptorPool pool = VK_NULL_HANDLE;
   ASSERT_EQ(vkCreateDescriptorPool(dev, &poolInfo, nullptr, &pool), VK_SUCCESS);
   VkDescriptorSetLayout setLayout = (*pipelines)->setLayout();
-  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, pool, 1, &setLayout};
+  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, pool,
+                                    1, &setLayout};
   VkDescriptorSet set = VK_NULL_HANDLE;
   ASSERT_EQ(vkAllocateDescriptorSets(dev, &alloc, &set), VK_SUCCESS);
-  VkDescriptorBufferInfo infos[2] = {{src->handle(), 0, VK_WHOLE_SIZE}, {dst->handle(), 0, VK_WHOLE_SIZE}};
+  VkDescriptorBufferInfo infos[2] = {{src->handle(), 0, VK_WHOLE_SIZE},
+                                     {dst->handle(), 0, VK_WHOLE_SIZE}};
   VkWriteDescriptorSet writes[2] = {};
   const uint32_t bindings[2] = {BL_SLOT_SRC_LISTS, BL_SLOT_LISTS};
   for (int i = 0; i < 2; ++i)
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, bindings[i], 0, 1,
-                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &infos[i], nullptr};
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set,       bindings[i], 0, 1,
+                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,      nullptr, &infos[i], nullptr};
   vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
 
   auto commands = vk::CommandContext::create(device);
@@ -76,7 +81,8 @@ TEST(SqrtCheck, DeviceSqrtWithPerturbedGuessesIsCorrectlyRounded) {
   const uint32_t groups = 1024;
   pc.params = glsl::uvec4(uint32_t(in.size()), groups * BL_WG_LINEAR, 0, 0);
   vkCmdBindPipeline(*cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *pipeline);
-  vkCmdBindDescriptorSets(*cmd, VK_PIPELINE_BIND_POINT_COMPUTE, (*pipelines)->layout(), 0, 1, &set, 0, nullptr);
+  vkCmdBindDescriptorSets(*cmd, VK_PIPELINE_BIND_POINT_COMPUTE, (*pipelines)->layout(), 0, 1, &set,
+                          0, nullptr);
   vkCmdPushConstants(*cmd, (*pipelines)->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
   vkCmdDispatch(*cmd, groups, 1, 1);  // the shader strides over every value
   vk::memoryBarrier(*cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
