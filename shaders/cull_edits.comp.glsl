@@ -42,7 +42,6 @@ layout(local_size_x = BL_WG_LINEAR) in;
 #define BL_CULL_REGIONS 1u
 #endif
 
-
 // The walk's bookkeeping, shared by the variants. kept: entries kept since the last restart;
 // restart: its position in the parent's list; mask: the kept positions < 64 (count variant).
 struct Walk {
@@ -76,7 +75,7 @@ void finish(uint j, Walk w, uint parentCount, uint offset) {
   bricks[j].list = uvec4(offset, bricks[j].list.y, 0u, 0u);
 #else
   bricks[j].list.y = w.kept;
-  if (parentCount <= 64u) {
+  if (parentCount <= BL_CULL_MASKED_LIST) {
     bricks[j].list.z = w.mask.x;
     bricks[j].list.w = w.mask.y;
   } else {
@@ -94,7 +93,7 @@ void main() {
   Brick parent = srcBricks[child.coord.w];
 #if BL_CULL_WRITE
   uint offset = scan[j];
-  if (parent.list.y <= 64u) {  // the count variant left the kept positions as a mask
+  if (parent.list.y <= BL_CULL_MASKED_LIST) {  // the count variant left the kept positions
     uint k = 0u;
     for (uint w = 0u; w < 2u; ++w) {
       uint bits = w == 0u ? child.list.z : child.list.w;
@@ -106,7 +105,7 @@ void main() {
         ++k;
       }
     }
-    bricks[j].list = uvec4(offset, child.list.y, 0u, 0u);
+    finish(j, Walk(0u, 0u, uvec2(0u, 0u)), parent.list.y, offset);
     return;
   }
 #endif
@@ -139,12 +138,10 @@ void main() {
     Edit e = edits[index];
     uint op = e.kind.y;
     float r = e.transform.z;
-    bool test = i != start || start == 0u;
-    bool allDrop = test, allRestart = test;
+    bool allDrop = true, allRestart = true;
     for (uint o = 0u; o < BL_CULL_REGIONS; ++o) {
       float dc = editDistance(e, centres[o]);
-      vec2 f = i == 0u ? unknownBounds(sat) : runningBounds(g[o], rho, sat, m);
-      uint act = pruneEdit(op, r, dc, rho, f, sat, m);
+      uint act = pruneEntry(i, start, op, r, dc, g[o], rho, sat, m);
       allDrop = allDrop && act == BL_PRUNE_DROP;
       allRestart = allRestart && act == BL_PRUNE_RESTART;
       g[o] = combineEdit(g[o], dc, op, r, e.transform.w, sat);
@@ -170,7 +167,7 @@ void main() {
   Brick parent = srcBricks[child.coord.w];
 #if BL_CULL_WRITE
   uint offset = scan[j];
-  if (parent.list.y <= 64u) {  // the count variant left the kept positions as a mask
+  if (parent.list.y <= BL_CULL_MASKED_LIST) {  // the count variant left the kept positions
     uint word = t < 32u ? child.list.z : child.list.w;
     uint bit = 1u << (t & 31u);
     if ((word & bit) != 0u) {
@@ -179,7 +176,7 @@ void main() {
       if (offset + rank < pc.params.x) lists[offset + rank] = srcLists[parent.list.x + t];
     }
     barrier();  // every thread has read bricks[j] before thread 0 rewrites it
-    if (t == 0u) bricks[j].list = uvec4(offset, child.list.y, 0u, 0u);
+    if (t == 0u) finish(j, Walk(0u, 0u, uvec2(0u, 0u)), parent.list.y, offset);
     return;
   }
   uint start = child.list.z;  // the last restart (0: none), found by the count variant
@@ -212,11 +209,7 @@ void main() {
         float dc = wideDc[k];
         uint op = wideOp[k];
         float r = wideR[k];
-        uint act = BL_PRUNE_KEEP;
-        if (i != start || start == 0u) {
-          vec2 f = i == 0u ? unknownBounds(sat) : runningBounds(g, rho, sat, m);
-          act = pruneEdit(op, r, dc, rho, f, sat, m);
-        }
+        uint act = pruneEntry(i, start, op, r, dc, g, rho, sat, m);
         record(w, act == BL_PRUNE_DROP, act == BL_PRUNE_RESTART, i, wideIndex[k], offset);
         g = combineEdit(g, dc, op, r, wideInv[k], sat);
       }

@@ -1,6 +1,7 @@
 // cull_edits — CPU reference (GPU: shaders/cull_edits.comp.glsl, variants count / write).
 #include <bit>
 
+#include "../../shaders/shared/bl_passes.h"
 #include "../parallel.h"
 #include "reference.h"
 
@@ -10,16 +11,14 @@ using namespace glsl;
 using glsl::Edit;  // the evaluation form, not bl::Edit
 
 namespace {
-// A parent list of at most this many edits passes the kept positions from the count half to
-// the write half as a mask (Brick.list.zw), so the write half copies instead of walking again.
-constexpr uint32_t kMaskedList = 64;
-
 // Walks the parent's list forward from position `start` at the child's centre, or at the
 // centres of a leaf's 8 sample octants (shaders/lib/cull.h), keeping the running values there;
-// calls keep(k, editIndex) for the k-th kept edit after the last restart. Returns (kept count,
-// position of the last restart in the parent's list, 0 if none). With start > 0 (the write half)
-// the edit at `start` is the last restart the count half found: it is kept, and no restart follows
-// it.
+// calls keep(k, editIndex) for the k-th kept edit after the last restart. Returns the kept
+// count, the position of the last restart in the parent's list (0 if none) and the kept
+// positions below 64 (a parent list of at most BL_CULL_MASKED_LIST edits hands them to the write
+// half in Brick.list.zw, which then copies instead of walking again). With start > 0 (the write
+// half) the edit at `start` is the last restart the count half found: it is kept, and no
+// restart follows it.
 struct Walk {
   uint32_t kept = 0, restart = 0;
   uint64_t mask = 0;  // kept positions < 64
@@ -44,12 +43,10 @@ Walk walkList(const LevelConstants& c, bool leaf, const std::vector<Edit>& edits
     const Edit& e = edits[list[i]];
     uint op = e.kind.y;
     float r = e.transform.z;
-    bool test = i != start || start == 0;
-    bool allDrop = test, allRestart = test;
+    bool allDrop = true, allRestart = true;
     for (uint32_t o = 0; o < regions; ++o) {
       float dc = editDistance(e, centres[o]);
-      vec2 f = i == 0 ? unknownBounds(sat) : runningBounds(g[o], rho, sat, m);
-      uint act = pruneEdit(op, r, dc, rho, f, sat, m);
+      uint act = pruneEntry(i, start, op, r, dc, g[o], rho, sat, m);
       allDrop = allDrop && act == BL_PRUNE_DROP;
       allRestart = allRestart && act == BL_PRUNE_RESTART;
       g[o] = combineEdit(g[o], dc, op, r, e.transform.w, sat);
@@ -80,7 +77,7 @@ void cullEditsCount(const LevelConstants& c, bool leaf, const std::vector<Edit>&
       counts[j] = w.kept;
       children[j].list.y = w.kept;
       // For the write half, then cleared: the kept positions, or where to walk from.
-      if (p.list.y <= kMaskedList) {
+      if (p.list.y <= BL_CULL_MASKED_LIST) {
         children[j].list.z = uint32_t(w.mask);
         children[j].list.w = uint32_t(w.mask >> 32);
       } else {
@@ -99,7 +96,7 @@ void cullEditsWrite(const LevelConstants& c, bool leaf, const std::vector<Edit>&
       const Brick& p = parents.bricks[child.coord.w];
       uint32_t* out = children.lists.data() + offsets[j];
       const uint32_t* parentList = parents.lists.data() + p.list.x;
-      if (p.list.y <= kMaskedList) {
+      if (p.list.y <= BL_CULL_MASKED_LIST) {
         uint32_t k = 0;
         for (uint64_t bits = uint64_t(child.list.z) | uint64_t(child.list.w) << 32; bits;
              bits &= bits - 1)

@@ -50,6 +50,17 @@ BL_FN uint pruneEdit(uint op, float r, float dc, float rho, vec2 f, float sat, f
   return BL_PRUNE_KEEP;
 }
 
+// The decision on entry i of a parent's list walked from position `start` (0, or the last
+// restart the count variant found), g the running value at the region's centre: the first
+// entry is tested against any saturated value (the list may begin at a restart); the entry a
+// walk resumes at is that restart, kept untested.
+BL_FN uint pruneEntry(uint i, uint start, uint op, float r, float dc, float g, float rho, float sat,
+                      float m) {
+  if (i == start && start != 0u) return BL_PRUNE_KEEP;
+  vec2 f = i == 0u ? unknownBounds(sat) : runningBounds(g, rho, sat, m);
+  return pruneEdit(op, r, dc, rho, f, sat, m);
+}
+
 // Brick test: a region may contain surface only if the field's interval over it (from
 // applyEditInterval, shaders/lib/sdf_ops.h) contains 0. Its ends stay inside the bounds the
 // pruning assumed (docs/DESIGN.md), so a pruned list gives the very same interval.

@@ -54,6 +54,10 @@
 #define BL_DISPATCH_WIDTH 32768u
 #define BL_DISPATCH_WIDTH_LOG2 15u
 
+// cull_edits: for a parent list of at most this many edits the count variant hands the kept
+// positions to the write variant as a 64-bit mask in Brick.list.zw (else the last restart).
+#define BL_CULL_MASKED_LIST 64u
+
 // ---- Workgroup sizes --------------------------------------------------------------------------
 #define BL_WG_LINEAR_LOG2 6u       // BL_WG_LINEAR (bl_config.h) = 64 = 1 << 6
 #define BL_WG_CHILDREN BL_CHILDREN  // count_children / build_children: a thread per child
