@@ -103,6 +103,18 @@ def main():
         plt.close(fig)
         written.append(path)
 
+    def against_bricks(fig, ax, name, ylabel, title, logy=True, legend=8):
+        # The common frame of the plots against the leaf-brick count, then save.
+        ax.set_xscale("log")
+        if logy:
+            ax.set_yscale("log")
+        ax.set_xlabel("leaf bricks")
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=legend)
+        save(fig, name)
+
     seed_bricks = [s[0] for s in SEED]
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
@@ -121,14 +133,8 @@ def main():
             label=SEED_DEVICE + ": eval")
     ax.plot(seed_bricks, [s[3] + s[4] for s in SEED], "-", marker="D", color=grey, mfc="none",
             label=SEED_DEVICE + ": total")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("leaf bricks")
-    ax.set_ylabel("GPU time per build, ms (median)")
-    ax.set_title("Construction time, culled (build = every pass but evaluate_bricks)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
-    save(fig, "time")
+    against_bricks(fig, ax, "time", "GPU time per build, ms (median)",
+                   "Construction time, culled (build = every pass but evaluate_bricks)", legend=7)
 
     # Edits per brick against bricks.
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -136,13 +142,8 @@ def main():
         ax.plot([r["bricks"] for r in run["culled"]],
                 [r["edits_per_brick"] for r in run["culled"]], "-o",
                 color=colours[i % len(colours)], label=run["label"])
-    ax.set_xscale("log")
-    ax.set_xlabel("leaf bricks")
-    ax.set_ylabel("edits per leaf brick (mean, culled)")
-    ax.set_title("Edits kept per brick by exact culling")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, "edits")
+    against_bricks(fig, ax, "edits", "edits per leaf brick (mean, culled)",
+                   "Edits kept per brick by exact culling", logy=False)
 
     # Ours against the seed at its four brick counts: grouped bars (log y).
     fig, ax = plt.subplots(figsize=(9, 5))
@@ -186,14 +187,8 @@ def main():
         if rows:
             ax.plot([r["bricks"] for r in rows], [r["eval_rate_median"]["g_per_s"] for r in rows],
                     "-o", color=colours[i % len(colours)], label=run["label"])
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("leaf bricks")
-    ax.set_ylabel("edit evaluations per second, G/s (median)")
-    ax.set_title("evaluate_bricks throughput, culled")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, "eval_rate")
+    against_bricks(fig, ax, "eval_rate", "edit evaluations per second, G/s (median)",
+                   "evaluate_bricks throughput, culled")
 
     # Memory of the culled build against bricks, beside the seed's one published point.
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -210,14 +205,8 @@ def main():
                     "--o", color=c, mfc="none", label=run["label"] + ": holding data")
     ax.plot([SEED_MEMORY[0]], [SEED_MEMORY[1] / 1e6], "s", color=grey,
             label="seed (RTX 3070, dissertation), incl. 54 MB BLAS")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("leaf bricks")
-    ax.set_ylabel("GPU memory of the build, MB (no BLAS/TLAS)")
-    ax.set_title("Construction memory, culled")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
-    save(fig, "memory")
+    against_bricks(fig, ax, "memory", "GPU memory of the build, MB (no BLAS/TLAS)",
+                   "Construction memory, culled", legend=7)
 
     for path in written:
         print(path)
