@@ -1,0 +1,150 @@
+// cmd_mesh.cpp — `bricklayer mesh SCENE.json|F.brk --out F.ply|F.obj`: the zero level set as a
+// triangle mesh (core/mesh/), from an atlas file or from a scene built on a backend.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "app/backend_choice.h"
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "core/atlas_file.h"
+#include "core/mesh/mesh_file.h"
+#include "core/scene_json.h"
+
+namespace bl::app {
+namespace {
+const char* kHelp =
+    "usage: bricklayer mesh SCENE.json|F.brk --out F.ply|F.obj [options]\n"
+    "\n"
+    "Writes the zero level set of the field as a triangle mesh: marching tetrahedra over the\n"
+    "leaf bricks' samples, welded across brick faces (crack-free), per-vertex normals from the\n"
+    "field's gradient, triangles wound counter-clockwise seen from outside. PLY is binary\n"
+    "little-endian (Blender, MeshLab: File > Import), OBJ is text. A scene is built first\n"
+    "(as 'bricklayer build' does); a .brk file is read. Prints the vertex and triangle counts,\n"
+    "the edges used by only one triangle (0: watertight), area and enclosed volume.\n"
+    "\n"
+    "options:\n"
+    "  --out F            .ply or .obj (required; the format follows the extension)\n"
+    "  --backend B        build a scene on: cpu | vulkan | d3d12 | auto (default auto)\n"
+    "  --device N         GPU device index (see 'bricklayer devices')\n"
+    "  --validation       enable the Vulkan validation layer / the D3D12 debug layer\n"
+    "  --voxel-size V     override the scene's voxel_size (scene files only)\n"
+    "  --threads N        CPU threads (default: all cores)\n"
+    "  --json             print one JSON object on stdout instead of the summary\n"
+    "  --quiet            no progress output\n"
+    "\n"
+    "exit status: 0 success, 2 error (bad arguments, unreadable input, unwritable output)\n";
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "bricklayer mesh: %s\n", message.c_str());
+  return 2;
+}
+}  // namespace
+
+int cmdMesh(const Args& args) {
+  ArgReader r("mesh", args);
+  if (r.flag("--help") || r.flag("-h")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
+  const bool json = r.flag("--json");
+  const bool quiet = r.flag("--quiet");
+  const auto out = r.value("--out");
+  const auto voxel = r.number("--voxel-size");
+  const auto threads = r.count("--threads");
+  const auto inputs = r.positionals();
+  if (!r.failed() && inputs.size() != 1)
+    r.setError("expected one SCENE.json or F.brk, got " + std::to_string(inputs.size()) +
+               " (see bricklayer mesh --help)");
+  if (!r.failed() && !out) r.setError("--out F.ply or F.obj is required");
+  if (!r.failed() && voxel && !(*voxel > 0)) r.setError("--voxel-size must be > 0");
+  if (r.failed()) return r.fail();
+  if (auto format = mesh::meshFormatOf(*out); !format) return fail(format.error());
+  const std::string& input = inputs[0];
+  const bool isAtlas = endsWith(input, ".brk");
+  if (isAtlas && voxel)
+    return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
+  const bool progress = !quiet && !json && isatty(2);
+  auto say = [&](const char* what) {
+    if (progress) std::fprintf(stderr, "\r%-40s", what), std::fflush(stderr);
+  };
+
+  auto t0 = std::chrono::steady_clock::now();
+  BrickAtlas atlas;
+  std::string backendName = "file";
+  if (isAtlas) {
+    auto a = readAtlas(input);
+    if (!a) return fail(a.error());
+    atlas = std::move(*a);
+  } else {
+    auto scene = loadScene(input);
+    if (!scene) {
+      std::fprintf(stderr, "%s\n", scene.error().c_str());
+      return 2;
+    }
+    auto backend = makeBackend(choice);
+    if (!backend) return fail(backend.error());
+    BuildOptions options;
+    if (voxel) options.voxelSize = *voxel;
+    if (threads) options.threads = unsigned(*threads);
+    applyBudgets(options, **backend, std::nullopt, std::nullopt);
+    say("mesh: building the atlas");
+    auto built = (*backend)->build(*scene, options, {});
+    if (!built) return fail(input + ": " + built.error());
+    backendName = built->report.backend;
+    atlas = std::move(built->atlas);
+  }
+  const double loadMs = msSince(t0);
+  auto t1 = std::chrono::steady_clock::now();
+  say("mesh: extracting the level set");
+  mesh::Mesh m = mesh::extractMesh(atlas, threads ? unsigned(*threads) : 0);
+  const double meshMs = msSince(t1);
+  mesh::EdgeCounts edges = mesh::countEdges(m);
+  auto t2 = std::chrono::steady_clock::now();
+  say("mesh: writing");
+  Status w = mesh::writeMesh(*out, m);
+  if (progress) std::fprintf(stderr, "\r%40s\r", "");
+  if (!w) return fail(w.error());
+  const double writeMs = msSince(t2);
+  const double area = mesh::surfaceArea(m), volume = mesh::enclosedVolume(m);
+  if (json) {
+    nlohmann::json j = {{"input", input},
+                        {"out", *out},
+                        {"backend", backendName},
+                        {"bricks", atlas.brickCount()},
+                        {"vertices", m.positions.size()},
+                        {"triangles", m.triangles.size()},
+                        {"edges", edges.edges},
+                        {"boundary_edges", edges.boundary},
+                        {"non_manifold_edges", edges.nonManifold},
+                        {"area", area},
+                        {"volume", volume},
+                        {"load_ms", loadMs},
+                        {"mesh_ms", meshMs},
+                        {"write_ms", writeMs}};
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("%s: %zu bricks -> %s: %zu vertices, %zu triangles\n", input.c_str(),
+                atlas.brickCount(), out->c_str(), m.positions.size(), m.triangles.size());
+    std::printf("edges used by one triangle: %llu%s; area %.6g, volume %.6g\n",
+                (unsigned long long)edges.boundary,
+                edges.boundary ? " (open: the surface reaches the grid's border)" : " (watertight)",
+                area, volume);
+    std::printf("times: %s %.1f ms, mesh %.1f ms, write %.1f ms\n", isAtlas ? "read" : "build",
+                loadMs, meshMs, writeMs);
+  }
+  return 0;
+}
+
+}  // namespace bl::app

@@ -1,0 +1,45 @@
+// mesh.h — a triangle mesh of the field's zero level set, extracted from the leaf bricks of an
+// atlas (core/mesh/extract_mesh.cpp), and what can be measured on it (core/mesh/mesh_checks.cpp).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "../atlas.h"
+
+namespace bl::mesh {
+
+struct Mesh {
+  std::vector<std::array<float, 3>> positions;     // world units
+  std::vector<std::array<float, 3>> normals;       // unit, outward (towards positive distance)
+  std::vector<std::array<uint32_t, 3>> triangles;  // counter-clockwise seen from outside
+};
+
+// Marching tetrahedra over every cell of every leaf brick (docs/DESIGN.md, "Mesh export"): each
+// cell of 8 samples is split into 6 tetrahedra along its (0,0,0)-(1,1,1) diagonal, the same way
+// in every cell, and the zero set of the linear interpolant in each tetrahedron is a triangle or
+// a quad. A sample is inside where its stored value is negative. Vertices sit on lattice edges
+// and are shared by every triangle that meets the edge, in this brick or a neighbour (the bricks
+// share their face samples), so the mesh is welded and crack-free. Deterministic: the same atlas
+// gives the same mesh on any thread count. `threads` 0: all cores. The atlas must hold samples.
+Mesh extractMesh(const BrickAtlas& atlas, unsigned threads = 0);
+
+// Where a vertex sits on its edge, as a fraction from the edge's inside end: the zero of the
+// linear interpolant, clamped to [kEdgeClamp, 1 - kEdgeClamp] so that no two vertices coincide
+// where a sample is exactly zero (no degenerate triangles).
+constexpr double kEdgeClamp = 1.0 / 1024.0;
+
+// Edges of the mesh: how many triangles use each undirected edge, summarized.
+struct EdgeCounts {
+  uint64_t edges = 0;        // distinct edges
+  uint64_t boundary = 0;     // used by one triangle (a hole or the grid's border)
+  uint64_t nonManifold = 0;  // used by three or more triangles
+};
+EdgeCounts countEdges(const Mesh& m);
+// Triangles with a repeated index or zero area.
+uint64_t degenerateTriangles(const Mesh& m);
+// Area (world units^2) and enclosed volume (divergence theorem; meaningful for a closed mesh).
+double surfaceArea(const Mesh& m);
+double enclosedVolume(const Mesh& m);
+
+}  // namespace bl::mesh
