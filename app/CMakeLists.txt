@@ -1,7 +1,7 @@
 # The `bricklayer` CLI: one file per command (cmd_<name>.cpp), all thin over core/.
 file(GLOB BL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bricklayer ${BL_APP_SOURCES})
-target_link_libraries(bricklayer PRIVATE bl_core)
+target_link_libraries(bricklayer PRIVATE bl_core bl_vdb)
 bl_target_defaults(bricklayer)
 if(MSVC)
   target_include_directories(bricklayer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/msvc_compat)  # isatty

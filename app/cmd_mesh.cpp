@@ -6,12 +6,10 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "app/backend_choice.h"
+#include "app/atlas_input.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
-#include "core/atlas_file.h"
 #include "core/mesh/mesh_file.h"
-#include "core/scene_json.h"
 
 namespace bl::app {
 namespace {
@@ -36,10 +34,6 @@ const char* kHelp =
     "  --quiet            no progress output\n"
     "\n"
     "exit status: 0 success, 2 error (bad arguments, unreadable input, unwritable output)\n";
-
-bool endsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -72,40 +66,18 @@ int cmdMesh(const Args& args) {
   if (r.failed()) return r.fail();
   if (auto format = mesh::meshFormatOf(*out); !format) return fail(format.error());
   const std::string& input = inputs[0];
-  const bool isAtlas = endsWith(input, ".brk");
-  if (isAtlas && voxel)
-    return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
   const bool progress = !quiet && !json && isatty(2);
   auto say = [&](const char* what) {
     if (progress) std::fprintf(stderr, "\r%-40s", what), std::fflush(stderr);
   };
-
-  auto t0 = std::chrono::steady_clock::now();
-  BrickAtlas atlas;
-  std::string backendName = "file";
-  if (isAtlas) {
-    auto a = readAtlas(input);
-    if (!a) return fail(a.error());
-    atlas = std::move(*a);
-  } else {
-    auto scene = loadScene(input);
-    if (!scene) {
-      std::fprintf(stderr, "%s\n", scene.error().c_str());
-      return 2;
-    }
-    auto backend = makeBackend(choice);
-    if (!backend) return fail(backend.error());
-    BuildOptions options;
-    if (voxel) options.voxelSize = *voxel;
-    if (threads) options.threads = unsigned(*threads);
-    applyBudgets(options, **backend, std::nullopt, std::nullopt);
-    say("mesh: building the atlas");
-    auto built = (*backend)->build(*scene, options, {});
-    if (!built) return fail(input + ": " + built.error());
-    backendName = built->report.backend;
-    atlas = std::move(built->atlas);
+  if (!isAtlasPath(input)) say("mesh: building the atlas");
+  auto loaded = loadAtlasInput(input, choice, voxel, threads);
+  if (!loaded) {
+    if (progress) std::fprintf(stderr, "\r%40s\r", "");
+    return fail(loaded.error());
   }
-  const double loadMs = msSince(t0);
+  const BrickAtlas& atlas = loaded->atlas;
+  const double loadMs = loaded->loadMs;
   auto t1 = std::chrono::steady_clock::now();
   say("mesh: extracting the level set");
   mesh::Mesh m = mesh::extractMesh(atlas, threads ? unsigned(*threads) : 0);
@@ -121,7 +93,7 @@ int cmdMesh(const Args& args) {
   if (json) {
     nlohmann::json j = {{"input", input},
                         {"out", *out},
-                        {"backend", backendName},
+                        {"backend", loaded->backend},
                         {"bricks", atlas.brickCount()},
                         {"vertices", m.positions.size()},
                         {"triangles", m.triangles.size()},
@@ -141,8 +113,8 @@ int cmdMesh(const Args& args) {
                 (unsigned long long)edges.boundary,
                 edges.boundary ? " (open: the surface reaches the grid's border)" : " (watertight)",
                 area, volume);
-    std::printf("times: %s %.1f ms, mesh %.1f ms, write %.1f ms\n", isAtlas ? "read" : "build",
-                loadMs, meshMs, writeMs);
+    std::printf("times: %s %.1f ms, mesh %.1f ms, write %.1f ms\n",
+                isAtlasPath(input) ? "read" : "build", loadMs, meshMs, writeMs);
   }
   return 0;
 }

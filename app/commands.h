@@ -17,6 +17,7 @@ int cmdGen(const Args& args);
 int cmdDevices(const Args& args);
 int cmdBench(const Args& args);
 int cmdMesh(const Args& args);
+int cmdVdb(const Args& args);
 int cmdView(const Args& args);
 int cmdViewD3d12(const Args& args);  // view --backend d3d12 (app/cmd_view_d3d12.cpp)
 

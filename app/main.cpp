@@ -17,6 +17,7 @@ const char* kUsage =
     "  gen KIND       generate a scene (e.g. the 'drops' benchmark scene)\n"
     "  devices        list the Vulkan devices (for build --backend vulkan --device N)\n"
     "  mesh IN        write the zero level set of a scene or .brk file as a PLY/OBJ mesh\n"
+    "  vdb IN         write the field of a scene or .brk file as an OpenVDB level set\n"
     "  bench SCENE    time construction at several voxel sizes, culled and not (table)\n"
     "  view SCENE     open a window showing the scene ray-traced on the Vulkan device\n"
     "                 (--backend d3d12: on the D3D12 device, Windows builds)\n"
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   if (!std::strcmp(cmd, "devices")) return bl::app::cmdDevices(args);
   if (!std::strcmp(cmd, "bench")) return bl::app::cmdBench(args);
   if (!std::strcmp(cmd, "mesh")) return bl::app::cmdMesh(args);
+  if (!std::strcmp(cmd, "vdb")) return bl::app::cmdVdb(args);
   if (!std::strcmp(cmd, "view")) {
     // `view --backend d3d12` is the D3D12 viewer (Windows builds); every other view is Vulkan's.
     for (size_t i = 0; i + 1 < args.size(); ++i)

@@ -10,6 +10,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-cross spirv-tools vulkan-validationlayers
   directx-headers-dev libglfw3-dev libimgui-dev libglm-dev nlohmann-json3-dev libstb-dev libgtest-dev
+  libopenvdb-dev libopenvdb-tools libboost-iostreams-dev
   xvfb xauth g++-mingw-w64-x86-64
 )
 # From bookworm-backports: lavapipe with ray query + AABB acceleration structures.

@@ -5,7 +5,17 @@ if(NOT TARGET bl_hlsl)  # no shaders in this build: no embedded HLSL to check
 endif()
 # app/orbit_camera.cpp: the viewers' camera, plain math (no window system).
 add_executable(bl_unit_tests ${BL_UNIT_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/app/orbit_camera.cpp)
-target_link_libraries(bl_unit_tests PRIVATE bl_core bl_d3d12_layout GTest::gtest_main)
+target_link_libraries(bl_unit_tests PRIVATE bl_core bl_vdb bl_d3d12_layout GTest::gtest_main)
+# test_vdb.cpp: the OpenVDB export where this build has it, the one-line refusal where not.
+if(BL_HAVE_OPENVDB)
+  target_compile_definitions(bl_unit_tests PRIVATE BL_TEST_OPENVDB=1)
+  find_program(BL_VDB_PRINT vdb_print)
+  if(BL_VDB_PRINT)
+    target_compile_definitions(bl_unit_tests PRIVATE BL_VDB_PRINT="${BL_VDB_PRINT}")
+  endif()
+else()
+  target_compile_definitions(bl_unit_tests PRIVATE BL_TEST_OPENVDB=0)
+endif()
 if(TARGET bl_hlsl)
   target_link_libraries(bl_unit_tests PRIVATE bl_hlsl)  # test_d3d12_hlsl.cpp: the embedded HLSL
   # test_d3d12_hlsl.cpp: which sqrt correction the shaders were built with (shaders/CMakeLists.txt)

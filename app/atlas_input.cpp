@@ -1,0 +1,46 @@
+// atlas_input.cpp — a .brk file read, or a scene built with full readback (atlas_input.h).
+#include "app/atlas_input.h"
+
+#include <chrono>
+
+#include "core/atlas_file.h"
+#include "core/scene_json.h"
+
+namespace bl::app {
+
+bool isAtlasPath(const std::string& path) {
+  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".brk") == 0;
+}
+
+Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice& choice,
+                                  std::optional<double> voxelSize,
+                                  std::optional<uint64_t> threads) {
+  auto t0 = std::chrono::steady_clock::now();
+  AtlasInput in;
+  if (isAtlasPath(input)) {
+    if (voxelSize)
+      return Error{"--voxel-size applies to scene files only (" + input + " is an atlas)"};
+    auto a = readAtlas(input);
+    if (!a) return Error{a.error()};
+    in.atlas = std::move(*a);
+    in.backend = "file";
+  } else {
+    auto scene = loadScene(input);
+    if (!scene) return Error{scene.error()};
+    auto backend = makeBackend(choice);
+    if (!backend) return Error{backend.error()};
+    BuildOptions options;
+    if (voxelSize) options.voxelSize = *voxelSize;
+    if (threads) options.threads = unsigned(*threads);
+    applyBudgets(options, **backend, std::nullopt, std::nullopt);
+    auto built = (*backend)->build(*scene, options, {});
+    if (!built) return Error{input + ": " + built.error()};
+    in.backend = built->report.backend;
+    in.atlas = std::move(built->atlas);
+  }
+  in.loadMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return in;
+}
+
+}  // namespace bl::app

@@ -1,0 +1,24 @@
+// atlas_input.h — the atlas of a command's input: a .brk file read, or a SCENE.json built on the
+// chosen backend with every sample read back (`mesh`, `vdb`).
+#pragma once
+#include <optional>
+#include <string>
+
+#include "app/backend_choice.h"
+#include "core/atlas.h"
+
+namespace bl::app {
+
+struct AtlasInput {
+  BrickAtlas atlas;
+  std::string backend;  // "file" for a .brk input, else the backend that built it
+  double loadMs = 0;    // reading or building
+};
+
+bool isAtlasPath(const std::string& path);  // ends in .brk
+
+// Errors are the user's one line: "<file>: <reason>" or "--voxel-size applies ...".
+Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice& choice,
+                                  std::optional<double> voxelSize, std::optional<uint64_t> threads);
+
+}  // namespace bl::app
