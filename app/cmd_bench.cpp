@@ -46,6 +46,7 @@ const char* kHelp =
     "  --voxel-sizes a,b,..  voxel sizes (default: the scene's)\n"
     "  --runs N              runs per configuration after one warm-up (default 5)\n"
     "  --no-uncull           skip the --no-cull builds\n"
+    "  --no-color            build distances only (no colour per sample)\n"
     "  --backend B / --device N / --validation   as for build (d3d12 in Windows builds)\n"
     "  --brick-budget N / --list-budget N        as for build (GPU default: the device's\n"
     "                                            memory)\n"
@@ -139,6 +140,7 @@ int cmdBench(const Args& args) {
   auto renderOut = r.value("--render-out");
   auto traceName = r.value("--trace");
   const bool noShadows = r.flag("--no-shadows");
+  const bool noColor = r.flag("--no-color");
   EvalKernel evalKernel = EvalKernel::Column;
   readEvalKernel(r, evalKernel);
   auto pos = r.positionals();
@@ -228,6 +230,7 @@ int cmdBench(const Args& args) {
       o.voxelSize = v;
       o.cull = cull;
       o.evalKernel = evalKernel;
+      o.color = !noColor;
       applyBudgets(o, **backend, brickBudget, listBudget);
       Config c;
       c.voxel = v;

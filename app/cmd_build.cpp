@@ -31,6 +31,7 @@ const char* kHelp =
     "                     GPU-based validation\n"
     "  --voxel-size V     override the scene's voxel_size (world units)\n"
     "  --no-cull          every brick evaluates every edit (the reference for culling)\n"
+    "  --no-color         store distances only (no RGBA8 colour per sample; a version-1 .brk)\n"
     "  --out F.brk        write the atlas (format: docs/FORMATS.md)\n"
     "  --json             print one JSON object on stdout instead of the summary\n"
     "  --band V           stored distance band in voxels (default 4, at most 6)\n"
@@ -59,6 +60,7 @@ int cmdBuild(const Args& args) {
   bool json = r.flag("--json");
   bool quiet = r.flag("--quiet");
   options.cull = !r.flag("--no-cull");
+  options.color = !r.flag("--no-color");
   auto out = r.value("--out");
   auto voxel = r.number("--voxel-size");
   auto band = r.number("--band");

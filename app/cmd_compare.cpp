@@ -45,6 +45,7 @@ const char* kHelp =
     "  --gpu-memory N     the GPU backends: the most device memory (bytes) a build may take\n"
     "  --voxel-size V     override the scene's voxel_size\n"
     "  --no-cull          build without edit culling\n"
+    "  --no-color         build distances only\n"
     "  --bits 8|16        quantization of stored samples (default 8)\n"
     "  --out-dir DIR      also write DIR/<backend>.brk\n"
     "  --max-listed N     list at most N differing bricks / samples per pair (default 10)\n"
@@ -98,6 +99,7 @@ int cmdCompare(const Args& args) {
   const bool json = r.flag("--json");
   BuildOptions options;
   options.cull = !r.flag("--no-cull");
+  options.color = !r.flag("--no-color");
   const auto voxel = r.number("--voxel-size");
   const auto bits = r.count("--bits");
   const auto outDir = r.value("--out-dir");

@@ -104,13 +104,14 @@ int cmdInfo(const Args& args) {
   if (json) {
     nlohmann::json j;
     j["file"] = files[0];
-    j["version"] = kAtlasFileVersion;
+    j["version"] = atlasFileVersion(a);
     j["voxel_size"] = a.voxelSize;
     j["origin"] = a.origin;
     j["leaf_level"] = a.leafLevel;
     j["band"] = a.band;
     j["quant_bits"] = a.quantBits;
-    j["channels"] = kAtlasChannels;
+    j["channels"] = atlasChannels(a);
+    j["color"] = a.hasColors();
     j["bricks"] = a.brickCount();
     j["bytes"] = atlasFileBytes(a);
     if (a.brickCount()) {
@@ -133,7 +134,8 @@ int cmdInfo(const Args& args) {
   }
 
   std::printf("file:         %s\n", files[0].c_str());
-  std::printf("version:      %u\n", kAtlasFileVersion);
+  std::printf("version:      %u (%s)\n", atlasFileVersion(a),
+              a.hasColors() ? "distance + RGBA8 colour" : "distance only");
   std::printf("voxel size:   %g\n", a.voxelSize);
   std::printf("origin:       (%g, %g, %g)\n", a.origin[0], a.origin[1], a.origin[2]);
   std::printf("leaf level:   %u\n", a.leafLevel);

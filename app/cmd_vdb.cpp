@@ -86,15 +86,17 @@ int cmdVdb(const Args& args) {
                         {"voxel_size", probe->voxelSize},
                         {"background", probe->background},
                         {"active_voxels", probe->activeVoxels},
+                        {"color_grid", probe->hasColor},
                         {"load_ms", loaded->loadMs},
                         {"write_ms", writeMs}};
     std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf(
         "%s: %zu bricks -> %s: grid 'surface' (%s), voxel size %g, background %g, "
-        "%llu active voxels\n",
+        "%llu active voxels%s\n",
         input.c_str(), loaded->atlas.brickCount(), out->c_str(), probe->gridClass.c_str(),
-        probe->voxelSize, probe->background, (unsigned long long)probe->activeVoxels);
+        probe->voxelSize, probe->background, (unsigned long long)probe->activeVoxels,
+        probe->hasColor ? ", and grid 'color'" : "");
     std::printf("times: %s %.1f ms, write %.1f ms\n", isAtlasPath(input) ? "read" : "build",
                 loaded->loadMs, writeMs);
   }

@@ -29,7 +29,7 @@ Result<GpuRenderRuns> renderOnVulkan(vk::VulkanBackend& backend, const BrickAtla
   const vk::GpuBuild* build = backend.lastBuild();
   if (!build) return Error{"internal: the Vulkan backend kept no build"};
   const render::RenderStepInput in = render::renderStepInput(
-      atlas, ro, build->plan.atlasSlots, build->atlas.extent(), build->leafBrickCount);
+      atlas, ro, build->plan, build->atlas.extent(), build->leafBrickCount);
   auto step = render::planRenderStep(in);
   if (!step) return Error{step.error()};
   auto path = vk::chooseTracePath(backend.device(), trace);

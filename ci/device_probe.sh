@@ -3,8 +3,9 @@
 # variants side by side, so one call decides between them. For each binary under .device/
 # (bricklayer = the default build; bricklayer-<tag> = other builds, e.g. BL_SQRT_MODE=0),
 # builds the drops scene (1024 edits, seed 1) at the four sizes of the seed's table with every
-# --eval-kernel (bench, min / median of RUNS) and prints per-pass GPU times of the default
-# kernel; writes the default binary's fastest kernel at the largest size to $OUT/eval_kernel
+# --eval-kernel (bench, min / median of RUNS), the default kernel once more without colour
+# (--no-color), and prints per-pass GPU times of the default kernel; writes the default
+# binary's fastest kernel at the largest size to $OUT/eval_kernel
 # (ci/device_bench.sh reads it: `./ci/device_probe.sh; ./ci/device_bench.sh`).
 # Expects the Vulkan loader .debs in .gl/. Writes its log to $OUT/logs/probe.log.
 set -uo pipefail
@@ -43,6 +44,11 @@ for b in .device/bricklayer*; do
       | tee -a "$log"
   done
 done
+# The cost of colour: the default binary and kernel without it (build --no-color).
+echo "== bricklayer --eval-kernel column --no-color" | tee -a "$log"
+$bl bench /tmp/drops.json --backend vulkan --voxel-sizes "$voxels" --runs "$runs" --no-uncull \
+  --eval-kernel column --no-color --json-out /tmp/nocolor.json 2>>"$log" | grep -E '^\| [0-9]' \
+  | tee -a "$log"
 python3 ci/device_probe_passes.py --winner /tmp/kernel_bricklayer_ $kernels > /tmp/winner.txt
 tee -a "$log" < /tmp/winner.txt
 tail -n 1 /tmp/winner.txt | awk '{print $NF}' > "$dest/eval_kernel"

@@ -58,6 +58,10 @@ struct BrickAtlas {
   // Empty for a GPU build that kept its samples on the GPU (AtlasReadback::Bricks, core/backend.h):
   // such an atlas describes the bricks (header, coordinates) but cannot be sampled or written.
   SampleBytes samples;
+  // Colour per sample, RGBA8 (r | g << 8 | b << 16 | a << 24, alpha 255), in the samples' order
+  // (brickCount * 512 entries); empty for a build without colour (--no-color) or an atlas that
+  // kept them on the GPU. The blend and its rounding: shaders/lib/color.h.
+  std::vector<uint32_t> colors;
   // Per brick: how many edits its list holds (for the renderer's edit-count heatmap). Filled
   // by a build; not stored in .brk files, so empty for an atlas read from disk.
   std::vector<uint32_t> editCounts;
@@ -66,6 +70,10 @@ struct BrickAtlas {
   // Every brick's samples are here (false: they stayed on the GPU).
   bool hasSamples() const { return samples.size() == brickCount() * 512 * bytesPerSample(); }
   size_t bytesPerSample() const { return quantBits / 8; }
+  bool hasColors() const { return colors.size() == brickCount() * 512 && brickCount() > 0; }
+  uint32_t color(size_t brick, uint32_t x, uint32_t y, uint32_t z) const {
+    return colors[brick * 512 + x + 8 * y + 64 * z];
+  }
   float qmax() const { return quantBits == 16 ? 32767.0f : 127.0f; }
   int32_t sample(size_t brick, uint32_t x, uint32_t y, uint32_t z) const {
     size_t i = brick * 512 + x + 8 * y + 64 * z;

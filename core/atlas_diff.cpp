@@ -97,11 +97,19 @@ nlohmann::json coordsJson(const std::vector<Coord>& list, size_t maxListed) {
   return j;
 }
 
+// "#rrggbbaa".
+std::string colorText(uint32_t c) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x%02x", c & 255, c >> 8 & 255, c >> 16 & 255,
+                c >> 24 & 255);
+  return buf;
+}
+
 }  // namespace
 
 bool AtlasDiff::identical() const {
   return headerDifferences.empty() && onlyInA.empty() && onlyInB.empty() && !brickOrderDiffers &&
-         differingSamples == 0;
+         differingSamples == 0 && differingColors == 0;
 }
 
 AtlasDiff diffAtlases(const BrickAtlas& a, const BrickAtlas& b, size_t maxListed) {
@@ -134,6 +142,10 @@ AtlasDiff diffAtlases(const BrickAtlas& a, const BrickAtlas& b, size_t maxListed
     if (common[k].second < common[k - 1].second) d.brickOrderDiffers = true;
 
   d.samplesCompared = d.headerDifferences.empty();
+  // Colour in one atlas only: reported with the headers, the distances still compared.
+  if (a.hasColors() != b.hasColors())
+    d.headerDifferences.push_back(std::string("color: ") + (a.hasColors() ? "stored" : "none") +
+                                  " vs " + (b.hasColors() ? "stored" : "none"));
   if (!d.samplesCompared) return d;
   BL_CHECK(a.samples.size() == a.brickCount() * BL_BRICK_SAMPLE_COUNT * a.bytesPerSample());
   BL_CHECK(b.samples.size() == b.brickCount() * BL_BRICK_SAMPLE_COUNT * b.bytesPerSample());
@@ -146,6 +158,24 @@ AtlasDiff diffAtlases(const BrickAtlas& a, const BrickAtlas& b, size_t maxListed
       d.maxDifferenceLsb = std::max(d.maxDifferenceLsb, std::abs(qa - qb));
       if (d.firstDifferences.size() < maxListed)
         d.firstDifferences.push_back({a.coords[ia], x, y, z, qa, qb});
+    }
+  d.colorsCompared = a.hasColors() && b.hasColors();
+  if (!d.colorsCompared) return d;
+  for (auto [ia, ib] : common)
+    for (uint32_t i = 0; i < BL_BRICK_SAMPLE_COUNT; ++i) {
+      uint32_t x = i % 8, y = i / 8 % 8, z = i / 64;
+      uint32_t ca = a.color(ia, x, y, z), cb = b.color(ib, x, y, z);
+      if (ca == cb) continue;
+      ++d.differingColors;
+      for (int k = 0; k < 4; ++k) {
+        int32_t va = int32_t(ca >> (8 * k) & 255), vb = int32_t(cb >> (8 * k) & 255);
+        if (va == vb) continue;
+        ++d.differingChannel[k];
+        d.maxChannelDifference[k] =
+            std::max(d.maxChannelDifference[k], uint32_t(std::abs(va - vb)));
+      }
+      if (d.firstColorDifferences.size() < maxListed)
+        d.firstColorDifferences.push_back({a.coords[ia], x, y, z, ca, cb});
     }
   return d;
 }
@@ -181,6 +211,21 @@ std::string diffToText(const AtlasDiff& d) {
                std::to_string(s.b) + "\n";
     }
   }
+  if (d.colorsCompared) {
+    out += "colours: " + std::to_string(d.differingColors) + " of " +
+           std::to_string(d.common * BL_BRICK_SAMPLE_COUNT) + " differ";
+    static const char* kChannel[4] = {"r", "g", "b", "a"};
+    for (int k = 0; k < 4; ++k)
+      if (d.differingChannel[k])
+        out += std::string(", ") + kChannel[k] + ": " + std::to_string(d.differingChannel[k]) +
+               " (largest " + std::to_string(d.maxChannelDifference[k]) + ")";
+    out += "\n";
+    for (const auto& c : d.firstColorDifferences)
+      out += "  brick " + coordText(c.brick) + " sample " + coordText({c.x, c.y, c.z}) + ": " +
+             colorText(c.a) + " vs " + colorText(c.b) + "\n";
+  } else if (d.samplesCompared) {
+    out += "colours: not stored\n";
+  }
   out += d.identical() ? "result: identical\n" : "result: different\n";
   return out;
 }
@@ -208,6 +253,19 @@ std::string diffToJson(const AtlasDiff& d) {
                      {"a", s.a},
                      {"b", s.b}});
   j["first_differences"] = diffs;
+  j["colors_compared"] = d.colorsCompared;
+  j["differing_colors"] = d.differingColors;
+  j["differing_color_channels"] = {{"r", d.differingChannel[0]},
+                                   {"g", d.differingChannel[1]},
+                                   {"b", d.differingChannel[2]},
+                                   {"a", d.differingChannel[3]}};
+  nlohmann::json colors = nlohmann::json::array();
+  for (const auto& c : d.firstColorDifferences)
+    colors.push_back({{"brick", c.brick},
+                      {"sample", {c.x, c.y, c.z}},
+                      {"a", colorText(c.a)},
+                      {"b", colorText(c.b)}});
+  j["first_color_differences"] = colors;
   return j.dump();
 }
 

@@ -23,6 +23,12 @@ struct SampleDifference {
   int32_t a, b;                   // stored values (LSB)
 };
 
+struct ColorDifference {
+  std::array<uint32_t, 3> brick;
+  uint32_t x, y, z;
+  uint32_t a, b;  // RGBA8
+};
+
 struct AtlasDiff {
   std::vector<std::string> headerDifferences;  // e.g. "voxel_size: 0.02 vs 0.01"
   uint64_t bricksA = 0, bricksB = 0, common = 0;
@@ -33,6 +39,12 @@ struct AtlasDiff {
   uint64_t differingSamples = 0;
   int32_t maxDifferenceLsb = 0;                    // largest |a - b|
   std::vector<SampleDifference> firstDifferences;  // the first maxListed, in A's brick order
+  // Colours (when both atlases store them; one with and one without is a header difference).
+  bool colorsCompared = false;
+  uint64_t differingColors = 0;                   // samples whose RGBA8 differs
+  std::array<uint64_t, 4> differingChannel{};      // per channel r, g, b, a
+  std::array<uint32_t, 4> maxChannelDifference{};  // largest |a - b| per channel
+  std::vector<ColorDifference> firstColorDifferences;
   size_t maxListed = 10;  // how many entries of each list the text / JSON reports print
 
   bool identical() const;

@@ -59,8 +59,9 @@ struct ByteReader {
   double f64() { return std::bit_cast<double>(u64()); }
 };
 
-uint64_t bytesPerBrick(uint32_t quantBits) {
-  return kAtlasBrickRecordBytes + uint64_t(BL_BRICK_SAMPLE_COUNT) * (quantBits / 8);
+uint64_t bytesPerBrick(uint32_t quantBits, bool color) {
+  return kAtlasBrickRecordBytes + uint64_t(BL_BRICK_SAMPLE_COUNT) * (quantBits / 8) +
+         (color ? uint64_t(BL_BRICK_SAMPLE_COUNT) * kAtlasColorBytes : 0);
 }
 
 // Header values, in the order a reader meets them in the file.
@@ -102,6 +103,10 @@ Status checkBricks(const BrickAtlas& a) {
       return Error{format("brick %llu: duplicate coordinate (%u, %u, %u) (also brick %llu)", ull(b),
                           c[0], c[1], c[2], ull(it->second))};
   }
+  if (!a.colors.empty() && a.colors.size() != uint64_t(a.brickCount()) * BL_BRICK_SAMPLE_COUNT)
+    return Error{format("colour array holds %llu entries, %llu bricks need %llu",
+                        ull(a.colors.size()), ull(a.brickCount()),
+                        ull(uint64_t(a.brickCount()) * BL_BRICK_SAMPLE_COUNT))};
   const int32_t qmax = a.quantBits == 16 ? 32767 : 127;
   for (size_t b = 0; b < a.brickCount(); ++b)
     for (uint32_t i = 0; i < BL_BRICK_SAMPLE_COUNT; ++i) {
@@ -116,27 +121,35 @@ Status checkBricks(const BrickAtlas& a) {
 
 }  // namespace
 
+uint32_t atlasFileVersion(const BrickAtlas& atlas) {
+  return atlas.colors.empty() ? 1 : 2;
+}
+uint32_t atlasChannels(const BrickAtlas& atlas) {
+  return atlas.colors.empty() ? kAtlasChannels : kAtlasChannelsWithColor;
+}
+
 Status checkAtlas(const BrickAtlas& atlas) {
   if (Status s = checkHeader(atlas); !s) return s;
   return checkBricks(atlas);
 }
 
 uint64_t atlasFileBytes(const BrickAtlas& atlas) {
-  return kAtlasHeaderBytes + uint64_t(atlas.brickCount()) * bytesPerBrick(atlas.quantBits);
+  return kAtlasHeaderBytes +
+         uint64_t(atlas.brickCount()) * bytesPerBrick(atlas.quantBits, !atlas.colors.empty());
 }
 
 std::string encodeAtlas(const BrickAtlas& a) {
   ByteWriter w;
   w.out.reserve(size_t(atlasFileBytes(a)));
   w.out.append(kAtlasMagic, sizeof kAtlasMagic);
-  w.u32(kAtlasFileVersion);
+  w.u32(atlasFileVersion(a));
   w.u32(kAtlasHeaderBytes);
   w.f64(a.voxelSize);
   for (double o : a.origin) w.f64(o);
   w.u32(a.leafLevel);
   w.f32(a.band);
   w.u32(a.quantBits);
-  w.u32(kAtlasChannels);
+  w.u32(atlasChannels(a));
   w.u64(a.brickCount());
   for (const auto& c : a.coords) {
     w.u32(c[0]);
@@ -146,6 +159,7 @@ std::string encodeAtlas(const BrickAtlas& a) {
   }
   // BrickAtlas already stores samples as int8 or int16 little-endian bytes: the file layout.
   w.out.append(reinterpret_cast<const char*>(a.samples.data()), a.samples.size());
+  for (uint32_t c : a.colors) w.u32(c);  // r, g, b, a bytes in that order
   return std::move(w.out);
 }
 
@@ -154,10 +168,11 @@ Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
   if (size > 0 && std::memcmp(data, kAtlasMagic, std::min(size, sizeof kAtlasMagic)) != 0)
     return Error{"bad magic (not a .brk atlas file: it does not start with \"BRKLAYER\")"};
   ByteReader r{data, sizeof kAtlasMagic};
+  uint32_t version = 0;
   if (size >= 12) {
-    uint32_t version = r.u32();
-    if (version != kAtlasFileVersion)
-      return Error{format("unsupported version %u (this build reads version %u)", version,
+    version = r.u32();
+    if (version < 1 || version > kAtlasFileVersion)
+      return Error{format("unsupported version %u (this build reads versions 1 to %u)", version,
                           kAtlasFileVersion)};
   }
   if (size < kAtlasHeaderBytes)
@@ -165,8 +180,8 @@ Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
                         kAtlasHeaderBytes, found)};
   uint32_t headerBytes = r.u32();
   if (headerBytes != kAtlasHeaderBytes)
-    return Error{format("bad header size %u (version %u has %u)", headerBytes, kAtlasFileVersion,
-                        kAtlasHeaderBytes)};
+    return Error{
+        format("bad header size %u (version %u has %u)", headerBytes, version, kAtlasHeaderBytes)};
   BrickAtlas a;
   a.voxelSize = r.f64();
   for (double& o : a.origin) o = r.f64();
@@ -176,10 +191,14 @@ Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
   uint32_t channels = r.u32();
   uint64_t count = r.u64();
   if (Status s = checkHeader(a); !s) return Error{s.error()};
-  if (channels != kAtlasChannels)
-    return Error{format("unsupported channel count %u (version %u stores %u: distance)", channels,
-                        kAtlasFileVersion, kAtlasChannels)};
-  const uint64_t perBrick = bytesPerBrick(a.quantBits);
+  if (version == 1 && channels != kAtlasChannels)
+    return Error{format("unsupported channel count %u (version 1 stores %u: distance)", channels,
+                        kAtlasChannels)};
+  if (version == 2 && channels != kAtlasChannelsWithColor)
+    return Error{format("unsupported channel count %u (version 2 stores %u: distance, colour)",
+                        channels, kAtlasChannelsWithColor)};
+  const bool color = channels == kAtlasChannelsWithColor;
+  const uint64_t perBrick = bytesPerBrick(a.quantBits, color);
   if (count > (UINT64_MAX - kAtlasHeaderBytes) / perBrick)
     return Error{format("brick count %llu is too large", ull(count))};
   const uint64_t expected = kAtlasHeaderBytes + count * perBrick;
@@ -197,7 +216,13 @@ Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
     if (level != a.leafLevel)
       return Error{format("brick %llu: level %u != leaf level %u", ull(b), level, a.leafLevel)};
   }
-  a.samples.assign(data + r.pos, data + size);
+  const size_t sampleBytes = size_t(count) * BL_BRICK_SAMPLE_COUNT * a.bytesPerSample();
+  a.samples.assign(data + r.pos, data + r.pos + sampleBytes);
+  r.pos += sampleBytes;
+  if (color) {
+    a.colors.resize(size_t(count) * BL_BRICK_SAMPLE_COUNT);
+    for (uint32_t& c : a.colors) c = r.u32();
+  }
   if (Status s = checkBricks(a); !s) return Error{s.error()};
   return a;
 }

@@ -11,12 +11,21 @@
 namespace bl {
 
 constexpr char kAtlasMagic[8] = {'B', 'R', 'K', 'L', 'A', 'Y', 'E', 'R'};
-constexpr uint32_t kAtlasFileVersion = 1;
+// Version 1: distances only. Version 2 (written when the atlas has colours): the same header
+// with channels = 2, and after the distance samples one RGBA8 colour per sample (4 bytes, brick
+// order, samples in the same order). Both are read; an atlas without colours is written as
+// version 1, so older readers still read it.
+constexpr uint32_t kAtlasFileVersion = 2;  // the newest this build reads and writes
 // magic 8 + version 4 + header size 4 + voxel size 8 + origin 24 + leaf level 4 + band 4
 // + quant bits 4 + channels 4 + brick count 8.
 constexpr uint32_t kAtlasHeaderBytes = 72;
 constexpr uint32_t kAtlasBrickRecordBytes = 16;  // u32 x, y, z, level
 constexpr uint32_t kAtlasChannels = 1;           // distance only (version 1)
+constexpr uint32_t kAtlasChannelsWithColor = 2;  // distance + RGBA8 colour (version 2)
+constexpr uint32_t kAtlasColorBytes = 4;         // per sample
+// The version and channel count the atlas is written with.
+uint32_t atlasFileVersion(const BrickAtlas& atlas);
+uint32_t atlasChannels(const BrickAtlas& atlas);
 
 // Writes the atlas; error: "<path>: cannot write: <reason>" (also when the atlas itself is
 // inconsistent, so that nothing is written that readAtlas would reject).

@@ -28,6 +28,7 @@ struct BuildOptions {
   uint64_t listBudget = 1u << 28;   // most edit-list entries allowed in any level
   unsigned threads = 0;             // 0: hardware concurrency
   EvalKernel evalKernel = EvalKernel::Column;  // GPU backends only
+  bool color = true;                // store a colour per sample (--no-color: distances only)
 };
 
 // Level 0 is one brick covering the whole scene (its list is every edit); levels 1..leafLevel

@@ -13,8 +13,8 @@
 #   cmake -DHLSL=<trace_rayquery.hlsl> -DRENDER_H=<bl_render.h> -P check_hlsl_bindings.cmake
 # Every register must be the one backends/d3d12/layout.h's traceRootLayout() binds, read from
 # the BL_TRACE_BINDING_* #defines: t<TLAS> RaytracingAccelerationStructure, t<ATLAS>
-# Texture3D<float4> with its sampler at s<ATLAS>, t<BRICKS> ByteAddressBuffer (readonly),
-# u<COLOR> RWTexture2D<unorm float4>, u<PIXELS> RWByteAddressBuffer, b0 only
+# Texture3D<float4> with its sampler at s<ATLAS>, t<BRICKS> and t<ALBEDO> ByteAddressBuffer
+# (readonly), u<COLOR> RWTexture2D<unorm float4>, u<PIXELS> RWByteAddressBuffer, b0 only
 # `cbuffer TraceConstantsBlock`; each of them present exactly once.
 cmake_minimum_required(VERSION 3.25)
 if(RENDER_H)
@@ -24,7 +24,7 @@ if(RENDER_H)
       set(trace_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
     endif()
   endforeach()
-  foreach(role TLAS ATLAS BRICKS COLOR PIXELS)
+  foreach(role TLAS ATLAS BRICKS ALBEDO COLOR PIXELS)
     if(NOT DEFINED trace_${role})
       message(FATAL_ERROR "${RENDER_H}: no `#define BL_TRACE_BINDING_${role} <n>u`; the header format changed?")
     endif()
@@ -34,6 +34,7 @@ if(RENDER_H)
     "t${trace_ATLAS}=Texture3D<float4>"
     "s${trace_ATLAS}=SamplerState"
     "t${trace_BRICKS}=ByteAddressBuffer"
+    "t${trace_ALBEDO}=ByteAddressBuffer"
     "u${trace_COLOR}=RWTexture2D<unorm float4>"
     "u${trace_PIXELS}=RWByteAddressBuffer")
   file(STRINGS "${HLSL}" lines)

@@ -13,13 +13,18 @@
 // storage variants: evaluate_bricks_<8|16>[_<kernel>] (-DBL_ATLAS_BITS=8 / 16).
 // Brick b goes to atlas slot (b % nx, (b / nx) % ny, b / (nx ny)), 8 texels per axis, through
 // an integer view (r8i / r16i) so the stored bits are exactly the quantized value.
-// pc.level = levelConstants(leaf). params: x = nx, y = ny (atlas slots per axis).
+// With params.z = 1 the running colour is blended along (shaders/lib/color.h) and stored as
+// RGBA8 in colors[b * 512 + x + 8 y + 64 z] (the CPU reference's order); with 0 it is not
+// computed and colors is a placeholder.
+// pc.level = levelConstants(leaf). params: x = nx, y = ny (atlas slots per axis), z = colour.
 #define BL_USE_EDITS
 #define BL_USE_SRC_BRICKS
 #define BL_USE_SRC_LISTS
 #define BL_USE_COUNTERS
 #define BL_USE_ATLAS
+#define BL_USE_COLORS
 #include "pass_common.glsl"
+#include "lib/color.h"
 #include "lib/hierarchy.h"
 
 #ifndef BL_EVAL_SPT
@@ -37,6 +42,13 @@ layout(local_size_x = BL_BRICK_SAMPLES, local_size_y = BL_BRICK_SAMPLES,
 shared Edit chunkEdits[BL_EVAL_CHUNK];
 #endif
 
+// One edit at sample (s, z) of the brick at c: the colour first (it needs the value before).
+void applyEditWithColor(inout float f, inout vec3 rgb, bool color, Edit e, uvec3 c, uvec2 s, uint z, float sat) {
+  float d = editDistance(e, leafSamplePosition(c, s.x, s.y, z, pc.level.sampleParams.x));
+  if (color) rgb = blendEditColor(rgb, e, f, d);
+  f = combineEdit(f, d, e.kind.y, e.transform.z, e.transform.w, sat);
+}
+
 void main() {
   uint b = linearGroupIndex();
   if (b >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;  // uniform per workgroup
@@ -45,8 +57,13 @@ void main() {
   uvec2 s = gl_LocalInvocationID.xy;
   uint z0 = gl_LocalInvocationID.z * BL_EVAL_SPT;
   float f[BL_EVAL_SPT];
+  vec3 rgb[BL_EVAL_SPT];
   float sat = pc.level.radii.z;  // the running field starts at +sat, saturated to [-sat, sat]
-  for (uint i = 0u; i < BL_EVAL_SPT; ++i) f[i] = sat;
+  bool color = pc.params.z != 0u;  // uniform
+  for (uint i = 0u; i < BL_EVAL_SPT; ++i) {
+    f[i] = sat;
+    rgb[i] = vec3(kStartColor);
+  }
 #if BL_EVAL_SHARED
   uint count = brick.list.y;  // uniform per workgroup: the barriers below are too
   for (uint base = 0u; base < count; base += BL_EVAL_CHUNK) {
@@ -57,15 +74,13 @@ void main() {
     barrier();
     for (uint k = 0u; k < n; ++k) {
       Edit e = chunkEdits[k];
-      for (uint i = 0u; i < BL_EVAL_SPT; ++i)
-        f[i] = applyEdit(f[i], e, leafSamplePosition(c, s.x, s.y, z0 + i, pc.level.sampleParams.x), sat);
+      for (uint i = 0u; i < BL_EVAL_SPT; ++i) applyEditWithColor(f[i], rgb[i], color, e, c, s, z0 + i, sat);
     }
   }
 #else
   for (uint k = 0u; k < brick.list.y; ++k) {
     Edit e = edits[srcLists[brick.list.x + k]];
-    for (uint i = 0u; i < BL_EVAL_SPT; ++i)
-      f[i] = applyEdit(f[i], e, leafSamplePosition(c, s.x, s.y, z0 + i, pc.level.sampleParams.x), sat);
+    for (uint i = 0u; i < BL_EVAL_SPT; ++i) applyEditWithColor(f[i], rgb[i], color, e, c, s, z0 + i, sat);
   }
 #endif
   uint nx = pc.params.x, ny = pc.params.y;
@@ -73,5 +88,7 @@ void main() {
   for (uint i = 0u; i < BL_EVAL_SPT; ++i) {
     int q = quantizeDistance(f[i], pc.level.sampleParams.y, pc.level.sampleParams.z);
     imageStore(atlas, ivec3(slot * BL_BRICK_SAMPLES + uvec3(s, z0 + i)), ivec4(q, 0, 0, 0));
+    if (color)
+      colors[b * BL_BRICK_SAMPLE_COUNT + s.x + 8u * s.y + 64u * (z0 + i)] = packStoredColor(rgb[i]);
   }
 }

@@ -46,6 +46,9 @@ layout(set = 0, binding = BL_SLOT_ATLAS, r16i) uniform writeonly iimage3D atlas;
 layout(set = 0, binding = BL_SLOT_ATLAS, r8i) uniform writeonly iimage3D atlas;
 #endif
 #endif
+#ifdef BL_USE_COLORS
+layout(std430, set = 0, binding = BL_SLOT_COLORS) writeonly buffer ColorsBuffer { uint colors[]; };
+#endif
 #ifdef BL_USE_AABBS
 layout(std430, set = 0, binding = BL_SLOT_AABBS) buffer AabbsBuffer { float aabbs[]; };
 #endif

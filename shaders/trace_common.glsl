@@ -10,11 +10,13 @@
 #define sample sampleParams
 #include "shared/bl_types.h"
 #include "lib/trace.h"
+#include "lib/albedo.h"
 
 layout(push_constant) uniform TraceConstantsBlock { TraceConstants pc; };
 layout(set = 0, binding = BL_TRACE_BINDING_TLAS) uniform accelerationStructureEXT tlas;
 layout(set = 0, binding = BL_TRACE_BINDING_ATLAS) uniform sampler3D atlasTex;
 layout(std430, set = 0, binding = BL_TRACE_BINDING_BRICKS) readonly buffer BricksBuffer { Brick bricks[]; };
+layout(std430, set = 0, binding = BL_TRACE_BINDING_ALBEDO) readonly buffer AlbedoBuffer { uint albedoColors[]; };
 layout(set = 0, binding = BL_TRACE_BINDING_COLOR, rgba8) uniform writeonly image2D colorOut;
 layout(std430, set = 0, binding = BL_TRACE_BINDING_PIXELS) writeonly buffer PixelsBuffer { TracePixel pixels[]; };
 
@@ -71,11 +73,23 @@ vec3 skyColor(vec3 dir) {
   return mix(horizon, zenith, sqrt(dir.y));
 }
 
-vec3 shadeSurface(vec3 n, float lit) {
+// The stored colour at local coordinates u of brick b (shaders/lib/albedo.h), or kAlbedo when
+// the build stored none (pc.options.w = 0).
+vec3 surfaceAlbedo(uint b, vec3 u) {
+  if (pc.options.w == 0u) return kAlbedo;
+  uint cx = albedoCorner(u.x), cy = albedoCorner(u.y), cz = albedoCorner(u.z);
+  uint base = b * BL_BRICK_SAMPLE_COUNT;
+  uint c[8];
+  for (uint k = 0u; k < 8u; ++k) c[k] = albedoColors[base + albedoSampleIndex(cx, cy, cz, k)];
+  vec3 f = vec3(albedoFraction(u.x, cx), albedoFraction(u.y, cy), albedoFraction(u.z, cz));
+  return mixAlbedo(c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], f);
+}
+
+vec3 shadeSurface(vec3 n, float lit, vec3 albedo) {
   float diffuse = max(dot(n, kLightDir), 0.0f) * lit;
   float hemi = 0.5f + 0.5f * n.y;
   vec3 ambient = mix(vec3(0.6f, 0.55f, 0.5f), vec3(0.8f, 0.9f, 1.1f), hemi) * kAmbient;
-  return kAlbedo * (vec3(1.0f, 0.95f, 0.88f) * diffuse + ambient);
+  return albedo * (vec3(1.0f, 0.95f, 0.88f) * diffuse + ambient);
 }
 
 vec3 heatColor(float x) {
@@ -140,7 +154,7 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
         vec3 so = eye + dir * hit.t + n * pc.up.w;
         if (shadowRayHits(so, kLightDir)) lit = 0.0f;
       }
-      color = shadeSurface(n, lit);
+      color = shadeSurface(n, lit, surfaceAlbedo(hit.brick, local));
     }
   } else if (view == BL_VIEW_NORMALS) {
     linear = true;
@@ -152,6 +166,8 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
   } else if (view == BL_VIEW_STEPS) {
     linear = true;
     color = heatColor(float(hit.steps) / kStepsHeatmapScale);
+  } else if (view == BL_VIEW_ALBEDO) {
+    color = isHit ? surfaceAlbedo(hit.brick, local) : skyColor(dir);
   } else if (view == BL_VIEW_EDITS) {
     linear = true;
     color = isHit ? heatColor(float(bricks[hit.brick].list.y) / kEditsHeatmapScale) : skyColor(dir);

@@ -178,8 +178,8 @@ TEST(AtlasFile, RejectsBadMagic) {
 
 TEST(AtlasFile, RejectsUnsupportedVersion) {
   std::string s = encodeAtlas(makeAtlas(8, 2));
-  putU32(s, kVersionAt, 2);
-  expectRejected(s, "unsupported version 2");
+  putU32(s, kVersionAt, 3);
+  expectRejected(s, "unsupported version 3");
   putU32(s, kVersionAt, 0);
   expectRejected(s, "unsupported version 0");
   // Reported even when the rest of the header is missing (a later version may be longer).

@@ -48,10 +48,12 @@ TEST(CliReadback, BuildReportsTheAtlasReadback) {
   auto j = nlohmann::json::parse(r.output);
   const uint64_t bricks = j["bricks"];
   ASSERT_GT(bricks, 0u);
-  EXPECT_EQ(j["readback_bytes"].get<uint64_t>(), bricks * 512);
+  // 8-bit distances and RGBA8 colours.
+  const uint64_t read = bricks * 512 * (1 + 4);
+  EXPECT_EQ(j["readback_bytes"].get<uint64_t>(), read);
   const double ms = j["readback_ms"];
   EXPECT_GT(ms, 0);
-  expectNear(j["readback_gb_per_s"].get<double>(), double(bricks * 512) / (ms * 1e6), "GB/s");
+  expectNear(j["readback_gb_per_s"].get<double>(), double(read) / (ms * 1e6), "GB/s");
   EXPECT_FALSE(j.contains("leaf_readback_ms")) << "read in the atlas's submission";
   EXPECT_FALSE(j["timings_ms"].contains("readback")) << "not a GPU pass";
   EXPECT_EQ(j["memory_used_bytes"]["atlas"].get<uint64_t>(), bricks * 512);

@@ -31,6 +31,11 @@ std::string compareAtlases(const BrickAtlas& a, const BrickAtlas& b) {
     if (a.samples[i] != b.samples[i])
       return "brick " + std::to_string(i / 512) + " sample " + std::to_string(i % 512) + ": " +
              std::to_string(int8_t(a.samples[i])) + " vs " + std::to_string(int8_t(b.samples[i]));
+  if (a.colors.size() != b.colors.size()) return "one atlas has colours, the other not";
+  for (size_t i = 0; i < a.colors.size(); ++i)
+    if (a.colors[i] != b.colors[i])
+      return "brick " + std::to_string(i / 512) + " sample " + std::to_string(i % 512) +
+             ": colour " + std::to_string(a.colors[i]) + " vs " + std::to_string(b.colors[i]);
   return "";
 }
 

@@ -35,10 +35,10 @@ TEST(D3D12Translation, RootLayoutFollowsTheBindingScheme) {
   EXPECT_EQ(srv.baseRegister, uint32_t(BL_SLOT_EDITS));     // t0
   EXPECT_EQ(srv.entries.size(), 3u);                        // t0..t2
   EXPECT_EQ(uav.baseRegister, uint32_t(BL_SLOT_COUNTERS));  // u16
-  EXPECT_EQ(uav.entries.size(), 8u);                        // u16..u23
+  EXPECT_EQ(uav.entries.size(), 9u);                        // u16..u24
   EXPECT_EQ(srv.heapOffset, 0u);
   EXPECT_EQ(uav.heapOffset, 3u);
-  EXPECT_EQ(layout.descriptorsPerPass, 11u);
+  EXPECT_EQ(layout.descriptorsPerPass, 12u);
   EXPECT_LE(layout.costInDwords(), 64u);  // D3D12's root-signature limit
   EXPECT_EQ(layout.costInDwords(), 22u);
 
@@ -204,8 +204,8 @@ TEST(D3D12Translation, ReadAndWriteOfOneResourceInOnePassIsAnError) {
 
 TEST(D3D12Translation, TraceRootLayoutMatchesTheGeneratedHlsl) {
   // shaders/trace_rayquery.comp.glsl through spirv-cross: tlas t0, atlas Texture3D t1 (+ s1),
-  // bricks ByteAddressBuffer t2, colour RWTexture2D u3, pixels RWByteAddressBuffer u4, and the
-  // TraceConstants cbuffer b0.
+  // bricks ByteAddressBuffer t2, albedo ByteAddressBuffer t3, colour RWTexture2D u4, pixels
+  // RWByteAddressBuffer u5, and the TraceConstants cbuffer b0.
   const d3d12::TraceRootLayout layout = d3d12::traceRootLayout();
   ASSERT_EQ(layout.parameters.size(), 3u);
   const auto& constants =
@@ -215,19 +215,21 @@ TEST(D3D12Translation, TraceRootLayoutMatchesTheGeneratedHlsl) {
   EXPECT_EQ(constants.constantCount, 32u);
   const auto& srv = layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::SrvTable)];
   EXPECT_EQ(srv.baseRegister, BL_TRACE_BINDING_TLAS);
-  ASSERT_EQ(srv.entries.size(), 3u);
+  ASSERT_EQ(srv.entries.size(), 4u);
   EXPECT_EQ(srv.entries[0].view, d3d12::TraceView::AccelerationStructure);
   EXPECT_EQ(srv.entries[1].view, d3d12::TraceView::Texture3DSnorm);
   EXPECT_EQ(srv.entries[2].view, d3d12::TraceView::RawBuffer);
   EXPECT_EQ(srv.entries[2].binding, BL_TRACE_BINDING_BRICKS);
+  EXPECT_EQ(srv.entries[3].view, d3d12::TraceView::RawBuffer);
+  EXPECT_EQ(srv.entries[3].binding, BL_TRACE_BINDING_ALBEDO);
   const auto& uav = layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::UavTable)];
   EXPECT_EQ(uav.baseRegister, BL_TRACE_BINDING_COLOR);
   ASSERT_EQ(uav.entries.size(), 2u);
   EXPECT_EQ(uav.entries[0].view, d3d12::TraceView::Texture2DUnorm);
   EXPECT_EQ(uav.entries[1].view, d3d12::TraceView::RawBuffer);
   EXPECT_EQ(uav.entries[1].binding, BL_TRACE_BINDING_PIXELS);
-  EXPECT_EQ(layout.descriptorsPerPass, 5u);
-  EXPECT_EQ(layout.descriptorIndex(BL_TRACE_BINDING_PIXELS), 4u);
+  EXPECT_EQ(layout.descriptorsPerPass, 6u);
+  EXPECT_EQ(layout.descriptorIndex(BL_TRACE_BINDING_PIXELS), 5u);
   ASSERT_EQ(layout.staticSamplers.size(), 1u);
   EXPECT_EQ(layout.staticSamplers[0], BL_TRACE_BINDING_ATLAS);
   EXPECT_LE(layout.costInDwords(), 64u);

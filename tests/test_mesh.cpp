@@ -55,7 +55,8 @@ void expectClosed(const mesh::Mesh& m, const std::string& what, bool checkArea =
 }
 
 bool sameMesh(const mesh::Mesh& a, const mesh::Mesh& b) {
-  return a.positions == b.positions && a.normals == b.normals && a.triangles == b.triangles;
+  return a.positions == b.positions && a.normals == b.normals && a.triangles == b.triangles &&
+         a.colors == b.colors;
 }
 
 std::string tempPath(const std::string& name) {
@@ -110,6 +111,31 @@ TEST(Mesh, RandomScenesAreWatertightAndManifold) {
   EXPECT_GE(meshed, 30) << "most random scenes have an inside";
 }
 
+TEST(Mesh, VerticesCarryTheStoredColours) {
+  auto s = parseScene(R"({"bricklayer": 1, "voxel_size": 0.04, "edits": [
+      {"shape": "sphere", "radius": 0.5, "color": [1, 0, 0]},
+      {"shape": "box", "half_extents": [0.3, 0.3, 0.3], "position": [0.9, 0, 0], "color": [0, 0, 1]}]})",
+                      "two.json");
+  ASSERT_TRUE(s.ok()) << s.error();
+  mesh::Mesh m = mesh::extractMesh(build(*s));
+  ASSERT_EQ(m.colors.size(), m.positions.size());
+  size_t red = 0, blue = 0;
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    red += m.colors[i] == std::array<uint8_t, 3>{255, 0, 0};
+    blue += m.colors[i] == std::array<uint8_t, 3>{0, 0, 255};
+    if (m.positions[i][0] < 0.2f) {
+      ASSERT_EQ(m.colors[i][0], 255) << "the sphere's side is red";
+    }
+  }
+  EXPECT_GT(red, 100u);
+  EXPECT_GT(blue, 100u);
+  BuildOptions o;
+  o.color = false;
+  auto plain = reference::construct(*s, o);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_TRUE(mesh::extractMesh(plain->atlas).colors.empty());
+}
+
 TEST(Mesh, SameMeshOnAnyThreadCount) {
   BrickAtlas a = build(dropsScene({.edits = 60, .seed = 4, .voxelSize = 0.03}));
   mesh::Mesh one = mesh::extractMesh(a, 1);
@@ -130,16 +156,20 @@ TEST(Mesh, SixteenBitAtlasMeshesToo) {
 }
 
 TEST(MeshFile, PlyAndObjReadBackToTheSameMesh) {
-  mesh::Mesh m = mesh::extractMesh(build(sphere(0.4), 0.03));
-  for (const char* ext : {".ply", ".obj"}) {
-    std::string path = tempPath(std::string("roundtrip") + ext);
-    ASSERT_TRUE(mesh::writeMesh(path, m).ok());
-    auto back = mesh::readMesh(path);
-    ASSERT_TRUE(back.ok()) << back.error();
-    // %.9g prints a float exactly, so OBJ round trips bit for bit as PLY does.
-    EXPECT_TRUE(sameMesh(m, *back)) << ext;
-    std::remove(path.c_str());
-  }
+  mesh::Mesh coloured = mesh::extractMesh(build(sphere(0.4), 0.03));
+  ASSERT_EQ(coloured.colors.size(), coloured.positions.size());
+  mesh::Mesh plain = coloured;
+  plain.colors.clear();
+  for (const mesh::Mesh& m : {coloured, plain})
+    for (const char* ext : {".ply", ".obj"}) {
+      std::string path = tempPath(std::string("roundtrip") + ext);
+      ASSERT_TRUE(mesh::writeMesh(path, m).ok());
+      auto back = mesh::readMesh(path);
+      ASSERT_TRUE(back.ok()) << back.error();
+      // %.9g prints a float exactly, so OBJ round trips bit for bit as PLY does.
+      EXPECT_TRUE(sameMesh(m, *back)) << ext;
+      std::remove(path.c_str());
+    }
 }
 
 TEST(MeshFile, CorruptFilesAreOneLineErrors) {

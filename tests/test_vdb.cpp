@@ -76,6 +76,7 @@ TEST(CliVdb, WritesALevelSetThatVdbPrintLists) {
   ASSERT_EQ(r.code, 0) << r.output;
   auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["grid_class"], "level set");
+  EXPECT_EQ(j["color_grid"], true) << "the .brk stores colours";
   EXPECT_EQ(j["backend"], "file");
   auto atlas = readAtlas(brk);
   ASSERT_TRUE(atlas.ok());
@@ -90,6 +91,7 @@ TEST(CliVdb, WritesALevelSetThatVdbPrintLists) {
   EXPECT_EQ(pclose(p), 0) << listing;
   EXPECT_NE(listing.find("surface"), std::string::npos) << listing;
   EXPECT_NE(listing.find("level set"), std::string::npos) << listing;
+  EXPECT_NE(listing.find("color"), std::string::npos) << listing;
 #endif
   std::remove(brk.c_str());
   std::remove(out.c_str());

@@ -37,7 +37,8 @@ constexpr const char* kHelpLines[] = {
 
 constexpr render::View kViews[] = {render::View::Shaded, render::View::Normals,
                                    render::View::Depth,  render::View::Steps,
-                                   render::View::Bricks, render::View::Edits};
+                                   render::View::Bricks, render::View::Edits,
+                                   render::View::Albedo};
 
 std::string bytesText(uint64_t b) {
   char s[32];

@@ -486,7 +486,7 @@ int run(const ViewerOptions& o) {
     ro.camera = orbit.camera();
     ro.view = controls.view;
     const render::RenderStepInput rin =
-        render::renderStepInput(shown.atlas, ro, gpuBuild->plan.atlasSlots,
+        render::renderStepInput(shown.atlas, ro, gpuBuild->plan,
                                 gpuBuild->atlas.extent(), gpuBuild->leafBrickCount);
     auto step = render::planRenderStep(rin);
     if (!step) return fail(step.error());

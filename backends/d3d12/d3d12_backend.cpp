@@ -35,7 +35,7 @@ class D3d12BackendImpl final : public D3d12Backend {
                                        const RenderTarget* target) override {
     if (!m_last) return Error{"internal: the D3D12 backend kept no build to render"};
     const render::RenderStepInput in = render::renderStepInput(
-        atlas, ro, m_last->plan.atlasSlots, m_last->atlas.extent(), m_last->leafBrickCount);
+        atlas, ro, m_last->plan, m_last->atlas.extent(), m_last->leafBrickCount);
     auto step = render::planRenderStep(in);
     if (!step) return Error{step.error()};
     if (!m_renderer) {
@@ -136,7 +136,15 @@ class D3d12BackendImpl final : public D3d12Backend {
     const bool samples = readback == AtlasReadback::Samples;
     t0 = Clock::now();
     if (auto s = m_construction->readBack(b, samples, leaves, atlas); !s) return Error{s.error()};
-    const Readback copied{samples ? atlas.samples.size() : leaves.size() * sizeof(glsl::Brick),
+    if (samples) {
+      auto read = [&](passes::ResourceId id, uint64_t offset, uint64_t bytes) {
+        return m_construction->readBuffer(b, id, offset, bytes);
+      };
+      if (auto s = passes::readColors(b.plan, b.leafBrickCount, atlas, read); !s)
+        return Error{s.error()};
+    }
+    const Readback copied{samples ? atlas.samples.size() + atlas.colors.size() * 4
+                                  : leaves.size() * sizeof(glsl::Brick),
                           msSince(t0)};
     (samples ? report.atlasReadback : report.leafReadback) = copied;
 

@@ -198,7 +198,8 @@ TraceRootLayout traceRootLayout() {
   auto isUav = [](TraceSlotType t) {
     return t == TraceSlotType::StorageImage2D || t == TraceSlotType::StorageBuffer;
   };
-  // The bricks buffer is read-only in the shader (an SRV, t register); the pixel buffer is written.
+  // The bricks and albedo buffers are read-only in the shader (SRVs, t registers); the pixel
+  // buffer is written.
   auto viewOf = [](const render::TraceSlot& s) {
     switch (s.type) {
       case TraceSlotType::AccelerationStructure:
@@ -213,7 +214,9 @@ TraceRootLayout traceRootLayout() {
     return TraceView::RawBuffer;
   };
   auto classOf = [&](const render::TraceSlot& s) {
-    return s.binding == BL_TRACE_BINDING_BRICKS ? false : isUav(s.type);
+    return s.binding == BL_TRACE_BINDING_BRICKS || s.binding == BL_TRACE_BINDING_ALBEDO
+               ? false
+               : isUav(s.type);
   };
   for (bool uav : {false, true}) {
     uint32_t lo = UINT32_MAX, hi = 0;

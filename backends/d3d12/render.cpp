@@ -160,6 +160,9 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
     colorView.Format = DXGI_FORMAT_R8G8B8A8_UNORM;
     colorView.ViewDimension = D3D12_UAV_DIMENSION_TEXTURE2D;
     d->CreateUnorderedAccessView(color->Get(), nullptr, &colorView, at(BL_TRACE_BINDING_COLOR));
+    const Buffer& colors = build.buffer(build.plan.colors);
+    const D3D12_SHADER_RESOURCE_VIEW_DESC colorsView = rawSrvDesc(colors.size());
+    d->CreateShaderResourceView(colors.handle(), &colorsView, at(BL_TRACE_BINDING_ALBEDO));
     const D3D12_UNORDERED_ACCESS_VIEW_DESC pixelView = rawUavDesc(pixelBytes);
     d->CreateUnorderedAccessView(pixelBuffer->handle(), nullptr, &pixelView,
                                  at(BL_TRACE_BINDING_PIXELS));
@@ -181,6 +184,7 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   ID3D12GraphicsCommandList4* list = *listResult;
   build.require(list, build.plan.aabbs, StateNonPixelShaderResource);
   build.require(list, build.plan.leafBricks, StateNonPixelShaderResource);
+  build.require(list, build.plan.colors, StateNonPixelShaderResource);
   build.require(list, build.plan.atlas, StateNonPixelShaderResource);
   transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_COMMON,
              D3D12_RESOURCE_STATE_UNORDERED_ACCESS);

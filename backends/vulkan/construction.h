@@ -31,6 +31,7 @@ struct GpuBuild {
   const Buffer& buffer(passes::ResourceId id) const { return buffers[id.index]; }
   VkBuffer leafBricks() const { return buffer(plan.leafBricks).handle(); }  // glsl::Brick[]
   VkBuffer aabbs() const { return buffer(plan.aabbs).handle(); }  // VkAabbPositionsKHR[]
+  VkBuffer colors() const { return buffer(plan.colors).handle(); }  // RGBA8 per sample
 };
 
 struct RunResult {

@@ -202,7 +202,7 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   DescriptorPool pool(d);
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR, 1},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
                                         {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
   auto pci = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
   pci.maxSets = 1;
@@ -228,7 +228,8 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   const VkDescriptorImageInfo colorInfo{VK_NULL_HANDLE, color.view(), VK_IMAGE_LAYOUT_GENERAL};
   const VkDescriptorBufferInfo bricksInfo{build.leafBricks(), 0, VK_WHOLE_SIZE};
   const VkDescriptorBufferInfo pixelsInfo{pixelBuffer->handle(), 0, VK_WHOLE_SIZE};
-  VkWriteDescriptorSet writes[5];
+  const VkDescriptorBufferInfo albedoInfo{build.colors(), 0, VK_WHOLE_SIZE};
+  VkWriteDescriptorSet writes[6];
   for (const render::TraceSlot& s : render::traceSlots()) {
     auto& wr = writes[s.binding];
     wr = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
@@ -242,8 +243,9 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   writes[BL_TRACE_BINDING_BRICKS].pBufferInfo = &bricksInfo;
   writes[BL_TRACE_BINDING_COLOR].pImageInfo = &colorInfo;
   writes[BL_TRACE_BINDING_PIXELS].pBufferInfo = &pixelsInfo;
-  static_assert(BL_TRACE_BINDING_PIXELS == 4u);
-  vkUpdateDescriptorSets(d, 5, writes, 0, nullptr);
+  writes[BL_TRACE_BINDING_ALBEDO].pBufferInfo = &albedoInfo;
+  static_assert(BL_TRACE_BINDING_PIXELS == 5u);
+  vkUpdateDescriptorSets(d, 6, writes, 0, nullptr);
 
   std::unique_ptr<TimestampQueries> queries;
   if (device.limits().timestampPeriodNs > 0) {

@@ -27,6 +27,7 @@ constexpr int kAxes[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 
 
 struct LocalVertex {
   std::array<float, 3> position, normal;
+  std::array<uint8_t, 3> color;
   double lattice[3];  // position in brick-local lattice units (for the orientation test)
   bool onFace;        // the edge lies in a face of the brick: a neighbour may meet it too
   uint32_t p[3], d;   // the edge: local lattice point and direction bits
@@ -60,6 +61,7 @@ class BrickMesher {
       m_value[i] = float(q) / a.qmax() * a.band;
       m_inside[i] = q < 0;
     }
+    m_colors = a.hasColors() ? a.colors.data() + brick * 512 : nullptr;
     std::fill(std::begin(m_local), std::end(m_local), UINT32_MAX);
   }
 
@@ -110,6 +112,13 @@ class BrickMesher {
     const BrickAtlas& at = m_atlas;
     const auto& c = at.coords[m_brick];
     for (int i = 0; i < 3; ++i) v.lattice[i] = double(m_cell[i]) + u[i];
+    if (m_colors) {  // the two samples' colours, mixed at t from the inside end
+      uint32_t ci = m_colors[cornerIndex(in)], co = m_colors[cornerIndex(out)];
+      for (int k = 0; k < 3; ++k) {
+        double a = double(ci >> (8 * k) & 255), b = double(co >> (8 * k) & 255);
+        v.color[k] = uint8_t(std::lround(a + t * (b - a)));
+      }
+    }
     for (int i = 0; i < 3; ++i)
       v.position[i] =
           float(at.origin[i] + (double(c[i]) * 7.0 + double(m_cell[i]) + u[i]) * at.voxelSize);
@@ -181,6 +190,7 @@ class BrickMesher {
 
   const BrickAtlas& m_atlas;
   size_t m_brick;
+  const uint32_t* m_colors = nullptr;  // this brick's 512 RGBA8 colours, or none
   float m_value[512];
   bool m_inside[512];
   uint32_t m_local[4096];  // local edge name -> local vertex
@@ -217,6 +227,7 @@ Mesh extractMesh(const BrickAtlas& atlas, unsigned threads) {
       }
       m.positions.push_back(v.position);
       m.normals.push_back(v.normal);
+      if (atlas.hasColors()) m.colors.push_back(v.color);
     }
     for (const auto& t : bricks[b].triangles)
       m.triangles.push_back({global[t[0]], global[t[1]], global[t[2]]});

@@ -13,6 +13,9 @@ struct Mesh {
   std::vector<std::array<float, 3>> positions;     // world units
   std::vector<std::array<float, 3>> normals;       // unit, outward (towards positive distance)
   std::vector<std::array<uint32_t, 3>> triangles;  // counter-clockwise seen from outside
+  // Per vertex RGB (8 bits): the stored colours of the edge's two samples, mixed at the vertex;
+  // empty when the atlas has no colours.
+  std::vector<std::array<uint8_t, 3>> colors;
 };
 
 // Marching tetrahedra over every cell of every leaf brick (docs/DESIGN.md, "Mesh export"): each

@@ -2,6 +2,7 @@
 #include "mesh_file.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -30,12 +31,18 @@ std::string encodePly(const Mesh& m) {
       "tetrahedra\nelement vertex " +
       std::to_string(m.positions.size()) +
       "\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty "
-      "float ny\nproperty float nz\nelement face " +
-      std::to_string(m.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+      "float ny\nproperty float nz\n" +
+      std::string(m.colors.empty()
+                      ? ""
+                      : "property uchar red\nproperty uchar green\nproperty uchar blue\n") +
+      "element face " + std::to_string(m.triangles.size()) +
+      "\nproperty list uchar int vertex_indices\nend_header\n";
   out.reserve(out.size() + m.positions.size() * 24 + m.triangles.size() * 13);
   for (size_t i = 0; i < m.positions.size(); ++i) {
     for (float f : m.positions[i]) putF32(out, f);
     for (float f : m.normals[i]) putF32(out, f);
+    if (!m.colors.empty())
+      for (uint8_t c : m.colors[i]) out.push_back(char(c));
   }
   for (const auto& t : m.triangles) {
     out.push_back(char(3));
@@ -47,8 +54,15 @@ std::string encodePly(const Mesh& m) {
 std::string encodeObj(const Mesh& m) {
   std::string out = "# bricklayer: zero level set, marching tetrahedra\n";
   char line[128];
-  for (const auto& p : m.positions) {
-    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", p[0], p[1], p[2]);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    const auto& p = m.positions[i];
+    if (m.colors.empty()) {
+      std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", p[0], p[1], p[2]);
+    } else {  // the common "v x y z r g b" extension (MeshLab, Blender), colour 0..1
+      const auto& c = m.colors[i];
+      std::snprintf(line, sizeof line, "v %.9g %.9g %.9g %.9g %.9g %.9g\n", p[0], p[1], p[2],
+                    c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+    }
     out += line;
   }
   for (const auto& n : m.normals) {
@@ -112,22 +126,27 @@ Result<Mesh> decodePly(const std::string& path, const std::string& data) {
       } else if (inVertex) {
         std::string name;
         w >> name;
-        if (type != "float") return bad("vertex property '" + name + "' is not float");
+        bool colour = name == "red" || name == "green" || name == "blue";
+        if (type != (colour ? "uchar" : "float"))
+          return bad("vertex property '" + name + "' is not " + (colour ? "uchar" : "float"));
         vertexProps.push_back(name);
       }
     }
   }
-  bool normals = vertexProps.size() == 6;
-  if (!binary || !(vertexProps.size() == 3 || normals) || vertexProps[0] != "x" ||
-      (faces > 0 && !listOk))
-    return bad("expected float x y z [nx ny nz] vertices and triangle faces");
+  const bool colors =
+      vertexProps.size() == 9 || (vertexProps.size() == 6 && vertexProps[3] == "red");
+  const size_t floats = vertexProps.size() - (colors ? 3 : 0);
+  const bool normals = floats == 6;
+  if (!binary || !(floats == 3 || normals) || vertexProps[0] != "x" || (faces > 0 && !listOk))
+    return bad("expected float x y z [nx ny nz] [uchar red green blue] vertices and triangles");
   size_t pos = end + std::strlen("end_header\n");
-  size_t stride = vertexProps.size() * 4;
+  size_t stride = floats * 4 + (colors ? 3 : 0);
   if (vertices > (data.size() - pos) / stride || faces > (data.size() - pos) / 13)
     return bad("truncated (the header promises more than the file holds)");
   Mesh m;
   m.positions.resize(vertices);
   if (normals) m.normals.resize(vertices);
+  if (colors) m.colors.resize(vertices);
   auto f32 = [&](size_t at) {
     float f;
     std::memcpy(&f, data.data() + at, 4);
@@ -137,6 +156,7 @@ Result<Mesh> decodePly(const std::string& path, const std::string& data) {
     for (int k = 0; k < 3; ++k) {
       m.positions[i][k] = f32(pos + 4 * k);
       if (normals) m.normals[i][k] = f32(pos + 12 + 4 * k);
+      if (colors) m.colors[i][k] = uint8_t(data[pos + floats * 4 + k]);
     }
   m.triangles.resize(faces);
   for (uint64_t i = 0; i < faces; ++i) {
@@ -171,6 +191,12 @@ Result<Mesh> decodeObj(const std::string& path, const std::string& data) {
       std::array<float, 3> p;
       if (!(w >> p[0] >> p[1] >> p[2])) return bad("expected three numbers");
       (k == "v" ? m.positions : m.normals).push_back(p);
+      double c[3];
+      if (k == "v" && (w >> c[0] >> c[1] >> c[2])) {  // "v x y z r g b"
+        if (m.colors.size() + 1 != m.positions.size()) return bad("colours on some vertices only");
+        m.colors.push_back({uint8_t(std::lround(c[0] * 255)), uint8_t(std::lround(c[1] * 255)),
+                            uint8_t(std::lround(c[2] * 255))});
+      }
     } else if (k == "f") {
       std::array<uint32_t, 3> t;
       std::string corner;
@@ -187,6 +213,8 @@ Result<Mesh> decodeObj(const std::string& path, const std::string& data) {
       return bad("unexpected '" + k + "'");
     }
   }
+  if (!m.colors.empty() && m.colors.size() != m.positions.size())
+    return Error{path + ": colours on some vertices only"};
   if (!m.normals.empty() && m.normals.size() != m.positions.size())
     return Error{path + ": " + std::to_string(m.normals.size()) + " normals for " +
                  std::to_string(m.positions.size()) + " vertices"};

@@ -1,6 +1,7 @@
-// mesh_file.h — meshes to and from files: PLY (binary little-endian: float x y z nx ny nz per
-// vertex, uchar-counted int index lists) and Wavefront OBJ (v / vn / f a//a, 1-based). The
-// format follows the extension, .ply or .obj (docs/FORMATS.md, "Meshes").
+// mesh_file.h — meshes to and from files: PLY (binary little-endian: float x y z nx ny nz
+// [uchar red green blue] per vertex, uchar-counted int index lists) and Wavefront OBJ
+// (v x y z [r g b] / vn / f a//a, 1-based). The format follows the extension, .ply or .obj
+// (docs/FORMATS.md, "Meshes").
 #pragma once
 #include <string>
 

@@ -2,6 +2,7 @@
 #include "gpu_report.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace bl::passes {
 
@@ -65,6 +66,18 @@ void reportProgress(const ProgressFn& progress, const BuildReport& report, const
   if (!progress) return;
   for (uint32_t l = 1; l <= grid.leafLevel; ++l)
     progress(l, grid.leafLevel, report.bricksPerLevel[l]);
+}
+
+Status readColors(const ConstructionPlan& plan, uint32_t leafBricks, BrickAtlas& atlas,
+                  const ReadBufferFn& read) {
+  atlas.colors.clear();
+  if (!plan.color || leafBricks == 0) return Ok{};
+  const uint64_t bytes = uint64_t(leafBricks) * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t);
+  auto data = read(plan.colors, 0, bytes);
+  if (!data) return Error{data.error()};
+  atlas.colors.resize(size_t(leafBricks) * BL_BRICK_SAMPLE_COUNT);
+  std::memcpy(atlas.colors.data(), data->data(), bytes);  // little-endian hosts and devices
+  return Ok{};
 }
 
 }  // namespace bl::passes

@@ -3,7 +3,9 @@
 // backends/vulkan and backends/d3d12, so both report the same figures in the same way.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <span>
+#include <vector>
 
 #include "../build_report.h"
 #include "pass_list.h"
@@ -19,6 +21,12 @@ void reportCounters(BuildReport& report, const Grid& grid, const BuildOptions& o
 void setAtlasHeader(BrickAtlas& atlas, const Grid& grid);
 // Min / max / mean / total of the leaf bricks' edit-list lengths.
 EditsPerBrick editsPerBrick(std::span<const glsl::Brick> leaves);
+// The colours of the first `leafBricks` leaves (plan.color) into atlas.colors, through `read`
+// (the backend's buffer readback: resource, offset, bytes).
+using ReadBufferFn =
+    std::function<Result<std::vector<uint8_t>>(ResourceId, uint64_t offset, uint64_t bytes)>;
+Status readColors(const ConstructionPlan& plan, uint32_t leafBricks, BrickAtlas& atlas,
+                  const ReadBufferFn& read);
 // The GPU ran every level in one submission: report them all once it is done.
 void reportProgress(const ProgressFn& progress, const BuildReport& report, const Grid& grid);
 

@@ -61,8 +61,9 @@ constexpr SlotInfo kSlots[] = {
     {BL_SLOT_DISPATCH, "dispatch", SlotType::StorageBuffer},
     {BL_SLOT_ATLAS, "atlas", SlotType::StorageImage},
     {BL_SLOT_AABBS, "aabbs", SlotType::StorageBuffer},
+    {BL_SLOT_COLORS, "colors", SlotType::StorageBuffer},
 };
-static_assert(BL_SLOT_AABBS < BL_BINDING_LIMIT);
+static_assert(BL_SLOT_COLORS < BL_BINDING_LIMIT);
 
 template <class T>
 std::vector<uint8_t> bytesOf(const T* data, size_t count) {
@@ -288,6 +289,9 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
     plan.atlas = ResourceId{uint32_t(plan.resources.size() - 1)};
   }
   plan.aabbs = pl.buffer("aabbs", uint64_t(caps.bricks) * 6 * sizeof(float));
+  plan.color = options.color;
+  plan.colors = pl.buffer(
+      "colors", options.color ? uint64_t(caps.bricks) * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t) : 4);
   if (!pl.m_error.empty()) return Error{pl.m_error};
 
   // ---- Passes, level by level (core/reference/construct.cpp runs the same steps) ----
@@ -361,8 +365,9 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
                         {BL_SLOT_SRC_BRICKS, plan.leafBricks},
                         {BL_SLOT_SRC_LISTS, srcLists(leaf)},
                         {BL_SLOT_COUNTERS, plan.counters},
-                        {BL_SLOT_ATLAS, plan.atlas}},
-                       lc, uvec4(plan.atlasSlots[0], plan.atlasSlots[1], 0, 0));
+                        {BL_SLOT_ATLAS, plan.atlas},
+                        {BL_SLOT_COLORS, plan.colors}},
+                       lc, uvec4(plan.atlasSlots[0], plan.atlasSlots[1], options.color ? 1 : 0, 0));
   pl.indirect(eval, argsOfLevel, BL_ARGS_PER_ITEM);
   Pass& aabb = pl.pass(ShaderId::WriteAabbs, levelLabel("write_aabbs", leaf),
                        {{BL_SLOT_SRC_BRICKS, plan.leafBricks},

@@ -128,6 +128,8 @@ struct ConstructionPlan {
   ResourceId leafBricks;  // Brick[]: the leaf level, read back at the end
   ResourceId atlas;       // the atlas image, read back at the end
   ResourceId aabbs;       // float[6 * bricks]
+  ResourceId colors;      // uint[512 * bricks] RGBA8 (a 4-byte placeholder without colour)
+  bool color = false;     // evaluate_bricks stores colours
   ResourceId edits;
   // The ping-pong pools: level l's bricks and edit lists live in [l % 2] (no lists unculled).
   std::array<ResourceId, 2> brickPools, listPools;

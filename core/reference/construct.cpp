@@ -115,7 +115,8 @@ Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
   }
   atlas.samples.assign(level.bricks.size() * BL_BRICK_SAMPLE_COUNT * atlas.bytesPerSample(), 0);
   t0 = Clock::now();
-  evaluateBricks(grid.levelConstants(grid.leafLevel), edits, level, atlas, threads);
+  if (options.color) atlas.colors.assign(level.bricks.size() * BL_BRICK_SAMPLE_COUNT, 0);
+  evaluateBricks(grid.levelConstants(grid.leafLevel), edits, level, options.color, atlas, threads);
   report.addTiming("evaluate_bricks", msSince(t0));
 
   EditsPerBrick& s = report.editsPerBrick;
@@ -131,6 +132,7 @@ Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
   report.memoryBytes = {{"edits", uint64_t(n) * sizeof(Edit)},
                         {"bricks_and_lists_peak", peakBytes},
                         {"atlas", atlas.samples.size()}};
+  if (options.color) report.memoryBytes.emplace_back("colors", atlas.colors.size() * 4);
   return out;
 }
 

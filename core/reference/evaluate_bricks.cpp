@@ -1,6 +1,7 @@
 // evaluate_bricks — CPU reference (GPU: shaders/evaluate_bricks.comp.glsl).
-#include "reference.h"
+#include "../../shaders/lib/color.h"
 #include "../parallel.h"
+#include "reference.h"
 
 namespace bl::reference {
 
@@ -8,7 +9,8 @@ using namespace glsl;
 using glsl::Edit;  // the evaluation form, not bl::Edit
 
 void evaluateBricks(const LevelConstants& c, const std::vector<Edit>& edits,
-                    const LevelData& leaves, BrickAtlas& atlas, unsigned threads) {
+                    const LevelData& leaves, bool color, BrickAtlas& atlas, unsigned threads) {
+  const float sat = c.radii.z;
   parallelFor(leaves.bricks.size(), threads, [&](size_t begin, size_t end) {
     for (size_t b = begin; b < end; ++b) {
       const Brick& brick = leaves.bricks[b];
@@ -18,8 +20,16 @@ void evaluateBricks(const LevelConstants& c, const std::vector<Edit>& edits,
         for (uint32_t y = 0; y < BL_BRICK_SAMPLES; ++y)
           for (uint32_t x = 0; x < BL_BRICK_SAMPLES; ++x) {
             vec3 p = leafSamplePosition(coord, x, y, z, c.sample.x);
-            float f = evaluateList(edits, list, brick.list.y, p, c.radii.z);
+            float f = sat;
+            vec3 rgb(kStartColor);
+            for (uint32_t k = 0; k < brick.list.y; ++k) {
+              const Edit& e = edits[list[k]];
+              float d = editDistance(e, p);
+              if (color) rgb = blendEditColor(rgb, e, f, d);
+              f = combineEdit(f, d, e.kind.y, e.transform.z, e.transform.w, sat);
+            }
             atlas.setSample(b, x, y, z, quantizeDistance(f, c.sample.y, c.sample.z));
+            if (color) atlas.colors[b * 512 + x + 8 * y + 64 * z] = packStoredColor(rgb);
           }
     }
   });

@@ -50,8 +50,9 @@ void cullEditsWrite(const glsl::LevelConstants& c, bool leaf, const std::vector<
                     const std::vector<uint32_t>& offsets, unsigned threads);
 
 // evaluate_bricks: every sample of every leaf brick from its list, quantized.
+// Also the colours (atlas.colors, shaders/lib/color.h) when `color`.
 void evaluateBricks(const glsl::LevelConstants& c, const std::vector<glsl::Edit>& edits,
-                    const LevelData& leaves, BrickAtlas& atlas, unsigned threads);
+                    const LevelData& leaves, bool color, BrickAtlas& atlas, unsigned threads);
 
 // Evaluates a list of edits at p (the field as the passes see it), saturated at `sat`.
 float evaluateList(const std::vector<glsl::Edit>& edits, const uint32_t* list, uint32_t count,

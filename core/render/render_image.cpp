@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../../shaders/lib/albedo.h"
 #include "../check.h"
 #include "../parallel.h"
 
@@ -19,6 +20,17 @@ constexpr float kShadowOffsetVoxels = 2.0f;
 
 vec3 toVec3(const dvec3& v) {
   return vec3(float(v[0]), float(v[1]), float(v[2]));
+}
+
+// The stored colour at `local` (voxels) in brick b, or kAlbedo for an atlas without colours.
+vec3 surfaceAlbedo(const BrickAtlas& a, uint32_t b, vec3 local) {
+  if (!a.hasColors()) return kAlbedo;
+  using namespace glsl;
+  uint cx = albedoCorner(local.x), cy = albedoCorner(local.y), cz = albedoCorner(local.z);
+  const uint32_t* c = a.colors.data() + size_t(b) * 512;
+  auto at = [&](uint k) { return c[albedoSampleIndex(cx, cy, cz, k)]; };
+  vec3 f(albedoFraction(local.x, cx), albedoFraction(local.y, cy), albedoFraction(local.z, cz));
+  return mixAlbedo(at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7), f);
 }
 }  // namespace
 
@@ -103,9 +115,12 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
               ++localRays;
               if (tracer.trace(shadow).hit) lit = 0.0f;
             }
-            color = shadeSurface(n, lit);
+            color = shadeSurface(n, lit, surfaceAlbedo(atlas, hit.brick, hit.local));
             break;
           }
+          case View::Albedo:
+            color = hit.hit ? surfaceAlbedo(atlas, hit.brick, hit.local) : skyColor(dir);
+            break;
           case View::Normals:
             linear = true;
             color = hit.hit ? normalColor(n) : vec3(0.0f);
@@ -123,7 +138,8 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
               color = skyColor(dir);
               break;
             }
-            float edits = hit.brick < atlas.editCounts.size() ? float(atlas.editCounts[hit.brick]) : 0.0f;
+            float edits =
+                hit.brick < atlas.editCounts.size() ? float(atlas.editCounts[hit.brick]) : 0.0f;
             color = heatColor(edits / kEditsHeatmapScale);
             break;
           }

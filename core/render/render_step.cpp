@@ -18,6 +18,7 @@ constexpr TraceSlot kSlots[] = {
     {BL_TRACE_BINDING_TLAS, TraceSlotType::AccelerationStructure, "tlas"},
     {BL_TRACE_BINDING_ATLAS, TraceSlotType::SampledImage3D, "atlas"},
     {BL_TRACE_BINDING_BRICKS, TraceSlotType::StorageBuffer, "leaf_bricks"},
+    {BL_TRACE_BINDING_ALBEDO, TraceSlotType::StorageBuffer, "albedo"},
     {BL_TRACE_BINDING_COLOR, TraceSlotType::StorageImage2D, "color"},
     {BL_TRACE_BINDING_PIXELS, TraceSlotType::StorageBuffer, "pixels"},
 };
@@ -68,14 +69,15 @@ Result<RenderStep> planRenderStep(const RenderStepInput& in) {
   }
   c.depth = glsl::vec4(nearT, farT, in.band, 0.0f);
   c.size = glsl::uvec4(uint32_t(in.width), uint32_t(in.height), in.atlasSlots[0], in.atlasSlots[1]);
-  c.options = glsl::uvec4(in.shadows ? 1u : 0u, in.maxStepsPerRay, uint32_t(in.view), 0u);
+  c.options =
+      glsl::uvec4(in.shadows ? 1u : 0u, in.maxStepsPerRay, uint32_t(in.view), in.color ? 1u : 0u);
   step.trace.groups = {(uint32_t(in.width) + BL_TRACE_WG_X - 1) / BL_TRACE_WG_X,
                        (uint32_t(in.height) + BL_TRACE_WG_Y - 1) / BL_TRACE_WG_Y, 1};
   return step;
 }
 
 RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& o,
-                                std::array<uint32_t, 3> atlasSlots,
+                                const passes::ConstructionPlan& plan,
                                 std::array<uint32_t, 3> atlasExtent, uint32_t leafBricks) {
   RenderStepInput in;
   in.width = o.width;
@@ -87,7 +89,8 @@ RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& o,
   in.origin = atlas.origin;
   in.voxelSize = atlas.voxelSize;
   in.band = atlas.band;
-  in.atlasSlots = atlasSlots;
+  in.atlasSlots = plan.atlasSlots;
+  in.color = plan.color;
   in.atlasExtent = atlasExtent;
   in.leafBricks = leafBricks;
   in.bounds = atlasBounds(atlas);

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "../../shaders/shared/bl_render.h"
+#include "../passes/pass_list.h"
 #include "../passes/resources.h"
 #include "../result.h"
 #include "../scene.h"
@@ -67,6 +68,7 @@ struct RenderStepInput {
   std::array<uint32_t, 3> atlasSlots{};   // bricks per atlas axis (ConstructionPlan::atlasSlots)
   std::array<uint32_t, 3> atlasExtent{};  // atlas texels per axis
   uint32_t leafBricks = 0;
+  bool color = false;  // the build stored colours (ConstructionPlan::color): albedo from them
   Aabb bounds;  // world box of the leaf bricks (atlasBounds): the depth view's range
 };
 
@@ -77,9 +79,10 @@ struct RenderStep {
 
 // The input for rendering `atlas` (grid origin, voxel size, band, bounds) as `options` says
 // (size, camera, view, shadows, step limit) on a GPU whose construction placed the leaf bricks
-// in an atlas of `atlasSlots` bricks and `atlasExtent` texels per axis.
+// in an atlas of plan.atlasSlots bricks and `atlasExtent` texels per axis (and colours where
+// plan.color).
 RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& options,
-                                std::array<uint32_t, 3> atlasSlots,
+                                const passes::ConstructionPlan& plan,
                                 std::array<uint32_t, 3> atlasExtent, uint32_t leafBricks);
 
 // The step for one image; errors: image size, a degenerate camera, an empty atlas description.

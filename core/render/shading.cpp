@@ -1,15 +1,15 @@
 #include "shading.h"
 
-#include <iterator>
-
 #include <cmath>
+#include <iterator>
 
 namespace bl::render {
 
 using glsl::vec3;
 
 namespace {
-constexpr const char* kViewNames[] = {"shaded", "normals", "depth", "steps", "bricks", "edits"};
+constexpr const char* kViewNames[] = {"shaded", "normals", "depth", "steps",
+                                      "bricks", "edits",   "albedo"};
 
 vec3 mix(vec3 a, vec3 b, float t) {
   return a + (b - a) * t;
@@ -36,7 +36,7 @@ std::optional<View> viewFromName(const std::string& name) {
 }
 
 const char* viewNames() {
-  return "shaded|normals|depth|steps|bricks|edits";
+  return "shaded|normals|depth|steps|bricks|edits|albedo";
 }
 
 vec3 skyColor(vec3 dir) {
@@ -45,13 +45,13 @@ vec3 skyColor(vec3 dir) {
   return mix(horizon, zenith, std::sqrt(dir.y));
 }
 
-vec3 shadeSurface(vec3 n, float lit) {
+vec3 shadeSurface(vec3 n, float lit, vec3 albedo) {
   float diffuse = glsl::max(glsl::dot(n, kLightDir), 0.0f) * lit;
   // Hemisphere ambient: more from the sky above than from the ground below.
   float hemi = 0.5f + 0.5f * n.y;
   vec3 ambient = mix(vec3(0.6f, 0.55f, 0.5f), vec3(0.8f, 0.9f, 1.1f), hemi) * kAmbient;
   vec3 light = vec3(1.0f, 0.95f, 0.88f) * diffuse + ambient;
-  return kAlbedo * light;
+  return albedo * light;
 }
 
 vec3 normalColor(vec3 n) {

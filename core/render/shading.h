@@ -11,10 +11,10 @@
 namespace bl::render {
 
 // Values are BL_VIEW_* of shaders/shared/bl_render.h (the GPU trace uses the same numbers).
-enum class View : uint32_t { Shaded, Normals, Depth, Steps, Bricks, Edits };
+enum class View : uint32_t { Shaded, Normals, Depth, Steps, Bricks, Edits, Albedo };
 const char* viewName(View v);
 std::optional<View> viewFromName(const std::string& name);
-// "shaded|normals|depth|steps|bricks|edits", for usage text.
+// "shaded|normals|depth|steps|bricks|edits|albedo", for usage text.
 const char* viewNames();
 
 // The one directional light (unit vector towards the light) and the ambient term.
@@ -22,6 +22,8 @@ const char* viewNames();
 // right, in view.
 constexpr glsl::vec3 kLightDir{-0.5209f, 0.8050f, 0.2841f};  // normalize(-0.55, 0.85, 0.3)
 constexpr float kAmbient = 0.22f;
+// The albedo of an atlas without colours (build --no-color); with colours, the stored colour
+// interpolated at the hit (shaders/lib/albedo.h).
 constexpr glsl::vec3 kAlbedo{0.72f, 0.70f, 0.66f};
 // Steps view: step counts map onto the colour ramp from 0 to this many steps (saturating).
 constexpr float kStepsHeatmapScale = 48.0f;
@@ -31,7 +33,7 @@ constexpr float kEditsHeatmapScale = 64.0f;
 // Background: a vertical gradient from the horizon to the zenith (below the horizon: ground).
 glsl::vec3 skyColor(glsl::vec3 dir);
 // Lambert + ambient (with a sky/ground hemisphere tint); lit = 0 in shadow.
-glsl::vec3 shadeSurface(glsl::vec3 normal, float lit);
+glsl::vec3 shadeSurface(glsl::vec3 normal, float lit, glsl::vec3 albedo = kAlbedo);
 glsl::vec3 normalColor(glsl::vec3 normal);
 // t01: 0 near (white) .. 1 far (dark grey); misses are black.
 glsl::vec3 depthColor(float t01);

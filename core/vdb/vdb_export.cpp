@@ -59,16 +59,33 @@ Status writeLevelSet(const std::string& path, const BrickAtlas& atlas) {
     grid->insertMeta("creator", openvdb::StringMetadata("bricklayer"));
     const int32_t qmax = int32_t(atlas.qmax());
     auto acc = grid->getAccessor();
+    // The colours, where stored: a Vec3f grid "color" (linear RGB 0..1) on the same voxels.
+    openvdb::Vec3fGrid::Ptr color;
+    if (atlas.hasColors()) {
+      color = openvdb::Vec3fGrid::create(openvdb::Vec3f(0, 0, 0));
+      color->setName("color");
+      color->setTransform(transform);
+      color->setGridClass(openvdb::GRID_UNKNOWN);
+    }
     for (size_t b = 0; b < atlas.brickCount(); ++b)
       for (uint32_t i = 0; i < 512; ++i) {
         uint32_t x = i % 8, y = i / 8 % 8, z = i / 64;
         int32_t q = atlas.sample(b, x, y, z);
         if (q >= qmax || q <= -qmax) continue;  // clamped: the background (+-band)
-        acc.setValue(indexOf(atlas, b, x, y, z), atlas.distance(b, x, y, z));
+        const openvdb::Coord at = indexOf(atlas, b, x, y, z);
+        acc.setValue(at, atlas.distance(b, x, y, z));
+        if (color) {
+          uint32_t c = atlas.color(b, x, y, z);
+          color->tree().setValue(
+              at, openvdb::Vec3f(float(c & 255) / 255.0f, float(c >> 8 & 255) / 255.0f,
+                                 float(c >> 16 & 255) / 255.0f));
+        }
       }
     openvdb::tools::signedFloodFill(grid->tree());
+    openvdb::GridPtrVec grids{grid};
+    if (color) grids.push_back(color);
     openvdb::io::File file(path);
-    file.write({grid});
+    file.write(grids);
     file.close();
   } catch (const std::exception& e) {
     return Error{path + ": cannot write: " + e.what()};
@@ -84,6 +101,14 @@ Result<LevelSetProbe> probeLevelSet(const std::string& path) {
   p.voxelSize = (*grid)->voxelSize()[0];
   p.background = (*grid)->background();
   p.activeVoxels = (*grid)->activeVoxelCount();
+  try {
+    openvdb::io::File file(path);
+    file.open();
+    p.hasColor = file.hasGrid("color");
+    file.close();
+  } catch (const std::exception& e) {
+    return Error{path + ": " + e.what()};
+  }
   return p;
 }
 
@@ -100,6 +125,33 @@ Status compareLevelSet(const std::string& path, const BrickAtlas& atlas) {
                      std::to_string(y) + "," + std::to_string(z) + "): " + std::to_string(got) +
                      " in the file, " + std::to_string(want) + " in the atlas"};
     }
+  // The colours, where stored, at the voxels of the in-band samples.
+  if (atlas.hasColors()) {
+    openvdb::Vec3fGrid::Ptr color;
+    try {
+      openvdb::io::File file(path);
+      file.open();
+      color = openvdb::gridPtrCast<openvdb::Vec3fGrid>(file.readGrid("color"));
+      file.close();
+    } catch (const std::exception& e) {
+      return Error{path + ": " + e.what()};
+    }
+    if (!color) return Error{path + ": grid 'color' is not a Vec3fGrid"};
+    auto cacc = color->getConstAccessor();
+    const int32_t qmax = int32_t(atlas.qmax());
+    for (size_t b = 0; b < atlas.brickCount(); ++b)
+      for (uint32_t i = 0; i < 512; ++i) {
+        uint32_t x = i % 8, y = i / 8 % 8, z = i / 64;
+        int32_t q = atlas.sample(b, x, y, z);
+        if (q >= qmax || q <= -qmax) continue;
+        uint32_t c = atlas.color(b, x, y, z);
+        openvdb::Vec3f want(float(c & 255) / 255.0f, float(c >> 8 & 255) / 255.0f,
+                            float(c >> 16 & 255) / 255.0f);
+        if (cacc.getValue(indexOf(atlas, b, x, y, z)) != want)
+          return Error{path + ": brick " + std::to_string(b) + " sample (" + std::to_string(x) +
+                       "," + std::to_string(y) + "," + std::to_string(z) + "): colour differs"};
+      }
+  }
   // The world position of index (0,0,0) is the atlas's origin.
   openvdb::Vec3d o = (*grid)->indexToWorld(openvdb::Vec3d(0, 0, 0));
   for (int k = 0; k < 3; ++k)

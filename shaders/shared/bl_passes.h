@@ -30,6 +30,7 @@
 #define BL_SLOT_DISPATCH BL_UAV(5)    // DispatchArgs[]: indirect dispatch arguments
 #define BL_SLOT_ATLAS BL_UAV(6)       // image3D, integer view (r8i / r16i) of the snorm atlas
 #define BL_SLOT_AABBS BL_UAV(7)       // float[6 n]: leaf AABBs, VkAabbPositionsKHR layout
+#define BL_SLOT_COLORS BL_UAV(8)      // uint[512 n]: RGBA8 colour per leaf sample (lib/color.h)
 
 // ---- The counters buffer (uint words) -----------------------------------------------------
 // The first pool overflow is recorded once (kind, level, count needed) and every later

@@ -11,8 +11,11 @@
 #define BL_TRACE_BINDING_TLAS 0u    // accelerationStructureEXT: one instance of the brick BLAS
 #define BL_TRACE_BINDING_ATLAS 1u   // sampler3D: the atlas, snorm view, linear, clamp to edge
 #define BL_TRACE_BINDING_BRICKS 2u  // Brick[]: the leaf bricks (primitive index = brick index)
-#define BL_TRACE_BINDING_COLOR 3u   // rgba8 image2D: the picture (sRGB-encoded for lit views)
-#define BL_TRACE_BINDING_PIXELS 4u  // TracePixel[]: per-pixel depth, brick, steps (tests)
+#define BL_TRACE_BINDING_ALBEDO 3u  // uint[512 n]: the build's RGBA8 colours (bl_passes.h colors)
+#define BL_TRACE_BINDING_COLOR 4u   // rgba8 image2D: the picture (sRGB-encoded for lit views)
+#define BL_TRACE_BINDING_PIXELS 5u  // TracePixel[]: per-pixel depth, brick, steps (tests)
+// (The read-only bindings 0-3 come first and the written ones after: D3D12's SRV and UAV
+// tables are then contiguous ranges.)
 
 // 8 x 8 pixels per workgroup.
 #define BL_TRACE_WG_X 8u
@@ -25,6 +28,7 @@
 #define BL_VIEW_STEPS 3u
 #define BL_VIEW_BRICKS 4u
 #define BL_VIEW_EDITS 5u   // edit-count heatmap: edits in the hit brick's list
+#define BL_VIEW_ALBEDO 6u  // the stored colour at the hit, unlit
 
 #ifdef __cplusplus
 namespace bl::glsl {
@@ -40,7 +44,7 @@ struct TraceConstants {
   vec4 atlas;    // xyz: 1 / atlas extent in texels; w: 1 / voxel size
   vec4 depth;    // x: near t, y: far t (depth view range), z: band (world units), w: 0
   uvec4 size;    // x: width, y: height, z: atlas slots per row (nx), w: slots per layer (ny)
-  uvec4 options; // x: shadows (0/1), y: step budget per ray, z: BL_VIEW_*, w: 0
+  uvec4 options; // x: shadows (0/1), y: step budget per ray, z: BL_VIEW_*, w: colours (0/1)
 };
 
 // One pixel of the per-pixel output (std430: 16 bytes).

@@ -1,6 +1,7 @@
 // conformance.cpp — see conformance.h.
 #include "conformance.h"
 
+#include <cstdio>
 #include <cstring>
 
 #include "backends/vulkan/construction.h"
@@ -51,6 +52,16 @@ std::string firstDifference(const BrickAtlas& a, const BrickAtlas& b) {
              std::to_string(j % 8) + " y" + std::to_string(j / 8 % 8) + " z" + std::to_string(j / 64) +
              "): cpu " + std::to_string(int(a.samples[i])) + " gpu " + std::to_string(int(b.samples[i]));
     }
+  if (a.colors.size() != b.colors.size())
+    return "colours: " + std::to_string(a.colors.size()) + " on the cpu, " +
+           std::to_string(b.colors.size()) + " on the gpu";
+  for (size_t i = 0; i < a.colors.size(); ++i)
+    if (a.colors[i] != b.colors[i]) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "cpu %08x gpu %08x", a.colors[i], b.colors[i]);
+      return "colour of brick " + std::to_string(i / 512) + " sample " + std::to_string(i % 512) +
+             ": " + buf;
+    }
   return "";
 }
 
@@ -80,8 +91,11 @@ size_t expectSameBuild(const Scene& scene, const BuildOptions& options, const st
   EXPECT_EQ(c.atlas.leafLevel, g.atlas.leafLevel);
   EXPECT_EQ(c.atlas.band, g.atlas.band);
   EXPECT_EQ(c.atlas.origin, g.atlas.origin);
-  EXPECT_TRUE(c.atlas.coords == g.atlas.coords && c.atlas.samples == g.atlas.samples)
+  EXPECT_TRUE(c.atlas.coords == g.atlas.coords && c.atlas.samples == g.atlas.samples &&
+              c.atlas.colors == g.atlas.colors)
       << firstDifference(c.atlas, g.atlas);
+  EXPECT_EQ(g.atlas.hasColors(), options.color && g.atlas.brickCount() > 0)
+      << "colours stored exactly when asked for";
 
   // AABBs: written on the GPU, compared with the shared formula evaluated in C++.
   const vk::GpuBuild* build = gpuBackend->lastBuild();

@@ -47,7 +47,7 @@ BothImages renderBoth(const Scene& scene, vk::TracePath path, render::View view)
   out.cpu = render::renderAtlas(out.atlas, ro);
 
   auto step = render::planRenderStep(render::renderStepInput(
-      out.atlas, ro, build->plan.atlasSlots, build->atlas.extent(), build->leafBrickCount));
+      out.atlas, ro, build->plan, build->atlas.extent(), build->leafBrickCount));
   EXPECT_TRUE(step.ok()) << (step.ok() ? "" : step.error());
   if (!step.ok()) return out;
   auto gpu = rayQuery ? renderWith<vk::RayQueryRenderer>(gpuBackend->device(), *build, *step)

@@ -18,7 +18,7 @@ Result<vk::GpuRenderResult> renderLast(const BrickAtlas& atlas, const render::Re
   const vk::GpuBuild* build = b->lastBuild();
   if (!build) return Error{"no build"};
   auto step = render::planRenderStep(render::renderStepInput(
-      atlas, ro, build->plan.atlasSlots, build->atlas.extent(), build->leafBrickCount));
+      atlas, ro, build->plan, build->atlas.extent(), build->leafBrickCount));
   if (!step) return Error{step.error()};
   auto renderer = vk::RayQueryRenderer::create(b->device());
   if (!renderer) return Error{renderer.error()};
@@ -65,10 +65,12 @@ TEST(Readback, BricksOnlyKeepsTheReportAndTheImage) {
   ASSERT_GT(leaves, 1000u);
   EXPECT_TRUE(full->atlas.hasSamples());
   ASSERT_TRUE(a.atlasReadback.has_value());
-  EXPECT_EQ(a.atlasReadback->bytes, full->atlas.samples.size());
+  ASSERT_TRUE(full->atlas.hasColors());
+  EXPECT_EQ(a.atlasReadback->bytes, full->atlas.samples.size() + full->atlas.colors.size() * 4);
   EXPECT_GT(a.atlasReadback->ms, 0);
   EXPECT_FALSE(a.leafReadback.has_value());
   EXPECT_TRUE(bricks->atlas.samples.empty());
+  EXPECT_TRUE(bricks->atlas.colors.empty()) << "the colours stay on the GPU too";
   EXPECT_FALSE(bricks->atlas.hasSamples());
   EXPECT_FALSE(b.atlasReadback.has_value());
   ASSERT_TRUE(b.leafReadback.has_value());

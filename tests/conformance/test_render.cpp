@@ -25,6 +25,26 @@ TEST(Render, DefaultSceneMatchesCpu) {
   EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size()));
 }
 
+// The stored colours as albedo (unlit): the GPU's interpolation (shaders/lib/albedo.h) is the
+// CPU's, so the images differ only where a hit lands in another cell; and the scene's colours
+// are really there (red die, gold ring, blue drops).
+TEST(Render, AlbedoViewMatchesCpu) {
+  ValidationScope validation;
+  auto scene = loadScene(BL_SOURCE_DIR "/scenes/default.json");
+  ASSERT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error());
+  BothImages r = renderBoth(*scene, kPath, render::View::Albedo);
+  expectSameHits(r, "scenes/default.json, albedo view");
+  EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size()));
+  size_t reddish = 0, bluish = 0;
+  for (size_t i = 0; i + 3 < r.gpu.rgba.size(); i += 4) {
+    int red = r.gpu.rgba[i], green = r.gpu.rgba[i + 1], blue = r.gpu.rgba[i + 2];
+    reddish += red > 200 && green < 150 && blue < 150;
+    bluish += blue > 200 && red < 150;
+  }
+  EXPECT_GT(reddish, r.gpu.rgba.size() / 4 / 50) << "the die is red";
+  EXPECT_GT(bluish, 20u) << "the drops are blue";
+}
+
 TEST(Render, SphereMatchesCpu) {
   ValidationScope validation;
   Scene scene;

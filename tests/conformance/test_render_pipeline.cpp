@@ -21,6 +21,15 @@ TEST(RenderPipeline, DefaultSceneMatchesCpu) {
   EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size()));
 }
 
+TEST(RenderPipeline, AlbedoViewMatchesCpu) {
+  ValidationScope validation;
+  auto scene = loadScene(BL_SOURCE_DIR "/scenes/default.json");
+  ASSERT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error());
+  BothImages r = renderBoth(*scene, kPath, render::View::Albedo);
+  expectSameHits(r, "pipeline, scenes/default.json, albedo view");
+  EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size()));
+}
+
 TEST(RenderPipeline, SphereMatchesCpu) {
   ValidationScope validation;
   Scene scene;
