@@ -10,7 +10,9 @@ target_link_libraries(bl_core PUBLIC nlohmann_json::nlohmann_json Threads::Threa
 bl_target_defaults(bl_core)
 
 # Debian's libopenvdb-dev ships FindOpenVDB.cmake in its own folder.
-if(NOT CMAKE_CROSSCOMPILING)
+# BL_WITH_OPENVDB=OFF builds without it (e.g. a binary for a machine without libopenvdb).
+option(BL_WITH_OPENVDB "link OpenVDB where found (bricklayer vdb)" ON)
+if(BL_WITH_OPENVDB AND NOT CMAKE_CROSSCOMPILING)
   list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
   find_package(OpenVDB QUIET)
 endif()
