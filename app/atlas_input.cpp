@@ -12,6 +12,27 @@ bool isAtlasPath(const std::string& path) {
   return path.size() >= 4 && path.compare(path.size() - 4, 4, ".brk") == 0;
 }
 
+ExportArgs readExportArgs(ArgReader& r, const std::string& command, const std::string& outWhat) {
+  ExportArgs a;
+  a.choice = readBackendChoice(r, /*allowD3d12=*/true);
+  a.json = r.flag("--json");
+  a.quiet = r.flag("--quiet");
+  const auto out = r.value("--out");
+  a.voxelSize = r.number("--voxel-size");
+  a.threads = r.count("--threads");
+  const auto inputs = r.positionals();
+  if (!r.failed() && inputs.size() != 1)
+    r.setError("expected one SCENE.json or F.brk, got " + std::to_string(inputs.size()) +
+               " (see bricklayer " + command + " --help)");
+  if (!r.failed() && !out) r.setError("--out " + outWhat + " is required");
+  if (!r.failed() && a.voxelSize && !(*a.voxelSize > 0)) r.setError("--voxel-size must be > 0");
+  if (r.failed()) return a;
+  a.input = inputs[0];
+  a.out = *out;
+  a.ok = true;
+  return a;
+}
+
 Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice& choice,
                                   std::optional<double> voxelSize,
                                   std::optional<uint64_t> threads) {

@@ -17,6 +17,19 @@ struct AtlasInput {
 
 bool isAtlasPath(const std::string& path);  // ends in .brk
 
+// The arguments `mesh` and `vdb` share: one SCENE.json|F.brk, --out (required; `outWhat`
+// names it in the error, e.g. "F.vdb"), --backend/--device/--validation/--gpu-memory,
+// --voxel-size, --threads, --json, --quiet. Errors go to `r` (then `ok` is false).
+struct ExportArgs {
+  BackendChoice choice;
+  std::string input, out;
+  std::optional<double> voxelSize;
+  std::optional<uint64_t> threads;
+  bool json = false, quiet = false;
+  bool ok = false;
+};
+ExportArgs readExportArgs(ArgReader& r, const std::string& command, const std::string& outWhat);
+
 // Errors are the user's one line: "<file>: <reason>" or "--voxel-size applies ...".
 Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice& choice,
                                   std::optional<double> voxelSize, std::optional<uint64_t> threads);

@@ -51,27 +51,19 @@ int cmdMesh(const Args& args) {
     std::fputs(kHelp, stdout);
     return 0;
   }
-  BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
-  const bool json = r.flag("--json");
-  const bool quiet = r.flag("--quiet");
-  const auto out = r.value("--out");
-  const auto voxel = r.number("--voxel-size");
-  const auto threads = r.count("--threads");
-  const auto inputs = r.positionals();
-  if (!r.failed() && inputs.size() != 1)
-    r.setError("expected one SCENE.json or F.brk, got " + std::to_string(inputs.size()) +
-               " (see bricklayer mesh --help)");
-  if (!r.failed() && !out) r.setError("--out F.ply or F.obj is required");
-  if (!r.failed() && voxel && !(*voxel > 0)) r.setError("--voxel-size must be > 0");
-  if (r.failed()) return r.fail();
+  const ExportArgs a = readExportArgs(r, "mesh", "F.ply or F.obj");
+  if (!a.ok) return r.fail();
+  const bool json = a.json, quiet = a.quiet;
+  const auto out = &a.out;
+  const auto threads = a.threads;
   if (auto format = mesh::meshFormatOf(*out); !format) return fail(format.error());
-  const std::string& input = inputs[0];
+  const std::string& input = a.input;
   const bool progress = !quiet && !json && isatty(2);
   auto say = [&](const char* what) {
     if (progress) std::fprintf(stderr, "\r%-40s", what), std::fflush(stderr);
   };
   if (!isAtlasPath(input)) say("mesh: building the atlas");
-  auto loaded = loadAtlasInput(input, choice, voxel, threads);
+  auto loaded = loadAtlasInput(input, a.choice, a.voxelSize, threads);
   if (!loaded) {
     if (progress) std::fprintf(stderr, "\r%40s\r", "");
     return fail(loaded.error());

@@ -46,26 +46,17 @@ int cmdVdb(const Args& args) {
     std::fputs(kHelp, stdout);
     return 0;
   }
-  BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
-  const bool json = r.flag("--json");
-  const bool quiet = r.flag("--quiet");
-  const auto out = r.value("--out");
-  const auto voxel = r.number("--voxel-size");
-  const auto threads = r.count("--threads");
-  const auto inputs = r.positionals();
-  if (!r.failed() && inputs.size() != 1)
-    r.setError("expected one SCENE.json or F.brk, got " + std::to_string(inputs.size()) +
-               " (see bricklayer vdb --help)");
-  if (!r.failed() && !out) r.setError("--out F.vdb is required");
-  if (!r.failed() && voxel && !(*voxel > 0)) r.setError("--voxel-size must be > 0");
-  if (r.failed()) return r.fail();
+  const ExportArgs a = readExportArgs(r, "vdb", "F.vdb");
+  if (!a.ok) return r.fail();
+  const bool json = a.json, quiet = a.quiet;
+  const auto out = &a.out;
   if (out->size() < 4 || out->compare(out->size() - 4, 4, ".vdb") != 0)
     return fail(*out + ": the extension must be .vdb");
   if (!vdb::available()) return fail(vdb::writeLevelSet(*out, BrickAtlas{}).error());
-  const std::string& input = inputs[0];
+  const std::string& input = a.input;
   const bool progress = !quiet && !json && isatty(2);
   if (progress && !isAtlasPath(input)) std::fputs("vdb: building the atlas\r", stderr);
-  auto loaded = loadAtlasInput(input, choice, voxel, threads);
+  auto loaded = loadAtlasInput(input, a.choice, a.voxelSize, a.threads);
   if (!loaded) return fail(loaded.error());
   if (progress) std::fputs("vdb: writing             \r", stderr);
   auto t0 = std::chrono::steady_clock::now();
