@@ -1,8 +1,12 @@
 #include "cli_args.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+
+#include "core/scene.h"
 
 namespace bl::app {
 
@@ -45,10 +49,17 @@ std::optional<double> ArgReader::number(const std::string& name) {
 std::optional<uint64_t> ArgReader::count(const std::string& name) {
   auto v = value(name);
   if (!v) return std::nullopt;
-  char* end = nullptr;
-  unsigned long long n = std::strtoull(v->c_str(), &end, 10);
-  if (v->empty() || *end != '\0' || (*v)[0] == '-') {
+  // Decimal digits only: strtoull alone would take " 5", "+5" and "-1" (as 2^64 - 1).
+  const bool digits =
+      !v->empty() && std::all_of(v->begin(), v->end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits) {
     setError(name + ": '" + *v + "' is not a non-negative integer");
+    return std::nullopt;
+  }
+  errno = 0;
+  unsigned long long n = std::strtoull(v->c_str(), nullptr, 10);
+  if (errno == ERANGE) {
+    setError(name + ": '" + *v + "' is too large (at most 18446744073709551615)");
     return std::nullopt;
   }
   return uint64_t(n);
@@ -94,6 +105,36 @@ void readEvalKernel(ArgReader& r, EvalKernel& out) {
   if (!parseEvalKernel(*name, out))
     r.setError("--eval-kernel: '" + *name +
                "' is not one of column, column-shared, half-shared, sample-shared");
+}
+
+std::optional<unsigned> readThreads(ArgReader& r) {
+  auto n = r.count("--threads");
+  if (!n || r.failed()) return std::nullopt;
+  if (*n < 1 || *n > kMaxThreads) {
+    r.setError("--threads: must be in 1.." + std::to_string(kMaxThreads) + " (got " +
+               std::to_string(*n) + ")");
+    return std::nullopt;
+  }
+  return unsigned(*n);
+}
+
+bool voxelSizeError(const std::string& name, double v, std::string& error) {
+  if (v >= kMinSceneLength && v <= kMaxSceneLength) return false;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  error = name + ": must be in [1e-6, 1e7], the range of a scene's voxel_size (got " + buf + ")";
+  return true;
+}
+
+std::optional<double> readVoxelSize(ArgReader& r) {
+  auto v = r.number("--voxel-size");
+  if (!v || r.failed()) return std::nullopt;
+  std::string error;
+  if (voxelSizeError("--voxel-size", *v, error)) {
+    r.setError(error);
+    return std::nullopt;
+  }
+  return v;
 }
 
 }  // namespace bl::app

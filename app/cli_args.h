@@ -37,6 +37,20 @@ class ArgReader {
   std::string m_error;
 };
 
+// Most --threads a command takes: far above any core count this runs on, and low enough that
+// a typo (100000) is an error rather than a build 25 times slower.
+constexpr uint64_t kMaxThreads = 1024;
+
+// `--threads N`: N in 1..kMaxThreads, else an error naming the range. nullopt when absent.
+std::optional<unsigned> readThreads(ArgReader& r);
+
+// `--voxel-size V`: a finite number in [1e-6, 1e7], the range of the scene key voxel_size
+// (core/scene.h). nullopt when absent or bad (then r has the error).
+std::optional<double> readVoxelSize(ArgReader& r);
+// The same range for a voxel size given some other way (bench --voxel-sizes): true and the
+// one-line error "NAME: must be in [1e-6, 1e7] ... (got V)" when v is outside it.
+bool voxelSizeError(const std::string& name, double v, std::string& error);
+
 // `--eval-kernel NAME` (column, column-shared, half-shared, sample-shared) into `out`; an
 // unknown name is an error naming the choices. Leaves `out` alone when the flag is absent.
 void readEvalKernel(ArgReader& r, EvalKernel& out);

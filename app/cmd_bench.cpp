@@ -15,9 +15,11 @@
 #include <utility>
 
 #include "app/backend_choice.h"
+#include "app/cpu_memory.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/min_median.h"
+#include "core/build_error_cause.h"
 #include "core/image_png.h"
 #include "core/render/camera.h"
 #include "core/scene_json.h"
@@ -149,8 +151,13 @@ int cmdBench(const Args& args) {
     for (std::string item; std::getline(ss, item, ',');) {
       char* end = nullptr;
       double v = std::strtod(item.c_str(), &end);
+      std::string error;
       if (item.empty() || *end || !(v > 0)) {
         r.setError("--voxel-sizes: '" + item + "' is not a positive number");
+        break;
+      }
+      if (voxelSizeError("--voxel-sizes", v, error)) {
+        r.setError(error);
         break;
       }
       voxels.push_back(v);
@@ -229,6 +236,8 @@ int cmdBench(const Args& args) {
       o.cull = cull;
       o.evalKernel = evalKernel;
       applyBudgets(o, **backend, brickBudget, listBudget);
+      if ((*backend)->name() == "cpu")
+        if (int refused = refuseOverMemory(path, *scene, o, false, std::nullopt)) return refused;
       Config c;
       c.voxel = v;
       c.cull = cull;
@@ -236,7 +245,13 @@ int cmdBench(const Args& args) {
       for (uint64_t i = 0; i <= n; ++i) {  // run 0 is the warm-up
         auto out = (*backend)->buildWithReadback(*scene, o, {}, AtlasReadback::Bricks);
         if (!out) {
-          std::fprintf(stderr, "%s: voxel_size: %s\n", path.c_str(), out.error().c_str());
+          const GivenFlags given{.voxelSize = sizes.has_value(),
+                                 .voxelSizeFlag = "--voxel-sizes",
+                                 .brickBudget = brickBudget.has_value(),
+                                 .listBudget = listBudget.has_value(),
+                                 .gpuMemory = choice.gpuMemory != 0};
+          std::fprintf(stderr, "%s\n",
+                       describeBuildError(path, *scene, o, given, out.error()).c_str());
           return 2;
         }
         deviceName = out->report.device;

@@ -9,7 +9,9 @@
 #include "app/build_summary.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/cpu_memory.h"
 #include "core/atlas_file.h"
+#include "core/build_error_cause.h"
 #include "core/scene_json.h"
 
 namespace bl::app {
@@ -29,7 +31,7 @@ const char* kHelp =
     "                     index, or 'warp' (default: the adapter with the most video memory)\n"
     "  --validation       enable the Vulkan validation layer / the D3D12 debug layer with\n"
     "                     GPU-based validation\n"
-    "  --voxel-size V     override the scene's voxel_size (world units)\n"
+    "  --voxel-size V     override the scene's voxel_size (world units, in [1e-6, 1e7])\n"
     "  --no-cull          every brick evaluates every edit (the reference for culling)\n"
     "  --out F.brk        write the atlas (format: docs/FORMATS.md)\n"
     "  --json             print one JSON object on stdout instead of the summary\n"
@@ -42,7 +44,12 @@ const char* kHelp =
     "  --gpu-memory N     GPU backends: the most device memory (bytes) the build may take\n"
     "                     (default: what the device reports free); a build that needs more\n"
     "                     fails with one line naming both figures (exit 2)\n"
-    "  --threads N        CPU threads (default: all cores)\n"
+    "  --max-memory N     CPU backend: the most memory (bytes) the build may take (default: what\n"
+    "                     the machine has free, and ulimit / cgroup limits); a build whose\n"
+    "                     estimate (budgets, atlas) is larger is refused before it starts with\n"
+    "                     one line naming both figures and budgets that fit (exit 2; exit 3\n"
+    "                     when the machine's own memory is what it exceeds)\n"
+    "  --threads N        CPU threads, 1..1024 (default: all cores)\n"
     "  --eval-kernel K    GPU evaluation kernel: column (default), column-shared, half-shared,\n"
     "                     sample-shared (same bytes; for measuring which is fastest)\n"
     "  --quiet            no progress output\n";
@@ -60,16 +67,16 @@ int cmdBuild(const Args& args) {
   bool quiet = r.flag("--quiet");
   options.cull = !r.flag("--no-cull");
   auto out = r.value("--out");
-  auto voxel = r.number("--voxel-size");
+  auto voxel = readVoxelSize(r);
   auto band = r.number("--band");
   auto bits = r.count("--bits");
   auto brickBudget = r.count("--brick-budget");
   auto listBudget = r.count("--list-budget");
-  auto threads = r.count("--threads");
+  auto threads = readThreads(r);
+  auto maxMemory = readMaxMemory(r);
   readEvalKernel(r, options.evalKernel);
   auto pos = r.positionals();
   if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
-  if (!r.failed() && voxel && !(*voxel > 0)) r.setError("--voxel-size must be > 0");
   if (!r.failed() && band && !(*band > 0 && *band <= 6))
     r.setError("--band must be in (0, 6] voxels");
   if (!r.failed() && bits && *bits != 8 && *bits != 16) r.setError("--bits must be 8 or 16");
@@ -79,7 +86,7 @@ int cmdBuild(const Args& args) {
   if (voxel) options.voxelSize = *voxel;
   if (band) options.bandVoxels = *band;
   if (bits) options.quantBits = uint32_t(*bits);
-  if (threads) options.threads = unsigned(*threads);
+  if (threads) options.threads = *threads;
 
   const std::string& path = pos[0];
   auto scene = loadScene(path);
@@ -93,6 +100,9 @@ int cmdBuild(const Args& args) {
     return 2;
   }
   applyBudgets(options, **backend, brickBudget, listBudget);
+  if ((*backend)->name() == "cpu")
+    if (int refused = refuseOverMemory(path, *scene, options, out.has_value(), maxMemory))
+      return refused;
   bool progress = !quiet && isatty(2);
   ProgressFn onLevel;
   if (progress)
@@ -104,7 +114,12 @@ int cmdBuild(const Args& args) {
   auto built = (*backend)->build(*scene, options, onLevel);
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
   if (!built) {
-    std::fprintf(stderr, "%s: voxel_size: %s\n", path.c_str(), built.error().c_str());
+    const GivenFlags given{.voxelSize = voxel.has_value(),
+                           .brickBudget = brickBudget.has_value(),
+                           .listBudget = listBudget.has_value(),
+                           .gpuMemory = choice.gpuMemory != 0};
+    std::fprintf(stderr, "%s\n",
+                 describeBuildError(path, *scene, options, given, built.error()).c_str());
     return 2;
   }
   if (out) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/backend_choice.h"
+#include "app/cpu_memory.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "core/atlas_diff.h"
@@ -98,7 +99,7 @@ int cmdCompare(const Args& args) {
   const bool json = r.flag("--json");
   BuildOptions options;
   options.cull = !r.flag("--no-cull");
-  const auto voxel = r.number("--voxel-size");
+  const auto voxel = readVoxelSize(r);
   const auto bits = r.count("--bits");
   const auto outDir = r.value("--out-dir");
   const auto maxListed = r.count("--max-listed");
@@ -107,7 +108,6 @@ int cmdCompare(const Args& args) {
     r.setError("use --backends LIST (compare takes no --backend)");
   if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
   if (!r.failed() && !list) r.setError("--backends LIST is required (e.g. --backends vulkan,cpu)");
-  if (!r.failed() && voxel && !(*voxel > 0)) r.setError("--voxel-size must be > 0");
   if (!r.failed() && bits && *bits != 8 && *bits != 16) r.setError("--bits must be 8 or 16");
   std::vector<std::string> names;
   if (!r.failed()) {
@@ -145,6 +145,9 @@ int cmdCompare(const Args& args) {
     if (common.warp && n != "d3d12") choice.warp = false;
     auto backend = makeBackend(choice);
     if (!backend) return fail(n + ": " + backend.error());
+    if (n == "cpu")
+      if (int refused = refuseOverMemory(path, *scene, options, outDir.has_value(), std::nullopt))
+        return refused;
     const auto t0 = std::chrono::steady_clock::now();
     auto out = (*backend)->build(*scene, options, {});
     if (!out) return fail(n + ": " + path + ": " + out.error());

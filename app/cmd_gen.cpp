@@ -35,7 +35,7 @@ int cmdGen(const Args& args) {
   }
   auto edits = reader.count("--edits");
   auto seed = reader.count("--seed");
-  auto voxel = reader.number("--voxel-size");
+  auto voxel = readVoxelSize(reader);
   auto maxEdits = reader.count("--max-edits");
   auto rest = reader.positionals();
   if (reader.failed()) return reader.fail();
@@ -54,11 +54,6 @@ int cmdGen(const Args& args) {
   for (auto [name, n] : {std::pair{"--edits", edits}, std::pair{"--max-edits", maxEdits}})
     if (n && (*n < 1 || *n > kMaxEdits))
       reader.setError(std::string(name) + ": must be in 1..65535 (got " + std::to_string(*n) + ")");
-  if (voxel && !(*voxel >= 1e-6 && *voxel <= 1e7)) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", *voxel);
-    reader.setError(std::string("--voxel-size: must be in [1e-6, 1e7] (got ") + buf + ")");
-  }
   if (reader.failed()) return reader.fail();
 
   Scene scene;

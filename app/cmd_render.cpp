@@ -16,6 +16,7 @@
 #include <string>
 
 #include "app/backend_choice.h"
+#include "app/cpu_memory.h"
 #include "app/min_median.h"
 #include "cli_args.h"
 #include "commands.h"
@@ -55,7 +56,7 @@ const char* kHelp =
     "                     bricks: a colour per brick, dark lines where brick faces cross\n"
     "  --voxel-size V     build the scene at this voxel size (scene files only)\n"
     "  --no-shadows       shaded view without the shadow ray\n"
-    "  --threads N        worker threads (default: all cores)\n"
+    "  --threads N        worker threads, 1..1024 (default: all cores)\n"
     "  --backend B        cpu | vulkan | d3d12 | auto (default cpu). vulkan: build and trace on\n"
     "                     the GPU (over the brick boxes; needs VK_KHR_ray_query or\n"
     "                     VK_KHR_ray_tracing_pipeline); auto: vulkan when the device has\n"
@@ -187,8 +188,8 @@ int cmdRender(const Args& args) {
   const auto target = r.vec3("--target");
   const auto fov = r.number("--fov");
   const auto viewName = r.value("--view");
-  const auto voxelSize = r.number("--voxel-size");
-  const auto threads = r.count("--threads");
+  const auto voxelSize = readVoxelSize(r);
+  const auto threads = readThreads(r);
   const auto traceName = r.value("--trace");
   const auto runs = r.count("--runs");
   const bool backendGiven = std::find(args.begin(), args.end(), "--backend") != args.end();
@@ -207,7 +208,6 @@ int cmdRender(const Args& args) {
   if (height && (*height < 1 || *height > kMaxImageSide))
     r.setError("--height must be 1.." + std::to_string(kMaxImageSide));
   if (fov && !(*fov > 0 && *fov < 180)) r.setError("--fov must be between 0 and 180 degrees");
-  if (voxelSize && !(*voxelSize > 0)) r.setError("--voxel-size must be > 0");
   std::optional<render::View> view = render::View::Shaded;
   if (viewName) {
     view = render::viewFromName(*viewName);
@@ -318,7 +318,7 @@ int cmdRender(const Args& args) {
     sceneCamera = scene->camera;
     BuildOptions options;
     if (voxelSize) options.voxelSize = *voxelSize;
-    if (threads) options.threads = unsigned(*threads);
+    if (threads) options.threads = *threads;
     ConstructionBackend* gpu = nullptr;
 #ifdef BL_HAVE_VULKAN
     if (vulkan) gpu = vulkan;
@@ -329,6 +329,9 @@ int cmdRender(const Args& args) {
     // A GPU build keeps its samples on the GPU, where the render step reads them: only the
     // leaf bricks come back (the atlas's coordinates frame the default camera).
     if (gpu) applyBudgets(options, *gpu, std::nullopt, std::nullopt);
+    if (!gpu)
+      if (int refused = refuseOverMemory(input, *scene, options, false, std::nullopt))
+        return refused;
     auto built = gpu ? gpu->buildWithReadback(*scene, options, {}, AtlasReadback::Bricks)
                      : reference::construct(*scene, options);
     if (!built) return fail(input + ": " + built.error());
@@ -342,7 +345,7 @@ int cmdRender(const Args& args) {
   ro.height = height ? int(*height) : 540;
   ro.view = *view;
   ro.shadows = !noShadows;
-  if (threads) ro.threads = unsigned(*threads);
+  if (threads) ro.threads = *threads;
   // Without a scene camera the view frames the atlas, at the requested fov.
   ro.camera = sceneCamera ? *sceneCamera
                           : render::defaultCamera(atlas, ro.width, ro.height,

@@ -72,7 +72,7 @@ int cmdView(const Args& args) {
   const auto eye = r.vec3("--eye");
   const auto target = r.vec3("--target");
   const auto fov = r.number("--fov");
-  const auto voxelSize = r.number("--voxel-size");
+  const auto voxelSize = readVoxelSize(r);
   const auto trace = r.value("--trace");
   const bool noUi = r.flag("--no-ui");
   const bool printStats = r.flag("--print-stats");
@@ -97,7 +97,6 @@ int cmdView(const Args& args) {
        resizeFrame < 1 || resizeW < 1 || resizeH < 1 || resizeW > 16384 || resizeH > 16384))
     r.setError("--resize-at must be K:WxH (frame K >= 1, size in pixels)");
   if (fov && !(*fov > 0 && *fov < 180)) r.setError("--fov must be between 0 and 180 degrees");
-  if (voxelSize && !(*voxelSize > 0)) r.setError("--voxel-size must be > 0");
   if (trace && *trace != "auto" && *trace != "rayquery" && *trace != "pipeline")
     r.setError("--trace must be auto, rayquery or pipeline");
   if (choice.name == "cpu") r.setError("--backend cpu: the viewer runs on Vulkan only");

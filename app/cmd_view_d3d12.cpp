@@ -141,7 +141,7 @@ int cmdViewD3d12(const Args& args) {
   const auto eye = r.vec3("--eye");
   const auto target = r.vec3("--target");
   const auto fov = r.number("--fov");
-  const auto voxelSize = r.number("--voxel-size");
+  const auto voxelSize = readVoxelSize(r);
   const bool printStats = r.flag("--print-stats");
   const BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
   const auto inputs = r.positionals();
@@ -155,10 +155,9 @@ int cmdViewD3d12(const Args& args) {
   if (screenshot && !frames) r.setError("--screenshot needs --frames N");
   if (frames && (*frames < 1 || *frames > 1000000)) r.setError("--frames must be 1..1000000");
   if (fov && !(*fov > 0 && *fov < 180)) r.setError("--fov must be between 0 and 180 degrees");
-  if (voxelSize && !(*voxelSize > 0)) r.setError("--voxel-size must be > 0");
   if (r.failed()) return r.fail();
 #ifndef BL_HAVE_D3D12
-  (void)printStats, (void)eye, (void)target;
+  (void)printStats, (void)eye, (void)target, (void)voxelSize;
   return fail(notCompiledInError("d3d12"));
 #else
   auto scene = loadScene(inputs[0]);

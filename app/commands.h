@@ -1,10 +1,15 @@
-// commands.h — the CLI's commands; each lives in app/cmd_<name>.cpp and returns the exit code
-// (0 success, 1 "different"/"failed check" where a command defines it, 2 usage or input error).
+// commands.h — the CLI's commands; each lives in app/cmd_<name>.cpp and returns the exit code.
 #pragma once
 #include <string>
 #include <vector>
 
 namespace bl::app {
+
+// Exit codes of every command (README, "Exit status").
+constexpr int kExitOk = 0;
+constexpr int kExitDifferent = 1;  // "different" / "failed check", where a command defines it
+constexpr int kExitInput = 2;      // usage error or bad input (a file, a flag, a limit given)
+constexpr int kExitMachine = 3;    // the machine cannot: out of memory, a system call refused
 
 using Args = std::vector<std::string>;  // the arguments after the command name
 

@@ -1,7 +1,10 @@
 // main.cpp — `bricklayer COMMAND ...`: dispatch only; each command is in app/cmd_<name>.cpp.
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <utility>
 
+#include "command_guard.h"
 #include "commands.h"
 
 namespace {
@@ -20,31 +23,59 @@ const char* kUsage =
     "  view SCENE     open a window showing the scene ray-traced on the Vulkan device\n"
     "                 (--backend d3d12: on the D3D12 device, Windows builds)\n"
     "\n"
-    "Run 'bricklayer COMMAND --help' for a command's options.\n";
+    "Run 'bricklayer COMMAND --help' for a command's options.\n"
+    "\n"
+    "exit status: 0 success, 1 \"different\" (diff, compare), 2 usage error or bad input,\n"
+    "3 the machine cannot (out of memory, a system call refused)\n";
+
+// "frobnicate" as typed, but one printable line however it was typed.
+std::string shownName(const char* s) {
+  std::string out;
+  for (; *s && out.size() < 60; ++s) out += (*s >= 0x20 && *s < 0x7f) ? *s : '?';
+  return out;
 }
 
+using Command = int (*)(const bl::app::Args&);
+
+int cmdView(const bl::app::Args& args) {
+  // `view --backend d3d12` is the D3D12 viewer (Windows builds); every other view is Vulkan's.
+  for (size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "--backend" && args[i + 1] == "d3d12") return bl::app::cmdViewD3d12(args);
+  return bl::app::cmdView(args);
+}
+
+Command findCommand(const char* name) {
+  static const std::pair<const char*, Command> kCommands[] = {
+      {"build", bl::app::cmdBuild},     {"render", bl::app::cmdRender},
+      {"diff", bl::app::cmdDiff},       {"compare", bl::app::cmdCompare},
+      {"info", bl::app::cmdInfo},       {"gen", bl::app::cmdGen},
+      {"devices", bl::app::cmdDevices}, {"bench", bl::app::cmdBench},
+      {"view", cmdView},
+  };
+  for (const auto& [n, fn] : kCommands)
+    if (!std::strcmp(n, name)) return fn;
+  return nullptr;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
+  using namespace bl::app;
+  // A usage error is one line and a pointer to the help; only --help prints the whole of it.
+  if (argc < 2) {
+    std::fputs("bricklayer: no command given (see bricklayer --help)\n", stderr);
+    return kExitInput;
+  }
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
       !std::strcmp(argv[1], "help")) {
-    std::fputs(kUsage, argc < 2 ? stderr : stdout);
-    return argc < 2 ? 2 : 0;
+    std::fputs(kUsage, stdout);
+    return kExitOk;
   }
-  bl::app::Args args(argv + 2, argv + argc);
-  const char* cmd = argv[1];
-  if (!std::strcmp(cmd, "build")) return bl::app::cmdBuild(args);
-  if (!std::strcmp(cmd, "render")) return bl::app::cmdRender(args);
-  if (!std::strcmp(cmd, "diff")) return bl::app::cmdDiff(args);
-  if (!std::strcmp(cmd, "compare")) return bl::app::cmdCompare(args);
-  if (!std::strcmp(cmd, "info")) return bl::app::cmdInfo(args);
-  if (!std::strcmp(cmd, "gen")) return bl::app::cmdGen(args);
-  if (!std::strcmp(cmd, "devices")) return bl::app::cmdDevices(args);
-  if (!std::strcmp(cmd, "bench")) return bl::app::cmdBench(args);
-  if (!std::strcmp(cmd, "view")) {
-    // `view --backend d3d12` is the D3D12 viewer (Windows builds); every other view is Vulkan's.
-    for (size_t i = 0; i + 1 < args.size(); ++i)
-      if (args[i] == "--backend" && args[i + 1] == "d3d12") return bl::app::cmdViewD3d12(args);
-    return bl::app::cmdView(args);
+  const char* name = argv[1];
+  const Command command = findCommand(name);
+  if (!command) {
+    std::fprintf(stderr, "bricklayer: unknown command '%s' (see bricklayer --help)\n",
+                 shownName(name).c_str());
+    return kExitInput;
   }
-  std::fprintf(stderr, "bricklayer: unknown command '%s'\n%s", cmd, kUsage);
-  return 2;
+  return runGuarded(name, [&] { return command(Args(argv + 2, argv + argc)); });
 }

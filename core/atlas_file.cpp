@@ -67,9 +67,18 @@ uint64_t bytesPerBrick(uint32_t quantBits) {
 Status checkHeader(const BrickAtlas& a) {
   if (!std::isfinite(a.voxelSize) || a.voxelSize <= 0)
     return Error{format("voxel size %g is not a finite positive number", a.voxelSize)};
-  for (int i = 0; i < 3; ++i)
+  // The range of the scene key voxel_size: what a build can write, and what keeps the world
+  // bounds (origin + 7 * 4^leafLevel * voxel size <= 7.3e13 away) finite.
+  if (!(a.voxelSize >= kMinSceneLength && a.voxelSize <= kMaxSceneLength))
+    return Error{format("voxel size %g is outside [%g, %g] (the range of a scene's voxel_size)",
+                        a.voxelSize, kMinSceneLength, kMaxSceneLength)};
+  for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(a.origin[i]))
       return Error{format("origin[%d] %g is not finite", i, a.origin[i])};
+    if (std::fabs(a.origin[i]) > kMaxAtlasOrigin)
+      return Error{format("origin[%d] %g is outside [-%g, %g] (no scene reaches that far)", i,
+                          a.origin[i], kMaxAtlasOrigin, kMaxAtlasOrigin)};
+  }
   if (a.leafLevel > BL_MAX_LEVELS)
     return Error{format("leaf level %u exceeds the maximum %u", a.leafLevel, BL_MAX_LEVELS)};
   if (!std::isfinite(a.band) || a.band <= 0)

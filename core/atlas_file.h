@@ -17,6 +17,10 @@ constexpr uint32_t kAtlasFileVersion = 1;
 constexpr uint32_t kAtlasHeaderBytes = 72;
 constexpr uint32_t kAtlasBrickRecordBytes = 16;  // u32 x, y, z, level
 constexpr uint32_t kAtlasChannels = 1;           // distance only (version 1)
+// Largest |origin| component accepted, world units. A scene's surface lies within 1e7 + 1e7 x
+// 1e7 (position + size x scale, docs/FORMATS.md) of the world origin, and the grid's origin
+// one voxel (<= 1e7) beyond that.
+constexpr double kMaxAtlasOrigin = 1e15;
 
 // Writes the atlas; error: "<path>: cannot write: <reason>" (also when the atlas itself is
 // inconsistent, so that nothing is written that readAtlas would reject).
@@ -30,8 +34,8 @@ std::string encodeAtlas(const BrickAtlas& atlas);  // the atlas must pass checkA
 // Error: the reason only (no path).
 Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size);
 
-// The checks that do not depend on the byte layout: finite positive voxel size and band,
-// finite origin, leaf level <= BL_MAX_LEVELS, quant bits 8 or 16, sample array size,
+// The checks that do not depend on the byte layout: voxel size in [1e-6, 1e7] (the scene's
+// range), finite positive band, |origin| <= kMaxAtlasOrigin, leaf level <= BL_MAX_LEVELS, quant bits 8 or 16, sample array size,
 // coordinates < 4^leafLevel, no duplicate coordinates, every sample within -qmax..qmax.
 // Error: the reason only.
 Status checkAtlas(const BrickAtlas& atlas);

@@ -14,6 +14,14 @@ enum class Op : uint32_t { Union, Subtract, Intersect };
 
 constexpr uint32_t kShapeCount = 8;
 constexpr uint32_t kMaxEdits = 65535;  // scene-file limit (the seed capped at 1024)
+// Largest scene file read, in bytes (64 MiB): checked before the file is read. A file at the
+// edit limit with every key and 17-digit numbers is about 26 MB; `gen drops --edits 65535`
+// writes 9.7 MB.
+constexpr uint64_t kMaxSceneFileBytes = uint64_t(64) << 20;
+// Non-zero sizes, scales, blend radii and voxel sizes lie in [kMinSceneLength, kMaxSceneLength]
+// world units (docs/FORMATS.md): the scene key voxel_size and every --voxel-size flag alike.
+constexpr double kMinSceneLength = 1e-6;
+constexpr double kMaxSceneLength = 1e7;
 
 const char* shapeName(Shape s);
 const char* opName(Op o);

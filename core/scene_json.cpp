@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <utility>
@@ -26,10 +27,10 @@ constexpr int kFormatVersion = 1;
 constexpr double kFloatMax = double(FLT_MAX);  // every number must fit a float (3.4e38)
 // Largest size, scale, blend radius and |position| component, in world units. Far beyond any
 // useful scene, and small enough that products of two of them stay well inside float range.
-constexpr double kMaxLength = 1e7;
+constexpr double kMaxLength = kMaxSceneLength;
 // Smallest non-zero size, scale or blend radius. Keeps 1/scale, 1/(4 blend), e^2 of the smooth
 // blends and the cone's precomputed inverse finite, normal floats on the GPU.
-constexpr double kMinLength = 1e-6;
+constexpr double kMinLength = kMinSceneLength;
 constexpr double kQuatTolerance = 1e-3;  // most | |q| - 1 | accepted for a written quaternion
 // A quaternion whose squared norm is this close to 1 is kept bit for bit (so that writing and
 // reading back a normalized quaternion is exact); any other is divided by its norm.
@@ -92,6 +93,16 @@ std::string pathOrRoot(const std::string& path) {
   return path.empty() ? "(root)" : path;
 }
 
+// "too large: 70000000 bytes, more than the 64 MiB (67108864 bytes) a scene file may hold".
+// bytes 0: the size is not known (a pipe or device, read up to the limit and no further).
+std::string tooLarge(uint64_t bytes) {
+  const std::string limit = std::to_string(kMaxSceneFileBytes >> 20) + " MiB (" +
+                            std::to_string(kMaxSceneFileBytes) + " bytes)";
+  if (!bytes) return "too large: more than the " + limit + " a scene file may hold (read stopped there)";
+  return "too large: " + std::to_string(bytes) + " bytes, more than the " + limit +
+         " a scene file may hold";
+}
+
 // ---- parse-time tracking ------------------------------------------------------------------
 
 // Thrown from the parser callback and caught in parseScene (never crosses the API).
@@ -115,6 +126,9 @@ class PathTracker {
         m_frames.emplace_back();
         m_frames.back().array = event == Json::parse_event_t::array_start;
         m_frames.back().path = m_frames.size() > 1 ? nextPathIn(m_frames[m_frames.size() - 2]) : "";
+        // The scene's own edit list (root key "edits"): counted as it is read.
+        m_frames.back().edits =
+            m_frames.back().array && m_frames.size() == 2 && m_frames.back().path == "edits";
         break;
       case Json::parse_event_t::object_end:
       case Json::parse_event_t::array_end:
@@ -148,6 +162,7 @@ class PathTracker {
     std::string path;
     size_t count = 0;      // arrays: elements finished
     bool haveKey = false;  // objects: a key was read and its value is not finished yet
+    bool edits = false;    // the root's "edits" array
     std::string key;
     std::set<std::string> keys;
   };
@@ -164,6 +179,11 @@ class PathTracker {
       ++f.count;
     else
       f.haveKey = false;
+    // Stop at the first edit past the limit, not after parsing (and validating) the rest.
+    if (f.edits && f.count > kMaxEdits)
+      throw ParseAbort{"edits", "too many edits (more than " + std::to_string(kMaxEdits) +
+                                    "; stopped reading at edits[" + std::to_string(kMaxEdits) +
+                                    "])"};
   }
 
   std::vector<Frame> m_frames;
@@ -496,9 +516,7 @@ bool readScene(Reader& r, const Json& j, Scene& scene) {
   if (!edits.is_array())
     return r.fail("edits", "must be an array of edits (got " + typeOf(edits) + ")");
   if (edits.empty()) return r.fail("edits", "must hold at least one edit (got an empty list)");
-  if (edits.size() > kMaxEdits)
-    return r.fail("edits", "too many edits (" + std::to_string(edits.size()) + "; at most " +
-                               std::to_string(kMaxEdits) + ")");
+  // More than kMaxEdits edits never get here: PathTracker stops the parser at the first one.
   scene.edits.resize(edits.size());
   for (size_t i = 0; i < edits.size(); ++i)
     if (!readEdit(r, edits[i], indexPath("edits", i), scene.edits[i])) return false;
@@ -536,6 +554,7 @@ std::string editToJson(const Edit& e) {
 }  // namespace
 
 Result<Scene> parseScene(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxSceneFileBytes) return Error{name + ": " + tooLarge(text.size())};
   try {
     PathTracker tracker;
     Json json;
@@ -562,15 +581,25 @@ Result<Scene> parseScene(const std::string& text, const std::string& name) {
 }
 
 Result<Scene> loadScene(const std::string& path) {
+  // A regular file's size is checked before reading it; anything else (a pipe, /dev/zero) is
+  // read up to one byte past the limit.
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxSceneFileBytes) return Error{path + ": " + tooLarge(size)};
+  }
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return Error{path + ": cannot read: " + std::strerror(errno)};
   std::string text;
   char buf[1 << 16];
   size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  while (text.size() <= kMaxSceneFileBytes && (n = std::fread(buf, 1, sizeof buf, f)) > 0)
+    text.append(buf, n);
   int err = std::ferror(f) ? errno : 0;
   std::fclose(f);
   if (err) return Error{path + ": cannot read: " + std::strerror(err)};
+  if (text.size() > kMaxSceneFileBytes)
+    return Error{path + ": " + tooLarge(0)};
   return parseScene(text, path);
 }
 

@@ -3,8 +3,10 @@ file(GLOB BL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 if(NOT TARGET bl_hlsl)  # no shaders in this build: no embedded HLSL to check
   list(REMOVE_ITEM BL_UNIT_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_d3d12_hlsl.cpp)
 endif()
-# app/orbit_camera.cpp: the viewers' camera, plain math (no window system).
-add_executable(bl_unit_tests ${BL_UNIT_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/app/orbit_camera.cpp)
+# app/orbit_camera.cpp: the viewers' camera, plain math (no window system); app/command_guard.cpp:
+# the CLI's last-resort exception handler.
+add_executable(bl_unit_tests ${BL_UNIT_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/app/orbit_camera.cpp
+                             ${PROJECT_SOURCE_DIR}/app/command_guard.cpp)
 target_link_libraries(bl_unit_tests PRIVATE bl_core bl_d3d12_layout GTest::gtest_main)
 if(TARGET bl_hlsl)
   target_link_libraries(bl_unit_tests PRIVATE bl_hlsl)  # test_d3d12_hlsl.cpp: the embedded HLSL

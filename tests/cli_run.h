@@ -14,11 +14,12 @@ struct CliRun {
 };
 
 // `args` go to the shell after the binary's path; stderr is merged into the output unless
-// `stdoutOnly` (for JSON).
-inline CliRun runCli(const std::string& args, bool stdoutOnly = false) {
+// `stdoutOnly` (for JSON). `shellPrefix` runs first in the same shell (e.g. "ulimit -v N; ").
+inline CliRun runCli(const std::string& args, bool stdoutOnly = false,
+                     const std::string& shellPrefix = "") {
   CliRun r;
-  std::string cmd =
-      std::string("'") + BL_CLI_PATH + "' " + args + (stdoutOnly ? " 2>/dev/null" : " 2>&1");
+  std::string cmd = shellPrefix + "'" + BL_CLI_PATH + "' " + args +
+                    (stdoutOnly ? " 2>/dev/null" : " 2>&1");
   std::FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   char buf[4096];

@@ -213,6 +213,28 @@ TEST(AtlasFile, RejectsBadHeaderFields) {
                  "truncated file");
 }
 
+// Issue 13, defect 5: a voxel size of DBL_MAX passed (finite, > 0), gave infinite world bounds
+// in `info`, and `render` then failed on the camera ("--eye and --target must differ").
+TEST(AtlasFile, RejectsVoxelSizeAndOriginOutsideTheSceneRange) {
+  const std::string good = encodeAtlas(makeAtlas(8, 3));
+  auto with = [&](size_t at, double v) {
+    std::string s = good;
+    putF64(s, at, v);
+    return s;
+  };
+  const double max = std::numeric_limits<double>::max();
+  for (double v : {max, 1e8, 9.9e-7, std::numeric_limits<double>::denorm_min()})
+    expectRejected(with(kVoxelAt, v), "is outside [1e-06, 1e+07]");
+  for (double v : {1e-6, 1e7}) EXPECT_TRUE(decode(with(kVoxelAt, v)).ok()) << v;
+  expectRejected(with(kOriginAt, max), "origin[0]");
+  expectRejected(with(kOriginAt + 16, -1.5e15), "origin[2]");
+  EXPECT_TRUE(decode(with(kOriginAt + 8, -1e15)).ok());
+  // Nothing that readAtlas rejects gets written either.
+  BrickAtlas a = makeAtlas(8, 3);
+  a.voxelSize = max;
+  EXPECT_FALSE(writeAtlas(tempPath("dbl_max.brk"), a).ok());
+}
+
 TEST(AtlasFile, RejectsTruncationAtEveryOffset) {
   const BrickAtlas a = makeAtlas(16, 3);
   const std::string good = encodeAtlas(a);

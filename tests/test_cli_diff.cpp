@@ -185,3 +185,25 @@ TEST(CliInfo, Errors) {
   std::string pa = write("info2.brk", smallAtlas());
   EXPECT_EQ(run("info '" + pa + "' --bogus").code, 2);
 }
+
+// Issue 13, defect 5: a .brk whose voxel size is DBL_MAX passed, `info` showed infinite bounds
+// and `render` failed on the camera. Both now reject the file on read, naming the field.
+TEST(CliInfo, VoxelSizeDblMaxIsRejectedOnRead) {
+  std::string bytes = encodeAtlas(smallAtlas());
+  const uint64_t bits = 0x7fefffffffffffffull;  // DBL_MAX, little-endian at offset 16
+  for (int i = 0; i < 8; ++i) bytes[16 + i] = char(uint8_t(bits >> (8 * i)));
+  const std::string path = tempDir() + "/dbl_max.brk";
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_TRUE(f);
+  std::fwrite(bytes.data(), 1, bytes.size(), f);
+  std::fclose(f);
+  for (const std::string& args :
+       {"info '" + path + "'", "render '" + path + "' --out " + tempDir() + "/dbl_max.png"}) {
+    CliRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(path + ": voxel size 1.79769e+308 is outside [1e-06, 1e+07]"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << r.output;
+  }
+}

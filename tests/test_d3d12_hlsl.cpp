@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <regex>
 #include <set>
 #include <string>
 #include <string_view>
@@ -23,14 +22,20 @@
 namespace bl {
 namespace {
 
-// "t1", "u16", "b0", "s1" of every register(...) in the text.
+// "t1", "u16", "b0", "s1" of every "register(X<digits>, space0)" in the text. A plain scan, not
+// <regex>: GCC 12 reports -Werror=maybe-uninitialized inside <regex> under -fsanitize.
 std::set<std::string> registers(std::string_view hlsl) {
   std::set<std::string> out;
-  static const std::regex re(R"(register\(([tubs][0-9]+), space0\))");
-  const std::string text(hlsl);
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
-       ++it)
-    out.insert((*it)[1].str());
+  constexpr std::string_view kOpen = "register(", kClose = ", space0)";
+  for (size_t at = hlsl.find(kOpen); at != std::string_view::npos; at = hlsl.find(kOpen, at + 1)) {
+    size_t p = at + kOpen.size();
+    if (p >= hlsl.size() || std::string_view("tubs").find(hlsl[p]) == std::string_view::npos)
+      continue;
+    size_t digits = p + 1;
+    while (digits < hlsl.size() && hlsl[digits] >= '0' && hlsl[digits] <= '9') ++digits;
+    if (digits == p + 1 || hlsl.substr(digits, kClose.size()) != kClose) continue;
+    out.insert(std::string(hlsl.substr(p, digits - p)));
+  }
   return out;
 }
 
@@ -43,6 +48,17 @@ std::string reg(char cls, uint32_t n) {
 
 passes::ConstructionPlan plan(bool cull, uint32_t bits) {
   return testing_plan::smallPlan(Shape::Box, {1, 0.5, 0.25, 0}, cull, bits);
+}
+
+// Issue 13, defect 9: the scan that replaced <regex> (which did not compile under -fsanitize)
+// reads what the regex R"(register\(([tubs][0-9]+), space0\))" read, and nothing else.
+TEST(D3D12Hlsl, RegisterScanReadsEverySpace0Register) {
+  const std::string text =
+      "cbuffer C : register(b0, space0) {}; RWBuffer<uint> u : register(u16, space0);\n"
+      "Texture3D t : register(t1, space0); SamplerState s : register(s2, space0);\n"
+      "x : register(t3, space1); y : register(x4, space0); z : register(u, space0);\n"
+      "w : register(t5,space0); register(u7, space0";
+  EXPECT_EQ(registers(text), (std::set<std::string>{"b0", "u16", "t1", "s2"}));
 }
 
 TEST(D3D12Hlsl, EveryShaderTheBackendCompilesIsEmbedded) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -378,7 +379,50 @@ TEST(SceneJson, EditCount) {
   std::string many;
   for (uint32_t i = 0; i < kMaxEdits; ++i) many += (i ? "," : "") + kSphere;
   EXPECT_EQ(parseOk(sceneWith(many)).edits.size(), size_t(kMaxEdits));
-  expectError(sceneWith(many + "," + kSphere), "edits", "too many edits (65536; at most 65535)");
+  expectError(sceneWith(many + "," + kSphere), "edits", "too many edits (more than 65535");
+}
+
+// Issue 13, defect 6: the edit limit was checked after the whole file was parsed (200,000 edits:
+// 36-49 s before "too many edits"). The parser must stop at edit 65536: malformed JSON after it
+// is never reached, so the error is the edit count, not the syntax error.
+TEST(SceneJson, TooManyEditsStopsTheParserAtTheFirstEditPastTheLimit) {
+  std::string many;
+  many.reserve(size_t(kMaxEdits + 2) * (kSphere.size() + 1));
+  for (uint32_t i = 0; i < kMaxEdits + 1; ++i) many += (i ? "," : "") + kSphere;
+  expectError(sceneWith(many + ", { \"shape\": ], ]"), "edits",
+              "too many edits (more than 65535; stopped reading at edits[65535])");
+  // At the limit, the same malformed tail is what gets reported.
+  many.resize(many.size() - kSphere.size() - 1);
+  auto r = parseScene(sceneWith(many + ", { \"shape\": ], ]"), kName);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("malformed JSON"), std::string::npos) << r.error();
+  // Only the root's edit list is counted: a long array elsewhere is some other error.
+  std::string numbers = "[0";
+  for (uint32_t i = 0; i < kMaxEdits + 10; ++i) numbers += ",0";
+  expectError(sceneWith(kSphere, "\"camera\": { \"eye\": " + numbers + "] }, "), "camera.eye",
+              "must be an array of 3 numbers (got 65546 elements)");
+}
+
+// Issue 13, defect 2: `build /dev/zero` read until std::bad_alloc. A regular file above the limit
+// is refused from its size, before it is read; anything else is read only up to the limit.
+TEST(SceneJson, SceneFileSizeIsLimitedBeforeReading) {
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_scene_size";
+  std::filesystem::create_directories(dir);
+  const std::string big = (dir / "big.json").string();
+  { std::FILE* f = std::fopen(big.c_str(), "wb"); ASSERT_NE(f, nullptr); std::fclose(f); }
+  std::filesystem::resize_file(big, kMaxSceneFileBytes + 1);  // sparse: nothing is written
+  auto r = loadScene(big);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), big + ": too large: 67108865 bytes, more than the 64 MiB (67108864 bytes) "
+                             "a scene file may hold");
+  auto zero = loadScene("/dev/zero");
+  ASSERT_FALSE(zero.ok());
+  EXPECT_EQ(zero.error(), "/dev/zero: too large: more than the 64 MiB (67108864 bytes) a scene "
+                          "file may hold (read stopped there)");
+  // Text in memory has the same limit.
+  auto text = parseScene(std::string(kMaxSceneFileBytes + 1, ' '), kName);
+  ASSERT_FALSE(text.ok());
+  EXPECT_NE(text.error().find("t.json: too large: 67108865 bytes"), std::string::npos);
 }
 
 TEST(SceneJson, ColorRange) {

@@ -1,0 +1,28 @@
+#include "cpu_memory.h"
+
+#include <cstdio>
+
+#include "app/commands.h"
+#include "core/build_memory.h"
+
+namespace bl::app {
+
+std::optional<uint64_t> readMaxMemory(ArgReader& r) {
+  auto m = r.count("--max-memory");
+  if (m && *m == 0) r.setError("--max-memory must be > 0 bytes");
+  return m;
+}
+
+int refuseOverMemory(const std::string& scenePath, const Scene& scene, const BuildOptions& options,
+                     bool writesFile, std::optional<uint64_t> maxMemory) {
+  MemoryLimit limit = availableMemory();
+  const bool userLimit = maxMemory && *maxMemory <= limit.bytes;
+  if (userLimit) limit = {*maxMemory, "--max-memory"};
+  Status s = checkCpuBuildMemory(scene, options, writesFile, limit);
+  if (s) return 0;
+  std::fprintf(stderr, "%s: %s%s\n", scenePath.c_str(), userLimit ? "--max-memory: " : "",
+               s.error().c_str());
+  return userLimit ? kExitInput : kExitMachine;
+}
+
+}  // namespace bl::app

@@ -1,0 +1,24 @@
+// cpu_memory.h — before a CPU reference build: its estimated memory (core/build_memory.h)
+// against what the machine has (core/system_memory.h) and `--max-memory N`.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "app/cli_args.h"
+#include "core/grid.h"
+#include "core/scene.h"
+
+namespace bl::app {
+
+// `--max-memory N`: bytes, > 0. nullopt when absent.
+std::optional<uint64_t> readMaxMemory(ArgReader& r);
+
+// 0 if a CPU build of `scene` with `options` fits. Else prints "<scenePath>: <refusal>" (one
+// line: the estimate, the limit and its source, budgets that would fit) and returns
+// kExitInput (2) when --max-memory is the limit that binds, kExitMachine (3) when the machine's
+// is. `writesFile`: the command then encodes the atlas as a .brk next to it (build --out).
+int refuseOverMemory(const std::string& scenePath, const Scene& scene, const BuildOptions& options,
+                     bool writesFile, std::optional<uint64_t> maxMemory);
+
+}  // namespace bl::app

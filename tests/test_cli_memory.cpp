@@ -1,0 +1,101 @@
+// A CPU build's memory, through the real binary (issue 13, defect 1): a build that cannot fit is
+// refused before it allocates, in one line with both figures and budgets that fit; exit 3 when
+// the machine's memory is the limit, exit 2 when --max-memory is.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "cli_run.h"
+
+using bl::testing_cli::runCli;
+
+namespace {
+const std::string kScene = BL_SOURCE_DIR "/scenes/default.json";
+
+size_t lineCount(const std::string& s) {
+  size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+// "--brick-budget B --list-budget L would fit" -> B, L.
+bool suggestedBudgets(const std::string& out, unsigned long long& bricks,
+                      unsigned long long& lists) {
+  size_t at = out.find("); --brick-budget ");
+  return at != std::string::npos &&
+         std::sscanf(out.c_str() + at, "); --brick-budget %llu --list-budget %llu would fit",
+                     &bricks, &lists) == 2;
+}
+}  // namespace
+
+// The issue's reproduction: under a 4 GB address-space limit this died of an uncaught
+// std::bad_alloc (abort, exit 134).
+TEST(CliMemory, BuildBeyondTheAddressSpaceLimitIsRefusedNotAborted) {
+  const std::string args = "build " + kScene +
+                           " --backend cpu --voxel-size 1e-4 --brick-budget 1000000000 "
+                           "--list-budget 100000000000";
+  auto r = runCli(args, false, "ulimit -v 4000000; ");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_EQ(lineCount(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find(kScene + ": a CPU build at voxel size 0.0001 with --brick-budget "
+                                   "1000000000 and --list-budget 100000000000 may take up to "),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("available (address-space limit (ulimit -v) 4.10 GB less"),
+            std::string::npos)
+      << r.output;
+  unsigned long long bricks = 0, lists = 0;
+  ASSERT_TRUE(suggestedBudgets(r.output, bricks, lists)) << r.output;
+  EXPECT_GT(bricks, 0u);
+  EXPECT_LT(bricks, 1000000000u);
+  // What it says fits does pass the check (and then stops at its budget, exit 2, no abort).
+  auto fit = runCli("build " + kScene + " --backend cpu --voxel-size 1e-4 --brick-budget " +
+                        std::to_string(bricks) + " --list-budget " + std::to_string(lists),
+                    false, "ulimit -v 4000000; ");
+  EXPECT_EQ(fit.code, 2) << fit.output;
+  EXPECT_NE(fit.output.find("--brick-budget: voxel_size 0.0001 needs"), std::string::npos)
+      << fit.output;
+}
+
+TEST(CliMemory, MaxMemoryRefusesWithExit2AndFitsWhenLarger) {
+  auto r = runCli("build " + kScene + " --backend cpu --max-memory 1000000");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(lineCount(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find(kScene + ": --max-memory: a CPU build at voxel size 0.012"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("more than the 1.00 MB (1000000 bytes) available (--max-memory)"),
+            std::string::npos)
+      << r.output;
+  unsigned long long bricks = 0, lists = 0;
+  EXPECT_TRUE(suggestedBudgets(r.output, bricks, lists)) << r.output;
+  auto none = runCli("build " + kScene + " --backend cpu --max-memory 100");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.output.find("no budget fits"), std::string::npos) << none.output;
+  // --out adds the encoded file to the estimate.
+  auto withFile = runCli("build " + kScene + " --backend cpu --max-memory 1000000 --out /dev/null");
+  EXPECT_NE(withFile.output.find(", .brk file "), std::string::npos) << withFile.output;
+  auto ok = runCli("build " + kScene + " --backend cpu --max-memory 1000000000 --json", true);
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  auto bad = runCli("build " + kScene + " --backend cpu --max-memory 0");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("--max-memory must be > 0 bytes"), std::string::npos) << bad.output;
+}
+
+// render, compare and bench build on the CPU too: the same check, before the build.
+TEST(CliMemory, OtherCommandsCheckTheirCpuBuild) {
+  // 400 MB: less than the estimate at voxel size 0.001 with the default budgets (about 0.7 GB:
+  // the atlas of 1048576 leaf bricks), more than the binary needs before it builds.
+  const std::string prefix = "ulimit -v 400000; ";
+  for (const std::string& args :
+       {"render " + kScene + " --backend cpu --voxel-size 0.001 --out /dev/null",
+        "bench " + kScene + " --backend cpu --voxel-sizes 0.001 --runs 1",
+        "compare " + kScene + " --backends cpu,vulkan --voxel-size 0.001"}) {
+    auto r = runCli(args, false, prefix);
+    EXPECT_EQ(r.code, 3) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("a CPU build at voxel size 0.001 with --brick-budget 1048576"),
+              std::string::npos)
+        << r.output;
+  }
+}
