@@ -34,6 +34,22 @@ function(bl_target_defaults target)
   endif()
 endfunction()
 
+# Sanitizers on every target (ci/test.sh's second build: -DBL_SANITIZE=address,undefined). Any
+# report is fatal (-fno-sanitize-recover), so a test that trips one fails.
+set(BL_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+if(BL_SANITIZE)
+  add_compile_options(-fsanitize=${BL_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${BL_SANITIZE})
+endif()
+# libFuzzer targets (tests/fuzz): every target gets the coverage instrumentation they need.
+option(BL_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; use with BL_SANITIZE)" OFF)
+if(BL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BL_FUZZ needs clang (CXX=clang++-14): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 if(WIN32)
   find_package(PkgConfig)  # only for the viewer's GLFW / Dear ImGui, which Windows builds lack
 else()
@@ -104,6 +120,10 @@ if(BL_BUILD_TESTS)
   if(BL_WITH_VIEWER)
     add_subdirectory(tests/viewer)
   endif()
+endif()
+if(BL_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 # D3D12 compute conformance on WARP through `bricklayer compare` (tests/d3d12; Windows, no
 # GoogleTest needed, so it also works with BL_BUILD_TESTS=OFF as in ci/windows.yml).

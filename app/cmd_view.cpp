@@ -140,8 +140,8 @@ int cmdView(const Args& args) {
   o.printStats = printStats;
   return viewer::run(o);
 #else
-  (void)animate, (void)eye, (void)target, (void)resizeFrame, (void)noUi,
-      (void)printStats;  // parsed (and checked) but unused without a viewer
+  (void)animate, (void)eye, (void)target, (void)resizeFrame, (void)noUi, (void)printStats,
+      (void)voxelSize;  // parsed (and checked) but unused without a viewer
   std::fputs(
       "bricklayer view: this build has no viewer (configure with GLFW: libglfw3-dev, and "
       "-DBL_WITH_VIEWER=ON)\n",

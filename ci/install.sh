@@ -11,6 +11,7 @@ packages=(
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-cross spirv-tools vulkan-validationlayers
   directx-headers-dev libglfw3-dev libimgui-dev libglm-dev nlohmann-json3-dev libstb-dev libgtest-dev
   xvfb xauth g++-mingw-w64-x86-64
+  clang-14 libclang-rt-14-dev  # the fuzz build (ci/build-fuzz.sh): clang's libFuzzer, ASan, UBSan
 )
 # From bookworm-backports: lavapipe with ray query + AABB acceleration structures.
 backports_packages=(mesa-vulkan-drivers)
