@@ -15,9 +15,9 @@
 #include <utility>
 
 #include "app/backend_choice.h"
-#include "app/cpu_memory.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/cpu_memory.h"
 #include "app/min_median.h"
 #include "core/build_error_cause.h"
 #include "core/image_png.h"

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "app/backend_choice.h"
-#include "app/cpu_memory.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/cpu_memory.h"
 #include "core/atlas_diff.h"
 #include "core/atlas_file.h"
 #include "core/scene_json.h"

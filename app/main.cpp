@@ -46,11 +46,9 @@ int cmdView(const bl::app::Args& args) {
 
 Command findCommand(const char* name) {
   static const std::pair<const char*, Command> kCommands[] = {
-      {"build", bl::app::cmdBuild},     {"render", bl::app::cmdRender},
-      {"diff", bl::app::cmdDiff},       {"compare", bl::app::cmdCompare},
-      {"info", bl::app::cmdInfo},       {"gen", bl::app::cmdGen},
-      {"devices", bl::app::cmdDevices}, {"bench", bl::app::cmdBench},
-      {"view", cmdView},
+      {"build", bl::app::cmdBuild},     {"render", bl::app::cmdRender}, {"diff", bl::app::cmdDiff},
+      {"compare", bl::app::cmdCompare}, {"info", bl::app::cmdInfo},     {"gen", bl::app::cmdGen},
+      {"devices", bl::app::cmdDevices}, {"bench", bl::app::cmdBench},   {"view", cmdView},
   };
   for (const auto& [n, fn] : kCommands)
     if (!std::strcmp(n, name)) return fn;

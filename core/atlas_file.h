@@ -35,9 +35,9 @@ std::string encodeAtlas(const BrickAtlas& atlas);  // the atlas must pass checkA
 Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size);
 
 // The checks that do not depend on the byte layout: voxel size in [1e-6, 1e7] (the scene's
-// range), finite positive band, |origin| <= kMaxAtlasOrigin, leaf level <= BL_MAX_LEVELS, quant bits 8 or 16, sample array size,
-// coordinates < 4^leafLevel, no duplicate coordinates, every sample within -qmax..qmax.
-// Error: the reason only.
+// range), finite positive band, |origin| <= kMaxAtlasOrigin, leaf level <= BL_MAX_LEVELS, quant
+// bits 8 or 16, sample array size, coordinates < 4^leafLevel, no duplicate coordinates, every
+// sample within -qmax..qmax. Error: the reason only.
 Status checkAtlas(const BrickAtlas& atlas);
 
 // Size in bytes of the atlas's .brk file.

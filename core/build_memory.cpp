@@ -31,8 +31,7 @@ double estimateBytes(const Grid& grid, uint32_t editCount, bool cull, double bri
   double levels = 0;
   for (uint32_t l = 0; l < grid.leafLevel; ++l) {
     const double parents = bricks[l] * (brick + 2 * entry) + lists[l] * entry;
-    const double children =
-        bricks[l + 1] * (brick + (cull ? 2 * entry : 0)) + lists[l + 1] * entry;
+    const double children = bricks[l + 1] * (brick + (cull ? 2 * entry : 0)) + lists[l + 1] * entry;
     levels = std::max(levels, parents + children);
   }
   const double leaves = bricks[grid.leafLevel];
@@ -72,14 +71,14 @@ Status checkCpuBuildMemory(const Scene& scene, const BuildOptions& options, bool
                          nullptr);
   };
   CpuBuildMemory m;
-  const double total = estimateBytes(*grid, n, options.cull, bricks, lists, options.quantBits,
-                                     writesFile, &m);
+  const double total =
+      estimateBytes(*grid, n, options.cull, bricks, lists, options.quantBits, writesFile, &m);
   if (total <= double(limit.bytes)) return Ok{};
 
   std::string fits;
   if (need(0) > double(limit.bytes)) {
     fits = "no budget fits (even one brick a level needs " + bytesText(uint64_t(need(0))) + ")";
-  } else {  // the largest scale of both budgets that fits: bisection in log space
+  } else {                    // the largest scale of both budgets that fits: bisection in log space
     double lo = -60, hi = 0;  // log2 of the scale; 2^-60 x any budget < 1 (need(0) fits)
     for (int i = 0; i < 80; ++i) {
       const double mid = (lo + hi) / 2;
@@ -92,13 +91,15 @@ Status checkCpuBuildMemory(const Scene& scene, const BuildOptions& options, bool
     fits = buf;
   }
   char head[200];
-  std::snprintf(head, sizeof head, "a CPU build at voxel size %g with --brick-budget %llu and "
-                "--list-budget %llu may take up to ", grid->voxelSize,
-                (unsigned long long)options.brickBudget, (unsigned long long)options.listBudget);
+  std::snprintf(head, sizeof head,
+                "a CPU build at voxel size %g with --brick-budget %llu and "
+                "--list-budget %llu may take up to ",
+                grid->voxelSize, (unsigned long long)options.brickBudget,
+                (unsigned long long)options.listBudget);
   std::string upTo = bytesText(m.total);
   upTo.pop_back();  // "612.00 GB (612000001248 bytes; bricks and edit lists ..., atlas ...)"
-  return Error{head + upTo + "; bricks and edit lists " + bytesText(m.levels, false) +
-               ", atlas " + bytesText(m.atlas, false) +
+  return Error{head + upTo + "; bricks and edit lists " + bytesText(m.levels, false) + ", atlas " +
+               bytesText(m.atlas, false) +
                (writesFile ? ", .brk file " + bytesText(m.file, false) : std::string()) +
                "), more than the " + bytesText(limit.bytes) + " available (" + limit.source +
                "); " + fits + ", or a larger voxel size"};

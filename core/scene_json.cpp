@@ -98,7 +98,8 @@ std::string pathOrRoot(const std::string& path) {
 std::string tooLarge(uint64_t bytes) {
   const std::string limit = std::to_string(kMaxSceneFileBytes >> 20) + " MiB (" +
                             std::to_string(kMaxSceneFileBytes) + " bytes)";
-  if (!bytes) return "too large: more than the " + limit + " a scene file may hold (read stopped there)";
+  if (!bytes)
+    return "too large: more than the " + limit + " a scene file may hold (read stopped there)";
   return "too large: " + std::to_string(bytes) + " bytes, more than the " + limit +
          " a scene file may hold";
 }
@@ -598,8 +599,7 @@ Result<Scene> loadScene(const std::string& path) {
   int err = std::ferror(f) ? errno : 0;
   std::fclose(f);
   if (err) return Error{path + ": cannot read: " + std::strerror(err)};
-  if (text.size() > kMaxSceneFileBytes)
-    return Error{path + ": " + tooLarge(0)};
+  if (text.size() > kMaxSceneFileBytes) return Error{path + ": " + tooLarge(0)};
   return parseScene(text, path);
 }
 

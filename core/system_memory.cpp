@@ -29,7 +29,8 @@ bool meminfo(const char* key, uint64_t& bytes) {
   const size_t n = std::strlen(key);
   while (!found && std::fgets(line, sizeof line, f)) {
     unsigned long long kb = 0;
-    if (!std::strncmp(line, key, n) && line[n] == ':' && std::sscanf(line + n + 1, "%llu", &kb) == 1) {
+    if (!std::strncmp(line, key, n) && line[n] == ':' &&
+        std::sscanf(line + n + 1, "%llu", &kb) == 1) {
       bytes = uint64_t(kb) * 1024;
       found = true;
     }
@@ -85,9 +86,10 @@ std::string bytesText(uint64_t bytes, bool exact) {
     return buf;
   }
   const bool gb = bytes >= 1000000000;
-  const int n = std::snprintf(buf, sizeof buf, "%.2f %s", double(bytes) / (gb ? 1e9 : 1e6),
-                              gb ? "GB" : "MB");
-  if (exact) std::snprintf(buf + n, sizeof buf - size_t(n), " (%llu bytes)", (unsigned long long)bytes);
+  const int n =
+      std::snprintf(buf, sizeof buf, "%.2f %s", double(bytes) / (gb ? 1e9 : 1e6), gb ? "GB" : "MB");
+  if (exact)
+    std::snprintf(buf + n, sizeof buf - size_t(n), " (%llu bytes)", (unsigned long long)bytes);
   return buf;
 }
 
@@ -113,12 +115,14 @@ MemoryLimit availableMemory() {
   uint64_t limit = 0, usage = 0;
   if (fileNumber("/sys/fs/cgroup/memory.max", limit) &&
       fileNumber("/sys/fs/cgroup/memory.current", usage))
-    lower(m, less(limit, usage), "cgroup memory.max " + bytesText(limit, false) + " less " +
-                                     bytesText(usage, false) + " in use");
+    lower(m, less(limit, usage),
+          "cgroup memory.max " + bytesText(limit, false) + " less " + bytesText(usage, false) +
+              " in use");
   if (fileNumber("/sys/fs/cgroup/memory/memory.limit_in_bytes", limit) &&
       fileNumber("/sys/fs/cgroup/memory/memory.usage_in_bytes", usage))
-    lower(m, less(limit, usage), "cgroup memory.limit_in_bytes " + bytesText(limit, false) +
-                                     " less " + bytesText(usage, false) + " in use");
+    lower(m, less(limit, usage),
+          "cgroup memory.limit_in_bytes " + bytesText(limit, false) + " less " +
+              bytesText(usage, false) + " in use");
 #endif
   return m;
 }

@@ -18,8 +18,8 @@ struct CliRun {
 inline CliRun runCli(const std::string& args, bool stdoutOnly = false,
                      const std::string& shellPrefix = "") {
   CliRun r;
-  std::string cmd = shellPrefix + "'" + BL_CLI_PATH + "' " + args +
-                    (stdoutOnly ? " 2>/dev/null" : " 2>&1");
+  std::string cmd =
+      shellPrefix + "'" + BL_CLI_PATH + "' " + args + (stdoutOnly ? " 2>/dev/null" : " 2>&1");
   std::FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   char buf[4096];
@@ -28,6 +28,13 @@ inline CliRun runCli(const std::string& args, bool stdoutOnly = false,
   int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Newlines in the output: a one-line error is 1.
+inline size_t lineCount(const std::string& s) {
+  size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
 }
 
 }  // namespace bl::testing_cli

@@ -61,8 +61,8 @@ TEST(BuildMemory, RefusalNamesBothFiguresAndBudgetsThatFit) {
   unsigned long long bricks = 0, lists = 0;
   const size_t at = s.error().find("); --brick-budget ");
   ASSERT_NE(at, std::string::npos) << s.error();
-  ASSERT_EQ(std::sscanf(s.error().c_str() + at, "); --brick-budget %llu --list-budget %llu", &bricks,
-                        &lists),
+  ASSERT_EQ(std::sscanf(s.error().c_str() + at, "); --brick-budget %llu --list-budget %llu",
+                        &bricks, &lists),
             2);
   o.brickBudget = bricks;
   o.listBudget = lists;

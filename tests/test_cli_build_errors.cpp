@@ -24,7 +24,8 @@ void expectError(const std::string& args, const std::string& start) {
 
 TEST(CliBuildErrors, NameTheFlagOrJsonPathThatCausedThem) {
   const std::string build = "build " + kScene + " --backend cpu ";
-  expectError(build + "--brick-budget 10", kScene + ": --brick-budget: voxel_size 0.012 needs 12 bricks");
+  expectError(build + "--brick-budget 10",
+              kScene + ": --brick-budget: voxel_size 0.012 needs 12 bricks");
   expectError(build + "--voxel-size 0.002 --list-budget 100",
               kScene + ": --list-budget: voxel_size 0.002 needs 227 edit-list entries");
   // The default budget is not the user's doing: the voxel size is.

@@ -11,6 +11,7 @@
 #include "core/atlas_diff.h"
 #include "core/atlas_file.h"
 
+using bl::testing_cli::lineCount;
 using bl::testing_cli::runCli;
 
 namespace {
@@ -20,12 +21,6 @@ std::string tempDir() {
   std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_cli_compare";
   std::filesystem::create_directories(dir);
   return dir.string();
-}
-
-size_t lineCount(const std::string& s) {
-  size_t n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
 }
 }  // namespace
 

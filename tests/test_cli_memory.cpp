@@ -4,19 +4,24 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 
 #include "cli_run.h"
 
+using bl::testing_cli::lineCount;
 using bl::testing_cli::runCli;
 
 namespace {
 const std::string kScene = BL_SOURCE_DIR "/scenes/default.json";
 
-size_t lineCount(const std::string& s) {
-  size_t n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
+// Exit `code`, one line, holding each of `parts`.
+void expectRefusal(const bl::testing_cli::CliRun& r, int code,
+                   std::initializer_list<std::string> parts) {
+  EXPECT_EQ(r.code, code) << r.output;
+  EXPECT_EQ(lineCount(r.output), 1u) << r.output;
+  for (const std::string& p : parts)
+    EXPECT_NE(r.output.find(p), std::string::npos) << p << "\n" << r.output;
 }
 
 // "--brick-budget B --list-budget L would fit" -> B, L.
@@ -36,15 +41,10 @@ TEST(CliMemory, BuildBeyondTheAddressSpaceLimitIsRefusedNotAborted) {
                            " --backend cpu --voxel-size 1e-4 --brick-budget 1000000000 "
                            "--list-budget 100000000000";
   auto r = runCli(args, false, "ulimit -v 4000000; ");
-  EXPECT_EQ(r.code, 3) << r.output;
-  EXPECT_EQ(lineCount(r.output), 1u) << r.output;
-  EXPECT_NE(r.output.find(kScene + ": a CPU build at voxel size 0.0001 with --brick-budget "
-                                   "1000000000 and --list-budget 100000000000 may take up to "),
-            std::string::npos)
-      << r.output;
-  EXPECT_NE(r.output.find("available (address-space limit (ulimit -v) 4.10 GB less"),
-            std::string::npos)
-      << r.output;
+  expectRefusal(r, 3,
+                {kScene + ": a CPU build at voxel size 0.0001 with --brick-budget 1000000000 and "
+                          "--list-budget 100000000000 may take up to ",
+                 "available (address-space limit (ulimit -v) 4.10 GB less"});
   unsigned long long bricks = 0, lists = 0;
   ASSERT_TRUE(suggestedBudgets(r.output, bricks, lists)) << r.output;
   EXPECT_GT(bricks, 0u);
@@ -60,14 +60,9 @@ TEST(CliMemory, BuildBeyondTheAddressSpaceLimitIsRefusedNotAborted) {
 
 TEST(CliMemory, MaxMemoryRefusesWithExit2AndFitsWhenLarger) {
   auto r = runCli("build " + kScene + " --backend cpu --max-memory 1000000");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_EQ(lineCount(r.output), 1u) << r.output;
-  EXPECT_NE(r.output.find(kScene + ": --max-memory: a CPU build at voxel size 0.012"),
-            std::string::npos)
-      << r.output;
-  EXPECT_NE(r.output.find("more than the 1.00 MB (1000000 bytes) available (--max-memory)"),
-            std::string::npos)
-      << r.output;
+  expectRefusal(r, 2,
+                {kScene + ": --max-memory: a CPU build at voxel size 0.012",
+                 "more than the 1.00 MB (1000000 bytes) available (--max-memory)"});
   unsigned long long bricks = 0, lists = 0;
   EXPECT_TRUE(suggestedBudgets(r.output, bricks, lists)) << r.output;
   auto none = runCli("build " + kScene + " --backend cpu --max-memory 100");
@@ -92,10 +87,7 @@ TEST(CliMemory, OtherCommandsCheckTheirCpuBuild) {
        {"render " + kScene + " --backend cpu --voxel-size 0.001 --out /dev/null",
         "bench " + kScene + " --backend cpu --voxel-sizes 0.001 --runs 1",
         "compare " + kScene + " --backends cpu,vulkan --voxel-size 0.001"}) {
-    auto r = runCli(args, false, prefix);
-    EXPECT_EQ(r.code, 3) << args << "\n" << r.output;
-    EXPECT_NE(r.output.find("a CPU build at voxel size 0.001 with --brick-budget 1048576"),
-              std::string::npos)
-        << r.output;
+    expectRefusal(runCli(args, false, prefix), 3,
+                  {"a CPU build at voxel size 0.001 with --brick-budget 1048576"});
   }
 }

@@ -6,16 +6,11 @@
 
 #include "cli_run.h"
 
+using bl::testing_cli::lineCount;
 using bl::testing_cli::runCli;
 
 namespace {
 const std::string kScene = BL_SOURCE_DIR "/scenes/default.json";
-
-size_t lineCount(const std::string& s) {
-  size_t n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 // Exit 2 and exactly one line (on stderr: stdout is part of the output too) holding `expect`.
 void expectUsageError(const std::string& args, const std::string& expect) {
@@ -29,7 +24,8 @@ void expectUsageError(const std::string& args, const std::string& expect) {
 // Defect 8: `bricklayer` alone and `bricklayer frobnicate` printed the 15-16 lines of help.
 TEST(CliUsage, NoCommandOrUnknownCommandIsOneLinePointingToHelp) {
   expectUsageError("", "bricklayer: no command given (see bricklayer --help)");
-  expectUsageError("frobnicate", "bricklayer: unknown command 'frobnicate' (see bricklayer --help)");
+  expectUsageError("frobnicate",
+                   "bricklayer: unknown command 'frobnicate' (see bricklayer --help)");
   expectUsageError("\"$(printf 'bu\\nild')\"", "unknown command 'bu?ild'");  // still one line
   auto help = runCli("--help", /*stdoutOnly=*/true);
   EXPECT_EQ(help.code, 0);

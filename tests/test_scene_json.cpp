@@ -409,16 +409,22 @@ TEST(SceneJson, SceneFileSizeIsLimitedBeforeReading) {
   const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_scene_size";
   std::filesystem::create_directories(dir);
   const std::string big = (dir / "big.json").string();
-  { std::FILE* f = std::fopen(big.c_str(), "wb"); ASSERT_NE(f, nullptr); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(big.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    std::fclose(f);
+  }
   std::filesystem::resize_file(big, kMaxSceneFileBytes + 1);  // sparse: nothing is written
   auto r = loadScene(big);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), big + ": too large: 67108865 bytes, more than the 64 MiB (67108864 bytes) "
-                             "a scene file may hold");
+  EXPECT_EQ(r.error(), big +
+                           ": too large: 67108865 bytes, more than the 64 MiB (67108864 bytes) "
+                           "a scene file may hold");
   auto zero = loadScene("/dev/zero");
   ASSERT_FALSE(zero.ok());
-  EXPECT_EQ(zero.error(), "/dev/zero: too large: more than the 64 MiB (67108864 bytes) a scene "
-                          "file may hold (read stopped there)");
+  EXPECT_EQ(zero.error(),
+            "/dev/zero: too large: more than the 64 MiB (67108864 bytes) a scene "
+            "file may hold (read stopped there)");
   // Text in memory has the same limit.
   auto text = parseScene(std::string(kMaxSceneFileBytes + 1, ' '), kName);
   ASSERT_FALSE(text.ok());

@@ -3,17 +3,15 @@
 // checkAtlas and encodes back to exactly the input (the format has one encoding per atlas).
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <string>
 
 #include "core/atlas_file.h"
+#include "fuzz_require.h"
 
 namespace {
 void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "fuzz_atlas_file: %s\n", what);
-  __builtin_trap();
+  fuzzRequire(ok, "fuzz_atlas_file", what);
 }
 }  // namespace
 

@@ -4,16 +4,14 @@
 // reading it back must give the same text (sceneToJson is exact).
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 
 #include "core/scene_json.h"
+#include "fuzz_require.h"
 
 namespace {
 void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "fuzz_scene_json: %s\n", what);
-  __builtin_trap();
+  fuzzRequire(ok, "fuzz_scene_json", what);
 }
 }  // namespace
 
