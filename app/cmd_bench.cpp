@@ -48,6 +48,7 @@ const char* kHelp =
     "  --voxel-sizes a,b,..  voxel sizes (default: the scene's)\n"
     "  --runs N              runs per configuration after one warm-up (default 5)\n"
     "  --no-uncull           skip the --no-cull builds\n"
+    "  --no-color            build distances only (no colour per sample)\n"
     "  --backend B / --device N / --validation   as for build (d3d12 in Windows builds)\n"
     "  --brick-budget N / --list-budget N        as for build (GPU default: the device's\n"
     "                                            memory)\n"
@@ -141,6 +142,7 @@ int cmdBench(const Args& args) {
   auto renderOut = r.value("--render-out");
   auto traceName = r.value("--trace");
   const bool noShadows = r.flag("--no-shadows");
+  const bool noColor = r.flag("--no-color");
   EvalKernel evalKernel = EvalKernel::Column;
   readEvalKernel(r, evalKernel);
   auto pos = r.positionals();
@@ -235,6 +237,7 @@ int cmdBench(const Args& args) {
       o.voxelSize = v;
       o.cull = cull;
       o.evalKernel = evalKernel;
+      o.color = !noColor;
       applyBudgets(o, **backend, brickBudget, listBudget);
       if ((*backend)->name() == "cpu")
         if (int refused = refuseOverMemory(path, *scene, o, false, std::nullopt)) return refused;

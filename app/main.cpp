@@ -19,6 +19,8 @@ const char* kUsage =
     "  info F.brk     print what an atlas file holds\n"
     "  gen KIND       generate a scene (e.g. the 'drops' benchmark scene)\n"
     "  devices        list the Vulkan devices (for build --backend vulkan --device N)\n"
+    "  mesh IN        write the zero level set of a scene or .brk file as a PLY/OBJ mesh\n"
+    "  vdb IN         write the field of a scene or .brk file as an OpenVDB level set\n"
     "  bench SCENE    time construction at several voxel sizes, culled and not (table)\n"
     "  view SCENE     open a window showing the scene ray-traced on the Vulkan device\n"
     "                 (--backend d3d12: on the D3D12 device, Windows builds)\n"
@@ -46,9 +48,17 @@ int cmdView(const bl::app::Args& args) {
 
 Command findCommand(const char* name) {
   static const std::pair<const char*, Command> kCommands[] = {
-      {"build", bl::app::cmdBuild},     {"render", bl::app::cmdRender}, {"diff", bl::app::cmdDiff},
-      {"compare", bl::app::cmdCompare}, {"info", bl::app::cmdInfo},     {"gen", bl::app::cmdGen},
-      {"devices", bl::app::cmdDevices}, {"bench", bl::app::cmdBench},   {"view", cmdView},
+      {"build", bl::app::cmdBuild},
+      {"render", bl::app::cmdRender},
+      {"diff", bl::app::cmdDiff},
+      {"compare", bl::app::cmdCompare},
+      {"info", bl::app::cmdInfo},
+      {"gen", bl::app::cmdGen},
+      {"devices", bl::app::cmdDevices},
+      {"bench", bl::app::cmdBench},
+      {"mesh", bl::app::cmdMesh},
+      {"vdb", bl::app::cmdVdb},
+      {"view", cmdView},
   };
   for (const auto& [n, fn] : kCommands)
     if (!std::strcmp(n, name)) return fn;

@@ -18,7 +18,7 @@ namespace {
 // Double keeps absurd budgets (2^64 - 1 bricks) from overflowing; the estimate needs no more
 // than 53 bits of precision.
 double estimateBytes(const Grid& grid, uint32_t editCount, bool cull, double brickBudget,
-                     double listBudget, uint32_t quantBits, bool writesFile,
+                     double listBudget, uint32_t sampleBytes, bool writesFile,
                      CpuBuildMemory* parts) {
   const double n = editCount, brick = sizeof(glsl::Brick), entry = sizeof(uint32_t);
   std::vector<double> bricks(grid.leafLevel + 1), lists(grid.leafLevel + 1);
@@ -35,7 +35,7 @@ double estimateBytes(const Grid& grid, uint32_t editCount, bool cull, double bri
     levels = std::max(levels, parents + children);
   }
   const double leaves = bricks[grid.leafLevel];
-  const double samples = leaves * BL_BRICK_SAMPLE_COUNT * (quantBits / 8);
+  const double samples = leaves * BL_BRICK_SAMPLE_COUNT * sampleBytes;
   const double atlas = leaves * (3 * entry + entry) + samples;
   const double leafLevel = leaves * brick + lists[grid.leafLevel] * entry;
   const double file = writesFile ? 72 + leaves * 16 + samples : 0;
@@ -47,6 +47,10 @@ double estimateBytes(const Grid& grid, uint32_t editCount, bool cull, double bri
   }
   return total;
 }
+// Bytes stored per sample: the quantized distance, and the RGBA8 colour unless --no-color.
+uint32_t sampleBytes(const BuildOptions& o) {
+  return o.quantBits / 8 + (o.color ? 4 : 0);
+}
 }  // namespace
 
 Result<CpuBuildMemory> estimateCpuBuildMemory(const Scene& scene, const BuildOptions& options,
@@ -55,7 +59,7 @@ Result<CpuBuildMemory> estimateCpuBuildMemory(const Scene& scene, const BuildOpt
   if (!grid) return Error{grid.error()};
   CpuBuildMemory m;
   estimateBytes(*grid, uint32_t(scene.edits.size()), options.cull, double(options.brickBudget),
-                double(options.listBudget), options.quantBits, writesFile, &m);
+                double(options.listBudget), sampleBytes(options), writesFile, &m);
   return m;
 }
 
@@ -67,12 +71,12 @@ Status checkCpuBuildMemory(const Scene& scene, const BuildOptions& options, bool
   const double bricks = double(options.brickBudget), lists = double(options.listBudget);
   auto need = [&](double scale) {
     return estimateBytes(*grid, n, options.cull, std::max(1.0, std::floor(bricks * scale)),
-                         std::max(1.0, std::floor(lists * scale)), options.quantBits, writesFile,
+                         std::max(1.0, std::floor(lists * scale)), sampleBytes(options), writesFile,
                          nullptr);
   };
   CpuBuildMemory m;
   const double total =
-      estimateBytes(*grid, n, options.cull, bricks, lists, options.quantBits, writesFile, &m);
+      estimateBytes(*grid, n, options.cull, bricks, lists, sampleBytes(options), writesFile, &m);
   if (total <= double(limit.bytes)) return Ok{};
 
   std::string fits;

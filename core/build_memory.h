@@ -11,9 +11,9 @@
 
 namespace bl {
 
-// Upper bounds in bytes. Bricks per level <= min(brick budget, 64^level) (the whole level), edit
-// list entries per level <= min(list budget, bricks x edits); without culling every level
-// shares the n-edit list.
+// Upper bounds in bytes (a sample: its distance and, unless --no-color, its RGBA8 colour).
+// Bricks per level <= min(brick budget, 64^level) (the whole level), edit list entries per level
+// <= min(list budget, bricks x edits); without culling every level shares the n-edit list.
 struct CpuBuildMemory {
   uint64_t edits = 0;   // the edits in evaluation form
   uint64_t levels = 0;  // the largest refinement step: parent and child bricks, lists, scans

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/atlas_file.h"
 #include "core/build_memory.h"
 #include "core/reference/reference.h"
 #include "core/scene_json.h"
@@ -33,15 +34,16 @@ TEST(BuildMemory, EstimateBoundsWhatTheReferenceBuildTakes) {
       BuildOptions o;
       o.cull = cull;
       o.quantBits = bits;
+      o.color = bits == 8;  // with and without the colours
       o.voxelSize = 0.03;
       auto est = estimateCpuBuildMemory(scene, o, true);
       ASSERT_TRUE(est.ok()) << est.error();
       auto built = reference::construct(scene, o);
       ASSERT_TRUE(built.ok()) << built.error();
       EXPECT_GE(est->levels, reported(*built, "bricks_and_lists_peak"));
-      EXPECT_GE(est->atlas, reported(*built, "atlas"));
+      EXPECT_GE(est->atlas, reported(*built, "atlas") + (o.color ? reported(*built, "colors") : 0));
       EXPECT_EQ(est->edits, reported(*built, "edits"));
-      EXPECT_GE(est->file, built->atlas.brickCount() * (16 + 512 * bits / 8));
+      EXPECT_GE(est->file, atlasFileBytes(built->atlas));
       EXPECT_GE(est->total, est->edits + est->atlas + est->file);
     }
 }

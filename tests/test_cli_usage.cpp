@@ -37,7 +37,7 @@ TEST(CliUsage, NoCommandOrUnknownCommandIsOneLinePointingToHelp) {
 // Defect 3: --threads 100000 ran 25 times slower, 18446744073709551616 was taken (as 2^64 - 1)
 // and 4294967296 wrapped to 0 (all cores).
 TEST(CliUsage, ThreadsAreParsedStrictlyInTheirRange) {
-  for (const char* cmd : {"build", "render"}) {
+  for (const char* cmd : {"build", "render", "mesh"}) {
     const std::string base = std::string(cmd) + " " + kScene + " --backend cpu --out /dev/null";
     expectUsageError(base + " --threads 100000", "--threads: must be in 1..1024 (got 100000)");
     expectUsageError(base + " --threads 4294967296",
@@ -56,10 +56,11 @@ TEST(CliUsage, ThreadsAreParsedStrictlyInTheirRange) {
 // Defect 4: --voxel-size was only checked > 0: 1e30 built 0 bricks (exit 0), 1e39 became inf.
 TEST(CliUsage, VoxelSizeFlagHasTheSceneKeysRange) {
   const char* expect = "--voxel-size: must be in [1e-6, 1e7], the range of a scene's voxel_size";
-  for (const char* cmd : {"build", "render", "compare", "view"})
+  for (const char* cmd : {"build", "render", "compare", "view", "mesh", "vdb"})
     for (const char* v : {"1e30", "1e39", "1e-7", "0", "-1"}) {
       std::string args = std::string(cmd) + " " + kScene + " --voxel-size " + v;
       if (std::string(cmd) == "compare") args += " --backends cpu,vulkan";
+      if (std::string(cmd) == "mesh" || std::string(cmd) == "vdb") args += " --out /dev/null";
       expectUsageError(args, std::string(expect) + " (got ");
     }
   expectUsageError("gen drops --voxel-size 2e7", expect);
