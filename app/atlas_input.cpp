@@ -18,14 +18,13 @@ ExportArgs readExportArgs(ArgReader& r, const std::string& command, const std::s
   a.json = r.flag("--json");
   a.quiet = r.flag("--quiet");
   const auto out = r.value("--out");
-  a.voxelSize = r.number("--voxel-size");
-  a.threads = r.count("--threads");
+  a.voxelSize = readVoxelSize(r);
+  a.threads = readThreads(r);
   const auto inputs = r.positionals();
   if (!r.failed() && inputs.size() != 1)
     r.setError("expected one SCENE.json or F.brk, got " + std::to_string(inputs.size()) +
                " (see bricklayer " + command + " --help)");
   if (!r.failed() && !out) r.setError("--out " + outWhat + " is required");
-  if (!r.failed() && a.voxelSize && !(*a.voxelSize > 0)) r.setError("--voxel-size must be > 0");
   if (r.failed()) return a;
   a.input = inputs[0];
   a.out = *out;

@@ -29,7 +29,7 @@ const char* kHelp =
     "  --device N         GPU device index (see 'bricklayer devices')\n"
     "  --validation       enable the Vulkan validation layer / the D3D12 debug layer\n"
     "  --voxel-size V     override the scene's voxel_size (scene files only)\n"
-    "  --threads N        CPU threads (default: all cores)\n"
+    "  --threads N        CPU threads, 1..1024 (default: all cores)\n"
     "  --json             print one JSON object on stdout instead of the summary\n"
     "  --quiet            no progress output\n"
     "\n"

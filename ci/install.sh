@@ -12,6 +12,7 @@ packages=(
   directx-headers-dev libglfw3-dev libimgui-dev libglm-dev nlohmann-json3-dev libstb-dev libgtest-dev
   libopenvdb-dev libopenvdb-tools libboost-iostreams-dev
   xvfb xauth g++-mingw-w64-x86-64
+  clang-14 libclang-rt-14-dev  # the fuzz build (ci/build-fuzz.sh): clang's libFuzzer, ASan, UBSan
 )
 # From bookworm-backports: lavapipe with ray query + AABB acceleration structures.
 backports_packages=(mesa-vulkan-drivers)
