@@ -207,6 +207,10 @@ Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
     return Error{format("unsupported channel count %u (version 2 stores %u: distance, colour)",
                         channels, kAtlasChannelsWithColor)};
   const bool color = channels == kAtlasChannelsWithColor;
+  // The writer stores an atlas without bricks (so without colours) as version 1: one file per
+  // atlas, so that what is read writes back to the same bytes.
+  if (color && count == 0)
+    return Error{"version 2 with no bricks (an empty atlas is written as version 1)"};
   const uint64_t perBrick = bytesPerBrick(a.quantBits, color);
   if (count > (UINT64_MAX - kAtlasHeaderBytes) / perBrick)
     return Error{format("brick count %llu is too large", ull(count))};

@@ -135,6 +135,13 @@ TEST(Color, CorruptVersionTwoFilesAreRejected) {
   auto truncated = decodeAtlas(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size() - 4);
   ASSERT_FALSE(truncated.ok());
   EXPECT_NE(truncated.error().find("truncated"), std::string::npos) << truncated.error();
+  // Version 2 without bricks: never written (an empty atlas is version 1), so refused; found by
+  // fuzz_atlas_file (its read-write round trip).
+  std::string empty = bytes.substr(0, 64) + std::string(8, '\0');
+  auto noBricks = decodeAtlas(reinterpret_cast<const uint8_t*>(empty.data()), empty.size());
+  ASSERT_FALSE(noBricks.ok());
+  EXPECT_NE(noBricks.error().find("version 2 with no bricks"), std::string::npos)
+      << noBricks.error();
   bytes[60] = 1;  // channels (header offset 60): 1 in a version-2 file
   auto channels = decodeAtlas(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
   ASSERT_FALSE(channels.ok());
