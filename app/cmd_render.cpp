@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "app/atlas_input.h"
 #include "app/backend_choice.h"
 #include "app/cpu_memory.h"
 #include "app/min_median.h"
@@ -78,11 +79,6 @@ const char* kHelp =
     "exit status: 0 success, 2 error (bad arguments, unreadable scene or atlas, cannot write)\n";
 
 constexpr uint64_t kMaxImageSide = 16384;
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -218,7 +214,7 @@ int cmdRender(const Args& args) {
   }
   if (r.failed()) return r.fail();
   const std::string& input = inputs[0];
-  const bool isAtlas = endsWith(input, ".brk");
+  const bool isAtlas = isAtlasPath(input);
   if (isAtlas && view == render::View::Edits)
     return fail(
         "--view edits needs a SCENE.json: a .brk file does not store per-brick edit counts");

@@ -208,6 +208,7 @@ Mesh extractMesh(const BrickAtlas& atlas, unsigned threads) {
     for (size_t b = begin; b < end; ++b) bricks[b] = BrickMesher(atlas, b).run();
   });
   Mesh m;
+  const bool colors = atlas.hasColors();
   std::unordered_map<EdgeName, uint32_t, EdgeNameHash> shared;
   std::vector<uint32_t> global;
   for (size_t b = 0; b < bricks.size(); ++b) {
@@ -227,7 +228,7 @@ Mesh extractMesh(const BrickAtlas& atlas, unsigned threads) {
       }
       m.positions.push_back(v.position);
       m.normals.push_back(v.normal);
-      if (atlas.hasColors()) m.colors.push_back(v.color);
+      if (colors) m.colors.push_back(v.color);
     }
     for (const auto& t : bricks[b].triangles)
       m.triangles.push_back({global[t[0]], global[t[1]], global[t[2]]});

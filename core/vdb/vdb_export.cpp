@@ -19,6 +19,18 @@ openvdb::Coord indexOf(const BrickAtlas& a, size_t brick, uint32_t x, uint32_t y
   return openvdb::Coord(int32_t(c[0] * 7 + x), int32_t(c[1] * 7 + y), int32_t(c[2] * 7 + z));
 }
 
+// Samples clamped at +-band are not written: they are the background.
+bool inBand(const BrickAtlas& a, size_t brick, uint32_t x, uint32_t y, uint32_t z) {
+  const int32_t q = a.sample(brick, x, y, z), qmax = int32_t(a.qmax());
+  return q < qmax && q > -qmax;
+}
+
+// A stored RGBA8 colour as the colour grid's linear RGB 0..1.
+openvdb::Vec3f colorOf(uint32_t c) {
+  return openvdb::Vec3f(float(c & 255) / 255.0f, float(c >> 8 & 255) / 255.0f,
+                        float(c >> 16 & 255) / 255.0f);
+}
+
 Result<openvdb::FloatGrid::Ptr> readSurface(const std::string& path) {
   initializeOnce();
   try {
@@ -57,7 +69,6 @@ Status writeLevelSet(const std::string& path, const BrickAtlas& atlas) {
     transform->postTranslate(openvdb::Vec3d(atlas.origin[0], atlas.origin[1], atlas.origin[2]));
     grid->setTransform(transform);
     grid->insertMeta("creator", openvdb::StringMetadata("bricklayer"));
-    const int32_t qmax = int32_t(atlas.qmax());
     auto acc = grid->getAccessor();
     // The colours, where stored: a Vec3f grid "color" (linear RGB 0..1) on the same voxels.
     openvdb::Vec3fGrid::Ptr color;
@@ -70,16 +81,10 @@ Status writeLevelSet(const std::string& path, const BrickAtlas& atlas) {
     for (size_t b = 0; b < atlas.brickCount(); ++b)
       for (uint32_t i = 0; i < 512; ++i) {
         uint32_t x = i % 8, y = i / 8 % 8, z = i / 64;
-        int32_t q = atlas.sample(b, x, y, z);
-        if (q >= qmax || q <= -qmax) continue;  // clamped: the background (+-band)
+        if (!inBand(atlas, b, x, y, z)) continue;
         const openvdb::Coord at = indexOf(atlas, b, x, y, z);
         acc.setValue(at, atlas.distance(b, x, y, z));
-        if (color) {
-          uint32_t c = atlas.color(b, x, y, z);
-          color->tree().setValue(
-              at, openvdb::Vec3f(float(c & 255) / 255.0f, float(c >> 8 & 255) / 255.0f,
-                                 float(c >> 16 & 255) / 255.0f));
-        }
+        if (color) color->tree().setValue(at, colorOf(atlas.color(b, x, y, z)));
       }
     openvdb::tools::signedFloodFill(grid->tree());
     openvdb::GridPtrVec grids{grid};
@@ -138,16 +143,11 @@ Status compareLevelSet(const std::string& path, const BrickAtlas& atlas) {
     }
     if (!color) return Error{path + ": grid 'color' is not a Vec3fGrid"};
     auto cacc = color->getConstAccessor();
-    const int32_t qmax = int32_t(atlas.qmax());
     for (size_t b = 0; b < atlas.brickCount(); ++b)
       for (uint32_t i = 0; i < 512; ++i) {
         uint32_t x = i % 8, y = i / 8 % 8, z = i / 64;
-        int32_t q = atlas.sample(b, x, y, z);
-        if (q >= qmax || q <= -qmax) continue;
-        uint32_t c = atlas.color(b, x, y, z);
-        openvdb::Vec3f want(float(c & 255) / 255.0f, float(c >> 8 & 255) / 255.0f,
-                            float(c >> 16 & 255) / 255.0f);
-        if (cacc.getValue(indexOf(atlas, b, x, y, z)) != want)
+        if (!inBand(atlas, b, x, y, z)) continue;
+        if (cacc.getValue(indexOf(atlas, b, x, y, z)) != colorOf(atlas.color(b, x, y, z)))
           return Error{path + ": brick " + std::to_string(b) + " sample (" + std::to_string(x) +
                        "," + std::to_string(y) + "," + std::to_string(z) + "): colour differs"};
       }
