@@ -34,7 +34,7 @@ ExportArgs readExportArgs(ArgReader& r, const std::string& command, const std::s
 
 Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice& choice,
                                   std::optional<double> voxelSize,
-                                  std::optional<uint64_t> threads) {
+                                  std::optional<uint64_t> threads, bool mesh) {
   auto t0 = std::chrono::steady_clock::now();
   AtlasInput in;
   if (isAtlasPath(input)) {
@@ -52,11 +52,16 @@ Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice&
     BuildOptions options;
     if (voxelSize) options.voxelSize = *voxelSize;
     if (threads) options.threads = unsigned(*threads);
+    options.mesh = mesh;
     applyBudgets(options, **backend, std::nullopt, std::nullopt);
-    auto built = (*backend)->build(*scene, options, {});
+    auto built = (*backend)->buildWithReadback(
+        *scene, options, {}, mesh ? AtlasReadback::Bricks : AtlasReadback::Samples);
     if (!built) return Error{input + ": " + built.error()};
     in.backend = built->report.backend;
     in.atlas = std::move(built->atlas);
+    in.hasMesh = mesh;
+    in.mesh = std::move(built->mesh);
+    in.timingsMs = built->report.timingsMs;
   }
   in.loadMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -6,6 +6,7 @@
 
 #include "app/backend_choice.h"
 #include "core/atlas.h"
+#include "core/mesh/mesh.h"
 
 namespace bl::app {
 
@@ -13,6 +14,11 @@ struct AtlasInput {
   BrickAtlas atlas;
   std::string backend;  // "file" for a .brk input, else the backend that built it
   double loadMs = 0;    // reading or building
+  // A scene built with `mesh`: the mesh passes' output, made by that backend (the atlas then
+  // holds the leaf coordinates but, from a GPU, no samples).
+  bool hasMesh = false;
+  mesh::MeshSoup mesh;
+  std::vector<std::pair<std::string, double>> timingsMs;  // the build's, per pass (none: file)
 };
 
 bool isAtlasPath(const std::string& path);  // ends in .brk
@@ -31,7 +37,10 @@ struct ExportArgs {
 ExportArgs readExportArgs(ArgReader& r, const std::string& command, const std::string& outWhat);
 
 // Errors are the user's one line: "<file>: <reason>" or "--voxel-size applies ...".
+// With `mesh` a scene is built with the mesh passes (BuildOptions::mesh) instead of reading
+// every sample back.
 Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice& choice,
-                                  std::optional<double> voxelSize, std::optional<uint64_t> threads);
+                                  std::optional<double> voxelSize, std::optional<uint64_t> threads,
+                                  bool mesh = false);
 
 }  // namespace bl::app

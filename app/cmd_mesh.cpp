@@ -20,8 +20,10 @@ const char* kHelp =
     "leaf bricks' samples, welded across brick faces (crack-free), per-vertex normals from the\n"
     "field's gradient, triangles wound counter-clockwise seen from outside. PLY is binary\n"
     "little-endian (Blender, MeshLab: File > Import), OBJ is text. A scene is built first\n"
-    "(as 'bricklayer build' does); a .brk file is read. Prints the vertex and triangle counts,\n"
-    "the edges used by only one triangle (0: watertight), area and enclosed volume.\n"
+    "(as 'bricklayer build' does) and meshed by the same backend (on a GPU by compute passes,\n"
+    "the same vertices and triangles as the CPU's); a .brk file is read and meshed on the CPU.\n"
+    "Prints the vertex and triangle counts, the edges used by only one triangle\n"
+    "(0: watertight), area and enclosed volume.\n"
     "\n"
     "options:\n"
     "  --out F            .ply or .obj (required; the format follows the extension)\n"
@@ -63,7 +65,7 @@ int cmdMesh(const Args& args) {
     if (progress) std::fprintf(stderr, "\r%-40s", what), std::fflush(stderr);
   };
   if (!isAtlasPath(input)) say("mesh: building the atlas");
-  auto loaded = loadAtlasInput(input, a.choice, a.voxelSize, threads);
+  auto loaded = loadAtlasInput(input, a.choice, a.voxelSize, threads, /*mesh=*/true);
   if (!loaded) {
     if (progress) std::fprintf(stderr, "\r%40s\r", "");
     return fail(loaded.error());
@@ -72,7 +74,15 @@ int cmdMesh(const Args& args) {
   const double loadMs = loaded->loadMs;
   auto t1 = std::chrono::steady_clock::now();
   say("mesh: extracting the level set");
-  mesh::Mesh m = mesh::extractMesh(atlas, threads ? unsigned(*threads) : 0);
+  // From a scene the backend that built it ran the mesh passes; here only the weld is left.
+  mesh::Mesh m;
+  if (loaded->hasMesh) {
+    auto welded = mesh::weldMesh(loaded->mesh, atlas);
+    if (!welded) return fail(input + ": " + welded.error());
+    m = std::move(*welded);
+  } else {
+    m = mesh::extractMesh(atlas, threads ? unsigned(*threads) : 0);
+  }
   const double meshMs = msSince(t1);
   mesh::EdgeCounts edges = mesh::countEdges(m);
   auto t2 = std::chrono::steady_clock::now();
@@ -97,6 +107,9 @@ int cmdMesh(const Args& args) {
                         {"load_ms", loadMs},
                         {"mesh_ms", meshMs},
                         {"write_ms", writeMs}};
+    nlohmann::json passes = nlohmann::json::object();
+    for (const auto& [pass, ms] : loaded->timingsMs) passes[pass] = ms;
+    j["build_timings_ms"] = passes;
     std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf("%s: %zu bricks -> %s: %zu vertices, %zu triangles\n", input.c_str(),

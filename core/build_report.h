@@ -9,6 +9,7 @@
 
 #include "atlas.h"
 #include "grid.h"
+#include "mesh/mesh.h"
 
 namespace bl {
 
@@ -55,6 +56,7 @@ struct BuildOutput {
   Grid grid;
   BrickAtlas atlas;
   BuildReport report;
+  mesh::MeshSoup mesh;  // with BuildOptions::mesh: every leaf brick's vertices and triangles
 };
 
 // Called after each level with (level, leafLevel, bricks at that level).

@@ -19,6 +19,8 @@ static_assert(offsetof(Edit, transform) == 64);
 static_assert(offsetof(Edit, kind) == 80);
 
 static_assert(sizeof(Brick) == 32);
+static_assert(sizeof(MeshVertex) == 32 && offsetof(MeshVertex, normalYZ) == 16);
+static_assert(offsetof(MeshVertex, color) == 24 && offsetof(MeshVertex, edge) == 28);
 static_assert(offsetof(Brick, coord) == 0);
 static_assert(offsetof(Brick, list) == 16);
 

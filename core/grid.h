@@ -29,6 +29,10 @@ struct BuildOptions {
   unsigned threads = 0;             // 0: hardware concurrency
   EvalKernel evalKernel = EvalKernel::Column;  // GPU backends only
   bool color = true;                // store a colour per sample (--no-color: distances only)
+  // Also extract the mesh of the zero level set (BuildOutput::mesh; `bricklayer mesh`): GPU
+  // backends run the mesh passes after the construction, the CPU reference their reference.
+  bool mesh = false;
+  uint32_t meshVerticesPerBrick = 128;  // the GPU's first guess of the mesh pools (they grow)
 };
 
 // Level 0 is one brick covering the whole scene (its list is every edit); levels 1..leafLevel

@@ -45,6 +45,10 @@ set(BL_SHADER_VARIANTS
   "evaluate_bricks_8_sample_shared|evaluate_bricks|BL_ATLAS_BITS=8,BL_EVAL_SHARED=1,BL_EVAL_SPT=1u"
   "evaluate_bricks_16_sample_shared|evaluate_bricks|BL_ATLAS_BITS=16,BL_EVAL_SHARED=1,BL_EVAL_SPT=1u"
   "write_aabbs|write_aabbs|"
+  "mesh_count_8|mesh_count|BL_ATLAS_BITS=8"
+  "mesh_count_16|mesh_count|BL_ATLAS_BITS=16"
+  "mesh_emit_8|mesh_emit|BL_ATLAS_BITS=8"
+  "mesh_emit_16|mesh_emit|BL_ATLAS_BITS=16"
   "sqrt_check|sqrt_check|"  # a self-check of blSqrt with perturbed guesses (not a pass)
   "trace_rayquery|trace_rayquery|"  # render step (GL_EXT_ray_query: SPIR-V 1.4+, vulkan1.2 gives 1.5)
   # The render step's ray-tracing pipeline path (GL_EXT_ray_tracing): source NAME.STAGE means

@@ -40,14 +40,32 @@ layout(std430, set = 0, binding = BL_SLOT_SCAN_SUMS) buffer ScanSumsBuffer { uin
 layout(std430, set = 0, binding = BL_SLOT_DISPATCH) buffer DispatchBuffer { DispatchArgs dispatchArgs[]; };
 #endif
 #ifdef BL_USE_ATLAS
-#if BL_ATLAS_BITS == 16
-layout(set = 0, binding = BL_SLOT_ATLAS, r16i) uniform writeonly iimage3D atlas;
+// BL_READ_ATLAS: the passes after evaluate_bricks read what it stored.
+#ifdef BL_READ_ATLAS
+#define BL_ATLAS_ACCESS readonly
 #else
-layout(set = 0, binding = BL_SLOT_ATLAS, r8i) uniform writeonly iimage3D atlas;
+#define BL_ATLAS_ACCESS writeonly
+#endif
+#if BL_ATLAS_BITS == 16
+layout(set = 0, binding = BL_SLOT_ATLAS, r16i) uniform BL_ATLAS_ACCESS iimage3D atlas;
+#else
+layout(set = 0, binding = BL_SLOT_ATLAS, r8i) uniform BL_ATLAS_ACCESS iimage3D atlas;
 #endif
 #endif
 #ifdef BL_USE_COLORS
+#ifdef BL_READ_ATLAS
+layout(std430, set = 0, binding = BL_SLOT_COLORS) buffer ColorsBuffer { uint colors[]; };
+#else
 layout(std430, set = 0, binding = BL_SLOT_COLORS) writeonly buffer ColorsBuffer { uint colors[]; };
+#endif
+#endif
+#ifdef BL_USE_MESH
+layout(std430, set = 0, binding = BL_SLOT_MESH_VERTEX_OFFSETS) buffer MeshVertexOffsetsBuffer { uint meshVertexOffsets[]; };
+layout(std430, set = 0, binding = BL_SLOT_MESH_TRIANGLE_OFFSETS) buffer MeshTriangleOffsetsBuffer { uint meshTriangleOffsets[]; };
+#endif
+#ifdef BL_USE_MESH_OUTPUT
+layout(std430, set = 0, binding = BL_SLOT_MESH_VERTICES) writeonly buffer MeshVerticesBuffer { MeshVertex meshVertices[]; };
+layout(std430, set = 0, binding = BL_SLOT_MESH_TRIANGLES) writeonly buffer MeshTrianglesBuffer { uint meshTriangles[]; };
 #endif
 #ifdef BL_USE_AABBS
 layout(std430, set = 0, binding = BL_SLOT_AABBS) buffer AabbsBuffer { float aabbs[]; };

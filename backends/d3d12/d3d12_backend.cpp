@@ -136,13 +136,15 @@ class D3d12BackendImpl final : public D3d12Backend {
     const bool samples = readback == AtlasReadback::Samples;
     t0 = Clock::now();
     if (auto s = m_construction->readBack(b, samples, leaves, atlas); !s) return Error{s.error()};
+    auto read = [&](passes::ResourceId id, uint64_t offset, uint64_t bytes) {
+      return m_construction->readBuffer(b, id, offset, bytes);
+    };
     if (samples) {
-      auto read = [&](passes::ResourceId id, uint64_t offset, uint64_t bytes) {
-        return m_construction->readBuffer(b, id, offset, bytes);
-      };
       if (auto s = passes::readColors(b.plan, b.leafBrickCount, atlas, read); !s)
         return Error{s.error()};
     }
+    if (auto s = passes::readMesh(b.plan, b.counters, b.leafBrickCount, out.mesh, read); !s)
+      return Error{s.error()};
     const Readback copied{samples ? atlas.samples.size() + atlas.colors.size() * 4
                                   : leaves.size() * sizeof(glsl::Brick),
                           msSince(t0)};

@@ -1,43 +1,155 @@
-// extract_mesh.cpp — marching tetrahedra over the leaf bricks of an atlas (core/mesh/mesh.h).
+// extract_mesh.cpp — the CPU reference of the mesh passes (mesh_count, mesh_emit) and the weld
+// (core/mesh/mesh.h). The formulas are shaders/lib/mesh.h's; this file only walks a brick's
+// points and cells in the order the GPU passes number them.
 //
 // Lattice: sample (x, y, z) of the brick at c is lattice point 7c + (x, y, z); neighbours share
-// their face samples, so a lattice point on a brick face is the same point in both bricks. A
-// cell is 2^3 samples; corner k of a cell is offset (k & 1, k >> 1 & 1, k >> 2 & 1). Every cell
-// is split into the 6 tetrahedra 0 -> e_a -> e_a + e_b -> 7 along the permutations (a, b, c) of
-// the axes (Kuhn's triangulation), the same in every cell, so neighbouring cells' tetrahedra
-// meet face to face. Along such a path the corners only gain bits, so every tetrahedron edge
-// runs from a lattice point p to p + d with d in {0,1}^3: (p, d) names the edge, and the mesh
-// vertex on it, wherever it is met.
-//
-// Two passes keep the result independent of the thread count: each brick, in parallel, welds
-// the vertices of its own edges through a table indexed by the edge's local name; then, in brick
-// order on one thread, the vertices on edges that lie in a brick face (the only ones a
-// neighbour can meet too) are welded across bricks through a hash table of global names.
-#include <algorithm>
-#include <cmath>
+// their face samples, so a lattice point on a brick face is the same point in both bricks, and
+// an edge in a face gets the same vertex position from both (the same samples, the same
+// integer fraction). The weld keeps, for every edge in a brick face, the vertex of the first
+// brick (in brick order) that meets it.
 #include <unordered_map>
 
+#include "../../shaders/lib/mesh.h"
 #include "../parallel.h"
 #include "mesh.h"
 
 namespace bl::mesh {
 namespace {
 
-constexpr int kAxes[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+using glsl::MeshVertex;
+using glsl::uvec3;
+using glsl::uvec4;
+using glsl::vec4;
 
-struct LocalVertex {
-  std::array<float, 3> position, normal;
-  std::array<uint8_t, 3> color;
-  double lattice[3];  // position in brick-local lattice units (for the orientation test)
-  bool onFace;        // the edge lies in a face of the brick: a neighbour may meet it too
-  uint32_t p[3], d;   // the edge: local lattice point and direction bits
+// One brick's samples and colours, and the per-point edge masks the passes derive from them.
+class BrickLattice {
+ public:
+  BrickLattice(const BrickAtlas& a, size_t brick) : m_atlas(a), m_brick(brick) {
+    for (uint32_t i = 0; i < 512; ++i) m_q[i] = a.sample(brick, i % 8, i / 8 % 8, i / 64);
+    m_colors = a.hasColors() ? a.colors.data() + brick * 512 : nullptr;
+    for (uint32_t p = 0; p < 512; ++p) m_mask[p] = edgeMask(p);
+  }
+
+  int q(uint32_t p) const { return m_q[p]; }
+  bool inside(uint32_t p) const { return m_q[p] < 0; }
+  uint32_t mask(uint32_t p) const { return m_mask[p]; }
+
+  uint32_t cellMask(uint32_t cx, uint32_t cy, uint32_t cz) const {
+    uint32_t m = 0;
+    for (uint32_t k = 0; k < 8; ++k)
+      m |= uint32_t(inside(corner(cx, cy, cz, k))) << k;
+    return m;
+  }
+
+  MeshVertex vertex(uint32_t p, uint32_t d) const {
+    const uvec3 pt(p % 8, p / 8 % 8, p / 64);
+    const uint32_t far = p + glsl::meshPoint(glsl::meshBit(d, 0), glsl::meshBit(d, 1),
+                                             glsl::meshBit(d, 2));
+    const uvec3 c = glsl::meshNormalCell(pt, d);
+    auto at = [&](uint32_t k) { return float(m_q[corner(c.x, c.y, c.z, k)]); };
+    const vec4 lo(at(0), at(1), at(2), at(3)), hi(at(4), at(5), at(6), at(7));
+    const auto& coord = m_atlas.coords[m_brick];
+    const vec4 originVoxel(float(m_atlas.origin[0]), float(m_atlas.origin[1]),
+                           float(m_atlas.origin[2]), float(m_atlas.voxelSize));
+    return glsl::meshEdgeVertex(uvec3(coord[0], coord[1], coord[2]), pt, d, m_q[p], m_q[far],
+                                m_colors != nullptr, m_colors ? m_colors[p] : 0u,
+                                m_colors ? m_colors[far] : 0u, lo, hi, originVoxel);
+  }
+
+ private:
+  static uint32_t corner(uint32_t cx, uint32_t cy, uint32_t cz, uint32_t k) {
+    return glsl::meshPoint(cx + glsl::meshBit(k, 0), cy + glsl::meshBit(k, 1),
+                           cz + glsl::meshBit(k, 2));
+  }
+  uint32_t edgeMask(uint32_t p) const {
+    const uint32_t x = p % 8, y = p / 8 % 8, z = p / 64;
+    uint32_t far = 0;
+    for (uint32_t d = 1; d < 8; ++d) {
+      const uint32_t fx = x + glsl::meshBit(d, 0), fy = y + glsl::meshBit(d, 1),
+                     fz = z + glsl::meshBit(d, 2);
+      if (fx < 8 && fy < 8 && fz < 8) far |= uint32_t(inside(glsl::meshPoint(fx, fy, fz))) << d;
+    }
+    return glsl::meshEdgeMask(x, y, z, inside(p), far);
+  }
+
+  const BrickAtlas& m_atlas;
+  size_t m_brick;
+  const uint32_t* m_colors = nullptr;
+  int m_q[512];
+  uint32_t m_mask[512];
 };
 
-struct BrickMesh {
-  std::vector<LocalVertex> vertices;
-  std::vector<std::array<uint32_t, 3>> triangles;  // local vertex indices
-};
+}  // namespace
 
+MeshCounts meshCount(const BrickAtlas& atlas, size_t brick) {
+  const BrickLattice l(atlas, brick);
+  MeshCounts n;
+  for (uint32_t p = 0; p < 512; ++p) n.vertices += uint32_t(glsl::bitCount(l.mask(p)));
+  for (uint32_t cz = 0; cz < 7; ++cz)
+    for (uint32_t cy = 0; cy < 7; ++cy)
+      for (uint32_t cx = 0; cx < 7; ++cx)
+        n.triangles += glsl::meshCellTriangleCount(l.cellMask(cx, cy, cz));
+  return n;
+}
+
+void meshEmit(const BrickAtlas& atlas, size_t brick, uint32_t vertexBase, MeshVertex* vertices,
+              uint32_t* triangles) {
+  const BrickLattice l(atlas, brick);
+  uint32_t rank[512];
+  uint32_t next = 0;
+  for (uint32_t p = 0; p < 512; ++p) {
+    rank[p] = next;
+    for (uint32_t d = 1; d < 8; ++d)
+      if (l.mask(p) >> d & 1) vertices[next++] = l.vertex(p, d);
+  }
+  auto index = [&](uint32_t name) {
+    const uint32_t p = name >> 3, d = name & 7;
+    return vertexBase + rank[p] + uint32_t(glsl::bitCount(l.mask(p) & ((1u << d) - 1)));
+  };
+  uint32_t t = 0;
+  for (uint32_t cz = 0; cz < 7; ++cz)
+    for (uint32_t cy = 0; cy < 7; ++cy)
+      for (uint32_t cx = 0; cx < 7; ++cx) {
+        const uint32_t m = l.cellMask(cx, cy, cz);
+        if (m == 0 || m == 255) continue;
+        for (uint32_t tet = 0; tet < 6; ++tet)
+          for (uint32_t k = 0; k < glsl::meshTetTriangleCount(m, tet); ++k, ++t) {
+            const uvec3 e = glsl::meshTetTriangle(m, tet, k);
+            triangles[3 * t + 0] = index(glsl::meshCellEdgeName(cx, cy, cz, e.x));
+            triangles[3 * t + 1] = index(glsl::meshCellEdgeName(cx, cy, cz, e.y));
+            triangles[3 * t + 2] = index(glsl::meshCellEdgeName(cx, cy, cz, e.z));
+          }
+      }
+}
+
+MeshSoup extractMeshSoup(const BrickAtlas& atlas, unsigned threads) {
+  const size_t n = atlas.brickCount();
+  std::vector<MeshCounts> counts(n);
+  parallelFor(n, threads, [&](size_t begin, size_t end) {
+    for (size_t b = begin; b < end; ++b) counts[b] = meshCount(atlas, b);
+  });
+  MeshSoup soup;
+  soup.colors = atlas.hasColors();
+  soup.brickVertexOffsets.resize(n);
+  std::vector<uint32_t> firstTriangle(n);
+  uint64_t v = 0, t = 0;
+  for (size_t b = 0; b < n; ++b) {
+    soup.brickVertexOffsets[b] = uint32_t(v);
+    firstTriangle[b] = uint32_t(t);
+    v += counts[b].vertices;
+    t += counts[b].triangles;
+  }
+  soup.vertices.resize(v);
+  soup.triangles.resize(3 * t);
+  parallelFor(n, threads, [&](size_t begin, size_t end) {
+    for (size_t b = begin; b < end; ++b)
+      meshEmit(atlas, b, soup.brickVertexOffsets[b], soup.vertices.data() + soup.brickVertexOffsets[b],
+               soup.triangles.data() + 3 * size_t(firstTriangle[b]));
+  });
+  return soup;
+}
+
+namespace {
 // The global name of an edge: lattice point (x, y, z) and direction bits d.
 struct EdgeName {
   uint64_t xy;
@@ -52,189 +164,53 @@ struct EdgeNameHash {
     return size_t(h ^ (h >> 29));
   }
 };
-
-class BrickMesher {
- public:
-  BrickMesher(const BrickAtlas& a, size_t brick) : m_atlas(a), m_brick(brick) {
-    for (uint32_t i = 0; i < 512; ++i) {
-      int32_t q = a.sample(brick, i % 8, i / 8 % 8, i / 64);
-      m_value[i] = float(q) / a.qmax() * a.band;
-      m_inside[i] = q < 0;
-    }
-    m_colors = a.hasColors() ? a.colors.data() + brick * 512 : nullptr;
-    std::fill(std::begin(m_local), std::end(m_local), UINT32_MAX);
-  }
-
-  BrickMesh run() {
-    for (uint32_t z = 0; z < 7; ++z)
-      for (uint32_t y = 0; y < 7; ++y)
-        for (uint32_t x = 0; x < 7; ++x) cell(x, y, z);
-    return std::move(m_out);
-  }
-
- private:
-  static uint32_t index(uint32_t x, uint32_t y, uint32_t z) { return x + 8 * y + 64 * z; }
-  uint32_t cornerIndex(uint32_t k) const {
-    return index(m_cell[0] + (k & 1), m_cell[1] + (k >> 1 & 1), m_cell[2] + (k >> 2 & 1));
-  }
-
-  void cell(uint32_t x, uint32_t y, uint32_t z) {
-    m_cell[0] = x, m_cell[1] = y, m_cell[2] = z;
-    int inside = 0;
-    for (uint32_t k = 0; k < 8; ++k) {
-      m_corner[k] = m_value[cornerIndex(k)];
-      m_cornerInside[k] = m_inside[cornerIndex(k)];
-      inside += m_cornerInside[k];
-    }
-    if (inside == 0 || inside == 8) return;
-    for (const auto& axes : kAxes) {
-      uint32_t c1 = 1u << axes[0], c2 = c1 | 1u << axes[1];
-      tetrahedron({0u, c1, c2, 7u});
-    }
-  }
-
-  // The mesh vertex on the edge between cell corners a and b (b's bits include a's).
-  uint32_t vertex(uint32_t a, uint32_t b) {
-    uint32_t d = a ^ b;
-    uint32_t p[3] = {m_cell[0] + (a & 1), m_cell[1] + (a >> 1 & 1), m_cell[2] + (a >> 2 & 1)};
-    uint32_t name = ((p[2] * 8 + p[1]) * 8 + p[0]) * 8 + d;
-    if (m_local[name] != UINT32_MAX) return m_local[name];
-    LocalVertex v{};
-    // From the inside end: the zero of the linear interpolant, clamped off the ends.
-    uint32_t in = m_cornerInside[a] ? a : b, out = in == a ? b : a;
-    double fi = m_corner[in], fo = m_corner[out];
-    double t = std::clamp(fi / (fi - fo), kEdgeClamp, 1.0 - kEdgeClamp);
-    double u[3];  // position in the cell, 0..1 per axis
-    for (int i = 0; i < 3; ++i) {
-      double ui = in >> i & 1, uo = out >> i & 1;
-      u[i] = ui + t * (uo - ui);
-    }
-    const BrickAtlas& at = m_atlas;
-    const auto& c = at.coords[m_brick];
-    for (int i = 0; i < 3; ++i) v.lattice[i] = double(m_cell[i]) + u[i];
-    if (m_colors) {  // the two samples' colours, mixed at t from the inside end
-      uint32_t ci = m_colors[cornerIndex(in)], co = m_colors[cornerIndex(out)];
-      for (int k = 0; k < 3; ++k) {
-        double a = double(ci >> (8 * k) & 255), b = double(co >> (8 * k) & 255);
-        v.color[k] = uint8_t(std::lround(a + t * (b - a)));
-      }
-    }
-    for (int i = 0; i < 3; ++i)
-      v.position[i] =
-          float(at.origin[i] + (double(c[i]) * 7.0 + double(m_cell[i]) + u[i]) * at.voxelSize);
-    // The trilinear interpolant's gradient there (uniform scale: lattice units will do).
-    double g[3] = {0, 0, 0};
-    for (uint32_t k = 0; k < 8; ++k)
-      for (int i = 0; i < 3; ++i) {
-        double w = 1;
-        for (int j = 0; j < 3; ++j)
-          if (j != i) w *= (k >> j & 1) ? u[j] : 1 - u[j];
-        g[i] += ((k >> i & 1) ? w : -w) * m_corner[k];
-      }
-    double len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-    if (!(len > 0)) {  // a flat cell: the edge's direction, inside to outside
-      for (int i = 0; i < 3; ++i) g[i] = double(out >> i & 1) - double(in >> i & 1);
-      len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-    }
-    for (int i = 0; i < 3; ++i) v.normal[i] = float(g[i] / len);
-    for (int i = 0; i < 3; ++i) {
-      v.p[i] = p[i];
-      // Both ends on the face x = 0 or x = 7 (d has no x bit): the edge lies in that face.
-      if (!(d >> i & 1) && (p[i] == 0 || p[i] == 7)) v.onFace = true;
-    }
-    v.d = d;
-    m_out.vertices.push_back(v);
-    m_local[name] = uint32_t(m_out.vertices.size() - 1);
-    return m_local[name];
-  }
-
-  // Appends triangle (i0, i1, i2), wound counter-clockwise seen from outside: its normal points
-  // from cell corner `in` (inside) towards corner `out` (outside) of the same tetrahedron; the
-  // zero set in a tetrahedron is planar, so that fixes the side.
-  void emit(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t in, uint32_t out) {
-    const double* p0 = m_out.vertices[i0].lattice;
-    const double* p1 = m_out.vertices[i1].lattice;
-    const double* p2 = m_out.vertices[i2].lattice;
-    double e1[3], e2[3], n[3], dir[3];
-    for (int i = 0; i < 3; ++i) {
-      e1[i] = p1[i] - p0[i];
-      e2[i] = p2[i] - p0[i];
-      dir[i] = double(out >> i & 1) - double(in >> i & 1);
-    }
-    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    if (n[0] * dir[0] + n[1] * dir[1] + n[2] * dir[2] < 0) std::swap(i1, i2);
-    m_out.triangles.push_back({i0, i1, i2});
-  }
-
-  // The zero set in tetrahedron t (cell corners along the path, each includes the former's bits).
-  void tetrahedron(std::array<uint32_t, 4> t) {
-    uint32_t in[4], out[4], ni = 0, no = 0;
-    for (uint32_t k : t) (m_cornerInside[k] ? in[ni++] : out[no++]) = k;
-    if (ni == 0 || no == 0) return;
-    auto edge = [&](uint32_t a, uint32_t b) { return a < b ? vertex(a, b) : vertex(b, a); };
-    if (ni == 1 || no == 1) {  // a triangle around the lone corner
-      uint32_t lone = ni == 1 ? in[0] : out[0];
-      const uint32_t* others = ni == 1 ? out : in;
-      uint32_t v0 = edge(lone, others[0]), v1 = edge(lone, others[1]), v2 = edge(lone, others[2]);
-      emit(v0, v1, v2, ni == 1 ? lone : others[0], ni == 1 ? others[0] : lone);
-      return;
-    }
-    // Two and two: the quad (i0 o0) (i0 o1) (i1 o1) (i1 o0), as two triangles.
-    uint32_t q0 = edge(in[0], out[0]), q1 = edge(in[0], out[1]), q2 = edge(in[1], out[1]),
-             q3 = edge(in[1], out[0]);
-    emit(q0, q1, q2, in[0], out[0]);
-    emit(q0, q2, q3, in[0], out[0]);
-  }
-
-  const BrickAtlas& m_atlas;
-  size_t m_brick;
-  const uint32_t* m_colors = nullptr;  // this brick's 512 RGBA8 colours, or none
-  float m_value[512];
-  bool m_inside[512];
-  uint32_t m_local[4096];  // local edge name -> local vertex
-  uint32_t m_cell[3] = {0, 0, 0};
-  float m_corner[8];
-  bool m_cornerInside[8];
-  BrickMesh m_out;
-};
-
 }  // namespace
 
-Mesh extractMesh(const BrickAtlas& atlas, unsigned threads) {
-  std::vector<BrickMesh> bricks(atlas.brickCount());
-  parallelFor(atlas.brickCount(), threads, [&](size_t begin, size_t end) {
-    for (size_t b = begin; b < end; ++b) bricks[b] = BrickMesher(atlas, b).run();
-  });
+Result<Mesh> weldMesh(const MeshSoup& soup, const BrickAtlas& atlas) {
+  const size_t bricks = atlas.brickCount();
+  if (soup.brickVertexOffsets.size() != bricks || soup.triangles.size() % 3 != 0)
+    return Error{"mesh soup does not match the atlas's bricks"};
   Mesh m;
-  const bool colors = atlas.hasColors();
   std::unordered_map<EdgeName, uint32_t, EdgeNameHash> shared;
-  std::vector<uint32_t> global;
-  for (size_t b = 0; b < bricks.size(); ++b) {
+  std::vector<uint32_t> global(soup.vertices.size());
+  for (size_t b = 0; b < bricks; ++b) {
     const auto& c = atlas.coords[b];
-    global.resize(bricks[b].vertices.size());
-    for (size_t i = 0; i < bricks[b].vertices.size(); ++i) {
-      const LocalVertex& v = bricks[b].vertices[i];
-      uint32_t next = uint32_t(m.positions.size());
-      if (v.onFace) {
-        uint64_t gx = uint64_t(c[0]) * 7 + v.p[0], gy = uint64_t(c[1]) * 7 + v.p[1];
-        EdgeName name{gx << 32 | gy, uint32_t(uint64_t(c[2]) * 7 + v.p[2]), v.d};
+    const size_t begin = soup.brickVertexOffsets[b];
+    const size_t end = b + 1 < bricks ? soup.brickVertexOffsets[b + 1] : soup.vertices.size();
+    if (begin > end || end > soup.vertices.size())
+      return Error{"mesh soup's brick offsets are not increasing"};
+    for (size_t i = begin; i < end; ++i) {
+      const MeshVertex& v = soup.vertices[i];
+      const uint32_t next = uint32_t(m.positions.size());
+      if (glsl::meshEdgeOnFace(v.edge)) {
+        const uint32_t p = v.edge >> 3;
+        const uint64_t gx = uint64_t(c[0]) * 7 + p % 8, gy = uint64_t(c[1]) * 7 + p / 8 % 8;
+        const EdgeName name{gx << 32 | gy, uint32_t(uint64_t(c[2]) * 7 + p / 64), v.edge & 7};
         auto [it, fresh] = shared.try_emplace(name, next);
         global[i] = it->second;
         if (!fresh) continue;
       } else {
         global[i] = next;
       }
-      m.positions.push_back(v.position);
-      m.normals.push_back(v.normal);
-      if (colors) m.colors.push_back(v.color);
+      m.positions.push_back({v.position.x, v.position.y, v.position.z});
+      m.normals.push_back({v.position.w, v.normalYZ.x, v.normalYZ.y});
+      if (soup.colors)
+        m.colors.push_back({uint8_t(v.color), uint8_t(v.color >> 8), uint8_t(v.color >> 16)});
     }
-    for (const auto& t : bricks[b].triangles)
-      m.triangles.push_back({global[t[0]], global[t[1]], global[t[2]]});
-    bricks[b] = {};  // release as we go
   }
+  m.triangles.resize(soup.triangles.size() / 3);
+  for (size_t t = 0; t < m.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t i = soup.triangles[3 * t + k];
+      if (i >= global.size()) return Error{"mesh soup's triangle refers past its vertices"};
+      m.triangles[t][k] = global[i];
+    }
   return m;
+}
+
+Mesh extractMesh(const BrickAtlas& atlas, unsigned threads) {
+  auto m = weldMesh(extractMeshSoup(atlas, threads), atlas);
+  return std::move(*m);  // a soup made from the atlas always matches it
 }
 
 }  // namespace bl::mesh

@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "../../shaders/shared/bl_types.h"
 #include "../atlas.h"
+#include "../result.h"
 
 namespace bl::mesh {
 
@@ -18,19 +20,43 @@ struct Mesh {
   std::vector<std::array<uint8_t, 3>> colors;
 };
 
-// Marching tetrahedra over every cell of every leaf brick (docs/DESIGN.md, "Mesh export"): each
-// cell of 8 samples is split into 6 tetrahedra along its (0,0,0)-(1,1,1) diagonal, the same way
-// in every cell, and the zero set of the linear interpolant in each tetrahedron is a triangle or
-// a quad. A sample is inside where its stored value is negative. Vertices sit on lattice edges
-// and are shared by every triangle that meets the edge, in this brick or a neighbour (the bricks
-// share their face samples), so the mesh is welded and crack-free. Deterministic: the same atlas
-// gives the same mesh on any thread count. `threads` 0: all cores. The atlas must hold samples.
-Mesh extractMesh(const BrickAtlas& atlas, unsigned threads = 0);
+// Marching tetrahedra over every cell of every leaf brick (docs/DESIGN.md, "Mesh export";
+// the formulas are shaders/lib/mesh.h, shared with the GPU passes): each cell of 8 samples is
+// split into 6 tetrahedra along its (0,0,0)-(1,1,1) diagonal, the same way in every cell, and
+// the zero set of the linear interpolant in each tetrahedron is a triangle or a quad. A sample
+// is inside where its stored value is negative. Vertices sit on lattice edges and are shared by
+// every triangle that meets the edge, in this brick or a neighbour (the bricks share their face
+// samples), so the mesh is welded and crack-free. Deterministic: the same atlas gives the same
+// mesh on any thread count and, through the GPU passes, on any backend.
+//
+// In two steps, as on the GPU: every brick's vertices and triangles (the soup: mesh_count, an
+// exclusive scan, mesh_emit), then the weld of the vertices on brick faces in brick order.
 
-// Where a vertex sits on its edge, as a fraction from the edge's inside end: the zero of the
-// linear interpolant, clamped to [kEdgeClamp, 1 - kEdgeClamp] so that no two vertices coincide
-// where a sample is exactly zero (no degenerate triangles).
-constexpr double kEdgeClamp = 1.0 / 1024.0;
+// The vertices and triangles of every leaf brick before the weld, as the GPU writes them.
+struct MeshSoup {
+  std::vector<glsl::MeshVertex> vertices;       // brick after brick, each in edge-name order
+  std::vector<uint32_t> triangles;              // 3 indices into vertices per triangle
+  std::vector<uint32_t> brickVertexOffsets;     // per brick: its first vertex
+  bool colors = false;                          // MeshVertex::color holds colours
+};
+
+// mesh_count: the vertices and triangles of one brick (the atlas holds samples).
+struct MeshCounts {
+  uint32_t vertices = 0, triangles = 0;
+};
+MeshCounts meshCount(const BrickAtlas& atlas, size_t brick);
+// mesh_emit: one brick's vertices (numbered from vertexBase) and triangles, written at
+// `vertices` and `triangles` (3 indices each), as many as meshCount says.
+void meshEmit(const BrickAtlas& atlas, size_t brick, uint32_t vertexBase,
+              glsl::MeshVertex* vertices, uint32_t* triangles);
+
+// Every brick through meshCount, a scan and meshEmit. `threads` 0: all cores. The atlas must
+// hold samples.
+MeshSoup extractMeshSoup(const BrickAtlas& atlas, unsigned threads = 0);
+// The welded mesh of a soup; `atlas` gives the leaf coordinates (samples are not needed).
+Result<Mesh> weldMesh(const MeshSoup& soup, const BrickAtlas& atlas);
+// extractMeshSoup then weldMesh.
+Mesh extractMesh(const BrickAtlas& atlas, unsigned threads = 0);
 
 // Edges of the mesh: how many triangles use each undirected edge, summarized.
 struct EdgeCounts {

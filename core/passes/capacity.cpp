@@ -43,11 +43,25 @@ Capacities initialCapacities(const Grid& grid, const BuildOptions& options) {
   uint64_t perBrick = std::min<uint64_t>(std::max<uint32_t>(grid.editCount, 1), 8);
   c.listEntries = clampTo(std::max<uint64_t>(kMinListEntries, c.bricks * perBrick),
                           options.listBudget);
+  if (options.mesh) {
+    const uint64_t v = uint64_t(c.bricks) * std::max<uint32_t>(options.meshVerticesPerBrick, 1);
+    c.meshVertices = clampTo(v, kMaxCapacity);
+    c.meshTriangles = clampTo(2 * v, kMaxCapacity);  // about two triangles a vertex
+  }
   return c;
 }
 
 Result<Capacities> grownCapacities(const Grid& grid, const BuildOptions& options,
                                    const Capacities& current, const Overflow& o) {
+  if (o.kind == BL_OVERFLOW_MESH_VERTICES || o.kind == BL_OVERFLOW_MESH_TRIANGLES) {
+    // The totals are exact (the leaf level is complete): what was needed, no budget but the
+    // device's memory (fittedPlan) and the largest count a uint holds.
+    if (o.need > kMaxCapacity)
+      return Error{"the mesh has more than 4294967294 vertices or triangles; use a larger voxel size"};
+    Capacities c = current;
+    (o.kind == BL_OVERFLOW_MESH_VERTICES ? c.meshVertices : c.meshTriangles) = uint32_t(o.need);
+    return c;
+  }
   const bool bricks = o.kind == BL_OVERFLOW_BRICKS;
   const uint64_t budget = bricks ? options.brickBudget : options.listBudget;
   if (o.need > budget)
@@ -64,6 +78,10 @@ Result<Capacities> grownCapacities(const Grid& grid, const BuildOptions& options
     c.bricks = clampTo(want, options.brickBudget);
     double grow = double(c.bricks) / double(current.bricks);
     c.listEntries = clampTo(uint64_t(double(current.listEntries) * grow), options.listBudget);
+    if (current.meshVertices) {  // the mesh pools follow the bricks
+      c.meshVertices = clampTo(uint64_t(double(current.meshVertices) * grow), kMaxCapacity);
+      c.meshTriangles = clampTo(uint64_t(double(current.meshTriangles) * grow), kMaxCapacity);
+    }
   } else {
     c.listEntries = clampTo(want, options.listBudget);
   }
@@ -129,6 +147,12 @@ Result<ConstructionPlan> fittedPlan(const Grid& grid, const BuildOptions& option
     c.listEntries =
         floor.listEntries +
         uint32_t(t * double(caps.listEntries - std::min(caps.listEntries, floor.listEntries)));
+    c.meshVertices =
+        floor.meshVertices +
+        uint32_t(t * double(caps.meshVertices - std::min(caps.meshVertices, floor.meshVertices)));
+    c.meshTriangles =
+        floor.meshTriangles +
+        uint32_t(t * double(caps.meshTriangles - std::min(caps.meshTriangles, floor.meshTriangles)));
     return c;
   };
   double lo = 0, hi = 1;

@@ -21,7 +21,7 @@ constexpr uint64_t kNoBudget = UINT64_MAX;
 
 // The first overflow of a GPU build, as recorded in the counters buffer.
 struct Overflow {
-  uint32_t kind = 0;  // BL_OVERFLOW_BRICKS or BL_OVERFLOW_LISTS
+  uint32_t kind = 0;  // BL_OVERFLOW_*
   uint32_t level = 0;
   uint64_t need = 0;  // saturates at 0xffffffff
 };
@@ -60,7 +60,8 @@ template <class R, class RunFn>
 Result<R> runGrowing(const Grid& grid, const BuildOptions& options,
                      const std::vector<glsl::Edit>& edits, const PlanLimits& limits, RunFn&& run) {
   Capacities caps = initialCapacities(grid, options);
-  Capacities floor{1, 1};  // the first guess is only a guess: any size that fits will do
+  // The first guess is only a guess: any size that fits will do.
+  Capacities floor{1, 1, options.mesh ? 1u : 0u, options.mesh ? 1u : 0u};
   for (;;) {
     auto plan = fittedPlan(grid, options, edits, caps, floor, limits);
     if (!plan) return Error{plan.error()};
@@ -76,9 +77,16 @@ Result<R> runGrowing(const Grid& grid, const BuildOptions& options,
     // At least what the GPU was short of; the rest of the growth only if the device has room.
     floor = caps;
     const uint32_t need = uint32_t(std::min<uint64_t>(overflow->need, 0xfffffffeull));
-    (overflow->kind == BL_OVERFLOW_BRICKS ? floor.bricks : floor.listEntries) = need;
+    switch (overflow->kind) {
+      case BL_OVERFLOW_BRICKS: floor.bricks = need; break;
+      case BL_OVERFLOW_LISTS: floor.listEntries = need; break;
+      case BL_OVERFLOW_MESH_VERTICES: floor.meshVertices = need; break;
+      default: floor.meshTriangles = need; break;
+    }
     floor.bricks = std::min(floor.bricks, grown->bricks);
     floor.listEntries = std::min(floor.listEntries, grown->listEntries);
+    floor.meshVertices = std::min(floor.meshVertices, grown->meshVertices);
+    floor.meshTriangles = std::min(floor.meshTriangles, grown->meshTriangles);
     caps = *grown;
   }
 }

@@ -80,4 +80,28 @@ Status readColors(const ConstructionPlan& plan, uint32_t leafBricks, BrickAtlas&
   return Ok{};
 }
 
+Status readMesh(const ConstructionPlan& plan, const std::vector<uint32_t>& counters,
+                uint32_t leafBricks, mesh::MeshSoup& soup, const ReadBufferFn& read) {
+  soup = {};
+  if (!plan.mesh) return Ok{};
+  soup.colors = plan.color;
+  const uint32_t vertices = counters[BL_CTR_MESH_VERTICES];
+  const uint32_t triangles = counters[BL_CTR_MESH_TRIANGLES];
+  auto copy = [&](ResourceId id, uint64_t bytes, void* to) -> Status {
+    if (bytes == 0) return Ok{};
+    auto data = read(id, 0, bytes);
+    if (!data) return Error{data.error()};
+    std::memcpy(to, data->data(), bytes);  // little-endian hosts and devices
+    return Ok{};
+  };
+  soup.brickVertexOffsets.resize(leafBricks);
+  soup.vertices.resize(vertices);
+  soup.triangles.resize(size_t(triangles) * 3);
+  if (auto s = copy(plan.meshVertexOffsets, uint64_t(leafBricks) * 4, soup.brickVertexOffsets.data()); !s)
+    return s;
+  if (auto s = copy(plan.meshVertices, uint64_t(vertices) * sizeof(glsl::MeshVertex), soup.vertices.data()); !s)
+    return s;
+  return copy(plan.meshTriangles, uint64_t(triangles) * 12, soup.triangles.data());
+}
+
 }  // namespace bl::passes

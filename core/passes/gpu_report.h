@@ -27,6 +27,9 @@ using ReadBufferFn =
     std::function<Result<std::vector<uint8_t>>(ResourceId, uint64_t offset, uint64_t bytes)>;
 Status readColors(const ConstructionPlan& plan, uint32_t leafBricks, BrickAtlas& atlas,
                   const ReadBufferFn& read);
+// With plan.mesh: the mesh passes' output (counts from the counters read back) as a soup.
+Status readMesh(const ConstructionPlan& plan, const std::vector<uint32_t>& counters,
+                uint32_t leafBricks, mesh::MeshSoup& soup, const ReadBufferFn& read);
 // The GPU ran every level in one submission: report them all once it is done.
 void reportProgress(const ProgressFn& progress, const BuildReport& report, const Grid& grid);
 

@@ -47,6 +47,10 @@ constexpr VariantInfo kVariants[kShaderCount] = {
     {"evaluate_bricks_16_sample_shared", "evaluate_bricks"},
     {"cull_edits_count_wide", "cull_edits"},
     {"cull_edits_write_wide", "cull_edits"},
+    {"mesh_count_8", "mesh_count"},
+    {"mesh_count_16", "mesh_count"},
+    {"mesh_emit_8", "mesh_emit"},
+    {"mesh_emit_16", "mesh_emit"},
 };
 
 constexpr SlotInfo kSlots[] = {
@@ -62,8 +66,12 @@ constexpr SlotInfo kSlots[] = {
     {BL_SLOT_ATLAS, "atlas", SlotType::StorageImage},
     {BL_SLOT_AABBS, "aabbs", SlotType::StorageBuffer},
     {BL_SLOT_COLORS, "colors", SlotType::StorageBuffer},
+    {BL_SLOT_MESH_VERTEX_OFFSETS, "mesh_vertex_offsets", SlotType::StorageBuffer},
+    {BL_SLOT_MESH_TRIANGLE_OFFSETS, "mesh_triangle_offsets", SlotType::StorageBuffer},
+    {BL_SLOT_MESH_VERTICES, "mesh_vertices", SlotType::StorageBuffer},
+    {BL_SLOT_MESH_TRIANGLES, "mesh_triangles", SlotType::StorageBuffer},
 };
-static_assert(BL_SLOT_COLORS < BL_BINDING_LIMIT);
+static_assert(BL_SLOT_MESH_TRIANGLES < BL_BINDING_LIMIT);
 
 template <class T>
 std::vector<uint8_t> bytesOf(const T* data, size_t count) {
@@ -132,23 +140,28 @@ class Planner {
          LevelConstants{}, uvec4(counter, capacity, kind, level));
   }
 
-  // Exclusive prefix sum of scan[0 .. counters[countCounter]) in place; the total goes to
+  // Exclusive prefix sum of values[0 .. counters[countCounter]) in place (values: the scan
+  // buffer unless given; the higher scan levels hold the block sums); the total goes to
   // counters[totalCounter]. Dispatched from `argsBlock`, the block made from countCounter.
-  void scan(uint32_t countCounter, uint32_t totalCounter, uint32_t argsBlock, uint32_t level) {
+  void scan(uint32_t countCounter, uint32_t totalCounter, uint32_t argsBlock, uint32_t level,
+            ResourceId values = {}, const char* prefix = "") {
     const uint32_t levels = uint32_t(m_scan.size());
+    auto at = [&](uint32_t k) { return k == 0 && values.valid() ? values : m_scan[k]; };
     for (uint32_t k = 0; k < levels; ++k) {
-      ResourceId sums = k + 1 < levels ? m_scan[k + 1] : m_scan[k];  // top level: unused
+      ResourceId sums = k + 1 < levels ? at(k + 1) : at(k);  // top level: unused
       Pass& p = pass(
-          ShaderId::ScanBlocks, levelLabel("scan_blocks", level) + "." + std::to_string(k),
-          {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_SCAN, m_scan[k]}, {BL_SLOT_SCAN_SUMS, sums}},
+          ShaderId::ScanBlocks,
+          prefix + levelLabel("scan_blocks", level) + "." + std::to_string(k),
+          {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_SCAN, at(k)}, {BL_SLOT_SCAN_SUMS, sums}},
           LevelConstants{}, uvec4(countCounter, k, totalCounter, k + 1 == levels ? 1 : 0));
       indirect(p, argsBlock, BL_ARGS_SCAN + k);
     }
     for (uint32_t k = levels - 1; k-- > 0;) {
-      Pass& p = pass(ShaderId::ScanAdd, levelLabel("scan_add", level) + "." + std::to_string(k),
+      Pass& p = pass(ShaderId::ScanAdd,
+                     prefix + levelLabel("scan_add", level) + "." + std::to_string(k),
                      {{BL_SLOT_COUNTERS, m_counters},
-                      {BL_SLOT_SCAN, m_scan[k]},
-                      {BL_SLOT_SCAN_SUMS, m_scan[k + 1]}},
+                      {BL_SLOT_SCAN, at(k)},
+                      {BL_SLOT_SCAN_SUMS, at(k + 1)}},
                      LevelConstants{}, uvec4(countCounter, k, 0, 0));
       indirect(p, argsBlock, BL_ARGS_SCAN + k);
     }
@@ -163,6 +176,47 @@ class Planner {
   ConstructionPlan& m_plan;
   const PlanLimits& m_limits;
 };
+
+// The mesh export after the leaf level (core/mesh/extract_mesh.cpp runs the same steps):
+// mesh_count, a scan of the vertex counts and one of the triangle counts, the two capacity
+// checks, and mesh_emit from arguments written after them.
+void planMesh(Planner& pl, ConstructionPlan& plan, const Grid& grid, uint32_t argsOfLeaves) {
+  const uint32_t leaf = grid.leafLevel;
+  const LevelConstants lc = grid.levelConstants(leaf);
+  const bool wide = grid.quantBits == 16;
+  const uvec4 slots(plan.atlasSlots[0], plan.atlasSlots[1], plan.color ? 1 : 0, 0);
+  Pass& count = pl.pass(wide ? ShaderId::MeshCount16 : ShaderId::MeshCount8,
+                        levelLabel("mesh_count", leaf),
+                        {{BL_SLOT_COUNTERS, plan.counters},
+                         {BL_SLOT_ATLAS, plan.atlas},
+                         {BL_SLOT_MESH_VERTEX_OFFSETS, plan.meshVertexOffsets},
+                         {BL_SLOT_MESH_TRIANGLE_OFFSETS, plan.meshTriangleOffsets}},
+                        lc, slots);
+  pl.indirect(count, argsOfLeaves, BL_ARGS_PER_ITEM);
+  pl.scan(BL_CTR_BRICKS + leaf, BL_CTR_MESH_VERTICES, argsOfLeaves, leaf, plan.meshVertexOffsets,
+          "mesh_vertices ");
+  pl.scan(BL_CTR_BRICKS + leaf, BL_CTR_MESH_TRIANGLES, argsOfLeaves, leaf,
+          plan.meshTriangleOffsets, "mesh_triangles ");
+  pl.checkBudget(BL_CTR_MESH_VERTICES, plan.capacities.meshVertices, BL_OVERFLOW_MESH_VERTICES,
+                 leaf, "check_mesh_vertices");
+  pl.checkBudget(BL_CTR_MESH_TRIANGLES, plan.capacities.meshTriangles, BL_OVERFLOW_MESH_TRIANGLES,
+                 leaf, "check_mesh_triangles");
+  const uint32_t argsOfEmit = pl.writeArgs(BL_CTR_BRICKS + leaf, levelLabel("write_args mesh", leaf));
+  Pass& emit = pl.pass(wide ? ShaderId::MeshEmit16 : ShaderId::MeshEmit8,
+                       levelLabel("mesh_emit", leaf),
+                       {{BL_SLOT_SRC_BRICKS, plan.leafBricks},
+                        {BL_SLOT_COUNTERS, plan.counters},
+                        {BL_SLOT_ATLAS, plan.atlas},
+                        {BL_SLOT_COLORS, plan.colors},
+                        {BL_SLOT_MESH_VERTEX_OFFSETS, plan.meshVertexOffsets},
+                        {BL_SLOT_MESH_TRIANGLE_OFFSETS, plan.meshTriangleOffsets},
+                        {BL_SLOT_MESH_VERTICES, plan.meshVertices},
+                        {BL_SLOT_MESH_TRIANGLES, plan.meshTriangles}},
+                       lc, slots);
+  emit.constants.origin = {float(grid.origin[0]), float(grid.origin[1]), float(grid.origin[2]),
+                           float(grid.voxelSize)};
+  pl.indirect(emit, argsOfEmit, BL_ARGS_PER_ITEM);
+}
 
 }  // namespace
 
@@ -208,7 +262,8 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   plan.cull = options.cull;
   const uint32_t n = plan.editCount;
   const uint32_t leaf = grid.leafLevel;
-  if (caps.bricks == 0 || (options.cull && caps.listEntries == 0))
+  if (caps.bricks == 0 || (options.cull && caps.listEntries == 0) ||
+      (options.mesh && (caps.meshVertices == 0 || caps.meshTriangles == 0)))
     return Error{"GPU pool capacities must be at least 1"};
   Planner pl(plan, limits);
 
@@ -292,6 +347,14 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   plan.color = options.color;
   plan.colors = pl.buffer(
       "colors", options.color ? uint64_t(caps.bricks) * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t) : 4);
+  plan.mesh = options.mesh;
+  if (options.mesh) {
+    plan.meshVertexOffsets = pl.buffer("mesh_vertex_offsets", uint64_t(caps.bricks) * 4);
+    plan.meshTriangleOffsets = pl.buffer("mesh_triangle_offsets", uint64_t(caps.bricks) * 4);
+    plan.meshVertices =
+        pl.buffer("mesh_vertices", uint64_t(caps.meshVertices) * sizeof(glsl::MeshVertex));
+    plan.meshTriangles = pl.buffer("mesh_triangles", uint64_t(caps.meshTriangles) * 12);
+  }
   if (!pl.m_error.empty()) return Error{pl.m_error};
 
   // ---- Passes, level by level (core/reference/construct.cpp runs the same steps) ----
@@ -377,6 +440,7 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   aabb.constants.origin = {float(grid.origin[0]), float(grid.origin[1]), float(grid.origin[2]),
                            float(grid.voxelSize)};
   pl.indirect(aabb, argsOfLevel, BL_ARGS_PER_THREAD);
+  if (options.mesh) planMesh(pl, plan, grid, argsOfLevel);
 
   pl.desc(pl.m_args).bytes = uint64_t(pl.m_argsBlocks) * BL_ARGS_BLOCK * sizeof(DispatchArgs);
   return plan;

@@ -47,8 +47,13 @@ enum class ShaderId : uint32_t {
   EvaluateBricks16SampleShared,
   CullEditsCountWide,
   CullEditsWriteWide,
+  // The mesh export (BuildOptions::mesh), 8 / 16 bits.
+  MeshCount8,
+  MeshCount16,
+  MeshEmit8,
+  MeshEmit16,
 };
-constexpr uint32_t kShaderCount = 22;
+constexpr uint32_t kShaderCount = 26;
 
 // The evaluate_bricks variant of a kernel and storage width.
 ShaderId evaluateBricksShader(EvalKernel kernel, uint32_t quantBits);
@@ -56,7 +61,7 @@ ShaderId evaluateBricksShader(EvalKernel kernel, uint32_t quantBits);
 const char* shaderVariantName(ShaderId id);  // "cull_edits_write", ...
 // The pass a variant belongs to, the key of BuildReport::timingsMs: "count_children", "scan",
 // "check_budget", "write_args", "build_children", "cull_edits", "evaluate_bricks",
-// "write_aabbs".
+// "write_aabbs", "mesh_count", "mesh_emit".
 const char* passName(ShaderId id);
 
 // ---- Binding slots (the scheme is documented in shaders/shared/bl_passes.h) ----
@@ -103,6 +108,8 @@ struct Pass {
 struct Capacities {
   uint32_t bricks = 0;       // bricks of any one level (also atlas slots and AABBs)
   uint32_t listEntries = 0;  // edit-list entries of any one level
+  uint32_t meshVertices = 0;   // the mesh export's vertices (0 without BuildOptions::mesh)
+  uint32_t meshTriangles = 0;  // and triangles
 };
 
 // Device limits the plan must respect.
@@ -130,6 +137,10 @@ struct ConstructionPlan {
   ResourceId aabbs;       // float[6 * bricks]
   ResourceId colors;      // uint[512 * bricks] RGBA8 (a 4-byte placeholder without colour)
   bool color = false;     // evaluate_bricks stores colours
+  // The mesh export (BuildOptions::mesh; invalid without): per leaf brick its first vertex and
+  // first triangle, and every brick's vertices (glsl::MeshVertex) and triangles (3 uint each).
+  bool mesh = false;
+  ResourceId meshVertexOffsets, meshTriangleOffsets, meshVertices, meshTriangles;
   ResourceId edits;
   // The ping-pong pools: level l's bricks and edit lists live in [l % 2] (no lists unculled).
   std::array<ResourceId, 2> brickPools, listPools;

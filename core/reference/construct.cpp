@@ -118,6 +118,11 @@ Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
   if (options.color) atlas.colors.assign(level.bricks.size() * BL_BRICK_SAMPLE_COUNT, 0);
   evaluateBricks(grid.levelConstants(grid.leafLevel), edits, level, options.color, atlas, threads);
   report.addTiming("evaluate_bricks", msSince(t0));
+  if (options.mesh) {  // mesh_count, the scans and mesh_emit (core/mesh/extract_mesh.cpp)
+    t0 = Clock::now();
+    out.mesh = mesh::extractMeshSoup(atlas, threads);
+    report.addTiming("mesh", msSince(t0));
+  }
 
   EditsPerBrick& s = report.editsPerBrick;
   if (!level.bricks.empty()) {

@@ -49,6 +49,8 @@ struct alignas(16) uvec4 {
   uint x, y, z, w;
   constexpr uvec4() : x(0), y(0), z(0), w(0) {}
   constexpr uvec4(uint x_, uint y_, uint z_, uint w_) : x(x_), y(y_), z(z_), w(w_) {}
+  constexpr uint& operator[](uint i) { return i == 0 ? x : i == 1 ? y : i == 2 ? z : w; }
+  constexpr uint operator[](uint i) const { return i == 0 ? x : i == 1 ? y : i == 2 ? z : w; }
 };
 struct alignas(16) ivec4 {
   int32_t x, y, z, w;
@@ -71,6 +73,7 @@ inline uint max(uint a, uint b) { return a < b ? b : a; }
 inline uint floatBitsToUint(float v) { return std::bit_cast<uint>(v); }
 inline float uintBitsToFloat(uint v) { return std::bit_cast<float>(v); }
 inline int findMSB(uint v) { return int(std::bit_width(v)) - 1; }  // -1 for 0, as in GLSL
+inline int bitCount(uint v) { return std::popcount(v); }
 
 inline vec2 operator+(vec2 a, vec2 b) { return {a.x + b.x, a.y + b.y}; }
 inline vec2 operator-(vec2 a, vec2 b) { return {a.x - b.x, a.y - b.y}; }

@@ -31,18 +31,28 @@
 #define BL_SLOT_ATLAS BL_UAV(6)       // image3D, integer view (r8i / r16i) of the snorm atlas
 #define BL_SLOT_AABBS BL_UAV(7)       // float[6 n]: leaf AABBs, VkAabbPositionsKHR layout
 #define BL_SLOT_COLORS BL_UAV(8)      // uint[512 n]: RGBA8 colour per leaf sample (lib/color.h)
+// The mesh export's passes (mesh_count, mesh_emit; only with BuildOptions::mesh):
+#define BL_SLOT_MESH_VERTEX_OFFSETS BL_UAV(9)     // uint[n]: per leaf brick its vertex count,
+                                                  // scanned into its first vertex
+#define BL_SLOT_MESH_TRIANGLE_OFFSETS BL_UAV(10)  // uint[n]: the same for its triangles
+#define BL_SLOT_MESH_VERTICES BL_UAV(11)          // MeshVertex[]: every brick's, unwelded
+#define BL_SLOT_MESH_TRIANGLES BL_UAV(12)         // uint[3 t]: vertex indices per triangle
 
 // ---- The counters buffer (uint words) -----------------------------------------------------
 // The first pool overflow is recorded once (kind, level, count needed) and every later
 // indirect dispatch gets zero workgroups, so nothing reads or writes beyond a capacity.
-#define BL_CTR_OVERFLOW_KIND 0u   // 0: none, BL_OVERFLOW_BRICKS, BL_OVERFLOW_LISTS
+#define BL_CTR_OVERFLOW_KIND 0u   // 0: none, else BL_OVERFLOW_*
 #define BL_CTR_OVERFLOW_LEVEL 1u  // level whose pool overflowed
 #define BL_CTR_OVERFLOW_NEED 2u   // what it needed (scan totals saturate at 0xffffffff)
 #define BL_CTR_BRICKS 4u          // + level: bricks of that level (scan total)
 #define BL_CTR_LISTS (BL_CTR_BRICKS + BL_MAX_LEVELS + 1u)  // + level: edit-list entries
-#define BL_CTR_COUNT (BL_CTR_LISTS + BL_MAX_LEVELS + 1u)
+#define BL_CTR_MESH_VERTICES (BL_CTR_LISTS + BL_MAX_LEVELS + 1u)  // mesh export: scan totals
+#define BL_CTR_MESH_TRIANGLES (BL_CTR_MESH_VERTICES + 1u)
+#define BL_CTR_COUNT (BL_CTR_MESH_TRIANGLES + 1u)
 #define BL_OVERFLOW_BRICKS 1u
 #define BL_OVERFLOW_LISTS 2u
+#define BL_OVERFLOW_MESH_VERTICES 3u
+#define BL_OVERFLOW_MESH_TRIANGLES 4u
 
 // ---- Indirect dispatch arguments ------------------------------------------------------------
 // write_args turns one GPU-side count n into a block of BL_ARGS_BLOCK DispatchArgs, one per way
@@ -63,6 +73,7 @@
 #define BL_WG_LINEAR_LOG2 6u       // BL_WG_LINEAR (bl_config.h) = 64 = 1 << 6
 #define BL_WG_CHILDREN BL_CHILDREN  // count_children / build_children: a thread per child
 #define BL_WG_EVALUATE 64u         // evaluate_bricks: 8x8 threads, 8 samples (a z column) each
+#define BL_WG_MESH 64u             // mesh_count / mesh_emit: a workgroup per leaf brick
 #define BL_SCAN_THREADS 256u       // scan_blocks / scan_add
 #define BL_SCAN_ITEMS 4u           // consecutive items per thread
 #define BL_SCAN_BLOCK 1024u        // items per workgroup = BL_SCAN_THREADS * BL_SCAN_ITEMS

@@ -28,6 +28,15 @@ struct Brick {
   uvec4 list;   // x: offset of its edit list, y: edit count, z/w: child mask bits 0-31 / 32-63
 };
 
+// One vertex of the mesh export before welding (shaders/lib/mesh.h): the zero of the field on
+// one lattice edge of a leaf brick (mesh_emit, core/mesh/extract_mesh.cpp). 32 bytes.
+struct MeshVertex {
+  vec4 position;  // xyz: world position; w: the normal's x
+  vec2 normalYZ;  // the normal's y and z (unit, outward: towards positive distance)
+  uint color;     // RGBA8 (alpha 255), the edge's two sample colours mixed; 0 without colour
+  uint edge;      // the brick-local edge name: point (x + 8 y + 64 z) * 8 + direction bits
+};
+
 // Constants of one level's passes (uniform block / push constants).
 struct LevelConstants {
   uvec4 sizes;  // x: level l of the bricks read, y: voxels per side of a level-l brick,
