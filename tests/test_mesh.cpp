@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include "core/mesh/mesh_file.h"
 #include "core/reference/reference.h"
 #include "core/scene_json.h"
+#include "shaders/lib/mesh.h"
 
 using namespace bl;
 using bl::testing_cli::runCli;
@@ -239,5 +241,107 @@ TEST(CliMesh, BadArgumentsAreOneLineExitTwo) {
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << "\n" << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << c.args << "\n" << r.output;
+  }
+}
+
+// ---- The shared formulas (shaders/lib/mesh.h) ----
+
+// The winding decided from the tetrahedron's corners faces outward for any placement of the
+// vertices on their edges: checked in double precision with random fractions, for every inside
+// mask of a cell, every tetrahedron and every triangle.
+TEST(MeshFormulas, WindingFromTheCornersFacesOutwardForAnyPlacement) {
+  uint64_t rng = 0x9E3779B97F4A7C15ull;
+  auto fraction = [&] {
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+    return 0.001 + 0.998 * double(rng >> 11) / double(1ull << 53);
+  };
+  uint64_t checked = 0;
+  for (uint32_t mask = 1; mask < 255; ++mask)
+    for (uint32_t tet = 0; tet < 6; ++tet)
+      for (int trial = 0; trial < 20; ++trial) {
+        const uint32_t n = glsl::meshTetTriangleCount(mask, tet);
+        for (uint32_t k = 0; k < n; ++k) {
+          const glsl::uvec3 e = glsl::meshTetTriangle(mask, tet, k);
+          std::array<std::array<double, 3>, 3> v;
+          const uint32_t edges[3] = {e.x, e.y, e.z};
+          for (int i = 0; i < 3; ++i) {
+            const uint32_t a = edges[i] & 7, b = edges[i] >> 3;
+            ASSERT_NE(mask >> a & 1, mask >> b & 1) << "a vertex on an edge without a sign change";
+            const uint32_t in = (mask >> a & 1) ? a : b, out = in == a ? b : a;
+            const double t = fraction();
+            for (uint32_t axis = 0; axis < 3; ++axis)
+              v[i][axis] = double(in >> axis & 1) + t * (double(out >> axis & 1) - double(in >> axis & 1));
+          }
+          double e1[3], e2[3];
+          for (int i = 0; i < 3; ++i) e1[i] = v[1][i] - v[0][i], e2[i] = v[2][i] - v[0][i];
+          const double nrm[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                 e1[0] * e2[1] - e1[1] * e2[0]};
+          // Outward = towards the outside corners: every outside corner of the tetrahedron
+          // lies on the normal's side of the triangle's plane, every inside one behind it.
+          const glsl::uvec4 c = glsl::meshTetCorners(tet);
+          for (uint32_t i = 0; i < 4; ++i) {
+            const uint32_t corner = c[i];
+            double side = 0;
+            for (uint32_t axis = 0; axis < 3; ++axis)
+              side += nrm[axis] * (double(corner >> axis & 1) - v[0][axis]);
+            if (mask >> corner & 1)
+              EXPECT_LT(side, 0) << "mask " << mask << " tet " << tet << " triangle " << k;
+            else
+              EXPECT_GT(side, 0) << "mask " << mask << " tet " << tet << " triangle " << k;
+          }
+          ++checked;
+        }
+      }
+  EXPECT_GT(checked, 20000u);
+}
+
+TEST(MeshFormulas, EdgeFractionIsTheRoundedClampedZeroOfTheInterpolant) {
+  for (int qIn = -32768; qIn < 0; qIn += qIn < -200 ? 97 : 1)
+    for (int qOut = 0; qOut <= 32767; qOut += qOut > 200 ? 89 : 1) {
+      const double exact = double(-qIn) / double(qOut - qIn) * 65536.0;
+      const double want = std::clamp(std::floor(exact + 0.5), 64.0, 65536.0 - 64.0);
+      ASSERT_EQ(double(glsl::meshEdgeFraction(qIn, qOut)), want) << qIn << " " << qOut;
+    }
+}
+
+TEST(MeshFormulas, InverseSquareRootWithinTwoUlpsOverItsRange) {
+  int worst = 0;
+  for (float x = 0x1p-64f; x < 0x1p40f; x *= 1.0001237f) {
+    const float want = float(1.0 / std::sqrt(double(x)));
+    const int ulps = std::abs(int(std::bit_cast<uint32_t>(glsl::meshInvSqrt(x))) -
+                              int(std::bit_cast<uint32_t>(want)));
+    worst = std::max(worst, ulps);
+  }
+  EXPECT_LE(worst, 2);
+}
+
+// Every vertex of a soup sits on an edge whose ends differ in sign, has a unit normal (pointing
+// from the inside end to the outside end along axis edges), and each brick's vertices come in
+// edge-name order.
+TEST(MeshFormulas, SoupVerticesAreOrderedUnitAndInsideTheirEdges) {
+  const BrickAtlas atlas = build(sphere(0.6), 0.04);
+  const mesh::MeshSoup soup = mesh::extractMeshSoup(atlas, 2);
+  ASSERT_GT(soup.vertices.size(), 1000u);
+  for (size_t b = 0; b < atlas.brickCount(); ++b) {
+    const size_t begin = soup.brickVertexOffsets[b];
+    const size_t end = b + 1 < atlas.brickCount() ? soup.brickVertexOffsets[b + 1] : soup.vertices.size();
+    for (size_t i = begin; i < end; ++i) {
+      const glsl::MeshVertex& v = soup.vertices[i];
+      if (i > begin) {
+        ASSERT_LT(soup.vertices[i - 1].edge, v.edge);
+      }
+      const double n[3] = {v.position.w, v.normalYZ.x, v.normalYZ.y};
+      EXPECT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0, 1e-6);
+      const uint32_t p = v.edge >> 3, d = v.edge & 7;
+      const uint32_t q = p + glsl::meshPoint(d & 1, d >> 1 & 1, d >> 2 & 1);
+      const bool pInside = atlas.sample(b, p % 8, p / 8 % 8, p / 64) < 0;
+      ASSERT_NE(pInside, atlas.sample(b, q % 8, q / 8 % 8, q / 64) < 0);
+      // Along an axis edge the interpolant is linear, rising from the inside end: the normal
+      // has a positive component that way (along a diagonal the trilinear form need not).
+      if (std::popcount(d) != 1) continue;
+      double along = 0;
+      for (uint32_t axis = 0; axis < 3; ++axis) along += n[axis] * double(d >> axis & 1);
+      EXPECT_GT(pInside ? along : -along, 0.0);
+    }
   }
 }
