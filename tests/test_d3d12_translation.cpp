@@ -35,10 +35,10 @@ TEST(D3D12Translation, RootLayoutFollowsTheBindingScheme) {
   EXPECT_EQ(srv.baseRegister, uint32_t(BL_SLOT_EDITS));     // t0
   EXPECT_EQ(srv.entries.size(), 3u);                        // t0..t2
   EXPECT_EQ(uav.baseRegister, uint32_t(BL_SLOT_COUNTERS));  // u16
-  EXPECT_EQ(uav.entries.size(), 9u);                        // u16..u24
+  EXPECT_EQ(uav.entries.size(), 13u);                       // u16..u28
   EXPECT_EQ(srv.heapOffset, 0u);
   EXPECT_EQ(uav.heapOffset, 3u);
-  EXPECT_EQ(layout.descriptorsPerPass, 12u);
+  EXPECT_EQ(layout.descriptorsPerPass, 16u);
   EXPECT_LE(layout.costInDwords(), 64u);  // D3D12's root-signature limit
   EXPECT_EQ(layout.costInDwords(), 22u);
 

@@ -76,9 +76,11 @@ TEST(Passes, BindingsMatchShaderReflection) {
           o.cull = cull;
           o.quantBits = bits;
           o.evalKernel = kernel;
+          o.mesh = kernel == EvalKernel::Column;  // the mesh passes, once per storage width
           auto grid = makeGrid(s, o);
           ASSERT_TRUE(grid.ok());
-          auto plan = passes::planConstruction(*grid, o, gpuEdits(s, *grid), {5000, 50000},
+          auto plan = passes::planConstruction(*grid, o, gpuEdits(s, *grid),
+                                               {5000, 50000, o.mesh ? 5000u : 0u, o.mesh ? 10000u : 0u},
                                                passes::PlanLimits{256, 1ull << 31});
           ASSERT_TRUE(plan.ok()) << plan.error();
           for (const passes::Pass& p : plan->passes) {
