@@ -93,7 +93,7 @@ Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& ch
     o.memoryLimitBytes = choice.gpuMemory;
     auto v = vk::makeVulkanBackend(o);
     if (v) return std::move(*v);
-    if (choice.name == "vulkan") return Error{v.error()};
+    if (choice.name == "vulkan") return v.failure();
   }
 #endif
 #ifdef BL_HAVE_D3D12
@@ -105,7 +105,7 @@ Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& ch
     o.memoryLimitBytes = choice.gpuMemory;
     auto d = d3d12::makeD3d12Backend(o);
     if (d) return std::move(*d);
-    if (choice.name == "d3d12") return Error{d.error()};
+    if (choice.name == "d3d12") return d.failure();
   }
 #endif
   return makeCpuBackend();  // auto: no usable GPU backend

@@ -248,6 +248,7 @@ int cmdBench(const Args& args) {
       for (uint64_t i = 0; i <= n; ++i) {  // run 0 is the warm-up
         auto out = (*backend)->buildWithReadback(*scene, o, {}, AtlasReadback::Bricks);
         if (!out) {
+          if (out.errorKind() == ErrorKind::Machine) return failCommand("bench", out.failure());
           const GivenFlags given{.voxelSize = sizes.has_value(),
                                  .voxelSizeFlag = "--voxel-sizes",
                                  .brickBudget = brickBudget.has_value(),
@@ -271,9 +272,9 @@ int cmdBench(const Args& args) {
             std::fprintf(stderr, "\rbench: voxel %g render %dx%d          ", v, renderW, renderH);
           auto img = renderOnVulkan(*vulkan, out->atlas, ro, trace, int(n) + 1);
           if (!img) {
-            std::fprintf(stderr, "bricklayer bench: render at voxel %g: %s\n", v,
-                         img.error().c_str());
-            return 2;
+            char at[64];
+            std::snprintf(at, sizeof at, "render at voxel %g: ", v);
+            return failCommand("bench", img.failure(at));
           }
           std::vector<double> as, tr;
           for (size_t k = 1; k < img->runs.size(); ++k) {  // run 0 is the warm-up

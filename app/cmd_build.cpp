@@ -116,6 +116,7 @@ int cmdBuild(const Args& args) {
   auto built = (*backend)->build(*scene, options, onLevel);
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
   if (!built) {
+    if (built.errorKind() == ErrorKind::Machine) return failCommand("build", built.failure());
     const GivenFlags given{.voxelSize = voxel.has_value(),
                            .brickBudget = brickBudget.has_value(),
                            .listBudget = listBudget.has_value(),

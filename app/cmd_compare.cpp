@@ -152,7 +152,7 @@ int cmdCompare(const Args& args) {
         return refused;
     const auto t0 = std::chrono::steady_clock::now();
     auto out = (*backend)->build(*scene, options, {});
-    if (!out) return fail(n + ": " + path + ": " + out.error());
+    if (!out) return failCommand("compare", out.failure(n + ": " + path + ": "));
     Built b;
     b.backend = n;
     b.device = out->report.device;

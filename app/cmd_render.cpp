@@ -105,7 +105,7 @@ int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
                 bool json, double buildMs, vk::TracePath trace, int runs) {
   auto t0 = std::chrono::steady_clock::now();
   auto rendered = renderOnVulkan(backend, atlas, ro, trace, runs > 0 ? runs + 1 : 1);
-  if (!rendered) return fail(rendered.error());
+  if (!rendered) return failCommand("render", rendered.failure());
   const double wallMs = msSince(t0) / double(rendered->runs.size());
   const vk::GpuRenderResult& img = rendered->runs.back();
   const char* pathName = vk::tracePathName(rendered->path);
@@ -331,7 +331,7 @@ int cmdRender(const Args& args) {
         return refused;
     auto built = gpu ? gpu->buildWithReadback(*scene, options, {}, AtlasReadback::Bricks)
                      : reference::construct(*scene, options);
-    if (!built) return fail(input + ": " + built.error());
+    if (!built) return failCommand("render", built.failure(input + ": "));
     atlas = std::move(built->atlas);
     buildMs = msSince(t0);
   }

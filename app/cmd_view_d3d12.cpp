@@ -72,6 +72,9 @@ int fail(const std::string& message) {
 }
 
 #ifdef BL_HAVE_D3D12
+// A backend's error keeps its kind: a GPU that stopped is exit 3 (core/gpu_fault.h).
+int fail(const Error& e) { return failCommand("view", e); }
+
 struct WindowState {
   OrbitCamera orbit;
   Camera initial;
@@ -161,15 +164,15 @@ int cmdViewD3d12(const Args& args) {
   return fail(notCompiledInError("d3d12"));
 #else
   auto scene = loadScene(inputs[0]);
-  if (!scene) return fail(scene.error());
+  if (!scene) return fail(scene.failure());
   auto backendResult = makeBackend(choice);
-  if (!backendResult) return fail(backendResult.error());
+  if (!backendResult) return fail(backendResult.failure());
   auto* backend = static_cast<d3d12::D3d12Backend*>(backendResult->get());
   BuildOptions options;
   if (voxelSize) options.voxelSize = *voxelSize;
   applyBudgets(options, *backend, std::nullopt, std::nullopt);
   auto built = backend->buildWithReadback(*scene, options, {}, AtlasReadback::Bricks);
-  if (!built) return fail(inputs[0] + ": " + built.error());
+  if (!built) return fail(built.failure(inputs[0] + ": "));
   const BrickAtlas& atlas = built->atlas;
 
   render::RenderOptions ro;
@@ -212,7 +215,7 @@ int cmdViewD3d12(const Args& args) {
         d3d12::makeWindowPresenter(*backend, hwnd, ro.width, ro.height, !vsync || *vsync == "on");
     if (!presenter) {
       DestroyWindow(hwnd);
-      return fail(presenter.error());
+      return fail(presenter.failure());
     }
     const auto t0 = std::chrono::steady_clock::now();
     uint64_t frame = 0;
@@ -235,7 +238,7 @@ int cmdViewD3d12(const Args& args) {
       const bool last = frames && frame + 1 == *frames;
       auto out = (*presenter)->renderAndPresent(atlas, ro, last && screenshot.has_value());
       if (!out) {
-        code = fail(out.error());
+        code = fail(out.failure());
         break;
       }
       ++frame;
@@ -246,7 +249,7 @@ int cmdViewD3d12(const Args& args) {
       if (last) {
         if (screenshot)
           if (Status s = writePng(*screenshot, out->width, out->height, out->rgba); !s)
-            code = fail(s.error());
+            code = fail(s.failure());
         break;
       }
       if (frame % 30 == 0) {

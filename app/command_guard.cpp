@@ -8,6 +8,11 @@
 
 namespace bl::app {
 
+int failCommand(const char* name, const Error& e) {
+  std::fprintf(stderr, "bricklayer %s: %s\n", name, e.message.c_str());
+  return exitCodeOf(e);
+}
+
 int runGuarded(const char* name, const std::function<int()>& command) {
   // fprintf to stderr allocates nothing, so the out-of-memory line still gets out.
   try {

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
+
 namespace bl::app {
 
 // Exit codes of every command (README, "Exit status").
@@ -10,6 +12,14 @@ constexpr int kExitOk = 0;
 constexpr int kExitDifferent = 1;  // "different" / "failed check", where a command defines it
 constexpr int kExitInput = 2;      // usage error or bad input (a file, a flag, a limit given)
 constexpr int kExitMachine = 3;    // the machine cannot: out of memory, a system call refused
+
+// The exit code of an error: kExitMachine for ErrorKind::Machine (a GPU that stopped, the
+// machine's memory), else kExitInput.
+inline int exitCodeOf(const Error& e) {
+  return e.kind == ErrorKind::Machine ? kExitMachine : kExitInput;
+}
+// Prints "bricklayer NAME: <message>" (one line) and returns exitCodeOf(e) (command_guard.cpp).
+int failCommand(const char* name, const Error& e);
 
 using Args = std::vector<std::string>;  // the arguments after the command name
 

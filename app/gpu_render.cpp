@@ -13,10 +13,10 @@ template <class Renderer>
 Status runAll(const vk::Device& device, const vk::GpuBuild& build, const render::RenderStep& step,
               int runs, std::vector<vk::GpuRenderResult>& out) {
   auto renderer = Renderer::create(device);
-  if (!renderer) return Error{renderer.error()};
+  if (!renderer) return renderer.failure();
   for (int i = 0; i < runs; ++i) {
     auto img = (*renderer)->render(build, step);
-    if (!img) return Error{img.error()};
+    if (!img) return img.failure();
     out.push_back(std::move(*img));
   }
   return Ok{};
@@ -31,16 +31,16 @@ Result<GpuRenderRuns> renderOnVulkan(vk::VulkanBackend& backend, const BrickAtla
   const render::RenderStepInput in = render::renderStepInput(
       atlas, ro, build->plan, build->atlas.extent(), build->leafBrickCount);
   auto step = render::planRenderStep(in);
-  if (!step) return Error{step.error()};
+  if (!step) return step.failure();
   auto path = vk::chooseTracePath(backend.device(), trace);
-  if (!path) return Error{path.error()};
+  if (!path) return path.failure();
   GpuRenderRuns result;
   result.path = *path;
   Status s =
       *path == vk::TracePath::RayQuery
           ? runAll<vk::RayQueryRenderer>(backend.device(), *build, *step, runs, result.runs)
           : runAll<vk::RtPipelineRenderer>(backend.device(), *build, *step, runs, result.runs);
-  if (!s) return Error{s.error()};
+  if (!s) return s.failure();
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "app/commands.h"
 #include "core/image_png.h"
 
 namespace bl::app {
@@ -20,7 +21,7 @@ int renderOnD3d12(d3d12::D3d12Backend& backend, const BrickAtlas& atlas,
   };
   const auto t0 = std::chrono::steady_clock::now();
   auto img = backend.renderLastBuild(atlas, ro);
-  if (!img) return fail(img.error());
+  if (!img) return failCommand("render", img.failure());
   const double wallMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (Status s = writePng(out, img->width, img->height, img->rgba); !s) return fail(s.error());

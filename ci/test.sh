@@ -17,7 +17,7 @@ cd "$(dirname "$0")/.."
 
 ./ci/build-asan.sh build-asan
 asan_skip='^(CliCompare\.(VulkanAndCpu|JsonLists)|CliEvalKernel\.EveryKernel|CliGpuTiming\.(RenderRuns|BenchRenders)'
-asan_skip+='|CliReadback\.|CliBench\.|CliGpuMemory\.|CliMemory\.(BuildBeyond|OtherCommands)'
+asan_skip+='|CliReadback\.|CliBench\.|CliGpuMemory\.|CliGpuFault\.|CliMemory\.(BuildBeyond|OtherCommands)'
 asan_skip+='|SqrtRn\.EveryFloatWithAPerturbedGuess|SceneJson\.(EditCount|TooManyEdits)'
 asan_skip+='|Generate\.DropsEditCounts|Culling\.ExactOnThousandRandomScenes|spirv_)'
 (cd build-asan && ctest --output-on-failure --timeout 1800 -j"$(nproc)" -L unit -E "$asan_skip")

@@ -101,13 +101,13 @@ Result<std::unique_ptr<UiPass>> UiPass::create(const vk::Device& device, GLFWwin
   u->m_vulkanInit = true;
 
   auto commands = vk::CommandContext::create(device);
-  if (!commands) return Error{commands.error()};
+  if (!commands) return commands.failure();
   auto cmd = (*commands)->begin();
-  if (!cmd) return Error{cmd.error()};
+  if (!cmd) return cmd.failure();
   ImGui_ImplVulkan_CreateFontsTexture(*cmd);
-  if (auto s = (*commands)->submitAndWait(); !s) return Error{s.error()};
+  if (auto s = (*commands)->submitAndWait(); !s) return s.failure();
   ImGui_ImplVulkan_DestroyFontUploadObjects();
-  if (auto s = u->prepare(swapchain); !s) return Error{s.error()};
+  if (auto s = u->prepare(swapchain); !s) return s.failure();
   return u;
 }
 

@@ -28,6 +28,7 @@
 #include <imgui.h>
 
 #include "app/backend_choice.h"
+#include "app/commands.h"
 #include "app/orbit_camera.h"
 #include "file_watch.h"
 #include "panel.h"
@@ -47,6 +48,8 @@ int fail(const std::string& message) {
   std::fprintf(stderr, "bricklayer view: %s\n", message.c_str());
   return 2;
 }
+// A backend's error keeps its kind: a GPU that stopped is exit 3 (core/gpu_fault.h).
+int fail(const Error& e) { return failCommand("view", e); }
 
 // --animate: each edit bobs along Y and X with its own phase; 0.05 world units, 0.5 Hz, at a
 // fixed 60 frames per second of animation time (frames, not wall time: reproducible).
@@ -261,7 +264,7 @@ int run(const ViewerOptions& o) {
   shown.path = o.scenePath;
   {
     auto scene = loadScene(o.scenePath);
-    if (!scene) return fail(scene.error());
+    if (!scene) return fail(scene.failure());
     shown.scene = std::move(*scene);
   }
 
@@ -270,19 +273,19 @@ int run(const ViewerOptions& o) {
   if (!glfwInit()) return fail("GLFW could not open the display (is DISPLAY an X server?)");
   glfw.ok = true;
   auto extensions = vk::surfaceInstanceExtensions();
-  if (!extensions) return fail(extensions.error());
+  if (!extensions) return fail(extensions.failure());
   auto made = vk::makeVulkanBackend({.deviceIndex = o.device,
                                      .validation = o.validation,
                                      .memoryLimitBytes = o.gpuMemory,
                                      .surfaceInstanceExtensions = *extensions,
                                      .swapchain = true});
-  if (!made) return fail(made.error());
+  if (!made) return fail(made.failure());
   auto& backend = static_cast<vk::VulkanBackend&>(**made);
   const vk::Device& device = backend.device();
   auto requested = vk::parseTracePath(o.trace);
-  if (!requested) return fail(requested.error());
+  if (!requested) return fail(requested.failure());
   auto path = vk::chooseTracePath(device, *requested);
-  if (!path) return fail(path.error());
+  if (!path) return fail(path.failure());
   // Renderers are made when first used (the panel switches paths where both exist).
   std::unique_ptr<vk::RayQueryRenderer> rayQuery;
   std::unique_ptr<vk::RtPipelineRenderer> pipeline;
@@ -293,7 +296,7 @@ int run(const ViewerOptions& o) {
   if (!glfw.window) return fail("GLFW could not create a window");
   GLFWwindow* window = glfw.window;
   auto swapchain = vk::Swapchain::create(device, window, o.vsync);
-  if (!swapchain) return fail(swapchain.error());
+  if (!swapchain) return fail(swapchain.failure());
   vk::Swapchain& sc = **swapchain;
 
   OrbitCamera orbit;
@@ -309,7 +312,7 @@ int run(const ViewerOptions& o) {
   glfwSetDropCallback(window, onDrop);
   // After ours: ImGui chains its callbacks to these.
   auto ui = UiPass::create(device, window, sc);
-  if (!ui) return fail(ui.error());
+  if (!ui) return fail(ui.failure());
   if (o.frames == 0) std::fputs(kKeys, stdout);
 
   PanelControls controls;
@@ -347,7 +350,7 @@ int run(const ViewerOptions& o) {
     auto b =
         backend.buildWithReadback(controls.animate ? animated(shown.scene, frame) : shown.scene,
                                   options, {}, AtlasReadback::Bricks);
-    if (!b) return Error{shown.path + ": " + b.error()};
+    if (!b) return b.failure(shown.path + ": ");
     shown.bounds = render::atlasBounds(b->atlas);
     shown.atlas = std::move(b->atlas);
     shown.report = std::move(b->report);
@@ -364,7 +367,7 @@ int run(const ViewerOptions& o) {
     return Ok{};
   };
   // The first build: its atlas bounds frame the default camera.
-  if (Status s = build(0); !s) return fail(s.error());
+  if (Status s = build(0); !s) return fail(s.failure());
 
   auto initialCamera = [&] {
     if (o.camera) return *o.camera;
@@ -437,7 +440,7 @@ int run(const ViewerOptions& o) {
         in.uiFrames == 0 && !needBuild)
       continue;
     auto acquired = sc.acquire();
-    if (!acquired) return fail(acquired.error());
+    if (!acquired) return fail(acquired.failure());
     if (*acquired < 0) {  // minimized: no swapchain until the window has an area again
       glfwWaitEventsTimeout(0.1);
       continue;
@@ -448,7 +451,7 @@ int run(const ViewerOptions& o) {
     // The panel: drawn now, its changes take effect in this frame's build and trace.
     const bool showUi = in.ui;
     if (showUi) {
-      if (auto s = (*ui)->prepare(sc); !s) return fail(s.error());
+      if (auto s = (*ui)->prepare(sc); !s) return fail(s.failure());
       stats.scenePath = shown.path;
       stats.presentMode = sc.presentModeName();
       (*ui)->newFrame();
@@ -472,7 +475,7 @@ int run(const ViewerOptions& o) {
 
     if (needBuild || (controls.animate && frame > 0)) {
       if (Status s = build(frame); !s) {
-        if (!showUi && o.frames > 0) return fail(s.error());  // tests: no one would see it
+        if (!showUi && o.frames > 0) return fail(s.failure());  // tests: no one would see it
         reportError(s.error());
       }
       needBuild = false;
@@ -489,7 +492,7 @@ int run(const ViewerOptions& o) {
         render::renderStepInput(shown.atlas, ro, gpuBuild->plan,
                                 gpuBuild->atlas.extent(), gpuBuild->leafBrickCount);
     auto step = render::planRenderStep(rin);
-    if (!step) return fail(step.error());
+    if (!step) return fail(step.failure());
 
     const int number = frame + 1;  // 1-based frame number
     std::string shotPath;
@@ -502,7 +505,7 @@ int run(const ViewerOptions& o) {
     if (!shotPath.empty()) {
       auto b = vk::Buffer::create(device, "screenshot", shotBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                   vk::MemoryKind::Readback);
-      if (!b) return fail(b.error());
+      if (!b) return fail(b.failure());
       shot = std::move(*b);
     }
     vk::RenderTarget target;
@@ -517,20 +520,20 @@ int run(const ViewerOptions& o) {
     if (controls.pipelinePath && stats.pipeline) {
       if (!pipeline) {
         auto r = vk::RtPipelineRenderer::create(device);
-        if (!r) return fail(r.error());
+        if (!r) return fail(r.failure());
         pipeline = std::move(*r);
       }
       rendered = pipeline->render(*gpuBuild, *step, target);
     } else {
       if (!rayQuery) {
         auto r = vk::RayQueryRenderer::create(device);
-        if (!r) return fail(r.error());
+        if (!r) return fail(r.failure());
         rayQuery = std::move(*r);
       }
       rendered = rayQuery->render(*gpuBuild, *step, target);
     }
-    if (!rendered) return fail(rendered.error());
-    if (auto s = sc.present(image); !s) return fail(s.error());
+    if (!rendered) return fail(rendered.failure());
+    if (auto s = sc.present(image); !s) return fail(s.failure());
     in.dirty = false;
     stats.traceMs = rendered->traceMs;
     stats.asBuildMs = rendered->asBuildMs;
@@ -544,7 +547,7 @@ int run(const ViewerOptions& o) {
       if (sc.bgra())
         for (size_t i = 0; i < rgba.size(); i += 4) std::swap(rgba[i], rgba[i + 2]);
       if (Status s = writePng(shotPath, int(sc.width()), int(sc.height()), rgba); !s)
-        return fail(s.error());
+        return fail(s.failure());
       std::printf("bricklayer view: wrote %s (frame %d)\n", shotPath.c_str(), number);
     }
     if (o.resizeFrame > 0 && number == o.resizeFrame) {

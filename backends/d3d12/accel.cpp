@@ -56,7 +56,7 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
   // One instance: identity rotation, translation world -> grid-relative (row-major 3 x 4).
   auto inst = Buffer::create(device, desc.label + " instance",
                              sizeof(D3D12_RAYTRACING_INSTANCE_DESC), MemoryKind::Upload);
-  if (!inst) return Error{inst.error()};
+  if (!inst) return inst.failure();
   a->m_instances = std::move(*inst);
 
   ID3D12Device5* d = device.handle();
@@ -75,15 +75,15 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
 
   auto blas = Buffer::create(device, desc.label + " BLAS", a->m_sizes.blasBytes,
                              MemoryKind::DeviceLocal, true);
-  if (!blas) return Error{blas.error()};
+  if (!blas) return blas.failure();
   a->m_blas = std::move(*blas);
   auto tlas = Buffer::create(device, desc.label + " TLAS", a->m_sizes.tlasBytes,
                              MemoryKind::DeviceLocal, true);
-  if (!tlas) return Error{tlas.error()};
+  if (!tlas) return tlas.failure();
   a->m_tlas = std::move(*tlas);
   auto scratch = Buffer::create(device, desc.label + " scratch", a->m_sizes.scratchBytes,
                                 MemoryKind::DeviceLocal);
-  if (!scratch) return Error{scratch.error()};
+  if (!scratch) return scratch.failure();
   a->m_scratch = std::move(*scratch);
 
   D3D12_RAYTRACING_INSTANCE_DESC instance{};

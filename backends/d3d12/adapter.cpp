@@ -45,9 +45,9 @@ Result<Adapter> pickAdapter(IDXGIFactory4* factory, const AdapterChoice& choice)
     return a;
   }
   auto list = listAdapters(factory);
-  if (!list) return Error{list.error()};
+  if (!list) return list.failure();
   auto index = chooseAdapter(*list, choice.index);
-  if (!index) return Error{index.error()};
+  if (!index) return index.failure();
   BL_D3D_TRY(factory->EnumAdapters1(*index, &a.adapter));
   a.info = (*list)[*index];
   a.index = int(*index);

@@ -43,8 +43,10 @@ Status CommandContext::submitAndWait() {
     WaitForSingleObject(m_event, INFINITE);
   }
   m_device->drainMessages();
+  // S_OK while the device works; else why it was removed (HUNG: the watchdog, TDR).
   HRESULT removed = m_device->handle()->GetDeviceRemovedReason();
-  if (FAILED(removed)) return Error{"D3D12: the device was removed: " + hresultText(removed)};
+  if (FAILED(removed))
+    return d3d12DeviceRemovedError("ExecuteCommandLists", kDxgiDeviceRemoved, uint32_t(removed));
   return Ok{};
 }
 
@@ -78,7 +80,7 @@ Result<std::unique_ptr<TimestampQueries>> TimestampQueries::create(const Device&
   setName(q->m_heap.Get(), "timestamps");
   auto rb =
       Buffer::create(device, "timestamps readback", uint64_t(count) * 8, MemoryKind::Readback);
-  if (!rb) return Error{rb.error()};
+  if (!rb) return rb.failure();
   q->m_readback = std::move(*rb);
   return q;
 }

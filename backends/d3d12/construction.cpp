@@ -133,7 +133,7 @@ void GpuBuild::require(ID3D12GraphicsCommandList* list, ResourceId id, uint32_t 
 
 Result<RunResult> Construction::run(const ConstructionPlan& plan) {
   auto statePlan = planStates(plan);
-  if (!statePlan) return Error{statePlan.error()};
+  if (!statePlan) return statePlan.failure();
   RunResult result;
   auto build = std::make_unique<GpuBuild>();
   build->plan = plan;
@@ -146,28 +146,28 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
     const ResourceDesc& d = plan.resources[i];
     if (d.kind == ResourceKind::Image3D) {
       auto im = Image3D::create(m_device, d.name, d.extent, d.format);
-      if (!im) return Error{im.error()};
+      if (!im) return im.failure();
       build->atlas = std::move(*im);
       continue;
     }
     auto b = Buffer::create(m_device, d.name, d.bytes, MemoryKind::DeviceLocal);
-    if (!b) return Error{b.error()};
+    if (!b) return b.failure();
     build->buffers[i] = std::move(*b);
     if (d.initial == InitialData::Upload) uploadBytes += alignUp(d.data.size(), 16);
   }
   Buffer staging;
   if (uploadBytes) {
     auto s = Buffer::create(m_device, "upload staging", uploadBytes, MemoryKind::Upload);
-    if (!s) return Error{s.error()};
+    if (!s) return s.failure();
     staging = std::move(*s);
   }
   auto counterReadback =
       Buffer::create(m_device, "counters readback", BL_CTR_COUNT * 4, MemoryKind::Readback);
-  if (!counterReadback) return Error{counterReadback.error()};
+  if (!counterReadback) return counterReadback.failure();
 
   PassDescriptors descriptors;
   if (auto s = descriptors.create(m_device, m_pipelines.layout(), plan, *build); !s)
-    return Error{s.error()};
+    return s.failure();
   const RootLayout& layout = m_pipelines.layout();
   const uint32_t constantsIndex = layout.parameterIndex(RootParameterKind::Constants);
   const uint32_t srvIndex = layout.parameterIndex(RootParameterKind::SrvTable);
@@ -178,13 +178,13 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
   std::unique_ptr<TimestampQueries> queries;
   if (m_device.timestampFrequency() > 0) {
     auto q = TimestampQueries::create(m_device, uint32_t(plan.passes.size() + 1));
-    if (!q) return Error{q.error()};
+    if (!q) return q.failure();
     queries = std::move(*q);
   }
 
   // ---- Record ----
   auto listResult = m_commands.begin();
-  if (!listResult) return Error{listResult.error()};
+  if (!listResult) return listResult.failure();
   ID3D12GraphicsCommandList4* list = *listResult;
 
   beginEvent(list, "upload");
@@ -230,7 +230,7 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan) {
                          BL_CTR_COUNT * 4);
   if (queries) queries->resolve(list);
   endEvent(list);
-  if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
+  if (auto s = m_commands.submitAndWait(); !s) return s.failure();
   BL_CHECK(build->states == statePlan->final);
 
   // ---- Results ----
@@ -260,12 +260,12 @@ Result<std::vector<uint8_t>> Construction::readBuffer(GpuBuild& build, ResourceI
   BL_CHECK(build.plan.resource(id).kind == ResourceKind::Buffer);
   auto rb = Buffer::create(m_device, "readback " + build.plan.resource(id).name, bytes,
                            MemoryKind::Readback);
-  if (!rb) return Error{rb.error()};
+  if (!rb) return rb.failure();
   auto list = m_commands.begin();
-  if (!list) return Error{list.error()};
+  if (!list) return list.failure();
   build.require(*list, id, StateCopySource);
   (*list)->CopyBufferRegion(rb->handle(), 0, build.buffer(id).handle(), offset, bytes);
-  if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
+  if (auto s = m_commands.submitAndWait(); !s) return s.failure();
   std::memcpy(out.data(), rb->mapped(), bytes);
   return out;
 }
@@ -289,11 +289,11 @@ Status Construction::readBack(GpuBuild& build, bool samples, std::vector<glsl::B
     m_readback = Buffer();  // free the smaller one first
     const uint64_t size = (needed + (1u << 20) - 1) & ~uint64_t((1u << 20) - 1);  // whole MiB
     auto rb = Buffer::create(m_device, "readback", size, MemoryKind::Readback);
-    if (!rb) return Error{rb.error()};
+    if (!rb) return rb.failure();
     m_readback = std::move(*rb);
   }
   auto listResult = m_commands.begin();
-  if (!listResult) return Error{listResult.error()};
+  if (!listResult) return listResult.failure();
   ID3D12GraphicsCommandList4* list = *listResult;
   beginEvent(list, samples ? "read atlas" : "read leaf bricks");
   build.require(list, build.plan.leafBricks, StateCopySource);
@@ -315,7 +315,7 @@ Status Construction::readBack(GpuBuild& build, bool samples, std::vector<glsl::B
     list->CopyTextureRegion(&dst, 0, 0, 0, &src, &box);
   }
   endEvent(list);
-  if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
+  if (auto s = m_commands.submitAndWait(); !s) return s.failure();
 
   const uint8_t* base = static_cast<const uint8_t*>(m_readback.mapped());
   std::memcpy(leaves.data(), base, brickBytes);

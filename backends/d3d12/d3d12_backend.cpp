@@ -37,14 +37,14 @@ class D3d12BackendImpl final : public D3d12Backend {
     const render::RenderStepInput in = render::renderStepInput(
         atlas, ro, m_last->plan, m_last->atlas.extent(), m_last->leafBrickCount);
     auto step = render::planRenderStep(in);
-    if (!step) return Error{step.error()};
+    if (!step) return step.failure();
     if (!m_renderer) {
       auto r = RayQueryRenderer::create(*m_device, *m_dxc);
-      if (!r) return Error{r.error()};
+      if (!r) return r.failure();
       m_renderer = std::move(*r);
     }
     auto img = m_renderer->render(*m_last, *step, target ? *target : RenderTarget{});
-    if (!img) return Error{img.error()};
+    if (!img) return img.failure();
     RenderOutput out;
     out.width = img->width;
     out.height = img->height;
@@ -62,16 +62,16 @@ class D3d12BackendImpl final : public D3d12Backend {
   Status init(const D3d12Options& options) {
     auto d = Device::create({.adapter = {.index = options.deviceIndex, .warp = options.warp},
                              .validation = options.validation});
-    if (!d) return Error{d.error()};
+    if (!d) return d.failure();
     m_device = std::move(*d);
     auto x = Dxc::load();
-    if (!x) return Error{x.error()};
+    if (!x) return x.failure();
     m_dxc = std::move(*x);
     auto p = PassPipelines::create(*m_device, *m_dxc);
-    if (!p) return Error{p.error()};
+    if (!p) return p.failure();
     m_pipelines = std::move(*p);
     auto c = CommandContext::create(*m_device);
-    if (!c) return Error{c.error()};
+    if (!c) return c.failure();
     m_commands = std::move(*c);
     m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
     m_memoryLimit = options.memoryLimitBytes;
@@ -87,7 +87,7 @@ class D3d12BackendImpl final : public D3d12Backend {
                                         const ProgressFn& progress,
                                         AtlasReadback readback) override {
     auto gridResult = makeGrid(scene, options);
-    if (!gridResult) return Error{gridResult.error()};
+    if (!gridResult) return gridResult.failure();
     BuildOutput out;
     out.grid = *gridResult;
     const Grid& grid = out.grid;
@@ -119,7 +119,7 @@ class D3d12BackendImpl final : public D3d12Backend {
     auto ran = passes::runGrowing<RunResult>(
         grid, options, edits, limits,
         [&](const passes::ConstructionPlan& plan) { return m_construction->run(plan); });
-    if (!ran) return Error{ran.error()};
+    if (!ran) return ran.failure();
     RunResult run = std::move(*ran);
     GpuBuild& b = *run.build;
 
@@ -135,13 +135,13 @@ class D3d12BackendImpl final : public D3d12Backend {
     std::vector<glsl::Brick> leaves;
     const bool samples = readback == AtlasReadback::Samples;
     t0 = Clock::now();
-    if (auto s = m_construction->readBack(b, samples, leaves, atlas); !s) return Error{s.error()};
+    if (auto s = m_construction->readBack(b, samples, leaves, atlas); !s) return s.failure();
     if (samples) {
       auto read = [&](passes::ResourceId id, uint64_t offset, uint64_t bytes) {
         return m_construction->readBuffer(b, id, offset, bytes);
       };
       if (auto s = passes::readColors(b.plan, b.leafBrickCount, atlas, read); !s)
-        return Error{s.error()};
+        return s.failure();
     }
     const Readback copied{samples ? atlas.samples.size() + atlas.colors.size() * 4
                                   : leaves.size() * sizeof(glsl::Brick),
@@ -180,7 +180,7 @@ uint32_t validationErrorCount() {
 
 Result<std::unique_ptr<ConstructionBackend>> makeD3d12Backend(const D3d12Options& options) {
   auto backend = std::make_unique<D3d12BackendImpl>();
-  if (auto s = backend->init(options); !s) return Error{s.error()};
+  if (auto s = backend->init(options); !s) return s.failure();
   return std::unique_ptr<ConstructionBackend>(std::move(backend));
 }
 

@@ -25,6 +25,7 @@
 #include <string>
 
 #include "core/check.h"
+#include "core/gpu_fault.h"
 #include "core/result.h"
 
 namespace bl::d3d12 {
@@ -33,7 +34,11 @@ using Microsoft::WRL::ComPtr;
 
 // "CreateCommittedResource failed: E_OUTOFMEMORY (0x8007000e)".
 std::string hresultText(HRESULT hr);
+// A removed device (DXGI_ERROR_DEVICE_REMOVED / HUNG / RESET, driver error) from any call: the
+// one-line GPU fault of core/gpu_fault.h (exit 3); CommandContext::submitAndWait adds the
+// reason GetDeviceRemovedReason gives.
 inline Error hrError(const char* call, HRESULT hr) {
+  if (isD3d12DeviceRemoval(uint32_t(hr))) return d3d12DeviceRemovedError(call, uint32_t(hr), 0);
   return Error{std::string("D3D12: ") + call + " failed: " + hresultText(hr)};
 }
 

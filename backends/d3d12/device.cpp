@@ -8,12 +8,12 @@ namespace bl::d3d12 {
 Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
   std::unique_ptr<Device> d(new Device());
   auto debug = enableDebugLayer(options.validation);
-  if (!debug) return Error{debug.error()};
+  if (!debug) return debug.failure();
   d->m_info.validation = *debug;
   BL_D3D_TRY(
       CreateDXGIFactory2(*debug ? DXGI_CREATE_FACTORY_DEBUG : 0, IID_PPV_ARGS(&d->m_factory)));
   auto adapter = pickAdapter(d->m_factory.Get(), options.adapter);
-  if (!adapter) return Error{adapter.error()};
+  if (!adapter) return adapter.failure();
   d->m_adapter = adapter->adapter;
   d->m_info.name = adapter->info.name;
   d->m_info.type = options.adapter.warp ? "warp" : adapter->info.software ? "software" : "hardware";

@@ -145,7 +145,7 @@ Result<StatePlan> planStates(const ConstructionPlan& plan) {
       to(sp.upload, ResourceId{uint32_t(i)}, StateCopyDest);
   for (const passes::Pass& p : plan.passes) {
     auto states = passStates(p);
-    if (!states) return Error{states.error()};
+    if (!states) return states.failure();
     PassBarriers pb;
     for (auto [id, state] : *states) to(pb.transitions, id, state);
     pb.uavBarrier = p.barrier != Barrier::None;

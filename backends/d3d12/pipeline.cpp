@@ -80,7 +80,7 @@ Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& devic
   rs.pParameters = params.data();
   rs.Flags = D3D12_ROOT_SIGNATURE_FLAG_NONE;
   auto root = createRootSignature(device, "pass root signature", rs);
-  if (!root) return Error{root.error()};
+  if (!root) return root.failure();
   p->m_root = *root;
 
   for (uint32_t i = 0; i < passes::kShaderCount; ++i) {
@@ -88,9 +88,9 @@ Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& devic
     const passes::HlslSource* src = passes::findHlsl(name);
     if (!src) return Error{std::string("internal: no embedded HLSL for shader ") + name};
     auto dxil = dxc.compile(name, src->text, L"cs_6_5");
-    if (!dxil) return Error{dxil.error()};
+    if (!dxil) return dxil.failure();
     auto pso = createComputePipeline(device, name, p->m_root.Get(), *dxil);
-    if (!pso) return Error{pso.error()};
+    if (!pso) return pso.failure();
     p->m_pipelines[i] = *pso;
   }
 

@@ -47,7 +47,7 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
   std::unique_ptr<RayQueryRenderer> r(new RayQueryRenderer());
   r->m_device = &device;
   auto c = CommandContext::create(device);
-  if (!c) return Error{c.error()};
+  if (!c) return c.failure();
   r->m_commands = std::move(*c);
   r->m_layout = traceRootLayout();
   const TraceRootLayout& layout = r->m_layout;
@@ -97,16 +97,16 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
   rs.NumStaticSamplers = UINT(samplers.size());
   rs.pStaticSamplers = samplers.data();
   auto root = createRootSignature(device, "trace root signature", rs);
-  if (!root) return Error{root.error()};
+  if (!root) return root.failure();
   r->m_root = *root;
 
   const render::TracePassDesc pass;
   const passes::HlslSource* src = passes::findHlsl(pass.shader);
   if (!src) return Error{std::string("internal: no embedded HLSL for ") + pass.shader};
   auto dxil = dxc.compile(pass.shader, src->text, L"cs_6_5");
-  if (!dxil) return Error{dxil.error()};
+  if (!dxil) return dxil.failure();
   auto pso = createComputePipeline(device, pass.shader, r->m_root.Get(), *dxil);
-  if (!pso) return Error{pso.error()};
+  if (!pso) return pso.failure();
   r->m_pipeline = *pso;
   return r;
 }
@@ -120,17 +120,17 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   const uint64_t pixels = uint64_t(w) * h;
 
   auto accel = BrickAccel::create(device, build, step.accel);
-  if (!accel) return Error{accel.error()};
+  if (!accel) return accel.failure();
   auto color = createColor(device, w, h);
-  if (!color) return Error{color.error()};
+  if (!color) return color.failure();
   const uint64_t pixelBytes = pixels * sizeof(glsl::TracePixel);
   auto pixelBuffer = Buffer::create(device, "render pixels", pixelBytes, MemoryKind::DeviceLocal);
-  if (!pixelBuffer) return Error{pixelBuffer.error()};
+  if (!pixelBuffer) return pixelBuffer.failure();
   const uint64_t rowPitch = alignUp(uint64_t(w) * 4, D3D12_TEXTURE_DATA_PITCH_ALIGNMENT);
   const uint64_t colorOffset = alignUp(pixelBytes, D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT);
   auto readback =
       Buffer::create(device, "render readback", colorOffset + rowPitch * h, MemoryKind::Readback);
-  if (!readback) return Error{readback.error()};
+  if (!readback) return readback.failure();
 
   // Descriptors: one block of m_layout.descriptorsPerPass, every entry written.
   ComPtr<ID3D12DescriptorHeap> heap;
@@ -174,13 +174,13 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   std::unique_ptr<TimestampQueries> queries;
   if (device.timestampFrequency() > 0) {
     auto q = TimestampQueries::create(device, 3);
-    if (!q) return Error{q.error()};
+    if (!q) return q.failure();
     queries = std::move(*q);
   }
 
   // ---- Record: AS build, trace, readback ----
   auto listResult = m_commands->begin();
-  if (!listResult) return Error{listResult.error()};
+  if (!listResult) return listResult.failure();
   ID3D12GraphicsCommandList4* list = *listResult;
   build.require(list, build.plan.aabbs, StateNonPixelShaderResource);
   build.require(list, build.plan.leafBricks, StateNonPixelShaderResource);
@@ -232,7 +232,7 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   if (target.present) target.present->recordCopy(list, color->Get());
   if (queries) queries->resolve(list);
   endEvent(list);
-  if (auto s = m_commands->submitAndWait(); !s) return Error{s.error()};
+  if (auto s = m_commands->submitAndWait(); !s) return s.failure();
 
   GpuRenderResult out;
   out.width = int(w);

@@ -41,7 +41,7 @@ Result<std::unique_ptr<Swapchain>> Swapchain::create(const Device& device, HWND 
                                                       nullptr, &sc1));
   BL_D3D_TRY(sc1.As(&s->m_swapchain));
   device.factory()->MakeWindowAssociation(window, DXGI_MWA_NO_ALT_ENTER);
-  if (auto g = s->getBuffers(); !g) return Error{g.error()};
+  if (auto g = s->getBuffers(); !g) return g.failure();
   return s;
 }
 
@@ -88,11 +88,11 @@ class WindowPresenterImpl final : public WindowPresenter {
                                         const render::RenderOptions& options,
                                         bool readback) override {
     if (auto s = m_swapchain->resize(uint32_t(options.width), uint32_t(options.height)); !s)
-      return Error{s.error()};
+      return s.failure();
     const RenderTarget target{.readback = readback, .present = m_swapchain.get()};
     auto out = m_backend.renderLastBuild(atlas, options, &target);
     if (!out) return out;
-    if (auto s = m_swapchain->present(); !s) return Error{s.error()};
+    if (auto s = m_swapchain->present(); !s) return s.failure();
     return out;
   }
 
@@ -107,7 +107,7 @@ Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(D3d12Backend& backe
   if (width < 1 || height < 1) return Error{"the window has no area"};
   auto s = Swapchain::create(backend.device(), static_cast<HWND>(window), uint32_t(width),
                              uint32_t(height), vsync);
-  if (!s) return Error{s.error()};
+  if (!s) return s.failure();
   return std::unique_ptr<WindowPresenter>(new WindowPresenterImpl(backend, std::move(*s)));
 }
 

@@ -107,12 +107,12 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
                           VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR |
                               VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                           false);
-  if (!input) return Error{input.error()};
+  if (!input) return input.failure();
   a->m_input = std::move(*input);
   auto instances = createAddressBuffer(
       device, desc.label + " instance", sizeof(VkAccelerationStructureInstanceKHR),
       VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR, true);
-  if (!instances) return Error{instances.error()};
+  if (!instances) return instances.failure();
   a->m_instances = std::move(*instances);
 
   // Sizes.
@@ -139,27 +139,27 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
   const uint64_t scratchBytes = std::max(blasSizes.buildScratchSize, tlasSizes.buildScratchSize);
   auto scratch = createAddressBuffer(device, desc.label + " scratch", scratchBytes + scratchAlign,
                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
-  if (!scratch) return Error{scratch.error()};
+  if (!scratch) return scratch.failure();
   a->m_scratch = std::move(*scratch);
   a->m_scratchAddress = alignUp(a->m_scratch.address(), scratchAlign);
 
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_STORAGE_BIT_KHR;
   auto blasBuffer = createAddressBuffer(device, desc.label + " blas",
                                         blasSizes.accelerationStructureSize, storage, false);
-  if (!blasBuffer) return Error{blasBuffer.error()};
+  if (!blasBuffer) return blasBuffer.failure();
   a->m_blasBuffer = std::move(*blasBuffer);
   auto tlasBuffer = createAddressBuffer(device, desc.label + " tlas",
                                         tlasSizes.accelerationStructureSize, storage, false);
-  if (!tlasBuffer) return Error{tlasBuffer.error()};
+  if (!tlasBuffer) return tlasBuffer.failure();
   a->m_tlasBuffer = std::move(*tlasBuffer);
 
   auto blas = createAs(device, a->m_blasBuffer, blasSizes.accelerationStructureSize,
                        VK_ACCELERATION_STRUCTURE_TYPE_BOTTOM_LEVEL_KHR, desc.label + " (BLAS)");
-  if (!blas) return Error{blas.error()};
+  if (!blas) return blas.failure();
   a->m_blas = *blas;
   auto tlas = createAs(device, a->m_tlasBuffer, tlasSizes.accelerationStructureSize,
                        VK_ACCELERATION_STRUCTURE_TYPE_TOP_LEVEL_KHR, desc.label + " (TLAS)");
-  if (!tlas) return Error{tlas.error()};
+  if (!tlas) return tlas.failure();
   a->m_tlas = *tlas;
 
   // The one instance: world -> grid-relative translation, the BLAS.

@@ -2,6 +2,7 @@
 #include "commands.h"
 
 #include <cstdint>
+#include <cstdlib>
 
 namespace bl::vk {
 
@@ -50,7 +51,11 @@ Status CommandContext::submit() {
 }
 
 Status CommandContext::wait() {
-  BL_VK_TRY(vkWaitForFences(m_device->handle(), 1, &m_fence, VK_TRUE, UINT64_MAX));
+  VkResult r = vkWaitForFences(m_device->handle(), 1, &m_fence, VK_TRUE, UINT64_MAX);
+  // Tests only (docs/TESTING.md): BL_TEST_DEVICE_LOST=1 makes every wait report a lost device,
+  // the watchdog reset no CI device can produce, to check what reaches the user.
+  if (r == VK_SUCCESS && std::getenv("BL_TEST_DEVICE_LOST")) r = VK_ERROR_DEVICE_LOST;
+  if (r != VK_SUCCESS) return vkError("vkWaitForFences", r);
   return Ok{};
 }
 

@@ -113,7 +113,7 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan,
     const ResourceDesc& d = plan.resources[i];
     if (d.kind == ResourceKind::Image3D) {
       auto im = Image3D::create(m_device, d.name, d.extent, d.format);
-      if (!im) return Error{im.error()};
+      if (!im) return im.failure();
       build->atlas = std::move(*im);
       continue;
     }
@@ -121,7 +121,7 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan,
                                VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     if (d.indirectArgs) usage |= VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
     auto b = Buffer::create(m_device, d.name, d.bytes, usage, MemoryKind::DeviceLocal);
-    if (!b) return Error{b.error()};
+    if (!b) return b.failure();
     build->buffers[i] = std::move(*b);
     if (d.initial == InitialData::Upload) uploadBytes += alignUp(d.data.size(), 16);
   }
@@ -129,27 +129,27 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan,
   if (uploadBytes) {
     auto s = Buffer::create(m_device, "upload staging", uploadBytes,
                             VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryKind::Upload);
-    if (!s) return Error{s.error()};
+    if (!s) return s.failure();
     staging = std::move(*s);
   }
   auto counterReadback = Buffer::create(m_device, "counters readback", BL_CTR_COUNT * 4,
                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
-  if (!counterReadback) return Error{counterReadback.error()};
+  if (!counterReadback) return counterReadback.failure();
 
   DescriptorSets sets(m_device.handle());
-  if (auto s = sets.create(m_device, m_pipelines, plan, *build); !s) return Error{s.error()};
+  if (auto s = sets.create(m_device, m_pipelines, plan, *build); !s) return s.failure();
 
   const bool timestamps = m_device.limits().timestampPeriodNs > 0;
   std::unique_ptr<TimestampQueries> queries;
   if (timestamps) {
     auto q = TimestampQueries::create(m_device, uint32_t(plan.passes.size() + 1));
-    if (!q) return Error{q.error()};
+    if (!q) return q.failure();
     queries = std::move(*q);
   }
 
   // ---- Record ----
   auto cmdResult = m_commands.begin();
-  if (!cmdResult) return Error{cmdResult.error()};
+  if (!cmdResult) return cmdResult.failure();
   VkCommandBuffer cmd = *cmdResult;
   if (queries) queries->reset(cmd);
 
@@ -219,7 +219,7 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan,
   memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
   endLabel(cmd);
-  if (auto s = m_commands.submit(); !s) return Error{s.error()};
+  if (auto s = m_commands.submit(); !s) return s.failure();
   // While the GPU builds: the readback buffer, for at most every slot of the atlas.
   Status reserved = Ok{};
   if (readback) {
@@ -230,8 +230,8 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan,
     }
     reserved = reserveReadback(bytes);
   }
-  if (auto s = m_commands.wait(); !s) return Error{s.error()};
-  if (!reserved) return Error{reserved.error()};
+  if (auto s = m_commands.wait(); !s) return s.failure();
+  if (!reserved) return reserved.failure();
 
   // ---- Results ----
   build->counters.resize(BL_CTR_COUNT);
@@ -243,7 +243,7 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan,
   build->leafBrickCount = build->counters[BL_CTR_BRICKS + plan.leafLevel];
   if (queries) {
     auto ticks = queries->read();
-    if (!ticks) return Error{ticks.error()};
+    if (!ticks) return ticks.failure();
     const uint32_t bits = m_device.limits().timestampValidBits;
     const uint64_t mask = bits >= 64 ? ~0ull : (1ull << bits) - 1;
     const double period = m_device.limits().timestampPeriodNs;
@@ -263,14 +263,14 @@ Result<std::vector<uint8_t>> Construction::readBuffer(const GpuBuild& build, Res
   if (!bytes) return out;
   auto rb = Buffer::create(m_device, "readback " + build.plan.resource(id).name, bytes,
                            VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
-  if (!rb) return Error{rb.error()};
+  if (!rb) return rb.failure();
   auto cmd = m_commands.begin();
-  if (!cmd) return Error{cmd.error()};
+  if (!cmd) return cmd.failure();
   VkBufferCopy region{offset, 0, bytes};
   vkCmdCopyBuffer(*cmd, build.buffer(id).handle(), rb->handle(), 1, &region);
   memoryBarrier(*cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
-  if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
+  if (auto s = m_commands.submitAndWait(); !s) return s.failure();
   std::memcpy(out.data(), rb->mapped(), bytes);
   return out;
 }
@@ -282,7 +282,7 @@ Status Construction::reserveReadback(uint64_t bytes) {
   const uint64_t size = alignUp(std::max<uint64_t>(bytes, 1), uint64_t(1) << 20);
   auto rb = Buffer::create(m_device, "readback", size, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                            MemoryKind::Readback);
-  if (!rb) return Error{rb.error()};
+  if (!rb) return rb.failure();
   m_readback = std::move(*rb);
   return Ok{};
 }
@@ -303,7 +303,7 @@ Status Construction::readBack(const GpuBuild& build, bool samples, std::vector<g
   if (auto s = reserveReadback(brickBytes + imageBytes); !s) return s;
 
   auto cmd = m_commands.begin();
-  if (!cmd) return Error{cmd.error()};
+  if (!cmd) return cmd.failure();
   beginLabel(*cmd, samples ? "read atlas" : "read leaf bricks");
   // The construction's writes (this submission follows its wait) -> the copies.
   memoryBarrier(*cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
@@ -342,7 +342,7 @@ Status Construction::readBack(const GpuBuild& build, bool samples, std::vector<g
   memoryBarrier(*cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
   endLabel(*cmd);
-  if (auto s = m_commands.submitAndWait(); !s) return Error{s.error()};
+  if (auto s = m_commands.submitAndWait(); !s) return s.failure();
 
   const uint8_t* base = static_cast<const uint8_t*>(m_readback.mapped());
   std::memcpy(leaves.data(), base, brickBytes);

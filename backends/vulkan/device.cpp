@@ -67,7 +67,7 @@ struct Instance {
 
 Result<Instance> createInstance(bool validation,
                                 const std::vector<std::string>& surfaceExtensions = {}) {
-  if (auto s = initializeLoader(); !s) return Error{s.error()};
+  if (auto s = initializeLoader(); !s) return s.failure();
   uint32_t loaderVersion = volkGetInstanceVersion();
   if (loaderVersion < VK_API_VERSION_1_2) {
     char buf[160];
@@ -329,7 +329,7 @@ static Result<int> chooseDevice(const std::vector<VkPhysicalDevice>& pds, int re
 
 Result<std::vector<DeviceInfo>> listDevices() {
   auto inst = createInstance(false);
-  if (!inst) return Error{inst.error()};
+  if (!inst) return inst.failure();
   std::vector<DeviceInfo> out;
   auto pds = physicalDevices(inst->instance);
   for (uint32_t i = 0; i < pds.size(); ++i) out.push_back(describe(pds[i], i));
@@ -343,20 +343,20 @@ Result<std::vector<DeviceInfo>> listDevices() {
 
 Result<uint32_t> defaultDeviceIndex() {
   auto inst = createInstance(false);
-  if (!inst) return Error{inst.error()};
+  if (!inst) return inst.failure();
   auto chosen = chooseDevice(physicalDevices(inst->instance), -1);
   vkDestroyInstance(inst->instance, nullptr);
   if (g_liveInstance) {
     volkLoadInstanceOnly(g_liveInstance);
     if (g_liveDevice) volkLoadDevice(g_liveDevice);
   }
-  if (!chosen) return Error{chosen.error()};
+  if (!chosen) return chosen.failure();
   return uint32_t(*chosen);
 }
 
 Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
   auto inst = createInstance(options.validation, options.surfaceInstanceExtensions);
-  if (!inst) return Error{inst.error()};
+  if (!inst) return inst.failure();
   std::unique_ptr<Device> d(new Device());
   d->m_instance = inst->instance;
   setDebugUtilsEnabled(inst->debugUtils);
@@ -367,7 +367,7 @@ Result<std::unique_ptr<Device>> Device::create(const VulkanOptions& options) {
 
   auto pds = physicalDevices(d->m_instance);
   auto choice = chooseDevice(pds, options.deviceIndex);
-  if (!choice) return Error{choice.error()};
+  if (!choice) return choice.failure();
   const int chosen = *choice;
   d->m_physical = pds[chosen];
   d->m_info = describe(d->m_physical, uint32_t(chosen));

@@ -23,7 +23,7 @@ Result<VkShaderModule> createShaderModule(const Device& device, const char* name
 Result<VkPipeline> createComputePipeline(const Device& device, const char* name,
                                          VkPipelineLayout layout) {
   auto module = createShaderModule(device, name);
-  if (!module) return Error{module.error()};
+  if (!module) return module.failure();
   auto ci = vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
   ci.stage = vkStruct<VkPipelineShaderStageCreateInfo>(
       VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
@@ -73,7 +73,7 @@ Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& devic
   for (uint32_t i = 0; i < passes::kShaderCount; ++i) {
     auto pipeline =
         createComputePipeline(device, passes::shaderVariantName(passes::ShaderId(i)), p->m_layout);
-    if (!pipeline) return Error{pipeline.error()};
+    if (!pipeline) return pipeline.failure();
     p->m_pipelines[i] = *pipeline;
   }
   return p;

@@ -21,16 +21,16 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
   std::unique_ptr<RayQueryRenderer> r(new RayQueryRenderer());
   r->m_device = &device;
   auto c = CommandContext::create(device);
-  if (!c) return Error{c.error()};
+  if (!c) return c.failure();
   r->m_commands = std::move(*c);
 
   auto layout = TraceLayout::create(device, VK_SHADER_STAGE_COMPUTE_BIT, "trace_rayquery");
-  if (!layout) return Error{layout.error()};
+  if (!layout) return layout.failure();
   r->m_traceLayout = std::move(*layout);
 
   auto pipeline = createComputePipeline(device, render::TracePassDesc{}.shader,
                                         r->m_traceLayout->pipelineLayout());
-  if (!pipeline) return Error{pipeline.error()};
+  if (!pipeline) return pipeline.failure();
   r->m_pipeline = *pipeline;
 
   return r;

@@ -37,7 +37,7 @@ class Modules {
   Modules& operator=(const Modules&) = delete;
   Result<VkShaderModule> load(const Device& device, const char* name) {
     auto module = createShaderModule(device, name);
-    if (!module) return Error{module.error()};
+    if (!module) return module.failure();
     VkShaderModule m = *module;
     m_modules.push_back(m);
     return m;
@@ -95,7 +95,7 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   r->m_device = &device;
   VkDevice d = device.handle();
   auto c = CommandContext::create(device);
-  if (!c) return Error{c.error()};
+  if (!c) return c.failure();
   r->m_commands = std::move(*c);
 
   auto rtProps = vkStruct<VkPhysicalDeviceRayTracingPipelinePropertiesKHR>(
@@ -106,7 +106,7 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   vkGetPhysicalDeviceProperties2(device.physical(), &props2);
 
   auto layout = TraceLayout::create(device, kStages, "trace_pipeline");
-  if (!layout) return Error{layout.error()};
+  if (!layout) return layout.failure();
   r->m_traceLayout = std::move(*layout);
 
   // Stages 0..4 and groups: 0 raygen, 1 miss, 2 and 3 the procedural hit groups 0 and 1 of
@@ -125,7 +125,7 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   VkPipelineShaderStageCreateInfo stages[kStageCount];
   for (uint32_t i = 0; i < kStageCount; ++i) {
     auto m = modules.load(device, stageList[i].blob);
-    if (!m) return Error{m.error()};
+    if (!m) return m.failure();
     stages[i] = vkStruct<VkPipelineShaderStageCreateInfo>(
         VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
     stages[i].stage = stageList[i].stage;
@@ -178,7 +178,7 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
       createAddressBuffer(device, "shader binding table", raygenBytes + missBytes + hitBytes + base,
                           VK_BUFFER_USAGE_SHADER_BINDING_TABLE_BIT_KHR,
                           /*hostVisible=*/true);
-  if (!sbt) return Error{sbt.error()};
+  if (!sbt) return sbt.failure();
   r->m_sbt = std::move(*sbt);
   const VkDeviceAddress start = alignUp(r->m_sbt.address(), base);
   uint8_t* mapped = static_cast<uint8_t*>(r->m_sbt.mapped()) + (start - r->m_sbt.address());

@@ -44,7 +44,7 @@ Result<std::unique_ptr<Swapchain>> Swapchain::create(const Device& device, GLFWw
   auto fi = vkStruct<VkFenceCreateInfo>(VK_STRUCTURE_TYPE_FENCE_CREATE_INFO);
   BL_VK_TRY(vkCreateFence(device.handle(), &fi, nullptr, &s->m_acquired));
   device.name(VK_OBJECT_TYPE_FENCE, s->m_acquired, "swapchain acquire fence");
-  if (auto r = s->recreate(); !r) return Error{r.error()};
+  if (auto r = s->recreate(); !r) return r.failure();
   return s;
 }
 
@@ -160,7 +160,7 @@ Result<int> Swapchain::acquire() {
   glfwGetFramebufferSize(m_window, &w, &h);
   if (w == 0 || h == 0) return -1;
   if (m_stale || !m_swapchain || uint32_t(w) != m_extent.width || uint32_t(h) != m_extent.height)
-    if (auto s = recreate(); !s) return Error{s.error()};
+    if (auto s = recreate(); !s) return s.failure();
   if (!m_swapchain) return -1;
   VkDevice d = m_device->handle();
   for (int attempt = 0; attempt < 2; ++attempt) {
@@ -168,7 +168,7 @@ Result<int> Swapchain::acquire() {
     VkResult r =
         vkAcquireNextImageKHR(d, m_swapchain, UINT64_MAX, VK_NULL_HANDLE, m_acquired, &index);
     if (r == VK_ERROR_OUT_OF_DATE_KHR) {
-      if (auto s = recreate(); !s) return Error{s.error()};
+      if (auto s = recreate(); !s) return s.failure();
       if (!m_swapchain) return -1;
       continue;
     }

@@ -181,20 +181,20 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   const uint64_t pixels = uint64_t(w) * h;
 
   auto accel = BrickAccel::create(device, build, step.accel);
-  if (!accel) return Error{accel.error()};
+  if (!accel) return accel.failure();
   ColorImage color;
-  if (auto s = color.create(device, w, h, label); !s) return Error{s.error()};
+  if (auto s = color.create(device, w, h, label); !s) return s.failure();
   const uint64_t pixelBytes = pixels * sizeof(glsl::TracePixel);
   auto pixelBuffer =
       Buffer::create(device, label + " pixels", pixelBytes,
                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                      MemoryKind::DeviceLocal);
-  if (!pixelBuffer) return Error{pixelBuffer.error()};
+  if (!pixelBuffer) return pixelBuffer.failure();
   std::optional<Buffer> readback;
   if (target.readback) {
     auto rb = Buffer::create(device, label + " readback", pixelBytes + pixels * 4,
                              VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback);
-    if (!rb) return Error{rb.error()};
+    if (!rb) return rb.failure();
     readback = std::move(*rb);
   }
 
@@ -250,13 +250,13 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   std::unique_ptr<TimestampQueries> queries;
   if (device.limits().timestampPeriodNs > 0) {
     auto q = TimestampQueries::create(device, 3);
-    if (!q) return Error{q.error()};
+    if (!q) return q.failure();
     queries = std::move(*q);
   }
 
   // ---- Record: AS build, trace, readback ----
   auto cmdResult = commands.begin();
-  if (!cmdResult) return Error{cmdResult.error()};
+  if (!cmdResult) return cmdResult.failure();
   VkCommandBuffer cmd = *cmdResult;
   if (queries) queries->reset(cmd);
   if (queries) queries->write(cmd, 0);
@@ -299,7 +299,7 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   }
   if (target.recordCopy) target.recordCopy(cmd, color.image(), w, h);
   endLabel(cmd);
-  if (auto s = commands.submitAndWait(); !s) return Error{s.error()};
+  if (auto s = commands.submitAndWait(); !s) return s.failure();
 
   GpuRenderResult out;
   out.width = int(w);
@@ -318,7 +318,7 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   out.accelSizes = (*accel)->sizes();
   if (queries) {
     auto ticks = queries->read();
-    if (!ticks) return Error{ticks.error()};
+    if (!ticks) return ticks.failure();
     const uint32_t bits = device.limits().timestampValidBits;
     const uint64_t mask = bits >= 64 ? ~0ull : (1ull << bits) - 1;
     const double period = device.limits().timestampPeriodNs;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/check.h"
+#include "core/gpu_fault.h"
 #include "core/result.h"
 
 namespace bl::vk {
@@ -21,7 +22,9 @@ T vkStruct(VkStructureType type) {
   return s;
 }
 
+// VK_ERROR_DEVICE_LOST, from any call: the one-line GPU fault of core/gpu_fault.h (exit 3).
 inline Error vkError(const char* call, VkResult r) {
+  if (r == VK_ERROR_DEVICE_LOST) return vulkanDeviceLostError(call);
   return Error{std::string(call) + " failed: " + resultName(r)};
 }
 

@@ -28,13 +28,13 @@ class VulkanBackendImpl final : public VulkanBackend {
 
   Status init(const VulkanOptions& options) {
     auto d = Device::create(options);
-    if (!d) return Error{d.error()};
+    if (!d) return d.failure();
     m_device = std::move(*d);
     auto p = PassPipelines::create(*m_device);
-    if (!p) return Error{p.error()};
+    if (!p) return p.failure();
     m_pipelines = std::move(*p);
     auto c = CommandContext::create(*m_device);
-    if (!c) return Error{c.error()};
+    if (!c) return c.failure();
     m_commands = std::move(*c);
     m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
     m_memoryLimit = options.memoryLimitBytes;
@@ -50,7 +50,7 @@ class VulkanBackendImpl final : public VulkanBackend {
                                         const ProgressFn& progress,
                                         AtlasReadback readback) override {
     auto gridResult = makeGrid(scene, options);
-    if (!gridResult) return Error{gridResult.error()};
+    if (!gridResult) return gridResult.failure();
     BuildOutput out;
     out.grid = *gridResult;
     const Grid& grid = out.grid;
@@ -75,7 +75,7 @@ class VulkanBackendImpl final : public VulkanBackend {
     auto ran = passes::runGrowing<RunResult>(
         grid, options, edits, limits,
         [&](const passes::ConstructionPlan& plan) { return m_construction->run(plan, readback); });
-    if (!ran) return Error{ran.error()};
+    if (!ran) return ran.failure();
     RunResult run = std::move(*ran);
     const GpuBuild& b = *run.build;
 
@@ -91,13 +91,13 @@ class VulkanBackendImpl final : public VulkanBackend {
     std::vector<glsl::Brick> leaves;
     const bool samples = readback == AtlasReadback::Samples;
     t0 = Clock::now();
-    if (auto s = m_construction->readBack(b, samples, leaves, atlas); !s) return Error{s.error()};
+    if (auto s = m_construction->readBack(b, samples, leaves, atlas); !s) return s.failure();
     if (samples) {
       auto read = [&](passes::ResourceId id, uint64_t offset, uint64_t bytes) {
         return m_construction->readBuffer(b, id, offset, bytes);
       };
       if (auto s = passes::readColors(b.plan, b.leafBrickCount, atlas, read); !s)
-        return Error{s.error()};
+        return s.failure();
     }
     const Readback copied{samples ? atlas.samples.size() + atlas.colors.size() * 4
                                   : leaves.size() * sizeof(glsl::Brick),
@@ -130,7 +130,7 @@ class VulkanBackendImpl final : public VulkanBackend {
 
 Result<std::unique_ptr<ConstructionBackend>> makeVulkanBackend(const VulkanOptions& options) {
   auto backend = std::make_unique<VulkanBackendImpl>();
-  if (auto s = backend->init(options); !s) return Error{s.error()};
+  if (auto s = backend->init(options); !s) return s.failure();
   return std::unique_ptr<ConstructionBackend>(std::move(backend));
 }
 

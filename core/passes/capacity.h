@@ -63,7 +63,7 @@ Result<R> runGrowing(const Grid& grid, const BuildOptions& options,
   Capacities floor{1, 1};  // the first guess is only a guess: any size that fits will do
   for (;;) {
     auto plan = fittedPlan(grid, options, edits, caps, floor, limits);
-    if (!plan) return Error{plan.error()};
+    if (!plan) return plan.failure();
     caps = plan->capacities;
     std::optional<Overflow> overflow;
     {
@@ -72,7 +72,7 @@ Result<R> runGrowing(const Grid& grid, const BuildOptions& options,
       overflow = r->overflow;
     }  // the overflowed build's resources are freed here
     auto grown = grownCapacities(grid, options, caps, *overflow);
-    if (!grown) return Error{grown.error()};
+    if (!grown) return grown.failure();
     // At least what the GPU was short of; the rest of the growth only if the device has room.
     floor = caps;
     const uint32_t need = uint32_t(std::min<uint64_t>(overflow->need, 0xfffffffeull));

@@ -74,7 +74,7 @@ Status readColors(const ConstructionPlan& plan, uint32_t leafBricks, BrickAtlas&
   if (!plan.color || leafBricks == 0) return Ok{};
   const uint64_t bytes = uint64_t(leafBricks) * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t);
   auto data = read(plan.colors, 0, bytes);
-  if (!data) return Error{data.error()};
+  if (!data) return data.failure();
   atlas.colors.resize(size_t(leafBricks) * BL_BRICK_SAMPLE_COUNT);
   std::memcpy(atlas.colors.data(), data->data(), bytes);  // little-endian hosts and devices
   return Ok{};
