@@ -29,6 +29,10 @@ struct BuildOptions {
   unsigned threads = 0;             // 0: hardware concurrency
   EvalKernel evalKernel = EvalKernel::Column;  // GPU backends only
   bool color = true;                // store a colour per sample (--no-color: distances only)
+  // GPU backends: the most edit evaluations one dispatch may do (core/passes/dispatch_split.h).
+  // 2^30: about 1.4 ms on an H100 (0.78 T evaluations/s), under 0.2 s on a GPU 100x slower,
+  // far from a driver's ~2 s watchdog.
+  uint64_t dispatchWork = 1ull << 30;
 };
 
 // Level 0 is one brick covering the whole scene (its list is every edit); levels 1..leafLevel

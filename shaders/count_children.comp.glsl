@@ -4,6 +4,7 @@
 // bl::reference::countChildren, core/reference/count_children.cpp).
 // One workgroup per brick (args BL_ARGS_PER_ITEM of bricks[l]), thread m tests child m; the
 // brick's list is staged in shared memory 64 edits at a time.
+// params.w = the first brick of this dispatch (a ranged pass, pass_common.glsl).
 // pc.level = levelConstants(l). Out: the mask in bricks[i].list.zw, its popcount in scan[i].
 #define BL_USE_EDITS
 #define BL_USE_SRC_LISTS
@@ -20,7 +21,7 @@ shared uint maskWords[2];
 shared Edit chunkEdits[BL_WG_CHILDREN];  // the parent's list, 64 edits at a time
 
 void main() {
-  uint i = linearGroupIndex();
+  uint i = rangedGroupIndex();
   if (i >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;  // uniform per workgroup
   uint m = gl_LocalInvocationIndex;
   if (m < 2u) maskWords[m] = 0u;

@@ -20,7 +20,8 @@
 // would be a long chain of dependent loads: one workgroup per child (args BL_ARGS_PER_ITEM of
 // bricks[l+1]); its 64 threads evaluate 64 edits of the parent's list at once into shared
 // memory, then thread 0 walks them in order. Same decisions, same results as the others.
-// pc.level = levelConstants(l + 1). params: x = capacity of the list pool (write variant).
+// pc.level = levelConstants(l + 1). params: x = capacity of the list pool (write variant),
+// w = the first child brick of this dispatch (a ranged pass, pass_common.glsl).
 #define BL_USE_EDITS
 #define BL_USE_SRC_BRICKS
 #define BL_USE_SRC_LISTS
@@ -87,7 +88,7 @@ void finish(uint j, Walk w, uint parentCount, uint offset) {
 
 #if !BL_CULL_WIDE
 void main() {
-  uint j = linearThreadIndex(BL_WG_LINEAR);
+  uint j = rangedThreadIndex(BL_WG_LINEAR);
   if (j >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;
   Brick child = bricks[j];
   Brick parent = srcBricks[child.coord.w];
@@ -160,7 +161,7 @@ shared uint wideOp[BL_WG_LINEAR];
 shared uint wideIndex[BL_WG_LINEAR];
 
 void main() {
-  uint j = linearGroupIndex();
+  uint j = rangedGroupIndex();
   if (j >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;  // uniform per workgroup
   uint t = gl_LocalInvocationIndex;
   Brick child = bricks[j];

@@ -16,7 +16,8 @@
 // With params.z = 1 the running colour is blended along (shaders/lib/color.h) and stored as
 // RGBA8 in colors[b * 512 + x + 8 y + 64 z] (the CPU reference's order); with 0 it is not
 // computed and colors is a placeholder.
-// pc.level = levelConstants(leaf). params: x = nx, y = ny (atlas slots per axis), z = colour.
+// pc.level = levelConstants(leaf). params: x = nx, y = ny (atlas slots per axis), z = colour,
+// w = the first brick of this dispatch (the pass is split into ranges, pass_common.glsl).
 #define BL_USE_EDITS
 #define BL_USE_SRC_BRICKS
 #define BL_USE_SRC_LISTS
@@ -50,7 +51,7 @@ void applyEditWithColor(inout float f, inout vec3 rgb, bool color, Edit e, uvec3
 }
 
 void main() {
-  uint b = linearGroupIndex();
+  uint b = rangedGroupIndex();
   if (b >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;  // uniform per workgroup
   Brick brick = srcBricks[b];
   uvec3 c = uvec3(brick.coord.x, brick.coord.y, brick.coord.z);

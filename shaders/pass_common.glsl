@@ -58,5 +58,9 @@ uint linearGroupIndex() { return gl_WorkGroupID.y * BL_DISPATCH_WIDTH + gl_WorkG
 uint linearThreadIndex(uint groupSize) {
   return linearGroupIndex() * groupSize + gl_LocalInvocationIndex;
 }
+// The item of a pass the planner may split into ranges (core/passes/dispatch_split.h): the
+// dispatch of range r covers items params.w = r * length onwards (0 for a whole dispatch).
+uint rangedGroupIndex() { return pc.params.w + linearGroupIndex(); }
+uint rangedThreadIndex(uint groupSize) { return pc.params.w + linearThreadIndex(groupSize); }
 
 #endif  // BL_PASS_COMMON_GLSL

@@ -4,6 +4,9 @@
 // arguments dispatchArgs[params.y .. + BL_ARGS_BLOCK) (entries BL_ARGS_*). After an overflow
 // the count is taken as 0, so nothing dispatched from this block runs.
 // One workgroup of BL_ARGS_BLOCK threads (thread e writes entry e), direct dispatch (1, 1, 1).
+// Ranged (params.z = length > 0; core/passes/dispatch_split.h): dispatched (R, 1, 1), workgroup
+// r writes the block at params.y + r * BL_ARGS_BLOCK for range r of the count,
+// rangeItems(n, r, length) items, which a pass dispatch with params.w = r * length covers.
 #define BL_USE_COUNTERS
 #define BL_USE_DISPATCH
 #include "pass_common.glsl"
@@ -12,9 +15,11 @@ layout(local_size_x = BL_ARGS_BLOCK) in;
 
 void main() {
   uint e = gl_LocalInvocationIndex;
+  uint r = gl_WorkGroupID.x;
   uint n = counters[BL_CTR_OVERFLOW_KIND] != 0u ? 0u : counters[pc.params.x];
+  if (pc.params.z != 0u) n = rangeItems(n, r, pc.params.z);
   uint groups = argsGroups(n, e);
   uint x = min(groups, BL_DISPATCH_WIDTH);
   uint y = max(ceilShift(groups, BL_DISPATCH_WIDTH_LOG2), 1u);
-  dispatchArgs[pc.params.y + e].groups = uvec4(x, y, 1u, n);
+  dispatchArgs[pc.params.y + r * BL_ARGS_BLOCK + e].groups = uvec4(x, y, 1u, n);
 }

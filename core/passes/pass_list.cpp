@@ -6,6 +6,8 @@
 #include <cstring>
 #include <numeric>
 
+#include "dispatch_split.h"
+
 namespace bl::passes {
 
 using glsl::Brick;
@@ -76,6 +78,18 @@ std::string levelLabel(const char* name, uint32_t level) {
   return std::string(name) + " L" + std::to_string(level);
 }
 
+// A pass not yet recorded (Planner::ranged records it, whole or in ranges).
+Pass proto(ShaderId shader, std::string label, std::vector<Binding> bindings,
+           const LevelConstants& level, uvec4 params) {
+  Pass p;
+  p.shader = shader;
+  p.label = std::move(label);
+  p.bindings = std::move(bindings);
+  p.constants.level = level;
+  p.constants.params = params;
+  return p;
+}
+
 // Records passes and resources in order; the plan's small grammar.
 class Planner {
  public:
@@ -126,6 +140,38 @@ class Planner {
     return block;
   }
 
+  // `proto` (an indirect pass over the items of counters[counter], covered by entry `entry` of
+  // args block `argsBlock`) as one dispatch, or, when its items (at most maxItems) may cost more
+  // than the dispatch bound, as one dispatch per range of items after a write_args of their
+  // arguments (dispatch_split.h). Ranges after the first need no barrier: they touch other items.
+  void ranged(const Pass& proto, uint32_t counter, uint32_t argsBlock, uint32_t entry,
+              uint64_t maxItems) {
+    const uint32_t align = entry == BL_ARGS_PER_THREAD ? BL_WG_LINEAR : 1;
+    const uint32_t length =
+        rangeLength(proto.shader, m_editCount, maxItems, m_dispatchWork, align);
+    if (length >= maxItems) {
+      indirect(pass(proto.shader, proto.label, proto.bindings, proto.constants.level,
+                    proto.constants.params),
+               argsBlock, entry);
+      return;
+    }
+    const uint32_t ranges = uint32_t((maxItems + length - 1) / length);
+    const uint32_t first = m_argsBlocks;
+    m_argsBlocks += ranges;
+    Pass& args = pass(ShaderId::WriteArgs, proto.label + " ranges",
+                      {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_DISPATCH, m_args}},
+                      LevelConstants{}, uvec4(counter, first * BL_ARGS_BLOCK, length, 0));
+    args.dispatch.groups = {ranges, 1, 1};
+    for (uint32_t r = 0; r < ranges; ++r) {
+      uvec4 params = proto.constants.params;
+      params.w = r * length;
+      Pass& p = pass(proto.shader, proto.label + " [" + std::to_string(r) + "]", proto.bindings,
+                     proto.constants.level, params);
+      indirect(p, first + r, entry);
+      if (r > 0) p.barrier = Barrier::None;
+    }
+  }
+
   void checkBudget(uint32_t counter, uint32_t capacity, uint32_t kind, uint32_t level,
                    const char* what) {
     pass(ShaderId::CheckBudget, levelLabel(what, level), {{BL_SLOT_COUNTERS, m_counters}},
@@ -157,6 +203,8 @@ class Planner {
   ResourceId m_counters, m_args;
   std::vector<ResourceId> m_scan;  // scan level k values
   uint32_t m_argsBlocks = 0;
+  uint32_t m_editCount = 0;
+  uint64_t m_dispatchWork = 0;  // BuildOptions::dispatchWork
   std::string m_error;
 
  private:
@@ -211,6 +259,14 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   if (caps.bricks == 0 || (options.cull && caps.listEntries == 0))
     return Error{"GPU pool capacities must be at least 1"};
   Planner pl(plan, limits);
+  pl.m_editCount = n;
+  pl.m_dispatchWork = options.dispatchWork;
+  // Bricks of level l: at most 64^l, and the pool's capacity.
+  auto levelItems = [&](uint32_t level) {
+    uint64_t most = 1;
+    for (uint32_t k = 0; k < level && most < caps.bricks; ++k) most *= BL_CHILDREN;
+    return std::min<uint64_t>(most, caps.bricks);
+  };
 
   // ---- Resources ----
   plan.edits = pl.buffer("edits", uint64_t(n) * sizeof(glsl::Edit));
@@ -304,14 +360,14 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
     const LevelConstants cc = grid.levelConstants(l + 1);
     const ResourceId parents = bricks[l % 2], children = bricks[(l + 1) % 2];
 
-    Pass& count = pl.pass(ShaderId::CountChildren, levelLabel("count_children", l),
-                          {{BL_SLOT_EDITS, plan.edits},
-                           {BL_SLOT_SRC_LISTS, srcLists(l)},
-                           {BL_SLOT_COUNTERS, plan.counters},
-                           {BL_SLOT_BRICKS, parents},
-                           {BL_SLOT_SCAN, pl.m_scan[0]}},
-                          pc, uvec4(0, 0, 0, 0));
-    pl.indirect(count, argsOfLevel, BL_ARGS_PER_ITEM);
+    pl.ranged(proto(ShaderId::CountChildren, levelLabel("count_children", l),
+                    {{BL_SLOT_EDITS, plan.edits},
+                     {BL_SLOT_SRC_LISTS, srcLists(l)},
+                     {BL_SLOT_COUNTERS, plan.counters},
+                     {BL_SLOT_BRICKS, parents},
+                     {BL_SLOT_SCAN, pl.m_scan[0]}},
+                    pc, uvec4(0, 0, 0, 0)),
+              BL_CTR_BRICKS + l, argsOfLevel, BL_ARGS_PER_ITEM, levelItems(l));
     pl.scan(BL_CTR_BRICKS + l, BL_CTR_BRICKS + l + 1, argsOfLevel, l);
     pl.checkBudget(BL_CTR_BRICKS + l + 1, caps.bricks, BL_OVERFLOW_BRICKS, l + 1, "check_bricks");
     uint32_t argsOfChildren = pl.writeArgs(BL_CTR_BRICKS + l + 1, levelLabel("write_args", l + 1));
@@ -335,40 +391,39 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
       const bool leafCull = l + 1 == leaf;
       const bool wideCull = !leafCull && l + 1 <= kWideCullLevels;
       const uint32_t cullArgs = wideCull ? BL_ARGS_PER_ITEM : BL_ARGS_PER_THREAD;
-      Pass& cullCount =
-          pl.pass(leafCull   ? ShaderId::CullEditsCountLeaf
-                  : wideCull ? ShaderId::CullEditsCountWide
-                             : ShaderId::CullEditsCount,
-                  levelLabel("cull_edits_count", l + 1), cullBindings, cc, uvec4(0, 0, 0, 0));
-      pl.indirect(cullCount, argsOfChildren, cullArgs);
+      pl.ranged(proto(leafCull   ? ShaderId::CullEditsCountLeaf
+                      : wideCull ? ShaderId::CullEditsCountWide
+                                 : ShaderId::CullEditsCount,
+                      levelLabel("cull_edits_count", l + 1), cullBindings, cc, uvec4(0, 0, 0, 0)),
+                BL_CTR_BRICKS + l + 1, argsOfChildren, cullArgs, levelItems(l + 1));
       pl.scan(BL_CTR_BRICKS + l + 1, BL_CTR_LISTS + l + 1, argsOfChildren, l + 1);
       pl.checkBudget(BL_CTR_LISTS + l + 1, caps.listEntries, BL_OVERFLOW_LISTS, l + 1,
                      "check_lists");
       // Written after the list check, so that an overflow stops everything that follows.
       argsOfChildren = pl.writeArgs(BL_CTR_BRICKS + l + 1, levelLabel("write_args", l + 1));
       cullBindings.push_back({BL_SLOT_LISTS, lists[(l + 1) % 2]});
-      Pass& cullWrite = pl.pass(leafCull   ? ShaderId::CullEditsWriteLeaf
-                                : wideCull ? ShaderId::CullEditsWriteWide
-                                           : ShaderId::CullEditsWrite,
-                                levelLabel("cull_edits_write", l + 1), cullBindings, cc,
-                                uvec4(caps.listEntries, 0, 0, 0));
-      pl.indirect(cullWrite, argsOfChildren, cullArgs);
+      pl.ranged(proto(leafCull   ? ShaderId::CullEditsWriteLeaf
+                      : wideCull ? ShaderId::CullEditsWriteWide
+                                 : ShaderId::CullEditsWrite,
+                      levelLabel("cull_edits_write", l + 1), cullBindings, cc,
+                      uvec4(caps.listEntries, 0, 0, 0)),
+                BL_CTR_BRICKS + l + 1, argsOfChildren, cullArgs, levelItems(l + 1));
     }
     argsOfLevel = argsOfChildren;
   }
 
   const LevelConstants lc = grid.levelConstants(leaf);
   plan.leafBricks = bricks[leaf % 2];
-  Pass& eval = pl.pass(evaluateBricksShader(options.evalKernel, grid.quantBits),
-                       levelLabel("evaluate_bricks", leaf),
-                       {{BL_SLOT_EDITS, plan.edits},
-                        {BL_SLOT_SRC_BRICKS, plan.leafBricks},
-                        {BL_SLOT_SRC_LISTS, srcLists(leaf)},
-                        {BL_SLOT_COUNTERS, plan.counters},
-                        {BL_SLOT_ATLAS, plan.atlas},
-                        {BL_SLOT_COLORS, plan.colors}},
-                       lc, uvec4(plan.atlasSlots[0], plan.atlasSlots[1], options.color ? 1 : 0, 0));
-  pl.indirect(eval, argsOfLevel, BL_ARGS_PER_ITEM);
+  pl.ranged(proto(evaluateBricksShader(options.evalKernel, grid.quantBits),
+                  levelLabel("evaluate_bricks", leaf),
+                  {{BL_SLOT_EDITS, plan.edits},
+                   {BL_SLOT_SRC_BRICKS, plan.leafBricks},
+                   {BL_SLOT_SRC_LISTS, srcLists(leaf)},
+                   {BL_SLOT_COUNTERS, plan.counters},
+                   {BL_SLOT_ATLAS, plan.atlas},
+                   {BL_SLOT_COLORS, plan.colors}},
+                  lc, uvec4(plan.atlasSlots[0], plan.atlasSlots[1], options.color ? 1 : 0, 0)),
+            BL_CTR_BRICKS + leaf, argsOfLevel, BL_ARGS_PER_ITEM, levelItems(leaf));
   Pass& aabb = pl.pass(ShaderId::WriteAabbs, levelLabel("write_aabbs", leaf),
                        {{BL_SLOT_SRC_BRICKS, plan.leafBricks},
                         {BL_SLOT_COUNTERS, plan.counters},

@@ -32,5 +32,13 @@ BL_FN uint argsGroups(uint n, uint entry) {
   return 0u;
 }
 
+// Items of range r of a pass split into ranges of `length` items (core/passes/dispatch_split.h)
+// when n items are counted: [r * length, (r + 1) * length) clipped to [0, n). The planner keeps
+// r * length below 2^32 (r < ceil(capacity / length)).
+BL_FN uint rangeItems(uint n, uint r, uint length) {
+  uint base = r * length;
+  return n > base ? min(n - base, length) : 0u;
+}
+
 BL_END
 #endif  // BL_SCAN_H
