@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "app/cpu_memory.h"
 #include "core/atlas_file.h"
 #include "core/scene_json.h"
 
@@ -20,6 +21,7 @@ ExportArgs readExportArgs(ArgReader& r, const std::string& command, const std::s
   const auto out = r.value("--out");
   a.voxelSize = readVoxelSize(r);
   a.threads = readThreads(r);
+  a.maxMemory = readMaxMemory(r);
   const auto inputs = r.positionals();
   if (!r.failed() && inputs.size() != 1)
     r.setError("expected one SCENE.json or F.brk, got " + std::to_string(inputs.size()) +
@@ -34,27 +36,31 @@ ExportArgs readExportArgs(ArgReader& r, const std::string& command, const std::s
 
 Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice& choice,
                                   std::optional<double> voxelSize,
-                                  std::optional<uint64_t> threads) {
+                                  std::optional<uint64_t> threads,
+                                  std::optional<uint64_t> maxMemory) {
   auto t0 = std::chrono::steady_clock::now();
   AtlasInput in;
   if (isAtlasPath(input)) {
     if (voxelSize)
       return Error{"--voxel-size applies to scene files only (" + input + " is an atlas)"};
     auto a = readAtlas(input);
-    if (!a) return Error{a.error()};
+    if (!a) return a.failure();
     in.atlas = std::move(*a);
     in.backend = "file";
   } else {
     auto scene = loadScene(input);
-    if (!scene) return Error{scene.error()};
+    if (!scene) return scene.failure();
     auto backend = makeBackend(choice);
-    if (!backend) return Error{backend.error()};
+    if (!backend) return backend.failure();
     BuildOptions options;
     if (voxelSize) options.voxelSize = *voxelSize;
     if (threads) options.threads = unsigned(*threads);
     applyBudgets(options, **backend, std::nullopt, std::nullopt);
+    if ((*backend)->name() == "cpu")
+      if (Status fits = checkOverMemory(input, *scene, options, false, maxMemory); !fits)
+        return fits.failure();
     auto built = (*backend)->build(*scene, options, {});
-    if (!built) return Error{input + ": " + built.error()};
+    if (!built) return built.failure(input + ": ");
     in.backend = built->report.backend;
     in.atlas = std::move(built->atlas);
   }

@@ -19,19 +19,23 @@ bool isAtlasPath(const std::string& path);  // ends in .brk
 
 // The arguments `mesh` and `vdb` share: one SCENE.json|F.brk, --out (required; `outWhat`
 // names it in the error, e.g. "F.vdb"), --backend/--device/--validation/--gpu-memory,
-// --voxel-size, --threads, --json, --quiet. Errors go to `r` (then `ok` is false).
+// --voxel-size, --threads, --max-memory, --json, --quiet. Errors go to `r` (then `ok` is false).
 struct ExportArgs {
   BackendChoice choice;
   std::string input, out;
   std::optional<double> voxelSize;
   std::optional<uint64_t> threads;
+  std::optional<uint64_t> maxMemory;  // --max-memory: a CPU build's limit (app/cpu_memory.h)
   bool json = false, quiet = false;
   bool ok = false;
 };
 ExportArgs readExportArgs(ArgReader& r, const std::string& command, const std::string& outWhat);
 
-// Errors are the user's one line: "<file>: <reason>" or "--voxel-size applies ...".
+// Errors are the user's one line: "<file>: <reason>" or "--voxel-size applies ...". A CPU
+// build first checks its memory estimate against the machine and `maxMemory` (as `build` does,
+// app/cpu_memory.h): over it, the refusal, of kind Machine when the machine's memory binds.
 Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice& choice,
-                                  std::optional<double> voxelSize, std::optional<uint64_t> threads);
+                                  std::optional<double> voxelSize, std::optional<uint64_t> threads,
+                                  std::optional<uint64_t> maxMemory = std::nullopt);
 
 }  // namespace bl::app

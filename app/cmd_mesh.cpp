@@ -30,10 +30,13 @@ const char* kHelp =
     "  --validation       enable the Vulkan validation layer / the D3D12 debug layer\n"
     "  --voxel-size V     override the scene's voxel_size (scene files only)\n"
     "  --threads N        CPU threads, 1..1024 (default: all cores)\n"
+    "  --max-memory N     CPU backend: the most memory (bytes) the build may take, checked\n"
+    "                     before it starts, as 'bricklayer build' does\n"
     "  --json             print one JSON object on stdout instead of the summary\n"
     "  --quiet            no progress output\n"
     "\n"
-    "exit status: 0 success, 2 error (bad arguments, unreadable input, unwritable output)\n";
+    "exit status: 0 success, 2 error (bad arguments, unreadable input, unwritable output),\n"
+    "3 the machine cannot (its memory, a GPU that stopped)\n";
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -63,10 +66,10 @@ int cmdMesh(const Args& args) {
     if (progress) std::fprintf(stderr, "\r%-40s", what), std::fflush(stderr);
   };
   if (!isAtlasPath(input)) say("mesh: building the atlas");
-  auto loaded = loadAtlasInput(input, a.choice, a.voxelSize, threads);
+  auto loaded = loadAtlasInput(input, a.choice, a.voxelSize, threads, a.maxMemory);
   if (!loaded) {
     if (progress) std::fprintf(stderr, "\r%40s\r", "");
-    return fail(loaded.error());
+    return failCommand("mesh", loaded.failure());
   }
   const BrickAtlas& atlas = loaded->atlas;
   const double loadMs = loaded->loadMs;

@@ -28,11 +28,13 @@ const char* kHelp =
     "  --validation       enable the Vulkan validation layer / the D3D12 debug layer\n"
     "  --voxel-size V     override the scene's voxel_size (scene files only)\n"
     "  --threads N        CPU threads, 1..1024 (default: all cores)\n"
+    "  --max-memory N     CPU backend: the most memory (bytes) the build may take, checked\n"
+    "                     before it starts, as 'bricklayer build' does\n"
     "  --json             print one JSON object on stdout instead of the summary\n"
     "  --quiet            no progress output\n"
     "\n"
     "exit status: 0 success, 2 error (bad arguments, unreadable input, unwritable output,\n"
-    "a build without OpenVDB)\n";
+    "a build without OpenVDB), 3 the machine cannot (its memory, a GPU that stopped)\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "bricklayer vdb: %s\n", message.c_str());
@@ -56,8 +58,8 @@ int cmdVdb(const Args& args) {
   const std::string& input = a.input;
   const bool progress = !quiet && !json && isatty(2);
   if (progress && !isAtlasPath(input)) std::fputs("vdb: building the atlas\r", stderr);
-  auto loaded = loadAtlasInput(input, a.choice, a.voxelSize, a.threads);
-  if (!loaded) return fail(loaded.error());
+  auto loaded = loadAtlasInput(input, a.choice, a.voxelSize, a.threads, a.maxMemory);
+  if (!loaded) return failCommand("vdb", loaded.failure());
   if (progress) std::fputs("vdb: writing             \r", stderr);
   auto t0 = std::chrono::steady_clock::now();
   Status w = vdb::writeLevelSet(*out, loaded->atlas);

@@ -13,16 +13,24 @@ std::optional<uint64_t> readMaxMemory(ArgReader& r) {
   return m;
 }
 
-int refuseOverMemory(const std::string& scenePath, const Scene& scene, const BuildOptions& options,
-                     bool writesFile, std::optional<uint64_t> maxMemory) {
+Status checkOverMemory(const std::string& scenePath, const Scene& scene,
+                       const BuildOptions& options, bool writesFile,
+                       std::optional<uint64_t> maxMemory) {
   MemoryLimit limit = availableMemory();
   const bool userLimit = maxMemory && *maxMemory <= limit.bytes;
   if (userLimit) limit = {*maxMemory, "--max-memory"};
   Status s = checkCpuBuildMemory(scene, options, writesFile, limit);
+  if (s) return s;
+  return Error{scenePath + ": " + (userLimit ? "--max-memory: " : "") + s.error(),
+               userLimit ? ErrorKind::Input : ErrorKind::Machine};
+}
+
+int refuseOverMemory(const std::string& scenePath, const Scene& scene, const BuildOptions& options,
+                     bool writesFile, std::optional<uint64_t> maxMemory) {
+  Status s = checkOverMemory(scenePath, scene, options, writesFile, maxMemory);
   if (s) return 0;
-  std::fprintf(stderr, "%s: %s%s\n", scenePath.c_str(), userLimit ? "--max-memory: " : "",
-               s.error().c_str());
-  return userLimit ? kExitInput : kExitMachine;
+  std::fprintf(stderr, "%s\n", s.error().c_str());
+  return exitCodeOf(s.failure());
 }
 
 }  // namespace bl::app

@@ -14,10 +14,16 @@ namespace bl::app {
 // `--max-memory N`: bytes, > 0. nullopt when absent.
 std::optional<uint64_t> readMaxMemory(ArgReader& r);
 
-// 0 if a CPU build of `scene` with `options` fits. Else prints "<scenePath>: <refusal>" (one
-// line: the estimate, the limit and its source, budgets that would fit) and returns
-// kExitInput (2) when --max-memory is the limit that binds, kExitMachine (3) when the machine's
-// is. `writesFile`: the command then encodes the atlas as a .brk next to it (build --out).
+// Ok if a CPU build of `scene` with `options` fits. Else "<scenePath>: <refusal>" (one line:
+// the estimate, the limit and its source, budgets that would fit), of kind Input when
+// --max-memory is the limit that binds, Machine when the machine's is. `writesFile`: the
+// command then encodes the atlas as a .brk next to it (build --out).
+Status checkOverMemory(const std::string& scenePath, const Scene& scene,
+                       const BuildOptions& options, bool writesFile,
+                       std::optional<uint64_t> maxMemory);
+
+// 0 if it fits; else prints checkOverMemory's line and returns kExitInput (2) or
+// kExitMachine (3) as its kind says.
 int refuseOverMemory(const std::string& scenePath, const Scene& scene, const BuildOptions& options,
                      bool writesFile, std::optional<uint64_t> maxMemory);
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "cli_run.h"
 
@@ -90,4 +91,37 @@ TEST(CliMemory, OtherCommandsCheckTheirCpuBuild) {
     expectRefusal(runCli(args, false, prefix), 3,
                   {"a CPU build at voxel size 0.001 with --brick-budget 1048576"});
   }
+}
+
+// mesh and vdb build on the CPU too (issue 13): the same check, before the build, and
+// --max-memory.
+TEST(CliMemory, MeshAndVdbCheckTheirCpuBuild) {
+  const std::string out = ::testing::TempDir() + "bl_memory_check";
+  std::vector<std::string> commands = {"mesh " + kScene + " --backend cpu --out " + out + ".ply"};
+#if BL_TEST_OPENVDB
+  commands.push_back("vdb " + kScene + " --backend cpu --out " + out + ".vdb");
+#endif
+  for (const std::string& c : commands) {
+    expectRefusal(runCli(c + " --max-memory 1000000"), 2,
+                  {kScene + ": --max-memory: a CPU build at voxel size 0.012",
+                   "more than the 1.00 MB (1000000 bytes) available (--max-memory)"});
+    auto bad = runCli(c + " --max-memory 0");
+    EXPECT_EQ(bad.code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("--max-memory must be > 0 bytes"), std::string::npos) << bad.output;
+    auto fits = runCli(c + " --max-memory 1000000000 --json", true);
+    EXPECT_EQ(fits.code, 0) << c << "\n" << fits.output;
+  }
+}
+
+// The machine's memory as the limit: exit 3 (ulimit -v, as OtherCommandsCheckTheirCpuBuild).
+TEST(CliMemory, OtherCommandsMeshAndVdbCheckTheMachine) {
+  const std::string out = ::testing::TempDir() + "bl_memory_machine";
+  std::vector<std::string> commands = {"mesh " + kScene +
+                                       " --backend cpu --voxel-size 0.001 --out " + out + ".ply"};
+#if BL_TEST_OPENVDB
+  commands.push_back("vdb " + kScene + " --backend cpu --voxel-size 0.001 --out " + out + ".vdb");
+#endif
+  for (const std::string& c : commands)
+    expectRefusal(runCli(c, false, "ulimit -v 400000; "), 3,
+                  {"a CPU build at voxel size 0.001 with --brick-budget 1048576"});
 }
