@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <unordered_map>
 
 #include "shaders/shared/bl_config.h"
+#include "system_memory.h"
 
 namespace bl {
 namespace {
@@ -172,7 +174,24 @@ std::string encodeAtlas(const BrickAtlas& a) {
   return std::move(w.out);
 }
 
-Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
+namespace {
+
+// What the 72-byte header says: the atlas's header fields, its brick count, whether it has
+// colours and the size of the whole file.
+struct AtlasHeader {
+  BrickAtlas atlas;  // no bricks yet
+  uint64_t count = 0;
+  bool color = false;
+  uint64_t fileBytes = 0;
+};
+
+Error trailingBytesError(uint64_t found, uint64_t expected, uint64_t count) {
+  return Error{format("%llu trailing bytes: expected %llu bytes for %llu bricks, found %llu",
+                      ull(found - expected), ull(expected), ull(count), ull(found))};
+}
+
+// The header of the `size` bytes at data (the file's first bytes, or all of it), validated.
+Result<AtlasHeader> decodeHeader(const uint8_t* data, size_t size) {
   const ull found = size;
   if (size > 0 && std::memcmp(data, kAtlasMagic, std::min(size, sizeof kAtlasMagic)) != 0)
     return Error{"bad magic (not a .brk atlas file: it does not start with \"BRKLAYER\")"};
@@ -191,36 +210,48 @@ Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
   if (headerBytes != kAtlasHeaderBytes)
     return Error{
         format("bad header size %u (version %u has %u)", headerBytes, version, kAtlasHeaderBytes)};
-  BrickAtlas a;
+  AtlasHeader h;
+  BrickAtlas& a = h.atlas;
   a.voxelSize = r.f64();
   for (double& o : a.origin) o = r.f64();
   a.leafLevel = r.u32();
   a.band = r.f32();
   a.quantBits = r.u32();
   uint32_t channels = r.u32();
-  uint64_t count = r.u64();
-  if (Status s = checkHeader(a); !s) return Error{s.error()};
+  h.count = r.u64();
+  if (Status s = checkHeader(a); !s) return s.failure();
   if (version == 1 && channels != kAtlasChannels)
     return Error{format("unsupported channel count %u (version 1 stores %u: distance)", channels,
                         kAtlasChannels)};
   if (version == 2 && channels != kAtlasChannelsWithColor)
     return Error{format("unsupported channel count %u (version 2 stores %u: distance, colour)",
                         channels, kAtlasChannelsWithColor)};
-  const bool color = channels == kAtlasChannelsWithColor;
+  h.color = channels == kAtlasChannelsWithColor;
   // The writer stores an atlas without bricks (so without colours) as version 1: one file per
   // atlas, so that what is read writes back to the same bytes.
-  if (color && count == 0)
+  if (h.color && h.count == 0)
     return Error{"version 2 with no bricks (an empty atlas is written as version 1)"};
-  const uint64_t perBrick = bytesPerBrick(a.quantBits, color);
-  if (count > (UINT64_MAX - kAtlasHeaderBytes) / perBrick)
-    return Error{format("brick count %llu is too large", ull(count))};
-  const uint64_t expected = kAtlasHeaderBytes + count * perBrick;
+  const uint64_t perBrick = bytesPerBrick(a.quantBits, h.color);
+  if (h.count > (UINT64_MAX - kAtlasHeaderBytes) / perBrick)
+    return Error{format("brick count %llu is too large", ull(h.count))};
+  h.fileBytes = kAtlasHeaderBytes + h.count * perBrick;
+  return h;
+}
+
+}  // namespace
+
+Result<BrickAtlas> decodeAtlas(const uint8_t* data, size_t size) {
+  auto header = decodeHeader(data, size);
+  if (!header) return header.failure();
+  const ull found = size;
+  const uint64_t count = header->count, expected = header->fileBytes;
+  const bool color = header->color;
+  BrickAtlas a = std::move(header->atlas);
+  ByteReader r{data, kAtlasHeaderBytes};
   if (found < expected)
     return Error{format("truncated file: expected %llu bytes for %llu bricks, found %llu",
                         ull(expected), ull(count), found)};
-  if (found > expected)
-    return Error{format("%llu trailing bytes: expected %llu bytes for %llu bricks, found %llu",
-                        found - ull(expected), ull(expected), ull(count), found)};
+  if (found > expected) return trailingBytesError(found, expected, count);
   a.coords.resize(size_t(count));
   for (size_t b = 0; b < count; ++b) {
     auto& c = a.coords[b];
@@ -264,18 +295,59 @@ Result<BrickAtlas> readAtlas(const std::string& path) {
   try {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) return Error{path + ": cannot open: " + std::strerror(errno)};
-    // Read in chunks to the end rather than trusting a reported size (pipes, /dev/stdin).
+    // Read in chunks rather than trusting a reported size (pipes, /dev/stdin), and never more
+    // than the header implies, plus one byte to tell that more follows: an endless pipe
+    // (`cat /dev/zero`) after a valid header is an error once that size is passed.
     std::vector<uint8_t> bytes;
     uint8_t chunk[1 << 16];
-    size_t n;
-    while ((n = std::fread(chunk, 1, sizeof chunk, f)) > 0)
-      bytes.insert(bytes.end(), chunk, chunk + n);
-    int readErrno = errno;
-    bool failed = std::ferror(f) != 0;
-    std::fclose(f);
-    if (failed) return Error{path + ": cannot read: " + std::strerror(readErrno)};
+    auto readUpTo = [&](uint64_t want) {
+      while (bytes.size() < want) {
+        size_t n = std::fread(chunk, 1, size_t(std::min<uint64_t>(sizeof chunk, want - bytes.size())), f);
+        if (n == 0) break;
+        bytes.insert(bytes.end(), chunk, chunk + n);
+      }
+    };
+    auto finish = [&]() -> Status {
+      int readErrno = errno;
+      bool failed = std::ferror(f) != 0;
+      std::fclose(f);
+      f = nullptr;
+      if (failed) return Error{path + ": cannot read: " + std::strerror(readErrno)};
+      return Ok{};
+    };
+    readUpTo(kAtlasHeaderBytes);
+    if (bytes.size() == kAtlasHeaderBytes) {
+      auto header = decodeHeader(bytes.data(), bytes.size());
+      if (!header) {
+        std::fclose(f);
+        return header.failure(path + ": ");
+      }
+      const MemoryLimit memory = availableMemory();
+      if (header->fileBytes > memory.bytes) {
+        std::fclose(f);
+        return Error{path + ": the header's " + std::to_string(header->count) + " bricks need " +
+                     bytesText(header->fileBytes) + ", more than the " + bytesText(memory.bytes) +
+                     " available (" + memory.source + ")"};
+      }
+      readUpTo(std::min<uint64_t>(header->fileBytes, UINT64_MAX - 1) + 1);
+      if (bytes.size() > header->fileBytes) {
+        std::fclose(f);
+        // A file: how much follows (its size); a pipe: only that something does.
+        std::error_code ec;
+        const bool regular = std::filesystem::is_regular_file(path, ec);
+        const uint64_t found = regular ? std::filesystem::file_size(path, ec) : 0;
+        if (regular && !ec && found > header->fileBytes)
+          return Error{path + ": " +
+                       trailingBytesError(found, header->fileBytes, header->count).message};
+        return Error{path + ": " +
+                     format("trailing bytes: the input goes on past the %llu bytes the header "
+                            "implies for %llu bricks",
+                            ull(header->fileBytes), ull(header->count))};
+      }
+    }
+    if (Status s = finish(); !s) return s.failure();
     auto atlas = decodeAtlas(bytes.data(), bytes.size());
-    if (!atlas) return Error{path + ": " + atlas.error()};
+    if (!atlas) return atlas.failure(path + ": ");
     return atlas;
   } catch (const std::exception& e) {
     return Error{path + ": cannot read: " + e.what()};
