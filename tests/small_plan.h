@@ -11,14 +11,20 @@
 
 namespace bl::testing_plan {
 
-inline passes::ConstructionPlan smallPlan(Shape shape, std::array<double, 4> params, bool cull,
-                                          uint32_t quantBits) {
+// One edit at the origin, voxel size 0.05.
+inline Scene oneEditScene(Shape shape, std::array<double, 4> params) {
   Scene s;
   s.voxelSize = 0.05;
   Edit e;
   e.shape = shape;
   e.params = params;
   s.edits.push_back(e);
+  return s;
+}
+
+inline passes::ConstructionPlan smallPlan(Shape shape, std::array<double, 4> params, bool cull,
+                                          uint32_t quantBits) {
+  const Scene s = oneEditScene(shape, params);
   BuildOptions o;
   o.cull = cull;
   o.quantBits = quantBits;

@@ -15,6 +15,7 @@
 #include "core/passes/dispatch_split.h"
 #include "core/passes/pass_list.h"
 #include "shaders/lib/scan.h"
+#include "small_plan.h"
 
 namespace bl {
 namespace {
@@ -133,13 +134,8 @@ TEST(DispatchSplit, CulledPassesAreBoundedToo) {
 TEST(DispatchSplit, ASmallBoundSplitsEveryListPassOfASmallScene) {
   BuildOptions o;
   o.dispatchWork = 512 * 3;  // 3 bricks of one edit per evaluate_bricks dispatch
-  Scene s;
-  s.voxelSize = 0.05;
-  Edit e;
-  e.shape = Shape::Sphere;
-  e.params = {1, 0, 0, 0};
-  s.edits.push_back(e);
-  const PlanCase c = planFor(s, o, {5000, 50000});
+  const PlanCase c = planFor(testing_plan::oneEditScene(Shape::Sphere, {1, 0, 0, 0}), o,
+                             {5000, 50000});
   for (double fill : {1.0, 0.3, 0.0}) replay(c, fill);
   const Replay r = replay(c, 1.0);
   const uint32_t leaves = levelCount(c.plan, c.plan.leafLevel, 1.0);  // 64^2 < 5000 here

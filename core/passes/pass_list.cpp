@@ -116,12 +116,7 @@ class Planner {
 
   Pass& pass(ShaderId shader, std::string label, std::vector<Binding> bindings,
              const LevelConstants& level, uvec4 params) {
-    Pass p;
-    p.shader = shader;
-    p.label = std::move(label);
-    p.bindings = std::move(bindings);
-    p.constants.level = level;
-    p.constants.params = params;
+    Pass p = proto(shader, std::move(label), std::move(bindings), level, params);
     p.barrier = m_plan.passes.empty() ? Barrier::None : Barrier::Compute;
     m_plan.passes.push_back(std::move(p));
     return m_plan.passes.back();
