@@ -33,6 +33,10 @@ struct BuildOptions {
   // backends run the mesh passes after the construction, the CPU reference their reference.
   bool mesh = false;
   uint32_t meshVerticesPerBrick = 128;  // the GPU's first guess of the mesh pools (they grow)
+  // GPU backends: the most edit evaluations one dispatch may do (core/passes/dispatch_split.h).
+  // 2^30: about 1.4 ms on an H100 (0.78 T evaluations/s), under 0.2 s on a GPU 100x slower,
+  // far from a driver's ~2 s watchdog.
+  uint64_t dispatchWork = 1ull << 30;
 };
 
 // Level 0 is one brick covering the whole scene (its list is every edit); levels 1..leafLevel
