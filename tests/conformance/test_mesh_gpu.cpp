@@ -62,17 +62,22 @@ TEST(MeshGpu, BundledScenesGiveTheCpuVerticesBitForBit) {
   EXPECT_GE(files, 3u);
 }
 
+Scene defaultScene() {
+  auto scene = loadScene(BL_SOURCE_DIR "/scenes/default.json");
+  EXPECT_TRUE(scene.ok()) << scene.error();
+  return scene.ok() ? *scene : Scene{};
+}
+
 TEST(MeshGpu, WithoutColourAndAtSixteenBits) {
   ValidationScope scope;
   ASSERT_TRUE(backend());
-  auto scene = loadScene(BL_SOURCE_DIR "/scenes/default.json");
-  ASSERT_TRUE(scene.ok()) << scene.error();
+  const Scene scene = defaultScene();
   BuildOptions o;
   o.color = false;
-  EXPECT_GT(expectSameMesh(*scene, o, "default --no-color"), 1000u);
+  EXPECT_GT(expectSameMesh(scene, o, "default --no-color"), 1000u);
   o.color = true;
   o.quantBits = 16;
-  EXPECT_GT(expectSameMesh(*scene, o, "default, 16 bits"), 1000u);
+  EXPECT_GT(expectSameMesh(scene, o, "default, 16 bits"), 1000u);
 }
 
 // A first guess of one vertex per brick overflows the mesh pools: the GPU records the exact
@@ -80,16 +85,15 @@ TEST(MeshGpu, WithoutColourAndAtSixteenBits) {
 TEST(MeshGpu, PoolsGrowWhenTheFirstGuessIsTooSmall) {
   ValidationScope scope;
   ASSERT_TRUE(backend());
-  auto scene = loadScene(BL_SOURCE_DIR "/scenes/default.json");
-  ASSERT_TRUE(scene.ok()) << scene.error();
+  const Scene scene = defaultScene();
   BuildOptions o;
   o.meshVerticesPerBrick = 1;
   o.voxelSize = 0.04;
   o.mesh = true;
-  auto grid = makeGrid(*scene, o);
+  auto grid = makeGrid(scene, o);
   ASSERT_TRUE(grid.ok()) << grid.error();
   const uint32_t firstGuess = passes::initialCapacities(*grid, o).meshVertices;
-  EXPECT_GT(expectSameMesh(*scene, o, "default, mesh pools of 1 vertex a brick"), firstGuess);
+  EXPECT_GT(expectSameMesh(scene, o, "default, mesh pools of 1 vertex a brick"), firstGuess);
 }
 
 }  // namespace
