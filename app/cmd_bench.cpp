@@ -55,8 +55,9 @@ const char* kHelp =
     "  --gpu-memory N        as for build\n"
     "  --eval-kernel K       as for build: the GPU evaluation kernel timed\n"
     "  --render WxH          vulkan: also time the render step on each culled build at W x H\n"
-    "                        (AS build + trace, shaded view, the scene's camera or one framing\n"
-    "                        the bricks), same runs; --trace P picks the path (as for render)\n"
+    "                        (AS build or compute's cell table + trace, shaded view, the scene's\n"
+    "                        camera or one framing the bricks), same runs; --trace P picks the\n"
+    "                        path: rayquery | pipeline | compute | auto (as for render)\n"
     "  --render-out PREFIX   with --render: write each voxel size's image to PREFIX<voxel>.png\n"
     "  --no-shadows          with --render: primary rays only (no shadow ray), as the seed timed\n"
     "  --json                one JSON object instead of the tables (keys: docs/PERFORMANCE.md)\n"
@@ -82,6 +83,7 @@ struct Config {
   Stat asMs, traceMs;
   std::string tracePath;
   uint64_t blasBytes = 0, tlasBytes = 0, scratchBytes = 0;
+  uint64_t cellBytes = 0;  // the compute path's cell table
 };
 
 uint64_t total(const Bytes& b) {
@@ -288,6 +290,7 @@ int cmdBench(const Args& args) {
           c.blasBytes = img->runs.back().accelSizes.blasBytes;
           c.tlasBytes = img->runs.back().accelSizes.tlasBytes;
           c.scratchBytes = img->runs.back().accelSizes.scratchBytes;
+          c.cellBytes = img->runs.back().cellBytes;
           if (renderOut) {
             char name[64];
             std::snprintf(name, sizeof name, "%g.png", v);
@@ -376,7 +379,8 @@ int cmdBench(const Args& args) {
                                {"trace_ms_median", c.traceMs.median},
                                {"blas_bytes", c.blasBytes},
                                {"tlas_bytes", c.tlasBytes},
-                               {"scratch_bytes", c.scratchBytes}});
+                               {"scratch_bytes", c.scratchBytes},
+                               {"cell_bytes", c.cellBytes}});
     if (jsonOut) {
       std::FILE* f = std::fopen(jsonOut->c_str(), "w");
       if (!f || std::fprintf(f, "%s\n", j.dump(1).c_str()) < 0 || std::fclose(f) != 0) {
@@ -449,16 +453,19 @@ int cmdBench(const Args& args) {
       std::printf(" %.2f / %.2f |\n", mb(total(c.memory)), mb(total(c.memoryUsed)));
   }
   if (renderSize) {
-    std::printf("\nRender step at %d x %d (shaded, %s; every run rebuilds the BLAS + TLAS):\n\n",
-                renderW, renderH, noShadows ? "primary rays only" : "primary + shadow rays");
     std::printf(
-        "| voxel | bricks | trace path | AS build ms | trace ms | BLAS + TLAS MB |\n"
+        "\nRender step at %d x %d (shaded, %s; every run rebuilds the BLAS + TLAS, or the compute\n"
+        "path's cell table):\n\n",
+        renderW, renderH, noShadows ? "primary rays only" : "primary + shadow rays");
+    std::printf(
+        "| voxel | bricks | trace path | AS / cell build ms | trace ms | BLAS + TLAS or cells MB |\n"
         "|---|---|---|---|---|---|\n");
     for (const Config& c : configs)
       if (c.rendered)
-        std::printf("| %g | %llu | %s | %.3f / %.3f | %.3f / %.3f | %.1f |\n", c.voxel,
+        std::printf("| %g | %llu | %s | %.3f / %.3f | %.3f / %.3f | %.2f |\n", c.voxel,
                     (unsigned long long)c.bricks, c.tracePath.c_str(), c.asMs.min, c.asMs.median,
-                    c.traceMs.min, c.traceMs.median, double(c.blasBytes + c.tlasBytes) / 1e6);
+                    c.traceMs.min, c.traceMs.median,
+                    double(c.blasBytes + c.tlasBytes + c.cellBytes) / 1e6);
   }
   return 0;
 }

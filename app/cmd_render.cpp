@@ -60,12 +60,15 @@ const char* kHelp =
     "  --no-shadows       shaded view without the shadow ray\n"
     "  --threads N        worker threads, 1..1024 (default: all cores)\n"
     "  --backend B        cpu | vulkan | d3d12 | auto (default cpu). vulkan: build and trace on\n"
-    "                     the GPU (over the brick boxes; needs VK_KHR_ray_query or\n"
-    "                     VK_KHR_ray_tracing_pipeline); auto: vulkan when the device has\n"
-    "                     either, else cpu. d3d12 (Windows builds): DXR 1.1 inline ray\n"
-    "                     queries (backends/d3d12/render.h)\n"
-    "  --trace P          rayquery | pipeline | auto (default auto: ray queries if the device\n"
-    "                     has them, else the ray-tracing pipeline); vulkan only\n"
+    "                     the GPU; auto: vulkan when there is a Vulkan device, else cpu.\n"
+    "                     d3d12 (Windows builds): DXR 1.1 inline ray queries\n"
+    "                     (backends/d3d12/render.h)\n"
+    "  --trace P          rayquery | pipeline | compute | auto; vulkan only. rayquery\n"
+    "                     (VK_KHR_ray_query) and pipeline (VK_KHR_ray_tracing_pipeline) trace\n"
+    "                     the brick boxes' acceleration structure; compute needs only Vulkan\n"
+    "                     1.2 compute: a DDA over a cell table built on the GPU from the leaf\n"
+    "                     bricks. auto (default): ray queries if the device has them, else\n"
+    "                     the pipeline, else compute\n"
     "  --device N         Vulkan device index (see bricklayer devices); d3d12: DXGI adapter\n"
     "                     index or 'warp'\n"
     "  --validation       enable the Vulkan validation layer\n"
@@ -109,6 +112,9 @@ int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
   const double wallMs = msSince(t0) / double(rendered->runs.size());
   const vk::GpuRenderResult& img = rendered->runs.back();
   const char* pathName = vk::tracePathName(rendered->path);
+  // What is built before the trace: acceleration structures, or the compute path's cell table.
+  const bool compute = rendered->path == vk::TracePath::Compute;
+  const std::string structure = compute ? "cell table" : "AS build";
   if (Status s = writePng(out, img.width, img.height, img.rgba); !s) return fail(s.error());
 
   std::vector<double> asMs, traceMsRuns;
@@ -147,15 +153,17 @@ int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
     j["blas_bytes"] = img.accelSizes.blasBytes;
     j["tlas_bytes"] = img.accelSizes.tlasBytes;
     j["scratch_bytes"] = img.accelSizes.scratchBytes;
+    j["cell_bytes"] = img.cellBytes;
     j["camera"] = {
         {"eye", ro.camera.eye}, {"target", ro.camera.target}, {"fov", ro.camera.fovDegrees}};
     std::printf("%s\n", j.dump().c_str());
     return 0;
   }
   std::string times =
-      "AS build " + fixed(as.median, 2) + " ms, trace " + fixed(tr.median, 2) + " ms";
+      structure + " " + fixed(as.median, 2) + " ms, trace " + fixed(tr.median, 2) + " ms";
+  if (compute) times += ", cell table " + fixed(double(img.cellBytes) / 1048576.0, 2) + " MiB";
   if (runs > 0)
-    times = "AS build " + fixed(as.min, 2) + " / " + fixed(as.median, 2) + " ms, trace " +
+    times = structure + " " + fixed(as.min, 2) + " / " + fixed(as.median, 2) + " ms, trace " +
             fixed(tr.min, 2) + " / " + fixed(tr.median, 2) + " ms (min / median of " +
             std::to_string(runs) + " runs)";
   std::printf(

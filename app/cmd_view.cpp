@@ -42,7 +42,8 @@ const char* kHelp =
     "  --resize-at K:WxH       after frame K resize the window to W x H (tests)\n"
     "  --eye x,y,z --target x,y,z --fov deg   initial camera (default: the scene's)\n"
     "  --voxel-size V          build at this voxel size\n"
-    "  --trace auto|rayquery|pipeline   trace path (auto: ray queries if the device has them)\n"
+    "  --trace auto|rayquery|pipeline|compute   trace path (auto: ray queries if the device has\n"
+    "                          them, else the pipeline, else compute)\n"
     "  --no-ui                 start with the panel hidden (screenshots then show only the "
     "render)\n"
     "  --print-stats           print one line per frame (bricks, trace time) to stdout\n"
@@ -97,8 +98,9 @@ int cmdView(const Args& args) {
        resizeFrame < 1 || resizeW < 1 || resizeH < 1 || resizeW > 16384 || resizeH > 16384))
     r.setError("--resize-at must be K:WxH (frame K >= 1, size in pixels)");
   if (fov && !(*fov > 0 && *fov < 180)) r.setError("--fov must be between 0 and 180 degrees");
-  if (trace && *trace != "auto" && *trace != "rayquery" && *trace != "pipeline")
-    r.setError("--trace must be auto, rayquery or pipeline");
+  if (trace && *trace != "auto" && *trace != "rayquery" && *trace != "pipeline" &&
+      *trace != "compute")
+    r.setError("--trace must be auto, rayquery, pipeline or compute");
   if (choice.name == "cpu") r.setError("--backend cpu: the viewer runs on Vulkan only");
   if (r.failed()) return r.fail();
 

@@ -39,7 +39,9 @@ Result<GpuRenderRuns> renderOnVulkan(vk::VulkanBackend& backend, const BrickAtla
   Status s =
       *path == vk::TracePath::RayQuery
           ? runAll<vk::RayQueryRenderer>(backend.device(), *build, *step, runs, result.runs)
-          : runAll<vk::RtPipelineRenderer>(backend.device(), *build, *step, runs, result.runs);
+      : *path == vk::TracePath::Pipeline
+          ? runAll<vk::RtPipelineRenderer>(backend.device(), *build, *step, runs, result.runs)
+          : runAll<vk::ComputeRenderer>(backend.device(), *build, *step, runs, result.runs);
   if (!s) return s.failure();
   return result;
 }

@@ -1,11 +1,12 @@
 // gpu_render.h — the render step on the Vulkan backend, shared by `render` and `bench
 // --render`: plans the step (core/render/render_step.h) over the backend's last build and runs
-// it on the chosen trace path (ray queries or the ray-tracing pipeline) one or more times.
+// it on the chosen trace path (ray queries, the ray-tracing pipeline or compute) one or more times.
 #pragma once
 #ifdef BL_HAVE_VULKAN
 #include <vector>
 
 #include "backends/vulkan/render.h"
+#include "backends/vulkan/render_compute.h"
 #include "backends/vulkan/render_pipeline.h"
 #include "backends/vulkan/vulkan_backend.h"
 #include "core/atlas.h"
@@ -19,7 +20,7 @@ struct GpuRenderRuns {
 };
 
 // Renders the backend's last build `runs` times with one renderer; every run rebuilds the
-// acceleration structures and traces the whole image (GPU timestamps). `atlas` is that build's
+// acceleration structures (compute: the cell table) and traces the whole image (GPU timestamps). `atlas` is that build's
 // BuildOutput::atlas: its header and leaf coordinates are used, never its samples (the trace
 // samples the GPU's atlas image), so AtlasReadback::Bricks is enough.
 

@@ -51,6 +51,8 @@ set(BL_SHADER_VARIANTS
   "mesh_emit_16|mesh_emit|BL_ATLAS_BITS=16"
   "sqrt_check|sqrt_check|"  # a self-check of blSqrt with perturbed guesses (not a pass)
   "trace_rayquery|trace_rayquery|"  # render step (GL_EXT_ray_query: SPIR-V 1.4+, vulkan1.2 gives 1.5)
+  "trace_cells|trace_cells|"      # render step, compute path: the cell table from the leaf bricks
+  "trace_compute|trace_compute|"  # render step, compute path: no ray tracing at all
   # The render step's ray-tracing pipeline path (GL_EXT_ray_tracing): source NAME.STAGE means
   # NAME.STAGE.glsl compiled with -S STAGE. No HLSL for these (Debian's spirv-cross cannot
   # translate ray-tracing stages: "Unsupported builtin in HLSL: 5319", LaunchIdKHR).
@@ -131,7 +133,7 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
   set(hlsl ${BL_HLSL_DIR}/${name}.hlsl)
   if(name MATCHES "^trace_")
     set(check_cmd COMMAND ${CMAKE_COMMAND} -DHLSL=${hlsl} -DRENDER_H=${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_render.h
-                          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake)
+                          -DTRACE_PASS=${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake)
   else()
     set(check_cmd COMMAND ${CMAKE_COMMAND} -DHLSL=${hlsl} -DPASSES_H=${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_passes.h
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake)

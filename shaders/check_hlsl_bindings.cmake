@@ -15,7 +15,10 @@
 # the BL_TRACE_BINDING_* #defines: t<TLAS> RaytracingAccelerationStructure, t<ATLAS>
 # Texture3D<float4> with its sampler at s<ATLAS>, t<BRICKS> and t<ALBEDO> ByteAddressBuffer
 # (readonly), u<COLOR> RWTexture2D<unorm float4>, u<PIXELS> RWByteAddressBuffer, b0 only
-# `cbuffer TraceConstantsBlock`; each of them present exactly once.
+# `cbuffer TraceConstantsBlock`; each of them present exactly once. -DTRACE_PASS=<name> picks
+# the compute path's variants: trace_compute has t<CELLS> ByteAddressBuffer instead of the TLAS;
+# trace_cells has only t<BRICKS> ByteAddressBuffer, u<CELLS> RWByteAddressBuffer and
+# `cbuffer TraceCellGridBlock` at b0.
 cmake_minimum_required(VERSION 3.25)
 if(RENDER_H)
   file(STRINGS "${RENDER_H}" defines REGEX "^#define BL_TRACE_BINDING_[A-Z]+ [0-9]+u")
@@ -24,19 +27,27 @@ if(RENDER_H)
       set(trace_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
     endif()
   endforeach()
-  foreach(role TLAS ATLAS BRICKS ALBEDO COLOR PIXELS)
+  foreach(role TLAS ATLAS BRICKS ALBEDO COLOR PIXELS CELLS)
     if(NOT DEFINED trace_${role})
       message(FATAL_ERROR "${RENDER_H}: no `#define BL_TRACE_BINDING_${role} <n>u`; the header format changed?")
     endif()
   endforeach()
+  set(cbuffer_name TraceConstantsBlock)
   set(expected
-    "t${trace_TLAS}=RaytracingAccelerationStructure"
     "t${trace_ATLAS}=Texture3D<float4>"
     "s${trace_ATLAS}=SamplerState"
     "t${trace_BRICKS}=ByteAddressBuffer"
     "t${trace_ALBEDO}=ByteAddressBuffer"
     "u${trace_COLOR}=RWTexture2D<unorm float4>"
     "u${trace_PIXELS}=RWByteAddressBuffer")
+  if(TRACE_PASS STREQUAL "trace_compute")
+    list(APPEND expected "t${trace_CELLS}=ByteAddressBuffer")
+  elseif(TRACE_PASS STREQUAL "trace_cells")
+    set(cbuffer_name TraceCellGridBlock)
+    set(expected "t${trace_BRICKS}=ByteAddressBuffer" "u${trace_CELLS}=RWByteAddressBuffer")
+  else()
+    list(PREPEND expected "t${trace_TLAS}=RaytracingAccelerationStructure")
+  endif()
   file(STRINGS "${HLSL}" lines)
   set(errors "")
   set(seen "")
@@ -45,8 +56,8 @@ if(RENDER_H)
     if(line MATCHES "register\\(")
       if(line MATCHES "^cbuffer ([A-Za-z0-9_]+) : register\\(b([0-9]+), space([0-9]+)\\)$")
         math(EXPR cbuffers "${cbuffers} + 1")
-        if(NOT CMAKE_MATCH_1 STREQUAL "TraceConstantsBlock" OR NOT CMAKE_MATCH_2 EQUAL 0 OR NOT CMAKE_MATCH_3 EQUAL 0)
-          string(APPEND errors "  ${line}: only cbuffer TraceConstantsBlock at b0, space0\n")
+        if(NOT CMAKE_MATCH_1 STREQUAL "${cbuffer_name}" OR NOT CMAKE_MATCH_2 EQUAL 0 OR NOT CMAKE_MATCH_3 EQUAL 0)
+          string(APPEND errors "  ${line}: only cbuffer ${cbuffer_name} at b0, space0\n")
         endif()
       elseif(line MATCHES "^(uniform )?([A-Za-z0-9_]+(<[a-z0-9 ]+>)?) [A-Za-z0-9_]+ : register\\(([tus])([0-9]+), space([0-9]+)\\);$")
         set(reg "${CMAKE_MATCH_4}${CMAKE_MATCH_5}")
@@ -73,7 +84,7 @@ if(RENDER_H)
     endif()
   endforeach()
   if(NOT cbuffers EQUAL 1)
-    string(APPEND errors "  ${cbuffers} cbuffers with a register (TraceConstantsBlock at b0 expected)\n")
+    string(APPEND errors "  ${cbuffers} cbuffers with a register (${cbuffer_name} at b0 expected)\n")
   endif()
   if(NOT errors STREQUAL "")
     message(FATAL_ERROR "${HLSL} does not follow the render scheme of ${RENDER_H}:\n${errors}")

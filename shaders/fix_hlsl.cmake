@@ -6,7 +6,7 @@
 # declares as `_<id>`; this script rewrites the call to use that name, and fails the build if a
 # numeric argument remains or the name is not declared.
 # spirv-cross gives the push-constant block (`cbuffer PassConstantsBlock`, and the render
-# step's `cbuffer TraceConstantsBlock`) no register; the binding schemes (shared/bl_passes.h,
+# step's `cbuffer TraceConstantsBlock` and `TraceCellGridBlock`) no register; the binding schemes (shared/bl_passes.h,
 # shared/bl_render.h) put it at b0, space0 (the D3D12 root constants), so this script pins it
 # there rather than leaving the choice to DXC's implicit assignment.
 file(READ "${IN}" text)
@@ -24,7 +24,7 @@ endforeach()
 if(text MATCHES "CommitProceduralPrimitiveHit\\([0-9]")
   message(FATAL_ERROR "${IN}: CommitProceduralPrimitiveHit still has a numeric argument")
 endif()
-string(REGEX REPLACE "cbuffer (PassConstantsBlock|TraceConstantsBlock)[ \t]*\n" "cbuffer \\1 : register(b0, space0)\n"
+string(REGEX REPLACE "cbuffer (PassConstantsBlock|TraceConstantsBlock|TraceCellGridBlock)[ \t]*\n" "cbuffer \\1 : register(b0, space0)\n"
        text "${text}")
 # No double anywhere: the shaders use only 32-bit floats and integers (the correctly rounded sqrt
 # of shaders/lib/sqrt_rn.h is integer arithmetic; FP64 is slow or missing on consumer GPUs, and

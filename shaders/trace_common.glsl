@@ -1,10 +1,11 @@
-// trace_common.glsl — what the render step's two trace paths share (GLSL only, included after
-// the includer enables GL_EXT_ray_query or GL_EXT_ray_tracing): the bindings and push constants
-// of core/render/render_step.h, hardware-filtered atlas samples, the camera ray, and the shading
-// of core/render/shading.cpp (ported here: that file is C++ only). Includers:
-// trace_rayquery.comp.glsl (ray query in a compute shader) and trace_pipeline.*.glsl (a
-// ray-tracing pipeline). The includer defines shadowRayHits() (declared below) and calls
-// writePixel() with its primary hit.
+// trace_common.glsl — what the render step's three trace paths share (GLSL only): the bindings
+// and push constants of core/render/render_step.h (all but the structure a path walks: the
+// includer declares its TLAS or cell table), hardware-filtered atlas samples, the camera ray,
+// and the shading of core/render/shading.cpp (ported here: that file is C++ only). Includers:
+// trace_rayquery.comp.glsl (ray query in a compute shader), trace_pipeline.*.glsl (a
+// ray-tracing pipeline) and trace_compute.comp.glsl (compute only: a DDA over a cell table).
+// The includer defines shadowRayHits() (declared below) and calls writePixel() with its
+// primary hit.
 #include "shared/bl_render.h"
 // `sample` is a GLSL keyword (LevelConstants.sample in bl_types.h): rename it for GLSL.
 #define sample sampleParams
@@ -13,7 +14,6 @@
 #include "lib/albedo.h"
 
 layout(push_constant) uniform TraceConstantsBlock { TraceConstants pc; };
-layout(set = 0, binding = BL_TRACE_BINDING_TLAS) uniform accelerationStructureEXT tlas;
 layout(set = 0, binding = BL_TRACE_BINDING_ATLAS) uniform sampler3D atlasTex;
 layout(std430, set = 0, binding = BL_TRACE_BINDING_BRICKS) readonly buffer BricksBuffer { Brick bricks[]; };
 layout(std430, set = 0, binding = BL_TRACE_BINDING_ALBEDO) readonly buffer AlbedoBuffer { uint albedoColors[]; };
@@ -50,6 +50,90 @@ struct TraceHit {
   uint brick;
   uint steps;
 };
+
+// ---- The march over candidate bricks in increasing entry order (trace_rayquery and
+// trace_compute: their candidates differ, the rules of cpu_tracer.cpp are these) ----
+
+// Candidate keys: entry t, then brick index (unique keys).
+bool keyLess(float ta, uint ba, float tb, uint bb) { return ta < tb || (ta == tb && ba < bb); }
+
+// Inserts key (t, b) into the sorted window keyT/keyB of `count` keys (count < BL_TRACE_WINDOW).
+#define BL_TRACE_WINDOW 16
+void windowInsert(inout float keyT[BL_TRACE_WINDOW], inout uint keyB[BL_TRACE_WINDOW], uint count,
+                  float t, uint b) {
+  uint i = count;  // insertion sort
+  while (i > 0u && keyLess(t, b, keyT[i - 1u], keyB[i - 1u])) {
+    keyT[i] = keyT[i - 1u];
+    keyB[i] = keyB[i - 1u];
+    --i;
+  }
+  keyT[i] = t;
+  keyB[i] = b;
+}
+
+struct RayMarch {
+  TraceHit hit;      // steps so far; t and brick set by rayMarchEnd
+  BrickMarch last;   // the last brick's march (PENDING: continue it in the next brick)
+  bool pending;
+  bool done;         // hit, or out of budget
+  float fallbackT;   // the best hit point so far (a PENDING refinement's, or the hit)
+  uint fallbackBrick;
+};
+
+RayMarch rayMarchBegin() {
+  RayMarch r;
+  r.hit.t = kInf;
+  r.hit.brick = 0xffffffffu;
+  r.hit.steps = 0u;
+  r.last = brickMarchBegin(1.0f, 0.0f);  // state LEFT: nothing pending
+  r.pending = false;
+  r.done = false;
+  r.fallbackT = 0.0f;
+  r.fallbackBrick = 0xffffffffu;
+  return r;
+}
+
+// Marches candidate brick b of the ray o + t * dir, t in [tMin, tMax] (invDir = safeInverse of
+// dir), after the bricks marched before it (cpu_tracer.cpp's visitLeaf).
+void rayMarchBrick(inout RayMarch r, uint b, vec3 o, vec3 dir, vec3 invDir, float tMin,
+                   float tMax, TraceParams params) {
+  const uint budget = pc.options.y;
+  const uint refine = params.refineSteps;
+  if (r.hit.steps + refine >= budget) {  // out of budget: stop (a miss unless pending)
+    r.done = true;
+    return;
+  }
+  vec3 lo = brickLo(b);
+  vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
+  span.y = min(span.y, tMax);
+  TraceParams p = params;
+  p.maxSteps = min(p.maxSteps, budget - r.hit.steps - refine);
+  BrickMarch m = brickMarchContinue(r.last, span.x, span.y);
+  while (brickMarchRunning(m))
+    m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.atlas.w), p);
+  r.hit.steps += m.steps;
+  if (m.state == BL_MARCH_LEFT) return;  // (a missed box keeps an earlier pending hit)
+  if ((m.state == BL_MARCH_HIT || m.state == BL_MARCH_PENDING) && m.bestHere != 0u) {
+    r.fallbackT = m.tBest;
+    r.fallbackBrick = b;
+  }
+  if (m.state == BL_MARCH_PENDING) {
+    r.last = m;
+    r.pending = true;
+    return;
+  }
+  r.pending = false;
+  r.done = true;
+}
+
+TraceHit rayMarchEnd(RayMarch r) {
+  TraceHit hit = r.hit;
+  if ((r.done || r.pending) && r.fallbackBrick != 0xffffffffu) {
+    hit.t = r.fallbackT;
+    hit.brick = r.fallbackBrick;
+  }
+  return hit;
+}
 
 // The ray through the pixel centre (core/render/camera.cpp: pixelDirection, in float here).
 vec3 pixelRay(uvec2 px) {

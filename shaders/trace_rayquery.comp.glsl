@@ -11,6 +11,8 @@
 // Bindings, sampling and shading: trace_common.glsl (shared with the ray-tracing pipeline path).
 #include "trace_common.glsl"
 
+layout(set = 0, binding = BL_TRACE_BINDING_TLAS) uniform accelerationStructureEXT tlas;
+
 layout(local_size_x = BL_TRACE_WG_X, local_size_y = BL_TRACE_WG_Y) in;
 
 // Candidate bricks per window: the ray query's candidates arrive unordered, so each window keeps
@@ -19,30 +21,18 @@ layout(local_size_x = BL_TRACE_WG_X, local_size_y = BL_TRACE_WG_Y) in;
 // PENDING refinement continuing into the next brick. A ray with more bricks than fit takes
 // another window (another ray query) after the last key marched. A full window shortens its
 // query with a generated intersection at its farthest key, so the traversal culls the rest.
-#define BL_TRACE_WINDOW 16
 #define BL_TRACE_MAX_WINDOWS 64
-
-bool keyLess(float ta, uint ba, float tb, uint bb) { return ta < tb || (ta == tb && ba < bb); }
 
 // Traces o + t * dir for t in [tMin, tMax], with the CPU tracer's rules.
 TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   TraceParams params = defaultTraceParams(pc.eye.w);
   const vec3 invDir = vec3(safeInverse(dir.x), safeInverse(dir.y), safeInverse(dir.z));
-  const uint budget = pc.options.y;
-  const uint refine = params.refineSteps;
-  TraceHit hit;
-  hit.t = kInf;
-  hit.brick = 0xffffffffu;
-  hit.steps = 0u;
-  BrickMarch last = brickMarchBegin(1.0f, 0.0f);  // state LEFT: nothing pending
-  bool pending = false, done = false;
-  float fallbackT = 0.0f;
-  uint fallbackBrick = 0xffffffffu;
+  RayMarch r = rayMarchBegin();
   float lastT = -kInf;  // key of the last brick marched
   uint lastB = 0u;
   float keyT[BL_TRACE_WINDOW];
   uint keyB[BL_TRACE_WINDOW];
-  for (uint window = 0u; window < BL_TRACE_MAX_WINDOWS && !done; ++window) {
+  for (uint window = 0u; window < BL_TRACE_MAX_WINDOWS && !r.done; ++window) {
     uint count = 0u;
     bool more = false;  // a candidate did not fit this window
     rayQueryEXT q;
@@ -60,14 +50,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
         if (!keyLess(span.x, b, keyT[count - 1u], keyB[count - 1u])) continue;
         --count;  // drop the farthest
       }
-      uint i = count;  // insertion sort
-      while (i > 0u && keyLess(span.x, b, keyT[i - 1u], keyB[i - 1u])) {
-        keyT[i] = keyT[i - 1u];
-        keyB[i] = keyB[i - 1u];
-        --i;
-      }
-      keyT[i] = span.x;
-      keyB[i] = b;
+      windowInsert(keyT, keyB, count, span.x, b);
       ++count;
       // A full window needs no box entering beyond its farthest key: committing a generated
       // intersection there lets the traversal cull them (the next window finds them again).
@@ -82,43 +65,14 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
         more = true;
       }
     }
-    for (uint k = 0u; k < count && !done; ++k) {
-      uint b = keyB[k];
+    for (uint k = 0u; k < count && !r.done; ++k) {
       lastT = keyT[k];
-      lastB = b;
-      if (hit.steps + refine >= budget) {  // out of budget: stop (a miss unless pending)
-        done = true;
-        break;
-      }
-      vec3 lo = brickLo(b);
-      vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
-      span.y = min(span.y, tMax);
-      TraceParams p = params;
-      p.maxSteps = min(p.maxSteps, budget - hit.steps - refine);
-      BrickMarch m = brickMarchContinue(last, span.x, span.y);
-      while (brickMarchRunning(m))
-        m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.atlas.w), p);
-      hit.steps += m.steps;
-      if (m.state == BL_MARCH_LEFT) continue;  // (a missed box keeps an earlier pending hit)
-      if ((m.state == BL_MARCH_HIT || m.state == BL_MARCH_PENDING) && m.bestHere != 0u) {
-        fallbackT = m.tBest;
-        fallbackBrick = b;
-      }
-      if (m.state == BL_MARCH_PENDING) {
-        last = m;
-        pending = true;
-        continue;
-      }
-      pending = false;
-      done = true;
+      lastB = keyB[k];
+      rayMarchBrick(r, keyB[k], o, dir, invDir, tMin, tMax, params);
     }
     if (!more) break;
   }
-  if ((done || pending) && fallbackBrick != 0xffffffffu) {
-    hit.t = fallbackT;
-    hit.brick = fallbackBrick;
-  }
-  return hit;
+  return rayMarchEnd(r);
 }
 
 bool shadowRayHits(vec3 o, vec3 dir) { return traceRay(o, dir, 0.0f, 1.0e30f).t < kInf; }

@@ -152,7 +152,7 @@ PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
     }
   }
   if (ImGui::CollapsingHeader("render", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::Text("trace %.2f ms, accel %.2f ms (GPU); frame %.1f ms", s.traceMs, s.asBuildMs,
+    ImGui::Text("trace %.2f ms, accel or cells %.2f ms (GPU); frame %.1f ms", s.traceMs, s.asBuildMs,
                 s.frameMs);
     plot("trace ms", s.traceHistory);
     int view = 0;
@@ -164,18 +164,23 @@ PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
       c.view = kViews[view];
       change.retrace = true;
     }
-    int path = c.pipelinePath ? 1 : 0;
-    ImGui::BeginDisabled(!(s.rayQuery && s.pipeline));  // nothing to choose between
-    bool pathChanged = ImGui::RadioButton("ray query", &path, 0);
+    int path = c.tracePath;
+    bool pathChanged = false;
+    ImGui::BeginDisabled(!s.rayQuery);
+    pathChanged |= ImGui::RadioButton("ray query", &path, kPanelRayQuery);
+    ImGui::EndDisabled();
     ImGui::SameLine();
-    pathChanged |= ImGui::RadioButton("pipeline", &path, 1);
+    ImGui::BeginDisabled(!s.pipeline);
+    pathChanged |= ImGui::RadioButton("pipeline", &path, kPanelPipeline);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    pathChanged |= ImGui::RadioButton("compute", &path, kPanelCompute);  // every device
     ImGui::SameLine();
     ImGui::TextUnformatted("trace path");
     if (pathChanged) {
-      c.pipelinePath = path == 1;
+      c.tracePath = path;
       change.retrace = true;
     }
-    ImGui::EndDisabled();
     if (ImGui::Checkbox("cull edits", &c.cull)) change.rebuild = true;
     double voxel = c.voxelSize;
     if (dragDoubles("voxel size", &voxel, 1, 0.0005f, 0.002, 1.0) && voxel > 0) {

@@ -38,17 +38,20 @@ struct PanelStats {
   double buildMs = 0;                       // sum of passMs, last build
   double asBuildMs = 0, traceMs = 0;        // render step, last frame (GPU)
   double frameMs = 0;                       // wall time of the last frame
-  uint64_t accelBytes = 0;                  // acceleration structures of the last frame
+  uint64_t accelBytes = 0;                  // acceleration structures (or cells) of the last frame
   const History* buildHistory = nullptr;    // buildMs per build
   const History* traceHistory = nullptr;    // traceMs per frame
   bool rayQuery = false, pipeline = false;  // which trace paths the device has
   const char* presentMode = "";             // the swapchain's present mode
 };
 
+// PanelControls::tracePath: the trace path shown (the panel's radio buttons).
+constexpr int kPanelRayQuery = 0, kPanelPipeline = 1, kPanelCompute = 2;
+
 struct PanelControls {
   bool cull = true;
   render::View view = render::View::Shaded;
-  bool pipelinePath = false;  // trace with the ray-tracing pipeline instead of ray queries
+  int tracePath = 0;          // kPanelRayQuery, kPanelPipeline or kPanelCompute
   double voxelSize = 0.02;    // world units
   bool animate = false;
   bool vsync = true;  // present with vsync (V toggles)

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "backends/vulkan/render.h"
+#include "backends/vulkan/render_compute.h"
 #include "backends/vulkan/render_pipeline.h"
 #include "backends/vulkan/swapchain.h"
 #include "backends/vulkan/vulkan_backend.h"
@@ -289,6 +290,7 @@ int run(const ViewerOptions& o) {
   // Renderers are made when first used (the panel switches paths where both exist).
   std::unique_ptr<vk::RayQueryRenderer> rayQuery;
   std::unique_ptr<vk::RtPipelineRenderer> pipeline;
+  std::unique_ptr<vk::ComputeRenderer> compute;
 
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
@@ -318,7 +320,9 @@ int run(const ViewerOptions& o) {
   PanelControls controls;
   controls.voxelSize = o.voxelSize > 0 ? o.voxelSize : shown.scene.voxelSize;
   controls.animate = o.animate;
-  controls.pipelinePath = *path == vk::TracePath::Pipeline;
+  controls.tracePath = *path == vk::TracePath::Pipeline ? kPanelPipeline
+                      : *path == vk::TracePath::Compute ? kPanelCompute
+                                                         : kPanelRayQuery;
   controls.vsync = o.vsync;
   PanelStats stats;
   stats.device = device.info().name;
@@ -517,7 +521,14 @@ int run(const ViewerOptions& o) {
       recordPresentCopy(cmd, color, w, h, dst, shotBuffer, uiPass, image);
     };
     Result<vk::GpuRenderResult> rendered = Error{"internal: no renderer"};
-    if (controls.pipelinePath && stats.pipeline) {
+    if (controls.tracePath == kPanelCompute) {
+      if (!compute) {
+        auto r = vk::ComputeRenderer::create(device);
+        if (!r) return fail(r.failure());
+        compute = std::move(*r);
+      }
+      rendered = compute->render(*gpuBuild, *step, target);
+    } else if (controls.tracePath == kPanelPipeline && stats.pipeline) {
       if (!pipeline) {
         auto r = vk::RtPipelineRenderer::create(device);
         if (!r) return fail(r.failure());
@@ -538,7 +549,8 @@ int run(const ViewerOptions& o) {
     stats.traceMs = rendered->traceMs;
     stats.asBuildMs = rendered->asBuildMs;
     stats.accelBytes = rendered->accelSizes.blasBytes + rendered->accelSizes.tlasBytes +
-                       rendered->accelSizes.scratchBytes + rendered->accelSizes.inputBytes;
+                       rendered->accelSizes.scratchBytes + rendered->accelSizes.inputBytes +
+                       rendered->cellBytes;
     traceHistory.push(float(rendered->traceMs));
 
     if (shot) {
@@ -569,7 +581,10 @@ int run(const ViewerOptions& o) {
       std::printf(
           "bricklayer view: frame %d: %zu bricks, trace %.2f ms (%s), frame %.1f ms, present %s\n",
           number, shown.atlas.brickCount(), rendered->traceMs,
-          controls.pipelinePath && stats.pipeline ? "pipeline" : "rayquery", frameMs,
+          controls.tracePath == kPanelCompute                        ? "compute"
+          : controls.tracePath == kPanelPipeline && stats.pipeline ? "pipeline"
+                                                                    : "rayquery",
+          frameMs,
           sc.presentModeName());
       std::fflush(stdout);
     }
@@ -588,6 +603,7 @@ int run(const ViewerOptions& o) {
   swapchain->reset();
   rayQuery.reset();
   pipeline.reset();
+  compute.reset();
   made->reset();
   if (o.validation && vk::validationErrorCount() > 0) {
     std::fprintf(stderr, "bricklayer view: %u Vulkan validation errors\n",

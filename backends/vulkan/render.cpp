@@ -46,9 +46,13 @@ Result<GpuRenderResult> RayQueryRenderer::render(const GpuBuild& build,
                                                  const RenderTarget& target) {
   const TraceLayout& layout = *m_traceLayout;
   const VkPipeline pipeline = m_pipeline;
-  return traceFrame(
+  std::unique_ptr<BrickAccel> accel;
+  auto structure =
+      accelStructure(*m_device, build, step, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, accel);
+  if (!structure) return structure.failure();
+  auto out = traceFrame(
       *m_device, *m_commands, layout, build, step, target, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-      step.trace.label, [&](VkCommandBuffer cmd, VkDescriptorSet set) {
+      step.trace.label, *structure, [&](VkCommandBuffer cmd, VkDescriptorSet set) {
         const glsl::TraceConstants& pc = step.trace.constants;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout.pipelineLayout(), 0, 1,
@@ -56,6 +60,8 @@ Result<GpuRenderResult> RayQueryRenderer::render(const GpuBuild& build,
         vkCmdPushConstants(cmd, layout.pipelineLayout(), layout.stages(), 0, sizeof pc, &pc);
         vkCmdDispatch(cmd, step.trace.groups[0], step.trace.groups[1], step.trace.groups[2]);
       });
+  if (out) out->accelSizes = accel->sizes();
+  return out;
 }
 
 }  // namespace bl::vk

@@ -24,7 +24,8 @@ struct GpuRenderResult {
   uint64_t hitPixels = 0;
   uint64_t rays = 0;                  // primary + shadow rays
   double asBuildMs = 0, traceMs = 0;  // GPU timestamps (0 without timestamps)
-  AccelSizes accelSizes;
+  AccelSizes accelSizes;              // the ray-tracing paths' acceleration structures
+  uint64_t cellBytes = 0;             // the compute path's cell table (render_compute.h)
 };
 
 // Where the colour image goes. The viewer skips the host readback and copies the image to a

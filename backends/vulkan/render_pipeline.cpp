@@ -58,6 +58,8 @@ const char* tracePathName(TracePath p) {
       return "rayquery";
     case TracePath::Pipeline:
       return "pipeline";
+    case TracePath::Compute:
+      return "compute";
   }
   return "auto";
 }
@@ -66,7 +68,8 @@ Result<TracePath> parseTracePath(const std::string& s) {
   if (s == "auto") return TracePath::Auto;
   if (s == "rayquery") return TracePath::RayQuery;
   if (s == "pipeline") return TracePath::Pipeline;
-  return Error{"unknown trace path '" + s + "' (expected rayquery, pipeline or auto)"};
+  if (s == "compute") return TracePath::Compute;
+  return Error{"unknown trace path '" + s + "' (expected rayquery, pipeline, compute or auto)"};
 }
 
 Result<TracePath> chooseTracePath(const Device& device, TracePath requested) {
@@ -79,11 +82,10 @@ Result<TracePath> chooseTracePath(const Device& device, TracePath requested) {
   if (requested == TracePath::Pipeline && !rt.empty())
     return Error{"the Vulkan device " + name + " has no ray-tracing pipeline (it lacks " + rt +
                  "); try --trace rayquery"};
-  if (requested != TracePath::Auto) return requested;
+  if (requested != TracePath::Auto) return requested;  // compute: every Vulkan 1.2 device
   if (rq.empty()) return TracePath::RayQuery;
   if (rt.empty()) return TracePath::Pipeline;
-  return Error{"the Vulkan device " + name + " has neither ray queries (it lacks " + rq +
-               ") nor a ray-tracing pipeline (it lacks " + rt + ")"};
+  return TracePath::Compute;  // no ray tracing at all
 }
 
 Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Device& device) {
@@ -204,8 +206,12 @@ Result<GpuRenderResult> RtPipelineRenderer::render(const GpuBuild& build,
                                                    const render::RenderStep& step,
                                                    const RenderTarget& target) {
   const TraceLayout& layout = *m_traceLayout;
-  return traceFrame(*m_device, *m_commands, layout, build, step, target,
-                    VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, "trace_pipeline",
+  std::unique_ptr<BrickAccel> accel;
+  auto structure = accelStructure(*m_device, build, step,
+                                  VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, accel);
+  if (!structure) return structure.failure();
+  auto out = traceFrame(*m_device, *m_commands, layout, build, step, target,
+                    VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, "trace_pipeline", *structure,
                     [&](VkCommandBuffer cmd, VkDescriptorSet set) {
                       const glsl::TraceConstants& pc = step.trace.constants;
                       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR, m_pipeline);
@@ -215,6 +221,8 @@ Result<GpuRenderResult> RtPipelineRenderer::render(const GpuBuild& build,
                       vkCmdTraceRaysKHR(cmd, &m_raygenRegion, &m_missRegion, &m_hitRegion,
                                         &m_callableRegion, pc.size.x, pc.size.y, 1);
                     });
+  if (out) out->accelSizes = accel->sizes();
+  return out;
 }
 
 }  // namespace bl::vk

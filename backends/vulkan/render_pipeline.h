@@ -16,12 +16,13 @@
 
 namespace bl::vk {
 
-enum class TracePath { Auto, RayQuery, Pipeline };
-const char* tracePathName(TracePath p);  // "auto", "rayquery", "pipeline"
-// Parses "auto" | "rayquery" | "pipeline".
+enum class TracePath { Auto, RayQuery, Pipeline, Compute };
+const char* tracePathName(TracePath p);  // "auto", "rayquery", "pipeline", "compute"
+// Parses "auto" | "rayquery" | "pipeline" | "compute".
 Result<TracePath> parseTracePath(const std::string& s);
-// Auto: ray queries if the device has them, else the ray-tracing pipeline; a forced path the
-// device lacks (or neither for Auto) is an error naming the missing extension or feature.
+// Auto: ray queries if the device has them, else the ray-tracing pipeline, else compute (which
+// every device has: render_compute.h); a forced ray-tracing path the device lacks is an error
+// naming the missing extension or feature.
 Result<TracePath> chooseTracePath(const Device& device, TracePath requested);
 
 class RtPipelineRenderer {

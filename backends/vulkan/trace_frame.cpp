@@ -82,23 +82,6 @@ class ColorImage {
   VkImageView m_view = VK_NULL_HANDLE;
 };
 
-// The descriptor pool of one frame (one set).
-class DescriptorPool {
- public:
-  explicit DescriptorPool(VkDevice d) : m_device(d) {}
-  ~DescriptorPool() {
-    if (m_pool) vkDestroyDescriptorPool(m_device, m_pool, nullptr);
-  }
-  DescriptorPool(const DescriptorPool&) = delete;
-  DescriptorPool& operator=(const DescriptorPool&) = delete;
-  VkDescriptorPool* out() { return &m_pool; }
-  VkDescriptorPool get() const { return m_pool; }
-
- private:
-  VkDevice m_device;
-  VkDescriptorPool m_pool = VK_NULL_HANDLE;
-};
-
 // The colour image from `from` to `to`, with a global barrier from `src` (access, stage) to
 // `dst` (access, stage) beside it.
 void colorBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
@@ -122,13 +105,16 @@ void colorBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImag
 
 Result<std::unique_ptr<TraceLayout>> TraceLayout::create(const Device& device,
                                                          VkShaderStageFlags stages,
-                                                         const std::string& label) {
+                                                         const std::string& label,
+                                                         std::span<const render::TraceSlot> slots,
+                                                         uint32_t pushBytes) {
   std::unique_ptr<TraceLayout> t(new TraceLayout());
   t->m_device = &device;
   t->m_stages = stages;
+  t->m_slots = slots;
   VkDevice d = device.handle();
   std::vector<VkDescriptorSetLayoutBinding> bindings;
-  for (const render::TraceSlot& s : render::traceSlots()) {
+  for (const render::TraceSlot& s : slots) {
     VkDescriptorSetLayoutBinding b{};
     b.binding = s.binding;
     b.descriptorType = descriptorType(s.type);
@@ -142,7 +128,7 @@ Result<std::unique_ptr<TraceLayout>> TraceLayout::create(const Device& device,
   sci.pBindings = bindings.data();
   BL_VK_TRY(vkCreateDescriptorSetLayout(d, &sci, nullptr, &t->m_setLayout));
   device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, t->m_setLayout, label + " set layout");
-  VkPushConstantRange range{stages, 0, sizeof(glsl::TraceConstants)};
+  VkPushConstantRange range{stages, 0, pushBytes};
   auto lci = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
   lci.setLayoutCount = 1;
   lci.pSetLayouts = &t->m_setLayout;
@@ -170,18 +156,60 @@ TraceLayout::~TraceLayout() {
   if (m_setLayout) vkDestroyDescriptorSetLayout(d, m_setLayout, nullptr);
 }
 
+Result<VkDescriptorSet> allocateSet(const Device& device, const TraceLayout& layout,
+                                    DescriptorPool& pool, const std::string& label) {
+  VkDevice d = device.handle();
+  std::vector<VkDescriptorPoolSize> sizes;
+  for (const render::TraceSlot& s : layout.slots()) sizes.push_back({descriptorType(s.type), 1});
+  auto pci = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
+  pci.maxSets = 1;
+  pci.poolSizeCount = uint32_t(sizes.size());
+  pci.pPoolSizes = sizes.data();
+  BL_VK_TRY(vkCreateDescriptorPool(d, &pci, nullptr, pool.out()));
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  const VkDescriptorSetLayout setLayout = layout.setLayout();
+  auto dai = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
+  dai.descriptorPool = pool.get();
+  dai.descriptorSetCount = 1;
+  dai.pSetLayouts = &setLayout;
+  BL_VK_TRY(vkAllocateDescriptorSets(d, &dai, &set));
+  device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET, set, label);
+  return set;
+}
+
+Result<TraceStructure> accelStructure(const Device& device, const GpuBuild& build,
+                                      const render::RenderStep& step,
+                                      VkPipelineStageFlags traceStage,
+                                      std::unique_ptr<BrickAccel>& accel) {
+  auto made = BrickAccel::create(device, build, step.accel);
+  if (!made) return made.failure();
+  accel = std::move(*made);
+  TraceStructure s;
+  s.label = step.accel.label;
+  s.tlas = accel->tlas();
+  BrickAccel* a = accel.get();
+  s.record = [a, traceStage](VkCommandBuffer cmd) {
+    a->record(cmd);
+    // record() ends with TLAS -> compute shaders; other trace stages need their own barrier.
+    if (traceStage != VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT)
+      memoryBarrier(cmd, VK_PIPELINE_STAGE_ACCELERATION_STRUCTURE_BUILD_BIT_KHR,
+                    VK_ACCESS_ACCELERATION_STRUCTURE_WRITE_BIT_KHR, traceStage,
+                    VK_ACCESS_ACCELERATION_STRUCTURE_READ_BIT_KHR);
+  };
+  return s;
+}
+
 Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& commands,
                                    const TraceLayout& layout, const GpuBuild& build,
                                    const render::RenderStep& step, const RenderTarget& target,
                                    VkPipelineStageFlags traceStage, const std::string& label,
+                                   const TraceStructure& structure,
                                    const RecordTrace& recordTrace) {
   VkDevice d = device.handle();
   const glsl::TraceConstants& pc = step.trace.constants;
   const uint32_t w = pc.size.x, h = pc.size.y;
   const uint64_t pixels = uint64_t(w) * h;
 
-  auto accel = BrickAccel::create(device, build, step.accel);
-  if (!accel) return accel.failure();
   ColorImage color;
   if (auto s = color.create(device, w, h, label); !s) return s.failure();
   const uint64_t pixelBytes = pixels * sizeof(glsl::TracePixel);
@@ -198,27 +226,13 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
     readback = std::move(*rb);
   }
 
-  // Descriptors: one set of the trace bindings.
+  // Descriptors: one set of the layout's trace bindings.
   DescriptorPool pool(d);
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR, 1},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
-  auto pci = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
-  pci.maxSets = 1;
-  pci.poolSizeCount = 4;
-  pci.pPoolSizes = sizes;
-  BL_VK_TRY(vkCreateDescriptorPool(d, &pci, nullptr, pool.out()));
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  const VkDescriptorSetLayout setLayout = layout.setLayout();
-  auto dai = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
-  dai.descriptorPool = pool.get();
-  dai.descriptorSetCount = 1;
-  dai.pSetLayouts = &setLayout;
-  BL_VK_TRY(vkAllocateDescriptorSets(d, &dai, &set));
-  device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET, set, label);
+  auto allocated = allocateSet(device, layout, pool, label);
+  if (!allocated) return allocated.failure();
+  const VkDescriptorSet set = *allocated;
 
-  VkAccelerationStructureKHR tlas = (*accel)->tlas();
+  VkAccelerationStructureKHR tlas = structure.tlas;
   auto asWrite = vkStruct<VkWriteDescriptorSetAccelerationStructureKHR>(
       VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_ACCELERATION_STRUCTURE_KHR);
   asWrite.accelerationStructureCount = 1;
@@ -229,23 +243,27 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   const VkDescriptorBufferInfo bricksInfo{build.leafBricks(), 0, VK_WHOLE_SIZE};
   const VkDescriptorBufferInfo pixelsInfo{pixelBuffer->handle(), 0, VK_WHOLE_SIZE};
   const VkDescriptorBufferInfo albedoInfo{build.colors(), 0, VK_WHOLE_SIZE};
-  VkWriteDescriptorSet writes[6];
-  for (const render::TraceSlot& s : render::traceSlots()) {
-    auto& wr = writes[s.binding];
-    wr = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+  const VkDescriptorBufferInfo cellsInfo{structure.cells, 0, VK_WHOLE_SIZE};
+  std::vector<VkWriteDescriptorSet> writes;
+  for (const render::TraceSlot& s : layout.slots()) {
+    auto wr = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
     wr.dstSet = set;
     wr.dstBinding = s.binding;
     wr.descriptorCount = 1;
     wr.descriptorType = descriptorType(s.type);
+    switch (s.binding) {
+      case BL_TRACE_BINDING_TLAS: wr.pNext = &asWrite; break;
+      case BL_TRACE_BINDING_ATLAS: wr.pImageInfo = &atlasInfo; break;
+      case BL_TRACE_BINDING_BRICKS: wr.pBufferInfo = &bricksInfo; break;
+      case BL_TRACE_BINDING_ALBEDO: wr.pBufferInfo = &albedoInfo; break;
+      case BL_TRACE_BINDING_COLOR: wr.pImageInfo = &colorInfo; break;
+      case BL_TRACE_BINDING_PIXELS: wr.pBufferInfo = &pixelsInfo; break;
+      case BL_TRACE_BINDING_CELLS: wr.pBufferInfo = &cellsInfo; break;
+      default: return Error{"internal: trace slot without a resource"};
+    }
+    writes.push_back(wr);
   }
-  writes[BL_TRACE_BINDING_TLAS].pNext = &asWrite;
-  writes[BL_TRACE_BINDING_ATLAS].pImageInfo = &atlasInfo;
-  writes[BL_TRACE_BINDING_BRICKS].pBufferInfo = &bricksInfo;
-  writes[BL_TRACE_BINDING_COLOR].pImageInfo = &colorInfo;
-  writes[BL_TRACE_BINDING_PIXELS].pBufferInfo = &pixelsInfo;
-  writes[BL_TRACE_BINDING_ALBEDO].pBufferInfo = &albedoInfo;
-  static_assert(BL_TRACE_BINDING_PIXELS == 5u);
-  vkUpdateDescriptorSets(d, 6, writes, 0, nullptr);
+  vkUpdateDescriptorSets(d, uint32_t(writes.size()), writes.data(), 0, nullptr);
 
   std::unique_ptr<TimestampQueries> queries;
   if (device.limits().timestampPeriodNs > 0) {
@@ -260,13 +278,8 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   VkCommandBuffer cmd = *cmdResult;
   if (queries) queries->reset(cmd);
   if (queries) queries->write(cmd, 0);
-  beginLabel(cmd, step.accel.label.c_str());
-  (*accel)->record(cmd);
-  // record() ends with TLAS -> compute shaders; other trace stages need their own barrier.
-  if (traceStage != VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT)
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_ACCELERATION_STRUCTURE_BUILD_BIT_KHR,
-                  VK_ACCESS_ACCELERATION_STRUCTURE_WRITE_BIT_KHR, traceStage,
-                  VK_ACCESS_ACCELERATION_STRUCTURE_READ_BIT_KHR);
+  beginLabel(cmd, structure.label.c_str());
+  structure.record(cmd);
   endLabel(cmd);
   if (queries) queries->write(cmd, 1);
 
@@ -315,7 +328,6 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
       out.rays += 1 + ((p.flags >> 1) & 1u);
     }
   }
-  out.accelSizes = (*accel)->sizes();
   if (queries) {
     auto ticks = queries->read();
     if (!ticks) return ticks.failure();

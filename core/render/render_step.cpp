@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../../shaders/lib/trace_cells.h"
+
 namespace bl::render {
 
 // std430 / push-constant layout of the shared structs (shaders/shared/bl_render.h).
 static_assert(sizeof(glsl::TraceConstants) == 128, "maxPushConstantsSize is at least 128");
 static_assert(sizeof(glsl::TracePixel) == 16);
+static_assert(sizeof(glsl::TraceCellGrid) == 32);
 
 namespace {
 // As render_image.cpp: the shadow ray starts this far (voxels) off the surface along the
@@ -23,6 +26,38 @@ constexpr TraceSlot kSlots[] = {
     {BL_TRACE_BINDING_PIXELS, TraceSlotType::StorageBuffer, "pixels"},
 };
 
+constexpr TraceSlot kComputeSlots[] = {
+    {BL_TRACE_BINDING_ATLAS, TraceSlotType::SampledImage3D, "atlas"},
+    {BL_TRACE_BINDING_BRICKS, TraceSlotType::StorageBuffer, "leaf_bricks"},
+    {BL_TRACE_BINDING_ALBEDO, TraceSlotType::StorageBuffer, "albedo"},
+    {BL_TRACE_BINDING_COLOR, TraceSlotType::StorageImage2D, "color"},
+    {BL_TRACE_BINDING_PIXELS, TraceSlotType::StorageBuffer, "pixels"},
+    {BL_TRACE_BINDING_CELLS, TraceSlotType::StorageBuffer, "cells"},
+};
+
+constexpr TraceSlot kCellSlots[] = {
+    {BL_TRACE_BINDING_BRICKS, TraceSlotType::StorageBuffer, "leaf_bricks"},
+    {BL_TRACE_BINDING_CELLS, TraceSlotType::StorageBuffer, "cells"},
+};
+
+// The cell grid over the leaf box [lo, hi] (leaf coordinates, inclusive).
+CellBuildDesc planCells(const RenderStepInput& in) {
+  CellBuildDesc c;
+  c.cellCount = 1;
+  for (int a = 0; a < 3; ++a) {
+    const uint32_t first = in.leafLo[a] / BL_TRACE_CELL_LEAVES;
+    const uint32_t last = in.leafHi[a] / BL_TRACE_CELL_LEAVES;
+    c.grid.lo[uint32_t(a)] = first;
+    c.grid.dims[uint32_t(a)] = in.leafBricks ? last - first + 1 : 1;
+    c.cellCount *= c.grid.dims[uint32_t(a)];
+  }
+  c.grid.lo.w = in.leafBricks;
+  c.grid.dims.w = uint32_t(std::min<uint64_t>(c.cellCount, UINT32_MAX));
+  c.bytes = 4 * (BL_TRACE_CELL_HEADER_WORDS + c.cellCount * BL_TRACE_CELL_WORDS);
+  c.groups = {std::max(1u, (in.leafBricks + BL_TRACE_CELLS_WG - 1) / BL_TRACE_CELLS_WG), 1, 1};
+  return c;
+}
+
 glsl::vec4 vec4Of(const dvec3& v, double w) {
   return glsl::vec4(float(v[0]), float(v[1]), float(v[2]), float(w));
 }
@@ -30,6 +65,14 @@ glsl::vec4 vec4Of(const dvec3& v, double w) {
 
 std::span<const TraceSlot> traceSlots() {
   return kSlots;
+}
+
+std::span<const TraceSlot> computeTraceSlots() {
+  return kComputeSlots;
+}
+
+std::span<const TraceSlot> cellSlots() {
+  return kCellSlots;
 }
 
 Result<RenderStep> planRenderStep(const RenderStepInput& in) {
@@ -42,6 +85,7 @@ Result<RenderStep> planRenderStep(const RenderStepInput& in) {
 
   RenderStep step;
   step.accel.primitiveCount = in.leafBricks;
+  step.cells = planCells(in);
   for (int a = 0; a < 3; ++a) step.accel.translation[a] = -float(in.origin[a]);
 
   const Pinhole pin = makePinhole(in.camera, in.width, in.height);
@@ -94,6 +138,14 @@ RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& o,
   in.atlasExtent = atlasExtent;
   in.leafBricks = leafBricks;
   in.bounds = atlasBounds(atlas);
+  if (!atlas.coords.empty()) {
+    in.leafLo = {UINT32_MAX, UINT32_MAX, UINT32_MAX};
+    for (const auto& c : atlas.coords)
+      for (size_t a = 0; a < 3; ++a) {
+        in.leafLo[a] = std::min<uint32_t>(in.leafLo[a], uint32_t(c[a]));
+        in.leafHi[a] = std::max<uint32_t>(in.leafHi[a], uint32_t(c[a]));
+      }
+  }
   return in;
 }
 

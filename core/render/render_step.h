@@ -1,7 +1,9 @@
-// render_step.h — the GPU render step described without a graphics API: an acceleration
-// structure over the leaf bricks (one AABB per brick, built on the GPU from the AABB buffer the
-// construction wrote), then one trace pass (shaders/trace_rayquery.comp.glsl) with its
-// bindings and push constants. A backend replays it (backends/vulkan/render.cpp); the CPU
+// render_step.h — the GPU render step described without a graphics API: the structure the
+// trace walks — an acceleration structure over the leaf bricks (one AABB per brick, built on
+// the GPU from the AABB buffer the construction wrote) for the ray-tracing paths, or the cell
+// table of shaders/lib/trace_cells.h (built on the GPU from the leaf bricks by the trace_cells
+// pass) for the compute path — then one trace pass (shaders/trace_rayquery.comp.glsl,
+// trace_pipeline.*.glsl or trace_compute.comp.glsl) with its bindings and push constants. A backend replays it (backends/vulkan/render.cpp); the CPU
 // renderer (render_image.h) is its reference.
 #pragma once
 #include <array>
@@ -45,8 +47,24 @@ struct TraceSlot {
   TraceSlotType type;
   const char* role;
 };
-// Every binding of the trace pass, in binding order.
+// Every binding of the ray-tracing paths' trace pass (ray query, pipeline), in binding order.
 std::span<const TraceSlot> traceSlots();
+// The compute path's: no acceleration structure; the cell table (read only) instead.
+std::span<const TraceSlot> computeTraceSlots();
+// The trace_cells pass's: the leaf bricks (read) and the cell table (written).
+std::span<const TraceSlot> cellSlots();
+
+// The compute path's cell table (shaders/lib/trace_cells.h): a dense grid over the leaf bricks'
+// box, one cell per brick of the level above the leaves, built by the trace_cells pass (one
+// thread per leaf brick) into a zero-filled buffer.
+struct CellBuildDesc {
+  const char* shader = "trace_cells";
+  std::string label = "trace_cells";
+  glsl::TraceCellGrid grid{};  // push constants (and the table's header)
+  uint64_t cellCount = 0;      // grid.dims.w, as 64 bits: may exceed BL_TRACE_MAX_CELLS
+  uint64_t bytes = 0;          // the table: header + 16 bytes per cell
+  std::array<uint32_t, 3> groups{1, 1, 1};
+};
 
 struct TracePassDesc {
   const char* shader = "trace_rayquery";  // SPIR-V blob name (core/passes/spirv_blobs.h)
@@ -68,13 +86,16 @@ struct RenderStepInput {
   std::array<uint32_t, 3> atlasSlots{};   // bricks per atlas axis (ConstructionPlan::atlasSlots)
   std::array<uint32_t, 3> atlasExtent{};  // atlas texels per axis
   uint32_t leafBricks = 0;
+  // Inclusive leaf-coordinate box of the leaf bricks (the compute path's cell grid covers it).
+  std::array<uint32_t, 3> leafLo{}, leafHi{};
   bool color = false;  // the build stored colours (ConstructionPlan::color): albedo from them
   Aabb bounds;  // world box of the leaf bricks (atlasBounds): the depth view's range
 };
 
 struct RenderStep {
-  AccelBuildDesc accel;
-  TracePassDesc trace;
+  AccelBuildDesc accel;  // the ray-tracing paths
+  CellBuildDesc cells;   // the compute path
+  TracePassDesc trace;   // its shader is the ray-query one; the other paths name their own
 };
 
 // The input for rendering `atlas` (grid origin, voxel size, band, bounds) as `options` says
@@ -86,6 +107,7 @@ RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& op
                                 std::array<uint32_t, 3> atlasExtent, uint32_t leafBricks);
 
 // The step for one image; errors: image size, a degenerate camera, an empty atlas description.
+// (A cell grid over BL_TRACE_MAX_CELLS is no error here: only the compute path refuses it.)
 Result<RenderStep> planRenderStep(const RenderStepInput& input);
 
 }  // namespace bl::render

@@ -14,12 +14,20 @@
 #define BL_TRACE_BINDING_ALBEDO 3u  // uint[512 n]: the build's RGBA8 colours (bl_passes.h colors)
 #define BL_TRACE_BINDING_COLOR 4u   // rgba8 image2D: the picture (sRGB-encoded for lit views)
 #define BL_TRACE_BINDING_PIXELS 5u  // TracePixel[]: per-pixel depth, brick, steps (tests)
+#define BL_TRACE_BINDING_CELLS 6u   // uint[]: the compute path's cell table (lib/trace_cells.h)
 // (The read-only bindings 0-3 come first and the written ones after: D3D12's SRV and UAV
 // tables are then contiguous ranges.)
+
+// (The compute path has no TLAS binding; its cell table is read-only in trace_compute and
+// written by trace_cells.)
 
 // 8 x 8 pixels per workgroup.
 #define BL_TRACE_WG_X 8u
 #define BL_TRACE_WG_Y 8u
+// trace_cells: one thread per leaf brick.
+#define BL_TRACE_CELLS_WG 64u
+// Largest cell table of the compute path: 2^22 cells of 16 bytes = 64 MiB.
+#define BL_TRACE_MAX_CELLS 4194304u
 
 // TraceConstants.options.z: the view (same numbering as bl::render::View).
 #define BL_VIEW_SHADED 0u
@@ -45,6 +53,14 @@ struct TraceConstants {
   vec4 depth;    // x: near t, y: far t (depth view range), z: band (world units), w: 0
   uvec4 size;    // x: width, y: height, z: atlas slots per row (nx), w: slots per layer (ny)
   uvec4 options; // x: shadows (0/1), y: step budget per ray, z: BL_VIEW_*, w: colours (0/1)
+};
+
+// The compute path's cell grid: a dense grid over the leaf bricks' box whose cells are bricks of
+// the level above the leaves (4 x 4 x 4 leaf bricks). trace_cells' push constants; it also
+// writes them as the cell table's header (lib/trace_cells.h), where trace_compute reads them.
+struct TraceCellGrid {
+  uvec4 lo;    // xyz: coordinate of cell (0, 0, 0) (leaf coordinate / 4); w: leaf bricks
+  uvec4 dims;  // xyz: cells per axis; w: cells in all
 };
 
 // One pixel of the per-pixel output (std430: 16 bytes).

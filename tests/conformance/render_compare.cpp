@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "backends/vulkan/device.h"
 #include "core/render/render_step.h"
@@ -11,6 +12,21 @@
 namespace bl::conformance {
 
 namespace {
+// v rotated by the inverse of the unit quaternion q (x, y, z, w): world -> local.
+dvec3 rotateInverse(const dquat& q, const dvec3& v) {
+  const dvec3 u{-q[0], -q[1], -q[2]};
+  const double w = q[3];
+  auto cross = [](const dvec3& a, const dvec3& b) {
+    return dvec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  const dvec3 t = cross(u, v);
+  const dvec3 t2{2 * t[0], 2 * t[1], 2 * t[2]};
+  const dvec3 c = cross(u, t2);
+  return {v[0] + w * t2[0] + c[0], v[1] + w * t2[1] + c[1], v[2] + w * t2[2] + c[2]};
+}
+
+// (expectNoHolesAtBrickSeams) A tilted box: its faces cross brick faces along many lines. Every pixel whose ray hits the
+// box shrunk by two voxels (an analytic silhouette, away from the edges) must be a hit.
 template <class Renderer>
 Result<vk::GpuRenderResult> renderWith(const vk::Device& device, const vk::GpuBuild& build,
                                        const render::RenderStep& step) {
@@ -25,10 +41,12 @@ BothImages renderBoth(const Scene& scene, vk::TracePath path, render::View view)
   vk::VulkanBackend* gpuBackend = backend();
   if (!gpuBackend) return out;
   const bool rayQuery = path == vk::TracePath::RayQuery;
-  EXPECT_EQ(rayQuery ? gpuBackend->device().rayQueryMissing()
-                     : gpuBackend->device().rayTracingPipelineMissing(),
-            "")
-      << "lavapipe has ray queries and the ray-tracing pipeline";
+  if (path != vk::TracePath::Compute) {  // compute runs on every Vulkan device
+    EXPECT_EQ(rayQuery ? gpuBackend->device().rayQueryMissing()
+                       : gpuBackend->device().rayTracingPipelineMissing(),
+              "")
+        << "lavapipe has ray queries and the ray-tracing pipeline";
+  }
   auto built = gpuBackend->build(scene, BuildOptions{}, {});
   EXPECT_TRUE(built.ok()) << (built.ok() ? "" : built.error());
   if (!built.ok()) return out;
@@ -51,7 +69,9 @@ BothImages renderBoth(const Scene& scene, vk::TracePath path, render::View view)
   EXPECT_TRUE(step.ok()) << (step.ok() ? "" : step.error());
   if (!step.ok()) return out;
   auto gpu = rayQuery ? renderWith<vk::RayQueryRenderer>(gpuBackend->device(), *build, *step)
-                      : renderWith<vk::RtPipelineRenderer>(gpuBackend->device(), *build, *step);
+             : path == vk::TracePath::Pipeline
+                 ? renderWith<vk::RtPipelineRenderer>(gpuBackend->device(), *build, *step)
+                 : renderWith<vk::ComputeRenderer>(gpuBackend->device(), *build, *step);
   EXPECT_TRUE(gpu.ok()) << (gpu.ok() ? "" : gpu.error());
   if (!gpu.ok()) return out;
   out.gpu = std::move(*gpu);
@@ -100,6 +120,39 @@ size_t closeBytes(const BothImages& r, int tolerance) {
   for (size_t i = 0; i < r.gpu.rgba.size(); ++i)
     close += std::abs(int(r.gpu.rgba[i]) - int(r.cpu.rgba[i])) <= tolerance;
   return close;
+}
+
+void expectNoHolesAtBrickSeams(vk::TracePath path) {
+  ValidationScope validation;
+  Scene scene;
+  scene.voxelSize = 0.02;
+  const dvec3 centre{0.03, 0.01, -0.02};
+  const dquat rot = quatFromEulerDegrees(17, 33, 8);
+  const double half = 0.55;
+  scene.edits.push_back(makeEdit(Shape::Box, {half, half, half, 0}, centre, Op::Union, 0, 1, rot));
+  BothImages r = renderBoth(scene, path);
+  expectSameHits(r, "tilted box");
+  ASSERT_TRUE(r.ok);
+  const render::Pinhole pin = render::makePinhole(r.camera, kRenderWidth, kRenderHeight);
+  const double inner = half - 2 * scene.voxelSize;
+  size_t inside = 0, holes = 0;
+  for (int j = 0; j < kRenderHeight; ++j)
+    for (int i = 0; i < kRenderWidth; ++i) {
+      const dvec3 d = rotateInverse(rot, render::pixelDirection(pin, i, j));
+      const dvec3 o = rotateInverse(
+          rot, {pin.eye[0] - centre[0], pin.eye[1] - centre[1], pin.eye[2] - centre[2]});
+      double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a) {
+        const double ta = (-inner - o[a]) / d[a], tb = (inner - o[a]) / d[a];
+        t0 = std::max(t0, std::min(ta, tb));
+        t1 = std::min(t1, std::max(ta, tb));
+      }
+      if (!(t0 <= t1)) continue;
+      ++inside;
+      holes += (r.gpu.pixels[size_t(j) * kRenderWidth + size_t(i)].flags & 1u) == 0;
+    }
+  EXPECT_GT(inside, size_t(kRenderWidth * kRenderHeight / 10));
+  EXPECT_EQ(holes, 0u) << "miss pixels inside the box's silhouette";
 }
 
 }  // namespace bl::conformance

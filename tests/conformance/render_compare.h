@@ -5,6 +5,7 @@
 #include <string>
 
 #include "backends/vulkan/render.h"
+#include "backends/vulkan/render_compute.h"
 #include "backends/vulkan/render_pipeline.h"
 #include "conformance.h"
 #include "core/render/render_image.h"
@@ -21,13 +22,17 @@ struct BothImages {
   bool ok = false;
 };
 
-// `path` RayQuery or Pipeline (the device must have it: lavapipe has both).
+// `path` RayQuery, Pipeline (the device must have it: lavapipe has both) or Compute.
 BothImages renderBoth(const Scene& scene, vk::TracePath path,
                       render::View view = render::View::Shaded);
 
 // Hit masks agree on >= 99.9% of pixels; depths within half a voxel on common hits; the GPU's
 // hit count is its own mask's.
 void expectSameHits(const BothImages& r, const std::string& what);
+
+// A tilted box whose faces cross brick faces along many lines, rendered on `path`: every pixel
+// whose ray hits the box shrunk by two voxels (an analytic silhouette) must be a hit.
+void expectNoHolesAtBrickSeams(vk::TracePath path);
 
 // RGBA bytes of the two images within `tolerance` of each other.
 size_t closeBytes(const BothImages& r, int tolerance);

@@ -64,53 +64,8 @@ TEST(Render, DepthViewMatchesCpu) {
   EXPECT_GE(double(closeBytes(r, 1)), 0.999 * double(r.gpu.rgba.size()));
 }
 
-// v rotated by the inverse of the unit quaternion q (x, y, z, w): world -> local.
-dvec3 rotateInverse(const dquat& q, const dvec3& v) {
-  const dvec3 u{-q[0], -q[1], -q[2]};
-  const double w = q[3];
-  auto cross = [](const dvec3& a, const dvec3& b) {
-    return dvec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  };
-  const dvec3 t = cross(u, v);
-  const dvec3 t2{2 * t[0], 2 * t[1], 2 * t[2]};
-  const dvec3 c = cross(u, t2);
-  return {v[0] + w * t2[0] + c[0], v[1] + w * t2[1] + c[1], v[2] + w * t2[2] + c[2]};
-}
-
-// A tilted box: its faces cross brick faces along many lines. Every pixel whose ray hits the
-// box shrunk by two voxels (an analytic silhouette, away from the edges) must be a hit.
-TEST(Render, NoHolesAtBrickSeams) {
-  ValidationScope validation;
-  Scene scene;
-  scene.voxelSize = 0.02;
-  const dvec3 centre{0.03, 0.01, -0.02};
-  const dquat rot = quatFromEulerDegrees(17, 33, 8);
-  const double half = 0.55;
-  scene.edits.push_back(makeEdit(Shape::Box, {half, half, half, 0}, centre, Op::Union, 0, 1, rot));
-  BothImages r = renderBoth(scene, kPath);
-  expectSameHits(r, "tilted box");
-  ASSERT_TRUE(r.ok);
-  const render::Pinhole pin = render::makePinhole(r.camera, kWidth, kHeight);
-  const double inner = half - 2 * scene.voxelSize;
-  size_t inside = 0, holes = 0;
-  for (int j = 0; j < kHeight; ++j)
-    for (int i = 0; i < kWidth; ++i) {
-      const dvec3 d = rotateInverse(rot, render::pixelDirection(pin, i, j));
-      const dvec3 o = rotateInverse(
-          rot, {pin.eye[0] - centre[0], pin.eye[1] - centre[1], pin.eye[2] - centre[2]});
-      double t0 = 0, t1 = std::numeric_limits<double>::infinity();
-      for (int a = 0; a < 3; ++a) {
-        const double ta = (-inner - o[a]) / d[a], tb = (inner - o[a]) / d[a];
-        t0 = std::max(t0, std::min(ta, tb));
-        t1 = std::min(t1, std::max(ta, tb));
-      }
-      if (!(t0 <= t1)) continue;
-      ++inside;
-      holes += (r.gpu.pixels[size_t(j) * kWidth + size_t(i)].flags & 1u) == 0;
-    }
-  EXPECT_GT(inside, size_t(kWidth * kHeight / 10));
-  EXPECT_EQ(holes, 0u) << "miss pixels inside the box's silhouette";
-}
+// A tilted box: no holes at brick seams (render_compare.h).
+TEST(Render, NoHolesAtBrickSeams) { expectNoHolesAtBrickSeams(kPath); }
 
 TEST(Render, PlanRejectsBadInput) {
   render::RenderStepInput in;

@@ -1,0 +1,56 @@
+// trace_cells.h — the compute trace path's cell table (shared C++/GLSL): how a leaf brick is
+// found from its coordinate without an acceleration structure.
+//
+// The leaf bricks come in global Morton order of their coordinates (docs/DESIGN.md, "Order"), so
+// the leaves of one brick of the level above — a cell of 4 x 4 x 4 leaf positions — are one run
+// of consecutive brick indices, ordered by their child slot (the Morton index of coord & 3,
+// hierarchy.h's childOffset). A cell therefore needs only the index of its first leaf and a
+// 64-bit mask of the slots present: leaf = first + (mask bits below its slot). The table is a
+// dense grid of such cells over the leaves' box (TraceCellGrid, bl_render.h), built on the GPU
+// by trace_cells.comp.glsl (one thread per leaf: OR its slot bit into the mask; the first leaf
+// of a run writes `first`), walked by trace_compute.comp.glsl with a DDA over cells that skips
+// an empty cell (28 voxels) in one step.
+//
+// Layout of the uint array: words 0..7 the TraceCellGrid (lo, dims), then 4 words per cell:
+// first leaf, mask bits 0-31, mask bits 32-63, 0. A cell whose mask is 0 holds no leaf (its
+// `first` is never read).
+#ifndef BL_TRACE_CELLS_H
+#define BL_TRACE_CELLS_H
+#include "../shared/bl_lang.h"
+
+#define BL_TRACE_CELL_HEADER_WORDS 8u
+#define BL_TRACE_CELL_WORDS 4u
+#define BL_TRACE_CELL_LEAVES 4u  // leaf bricks per cell side (a brick of the level above)
+
+BL_BEGIN
+
+// The child slot (0..63) of leaf coordinate c in its cell: Morton(c & 3) as in childOffset().
+BL_FN uint cellChildSlot(uvec3 c) {
+  uint x = c.x & 3u, y = c.y & 3u, z = c.z & 3u;
+  return (x & 1u) | ((y & 1u) << 1u) | ((z & 1u) << 2u) | ((x & 2u) << 2u) | ((y & 2u) << 3u) |
+         ((z & 2u) << 4u);
+}
+
+// Index of cell k (0 <= k < dims per axis).
+BL_FN uint cellIndex(uvec3 k, uvec3 dims) {
+  return k.x + dims.x * (k.y + dims.y * k.z);
+}
+
+// The cell of leaf coordinate c, relative to the grid's first cell lo.
+BL_FN uvec3 leafCell(uvec3 c, uvec3 lo) {
+  return uvec3(c.x / BL_TRACE_CELL_LEAVES - lo.x, c.y / BL_TRACE_CELL_LEAVES - lo.y,
+               c.z / BL_TRACE_CELL_LEAVES - lo.z);
+}
+
+// Leaves of a cell before slot `slot`: the offset of that slot's leaf from the cell's first.
+BL_FN uint cellLeavesBelow(uint maskLo, uint maskHi, uint slot) {
+  if (slot < 32u) return uint(bitCount(maskLo & ((1u << slot) - 1u)));
+  return uint(bitCount(maskLo)) + uint(bitCount(maskHi & ((1u << (slot - 32u)) - 1u)));
+}
+
+BL_FN bool cellHasSlot(uint maskLo, uint maskHi, uint slot) {
+  return slot < 32u ? ((maskLo >> slot) & 1u) != 0u : ((maskHi >> (slot - 32u)) & 1u) != 0u;
+}
+
+BL_END
+#endif  // BL_TRACE_CELLS_H

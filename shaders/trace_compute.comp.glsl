@@ -1,0 +1,107 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// trace_compute — the render step's trace pass without ray tracing (Vulkan 1.2 compute; C++
+// counterpart: core/render/cpu_tracer.cpp). One thread per pixel. Candidate bricks come from the
+// construction's own hierarchy instead of an acceleration structure: the cell table of
+// lib/trace_cells.h (one cell per brick of the level above the leaves, built by trace_cells from
+// the leaf bricks) is walked by a 3D DDA in cell order, an empty cell (28 voxels) skipped in one
+// step as NanoVDB's HDDA skips an empty node; in an occupied cell the leaves in its mask that the
+// ray crosses are sorted by entry key (entry t, then brick index: the ray-query path's order) in
+// windows of BL_TRACE_WINDOW and marched in order with the same rayMarchBrick (lib/trace.h rules,
+// trace_common.glsl) as the ray-query path, a PENDING refinement continuing into the next brick.
+// Bindings, sampling and shading: trace_common.glsl.
+#include "trace_common.glsl"
+#include "lib/hierarchy.h"
+#include "lib/trace_cells.h"
+
+layout(local_size_x = BL_TRACE_WG_X, local_size_y = BL_TRACE_WG_Y) in;
+
+layout(std430, set = 0, binding = BL_TRACE_BINDING_CELLS) readonly buffer CellsBuffer { uint cells[]; };
+
+// Traces o + t * dir for t in [tMin, tMax], with the CPU tracer's rules.
+TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
+  TraceParams params = defaultTraceParams(pc.eye.w);
+  const vec3 invDir = vec3(safeInverse(dir.x), safeInverse(dir.y), safeInverse(dir.z));
+  RayMarch r = rayMarchBegin();
+  const uvec3 gridLo = uvec3(cells[0], cells[1], cells[2]);
+  const ivec3 dims = ivec3(cells[4], cells[5], cells[6]);
+  // Cells are BL_TRACE_CELL_LEAVES leaf bricks (28 voxels) per side, in grid-relative units.
+  const float size = float(BL_TRACE_CELL_LEAVES * BL_BRICK_CELLS) * pc.eye.w;
+  const vec3 lo = vec3(gridLo) * size;
+  vec2 span = rayBoxClip(o, invDir, lo, lo + vec3(dims) * size, tMin);
+  const float tEnd = min(span.y, tMax);
+  if (span.x > tEnd) return rayMarchEnd(r);
+
+  // DDA set-up at the grid entry (Amanatides & Woo, as core/render/grid_walk.h, in float).
+  vec3 entry = (o + dir * span.x - lo) * (1.0f / size);
+  ivec3 k = clamp(ivec3(floor(entry)), ivec3(0), dims - 1);
+  ivec3 stepDir = ivec3(dir.x < 0.0f ? -1 : 1, dir.y < 0.0f ? -1 : 1, dir.z < 0.0f ? -1 : 1);
+  vec3 next = vec3(k + max(stepDir, ivec3(0))) * size + lo;
+  vec3 tNext = max((next - o) * invDir, vec3(span.x));
+  vec3 tDelta = abs(invDir) * size;
+
+  float keyT[BL_TRACE_WINDOW];
+  uint keyB[BL_TRACE_WINDOW];
+  const int maxCells = dims.x + dims.y + dims.z;
+  for (int visited = 0; visited < maxCells && !r.done; ++visited) {
+    uint base = BL_TRACE_CELL_HEADER_WORDS +
+                cellIndex(uvec3(k), uvec3(dims)) * BL_TRACE_CELL_WORDS;
+    uint maskLo = cells[base + 1u], maskHi = cells[base + 2u];
+    if ((maskLo | maskHi) != 0u) {
+      // This cell's leaves in entry order, BL_TRACE_WINDOW at a time.
+      const uint first = cells[base];
+      const uvec3 cellLeaf = (gridLo + uvec3(k)) * BL_TRACE_CELL_LEAVES;
+      float lastT = -kInf;
+      uint lastB = 0u;
+      bool more = true;
+      while (more && !r.done) {
+        more = false;
+        uint count = 0u;
+        uint brick = first;  // the leaves of the cell in slot order: first, first + 1, ...
+        uint restLo = maskLo, restHi = maskHi;
+        while ((restLo | restHi) != 0u) {
+          uint slot;
+          if (restLo != 0u) {
+            slot = uint(findLSB(restLo));
+            restLo &= restLo - 1u;
+          } else {
+            slot = 32u + uint(findLSB(restHi));
+            restHi &= restHi - 1u;
+          }
+          uint b = brick++;
+          vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.eye.w;
+          vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
+          if (s.x > min(s.y, tMax) || !keyLess(lastT, lastB, s.x, b)) continue;
+          if (count == BL_TRACE_WINDOW) {
+            more = true;
+            if (!keyLess(s.x, b, keyT[count - 1u], keyB[count - 1u])) continue;
+            --count;  // drop the farthest
+          }
+          windowInsert(keyT, keyB, count, s.x, b);
+          ++count;
+        }
+        for (uint i = 0u; i < count && !r.done; ++i) {
+          lastT = keyT[i];
+          lastB = keyB[i];
+          rayMarchBrick(r, keyB[i], o, dir, invDir, tMin, tMax, params);
+        }
+      }
+    }
+    // The next cell along the ray.
+    int a = tNext.x < tNext.y ? (tNext.x < tNext.z ? 0 : 2) : (tNext.y < tNext.z ? 1 : 2);
+    if (tNext[a] >= tEnd) break;
+    k[a] += stepDir[a];
+    if (k[a] < 0 || k[a] >= dims[a]) break;
+    tNext[a] += tDelta[a];
+  }
+  return rayMarchEnd(r);
+}
+
+bool shadowRayHits(vec3 o, vec3 dir) { return traceRay(o, dir, 0.0f, 1.0e30f).t < kInf; }
+
+void main() {
+  uvec2 px = gl_GlobalInvocationID.xy;
+  if (px.x >= pc.size.x || px.y >= pc.size.y) return;
+  vec3 dir = pixelRay(px);
+  writePixel(px, dir, traceRay(pc.eye.xyz, dir, 0.0f, 1.0e30f));
+}

@@ -1,0 +1,115 @@
+// test_render_compute.cpp — the Vulkan render step's compute path (backends/vulkan/render_compute.h:
+// no ray tracing, a DDA over the cell table built on the GPU) against the CPU renderer
+// (core/render), on the same atlas, camera and image size, with the validation layer on, by the
+// rules of the other paths (render_compare.h: hit masks agree on >= 99.9% of pixels, depths
+// within half a voxel where both hit, colours close, no holes at brick seams), on every bundled
+// scene; and its pixels against the ray-query path's (the same bricks in the same order, the
+// same march: the same pixels, bit for bit, near the origin).
+#include <cstdio>
+#include <cstring>
+
+#include "backends/vulkan/device.h"
+#include "core/scene_json.h"
+#include "render_compare.h"
+
+namespace bl::conformance {
+namespace {
+
+constexpr vk::TracePath kPath = vk::TracePath::Compute;
+
+Scene bundled(const char* name) {
+  auto scene = loadScene(std::string(BL_SOURCE_DIR "/scenes/") + name);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error());
+  return scene.ok() ? *scene : Scene{};
+}
+
+TEST(RenderCompute, BundledScenesMatchCpu) {
+  ValidationScope validation;
+  for (const char* name : {"default.json", "shapes.json", "far_away.json"}) {
+    BothImages r = renderBoth(bundled(name), kPath);
+    expectSameHits(r, std::string("compute, scenes/") + name);
+    EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size())) << name;
+    EXPECT_GT(r.gpu.cellBytes, 0u);
+    EXPECT_EQ(r.gpu.accelSizes.blasBytes, 0u) << "no acceleration structure";
+  }
+}
+
+TEST(RenderCompute, AlbedoViewMatchesCpu) {
+  ValidationScope validation;
+  BothImages r = renderBoth(bundled("default.json"), kPath, render::View::Albedo);
+  expectSameHits(r, "compute, scenes/default.json, albedo view");
+  EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size()));
+}
+
+TEST(RenderCompute, SphereMatchesCpu) {
+  ValidationScope validation;
+  Scene scene;
+  scene.voxelSize = 0.02;
+  scene.edits.push_back(makeEdit(Shape::Sphere, {0.6, 0, 0, 0}, {0.1, -0.2, 0.3}));
+  expectSameHits(renderBoth(scene, kPath), "compute, sphere");
+}
+
+// Grazing incidence at many brick faces: where a refinement runs past a brick's exit.
+TEST(RenderCompute, TorusDepthViewMatchesCpu) {
+  ValidationScope validation;
+  Scene scene;
+  scene.voxelSize = 0.025;
+  scene.edits.push_back(makeEdit(Shape::Torus, {0.5, 0.15, 0, 0}, {0, 0, 0}, Op::Union, 0, 1,
+                                 quatFromEulerDegrees(30, 0, 20)));
+  BothImages r = renderBoth(scene, kPath, render::View::Depth);
+  expectSameHits(r, "compute, torus, depth view");
+  EXPECT_GE(double(closeBytes(r, 1)), 0.999 * double(r.gpu.rgba.size()));
+}
+
+TEST(RenderCompute, NoHolesAtBrickSeams) { expectNoHolesAtBrickSeams(kPath); }
+
+// The same pixels as the ray-query path: hit or miss, hit brick and depth bit for bit, steps
+// (the step view) — on the bundled scenes and in the depth view of the torus.
+TEST(RenderCompute, HitsIdenticalToRayQuery) {
+  ValidationScope validation;
+  for (const char* name : {"default.json", "shapes.json", "far_away.json"}) {
+    const Scene scene = bundled(name);
+    BothImages c = renderBoth(scene, kPath);
+    BothImages q = renderBoth(scene, vk::TracePath::RayQuery);
+    ASSERT_TRUE(c.ok && q.ok);
+    ASSERT_EQ(c.gpu.pixels.size(), q.gpu.pixels.size());
+    size_t differ = 0, hits = 0, hitDiffer = 0, depthDiffer = 0;
+    for (size_t i = 0; i < c.gpu.pixels.size(); ++i) {
+      const glsl::TracePixel& a = c.gpu.pixels[i];
+      const glsl::TracePixel& b = q.gpu.pixels[i];
+      hits += a.flags & 1u;
+      hitDiffer += (a.flags & 1u) != (b.flags & 1u);
+      depthDiffer += (a.flags & 1u) == (b.flags & 1u) && std::memcmp(&a.t, &b.t, sizeof a.t) != 0;
+      differ += (a.flags & 1u) != (b.flags & 1u) || a.brick != b.brick ||
+                std::memcmp(&a.t, &b.t, sizeof a.t) != 0 || a.steps != b.steps;
+    }
+    EXPECT_GT(hits, c.gpu.pixels.size() / 20) << name;
+    std::printf("[ render ] compute vs rayquery, %s: %zu of %zu pixels differ (%zu hit/miss, %zu "
+                "depth)\n", name, differ, c.gpu.pixels.size(), hitDiffer, depthDiffer);
+    if (std::strcmp(name, "far_away.json") == 0) {
+      // 10,000 units from the origin the ray-query path's BLAS holds world-space float boxes
+      // (shaders/lib/aabb.h: float ulp there ~ 1/12 voxel), so a brick a ray only grazes may be
+      // a candidate on one path and not the other; measured: 0 hit/miss, 1 depth, 170 of 49,152
+      // pixels with other step counts. The cell table is grid-relative and exact.
+      EXPECT_EQ(hitDiffer, 0u) << name;
+      EXPECT_LE(depthDiffer, c.gpu.pixels.size() / 1000) << name;
+      continue;
+    }
+    EXPECT_EQ(differ, 0u) << name << ": pixels whose hit, brick, depth or steps differ ("
+                          << hitDiffer << " hit/miss, " << depthDiffer << " depth)";
+    EXPECT_EQ(c.gpu.rgba, q.gpu.rgba) << name << ": the images (shadow rays included)";
+  }
+}
+
+TEST(RenderCompute, TracePathChoice) {
+  EXPECT_EQ(*vk::parseTracePath("compute"), vk::TracePath::Compute);
+  EXPECT_STREQ(vk::tracePathName(vk::TracePath::Compute), "compute");
+  vk::VulkanBackend* gpuBackend = backend();
+  ASSERT_NE(gpuBackend, nullptr);
+  auto forced = vk::chooseTracePath(gpuBackend->device(), vk::TracePath::Compute);
+  ASSERT_TRUE(forced.ok());
+  EXPECT_EQ(*forced, vk::TracePath::Compute) << "compute needs nothing beyond Vulkan 1.2";
+}
+
+}  // namespace
+}  // namespace bl::conformance
