@@ -71,6 +71,26 @@ void windowInsert(inout float keyT[BL_TRACE_WINDOW], inout uint keyB[BL_TRACE_WI
   keyB[i] = b;
 }
 
+// Offers key (t, b) to the sorted window of `count` keys: inserted if there is room, or in
+// place of the farthest key if nearer than it. Returns BL_WINDOW_INSERTED, BL_WINDOW_DROPPED
+// (inserted, the farthest left out) or BL_WINDOW_REJECTED (left out itself); the last two
+// mean the ray needs another window after this one.
+#define BL_WINDOW_INSERTED 0u
+#define BL_WINDOW_DROPPED 1u
+#define BL_WINDOW_REJECTED 2u
+uint windowOffer(inout float keyT[BL_TRACE_WINDOW], inout uint keyB[BL_TRACE_WINDOW],
+                 inout uint count, float t, uint b) {
+  uint result = BL_WINDOW_INSERTED;
+  if (count == BL_TRACE_WINDOW) {
+    if (!keyLess(t, b, keyT[count - 1u], keyB[count - 1u])) return BL_WINDOW_REJECTED;
+    --count;  // drop the farthest
+    result = BL_WINDOW_DROPPED;
+  }
+  windowInsert(keyT, keyB, count, t, b);
+  ++count;
+  return result;
+}
+
 struct RayMarch {
   TraceHit hit;      // steps so far; t and brick set by rayMarchEnd
   BrickMarch last;   // the last brick's march (PENDING: continue it in the next brick)

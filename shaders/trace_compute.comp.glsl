@@ -14,8 +14,6 @@
 #include "lib/hierarchy.h"
 #include "lib/trace_cells.h"
 
-layout(local_size_x = BL_TRACE_WG_X, local_size_y = BL_TRACE_WG_Y) in;
-
 layout(std430, set = 0, binding = BL_TRACE_BINDING_CELLS) readonly buffer CellsBuffer { uint cells[]; };
 
 // Traces o + t * dir for t in [tMin, tMax], with the CPU tracer's rules.
@@ -72,13 +70,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
           vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.eye.w;
           vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
           if (s.x > min(s.y, tMax) || !keyLess(lastT, lastB, s.x, b)) continue;
-          if (count == BL_TRACE_WINDOW) {
-            more = true;
-            if (!keyLess(s.x, b, keyT[count - 1u], keyB[count - 1u])) continue;
-            --count;  // drop the farthest
-          }
-          windowInsert(keyT, keyB, count, s.x, b);
-          ++count;
+          if (windowOffer(keyT, keyB, count, s.x, b) != BL_WINDOW_INSERTED) more = true;
         }
         for (uint i = 0u; i < count && !r.done; ++i) {
           lastT = keyT[i];
@@ -97,11 +89,4 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   return rayMarchEnd(r);
 }
 
-bool shadowRayHits(vec3 o, vec3 dir) { return traceRay(o, dir, 0.0f, 1.0e30f).t < kInf; }
-
-void main() {
-  uvec2 px = gl_GlobalInvocationID.xy;
-  if (px.x >= pc.size.x || px.y >= pc.size.y) return;
-  vec3 dir = pixelRay(px);
-  writePixel(px, dir, traceRay(pc.eye.xyz, dir, 0.0f, 1.0e30f));
-}
+#include "trace_pixel.glsl"

@@ -13,8 +13,6 @@
 
 layout(set = 0, binding = BL_TRACE_BINDING_TLAS) uniform accelerationStructureEXT tlas;
 
-layout(local_size_x = BL_TRACE_WG_X, local_size_y = BL_TRACE_WG_Y) in;
-
 // Candidate bricks per window: the ray query's candidates arrive unordered, so each window keeps
 // the BL_TRACE_WINDOW nearest not yet marched (by entry t, then brick index: unique keys), sorted;
 // they are marched in order exactly as the CPU tracer's DDA visits them (cpu_tracer.cpp), a
@@ -45,13 +43,9 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
       vec3 lo = brickLo(b);
       vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
       if (span.x > min(span.y, tMax) || !keyLess(lastT, lastB, span.x, b)) continue;
-      if (count == BL_TRACE_WINDOW) {
-        more = true;
-        if (!keyLess(span.x, b, keyT[count - 1u], keyB[count - 1u])) continue;
-        --count;  // drop the farthest
-      }
-      windowInsert(keyT, keyB, count, span.x, b);
-      ++count;
+      uint offered = windowOffer(keyT, keyB, count, span.x, b);
+      if (offered != BL_WINDOW_INSERTED) more = true;
+      if (offered == BL_WINDOW_REJECTED) continue;
       // A full window needs no box entering beyond its farthest key: committing a generated
       // intersection there lets the traversal cull them (the next window finds them again).
       // commitT is a phi (two reaching values) so that spirv-cross declares it as a variable _N
@@ -75,11 +69,4 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   return rayMarchEnd(r);
 }
 
-bool shadowRayHits(vec3 o, vec3 dir) { return traceRay(o, dir, 0.0f, 1.0e30f).t < kInf; }
-
-void main() {
-  uvec2 px = gl_GlobalInvocationID.xy;
-  if (px.x >= pc.size.x || px.y >= pc.size.y) return;
-  vec3 dir = pixelRay(px);
-  writePixel(px, dir, traceRay(pc.eye.xyz, dir, 0.0f, 1.0e30f));
-}
+#include "trace_pixel.glsl"

@@ -8,6 +8,7 @@
 
 #include "backends/vulkan/device.h"
 #include "core/render/render_step.h"
+#include "core/scene_json.h"
 
 namespace bl::conformance {
 
@@ -77,6 +78,35 @@ BothImages renderBoth(const Scene& scene, vk::TracePath path, render::View view)
   out.gpu = std::move(*gpu);
   out.ok = true;
   return out;
+}
+
+Scene bundledScene(const std::string& name) {
+  auto scene = loadScene(BL_SOURCE_DIR "/scenes/" + name);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error());
+  return scene.ok() ? *scene : Scene{};
+}
+
+Scene sphereTestScene() {
+  Scene scene;
+  scene.voxelSize = 0.02;
+  scene.edits.push_back(makeEdit(Shape::Sphere, {0.6, 0, 0, 0}, {0.1, -0.2, 0.3}));
+  return scene;
+}
+
+Scene torusTestScene() {
+  Scene scene;
+  scene.voxelSize = 0.025;
+  scene.edits.push_back(makeEdit(Shape::Torus, {0.5, 0.15, 0, 0}, {0, 0, 0}, Op::Union, 0, 1,
+                                 quatFromEulerDegrees(30, 0, 20)));
+  return scene;
+}
+
+BothImages expectMatchesCpu(const Scene& scene, vk::TracePath path, render::View view,
+                            const std::string& what, int tolerance, double fraction) {
+  BothImages r = renderBoth(scene, path, view);
+  expectSameHits(r, what);
+  EXPECT_GE(double(closeBytes(r, tolerance)), fraction * double(r.gpu.rgba.size())) << what;
+  return r;
 }
 
 void expectSameHits(const BothImages& r, const std::string& what) {

@@ -30,6 +30,18 @@ BothImages renderBoth(const Scene& scene, vk::TracePath path,
 // hit count is its own mask's.
 void expectSameHits(const BothImages& r, const std::string& what);
 
+// scenes/<name> (a failed load fails the test and gives an empty scene).
+Scene bundledScene(const std::string& name);
+// The analytic cases every path is checked on: a sphere (voxel 0.02) and a tilted torus (voxel
+// 0.025, grazing incidence at many brick faces: refinements that run past a brick's exit).
+Scene sphereTestScene();
+Scene torusTestScene();
+
+// renderBoth, then expectSameHits, then at least `fraction` of the RGBA bytes within
+// `tolerance`; returns the images for further checks.
+BothImages expectMatchesCpu(const Scene& scene, vk::TracePath path, render::View view,
+                            const std::string& what, int tolerance = 2, double fraction = 0.99);
+
 // A tilted box whose faces cross brick faces along many lines, rendered on `path`: every pixel
 // whose ray hits the box shrunk by two voxels (an analytic silhouette) must be a hit.
 void expectNoHolesAtBrickSeams(vk::TracePath path);

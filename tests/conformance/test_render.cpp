@@ -1,28 +1,19 @@
 // test_render.cpp — the Vulkan ray-query render step against the CPU renderer (core/render), on
 // the same atlas, camera and image size, with the validation layer on: hit masks agree on
 // >= 99.9% of pixels, depths within half a voxel where both hit, no holes at brick seams.
-#include <algorithm>
-#include <cmath>
-#include <limits>
-
 #include "core/render/render_step.h"
-#include "core/scene_json.h"
 #include "render_compare.h"
 
 namespace bl::conformance {
 namespace {
 
-constexpr int kWidth = kRenderWidth, kHeight = kRenderHeight;
 constexpr vk::TracePath kPath = vk::TracePath::RayQuery;
 
 TEST(Render, DefaultSceneMatchesCpu) {
   ValidationScope validation;
-  auto scene = loadScene(BL_SOURCE_DIR "/scenes/default.json");
-  ASSERT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error());
-  BothImages r = renderBoth(*scene, kPath);
-  expectSameHits(r, "scenes/default.json");
   // The shaded images differ only where the sRGB curve (pow) or a shadow ray differs.
-  EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size()));
+  expectMatchesCpu(bundledScene("default.json"), kPath, render::View::Shaded,
+                   "scenes/default.json");
 }
 
 // The stored colours as albedo (unlit): the GPU's interpolation (shaders/lib/albedo.h) is the
@@ -30,11 +21,8 @@ TEST(Render, DefaultSceneMatchesCpu) {
 // are really there (red die, gold ring, blue drops).
 TEST(Render, AlbedoViewMatchesCpu) {
   ValidationScope validation;
-  auto scene = loadScene(BL_SOURCE_DIR "/scenes/default.json");
-  ASSERT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error());
-  BothImages r = renderBoth(*scene, kPath, render::View::Albedo);
-  expectSameHits(r, "scenes/default.json, albedo view");
-  EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size()));
+  BothImages r = expectMatchesCpu(bundledScene("default.json"), kPath, render::View::Albedo,
+                                  "scenes/default.json, albedo view");
   size_t reddish = 0, bluish = 0;
   for (size_t i = 0; i + 3 < r.gpu.rgba.size(); i += 4) {
     int red = r.gpu.rgba[i], green = r.gpu.rgba[i + 1], blue = r.gpu.rgba[i + 2];
@@ -47,21 +35,12 @@ TEST(Render, AlbedoViewMatchesCpu) {
 
 TEST(Render, SphereMatchesCpu) {
   ValidationScope validation;
-  Scene scene;
-  scene.voxelSize = 0.02;
-  scene.edits.push_back(makeEdit(Shape::Sphere, {0.6, 0, 0, 0}, {0.1, -0.2, 0.3}));
-  expectSameHits(renderBoth(scene, kPath), "sphere");
+  expectSameHits(renderBoth(sphereTestScene(), kPath), "sphere");
 }
 
 TEST(Render, DepthViewMatchesCpu) {
   ValidationScope validation;
-  Scene scene;
-  scene.voxelSize = 0.025;
-  scene.edits.push_back(makeEdit(Shape::Torus, {0.5, 0.15, 0, 0}, {0, 0, 0}, Op::Union, 0, 1,
-                                 quatFromEulerDegrees(30, 0, 20)));
-  BothImages r = renderBoth(scene, kPath, render::View::Depth);
-  expectSameHits(r, "torus, depth view");
-  EXPECT_GE(double(closeBytes(r, 1)), 0.999 * double(r.gpu.rgba.size()));
+  expectMatchesCpu(torusTestScene(), kPath, render::View::Depth, "torus, depth view", 1, 0.999);
 }
 
 // A tilted box: no holes at brick seams (render_compare.h).

@@ -9,7 +9,6 @@
 #include <cstring>
 
 #include "backends/vulkan/device.h"
-#include "core/scene_json.h"
 #include "render_compare.h"
 
 namespace bl::conformance {
@@ -17,18 +16,11 @@ namespace {
 
 constexpr vk::TracePath kPath = vk::TracePath::Compute;
 
-Scene bundled(const char* name) {
-  auto scene = loadScene(std::string(BL_SOURCE_DIR "/scenes/") + name);
-  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error());
-  return scene.ok() ? *scene : Scene{};
-}
-
 TEST(RenderCompute, BundledScenesMatchCpu) {
   ValidationScope validation;
   for (const char* name : {"default.json", "shapes.json", "far_away.json"}) {
-    BothImages r = renderBoth(bundled(name), kPath);
-    expectSameHits(r, std::string("compute, scenes/") + name);
-    EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size())) << name;
+    BothImages r = expectMatchesCpu(bundledScene(name), kPath, render::View::Shaded,
+                                    std::string("compute, scenes/") + name);
     EXPECT_GT(r.gpu.cellBytes, 0u);
     EXPECT_EQ(r.gpu.accelSizes.blasBytes, 0u) << "no acceleration structure";
   }
@@ -36,29 +28,20 @@ TEST(RenderCompute, BundledScenesMatchCpu) {
 
 TEST(RenderCompute, AlbedoViewMatchesCpu) {
   ValidationScope validation;
-  BothImages r = renderBoth(bundled("default.json"), kPath, render::View::Albedo);
-  expectSameHits(r, "compute, scenes/default.json, albedo view");
-  EXPECT_GE(double(closeBytes(r, 2)), 0.99 * double(r.gpu.rgba.size()));
+  expectMatchesCpu(bundledScene("default.json"), kPath, render::View::Albedo,
+                   "compute, scenes/default.json, albedo view");
 }
 
 TEST(RenderCompute, SphereMatchesCpu) {
   ValidationScope validation;
-  Scene scene;
-  scene.voxelSize = 0.02;
-  scene.edits.push_back(makeEdit(Shape::Sphere, {0.6, 0, 0, 0}, {0.1, -0.2, 0.3}));
-  expectSameHits(renderBoth(scene, kPath), "compute, sphere");
+  expectMatchesCpu(sphereTestScene(), kPath, render::View::Shaded, "compute, sphere");
 }
 
 // Grazing incidence at many brick faces: where a refinement runs past a brick's exit.
 TEST(RenderCompute, TorusDepthViewMatchesCpu) {
   ValidationScope validation;
-  Scene scene;
-  scene.voxelSize = 0.025;
-  scene.edits.push_back(makeEdit(Shape::Torus, {0.5, 0.15, 0, 0}, {0, 0, 0}, Op::Union, 0, 1,
-                                 quatFromEulerDegrees(30, 0, 20)));
-  BothImages r = renderBoth(scene, kPath, render::View::Depth);
-  expectSameHits(r, "compute, torus, depth view");
-  EXPECT_GE(double(closeBytes(r, 1)), 0.999 * double(r.gpu.rgba.size()));
+  expectMatchesCpu(torusTestScene(), kPath, render::View::Depth, "compute, torus, depth view", 1,
+                   0.999);
 }
 
 TEST(RenderCompute, NoHolesAtBrickSeams) { expectNoHolesAtBrickSeams(kPath); }
@@ -68,7 +51,7 @@ TEST(RenderCompute, NoHolesAtBrickSeams) { expectNoHolesAtBrickSeams(kPath); }
 TEST(RenderCompute, HitsIdenticalToRayQuery) {
   ValidationScope validation;
   for (const char* name : {"default.json", "shapes.json", "far_away.json"}) {
-    const Scene scene = bundled(name);
+    const Scene scene = bundledScene(name);
     BothImages c = renderBoth(scene, kPath);
     BothImages q = renderBoth(scene, vk::TracePath::RayQuery);
     ASSERT_TRUE(c.ok && q.ok);
