@@ -69,6 +69,39 @@ TEST(CliGpuTiming, BenchRendersEveryVoxelSize) {
   EXPECT_TRUE(std::filesystem::exists(prefix + "0.03.png"));
 }
 
+// Each --trace path says which it took and what it built: the compute path a cell table and no
+// acceleration structure, the ray-query path the reverse; the same hits on this scene; auto on
+// lavapipe (a CPU device) is compute; an unknown path is exit 2.
+TEST(CliGpuTiming, TracePathsReportWhatTheyBuilt) {
+  nlohmann::json by[3];
+  const char* paths[3] = {"compute", "rayquery", "auto"};
+  for (int i = 0; i < 3; ++i) {
+    auto r = runCli("render " + kScene + " --backend vulkan --validation --voxel-size 0.03 " +
+                        "--width 96 --height 64 --json --trace " + paths[i] + " --out " +
+                        tempPath(std::string("trace_") + paths[i] + ".png"),
+                    true);
+    ASSERT_EQ(r.code, 0) << r.output;
+    by[i] = nlohmann::json::parse(r.output);
+  }
+  EXPECT_EQ(by[0]["trace_path"], "compute");
+  EXPECT_GT(by[0]["cell_bytes"].get<uint64_t>(), 0u);
+  EXPECT_EQ(by[0]["blas_bytes"].get<uint64_t>(), 0u);
+  EXPECT_EQ(by[1]["trace_path"], "rayquery");
+  EXPECT_EQ(by[1]["cell_bytes"].get<uint64_t>(), 0u);
+  EXPECT_GT(by[1]["blas_bytes"].get<uint64_t>(), 0u);
+  EXPECT_EQ(by[0]["hit_pixels"], by[1]["hit_pixels"]);
+  if (by[2]["device"].get<std::string>().find("llvmpipe") != std::string::npos) {
+    EXPECT_EQ(by[2]["trace_path"], "compute") << "auto on lavapipe";
+  }
+  auto bad = runCli("render " + kScene + " --backend vulkan --trace bvh --out " +
+                    tempPath("bad.png"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("unknown trace path 'bvh' (expected rayquery, pipeline, compute or "
+                            "auto)"),
+            std::string::npos)
+      << bad.output;
+}
+
 TEST(CliGpuTiming, NoVulkanDriverIsAClearError) {
   ::setenv("VK_DRIVER_FILES", "/nonexistent/icd.json", 1);
   auto r = runCli("render " + kScene + " --backend vulkan --out " + tempPath("none.png"));

@@ -160,6 +160,30 @@ TEST(Viewer, ScreenshotMatchesRender) {
   EXPECT_GE(fractionClose(a, b, 2), 0.99);
 }
 
+// Every trace path the device has, in the viewer: the same picture as `render` on that path
+// (the default above is compute on lavapipe; these force each one).
+TEST(Viewer, EveryTracePathMatchesRender) {
+  for (const char* path : {"rayquery", "pipeline", "compute"}) {
+    SCOPED_TRACE(path);
+    const std::string shot = kOut + "/viewer_" + path + ".png",
+                      ref = kOut + "/viewer_" + path + "_ref.png";
+    std::remove(shot.c_str());
+    std::remove(ref.c_str());
+    CliRun v = view("--frames 2 --screenshot " + shot + " --width 160 --height 120 --no-ui " +
+                    "--validation --trace " + path);
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    EXPECT_EQ(v.output.find("vulkan error"), std::string::npos) << v.output;
+    CliRun r = run("render " + kScene + " --backend vulkan --width 160 --height 120 --trace " +
+                       path + " --out " + ref,
+                   "");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    Png a = readPng(shot), b = readPng(ref);
+    ASSERT_EQ(a.w, 160);
+    ASSERT_EQ(b.w, 160);
+    EXPECT_GE(fractionClose(a, b, 2), 0.99);
+  }
+}
+
 // The swapchain is recreated when the window changes size; the image then matches a render at
 // the new size.
 TEST(Viewer, ResizeRecreatesTheSwapchain) {
