@@ -38,6 +38,9 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   vec3 tNext = max((next - o) * invDir, vec3(span.x));
   vec3 tDelta = abs(invDir) * size;
 
+  // Leaf bricks are 7 voxels; a cell is BL_TRACE_CELL_LEAVES of them per side.
+  const float leaf = float(BL_BRICK_CELLS) * pc.eye.w;
+  float tIn = span.x;  // where the ray enters the current cell
   float keyT[BL_TRACE_WINDOW];
   uint keyB[BL_TRACE_WINDOW];
   const int maxCells = dims.x + dims.y + dims.z;
@@ -45,7 +48,17 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
     uint base = BL_TRACE_CELL_HEADER_WORDS +
                 cellIndex(uvec3(k), uvec3(dims)) * BL_TRACE_CELL_WORDS;
     uint maskLo = cells[base + 1u], maskHi = cells[base + 2u];
+    const float tOut = min(min(min(tNext.x, tNext.y), tNext.z), tEnd);
     if ((maskLo | maskHi) != 0u) {
+      // Only the leaves of the bounding box of the ray's segment in this cell can be crossed
+      // (widened by 1/64 leaf against rounding: the exact box test below decides, so a larger
+      // box only costs tests, a smaller one would lose bricks the ray-query path marches).
+      const vec3 cellLo = vec3(gridLo + uvec3(k)) * size;
+      vec3 u0 = (o + dir * tIn - cellLo) * (1.0f / leaf), u1 = (o + dir * tOut - cellLo) * (1.0f / leaf);
+      const float margin = 1.0f / 64.0f;
+      uvec3 boxLo = uvec3(clamp(ivec3(floor(min(u0, u1) - margin)), ivec3(0), ivec3(3)));
+      uvec3 boxHi = uvec3(clamp(ivec3(floor(max(u0, u1) + margin)), ivec3(0), ivec3(3)));
+      uvec2 inBox = cellBoxMask(boxLo, boxHi);
       // This cell's leaves in entry order, BL_TRACE_WINDOW at a time.
       const uint first = cells[base];
       const uvec3 cellLeaf = (gridLo + uvec3(k)) * BL_TRACE_CELL_LEAVES;
@@ -55,8 +68,9 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
       while (more && !r.done) {
         more = false;
         uint count = 0u;
-        uint brick = first;  // the leaves of the cell in slot order: first, first + 1, ...
-        uint restLo = maskLo, restHi = maskHi;
+        // The leaves of the cell in slot order are first, first + 1, ...: a slot's brick is
+        // first + the leaves below it.
+        uint restLo = maskLo & inBox.x, restHi = maskHi & inBox.y;
         while ((restLo | restHi) != 0u) {
           uint slot;
           if (restLo != 0u) {
@@ -66,7 +80,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
             slot = 32u + uint(findLSB(restHi));
             restHi &= restHi - 1u;
           }
-          uint b = brick++;
+          uint b = first + cellLeavesBelow(maskLo, maskHi, slot);
           vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.eye.w;
           vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
           if (s.x > min(s.y, tMax) || !keyLess(lastT, lastB, s.x, b)) continue;
@@ -84,6 +98,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
     if (tNext[a] >= tEnd) break;
     k[a] += stepDir[a];
     if (k[a] < 0 || k[a] >= dims[a]) break;
+    tIn = tNext[a];
     tNext[a] += tDelta[a];
   }
   return rayMarchEnd(r);

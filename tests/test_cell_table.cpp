@@ -76,4 +76,19 @@ TEST(CellTable, ChildSlotIsTheMortonIndexOfTheChildOffset) {
   }
 }
 
+// Every box of child offsets: the mask holds exactly the slots inside it.
+TEST(CellTable, BoxMaskHoldsExactlyTheSlotsInTheBox) {
+  for (uint32_t box = 0; box < 4096; ++box) {
+    const uint32_t ax = box & 3, bx = (box >> 2) & 3, ay = (box >> 4) & 3, by = (box >> 6) & 3,
+                   az = (box >> 8) & 3, bz = (box >> 10) & 3;
+    if (ax > bx || ay > by || az > bz) continue;
+    const glsl::uvec2 m = glsl::cellBoxMask(glsl::uvec3(ax, ay, az), glsl::uvec3(bx, by, bz));
+    for (uint32_t slot = 0; slot < 64; ++slot) {
+      const glsl::uvec3 o = glsl::childOffset(slot);
+      const bool inside = o.x >= ax && o.x <= bx && o.y >= ay && o.y <= by && o.z >= az && o.z <= bz;
+      EXPECT_EQ(glsl::cellHasSlot(m.x, m.y, slot), inside) << "box " << box << " slot " << slot;
+    }
+  }
+}
+
 }  // namespace

@@ -55,6 +55,11 @@ struct alignas(16) uvec4 {
 struct alignas(16) ivec4 {
   int32_t x, y, z, w;
 };
+struct uvec2 {
+  uint x, y;
+  constexpr uvec2() : x(0), y(0) {}
+  constexpr uvec2(uint x_, uint y_) : x(x_), y(y_) {}
+};
 struct uvec3 {
   uint x, y, z;
   constexpr uvec3() : x(0), y(0), z(0) {}
