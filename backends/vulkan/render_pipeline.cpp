@@ -84,7 +84,7 @@ Result<TracePath> chooseTracePath(const Device& device, TracePath requested) {
                  "); try --trace rayquery"};
   if (requested != TracePath::Auto) return requested;  // compute: every Vulkan 1.2 device
   // The fastest path measured per device class (docs/PERFORMANCE.md): on a CPU device
-  // (lavapipe) compute is about 3x faster than ray queries; elsewhere ray tracing first.
+  // (lavapipe) compute is about 3.5x faster than ray queries; elsewhere ray tracing first.
   if (device.info().type == "cpu") return TracePath::Compute;
   if (rq.empty()) return TracePath::RayQuery;
   if (rt.empty()) return TracePath::Pipeline;
