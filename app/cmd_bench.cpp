@@ -458,7 +458,8 @@ int cmdBench(const Args& args) {
         "path's cell table):\n\n",
         renderW, renderH, noShadows ? "primary rays only" : "primary + shadow rays");
     std::printf(
-        "| voxel | bricks | trace path | AS / cell build ms | trace ms | BLAS + TLAS or cells MB |\n"
+        "| voxel | bricks | trace path | AS / cell build ms | trace ms | BLAS + TLAS or cells MB "
+        "|\n"
         "|---|---|---|---|---|---|\n");
     for (const Config& c : configs)
       if (c.rendered)

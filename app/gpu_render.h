@@ -20,9 +20,9 @@ struct GpuRenderRuns {
 };
 
 // Renders the backend's last build `runs` times with one renderer; every run rebuilds the
-// acceleration structures (compute: the cell table) and traces the whole image (GPU timestamps). `atlas` is that build's
-// BuildOutput::atlas: its header and leaf coordinates are used, never its samples (the trace
-// samples the GPU's atlas image), so AtlasReadback::Bricks is enough.
+// acceleration structures (compute: the cell table) and traces the whole image (GPU timestamps).
+// `atlas` is that build's BuildOutput::atlas: its header and leaf coordinates are used, never its
+// samples (the trace samples the GPU's atlas image), so AtlasReadback::Bricks is enough.
 
 Result<GpuRenderRuns> renderOnVulkan(vk::VulkanBackend& backend, const BrickAtlas& atlas,
                                      const render::RenderOptions& options, vk::TracePath trace,

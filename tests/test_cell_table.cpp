@@ -85,7 +85,8 @@ TEST(CellTable, BoxMaskHoldsExactlyTheSlotsInTheBox) {
     const glsl::uvec2 m = glsl::cellBoxMask(glsl::uvec3(ax, ay, az), glsl::uvec3(bx, by, bz));
     for (uint32_t slot = 0; slot < 64; ++slot) {
       const glsl::uvec3 o = glsl::childOffset(slot);
-      const bool inside = o.x >= ax && o.x <= bx && o.y >= ay && o.y <= by && o.z >= az && o.z <= bz;
+      const bool inside =
+          o.x >= ax && o.x <= bx && o.y >= ay && o.y <= by && o.z >= az && o.z <= bz;
       EXPECT_EQ(glsl::cellHasSlot(m.x, m.y, slot), inside) << "box " << box << " slot " << slot;
     }
   }

@@ -93,8 +93,8 @@ TEST(CliGpuTiming, TracePathsReportWhatTheyBuilt) {
   if (by[2]["device"].get<std::string>().find("llvmpipe") != std::string::npos) {
     EXPECT_EQ(by[2]["trace_path"], "compute") << "auto on lavapipe";
   }
-  auto bad = runCli("render " + kScene + " --backend vulkan --trace bvh --out " +
-                    tempPath("bad.png"));
+  auto bad =
+      runCli("render " + kScene + " --backend vulkan --trace bvh --out " + tempPath("bad.png"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("unknown trace path 'bvh' (expected rayquery, pipeline, compute or "
                             "auto)"),

@@ -152,8 +152,8 @@ PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
     }
   }
   if (ImGui::CollapsingHeader("render", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::Text("trace %.2f ms, accel or cells %.2f ms (GPU); frame %.1f ms", s.traceMs, s.asBuildMs,
-                s.frameMs);
+    ImGui::Text("trace %.2f ms, accel or cells %.2f ms (GPU); frame %.1f ms", s.traceMs,
+                s.asBuildMs, s.frameMs);
     plot("trace ms", s.traceHistory);
     int view = 0;
     for (int i = 0; i < int(std::size(kViews)); ++i)

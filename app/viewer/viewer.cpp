@@ -320,8 +320,8 @@ int run(const ViewerOptions& o) {
   PanelControls controls;
   controls.voxelSize = o.voxelSize > 0 ? o.voxelSize : shown.scene.voxelSize;
   controls.animate = o.animate;
-  controls.tracePath = *path == vk::TracePath::Pipeline ? kPanelPipeline
-                      : *path == vk::TracePath::Compute ? kPanelCompute
+  controls.tracePath = *path == vk::TracePath::Pipeline  ? kPanelPipeline
+                       : *path == vk::TracePath::Compute ? kPanelCompute
                                                          : kPanelRayQuery;
   controls.vsync = o.vsync;
   PanelStats stats;
@@ -581,11 +581,10 @@ int run(const ViewerOptions& o) {
       std::printf(
           "bricklayer view: frame %d: %zu bricks, trace %.2f ms (%s), frame %.1f ms, present %s\n",
           number, shown.atlas.brickCount(), rendered->traceMs,
-          controls.tracePath == kPanelCompute                        ? "compute"
+          controls.tracePath == kPanelCompute                      ? "compute"
           : controls.tracePath == kPanelPipeline && stats.pipeline ? "pipeline"
-                                                                    : "rayquery",
-          frameMs,
-          sc.presentModeName());
+                                                                   : "rayquery",
+          frameMs, sc.presentModeName());
       std::fflush(stdout);
     }
     char title[512];

@@ -29,8 +29,8 @@ Result<std::unique_ptr<ComputeRenderer>> ComputeRenderer::create(const Device& d
       createComputePipeline(device, "trace_compute", r->m_traceLayout->pipelineLayout());
   if (!tracePipeline) return tracePipeline.failure();
   r->m_trace = *tracePipeline;
-  auto cellPipeline =
-      createComputePipeline(device, render::CellBuildDesc{}.shader, r->m_cellLayout->pipelineLayout());
+  auto cellPipeline = createComputePipeline(device, render::CellBuildDesc{}.shader,
+                                            r->m_cellLayout->pipelineLayout());
   if (!cellPipeline) return cellPipeline.failure();
   r->m_cells = *cellPipeline;
   return r;
@@ -50,9 +50,10 @@ Result<GpuRenderResult> ComputeRenderer::render(const GpuBuild& build,
     return Error{"the compute trace path's cell grid would have " + std::to_string(cd.cellCount) +
                  " cells (at most " + std::to_string(BL_TRACE_MAX_CELLS) +
                  "); use a larger voxel size or --trace rayquery|pipeline"};
-  auto cellBuffer = Buffer::create(
-      *m_device, cd.label + " table", cd.bytes,
-      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::DeviceLocal);
+  auto cellBuffer =
+      Buffer::create(*m_device, cd.label + " table", cd.bytes,
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                     MemoryKind::DeviceLocal);
   if (!cellBuffer) return cellBuffer.failure();
   DescriptorPool pool(m_device->handle());
   auto set = allocateSet(*m_device, *m_cellLayout, pool, cd.label);
@@ -87,8 +88,8 @@ Result<GpuRenderResult> ComputeRenderer::render(const GpuBuild& build,
                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cellPipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cellLayout.pipelineLayout(), 0,
-                            1, &cellSet, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cellLayout.pipelineLayout(), 0, 1,
+                            &cellSet, 0, nullptr);
     vkCmdPushConstants(cmd, cellLayout.pipelineLayout(), cellLayout.stages(), 0, sizeof cd.grid,
                        &cd.grid);
     vkCmdDispatch(cmd, cd.groups[0], cd.groups[1], cd.groups[2]);
@@ -103,8 +104,8 @@ Result<GpuRenderResult> ComputeRenderer::render(const GpuBuild& build,
       "trace_compute", structure, [&](VkCommandBuffer cmd, VkDescriptorSet traceSet) {
         const glsl::TraceConstants& pc = step.trace.constants;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout.pipelineLayout(), 0,
-                                1, &traceSet, 0, nullptr);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout.pipelineLayout(), 0, 1,
+                                &traceSet, 0, nullptr);
         vkCmdPushConstants(cmd, layout.pipelineLayout(), layout.stages(), 0, sizeof pc, &pc);
         vkCmdDispatch(cmd, step.trace.groups[0], step.trace.groups[1], step.trace.groups[2]);
       });

@@ -210,20 +210,21 @@ Result<GpuRenderResult> RtPipelineRenderer::render(const GpuBuild& build,
                                                    const RenderTarget& target) {
   const TraceLayout& layout = *m_traceLayout;
   std::unique_ptr<BrickAccel> accel;
-  auto structure = accelStructure(*m_device, build, step,
-                                  VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, accel);
+  auto structure =
+      accelStructure(*m_device, build, step, VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, accel);
   if (!structure) return structure.failure();
-  auto out = traceFrame(*m_device, *m_commands, layout, build, step, target,
-                    VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, "trace_pipeline", *structure,
-                    [&](VkCommandBuffer cmd, VkDescriptorSet set) {
-                      const glsl::TraceConstants& pc = step.trace.constants;
-                      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR, m_pipeline);
-                      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR,
-                                              layout.pipelineLayout(), 0, 1, &set, 0, nullptr);
-                      vkCmdPushConstants(cmd, layout.pipelineLayout(), kStages, 0, sizeof pc, &pc);
-                      vkCmdTraceRaysKHR(cmd, &m_raygenRegion, &m_missRegion, &m_hitRegion,
-                                        &m_callableRegion, pc.size.x, pc.size.y, 1);
-                    });
+  auto out =
+      traceFrame(*m_device, *m_commands, layout, build, step, target,
+                 VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, "trace_pipeline", *structure,
+                 [&](VkCommandBuffer cmd, VkDescriptorSet set) {
+                   const glsl::TraceConstants& pc = step.trace.constants;
+                   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR, m_pipeline);
+                   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR,
+                                           layout.pipelineLayout(), 0, 1, &set, 0, nullptr);
+                   vkCmdPushConstants(cmd, layout.pipelineLayout(), kStages, 0, sizeof pc, &pc);
+                   vkCmdTraceRaysKHR(cmd, &m_raygenRegion, &m_missRegion, &m_hitRegion,
+                                     &m_callableRegion, pc.size.x, pc.size.y, 1);
+                 });
   if (out) out->accelSizes = accel->sizes();
   return out;
 }

@@ -252,14 +252,29 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
     wr.descriptorCount = 1;
     wr.descriptorType = descriptorType(s.type);
     switch (s.binding) {
-      case BL_TRACE_BINDING_TLAS: wr.pNext = &asWrite; break;
-      case BL_TRACE_BINDING_ATLAS: wr.pImageInfo = &atlasInfo; break;
-      case BL_TRACE_BINDING_BRICKS: wr.pBufferInfo = &bricksInfo; break;
-      case BL_TRACE_BINDING_ALBEDO: wr.pBufferInfo = &albedoInfo; break;
-      case BL_TRACE_BINDING_COLOR: wr.pImageInfo = &colorInfo; break;
-      case BL_TRACE_BINDING_PIXELS: wr.pBufferInfo = &pixelsInfo; break;
-      case BL_TRACE_BINDING_CELLS: wr.pBufferInfo = &cellsInfo; break;
-      default: return Error{"internal: trace slot without a resource"};
+      case BL_TRACE_BINDING_TLAS:
+        wr.pNext = &asWrite;
+        break;
+      case BL_TRACE_BINDING_ATLAS:
+        wr.pImageInfo = &atlasInfo;
+        break;
+      case BL_TRACE_BINDING_BRICKS:
+        wr.pBufferInfo = &bricksInfo;
+        break;
+      case BL_TRACE_BINDING_ALBEDO:
+        wr.pBufferInfo = &albedoInfo;
+        break;
+      case BL_TRACE_BINDING_COLOR:
+        wr.pImageInfo = &colorInfo;
+        break;
+      case BL_TRACE_BINDING_PIXELS:
+        wr.pBufferInfo = &pixelsInfo;
+        break;
+      case BL_TRACE_BINDING_CELLS:
+        wr.pBufferInfo = &cellsInfo;
+        break;
+      default:
+        return Error{"internal: trace slot without a resource"};
     }
     writes.push_back(wr);
   }

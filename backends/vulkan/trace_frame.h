@@ -89,7 +89,6 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
                                    const TraceLayout& layout, const GpuBuild& build,
                                    const render::RenderStep& step, const RenderTarget& target,
                                    VkPipelineStageFlags traceStage, const std::string& label,
-                                   const TraceStructure& structure,
-                                   const RecordTrace& recordTrace);
+                                   const TraceStructure& structure, const RecordTrace& recordTrace);
 
 }  // namespace bl::vk

@@ -9,8 +9,7 @@ using namespace glsl;
 
 std::vector<uint32_t> buildCellTable(const std::vector<std::array<uint32_t, 3>>& coords,
                                      const TraceCellGrid& grid) {
-  std::vector<uint32_t> t(BL_TRACE_CELL_HEADER_WORDS +
-                              size_t(grid.dims.w) * BL_TRACE_CELL_WORDS,
+  std::vector<uint32_t> t(BL_TRACE_CELL_HEADER_WORDS + size_t(grid.dims.w) * BL_TRACE_CELL_WORDS,
                           0u);
   for (uint32_t k = 0; k < 4; ++k) {
     t[k] = grid.lo[k];
@@ -20,7 +19,8 @@ std::vector<uint32_t> buildCellTable(const std::vector<std::array<uint32_t, 3>>&
   for (size_t i = 0; i < coords.size(); ++i) {  // trace_cells' thread i
     const uvec3 c(coords[i][0], coords[i][1], coords[i][2]);
     const uvec3 cell = leafCell(c, lo);
-    const size_t base = BL_TRACE_CELL_HEADER_WORDS + size_t(cellIndex(cell, dims)) * BL_TRACE_CELL_WORDS;
+    const size_t base =
+        BL_TRACE_CELL_HEADER_WORDS + size_t(cellIndex(cell, dims)) * BL_TRACE_CELL_WORDS;
     const uint32_t slot = cellChildSlot(c);
     t[base + (slot < 32 ? 1 : 2)] |= 1u << (slot & 31u);
     bool first = i == 0;

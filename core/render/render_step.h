@@ -3,8 +3,8 @@
 // the GPU from the AABB buffer the construction wrote) for the ray-tracing paths, or the cell
 // table of shaders/lib/trace_cells.h (built on the GPU from the leaf bricks by the trace_cells
 // pass) for the compute path — then one trace pass (shaders/trace_rayquery.comp.glsl,
-// trace_pipeline.*.glsl or trace_compute.comp.glsl) with its bindings and push constants. A backend replays it (backends/vulkan/render.cpp); the CPU
-// renderer (render_image.h) is its reference.
+// trace_pipeline.*.glsl or trace_compute.comp.glsl) with its bindings and push constants. A backend
+// replays it (backends/vulkan/render.cpp); the CPU renderer (render_image.h) is its reference.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -61,12 +61,17 @@ BL_FN uint cellAxisMask(uint v, uint bit0Ones, uint bit0Zeros, uint bit1Ones, ui
 
 BL_FN uvec2 cellBoxMask(uvec3 a, uvec3 b) {
   uint mx = 0u, my = 0u, mzLo = 0u, mzHi = 0u;
-  for (uint v = a.x; v <= b.x; ++v) mx |= cellAxisMask(v, 0xAAAAAAAAu, 0x55555555u, 0xFF00FF00u, 0x00FF00FFu);
-  for (uint v = a.y; v <= b.y; ++v) my |= cellAxisMask(v, 0xCCCCCCCCu, 0x33333333u, 0xFFFF0000u, 0x0000FFFFu);
+  for (uint v = a.x; v <= b.x; ++v)
+    mx |= cellAxisMask(v, 0xAAAAAAAAu, 0x55555555u, 0xFF00FF00u, 0x00FF00FFu);
+  for (uint v = a.y; v <= b.y; ++v)
+    my |= cellAxisMask(v, 0xCCCCCCCCu, 0x33333333u, 0xFFFF0000u, 0x0000FFFFu);
   for (uint v = a.z; v <= b.z; ++v) {
     // z1 (slot bit 5) picks the word: z = 0, 1 in lo, 2, 3 in hi.
     uint m = (v & 1u) != 0u ? 0xF0F0F0F0u : 0x0F0F0F0Fu;
-    if ((v & 2u) != 0u) mzHi |= m; else mzLo |= m;
+    if ((v & 2u) != 0u)
+      mzHi |= m;
+    else
+      mzLo |= m;
   }
   return uvec2(mx & my & mzLo, mx & my & mzHi);
 }

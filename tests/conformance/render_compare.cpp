@@ -26,8 +26,9 @@ dvec3 rotateInverse(const dquat& q, const dvec3& v) {
   return {v[0] + w * t2[0] + c[0], v[1] + w * t2[1] + c[1], v[2] + w * t2[2] + c[2]};
 }
 
-// (expectNoHolesAtBrickSeams) A tilted box: its faces cross brick faces along many lines. Every pixel whose ray hits the
-// box shrunk by two voxels (an analytic silhouette, away from the edges) must be a hit.
+// (expectNoHolesAtBrickSeams) A tilted box: its faces cross brick faces along many lines. Every
+// pixel whose ray hits the box shrunk by two voxels (an analytic silhouette, away from the edges)
+// must be a hit.
 template <class Renderer>
 Result<vk::GpuRenderResult> renderWith(const vk::Device& device, const vk::GpuBuild& build,
                                        const render::RenderStep& step) {

@@ -44,7 +44,9 @@ TEST(Render, DepthViewMatchesCpu) {
 }
 
 // A tilted box: no holes at brick seams (render_compare.h).
-TEST(Render, NoHolesAtBrickSeams) { expectNoHolesAtBrickSeams(kPath); }
+TEST(Render, NoHolesAtBrickSeams) {
+  expectNoHolesAtBrickSeams(kPath);
+}
 
 TEST(Render, PlanRejectsBadInput) {
   render::RenderStepInput in;

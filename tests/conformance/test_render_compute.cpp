@@ -1,10 +1,10 @@
-// test_render_compute.cpp — the Vulkan render step's compute path (backends/vulkan/render_compute.h:
-// no ray tracing, a DDA over the cell table built on the GPU) against the CPU renderer
-// (core/render), on the same atlas, camera and image size, with the validation layer on, by the
-// rules of the other paths (render_compare.h: hit masks agree on >= 99.9% of pixels, depths
-// within half a voxel where both hit, colours close, no holes at brick seams), on every bundled
-// scene; and its pixels against the ray-query path's (the same bricks in the same order, the
-// same march: the same pixels, bit for bit, near the origin).
+// test_render_compute.cpp — the Vulkan render step's compute path
+// (backends/vulkan/render_compute.h: no ray tracing, a DDA over the cell table built on the GPU)
+// against the CPU renderer (core/render), on the same atlas, camera and image size, with the
+// validation layer on, by the rules of the other paths (render_compare.h: hit masks agree on
+// >= 99.9% of pixels, depths within half a voxel where both hit, colours close, no holes at brick
+// seams), on every bundled scene; and its pixels against the ray-query path's (the same bricks in
+// the same order, the same march: the same pixels, bit for bit, near the origin).
 #include <cstdio>
 #include <cstring>
 
@@ -44,7 +44,9 @@ TEST(RenderCompute, TorusDepthViewMatchesCpu) {
                    0.999);
 }
 
-TEST(RenderCompute, NoHolesAtBrickSeams) { expectNoHolesAtBrickSeams(kPath); }
+TEST(RenderCompute, NoHolesAtBrickSeams) {
+  expectNoHolesAtBrickSeams(kPath);
+}
 
 // The same pixels as the ray-query path: hit or miss, hit brick and depth bit for bit, steps
 // (the step view) — on the bundled scenes and in the depth view of the torus.
@@ -67,8 +69,10 @@ TEST(RenderCompute, HitsIdenticalToRayQuery) {
                 std::memcmp(&a.t, &b.t, sizeof a.t) != 0 || a.steps != b.steps;
     }
     EXPECT_GT(hits, c.gpu.pixels.size() / 20) << name;
-    std::printf("[ render ] compute vs rayquery, %s: %zu of %zu pixels differ (%zu hit/miss, %zu "
-                "depth)\n", name, differ, c.gpu.pixels.size(), hitDiffer, depthDiffer);
+    std::printf(
+        "[ render ] compute vs rayquery, %s: %zu of %zu pixels differ (%zu hit/miss, %zu "
+        "depth)\n",
+        name, differ, c.gpu.pixels.size(), hitDiffer, depthDiffer);
     if (std::strcmp(name, "far_away.json") == 0) {
       // 10,000 units from the origin the ray-query path's BLAS holds world-space float boxes
       // (shaders/lib/aabb.h: float ulp there ~ 1/12 voxel), so a brick a ray only grazes may be

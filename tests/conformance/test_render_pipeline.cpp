@@ -41,7 +41,8 @@ TEST(RenderPipeline, TracePathChoice) {
   const vk::Device& device = gpuBackend->device();
   auto autoPath = vk::chooseTracePath(device, vk::TracePath::Auto);
   ASSERT_TRUE(autoPath.ok()) << (autoPath.ok() ? "" : autoPath.error());
-  EXPECT_EQ(*autoPath, device.info().type == "cpu" ? vk::TracePath::Compute : vk::TracePath::RayQuery)
+  EXPECT_EQ(*autoPath,
+            device.info().type == "cpu" ? vk::TracePath::Compute : vk::TracePath::RayQuery)
       << "compute on a CPU device (lavapipe), else ray queries first where the device has them";
   auto forced = vk::chooseTracePath(device, vk::TracePath::Pipeline);
   ASSERT_TRUE(forced.ok());
