@@ -19,8 +19,8 @@ namespace {
 const char* kHelp =
     "usage: bricklayer view SCENE.json [options]\n"
     "\n"
-    "Opens a window that shows the scene built and ray-traced on the Vulkan device (ray\n"
-    "queries, or the ray-tracing pipeline on devices without them), copied to the window's\n"
+    "Opens a window that shows the scene built and traced on the Vulkan device (ray queries,\n"
+    "the ray-tracing pipeline, or compute only: --trace), copied to the window's\n"
     "swapchain on the GPU, with a panel (Dear ImGui): bricks per level, GPU times per pass,\n"
     "memory, the view, trace path, culling, voxel size, animation and the edit list (select an\n"
     "edit and change it: the field is rebuilt on the next frame). The scene is reloaded when its\n"
@@ -42,7 +42,8 @@ const char* kHelp =
     "  --resize-at K:WxH       after frame K resize the window to W x H (tests)\n"
     "  --eye x,y,z --target x,y,z --fov deg   initial camera (default: the scene's)\n"
     "  --voxel-size V          build at this voxel size\n"
-    "  --trace auto|rayquery|pipeline   trace path (auto: ray queries if the device has them)\n"
+    "  --trace auto|rayquery|pipeline|compute   trace path (auto: ray queries if the device has\n"
+    "                          them, else the pipeline, else compute; compute on lavapipe)\n"
     "  --no-ui                 start with the panel hidden (screenshots then show only the "
     "render)\n"
     "  --print-stats           print one line per frame (bricks, trace time) to stdout\n"
@@ -97,8 +98,9 @@ int cmdView(const Args& args) {
        resizeFrame < 1 || resizeW < 1 || resizeH < 1 || resizeW > 16384 || resizeH > 16384))
     r.setError("--resize-at must be K:WxH (frame K >= 1, size in pixels)");
   if (fov && !(*fov > 0 && *fov < 180)) r.setError("--fov must be between 0 and 180 degrees");
-  if (trace && *trace != "auto" && *trace != "rayquery" && *trace != "pipeline")
-    r.setError("--trace must be auto, rayquery or pipeline");
+  if (trace && *trace != "auto" && *trace != "rayquery" && *trace != "pipeline" &&
+      *trace != "compute")
+    r.setError("--trace must be auto, rayquery, pipeline or compute");
   if (choice.name == "cpu") r.setError("--backend cpu: the viewer runs on Vulkan only");
   if (r.failed()) return r.fail();
 
