@@ -36,8 +36,7 @@ uvec3 meshCell(uint c) { return uvec3(c % 7u, (c / 7u) % 7u, c / 49u); }
 uint meshCellMask(uvec3 c) {
   uint m = 0u;
   for (uint k = 0u; k < 8u; ++k)
-    if (meshInside(meshPoint(c.x + meshBit(k, 0u), c.y + meshBit(k, 1u), c.z + meshBit(k, 2u))))
-      m |= 1u << k;
+    if (meshInside(meshCornerPoint(c, k))) m |= 1u << k;
   return m;
 }
 

@@ -42,9 +42,7 @@ void scanThreadTotals(uint total) {
   barrier();
 }
 
-int sampleAt(uvec3 c, uint k) {
-  return meshQ[meshPoint(c.x + meshBit(k, 0u), c.y + meshBit(k, 1u), c.z + meshBit(k, 2u))];
-}
+int sampleAt(uvec3 c, uint k) { return meshQ[meshCornerPoint(c, k)]; }
 
 uint vertexIndex(uint base, uint name) {
   uint p = name >> 3u, d = name & 7u;
@@ -79,7 +77,7 @@ void main() {
     uvec3 pt = uvec3(p % 8u, (p / 8u) % 8u, p / 64u);
     for (uint d = 1u; d < 8u; ++d) {
       if (((m >> d) & 1u) == 0u) continue;
-      uint far = p + meshPoint(meshBit(d, 0u), meshBit(d, 1u), meshBit(d, 2u));
+      uint far = meshCornerPoint(pt, d);
       uvec3 c = meshNormalCell(pt, d);
       vec4 lo = vec4(float(sampleAt(c, 0u)), float(sampleAt(c, 1u)), float(sampleAt(c, 2u)), float(sampleAt(c, 3u)));
       vec4 hi = vec4(float(sampleAt(c, 4u)), float(sampleAt(c, 5u)), float(sampleAt(c, 6u)), float(sampleAt(c, 7u)));

@@ -30,23 +30,20 @@ class BrickLattice {
     for (uint32_t p = 0; p < 512; ++p) m_mask[p] = edgeMask(p);
   }
 
-  int q(uint32_t p) const { return m_q[p]; }
   bool inside(uint32_t p) const { return m_q[p] < 0; }
   uint32_t mask(uint32_t p) const { return m_mask[p]; }
 
   uint32_t cellMask(uint32_t cx, uint32_t cy, uint32_t cz) const {
     uint32_t m = 0;
-    for (uint32_t k = 0; k < 8; ++k)
-      m |= uint32_t(inside(corner(cx, cy, cz, k))) << k;
+    for (uint32_t k = 0; k < 8; ++k) m |= uint32_t(inside(glsl::meshCornerPoint(uvec3(cx, cy, cz), k))) << k;
     return m;
   }
 
   MeshVertex vertex(uint32_t p, uint32_t d) const {
     const uvec3 pt(p % 8, p / 8 % 8, p / 64);
-    const uint32_t far = p + glsl::meshPoint(glsl::meshBit(d, 0), glsl::meshBit(d, 1),
-                                             glsl::meshBit(d, 2));
+    const uint32_t far = glsl::meshCornerPoint(pt, d);
     const uvec3 c = glsl::meshNormalCell(pt, d);
-    auto at = [&](uint32_t k) { return float(m_q[corner(c.x, c.y, c.z, k)]); };
+    auto at = [&](uint32_t k) { return float(m_q[glsl::meshCornerPoint(c, k)]); };
     const vec4 lo(at(0), at(1), at(2), at(3)), hi(at(4), at(5), at(6), at(7));
     const auto& coord = m_atlas.coords[m_brick];
     const vec4 originVoxel(float(m_atlas.origin[0]), float(m_atlas.origin[1]),
@@ -57,10 +54,6 @@ class BrickLattice {
   }
 
  private:
-  static uint32_t corner(uint32_t cx, uint32_t cy, uint32_t cz, uint32_t k) {
-    return glsl::meshPoint(cx + glsl::meshBit(k, 0), cy + glsl::meshBit(k, 1),
-                           cz + glsl::meshBit(k, 2));
-  }
   uint32_t edgeMask(uint32_t p) const {
     const uint32_t x = p % 8, y = p / 8 % 8, z = p / 64;
     uint32_t far = 0;
@@ -112,13 +105,15 @@ void meshEmit(const BrickAtlas& atlas, size_t brick, uint32_t vertexBase, MeshVe
       for (uint32_t cx = 0; cx < 7; ++cx) {
         const uint32_t m = l.cellMask(cx, cy, cz);
         if (m == 0 || m == 255) continue;
-        for (uint32_t tet = 0; tet < 6; ++tet)
-          for (uint32_t k = 0; k < glsl::meshTetTriangleCount(m, tet); ++k, ++t) {
+        for (uint32_t tet = 0; tet < 6; ++tet) {
+          const uint32_t n = glsl::meshTetTriangleCount(m, tet);
+          for (uint32_t k = 0; k < n; ++k, ++t) {
             const uvec3 e = glsl::meshTetTriangle(m, tet, k);
             triangles[3 * t + 0] = index(glsl::meshCellEdgeName(cx, cy, cz, e.x));
             triangles[3 * t + 1] = index(glsl::meshCellEdgeName(cx, cy, cz, e.y));
             triangles[3 * t + 2] = index(glsl::meshCellEdgeName(cx, cy, cz, e.z));
           }
+        }
       }
 }
 

@@ -141,18 +141,14 @@ Result<ConstructionPlan> fittedPlan(const Grid& grid, const BuildOptions& option
   // Capacities floor + t (caps - floor): the largest t in [0, 1] that fits, by bisection (the
   // plan's bytes grow with t; 20 steps get within 1e-6 of it).
   auto at = [&](double t) {
+    auto between = [t](uint32_t lo, uint32_t hi) {
+      return lo + uint32_t(t * double(hi - std::min(hi, lo)));
+    };
     Capacities c;
-    c.bricks =
-        floor.bricks + uint32_t(t * double(caps.bricks - std::min(caps.bricks, floor.bricks)));
-    c.listEntries =
-        floor.listEntries +
-        uint32_t(t * double(caps.listEntries - std::min(caps.listEntries, floor.listEntries)));
-    c.meshVertices =
-        floor.meshVertices +
-        uint32_t(t * double(caps.meshVertices - std::min(caps.meshVertices, floor.meshVertices)));
-    c.meshTriangles =
-        floor.meshTriangles +
-        uint32_t(t * double(caps.meshTriangles - std::min(caps.meshTriangles, floor.meshTriangles)));
+    c.bricks = between(floor.bricks, caps.bricks);
+    c.listEntries = between(floor.listEntries, caps.listEntries);
+    c.meshVertices = between(floor.meshVertices, caps.meshVertices);
+    c.meshTriangles = between(floor.meshTriangles, caps.meshTriangles);
     return c;
   };
   double lo = 0, hi = 1;

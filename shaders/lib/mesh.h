@@ -38,6 +38,11 @@ BL_FN uint meshBit(uint k, uint axis) { return (k >> axis) & 1u; }
 // Brick point index of lattice point (x, y, z).
 BL_FN uint meshPoint(uint x, uint y, uint z) { return x + 8u * y + 64u * z; }
 
+// Brick point index of p + the offset of corner (or direction bits) k.
+BL_FN uint meshCornerPoint(uvec3 p, uint k) {
+  return meshPoint(p.x + meshBit(k, 0u), p.y + meshBit(k, 1u), p.z + meshBit(k, 2u));
+}
+
 // The fraction from the inside end of the edge (q_in < 0 <= q_out) to the zero of the linear
 // interpolant, in 1/65536, rounded to nearest (ties up), clamped. -q_in <= 32768, so
 // -q_in * 65536 + (q_out - q_in) / 2 < 2^32.
@@ -163,16 +168,12 @@ BL_FN uvec4 meshTetCorners(uint t) {
   return uvec4(0u, c1, c1 | (1u << b), 7u);
 }
 
-BL_FN uint meshTetCorner(uvec4 corners, uint i) {
-  return i == 0u ? corners.x : (i == 1u ? corners.y : (i == 2u ? corners.z : corners.w));
-}
-
 // Triangles of tetrahedron t of a cell whose corner k is inside where bit k of insideMask is:
 // 0, 1 (one corner apart from the rest) or 2 (two and two: a quad).
 BL_FN uint meshTetTriangleCount(uint insideMask, uint t) {
   uvec4 c = meshTetCorners(t);
   uint n = 0u;
-  for (uint i = 0u; i < 4u; ++i) n += (insideMask >> meshTetCorner(c, i)) & 1u;
+  for (uint i = 0u; i < 4u; ++i) n += (insideMask >> c[i]) & 1u;
   return n == 0u || n == 4u ? 0u : (n == 2u ? 2u : 1u);
 }
 
@@ -214,7 +215,7 @@ BL_FN uvec3 meshTetTriangle(uint insideMask, uint t, uint which) {
   uvec4 outs = uvec4(0u, 0u, 0u, 0u);
   uint ni = 0u, no = 0u;
   for (uint i = 0u; i < 4u; ++i) {
-    uint k = meshTetCorner(c, i);
+    uint k = c[i];
     if (((insideMask >> k) & 1u) != 0u) {
       ins[ni] = k;
       ni += 1u;
