@@ -1,5 +1,15 @@
 # The `bricklayer` CLI: one file per command (cmd_<name>.cpp), all thin over core/.
+# Only backend_choice.cpp (the backend registry) tests BL_HAVE_*; what a build lacks is chosen
+# here by file: app/without/ holds the one-line errors that stand in for the viewer and the
+# D3D12 window.
 file(GLOB BL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT BL_WITH_D3D12)
+  list(FILTER BL_APP_SOURCES EXCLUDE REGEX "/cmd_view_d3d12\\.cpp$")
+  list(APPEND BL_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/without/view_d3d12_none.cpp)
+endif()
+if(NOT BL_WITH_VIEWER)
+  list(APPEND BL_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/without/viewer_none.cpp)
+endif()
 add_executable(bricklayer ${BL_APP_SOURCES})
 target_link_libraries(bricklayer PRIVATE bl_core bl_vdb)
 bl_target_defaults(bricklayer)

@@ -1,4 +1,6 @@
-// backend_choice.h — `--backend`, `--device`, `--validation`, shared by build/render/bench/compare.
+// backend_choice.h — the backend registry: `--backend`, `--device`, `--validation`, shared by
+// build/render/bench/compare/view, and the device list. The one file of app/ that knows which
+// APIs this build has (BL_HAVE_*); every command above it is API-free.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -33,6 +35,9 @@ void applyBudgets(BuildOptions& options, const ConstructionBackend& backend,
                   std::optional<uint64_t> brickBudget, std::optional<uint64_t> listBudget);
 // Whether this build has the backend ("cpu" always; "vulkan" / "d3d12" where compiled in).
 bool backendCompiledIn(const std::string& name);
+// `bricklayer devices`: every API's devices on stdout (D3D12 adapters in Windows builds, then
+// the Vulkan devices) with the index --device takes; the exit code.
+int printDevices();
 // "this build has no D3D12 backend (...)": the one-line error for a backend not compiled in.
 std::string notCompiledInError(const std::string& name);
 

@@ -20,14 +20,12 @@
 #include "app/cpu_memory.h"
 #include "app/min_median.h"
 #include "core/build_error_cause.h"
+#include "core/gpu/gpu_backend.h"
 #include "core/image_png.h"
 #include "core/render/camera.h"
 #include "core/scene_json.h"
 #include "shaders/shared/bl_config.h"
 
-#ifdef BL_HAVE_VULKAN
-#include "app/gpu_render.h"
-#endif
 
 namespace bl::app {
 
@@ -200,34 +198,20 @@ int cmdBench(const Args& args) {
     return 2;
   }
   const uint64_t n = runs ? *runs : 5;
-#ifdef BL_HAVE_VULKAN
-  auto* vulkan = dynamic_cast<vk::VulkanBackend*>(backend->get());
-  vk::TracePath trace = vk::TracePath::Auto;
+  GpuBackend* gpu = GpuBackend::of(**backend);
+  TracePath trace = TracePath::Auto;
   if (traceName) {
-    auto t = vk::parseTracePath(*traceName);
+    auto t = parseTracePath(*traceName);
     if (!t) {
       std::fprintf(stderr, "bricklayer bench: %s\n", t.error().c_str());
       return 2;
     }
     trace = *t;
   }
-#else
-  (void)traceName;
-  (void)renderOut;
-#endif
-  if (renderSize) {
-#ifdef BL_HAVE_VULKAN
-    if (!vulkan) {
-      std::fprintf(
-          stderr,
-          "bricklayer bench: --render times the Vulkan render step: use --backend vulkan\n");
-      return 2;
-    }
-#else
+  if (renderSize && !gpu) {
     std::fprintf(stderr,
-                 "bricklayer bench: --render needs the Vulkan backend, which this build lacks\n");
+                 "bricklayer bench: --render times the GPU render step: use --backend vulkan\n");
     return 2;
-#endif
   }
   std::vector<Config> configs;
   std::string deviceName;
@@ -261,7 +245,6 @@ int cmdBench(const Args& args) {
           return 2;
         }
         deviceName = out->report.device;
-#ifdef BL_HAVE_VULKAN
         if (renderSize && cull && i == n) {  // the render step over the last culled build
           render::RenderOptions ro;
           ro.width = renderW;
@@ -272,7 +255,7 @@ int cmdBench(const Args& args) {
                                                             render::kDefaultFovDegrees);
           if (tty)
             std::fprintf(stderr, "\rbench: voxel %g render %dx%d          ", v, renderW, renderH);
-          auto img = renderOnVulkan(*vulkan, out->atlas, ro, trace, int(n) + 1);
+          auto img = gpu->render(out->atlas, ro, trace, int(n) + 1);
           if (!img) {
             char at[64];
             std::snprintf(at, sizeof at, "render at voxel %g: ", v);
@@ -286,7 +269,7 @@ int cmdBench(const Args& args) {
           c.rendered = true;
           c.asMs = stat(as);
           c.traceMs = stat(tr);
-          c.tracePath = vk::tracePathName(img->path);
+          c.tracePath = tracePathName(img->path);
           c.blasBytes = img->runs.back().accelSizes.blasBytes;
           c.tlasBytes = img->runs.back().accelSizes.tlasBytes;
           c.scratchBytes = img->runs.back().accelSizes.scratchBytes;
@@ -294,14 +277,13 @@ int cmdBench(const Args& args) {
           if (renderOut) {
             char name[64];
             std::snprintf(name, sizeof name, "%g.png", v);
-            const vk::GpuRenderResult& last = img->runs.back();
+            const GpuRenderResult& last = img->runs.back();
             if (Status st = writePng(*renderOut + name, last.width, last.height, last.rgba); !st) {
               std::fprintf(stderr, "bricklayer bench: %s\n", st.error().c_str());
               return 2;
             }
           }
         }
-#endif
         c.bricks = out->atlas.brickCount();
         c.meanEdits = out->report.editsPerBrick.mean;
         c.evaluations = out->report.editsPerBrick.total * BL_BRICK_SAMPLE_COUNT;

@@ -17,14 +17,9 @@
 #include "app/cpu_memory.h"
 #include "core/atlas_diff.h"
 #include "core/atlas_file.h"
+#include "core/gpu/gpu_backend.h"
 #include "core/scene_json.h"
 
-#ifdef BL_HAVE_VULKAN
-#include "backends/vulkan/vulkan_backend.h"
-#endif
-#ifdef BL_HAVE_D3D12
-#include "backends/d3d12/d3d12_backend.h"
-#endif
 
 namespace bl::app {
 
@@ -59,6 +54,7 @@ struct Built {
   std::string device;
   BrickAtlas atlas;
   double wallMs = 0;
+  uint32_t validationErrors = 0;  // the API's validation layer errors after its build
 };
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -68,17 +64,6 @@ std::vector<std::string> splitList(const std::string& s) {
   while (std::getline(in, item, ',')) out.push_back(item);
   if (!s.empty() && s.back() == ',') out.push_back("");
   return out;
-}
-
-uint32_t validationErrors(const std::string& backend) {
-#ifdef BL_HAVE_VULKAN
-  if (backend == "vulkan") return vk::validationErrorCount();
-#endif
-#ifdef BL_HAVE_D3D12
-  if (backend == "d3d12") return d3d12::validationErrorCount();
-#endif
-  (void)backend;
-  return 0;
 }
 
 int fail(const std::string& message) {
@@ -158,6 +143,9 @@ int cmdCompare(const Args& args) {
     b.device = out->report.device;
     b.wallMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    // The API's validation (debug) layer errors so far: each backend is built once here.
+    if (const GpuBackend* gpu = GpuBackend::of(**backend); gpu && common.validation)
+      b.validationErrors = gpu->replayer().validationErrors();
     b.atlas = std::move(out->atlas);
     if (outDir) {
       const std::string file = *outDir + "/" + n + ".brk";
@@ -169,7 +157,7 @@ int cmdCompare(const Args& args) {
   bool allIdentical = true;
   std::vector<uint32_t> errors;
   for (const Built& b : built) {
-    errors.push_back(common.validation ? validationErrors(b.backend) : 0);
+    errors.push_back(b.validationErrors);
     if (errors.back()) allIdentical = false;
   }
   nlohmann::json jpairs = nlohmann::json::array();

@@ -22,19 +22,13 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "core/atlas_file.h"
+#include "core/gpu/gpu_backend.h"
 #include "core/image_png.h"
 #include "core/reference/reference.h"
 #include "core/render/camera.h"
 #include "core/render/render_image.h"
 #include "core/scene_json.h"
 
-#ifdef BL_HAVE_D3D12
-#include "app/render_d3d12.h"
-#endif
-#ifdef BL_HAVE_VULKAN
-#include "app/gpu_render.h"
-#include "backends/vulkan/device.h"
-#endif
 
 namespace bl::app {
 namespace {
@@ -93,28 +87,28 @@ int fail(const std::string& message) {
   return 2;
 }
 
-#ifdef BL_HAVE_VULKAN
 std::string fixed(double v, int digits) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
   return b;
 }
 
-// The render step (ray queries or the ray-tracing pipeline: `trace`) over the backend's last
-// build (`atlas`: its header and leaf coordinates; the samples stayed on the GPU). With runs > 0:
-// one warm-up, then `runs` timed renders (each rebuilds the acceleration structures); times are min
-// / median of those.
-int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
-                const render::RenderOptions& ro, const std::string& input, const std::string& out,
-                bool json, double buildMs, vk::TracePath trace, int runs) {
+// The render step (ray queries, the ray-tracing pipeline or compute: `trace`) over the GPU
+// backend's last build (`atlas`: its header and leaf coordinates; the samples stayed on the GPU),
+// on any API. With runs > 0: one warm-up, then `runs` timed renders (each rebuilds the
+// acceleration structures); times are min / median of those.
+int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::RenderOptions& ro,
+                const std::string& input, const std::string& out, bool json, double buildMs,
+                TracePath trace, int runs) {
   auto t0 = std::chrono::steady_clock::now();
-  auto rendered = renderOnVulkan(backend, atlas, ro, trace, runs > 0 ? runs + 1 : 1);
+  auto rendered = backend.render(atlas, ro, trace, runs > 0 ? runs + 1 : 1);
   if (!rendered) return failCommand("render", rendered.failure());
   const double wallMs = msSince(t0) / double(rendered->runs.size());
-  const vk::GpuRenderResult& img = rendered->runs.back();
-  const char* pathName = vk::tracePathName(rendered->path);
+  const GpuRenderResult& img = rendered->runs.back();
+  const char* pathName = tracePathName(rendered->path);
+  const std::string device = backend.deviceName();
   // What is built before the trace: acceleration structures, or the compute path's cell table.
-  const bool compute = rendered->path == vk::TracePath::Compute;
+  const bool compute = rendered->path == TracePath::Compute;
   const std::string structure = compute ? "cell table" : "AS build";
   if (Status s = writePng(out, img.width, img.height, img.rgba); !s) return fail(s.error());
 
@@ -131,8 +125,8 @@ int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
     nlohmann::json j;
     j["input"] = input;
     j["out"] = out;
-    j["backend"] = "vulkan";
-    j["device"] = backend.device().info().name;
+    j["backend"] = backend.name();
+    j["device"] = device;
     j["trace_path"] = pathName;
     j["view"] = render::viewName(ro.view);
     j["width"] = img.width;
@@ -168,15 +162,14 @@ int renderOnGpu(vk::VulkanBackend& backend, const BrickAtlas& atlas,
             fixed(tr.min, 2) + " / " + fixed(tr.median, 2) + " ms (min / median of " +
             std::to_string(runs) + " runs)";
   std::printf(
-      "%s: %dx%d %s (vulkan %s, %s), %zu bricks, %llu hit pixels (%.1f%%), %s, "
+      "%s: %dx%d %s (%s %s, %s), %zu bricks, %llu hit pixels (%.1f%%), %s, "
       "%.2f Mrays/s, build %d ms\n",
-      out.c_str(), img.width, img.height, render::viewName(ro.view), pathName,
-      backend.device().info().name.c_str(), atlas.brickCount(), (unsigned long long)img.hitPixels,
+      out.c_str(), img.width, img.height, render::viewName(ro.view), backend.name().c_str(),
+      pathName, device.c_str(), atlas.brickCount(), (unsigned long long)img.hitPixels,
       100.0 * double(img.hitPixels) / pixels, times.c_str(), raysPerSecond / 1e6,
       int(buildMs + 0.5));
   return 0;
 }
-#endif
 }  // namespace
 
 int cmdRender(const Args& args) {
@@ -229,85 +222,37 @@ int cmdRender(const Args& args) {
         "--view edits needs a SCENE.json: a .brk file does not store per-brick edit counts");
   if (isAtlas && voxelSize)
     return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
-  if (isAtlas && choice.name == "vulkan")
-    return fail("--backend vulkan renders scene files only (" + input +
+  if (isAtlas && choice.name != "cpu" && choice.name != "auto")
+    return fail("--backend " + choice.name + " renders scene files only (" + input +
                 " is an atlas: use --backend cpu)");
-
-  // D3D12 (Windows builds): inline ray queries only; no --runs / --trace.
-  if (choice.name == "d3d12") {
-    if (!backendCompiledIn("d3d12")) return fail(notCompiledInError("d3d12"));
-    if (isAtlas)
-      return fail("--backend d3d12 renders scene files only (" + input +
-                  " is an atlas: use --backend cpu)");
-    if (traceName && *traceName != "rayquery" && *traceName != "auto")
-      return fail("--trace " + *traceName +
-                  ": the D3D12 backend traces with inline ray queries (DXR 1.1) only");
-    if (runs) return fail("--runs times the GPU render step on Vulkan only");
-  }
   if (runs && (*runs < 1 || *runs > 1000)) return fail("--runs must be 1..1000");
   if (runs && choice.name == "cpu")
     return fail("--runs times the GPU render step: use it with --backend vulkan");
   if (traceName && choice.name == "cpu")
     return fail("--trace chooses the GPU trace path: use it with --backend vulkan or auto");
-#ifdef BL_HAVE_VULKAN
-  vk::TracePath trace = vk::TracePath::Auto;
+  TracePath trace = TracePath::Auto;
   if (traceName) {
-    auto t = vk::parseTracePath(*traceName);
+    auto t = parseTracePath(*traceName);
     if (!t) return fail(t.error());
     trace = *t;
   }
-  // The GPU path: a Vulkan backend whose device has ray queries or the ray-tracing pipeline (auto
-  // falls back to the CPU); --trace may force one.
-  std::unique_ptr<ConstructionBackend> gpuBackend;
-  vk::VulkanBackend* vulkan = nullptr;
-  if (!isAtlas && choice.name != "cpu" && choice.name != "d3d12") {
-    auto b = vk::makeVulkanBackend({.deviceIndex = choice.device,
-                                    .validation = choice.validation,
-                                    .memoryLimitBytes = choice.gpuMemory});
-    if (b) {
-      auto* vb = static_cast<vk::VulkanBackend*>(b->get());
-      auto path = vk::chooseTracePath(vb->device(), trace);
-      if (path) {
-        gpuBackend = std::move(*b);
-        vulkan = vb;
-      } else if (choice.name == "vulkan") {
+  // The GPU path: a GPU backend whose device can trace on `trace` (auto falls back to the CPU).
+  std::unique_ptr<ConstructionBackend> gpuOwner;
+  GpuBackend* gpu = nullptr;
+  if (!isAtlas && choice.name != "cpu") {
+    auto b = makeBackend(choice);
+    if (!b) return fail(b.error());
+    if (GpuBackend* g = GpuBackend::of(**b)) {
+      if (auto path = g->chooseTracePath(trace)) {
+        gpu = g;
+        gpuOwner = std::move(*b);
+      } else if (choice.name != "auto") {
         return fail(path.error() + " (use --backend cpu)");
       }
-    } else if (choice.name == "vulkan") {
-      return fail(b.error());
     }
   }
-  if (runs && !vulkan)
-    return fail("--runs times the GPU render step, and no Vulkan device that can trace was found");
-#else
-  (void)traceName;
-  if (choice.name == "vulkan") return fail("this build has no Vulkan backend");
-  if (runs) return fail("--runs times the GPU render step: this build has no Vulkan backend");
-#endif
-
-#ifdef BL_HAVE_D3D12
-  // The D3D12 path (--backend d3d12; auto in a build without a usable Vulkan device): an
-  // adapter with DXR 1.1.
-  std::unique_ptr<ConstructionBackend> d3dOwner;
-  d3d12::D3d12Backend* d3d = nullptr;
-#ifdef BL_HAVE_VULKAN
-  const bool haveVulkan = vulkan != nullptr;
-#else
-  const bool haveVulkan = false;
-#endif
-  if (!isAtlas && (choice.name == "d3d12" || (choice.name == "auto" && !haveVulkan))) {
-    auto b = d3d12::makeD3d12Backend({.deviceIndex = choice.device,
-                                      .warp = choice.warp,
-                                      .validation = choice.validation,
-                                      .memoryLimitBytes = choice.gpuMemory});
-    if (b) {
-      d3dOwner = std::move(*b);
-      d3d = static_cast<d3d12::D3d12Backend*>(d3dOwner.get());
-    } else if (choice.name == "d3d12") {
-      return fail(b.error());
-    }
-  }
-#endif
+  if (runs && !gpu)
+    return fail("--runs times the GPU render step, and no GPU device that can trace was found");
 
   // The atlas: read, or built from the scene.
   auto t0 = std::chrono::steady_clock::now();
@@ -325,13 +270,6 @@ int cmdRender(const Args& args) {
     BuildOptions options;
     if (voxelSize) options.voxelSize = *voxelSize;
     if (threads) options.threads = *threads;
-    ConstructionBackend* gpu = nullptr;
-#ifdef BL_HAVE_VULKAN
-    if (vulkan) gpu = vulkan;
-#endif
-#ifdef BL_HAVE_D3D12
-    if (d3d) gpu = d3d;
-#endif
     // A GPU build keeps its samples on the GPU, where the render step reads them: only the
     // leaf bricks come back (the atlas's coordinates frame the default camera).
     if (gpu) applyBudgets(options, *gpu, std::nullopt, std::nullopt);
@@ -360,14 +298,8 @@ int cmdRender(const Args& args) {
   if (target) ro.camera.target = *target;
   if (fov) ro.camera.fovDegrees = *fov;
   if (ro.camera.eye == ro.camera.target) return fail("--eye and --target must differ");
-#ifdef BL_HAVE_D3D12
-  if (d3d) return renderOnD3d12(*d3d, atlas, ro, input, *out, json, buildMs);
-#endif
-#ifdef BL_HAVE_VULKAN
-  if (vulkan)
-    return renderOnGpu(*vulkan, atlas, ro, input, *out, json, buildMs, trace,
-                       runs ? int(*runs) : 0);
-#endif
+  if (gpu)
+    return renderOnGpu(*gpu, atlas, ro, input, *out, json, buildMs, trace, runs ? int(*runs) : 0);
 
   const bool tty = isatty(2);
   std::atomic<int> shownPercent{-1};

@@ -10,9 +10,7 @@
 #include "cli_args.h"
 #include "commands.h"
 
-#ifdef BL_HAVE_VIEWER
 #include "viewer/viewer.h"
-#endif
 
 namespace bl::app {
 namespace {
@@ -112,7 +110,6 @@ int cmdView(const Args& args) {
         stderr);
     return 2;
   }
-#ifdef BL_HAVE_VIEWER
   viewer::ViewerOptions o;
   o.scenePath = inputs[0];
   if (width) o.width = int(*width);
@@ -140,16 +137,7 @@ int cmdView(const Args& args) {
   if (trace) o.trace = *trace;
   o.noUi = noUi;
   o.printStats = printStats;
-  return viewer::run(o);
-#else
-  (void)animate, (void)eye, (void)target, (void)resizeFrame, (void)noUi, (void)printStats,
-      (void)voxelSize;  // parsed (and checked) but unused without a viewer
-  std::fputs(
-      "bricklayer view: this build has no viewer (configure with GLFW: libglfw3-dev, and "
-      "-DBL_WITH_VIEWER=ON)\n",
-      stderr);
-  return 2;
-#endif
+  return viewer::run(o);  // app/without/viewer_none.cpp in a build without the viewer
 }
 
 }  // namespace bl::app

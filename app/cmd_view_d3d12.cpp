@@ -3,8 +3,8 @@
 // DXGI flip-model swapchain shows the render step over the scene built on D3D12, traced with
 // DXR 1.1 inline ray queries and copied to the back buffer on the GPU
 // (backends/d3d12/swapchain.h). Orbit camera; no panel (the Vulkan viewer's Dear ImGui panel
-// is not ported). main.cpp routes `view ... --backend d3d12` here; without D3D12 in the build
-// this is a one-line error.
+// is not ported). main.cpp routes `view ... --backend d3d12` here; compiled only with D3D12
+// in the build (without it, app/without/view_d3d12_none.cpp says so in one line).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,7 +17,6 @@
 #include "app/commands.h"
 #include "app/orbit_camera.h"
 
-#ifdef BL_HAVE_D3D12
 #ifndef WIN32_LEAN_AND_MEAN
 #define WIN32_LEAN_AND_MEAN
 #endif
@@ -37,7 +36,6 @@
 #include "core/render/camera.h"
 #include "core/render/render_image.h"
 #include "core/scene_json.h"
-#endif
 
 namespace bl::app {
 
@@ -71,7 +69,6 @@ int fail(const std::string& message) {
   return 2;
 }
 
-#ifdef BL_HAVE_D3D12
 // A backend's error keeps its kind: a GPU that stopped is exit 3 (core/gpu_fault.h).
 int fail(const Error& e) { return failCommand("view", e); }
 
@@ -127,7 +124,6 @@ LRESULT CALLBACK windowProc(HWND hwnd, UINT msg, WPARAM wp, LPARAM lp) {
     }
   return DefWindowProcW(hwnd, msg, wp, lp);
 }
-#endif
 }  // namespace
 
 int cmdViewD3d12(const Args& args) {
@@ -159,15 +155,11 @@ int cmdViewD3d12(const Args& args) {
   if (frames && (*frames < 1 || *frames > 1000000)) r.setError("--frames must be 1..1000000");
   if (fov && !(*fov > 0 && *fov < 180)) r.setError("--fov must be between 0 and 180 degrees");
   if (r.failed()) return r.fail();
-#ifndef BL_HAVE_D3D12
-  (void)printStats, (void)eye, (void)target, (void)voxelSize;
-  return fail(notCompiledInError("d3d12"));
-#else
   auto scene = loadScene(inputs[0]);
   if (!scene) return fail(scene.failure());
   auto backendResult = makeBackend(choice);
   if (!backendResult) return fail(backendResult.failure());
-  auto* backend = static_cast<d3d12::D3d12Backend*>(backendResult->get());
+  ConstructionBackend* backend = backendResult->get();
   BuildOptions options;
   if (voxelSize) options.voxelSize = *voxelSize;
   applyBudgets(options, *backend, std::nullopt, std::nullopt);
@@ -264,7 +256,6 @@ int cmdViewD3d12(const Args& args) {
   DestroyWindow(hwnd);
   UnregisterClassW(wc.lpszClassName, instance);
   return code;
-#endif
 }
 
 }  // namespace bl::app

@@ -281,9 +281,10 @@ int run(const ViewerOptions& o) {
                                      .surfaceInstanceExtensions = *extensions,
                                      .swapchain = true});
   if (!made) return fail(made.failure());
-  auto& backend = static_cast<vk::VulkanBackend&>(**made);
-  const vk::Device& device = backend.device();
-  auto requested = vk::parseTracePath(o.trace);
+  ConstructionBackend& backend = **made;
+  vk::VulkanReplayer& vulkan = *vk::vulkanReplayer(backend);
+  const vk::Device& device = vulkan.device();
+  auto requested = parseTracePath(o.trace);
   if (!requested) return fail(requested.failure());
   auto path = vk::chooseTracePath(device, *requested);
   if (!path) return fail(path.failure());
@@ -320,8 +321,8 @@ int run(const ViewerOptions& o) {
   PanelControls controls;
   controls.voxelSize = o.voxelSize > 0 ? o.voxelSize : shown.scene.voxelSize;
   controls.animate = o.animate;
-  controls.tracePath = *path == vk::TracePath::Pipeline  ? kPanelPipeline
-                       : *path == vk::TracePath::Compute ? kPanelCompute
+  controls.tracePath = *path == TracePath::Pipeline  ? kPanelPipeline
+                       : *path == TracePath::Compute ? kPanelCompute
                                                          : kPanelRayQuery;
   controls.vsync = o.vsync;
   PanelStats stats;
@@ -484,7 +485,7 @@ int run(const ViewerOptions& o) {
       }
       needBuild = false;
     }
-    const vk::GpuBuild* gpuBuild = backend.lastBuild();
+    const vk::GpuBuild* gpuBuild = vulkan.lastBuild();
     if (!gpuBuild) return fail("internal: the Vulkan backend kept no build");
 
     render::RenderOptions ro;
@@ -520,7 +521,7 @@ int run(const ViewerOptions& o) {
     target.recordCopy = [&](VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t h) {
       recordPresentCopy(cmd, color, w, h, dst, shotBuffer, uiPass, image);
     };
-    Result<vk::GpuRenderResult> rendered = Error{"internal: no renderer"};
+    Result<GpuRenderResult> rendered = Error{"internal: no renderer"};
     if (controls.tracePath == kPanelCompute) {
       if (!compute) {
         auto r = vk::ComputeRenderer::create(device);

@@ -9,13 +9,12 @@
 
 #include "buffer.h"
 #include "construction.h"
+#include "core/gpu/trace_path.h"
 #include "core/render/render_step.h"
 
 namespace bl::d3d12 {
 
-struct AccelSizes {
-  uint64_t blasBytes = 0, tlasBytes = 0, scratchBytes = 0, inputBytes = 0;
-};
+// AccelSizes: core/gpu/trace_path.h.
 
 class BrickAccel {
  public:

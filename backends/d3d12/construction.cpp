@@ -131,7 +131,7 @@ void GpuBuild::require(ID3D12GraphicsCommandList* list, ResourceId id, uint32_t 
   current = state;
 }
 
-Result<RunResult> Construction::run(const ConstructionPlan& plan) {
+Result<RunResult> Construction::run(const ConstructionPlan& plan, std::optional<AtlasReadback>) {
   auto statePlan = planStates(plan);
   if (!statePlan) return statePlan.failure();
   RunResult result;

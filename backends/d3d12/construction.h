@@ -14,6 +14,7 @@
 #include "buffer.h"
 #include "commands.h"
 #include "core/atlas.h"
+#include "core/backend.h"
 #include "core/passes/capacity.h"
 #include "core/passes/pass_list.h"
 #include "image.h"
@@ -47,7 +48,10 @@ class Construction {
   Construction(const Device& device, const PassPipelines& pipelines, CommandContext& commands)
       : m_device(device), m_pipelines(pipelines), m_commands(commands) {}
 
-  Result<RunResult> run(const passes::ConstructionPlan& plan);
+  // `readback` (what the caller reads next) is the Vulkan backend's hint for sizing its
+  // readback buffer meanwhile; here the buffer grows when a readback needs more.
+  Result<RunResult> run(const passes::ConstructionPlan& plan,
+                        std::optional<AtlasReadback> readback = std::nullopt);
 
   // Leaf bricks (coordinates and lists) and the atlas's coordinates; with `samples` also the
   // atlas samples, in brick order: the same BrickAtlas the Vulkan backend and the CPU reference

@@ -1,63 +1,35 @@
-// d3d12_backend.cpp — the ConstructionBackend over D3D12: grid and pass list from core,
-// replayed by construction.cpp; pools grow and the build is repeated when the GPU reports an
-// overflow, up to the budgets (core/passes/capacity.h) — the same loop as vulkan_backend.cpp.
+// d3d12_backend.cpp — the D3D12 replayer: construction.cpp runs the plans core makes,
+// render.cpp the render steps (inline ray queries, DXR 1.1); core's GpuBackend
+// (core/gpu/gpu_backend.h) drives both — the same driver as the Vulkan backend's.
 #include "d3d12_backend.h"
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 
 #include "construction.h"
-#include "core/grid.h"
-#include "core/passes/capacity.h"
-#include "core/passes/gpu_report.h"
+#include "core/gpu/gpu_backend.h"
+#include "core/gpu/keeping_replayer.h"
 #include "debug.h"
 #include "render.h"
+#include "swapchain.h"
 
 namespace bl::d3d12 {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-class D3d12BackendImpl final : public D3d12Backend {
+class D3d12Replayer final : public KeepingReplayer<GpuReplayer, Construction, GpuBuild> {
  public:
-  std::string name() const override { return "d3d12"; }
-  const Device& device() const override { return *m_device; }
-  const Dxc& dxc() const override { return *m_dxc; }
-  GpuBuild* lastBuild() override { return m_last.get(); }
-  std::string deviceName() const override { return m_device->info().name; }
-
-  Result<RenderOutput> renderLastBuild(const BrickAtlas& atlas, const render::RenderOptions& ro,
-                                       const RenderTarget* target) override {
-    if (!m_last) return Error{"internal: the D3D12 backend kept no build to render"};
-    const render::RenderStepInput in = render::renderStepInput(
-        atlas, ro, m_last->plan, m_last->atlas.extent(), m_last->leafBrickCount);
-    auto step = render::planRenderStep(in);
-    if (!step) return step.failure();
-    if (!m_renderer) {
-      auto r = RayQueryRenderer::create(*m_device, *m_dxc);
-      if (!r) return r.failure();
-      m_renderer = std::move(*r);
-    }
-    auto img = m_renderer->render(*m_last, *step, target ? *target : RenderTarget{});
-    if (!img) return img.failure();
-    RenderOutput out;
-    out.width = img->width;
-    out.height = img->height;
-    out.rgba = std::move(img->rgba);
-    out.hitPixels = img->hitPixels;
-    out.rays = img->rays;
-    out.asBuildMs = img->asBuildMs;
-    out.traceMs = img->traceMs;
-    out.blasBytes = img->accelSizes.blasBytes;
-    out.tlasBytes = img->accelSizes.tlasBytes;
-    out.scratchBytes = img->accelSizes.scratchBytes;
-    return out;
+  // The base's build and construction hold this device's resources: they go first.
+  ~D3d12Replayer() override {
+    m_last.reset();
+    m_construction.reset();
   }
+  std::string api() const override { return "d3d12"; }
+  std::string deviceName() const override { return m_device->info().name; }
+  std::string deviceLabel() const override {
+    return m_device->info().name + " (" + m_device->info().type + ")";
+  }
+  uint32_t validationErrors() const override { return debugLayerErrorCount(); }
+  const Device& device() const { return *m_device; }
 
   Status init(const D3d12Options& options) {
     auto d = Device::create({.adapter = {.index = options.deviceIndex, .warp = options.warp},
@@ -74,116 +46,107 @@ class D3d12BackendImpl final : public D3d12Backend {
     if (!c) return c.failure();
     m_commands = std::move(*c);
     m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
-    m_memoryLimit = options.memoryLimitBytes;
     return Ok{};
   }
 
-  Result<BuildOutput> build(const Scene& scene, const BuildOptions& options,
-                            const ProgressFn& progress) override {
-    return buildWithReadback(scene, options, progress, AtlasReadback::Samples);
-  }
-
-  Result<BuildOutput> buildWithReadback(const Scene& scene, const BuildOptions& options,
-                                        const ProgressFn& progress,
-                                        AtlasReadback readback) override {
-    auto gridResult = makeGrid(scene, options);
-    if (!gridResult) return gridResult.failure();
-    BuildOutput out;
-    out.grid = *gridResult;
-    const Grid& grid = out.grid;
-    if (grid.quantBits != 8 && grid.quantBits != 16)
-      return Error{"quantization must be 8 or 16 bits"};
-
-    auto t0 = Clock::now();
-    const std::vector<glsl::Edit> edits = gpuEdits(scene, grid);
-    const double convertMs = msSince(t0);
-
-    // D3D12 limits: 2048 texels per 3D-texture axis, and a buffer view addresses at most
-    // 2^27 elements (D3D12_REQ_BUFFER_RESOURCE_TEXEL_COUNT_2_TO_EXP), here 32-bit words of a
-    // raw view: 512 MiB per pool buffer.
+  // D3D12 limits: 2048 texels per 3D-texture axis, and a buffer view addresses at most 2^27
+  // elements (D3D12_REQ_BUFFER_RESOURCE_TEXEL_COUNT_2_TO_EXP), here 32-bit words of a raw view:
+  // 512 MiB per pool buffer. The pools grow up to the adapter's dedicated video memory (its
+  // size, not what is free; 0 for WARP: no limit but the allocations').
+  passes::PlanLimits planLimits() override {
     passes::PlanLimits limits;
     limits.maxAtlasSlotsPerAxis = D3D12_REQ_TEXTURE3D_U_V_OR_W_DIMENSION / BL_BRICK_SAMPLES;
     limits.maxBufferBytes = (uint64_t(1) << D3D12_REQ_BUFFER_RESOURCE_TEXEL_COUNT_2_TO_EXP) * 4;
-    // The pools grow up to the adapter's dedicated video memory (its size, not what is free;
-    // 0 for WARP: no limit but the allocations').
-    m_last.reset();  // free the previous build first
     limits.memoryBytes = m_device->info().dedicatedVideoMemory;
     char source[160];
     std::snprintf(source, sizeof source, "%s, dedicated video memory %.2f GB",
                   m_device->info().name.c_str(), double(limits.memoryBytes) / 1e9);
     limits.memorySource = source;
-    if (m_memoryLimit && (limits.memoryBytes == 0 || m_memoryLimit < limits.memoryBytes)) {
-      limits.memoryBytes = m_memoryLimit;
-      limits.memorySource = std::string("--gpu-memory; ") + source;
-    }
-    auto ran = passes::runGrowing<RunResult>(
-        grid, options, edits, limits,
-        [&](const passes::ConstructionPlan& plan) { return m_construction->run(plan); });
-    if (!ran) return ran.failure();
-    RunResult run = std::move(*ran);
-    GpuBuild& b = *run.build;
-
-    BuildReport& report = out.report;
-    report.backend = "d3d12";
-    report.device = m_device->info().name + " (" + m_device->info().type + ")";
-    report.addTiming("upload_edits", convertMs);
-    for (const auto& [pass, ms] : run.timingsMs) report.addTiming(pass, ms);
-    passes::reportCounters(report, grid, options, uint32_t(edits.size()), b.counters, b.plan);
-
-    BrickAtlas& atlas = out.atlas;
-    passes::setAtlasHeader(atlas, grid);
-    std::vector<glsl::Brick> leaves;
-    const bool samples = readback == AtlasReadback::Samples;
-    t0 = Clock::now();
-    if (auto s = m_construction->readBack(b, samples, leaves, atlas); !s) return s.failure();
-    auto read = [&](passes::ResourceId id, uint64_t offset, uint64_t bytes) {
-      return m_construction->readBuffer(b, id, offset, bytes);
-    };
-    if (samples) {
-      if (auto s = passes::readColors(b.plan, b.leafBrickCount, atlas, read); !s)
-        return s.failure();
-    }
-    if (auto s = passes::readMesh(b.plan, b.counters, b.leafBrickCount, out.mesh, read); !s)
-      return s.failure();
-    const Readback copied{samples ? atlas.samples.size() + atlas.colors.size() * 4
-                                  : leaves.size() * sizeof(glsl::Brick),
-                          msSince(t0)};
-    (samples ? report.atlasReadback : report.leafReadback) = copied;
-
-    report.editsPerBrick = passes::editsPerBrick(leaves);
-    passes::reportProgress(progress, report, grid);
-    m_last = std::move(run.build);
-    return out;
+    return limits;
   }
 
-  Result<std::vector<uint8_t>> readBuildBuffer(passes::ResourceId id, uint64_t offset,
-                                               uint64_t bytes) override {
-    if (!m_last) return Error{"no build to read from"};
-    return m_construction->readBuffer(*m_last, id, offset, bytes);
+  Result<TracePath> chooseTracePath(TracePath requested) const override {
+    if (requested == TracePath::Auto || requested == TracePath::RayQuery)
+      return TracePath::RayQuery;
+    return Error{std::string("--trace ") + tracePathName(requested) +
+                 ": the D3D12 backend traces with inline ray queries (DXR 1.1) only"};
+  }
+  Result<GpuRenderResult> render(const render::RenderStep& step, TracePath path) override {
+    if (path != TracePath::RayQuery) return chooseTracePath(path).failure();
+    return renderTo(step, RenderTarget{});
+  }
+  // The ray-query render step into `target` (the window presenter's swapchain).
+  Result<GpuRenderResult> renderTo(const render::RenderStep& step, const RenderTarget& target) {
+    if (!m_last) return Error{"internal: no D3D12 build to render"};
+    if (!m_renderer) {
+      auto r = RayQueryRenderer::create(*m_device, *m_dxc);
+      if (!r) return r.failure();
+      m_renderer = std::move(*r);
+    }
+    return m_renderer->render(*m_last, step, target);
   }
 
  private:
-  // Destroyed in reverse order: the build's resources before the device.
+  // Destroyed in reverse order: the renderer before the device.
   std::unique_ptr<Device> m_device;
   std::unique_ptr<Dxc> m_dxc;
   std::unique_ptr<PassPipelines> m_pipelines;
   std::unique_ptr<CommandContext> m_commands;
-  std::unique_ptr<Construction> m_construction;
-  std::unique_ptr<GpuBuild> m_last;
   std::unique_ptr<RayQueryRenderer> m_renderer;  // created on the first render
-  uint64_t m_memoryLimit = 0;                    // D3d12Options::memoryLimitBytes
+};
+
+// The window presenter (d3d12_backend.h): core plans the step, the replayer renders it into
+// the swapchain's back buffer.
+class WindowPresenterImpl final : public WindowPresenter {
+ public:
+  WindowPresenterImpl(GpuBackend& backend, D3d12Replayer& replayer,
+                      std::unique_ptr<Swapchain> swapchain)
+      : m_backend(backend), m_replayer(replayer), m_swapchain(std::move(swapchain)) {}
+
+  Result<GpuRenderResult> renderAndPresent(const BrickAtlas& atlas,
+                                           const render::RenderOptions& options,
+                                           bool readback) override {
+    if (auto s = m_swapchain->resize(uint32_t(options.width), uint32_t(options.height)); !s)
+      return s.failure();
+    auto step = m_backend.planRender(atlas, options);
+    if (!step) return step.failure();
+    const RenderTarget target{.readback = readback, .present = m_swapchain.get()};
+    auto out = m_replayer.renderTo(*step, target);
+    if (!out) return out;
+    if (auto s = m_swapchain->present(); !s) return s.failure();
+    return out;
+  }
+
+ private:
+  GpuBackend& m_backend;
+  D3d12Replayer& m_replayer;
+  std::unique_ptr<Swapchain> m_swapchain;
 };
 
 }  // namespace
+
+Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(ConstructionBackend& backend,
+                                                             void* window, int width, int height,
+                                                             bool vsync) {
+  GpuBackend* gpu = GpuBackend::of(backend);
+  auto* replayer = gpu ? dynamic_cast<D3d12Replayer*>(&gpu->replayer()) : nullptr;
+  if (!replayer) return Error{"internal: the window presenter needs the D3D12 backend"};
+  if (width < 1 || height < 1) return Error{"the window has no area"};
+  auto s = Swapchain::create(replayer->device(), static_cast<HWND>(window), uint32_t(width),
+                             uint32_t(height), vsync);
+  if (!s) return s.failure();
+  return std::unique_ptr<WindowPresenter>(new WindowPresenterImpl(*gpu, *replayer, std::move(*s)));
+}
 
 uint32_t validationErrorCount() {
   return bl::d3d12::debugLayerErrorCount();
 }
 
 Result<std::unique_ptr<ConstructionBackend>> makeD3d12Backend(const D3d12Options& options) {
-  auto backend = std::make_unique<D3d12BackendImpl>();
-  if (auto s = backend->init(options); !s) return s.failure();
-  return std::unique_ptr<ConstructionBackend>(std::move(backend));
+  auto replayer = std::make_unique<D3d12Replayer>();
+  if (auto s = replayer->init(options); !s) return s.failure();
+  return std::unique_ptr<ConstructionBackend>(
+      std::make_unique<GpuBackend>(std::move(replayer), options.memoryLimitBytes));
 }
 
 }  // namespace bl::d3d12

@@ -14,21 +14,14 @@
 #include "accel.h"
 #include "commands.h"
 #include "construction.h"
+#include "core/gpu/trace_path.h"
 #include "core/render/render_step.h"
 #include "device.h"
 #include "dxc.h"
 
 namespace bl::d3d12 {
 
-struct GpuRenderResult {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgba;             // width * height * 4, row 0 at the top
-  std::vector<glsl::TracePixel> pixels;  // per pixel: depth, brick, steps, flags
-  uint64_t hitPixels = 0;
-  uint64_t rays = 0;                  // primary + shadow rays
-  double asBuildMs = 0, traceMs = 0;  // GPU timestamps (0 without timestamps)
-  AccelSizes accelSizes;
-};
+// GpuRenderResult: core/gpu/trace_path.h (one result type for every API).
 
 class Swapchain;
 

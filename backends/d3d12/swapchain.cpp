@@ -1,10 +1,7 @@
-// swapchain.cpp — DXGI flip-model swapchain, and the window presenter of d3d12_backend.h.
+// swapchain.cpp — DXGI flip-model swapchain (the window presenter is in d3d12_backend.cpp).
 #include "swapchain.h"
 
 #include "commands.h"
-#include "construction.h"
-#include "d3d12_backend.h"
-#include "render.h"
 
 namespace bl::d3d12 {
 
@@ -75,40 +72,6 @@ Status Swapchain::present() {
   const UINT flags = !m_vsync && m_tearing ? DXGI_PRESENT_ALLOW_TEARING : 0;
   BL_D3D_TRY(m_swapchain->Present(m_vsync ? 1 : 0, flags));
   return Ok{};
-}
-
-// ---- The window presenter (d3d12_backend.h) ----
-namespace {
-class WindowPresenterImpl final : public WindowPresenter {
- public:
-  WindowPresenterImpl(D3d12Backend& backend, std::unique_ptr<Swapchain> swapchain)
-      : m_backend(backend), m_swapchain(std::move(swapchain)) {}
-
-  Result<RenderOutput> renderAndPresent(const BrickAtlas& atlas,
-                                        const render::RenderOptions& options,
-                                        bool readback) override {
-    if (auto s = m_swapchain->resize(uint32_t(options.width), uint32_t(options.height)); !s)
-      return s.failure();
-    const RenderTarget target{.readback = readback, .present = m_swapchain.get()};
-    auto out = m_backend.renderLastBuild(atlas, options, &target);
-    if (!out) return out;
-    if (auto s = m_swapchain->present(); !s) return s.failure();
-    return out;
-  }
-
- private:
-  D3d12Backend& m_backend;
-  std::unique_ptr<Swapchain> m_swapchain;
-};
-}  // namespace
-
-Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(D3d12Backend& backend, void* window,
-                                                             int width, int height, bool vsync) {
-  if (width < 1 || height < 1) return Error{"the window has no area"};
-  auto s = Swapchain::create(backend.device(), static_cast<HWND>(window), uint32_t(width),
-                             uint32_t(height), vsync);
-  if (!s) return s.failure();
-  return std::unique_ptr<WindowPresenter>(new WindowPresenterImpl(backend, std::move(*s)));
 }
 
 }  // namespace bl::d3d12

@@ -10,6 +10,7 @@
 
 #include "buffer.h"
 #include "construction.h"
+#include "core/gpu/trace_path.h"
 #include "core/render/render_step.h"
 #include "device.h"
 
@@ -22,9 +23,7 @@ namespace bl::vk {
 Result<Buffer> createAddressBuffer(const Device& device, const std::string& name, uint64_t bytes,
                                    VkBufferUsageFlags usage, bool hostVisible);
 
-struct AccelSizes {
-  uint64_t blasBytes = 0, tlasBytes = 0, scratchBytes = 0, inputBytes = 0;
-};
+// AccelSizes: core/gpu/trace_path.h.
 
 class BrickAccel {
  public:

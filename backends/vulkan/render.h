@@ -12,21 +12,13 @@
 #include "accel.h"
 #include "commands.h"
 #include "construction.h"
+#include "core/gpu/trace_path.h"
 #include "core/render/render_step.h"
 #include "device.h"
 
 namespace bl::vk {
 
-struct GpuRenderResult {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgba;             // width * height * 4, row 0 at the top
-  std::vector<glsl::TracePixel> pixels;  // per pixel: depth, brick, steps, flags
-  uint64_t hitPixels = 0;
-  uint64_t rays = 0;                  // primary + shadow rays
-  double asBuildMs = 0, traceMs = 0;  // GPU timestamps (0 without timestamps)
-  AccelSizes accelSizes;              // the ray-tracing paths' acceleration structures
-  uint64_t cellBytes = 0;             // the compute path's cell table (render_compute.h)
-};
+// GpuRenderResult: core/gpu/trace_path.h (one result type for every API).
 
 // Where the colour image goes. The viewer skips the host readback and copies the image to a
 // swapchain image on the GPU, in the same command buffer.

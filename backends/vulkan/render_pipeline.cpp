@@ -50,28 +50,6 @@ class Modules {
 
 }  // namespace
 
-const char* tracePathName(TracePath p) {
-  switch (p) {
-    case TracePath::Auto:
-      return "auto";
-    case TracePath::RayQuery:
-      return "rayquery";
-    case TracePath::Pipeline:
-      return "pipeline";
-    case TracePath::Compute:
-      return "compute";
-  }
-  return "auto";
-}
-
-Result<TracePath> parseTracePath(const std::string& s) {
-  if (s == "auto") return TracePath::Auto;
-  if (s == "rayquery") return TracePath::RayQuery;
-  if (s == "pipeline") return TracePath::Pipeline;
-  if (s == "compute") return TracePath::Compute;
-  return Error{"unknown trace path '" + s + "' (expected rayquery, pipeline, compute or auto)"};
-}
-
 Result<TracePath> chooseTracePath(const Device& device, TracePath requested) {
   const std::string& rq = device.rayQueryMissing();
   const std::string& rt = device.rayTracingPipelineMissing();

@@ -16,11 +16,7 @@
 
 namespace bl::vk {
 
-enum class TracePath { Auto, RayQuery, Pipeline, Compute };
-const char* tracePathName(TracePath p);  // "auto", "rayquery", "pipeline", "compute"
-// Parses "auto" | "rayquery" | "pipeline" | "compute".
-Result<TracePath> parseTracePath(const std::string& s);
-// Auto: compute on a CPU device (lavapipe: measured fastest there), else ray queries if the
+// The path `requested` (core/gpu/trace_path.h) resolves to on `device`. Auto: compute on a CPU device (lavapipe: measured fastest there), else ray queries if the
 // device has them, else the ray-tracing pipeline, else compute (which every device has:
 // render_compute.h); a forced ray-tracing path the device lacks is an error naming the missing
 // extension or feature.

@@ -1,28 +1,33 @@
-// vulkan_backend.cpp — the ConstructionBackend over Vulkan: grid and pass list from core,
-// replayed by construction.cpp; pools grow and the build is repeated when the GPU reports an
-// overflow, up to the budgets (core/passes/capacity.h).
+// vulkan_backend.cpp — the Vulkan replayer: construction.cpp runs the plans core makes, the
+// renderers (render.h, render_pipeline.h, render_compute.h) the render steps; core's
+// GpuBackend (core/gpu/gpu_backend.h) drives both.
 #include "vulkan_backend.h"
 
-#include <algorithm>
-#include <chrono>
-
 #include "construction.h"
-#include "core/grid.h"
-#include "core/passes/capacity.h"
-#include "core/passes/gpu_report.h"
+#include "core/gpu/gpu_backend.h"
+#include "core/gpu/keeping_replayer.h"
+#include "render.h"
+#include "render_compute.h"
+#include "render_pipeline.h"
 
 namespace bl::vk {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-class VulkanBackendImpl final : public VulkanBackend {
+class VulkanReplayerImpl final
+    : public KeepingReplayer<VulkanReplayer, Construction, GpuBuild> {
  public:
-  std::string name() const override { return "vulkan"; }
+  // The base's build and construction hold this device's resources: they go first.
+  ~VulkanReplayerImpl() override {
+    m_last.reset();
+    m_construction.reset();
+  }
+  std::string api() const override { return "vulkan"; }
+  std::string deviceName() const override { return m_device->info().name; }
+  std::string deviceLabel() const override {
+    return m_device->info().name + " (" + m_device->info().type + ")";
+  }
+  uint32_t validationErrors() const override { return validationErrorCount(); }
   const Device& device() const override { return *m_device; }
   const GpuBuild* lastBuild() const override { return m_last.get(); }
 
@@ -37,103 +42,71 @@ class VulkanBackendImpl final : public VulkanBackend {
     if (!c) return c.failure();
     m_commands = std::move(*c);
     m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
-    m_memoryLimit = options.memoryLimitBytes;
     return Ok{};
   }
 
-  Result<BuildOutput> build(const Scene& scene, const BuildOptions& options,
-                            const ProgressFn& progress) override {
-    return buildWithReadback(scene, options, progress, AtlasReadback::Samples);
-  }
-
-  Result<BuildOutput> buildWithReadback(const Scene& scene, const BuildOptions& options,
-                                        const ProgressFn& progress,
-                                        AtlasReadback readback) override {
-    auto gridResult = makeGrid(scene, options);
-    if (!gridResult) return gridResult.failure();
-    BuildOutput out;
-    out.grid = *gridResult;
-    const Grid& grid = out.grid;
-    if (grid.quantBits != 8 && grid.quantBits != 16)
-      return Error{"quantization must be 8 or 16 bits"};
-
-    auto t0 = Clock::now();
-    const std::vector<glsl::Edit> edits = gpuEdits(scene, grid);
-    const double convertMs = msSince(t0);
-
-    m_last.reset();  // free the previous build before asking what is free
+  passes::PlanLimits planLimits() override {
     const MemoryBudget memory = m_device->memoryBudget();
     passes::PlanLimits limits;
     limits.maxAtlasSlotsPerAxis = m_device->limits().maxImageDimension3D / BL_BRICK_SAMPLES;
     limits.maxBufferBytes = m_device->limits().maxStorageBufferRange;
     limits.memoryBytes = memory.available();
     limits.memorySource = m_device->info().name + ", " + memory.describe();
-    if (m_memoryLimit && (limits.memoryBytes == 0 || m_memoryLimit < limits.memoryBytes)) {
-      limits.memoryBytes = m_memoryLimit;
-      limits.memorySource = "--gpu-memory; " + limits.memorySource;
-    }
-    auto ran = passes::runGrowing<RunResult>(
-        grid, options, edits, limits,
-        [&](const passes::ConstructionPlan& plan) { return m_construction->run(plan, readback); });
-    if (!ran) return ran.failure();
-    RunResult run = std::move(*ran);
-    const GpuBuild& b = *run.build;
-
-    BuildReport& report = out.report;
-    report.backend = "vulkan";
-    report.device = m_device->info().name + " (" + m_device->info().type + ")";
-    report.addTiming("upload_edits", convertMs);
-    for (const auto& [pass, ms] : run.timingsMs) report.addTiming(pass, ms);
-    passes::reportCounters(report, grid, options, uint32_t(edits.size()), b.counters, b.plan);
-
-    BrickAtlas& atlas = out.atlas;
-    passes::setAtlasHeader(atlas, grid);
-    std::vector<glsl::Brick> leaves;
-    const bool samples = readback == AtlasReadback::Samples;
-    t0 = Clock::now();
-    if (auto s = m_construction->readBack(b, samples, leaves, atlas); !s) return s.failure();
-    auto read = [&](passes::ResourceId id, uint64_t offset, uint64_t bytes) {
-      return m_construction->readBuffer(b, id, offset, bytes);
-    };
-    if (samples) {
-      if (auto s = passes::readColors(b.plan, b.leafBrickCount, atlas, read); !s)
-        return s.failure();
-    }
-    if (auto s = passes::readMesh(b.plan, b.counters, b.leafBrickCount, out.mesh, read); !s)
-      return s.failure();
-    const Readback copied{samples ? atlas.samples.size() + atlas.colors.size() * 4
-                                  : leaves.size() * sizeof(glsl::Brick),
-                          msSince(t0)};
-    (samples ? report.atlasReadback : report.leafReadback) = copied;
-
-    report.editsPerBrick = passes::editsPerBrick(leaves);
-    passes::reportProgress(progress, report, grid);
-    m_last = std::move(run.build);
-    return out;
+    return limits;
   }
 
-  Result<std::vector<uint8_t>> readBuildBuffer(passes::ResourceId id, uint64_t offset,
-                                               uint64_t bytes) override {
-    if (!m_last) return Error{"no build to read from"};
-    return m_construction->readBuffer(*m_last, id, offset, bytes);
+  Result<TracePath> chooseTracePath(TracePath requested) const override {
+    return vk::chooseTracePath(*m_device, requested);
+  }
+  Result<GpuRenderResult> render(const render::RenderStep& step, TracePath path) override {
+    if (!m_last) return Error{"internal: no Vulkan build to render"};
+    switch (path) {
+      case TracePath::RayQuery:
+        return renderWith(m_rayQuery, step);
+      case TracePath::Pipeline:
+        return renderWith(m_pipeline, step);
+      case TracePath::Compute:
+        return renderWith(m_compute, step);
+      case TracePath::Auto:
+        break;
+    }
+    return Error{"internal: the render step needs a chosen trace path"};
   }
 
  private:
-  // Destroyed in reverse order: the build's resources before the device.
+  // Each renderer is created on its first use and kept (pipelines, descriptor layouts).
+  template <class Renderer>
+  Result<GpuRenderResult> renderWith(std::unique_ptr<Renderer>& renderer,
+                                     const render::RenderStep& step) {
+    if (!renderer) {
+      auto r = Renderer::create(*m_device);
+      if (!r) return r.failure();
+      renderer = std::move(*r);
+    }
+    return renderer->render(*m_last, step);
+  }
+
+  // Destroyed in reverse order: the renderers before the device.
   std::unique_ptr<Device> m_device;
   std::unique_ptr<PassPipelines> m_pipelines;
   std::unique_ptr<CommandContext> m_commands;
-  std::unique_ptr<Construction> m_construction;
-  std::unique_ptr<GpuBuild> m_last;
-  uint64_t m_memoryLimit = 0;  // VulkanOptions::memoryLimitBytes
+  std::unique_ptr<RayQueryRenderer> m_rayQuery;
+  std::unique_ptr<RtPipelineRenderer> m_pipeline;
+  std::unique_ptr<ComputeRenderer> m_compute;
 };
 
 }  // namespace
 
 Result<std::unique_ptr<ConstructionBackend>> makeVulkanBackend(const VulkanOptions& options) {
-  auto backend = std::make_unique<VulkanBackendImpl>();
-  if (auto s = backend->init(options); !s) return s.failure();
-  return std::unique_ptr<ConstructionBackend>(std::move(backend));
+  auto replayer = std::make_unique<VulkanReplayerImpl>();
+  if (auto s = replayer->init(options); !s) return s.failure();
+  return std::unique_ptr<ConstructionBackend>(
+      std::make_unique<GpuBackend>(std::move(replayer), options.memoryLimitBytes));
+}
+
+VulkanReplayer* vulkanReplayer(ConstructionBackend& backend) {
+  GpuBackend* gpu = GpuBackend::of(backend);
+  return gpu ? dynamic_cast<VulkanReplayer*>(&gpu->replayer()) : nullptr;
 }
 
 }  // namespace bl::vk

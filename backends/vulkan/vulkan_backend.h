@@ -1,6 +1,6 @@
-// vulkan_backend.h — the Vulkan construction backend: `bricklayer build --backend vulkan`.
-// Replays core/passes' pass list on a Vulkan 1.2+ device; the atlas is byte-identical to the
-// CPU reference's on lavapipe (tests/conformance).
+// vulkan_backend.h — the Vulkan backend: `bricklayer build --backend vulkan`. A replayer
+// (core/gpu/replayer.h) of core's jobs on a Vulkan 1.2+ device, driven by core's GpuBackend;
+// the atlas is byte-identical to the CPU reference's on lavapipe (tests/conformance).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/backend.h"
+#include "core/gpu/replayer.h"
 #include "core/passes/resources.h"
 #include "core/result.h"
 
@@ -34,22 +35,22 @@ struct DeviceInfo {
 
 Result<std::vector<DeviceInfo>> listDevices();
 Result<uint32_t> defaultDeviceIndex();  // the device deviceIndex = -1 picks, or why none is usable
+// A GpuBackend (core/gpu/gpu_backend.h) over a VulkanReplayer.
 Result<std::unique_ptr<ConstructionBackend>> makeVulkanBackend(const VulkanOptions& options);
 uint32_t validationErrorCount();  // errors reported by the validation layer so far in this process
 
 class Device;
 struct GpuBuild;
 
-// The concrete backend, for code that needs the GPU resources after a build (the render step):
-// makeVulkanBackend() returns one of these.
-class VulkanBackend : public ConstructionBackend {
+// The Vulkan replayer under a backend makeVulkanBackend() made (a GpuBackend, core/gpu), for
+// code that needs the Vulkan objects after a build: the viewer and the conformance tests.
+class VulkanReplayer : public GpuReplayer {
  public:
   virtual const Device& device() const = 0;
   // The resources of the last successful build (atlas image, leaf bricks, AABBs), or null.
   virtual const GpuBuild* lastBuild() const = 0;
-  // Bytes of one buffer of the last build (tests compare intermediate results with the CPU).
-  virtual Result<std::vector<uint8_t>> readBuildBuffer(passes::ResourceId id, uint64_t offset,
-                                                       uint64_t bytes) = 0;
 };
+// `backend`'s Vulkan replayer, or null when it is not a Vulkan backend.
+VulkanReplayer* vulkanReplayer(ConstructionBackend& backend);
 
 }  // namespace bl::vk

@@ -10,7 +10,7 @@
 
 namespace bl::conformance {
 
-vk::VulkanBackend* backend() {
+GpuBackend* backend() {
   static std::unique_ptr<ConstructionBackend> instance;
   static std::string error;
   if (!instance && error.empty()) {
@@ -21,7 +21,11 @@ vk::VulkanBackend* backend() {
       error = b.error();
   }
   EXPECT_TRUE(instance) << "no Vulkan backend: " << error;
-  return static_cast<vk::VulkanBackend*>(instance.get());
+  return instance ? GpuBackend::of(*instance) : nullptr;
+}
+
+vk::VulkanReplayer& vulkan() {
+  return *vk::vulkanReplayer(*backend());
 }
 
 Edit makeEdit(Shape shape, std::array<double, 4> params, dvec3 position, Op op, double blend,
@@ -69,7 +73,7 @@ std::string firstDifference(const BrickAtlas& a, const BrickAtlas& b) {
 
 size_t expectSameBuild(const Scene& scene, const BuildOptions& options, const std::string& what) {
   SCOPED_TRACE(what);
-  vk::VulkanBackend* gpuBackend = backend();
+  GpuBackend* gpuBackend = backend();
   if (!gpuBackend) return 0;
   auto cpu = reference::construct(scene, options);
   auto gpu = gpuBackend->build(scene, options, {});
@@ -98,7 +102,7 @@ size_t expectSameBuild(const Scene& scene, const BuildOptions& options, const st
       << "colours stored exactly when asked for";
 
   // AABBs: written on the GPU, compared with the shared formula evaluated in C++.
-  const vk::GpuBuild* build = gpuBackend->lastBuild();
+  const vk::GpuBuild* build = vulkan().lastBuild();
   EXPECT_NE(build, nullptr);
   if (build && build->leafBrickCount) {
     const size_t n = build->leafBrickCount;

@@ -6,13 +6,16 @@
 #include <string>
 
 #include "backends/vulkan/vulkan_backend.h"
+#include "core/gpu/gpu_backend.h"
 #include "core/reference/reference.h"
 
 namespace bl::conformance {
 
 // The backend every test uses (created on first use with validation on). A missing device or
 // layer fails the calling test: CI always has lavapipe.
-vk::VulkanBackend* backend();
+GpuBackend* backend();
+// Its Vulkan replayer (device, the last build's Vulkan resources).
+vk::VulkanReplayer& vulkan();
 
 // Builds `scene` on the CPU reference and on the GPU and expects byte-identical atlases, the
 // same per-level brick and list counts, the same edits-per-brick statistics, and GPU AABBs equal

@@ -30,7 +30,7 @@ dvec3 rotateInverse(const dquat& q, const dvec3& v) {
 // pixel whose ray hits the box shrunk by two voxels (an analytic silhouette, away from the edges)
 // must be a hit.
 template <class Renderer>
-Result<vk::GpuRenderResult> renderWith(const vk::Device& device, const vk::GpuBuild& build,
+Result<GpuRenderResult> renderWith(const vk::Device& device, const vk::GpuBuild& build,
                                        const render::RenderStep& step) {
   auto renderer = Renderer::create(device);
   if (!renderer) return Error{renderer.error()};
@@ -38,14 +38,14 @@ Result<vk::GpuRenderResult> renderWith(const vk::Device& device, const vk::GpuBu
 }
 }  // namespace
 
-BothImages renderBoth(const Scene& scene, vk::TracePath path, render::View view) {
+BothImages renderBoth(const Scene& scene, TracePath path, render::View view) {
   BothImages out;
-  vk::VulkanBackend* gpuBackend = backend();
+  GpuBackend* gpuBackend = backend();
   if (!gpuBackend) return out;
-  const bool rayQuery = path == vk::TracePath::RayQuery;
-  if (path != vk::TracePath::Compute) {  // compute runs on every Vulkan device
-    EXPECT_EQ(rayQuery ? gpuBackend->device().rayQueryMissing()
-                       : gpuBackend->device().rayTracingPipelineMissing(),
+  const bool rayQuery = path == TracePath::RayQuery;
+  if (path != TracePath::Compute) {  // compute runs on every Vulkan device
+    EXPECT_EQ(rayQuery ? vulkan().device().rayQueryMissing()
+                       : vulkan().device().rayTracingPipelineMissing(),
               "")
         << "lavapipe has ray queries and the ray-tracing pipeline";
   }
@@ -53,7 +53,7 @@ BothImages renderBoth(const Scene& scene, vk::TracePath path, render::View view)
   EXPECT_TRUE(built.ok()) << (built.ok() ? "" : built.error());
   if (!built.ok()) return out;
   out.atlas = std::move(built->atlas);
-  const vk::GpuBuild* build = gpuBackend->lastBuild();
+  const vk::GpuBuild* build = vulkan().lastBuild();
   EXPECT_NE(build, nullptr);
   if (!build) return out;
 
@@ -70,10 +70,10 @@ BothImages renderBoth(const Scene& scene, vk::TracePath path, render::View view)
       out.atlas, ro, build->plan, build->atlas.extent(), build->leafBrickCount));
   EXPECT_TRUE(step.ok()) << (step.ok() ? "" : step.error());
   if (!step.ok()) return out;
-  auto gpu = rayQuery ? renderWith<vk::RayQueryRenderer>(gpuBackend->device(), *build, *step)
-             : path == vk::TracePath::Pipeline
-                 ? renderWith<vk::RtPipelineRenderer>(gpuBackend->device(), *build, *step)
-                 : renderWith<vk::ComputeRenderer>(gpuBackend->device(), *build, *step);
+  auto gpu = rayQuery ? renderWith<vk::RayQueryRenderer>(vulkan().device(), *build, *step)
+             : path == TracePath::Pipeline
+                 ? renderWith<vk::RtPipelineRenderer>(vulkan().device(), *build, *step)
+                 : renderWith<vk::ComputeRenderer>(vulkan().device(), *build, *step);
   EXPECT_TRUE(gpu.ok()) << (gpu.ok() ? "" : gpu.error());
   if (!gpu.ok()) return out;
   out.gpu = std::move(*gpu);
@@ -102,7 +102,7 @@ Scene torusTestScene() {
   return scene;
 }
 
-BothImages expectMatchesCpu(const Scene& scene, vk::TracePath path, render::View view,
+BothImages expectMatchesCpu(const Scene& scene, TracePath path, render::View view,
                             const std::string& what, int tolerance, double fraction) {
   BothImages r = renderBoth(scene, path, view);
   expectSameHits(r, what);
@@ -153,7 +153,7 @@ size_t closeBytes(const BothImages& r, int tolerance) {
   return close;
 }
 
-void expectNoHolesAtBrickSeams(vk::TracePath path) {
+void expectNoHolesAtBrickSeams(TracePath path) {
   ValidationScope validation;
   Scene scene;
   scene.voxelSize = 0.02;

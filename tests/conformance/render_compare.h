@@ -17,13 +17,13 @@ constexpr int kRenderWidth = 256, kRenderHeight = 192;
 struct BothImages {
   BrickAtlas atlas;
   render::RenderResult cpu;
-  vk::GpuRenderResult gpu;
+  GpuRenderResult gpu;
   Camera camera;
   bool ok = false;
 };
 
 // `path` RayQuery, Pipeline (the device must have it: lavapipe has both) or Compute.
-BothImages renderBoth(const Scene& scene, vk::TracePath path,
+BothImages renderBoth(const Scene& scene, TracePath path,
                       render::View view = render::View::Shaded);
 
 // Hit masks agree on >= 99.9% of pixels; depths within half a voxel on common hits; the GPU's
@@ -39,12 +39,12 @@ Scene torusTestScene();
 
 // renderBoth, then expectSameHits, then at least `fraction` of the RGBA bytes within
 // `tolerance`; returns the images for further checks.
-BothImages expectMatchesCpu(const Scene& scene, vk::TracePath path, render::View view,
+BothImages expectMatchesCpu(const Scene& scene, TracePath path, render::View view,
                             const std::string& what, int tolerance = 2, double fraction = 0.99);
 
 // A tilted box whose faces cross brick faces along many lines, rendered on `path`: every pixel
 // whose ray hits the box shrunk by two voxels (an analytic silhouette) must be a hit.
-void expectNoHolesAtBrickSeams(vk::TracePath path);
+void expectNoHolesAtBrickSeams(TracePath path);
 
 // RGBA bytes of the two images within `tolerance` of each other.
 size_t closeBytes(const BothImages& r, int tolerance);

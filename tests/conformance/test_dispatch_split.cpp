@@ -12,7 +12,7 @@ namespace {
 
 // Dispatches of the last GPU build that cover one range of a split pass.
 size_t rangeDispatches() {
-  const vk::GpuBuild* build = backend()->lastBuild();
+  const vk::GpuBuild* build = vulkan().lastBuild();
   if (!build) return 0;
   size_t n = 0;
   for (const passes::Pass& p : build->plan.passes) n += p.label.find(" [") != std::string::npos;

@@ -69,7 +69,7 @@ TEST(Overflow, GrowAndRebuild) {
   ASSERT_TRUE(grid.ok());
   const passes::Capacities first = passes::initialCapacities(*grid, o);
   expectSameBuild(s, o, "crowd, voxel 0.015");
-  const vk::GpuBuild* b = backend()->lastBuild();
+  const vk::GpuBuild* b = vulkan().lastBuild();
   ASSERT_NE(b, nullptr);
   EXPECT_GT(b->plan.capacities.listEntries, first.listEntries) << "expected a rebuild";
   uint64_t peakLists = 0;

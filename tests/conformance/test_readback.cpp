@@ -13,16 +13,11 @@
 namespace bl::conformance {
 namespace {
 
-Result<vk::GpuRenderResult> renderLast(const BrickAtlas& atlas, const render::RenderOptions& ro) {
-  vk::VulkanBackend* b = backend();
-  const vk::GpuBuild* build = b->lastBuild();
-  if (!build) return Error{"no build"};
-  auto step = render::planRenderStep(render::renderStepInput(
-      atlas, ro, build->plan, build->atlas.extent(), build->leafBrickCount));
-  if (!step) return Error{step.error()};
-  auto renderer = vk::RayQueryRenderer::create(b->device());
-  if (!renderer) return Error{renderer.error()};
-  return (*renderer)->render(*build, *step);
+// The render step over the last build, through core's driver (GpuBackend::render).
+Result<GpuRenderResult> renderLast(const BrickAtlas& atlas, const render::RenderOptions& ro) {
+  auto runs = backend()->render(atlas, ro, TracePath::RayQuery);
+  if (!runs) return runs.failure();
+  return std::move(runs->runs.back());
 }
 
 TEST(Readback, BricksOnlyKeepsTheReportAndTheImage) {

@@ -7,7 +7,7 @@
 namespace bl::conformance {
 namespace {
 
-constexpr vk::TracePath kPath = vk::TracePath::RayQuery;
+constexpr TracePath kPath = TracePath::RayQuery;
 
 TEST(Render, DefaultSceneMatchesCpu) {
   ValidationScope validation;

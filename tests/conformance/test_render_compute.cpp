@@ -14,7 +14,7 @@
 namespace bl::conformance {
 namespace {
 
-constexpr vk::TracePath kPath = vk::TracePath::Compute;
+constexpr TracePath kPath = TracePath::Compute;
 
 TEST(RenderCompute, BundledScenesMatchCpu) {
   ValidationScope validation;
@@ -55,7 +55,7 @@ TEST(RenderCompute, HitsIdenticalToRayQuery) {
   for (const char* name : {"default.json", "shapes.json", "far_away.json"}) {
     const Scene scene = bundledScene(name);
     BothImages c = renderBoth(scene, kPath);
-    BothImages q = renderBoth(scene, vk::TracePath::RayQuery);
+    BothImages q = renderBoth(scene, TracePath::RayQuery);
     ASSERT_TRUE(c.ok && q.ok);
     ASSERT_EQ(c.gpu.pixels.size(), q.gpu.pixels.size());
     size_t differ = 0, hits = 0, hitDiffer = 0, depthDiffer = 0;
@@ -89,13 +89,13 @@ TEST(RenderCompute, HitsIdenticalToRayQuery) {
 }
 
 TEST(RenderCompute, TracePathChoice) {
-  EXPECT_EQ(*vk::parseTracePath("compute"), vk::TracePath::Compute);
-  EXPECT_STREQ(vk::tracePathName(vk::TracePath::Compute), "compute");
-  vk::VulkanBackend* gpuBackend = backend();
+  EXPECT_EQ(*parseTracePath("compute"), TracePath::Compute);
+  EXPECT_STREQ(tracePathName(TracePath::Compute), "compute");
+  GpuBackend* gpuBackend = backend();
   ASSERT_NE(gpuBackend, nullptr);
-  auto forced = vk::chooseTracePath(gpuBackend->device(), vk::TracePath::Compute);
+  auto forced = vk::chooseTracePath(vulkan().device(), TracePath::Compute);
   ASSERT_TRUE(forced.ok());
-  EXPECT_EQ(*forced, vk::TracePath::Compute) << "compute needs nothing beyond Vulkan 1.2";
+  EXPECT_EQ(*forced, TracePath::Compute) << "compute needs nothing beyond Vulkan 1.2";
 }
 
 }  // namespace

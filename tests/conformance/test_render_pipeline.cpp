@@ -9,7 +9,7 @@
 namespace bl::conformance {
 namespace {
 
-constexpr vk::TracePath kPath = vk::TracePath::Pipeline;
+constexpr TracePath kPath = TracePath::Pipeline;
 
 TEST(RenderPipeline, DefaultSceneMatchesCpu) {
   ValidationScope validation;
@@ -36,19 +36,19 @@ TEST(RenderPipeline, TorusDepthViewMatchesCpu) {
 }
 
 TEST(RenderPipeline, TracePathChoice) {
-  vk::VulkanBackend* gpuBackend = backend();
+  GpuBackend* gpuBackend = backend();
   ASSERT_NE(gpuBackend, nullptr);
-  const vk::Device& device = gpuBackend->device();
-  auto autoPath = vk::chooseTracePath(device, vk::TracePath::Auto);
+  const vk::Device& device = vulkan().device();
+  auto autoPath = vk::chooseTracePath(device, TracePath::Auto);
   ASSERT_TRUE(autoPath.ok()) << (autoPath.ok() ? "" : autoPath.error());
   EXPECT_EQ(*autoPath,
-            device.info().type == "cpu" ? vk::TracePath::Compute : vk::TracePath::RayQuery)
+            device.info().type == "cpu" ? TracePath::Compute : TracePath::RayQuery)
       << "compute on a CPU device (lavapipe), else ray queries first where the device has them";
-  auto forced = vk::chooseTracePath(device, vk::TracePath::Pipeline);
+  auto forced = vk::chooseTracePath(device, TracePath::Pipeline);
   ASSERT_TRUE(forced.ok());
-  EXPECT_EQ(*forced, vk::TracePath::Pipeline);
-  EXPECT_FALSE(vk::parseTracePath("bogus").ok());
-  EXPECT_EQ(*vk::parseTracePath("pipeline"), vk::TracePath::Pipeline);
+  EXPECT_EQ(*forced, TracePath::Pipeline);
+  EXPECT_FALSE(parseTracePath("bogus").ok());
+  EXPECT_EQ(*parseTracePath("pipeline"), TracePath::Pipeline);
 }
 
 }  // namespace

@@ -36,9 +36,9 @@ std::vector<uint32_t> inputs() {
 
 TEST(SqrtCheck, DeviceSqrtWithPerturbedGuessesIsCorrectlyRounded) {
   ValidationScope validation;
-  vk::VulkanBackend* b = backend();
+  GpuBackend* b = backend();
   ASSERT_NE(b, nullptr);
-  const vk::Device& device = b->device();
+  const vk::Device& device = vulkan().device();
   auto pipelines = vk::PassPipelines::create(device);
   ASSERT_TRUE(pipelines.ok()) << pipelines.error();
   auto pipeline = vk::createComputePipeline(device, "sqrt_check", (*pipelines)->layout());

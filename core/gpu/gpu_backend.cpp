@@ -1,0 +1,140 @@
+// gpu_backend.cpp — the build and render drivers of every GPU backend (see gpu_backend.h).
+#include "gpu_backend.h"
+
+#include <chrono>
+
+#include "../grid.h"
+#include "../passes/gpu_report.h"
+
+namespace bl {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+}  // namespace
+
+GpuBackend::GpuBackend(std::unique_ptr<GpuReplayer> replayer, uint64_t memoryLimitBytes)
+    : m_replayer(std::move(replayer)), m_memoryLimit(memoryLimitBytes) {}
+
+GpuBackend* GpuBackend::of(ConstructionBackend& backend) {
+  return dynamic_cast<GpuBackend*>(&backend);
+}
+
+Result<BuildOutput> GpuBackend::build(const Scene& scene, const BuildOptions& options,
+                                      const ProgressFn& progress) {
+  return buildWithReadback(scene, options, progress, AtlasReadback::Samples);
+}
+
+Result<BuildOutput> GpuBackend::buildWithReadback(const Scene& scene, const BuildOptions& options,
+                                                  const ProgressFn& progress,
+                                                  AtlasReadback readback) {
+  auto gridResult = makeGrid(scene, options);
+  if (!gridResult) return gridResult.failure();
+  BuildOutput out;
+  out.grid = *gridResult;
+  const Grid& grid = out.grid;
+  if (grid.quantBits != 8 && grid.quantBits != 16)
+    return Error{"quantization must be 8 or 16 bits"};
+
+  auto t0 = Clock::now();
+  const std::vector<glsl::Edit> edits = gpuEdits(scene, grid);
+  const double convertMs = msSince(t0);
+
+  GpuReplayer& gpu = *m_replayer;
+  gpu.release();  // free the previous build before asking what is free
+  passes::PlanLimits limits = gpu.planLimits();
+  if (m_memoryLimit && (limits.memoryBytes == 0 || m_memoryLimit < limits.memoryBytes)) {
+    limits.memoryBytes = m_memoryLimit;
+    limits.memorySource = "--gpu-memory; " + limits.memorySource;
+  }
+  auto ran = passes::runGrowing<ConstructionRun>(
+      grid, options, edits, limits,
+      [&](const passes::ConstructionPlan& plan) { return gpu.run(plan, readback); });
+  if (!ran) {
+    gpu.release();
+    return ran.failure();
+  }
+  const KeptBuild b = *gpu.kept();
+
+  BuildReport& report = out.report;
+  report.backend = gpu.api();
+  report.device = gpu.deviceLabel();
+  report.addTiming("upload_edits", convertMs);
+  for (const auto& [pass, ms] : ran->timingsMs) report.addTiming(pass, ms);
+  passes::reportCounters(report, grid, options, uint32_t(edits.size()), *b.counters, *b.plan);
+
+  BrickAtlas& atlas = out.atlas;
+  passes::setAtlasHeader(atlas, grid);
+  std::vector<glsl::Brick> leaves;
+  const bool samples = readback == AtlasReadback::Samples;
+  t0 = Clock::now();
+  if (auto s = gpu.readBack(samples, leaves, atlas); !s) return s.failure();
+  auto read = [&](passes::ResourceId id, uint64_t offset, uint64_t bytes) {
+    return gpu.readBuffer(id, offset, bytes);
+  };
+  if (samples) {
+    if (auto s = passes::readColors(*b.plan, b.leafBrickCount, atlas, read); !s)
+      return s.failure();
+  }
+  if (auto s = passes::readMesh(*b.plan, *b.counters, b.leafBrickCount, out.mesh, read); !s)
+    return s.failure();
+  const Readback copied{samples ? atlas.samples.size() + atlas.colors.size() * 4
+                                : leaves.size() * sizeof(glsl::Brick),
+                        msSince(t0)};
+  (samples ? report.atlasReadback : report.leafReadback) = copied;
+
+  report.editsPerBrick = passes::editsPerBrick(leaves);
+  passes::reportProgress(progress, report, grid);
+  return out;
+}
+
+Result<render::RenderStep> GpuBackend::planRender(const BrickAtlas& atlas,
+                                                  const render::RenderOptions& options) const {
+  const std::optional<KeptBuild> b = m_replayer->kept();
+  if (!b) return Error{"internal: the " + name() + " backend kept no build to render"};
+  return render::planRenderStep(
+      render::renderStepInput(atlas, options, *b->plan, b->atlasExtent, b->leafBrickCount));
+}
+
+Result<GpuRenderRuns> GpuBackend::render(const BrickAtlas& atlas,
+                                         const render::RenderOptions& options, TracePath path,
+                                         int runs) {
+  auto step = planRender(atlas, options);
+  if (!step) return step.failure();
+  auto chosen = m_replayer->chooseTracePath(path);
+  if (!chosen) return chosen.failure();
+  GpuRenderRuns result;
+  result.path = *chosen;
+  for (int i = 0; i < runs; ++i) {
+    auto img = m_replayer->render(*step, *chosen);
+    if (!img) return img.failure();
+    result.runs.push_back(std::move(*img));
+  }
+  return result;
+}
+
+const char* tracePathName(TracePath p) {
+  switch (p) {
+    case TracePath::Auto:
+      return "auto";
+    case TracePath::RayQuery:
+      return "rayquery";
+    case TracePath::Pipeline:
+      return "pipeline";
+    case TracePath::Compute:
+      return "compute";
+  }
+  return "auto";
+}
+
+Result<TracePath> parseTracePath(const std::string& s) {
+  if (s == "auto") return TracePath::Auto;
+  if (s == "rayquery") return TracePath::RayQuery;
+  if (s == "pipeline") return TracePath::Pipeline;
+  if (s == "compute") return TracePath::Compute;
+  return Error{"unknown trace path '" + s + "' (expected rayquery, pipeline, compute or auto)"};
+}
+
+}  // namespace bl

@@ -1,0 +1,62 @@
+// gpu_backend.h — the construction backend of every GPU API, written once: grid and edits,
+// the pool sizes and grow-and-rebuild (passes/capacity.h), the report, the readback, and the
+// render step's plan — all driving a GpuReplayer (replayer.h), which is all an API implements.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "../backend.h"
+#include "../render/render_image.h"
+#include "replayer.h"
+
+namespace bl {
+
+// The render step run `runs` times over the same build with one path.
+struct GpuRenderRuns {
+  TracePath path = TracePath::Auto;   // the path taken (never Auto)
+  std::vector<GpuRenderResult> runs;  // one per run, in order; each rebuilds the AS / cells
+};
+
+class GpuBackend final : public ConstructionBackend {
+ public:
+  // `memoryLimitBytes`: --gpu-memory (0: what the device reports).
+  GpuBackend(std::unique_ptr<GpuReplayer> replayer, uint64_t memoryLimitBytes);
+  // The GPU backend of `backend`, or null (the CPU reference).
+  static GpuBackend* of(ConstructionBackend& backend);
+
+  std::string name() const override { return m_replayer->api(); }
+  std::string deviceName() const { return m_replayer->deviceName(); }
+  Result<BuildOutput> build(const Scene& scene, const BuildOptions& options,
+                            const ProgressFn& progress) override;
+  Result<BuildOutput> buildWithReadback(const Scene& scene, const BuildOptions& options,
+                                        const ProgressFn& progress,
+                                        AtlasReadback readback) override;
+
+  // The trace path `requested` resolves to here, or why the device cannot trace.
+  Result<TracePath> chooseTracePath(TracePath requested) const {
+    return m_replayer->chooseTracePath(requested);
+  }
+  // The render step over the last build, whose BuildOutput::atlas is `atlas` (header and leaf
+  // coordinates; its samples may have stayed on the GPU), as planned for `options`.
+  Result<render::RenderStep> planRender(const BrickAtlas& atlas,
+                                        const render::RenderOptions& options) const;
+  // That step run `runs` times with one path.
+  Result<GpuRenderRuns> render(const BrickAtlas& atlas, const render::RenderOptions& options,
+                               TracePath path, int runs = 1);
+
+  // The last successful build (plan, counters), or nullopt; any of its buffers.
+  std::optional<KeptBuild> lastBuild() const { return m_replayer->kept(); }
+  Result<std::vector<uint8_t>> readBuildBuffer(passes::ResourceId id, uint64_t offset,
+                                               uint64_t bytes) {
+    return m_replayer->readBuffer(id, offset, bytes);
+  }
+  GpuReplayer& replayer() { return *m_replayer; }
+  const GpuReplayer& replayer() const { return *m_replayer; }
+
+ private:
+  std::unique_ptr<GpuReplayer> m_replayer;
+  uint64_t m_memoryLimit = 0;
+};
+
+}  // namespace bl
