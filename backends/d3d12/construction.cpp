@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/build_report.h"
+#include "core/passes/atlas_readback.h"
 #include "debug.h"
 
 namespace bl::d3d12 {
@@ -24,10 +25,6 @@ static_assert(uint32_t(StateCopySource) == uint32_t(D3D12_RESOURCE_STATE_COPY_SO
 static_assert(uint32_t(StateCommon) == uint32_t(D3D12_RESOURCE_STATE_COMMON));
 
 namespace {
-
-uint64_t alignUp(uint64_t v, uint64_t a) {
-  return (v + a - 1) / a * a;
-}
 
 // One shader-visible CBV/SRV/UAV heap per build: a block of RootLayout::descriptorsPerPass
 // descriptors per pass, every entry written (null descriptors where the pass binds nothing).
@@ -134,30 +131,22 @@ void GpuBuild::require(ID3D12GraphicsCommandList* list, ResourceId id, uint32_t 
 Result<RunResult> Construction::run(const ConstructionPlan& plan, std::optional<AtlasReadback>) {
   auto statePlan = planStates(plan);
   if (!statePlan) return statePlan.failure();
-  RunResult result;
   auto build = std::make_unique<GpuBuild>();
   build->plan = plan;
   build->states = statePlan->initial;
 
   // ---- Resources ----
-  uint64_t uploadBytes = 0;
-  build->buffers.resize(plan.resources.size());
-  for (size_t i = 0; i < plan.resources.size(); ++i) {
-    const ResourceDesc& d = plan.resources[i];
-    if (d.kind == ResourceKind::Image3D) {
-      auto im = Image3D::create(m_device, d.name, d.extent, d.format);
-      if (!im) return im.failure();
-      build->atlas = std::move(*im);
-      continue;
-    }
-    auto b = Buffer::create(m_device, d.name, d.bytes, MemoryKind::DeviceLocal);
-    if (!b) return b.failure();
-    build->buffers[i] = std::move(*b);
-    if (d.initial == InitialData::Upload) uploadBytes += alignUp(d.data.size(), 16);
-  }
+  Status made = createPlanResources(
+      *build,
+      [&](const ResourceDesc& d) { return Image3D::create(m_device, d.name, d.extent, d.format); },
+      [&](const ResourceDesc& d) {
+        return Buffer::create(m_device, d.name, d.bytes, MemoryKind::DeviceLocal);
+      });
+  if (!made) return made.failure();
+  const UploadLayout uploads = uploadLayout(plan);
   Buffer staging;
-  if (uploadBytes) {
-    auto s = Buffer::create(m_device, "upload staging", uploadBytes, MemoryKind::Upload);
+  if (uploads.bytes) {
+    auto s = Buffer::create(m_device, "upload staging", uploads.bytes, MemoryKind::Upload);
     if (!s) return s.failure();
     staging = std::move(*s);
   }
@@ -189,13 +178,11 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan, std::optional<
 
   beginEvent(list, "upload");
   applyTransitions(list, *build, statePlan->upload);
-  uint64_t at = 0;
-  for (size_t i = 0; i < plan.resources.size(); ++i) {
-    const ResourceDesc& d = plan.resources[i];
-    if (d.initial != InitialData::Upload || d.data.empty()) continue;
-    std::memcpy(static_cast<uint8_t*>(staging.mapped()) + at, d.data.data(), d.data.size());
-    list->CopyBufferRegion(build->buffers[i].handle(), 0, staging.handle(), at, d.data.size());
-    at += alignUp(d.data.size(), 16);
+  for (const UploadSlot& u : uploads.slots) {
+    std::memcpy(static_cast<uint8_t*>(staging.mapped()) + u.offset,
+                plan.resources[u.resource].data.data(), u.bytes);
+    list->CopyBufferRegion(build->buffers[u.resource].handle(), 0, staging.handle(), u.offset,
+                           u.bytes);
   }
   endEvent(list);
 
@@ -234,23 +221,10 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan, std::optional<
   BL_CHECK(build->states == statePlan->final);
 
   // ---- Results ----
-  build->counters.resize(BL_CTR_COUNT);
-  std::memcpy(build->counters.data(), counterReadback->mapped(), BL_CTR_COUNT * 4);
-  if (uint32_t kind = build->counters[BL_CTR_OVERFLOW_KIND]) {
-    result.overflow = passes::Overflow{kind, build->counters[BL_CTR_OVERFLOW_LEVEL],
-                                       build->counters[BL_CTR_OVERFLOW_NEED]};
-  }
-  build->leafBrickCount = build->counters[BL_CTR_BRICKS + plan.leafLevel];
-  if (queries) {
-    const std::vector<uint64_t> ticks = queries->read();
-    const double msPerTick = 1000.0 / double(m_device.timestampFrequency());
-    for (size_t i = 0; i < plan.passes.size(); ++i) {
-      const double ms = double(ticks[i + 1] - ticks[i]) * msPerTick;
-      addTiming(result.timingsMs, passes::passName(plan.passes[i].shader), ms);
-    }
-  }
-  result.build = std::move(build);
-  return result;
+  std::vector<std::pair<std::string, double>> timings;
+  if (queries)
+    timings = passTimings(plan, queries->read(), 64, 1e9 / double(m_device.timestampFrequency()));
+  return finishRun(std::move(build), counterReadback->mapped(), std::move(timings));
 }
 
 Result<std::vector<uint8_t>> Construction::readBuffer(GpuBuild& build, ResourceId id,
@@ -318,9 +292,7 @@ Status Construction::readBack(GpuBuild& build, bool samples, std::vector<glsl::B
   if (auto s = m_commands.submitAndWait(); !s) return s.failure();
 
   const uint8_t* base = static_cast<const uint8_t*>(m_readback.mapped());
-  std::memcpy(leaves.data(), base, brickBytes);
-  for (uint32_t b = 0; b < count; ++b)
-    atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
+  passes::takeLeafBricks(base, count, leaves, atlas);
   if (samples) {
     atlas.samples.resize(size_t(count) * BL_BRICK_SAMPLE_COUNT * texelBytes);  // not zeroed
     unpackAtlasSamples(l, base, atlas.samples.data());

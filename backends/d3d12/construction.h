@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "core/atlas.h"
 #include "core/backend.h"
+#include "core/gpu/gpu_build.h"
 #include "core/passes/capacity.h"
 #include "core/passes/pass_list.h"
 #include "image.h"
@@ -23,25 +24,14 @@
 namespace bl::d3d12 {
 
 // The GPU resources of one build (the render step reads atlas, leaf bricks and AABBs).
-struct GpuBuild {
-  passes::ConstructionPlan plan;
-  std::vector<Buffer> buffers;  // by resource index; empty for the image
-  Image3D atlas;
-  std::vector<uint32_t> counters;  // BL_CTR_* as read back at the end
-  uint32_t leafBrickCount = 0;
+struct GpuBuild : GpuBuildOf<Buffer, Image3D> {
   std::vector<uint32_t> states;  // per resource: its D3D12_RESOURCE_STATES after the last list
 
-  const Buffer& buffer(passes::ResourceId id) const { return buffers[id.index]; }
   ID3D12Resource* resource(passes::ResourceId id) const;
   // Records the transition of `id` to `state` (nothing when it is there already).
   void require(ID3D12GraphicsCommandList* list, passes::ResourceId id, uint32_t state);
 };
-
-struct RunResult {
-  std::unique_ptr<GpuBuild> build;
-  std::optional<passes::Overflow> overflow;               // the first pool overflow, if any
-  std::vector<std::pair<std::string, double>> timingsMs;  // GPU time per pass name
-};
+using RunResult = RunResultOf<GpuBuild>;
 
 class Construction {
  public:

@@ -102,32 +102,25 @@ uint64_t alignUp(uint64_t v, uint64_t a) {
 Result<RunResult> Construction::run(const ConstructionPlan& plan,
                                     std::optional<AtlasReadback> readback) {
   static_assert(sizeof(VkDispatchIndirectCommand) == 12, "DispatchArgs.groups.xyz");
-  RunResult result;
   auto build = std::make_unique<GpuBuild>();
   build->plan = plan;
 
   // ---- Resources ----
-  uint64_t uploadBytes = 0;
-  build->buffers.resize(plan.resources.size());
-  for (size_t i = 0; i < plan.resources.size(); ++i) {
-    const ResourceDesc& d = plan.resources[i];
-    if (d.kind == ResourceKind::Image3D) {
-      auto im = Image3D::create(m_device, d.name, d.extent, d.format);
-      if (!im) return im.failure();
-      build->atlas = std::move(*im);
-      continue;
-    }
-    VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                               VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    if (d.indirectArgs) usage |= VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
-    auto b = Buffer::create(m_device, d.name, d.bytes, usage, MemoryKind::DeviceLocal);
-    if (!b) return b.failure();
-    build->buffers[i] = std::move(*b);
-    if (d.initial == InitialData::Upload) uploadBytes += alignUp(d.data.size(), 16);
-  }
+  Status made = createPlanResources(
+      *build,
+      [&](const ResourceDesc& d) { return Image3D::create(m_device, d.name, d.extent, d.format); },
+      [&](const ResourceDesc& d) {
+        VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                   VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+        if (d.indirectArgs) usage |= VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
+        return Buffer::create(m_device, d.name, d.bytes, usage, MemoryKind::DeviceLocal);
+      });
+  if (!made) return made.failure();
+  const UploadLayout uploads = uploadLayout(plan);
   Buffer staging;
-  if (uploadBytes) {
-    auto s = Buffer::create(m_device, "upload staging", uploadBytes,
+  if (uploads.bytes) {
+    auto s = Buffer::create(m_device, "upload staging", uploads.bytes,
                             VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryKind::Upload);
     if (!s) return s.failure();
     staging = std::move(*s);
@@ -154,14 +147,11 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan,
   if (queries) queries->reset(cmd);
 
   beginLabel(cmd, "upload");
-  uint64_t at = 0;
-  for (size_t i = 0; i < plan.resources.size(); ++i) {
-    const ResourceDesc& d = plan.resources[i];
-    if (d.initial != InitialData::Upload || d.data.empty()) continue;
-    std::memcpy(static_cast<uint8_t*>(staging.mapped()) + at, d.data.data(), d.data.size());
-    VkBufferCopy region{at, 0, d.data.size()};
-    vkCmdCopyBuffer(cmd, staging.handle(), build->buffers[i].handle(), 1, &region);
-    at += alignUp(d.data.size(), 16);
+  for (const UploadSlot& u : uploads.slots) {
+    std::memcpy(static_cast<uint8_t*>(staging.mapped()) + u.offset,
+                plan.resources[u.resource].data.data(), u.bytes);
+    VkBufferCopy region{u.offset, 0, u.bytes};
+    vkCmdCopyBuffer(cmd, staging.handle(), build->buffers[u.resource].handle(), 1, &region);
   }
   {
     auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
@@ -234,27 +224,14 @@ Result<RunResult> Construction::run(const ConstructionPlan& plan,
   if (!reserved) return reserved.failure();
 
   // ---- Results ----
-  build->counters.resize(BL_CTR_COUNT);
-  std::memcpy(build->counters.data(), counterReadback->mapped(), BL_CTR_COUNT * 4);
-  if (uint32_t kind = build->counters[BL_CTR_OVERFLOW_KIND]) {
-    result.overflow = passes::Overflow{kind, build->counters[BL_CTR_OVERFLOW_LEVEL],
-                                       build->counters[BL_CTR_OVERFLOW_NEED]};
-  }
-  build->leafBrickCount = build->counters[BL_CTR_BRICKS + plan.leafLevel];
+  std::vector<std::pair<std::string, double>> timings;
   if (queries) {
     auto ticks = queries->read();
     if (!ticks) return ticks.failure();
-    const uint32_t bits = m_device.limits().timestampValidBits;
-    const uint64_t mask = bits >= 64 ? ~0ull : (1ull << bits) - 1;
-    const double period = m_device.limits().timestampPeriodNs;
-    for (size_t i = 0; i < plan.passes.size(); ++i) {
-      const uint64_t d = ((*ticks)[i + 1] - (*ticks)[i]) & mask;
-      addTiming(result.timingsMs, passes::passName(plan.passes[i].shader),
-                double(d) * period * 1e-6);
-    }
+    timings = passTimings(plan, *ticks, m_device.limits().timestampValidBits,
+                          m_device.limits().timestampPeriodNs);
   }
-  result.build = std::move(build);
-  return result;
+  return finishRun(std::move(build), counterReadback->mapped(), std::move(timings));
 }
 
 Result<std::vector<uint8_t>> Construction::readBuffer(const GpuBuild& build, ResourceId id,
@@ -345,9 +322,7 @@ Status Construction::readBack(const GpuBuild& build, bool samples, std::vector<g
   if (auto s = m_commands.submitAndWait(); !s) return s.failure();
 
   const uint8_t* base = static_cast<const uint8_t*>(m_readback.mapped());
-  std::memcpy(leaves.data(), base, brickBytes);
-  for (uint32_t b = 0; b < count; ++b)
-    atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
+  passes::takeLeafBricks(base, count, leaves, atlas);
   if (samples) {
     atlas.samples.resize(size_t(count) * BL_BRICK_SAMPLE_COUNT * texelBytes);  // not zeroed
     const uint64_t row = uint64_t(box.width) * texelBytes;

@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "core/atlas.h"
 #include "core/backend.h"
+#include "core/gpu/gpu_build.h"
 #include "core/passes/capacity.h"
 #include "core/passes/pass_list.h"
 #include "image.h"
@@ -21,24 +22,12 @@
 namespace bl::vk {
 
 // The GPU resources of one build (the render step reads atlas, leaf bricks and AABBs).
-struct GpuBuild {
-  passes::ConstructionPlan plan;
-  std::vector<Buffer> buffers;  // by resource index; empty for the image
-  Image3D atlas;
-  std::vector<uint32_t> counters;  // BL_CTR_* as read back at the end
-  uint32_t leafBrickCount = 0;
-
-  const Buffer& buffer(passes::ResourceId id) const { return buffers[id.index]; }
+struct GpuBuild : GpuBuildOf<Buffer, Image3D> {
   VkBuffer leafBricks() const { return buffer(plan.leafBricks).handle(); }  // glsl::Brick[]
   VkBuffer aabbs() const { return buffer(plan.aabbs).handle(); }  // VkAabbPositionsKHR[]
   VkBuffer colors() const { return buffer(plan.colors).handle(); }  // RGBA8 per sample
 };
-
-struct RunResult {
-  std::unique_ptr<GpuBuild> build;
-  std::optional<passes::Overflow> overflow;               // the first pool overflow, if any
-  std::vector<std::pair<std::string, double>> timingsMs;  // GPU time per pass name
-};
+using RunResult = RunResultOf<GpuBuild>;
 
 class Construction {
  public:

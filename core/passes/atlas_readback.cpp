@@ -56,4 +56,11 @@ void unpackAtlasSlots(const AtlasCopyLayout& copy, uint32_t count, std::array<ui
   });
 }
 
+void takeLeafBricks(const uint8_t* mapped, uint32_t count, std::vector<glsl::Brick>& leaves,
+                    BrickAtlas& atlas) {
+  std::memcpy(leaves.data(), mapped, size_t(count) * sizeof(glsl::Brick));
+  for (uint32_t b = 0; b < count; ++b)
+    atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
+}
+
 }  // namespace bl::passes

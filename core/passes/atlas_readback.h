@@ -8,6 +8,10 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <vector>
+
+#include "../atlas.h"
+#include "../gpu_types.h"
 
 namespace bl::passes {
 
@@ -31,5 +35,10 @@ struct AtlasCopyLayout {
 // the pages of a freshly allocated `samples` are first touched in parallel.
 void unpackAtlasSlots(const AtlasCopyLayout& copy, uint32_t count, std::array<uint32_t, 3> slots,
                       uint8_t* samples, unsigned threads = 0);
+
+// The `count` leaf bricks copied back to `mapped` (glsl::Brick each, the start of the readback
+// buffer) into `leaves` (already `count` long), and their coordinates into atlas.coords.
+void takeLeafBricks(const uint8_t* mapped, uint32_t count, std::vector<glsl::Brick>& leaves,
+                    BrickAtlas& atlas);
 
 }  // namespace bl::passes
