@@ -27,15 +27,6 @@ endif()
 if(BL_WITH_VIEWER)
   file(GLOB BL_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
   target_sources(bricklayer PRIVATE ${BL_VIEWER_SOURCES})
-  # Dear ImGui's GLFW and Vulkan backends, compiled from libimgui-dev's sources (third-party
-  # code: our -Werror defaults are not applied). Vulkan functions come through
-  # ImGui_ImplVulkan_LoadFunctions (volk loads Vulkan; there are no prototypes to link).
-  add_library(bl_imgui_backends STATIC ${BL_IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
-                                       ${BL_IMGUI_BACKENDS_DIR}/imgui_impl_vulkan.cpp)
-  target_include_directories(bl_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDEDIR}/backends
-                                                             ${Vulkan_INCLUDE_DIRS})
-  target_compile_definitions(bl_imgui_backends PUBLIC IMGUI_IMPL_VULKAN_NO_PROTOTYPES)
-  target_link_libraries(bl_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW)
   target_link_libraries(bricklayer PRIVATE bl_vulkan_present bl_imgui_backends)
   target_compile_definitions(bricklayer PRIVATE BL_HAVE_VIEWER=1)
 endif()

@@ -8,6 +8,9 @@
 #ifdef BL_HAVE_VULKAN
 #include "backends/vulkan/vulkan_backend.h"
 #endif
+#ifdef BL_HAVE_VIEWER
+#include "backends/vulkan/window_presenter.h"
+#endif
 #ifdef BL_HAVE_D3D12
 #include "backends/d3d12/adapter.h"
 #include "backends/d3d12/d3d12_backend.h"
@@ -111,6 +114,19 @@ Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& ch
   }
 #endif
   return makeCpuBackend();  // auto: no usable GPU backend
+}
+
+Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(const PresenterChoice& choice,
+                                                             GLFWwindow* window, bool vsync) {
+#ifdef BL_HAVE_VIEWER
+  return vk::makeWindowPresenter(window, {.deviceIndex = choice.device,
+                                          .validation = choice.validation,
+                                          .memoryLimitBytes = choice.gpuMemory,
+                                          .vsync = vsync});
+#else
+  (void)choice, (void)window, (void)vsync;
+  return Error{"this build has no viewer"};
+#endif
 }
 
 int printDevices() {

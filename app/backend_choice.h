@@ -9,6 +9,7 @@
 
 #include "app/cli_args.h"
 #include "core/backend.h"
+#include "core/gpu/window_presenter.h"
 
 namespace bl::app {
 
@@ -35,6 +36,16 @@ void applyBudgets(BuildOptions& options, const ConstructionBackend& backend,
                   std::optional<uint64_t> brickBudget, std::optional<uint64_t> listBudget);
 // Whether this build has the backend ("cpu" always; "vulkan" / "d3d12" where compiled in).
 bool backendCompiledIn(const std::string& name);
+// The viewer's window presenter (core/gpu/window_presenter.h) on `window` (a GLFW window made
+// with GLFW_NO_API, its callbacks installed): a Vulkan device that presents; the error where
+// this build has no viewer.
+struct PresenterChoice {
+  int device = -1;  // --device N
+  bool validation = false;
+  uint64_t gpuMemory = 0;
+};
+Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(const PresenterChoice& choice,
+                                                             GLFWwindow* window, bool vsync);
 // `bricklayer devices`: every API's devices on stdout (D3D12 adapters in Windows builds, then
 // the Vulkan devices) with the index --device takes; the exit code.
 int printDevices();

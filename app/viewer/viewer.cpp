@@ -14,11 +14,7 @@
 #include <string>
 #include <utility>
 
-#include "backends/vulkan/render.h"
-#include "backends/vulkan/render_compute.h"
-#include "backends/vulkan/render_pipeline.h"
-#include "backends/vulkan/swapchain.h"
-#include "backends/vulkan/vulkan_backend.h"
+#include "core/gpu/window_presenter.h"
 #include "core/image_png.h"
 #include "core/render/brick_index.h"
 #include "core/render/camera.h"
@@ -33,7 +29,6 @@
 #include "app/orbit_camera.h"
 #include "file_watch.h"
 #include "panel.h"
-#include "ui_pass.h"
 
 namespace bl::app::viewer {
 
@@ -185,60 +180,6 @@ void onGlfwError(int code, const char* message) {
   std::fprintf(stderr, "bricklayer view: GLFW error %d: %s\n", code, message);
 }
 
-// Records: swapchain image UNDEFINED -> TRANSFER_DST, blit (or copy) colour -> swapchain,
-// optionally the UI render pass over it (-> COLOR_ATTACHMENT), optionally -> TRANSFER_SRC and a
-// copy into `shot` (the screenshot is what the window shows), -> PRESENT_SRC.
-void recordPresentCopy(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t h, VkImage dst,
-                       VkBuffer shot, const UiPass* ui, int index) {
-  auto barrier = [&](VkImageLayout from, VkImageLayout to, VkAccessFlags src, VkAccessFlags dstA,
-                     VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
-    auto ib = vk::vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
-    ib.srcAccessMask = src;
-    ib.dstAccessMask = dstA;
-    ib.oldLayout = from;
-    ib.newLayout = to;
-    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    ib.image = dst;
-    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &ib);
-  };
-  barrier(VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
-          VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
-          VK_PIPELINE_STAGE_TRANSFER_BIT);
-  // Same size: a 1:1 blit, which also swizzles RGBA -> BGRA.
-  VkImageBlit blit{};
-  blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  blit.srcOffsets[1] = {int32_t(w), int32_t(h), 1};
-  blit.dstOffsets[1] = {int32_t(w), int32_t(h), 1};
-  vkCmdBlitImage(cmd, color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst,
-                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_NEAREST);
-  VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-  VkAccessFlags access = VK_ACCESS_TRANSFER_WRITE_BIT;
-  VkPipelineStageFlags stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
-  if (ui) {
-    ui->record(cmd, index);
-    layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    access = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-  }
-  if (shot) {
-    barrier(layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, access, VK_ACCESS_TRANSFER_READ_BIT,
-            stage, VK_PIPELINE_STAGE_TRANSFER_BIT);
-    VkBufferImageCopy ic{};
-    ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    ic.imageExtent = {w, h, 1};
-    vkCmdCopyImageToBuffer(cmd, dst, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, shot, 1, &ic);
-    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                      VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
-    layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    access = VK_ACCESS_TRANSFER_READ_BIT;
-    stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
-  }
-  barrier(layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, access, 0, stage,
-          VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
-}
-
 struct GlfwSession {
   bool ok = false;
   GLFWwindow* window = nullptr;
@@ -273,34 +214,14 @@ int run(const ViewerOptions& o) {
   GlfwSession glfw;
   if (!glfwInit()) return fail("GLFW could not open the display (is DISPLAY an X server?)");
   glfw.ok = true;
-  auto extensions = vk::surfaceInstanceExtensions();
-  if (!extensions) return fail(extensions.failure());
-  auto made = vk::makeVulkanBackend({.deviceIndex = o.device,
-                                     .validation = o.validation,
-                                     .memoryLimitBytes = o.gpuMemory,
-                                     .surfaceInstanceExtensions = *extensions,
-                                     .swapchain = true});
-  if (!made) return fail(made.failure());
-  ConstructionBackend& backend = **made;
-  vk::VulkanReplayer& vulkan = *vk::vulkanReplayer(backend);
-  const vk::Device& device = vulkan.device();
   auto requested = parseTracePath(o.trace);
   if (!requested) return fail(requested.failure());
-  auto path = vk::chooseTracePath(device, *requested);
-  if (!path) return fail(path.failure());
-  // Renderers are made when first used (the panel switches paths where both exist).
-  std::unique_ptr<vk::RayQueryRenderer> rayQuery;
-  std::unique_ptr<vk::RtPipelineRenderer> pipeline;
-  std::unique_ptr<vk::ComputeRenderer> compute;
 
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
   glfw.window = glfwCreateWindow(o.width, o.height, "bricklayer view", nullptr, nullptr);
   if (!glfw.window) return fail("GLFW could not create a window");
   GLFWwindow* window = glfw.window;
-  auto swapchain = vk::Swapchain::create(device, window, o.vsync);
-  if (!swapchain) return fail(swapchain.failure());
-  vk::Swapchain& sc = **swapchain;
 
   OrbitCamera orbit;
   Input in;
@@ -313,9 +234,16 @@ int run(const ViewerOptions& o) {
   glfwSetScrollCallback(window, onScroll);
   glfwSetFramebufferSizeCallback(window, onFramebufferSize);
   glfwSetDropCallback(window, onDrop);
-  // After ours: ImGui chains its callbacks to these.
-  auto ui = UiPass::create(device, window, sc);
-  if (!ui) return fail(ui.failure());
+  // After ours: ImGui chains its callbacks to these. The presenter is the only part of the
+  // viewer that knows the graphics API (app/backend_choice.cpp picks it).
+  auto made = makeWindowPresenter(
+      {.device = o.device, .validation = o.validation, .gpuMemory = o.gpuMemory}, window,
+      o.vsync);
+  if (!made) return fail(made.failure());
+  WindowPresenter& presenter = **made;
+  GpuBackend& backend = presenter.backend();
+  auto path = backend.chooseTracePath(*requested);
+  if (!path) return fail(path.failure());
   if (o.frames == 0) std::fputs(kKeys, stdout);
 
   PanelControls controls;
@@ -326,9 +254,9 @@ int run(const ViewerOptions& o) {
                                                          : kPanelRayQuery;
   controls.vsync = o.vsync;
   PanelStats stats;
-  stats.device = device.info().name;
-  stats.rayQuery = device.rayQueryMissing().empty();
-  stats.pipeline = device.rayTracingPipelineMissing().empty();
+  stats.device = presenter.deviceName();
+  stats.rayQuery = presenter.hasRayQuery();
+  stats.pipeline = presenter.hasPipeline();
   History buildHistory, traceHistory;
   stats.buildHistory = &buildHistory;
   stats.traceHistory = &traceHistory;
@@ -377,7 +305,7 @@ int run(const ViewerOptions& o) {
   auto initialCamera = [&] {
     if (o.camera) return *o.camera;
     if (shown.scene.camera) return *shown.scene.camera;
-    return render::frameBox(shown.bounds, double(sc.width()) / std::max(1u, sc.height()));
+    return render::frameBox(shown.bounds, double(presenter.width()) / std::max(1u, presenter.height()));
   };
   orbit.set(initialCamera());
   FileWatch watch(shown.path);
@@ -427,7 +355,7 @@ int run(const ViewerOptions& o) {
       controls.vsync = !controls.vsync;
       in.vsyncToggled = false;
     }
-    sc.setVsync(controls.vsync);  // takes effect at the next acquire
+    presenter.setVsync(controls.vsync);  // takes effect at the next acquire
     if (in.resetRequested) {
       orbit.set(initialCamera());
       in.resetRequested = false;
@@ -435,7 +363,7 @@ int run(const ViewerOptions& o) {
     }
     if (in.frameRequested) {
       const Camera c = orbit.camera();
-      orbit.set(render::frameBox(shown.bounds, double(sc.width()) / std::max(1u, sc.height()),
+      orbit.set(render::frameBox(shown.bounds, double(presenter.width()) / std::max(1u, presenter.height()),
                                  c.fovDegrees));
       in.frameRequested = false;
       in.dirty = true;
@@ -444,22 +372,20 @@ int run(const ViewerOptions& o) {
     if (!in.dirty && !controls.animate && o.frames == 0 && !in.screenshotRequested &&
         in.uiFrames == 0 && !needBuild)
       continue;
-    auto acquired = sc.acquire();
+    auto acquired = presenter.acquire();
     if (!acquired) return fail(acquired.failure());
-    if (*acquired < 0) {  // minimized: no swapchain until the window has an area again
+    if (!*acquired) {  // minimized: no swapchain until the window has an area again
       glfwWaitEventsTimeout(0.1);
       continue;
     }
-    const int image = *acquired;
     if (in.uiFrames > 0) --in.uiFrames;
 
     // The panel: drawn now, its changes take effect in this frame's build and trace.
     const bool showUi = in.ui;
     if (showUi) {
-      if (auto s = (*ui)->prepare(sc); !s) return fail(s.failure());
+      if (auto s = presenter.newUiFrame(); !s) return fail(s.failure());
       stats.scenePath = shown.path;
-      stats.presentMode = sc.presentModeName();
-      (*ui)->newFrame();
+      stats.presentMode = presenter.presentModeName();
       const bool wasAnimating = controls.animate;
       const PanelChange change = drawPanel(stats, controls, shown.scene);
       ImGui::Render();
@@ -485,18 +411,12 @@ int run(const ViewerOptions& o) {
       }
       needBuild = false;
     }
-    const vk::GpuBuild* gpuBuild = vulkan.lastBuild();
-    if (!gpuBuild) return fail("internal: the Vulkan backend kept no build");
-
     render::RenderOptions ro;
-    ro.width = int(sc.width());
-    ro.height = int(sc.height());
+    ro.width = int(presenter.width());
+    ro.height = int(presenter.height());
     ro.camera = orbit.camera();
     ro.view = controls.view;
-    const render::RenderStepInput rin =
-        render::renderStepInput(shown.atlas, ro, gpuBuild->plan,
-                                gpuBuild->atlas.extent(), gpuBuild->leafBrickCount);
-    auto step = render::planRenderStep(rin);
+    auto step = backend.planRender(shown.atlas, ro);
     if (!step) return fail(step.failure());
 
     const int number = frame + 1;  // 1-based frame number
@@ -505,47 +425,13 @@ int run(const ViewerOptions& o) {
     if (o.screenshotFrame > 0 && number == o.screenshotFrame) shotPath = o.screenshotAt;
     if (o.frames > 0 && number == o.frames && !o.screenshot.empty()) shotPath = o.screenshot;
     in.screenshotRequested = false;
-    const uint64_t shotBytes = uint64_t(sc.width()) * sc.height() * 4;
-    std::optional<vk::Buffer> shot;
-    if (!shotPath.empty()) {
-      auto b = vk::Buffer::create(device, "screenshot", shotBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                  vk::MemoryKind::Readback);
-      if (!b) return fail(b.failure());
-      shot = std::move(*b);
-    }
-    vk::RenderTarget target;
-    target.readback = false;
-    const VkImage dst = sc.image(image);
-    const VkBuffer shotBuffer = shot ? shot->handle() : VK_NULL_HANDLE;
-    const UiPass* uiPass = showUi ? ui->get() : nullptr;
-    target.recordCopy = [&](VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t h) {
-      recordPresentCopy(cmd, color, w, h, dst, shotBuffer, uiPass, image);
-    };
-    Result<GpuRenderResult> rendered = Error{"internal: no renderer"};
-    if (controls.tracePath == kPanelCompute) {
-      if (!compute) {
-        auto r = vk::ComputeRenderer::create(device);
-        if (!r) return fail(r.failure());
-        compute = std::move(*r);
-      }
-      rendered = compute->render(*gpuBuild, *step, target);
-    } else if (controls.tracePath == kPanelPipeline && stats.pipeline) {
-      if (!pipeline) {
-        auto r = vk::RtPipelineRenderer::create(device);
-        if (!r) return fail(r.failure());
-        pipeline = std::move(*r);
-      }
-      rendered = pipeline->render(*gpuBuild, *step, target);
-    } else {
-      if (!rayQuery) {
-        auto r = vk::RayQueryRenderer::create(device);
-        if (!r) return fail(r.failure());
-        rayQuery = std::move(*r);
-      }
-      rendered = rayQuery->render(*gpuBuild, *step, target);
-    }
-    if (!rendered) return fail(rendered.failure());
-    if (auto s = sc.present(image); !s) return fail(s.failure());
+    const TracePath tracePath = controls.tracePath == kPanelCompute ? TracePath::Compute
+                                : controls.tracePath == kPanelPipeline && stats.pipeline
+                                    ? TracePath::Pipeline
+                                    : TracePath::RayQuery;
+    auto presented = presenter.present(*step, tracePath, showUi, !shotPath.empty());
+    if (!presented) return fail(presented.failure());
+    const GpuRenderResult* rendered = &presented->render;
     in.dirty = false;
     stats.traceMs = rendered->traceMs;
     stats.asBuildMs = rendered->asBuildMs;
@@ -554,12 +440,8 @@ int run(const ViewerOptions& o) {
                        rendered->cellBytes;
     traceHistory.push(float(rendered->traceMs));
 
-    if (shot) {
-      std::vector<uint8_t> rgba(shotBytes);
-      std::memcpy(rgba.data(), shot->mapped(), shotBytes);
-      if (sc.bgra())
-        for (size_t i = 0; i < rgba.size(); i += 4) std::swap(rgba[i], rgba[i + 2]);
-      if (Status s = writePng(shotPath, int(sc.width()), int(sc.height()), rgba); !s)
+    if (!shotPath.empty()) {
+      if (Status s = writePng(shotPath, ro.width, ro.height, presented->rgba); !s)
         return fail(s.failure());
       std::printf("bricklayer view: wrote %s (frame %d)\n", shotPath.c_str(), number);
     }
@@ -585,7 +467,7 @@ int run(const ViewerOptions& o) {
           controls.tracePath == kPanelCompute                      ? "compute"
           : controls.tracePath == kPanelPipeline && stats.pipeline ? "pipeline"
                                                                    : "rayquery",
-          frameMs, sc.presentModeName());
+          frameMs, presenter.presentModeName());
       std::fflush(stdout);
     }
     char title[512];
@@ -598,16 +480,10 @@ int run(const ViewerOptions& o) {
                   stats.error.empty() ? "H: panel" : stats.error.c_str());
     glfwSetWindowTitle(window, title);
   }
-  // Destroy every Vulkan object before counting: destruction is validated too.
-  ui->reset();
-  swapchain->reset();
-  rayQuery.reset();
-  pipeline.reset();
-  compute.reset();
-  made->reset();
-  if (o.validation && vk::validationErrorCount() > 0) {
-    std::fprintf(stderr, "bricklayer view: %u Vulkan validation errors\n",
-                 vk::validationErrorCount());
+  // Every GPU object goes before counting: destruction is validated too.
+  const uint32_t validationErrors = presenter.shutdown();
+  if (o.validation && validationErrors > 0) {
+    std::fprintf(stderr, "bricklayer view: %u validation errors\n", validationErrors);
     return 1;
   }
   if (o.frames > 0)

@@ -59,14 +59,18 @@ class VulkanReplayerImpl final
     return vk::chooseTracePath(*m_device, requested);
   }
   Result<GpuRenderResult> render(const render::RenderStep& step, TracePath path) override {
+    return renderTo(step, path, RenderTarget{});
+  }
+  Result<GpuRenderResult> renderTo(const render::RenderStep& step, TracePath path,
+                                   const RenderTarget& target) override {
     if (!m_last) return Error{"internal: no Vulkan build to render"};
     switch (path) {
       case TracePath::RayQuery:
-        return renderWith(m_rayQuery, step);
+        return renderWith(m_rayQuery, step, target);
       case TracePath::Pipeline:
-        return renderWith(m_pipeline, step);
+        return renderWith(m_pipeline, step, target);
       case TracePath::Compute:
-        return renderWith(m_compute, step);
+        return renderWith(m_compute, step, target);
       case TracePath::Auto:
         break;
     }
@@ -77,16 +81,17 @@ class VulkanReplayerImpl final
   // Each renderer is created on its first use and kept (pipelines, descriptor layouts).
   template <class Renderer>
   Result<GpuRenderResult> renderWith(std::unique_ptr<Renderer>& renderer,
-                                     const render::RenderStep& step) {
+                                     const render::RenderStep& step, const RenderTarget& target) {
     if (!renderer) {
       auto r = Renderer::create(*m_device);
       if (!r) return r.failure();
       renderer = std::move(*r);
     }
-    return renderer->render(*m_last, step);
+    return renderer->render(*m_last, step, target);
   }
 
-  // Destroyed in reverse order: the renderers before the device.
+  // Destroyed in reverse order: the renderers before the device. (The destructor above
+  // frees the build first.)
   std::unique_ptr<Device> m_device;
   std::unique_ptr<PassPipelines> m_pipelines;
   std::unique_ptr<CommandContext> m_commands;

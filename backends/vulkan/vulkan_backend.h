@@ -41,6 +41,7 @@ uint32_t validationErrorCount();  // errors reported by the validation layer so 
 
 class Device;
 struct GpuBuild;
+struct RenderTarget;
 
 // The Vulkan replayer under a backend makeVulkanBackend() made (a GpuBackend, core/gpu), for
 // code that needs the Vulkan objects after a build: the viewer and the conformance tests.
@@ -49,6 +50,10 @@ class VulkanReplayer : public GpuReplayer {
   virtual const Device& device() const = 0;
   // The resources of the last successful build (atlas image, leaf bricks, AABBs), or null.
   virtual const GpuBuild* lastBuild() const = 0;
+  // The render step on `path` over the last build into `target` (render.h: the window
+  // presenter copies the image to a swapchain image instead of reading it back).
+  virtual Result<GpuRenderResult> renderTo(const render::RenderStep& step, TracePath path,
+                                           const RenderTarget& target) = 0;
 };
 // `backend`'s Vulkan replayer, or null when it is not a Vulkan backend.
 VulkanReplayer* vulkanReplayer(ConstructionBackend& backend);

@@ -5,18 +5,18 @@
 #include <memory>
 #include <vector>
 
-#include "backends/vulkan/swapchain.h"
+#include "swapchain.h"
 
 struct GLFWwindow;
 
-namespace bl::app::viewer {
+namespace bl::vk {
 
 class UiPass {
  public:
   // Installs ImGui's GLFW callbacks, chained to the ones the window already has (so install
   // the viewer's callbacks first). Creates the ImGui context.
-  static Result<std::unique_ptr<UiPass>> create(const vk::Device& device, GLFWwindow* window,
-                                                const vk::Swapchain& swapchain);
+  static Result<std::unique_ptr<UiPass>> create(const Device& device, GLFWwindow* window,
+                                                const Swapchain& swapchain);
   ~UiPass();
   UiPass(const UiPass&) = delete;
   UiPass& operator=(const UiPass&) = delete;
@@ -24,7 +24,7 @@ class UiPass {
   // Starts an ImGui frame (then build widgets, then ImGui::Render()).
   void newFrame();
   // Makes views and framebuffers for the swapchain's current images when they changed.
-  Status prepare(const vk::Swapchain& swapchain);
+  Status prepare(const Swapchain& swapchain);
   // Records the render pass over swapchain image `index`: the image must be in
   // TRANSFER_DST_OPTIMAL with its transfer writes pending (the blit); it is left in
   // COLOR_ATTACHMENT_OPTIMAL, written by COLOR_ATTACHMENT_OUTPUT. Draws ImGui::GetDrawData().
@@ -33,7 +33,7 @@ class UiPass {
  private:
   UiPass() = default;
   void destroyFramebuffers();
-  const vk::Device* m_device = nullptr;
+  const Device* m_device = nullptr;
   VkRenderPass m_renderPass = VK_NULL_HANDLE;
   VkDescriptorPool m_pool = VK_NULL_HANDLE;
   VkFormat m_format = VK_FORMAT_UNDEFINED;
@@ -44,4 +44,4 @@ class UiPass {
   bool m_glfwInit = false, m_vulkanInit = false;
 };
 
-}  // namespace bl::app::viewer
+}  // namespace bl::vk

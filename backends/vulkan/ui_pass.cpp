@@ -1,15 +1,15 @@
 // ui_pass.cpp — see ui_pass.h.
 #include "ui_pass.h"
 
-#include "backends/vulkan/commands.h"
-#include "backends/vulkan/vk_common.h"  // volk first; ImGui's header then includes vulkan.h
+#include "commands.h"
+#include "vk_common.h"  // volk first; ImGui's header then includes vulkan.h
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_vulkan.h>
 
-namespace bl::app::viewer {
+namespace bl::vk {
 
 namespace {
 // ImGui's backend checks its own calls through this; it cannot return errors, so a failure is
@@ -19,8 +19,8 @@ void checkImGuiVk(VkResult r) {
 }
 }  // namespace
 
-Result<std::unique_ptr<UiPass>> UiPass::create(const vk::Device& device, GLFWwindow* window,
-                                               const vk::Swapchain& swapchain) {
+Result<std::unique_ptr<UiPass>> UiPass::create(const Device& device, GLFWwindow* window,
+                                               const Swapchain& swapchain) {
   std::unique_ptr<UiPass> u(new UiPass());
   u->m_device = &device;
   VkDevice d = device.handle();
@@ -48,7 +48,7 @@ Result<std::unique_ptr<UiPass>> UiPass::create(const vk::Device& device, GLFWwin
   dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
   dep.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-  auto rpi = vk::vkStruct<VkRenderPassCreateInfo>(VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO);
+  auto rpi = vkStruct<VkRenderPassCreateInfo>(VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO);
   rpi.attachmentCount = 1;
   rpi.pAttachments = &color;
   rpi.subpassCount = 1;
@@ -61,7 +61,7 @@ Result<std::unique_ptr<UiPass>> UiPass::create(const vk::Device& device, GLFWwin
   // ImGui needs one combined image sampler (its font atlas).
   const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
   auto dpi =
-      vk::vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
+      vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
   dpi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
   dpi.maxSets = 4;
   dpi.poolSizeCount = 1;
@@ -100,7 +100,7 @@ Result<std::unique_ptr<UiPass>> UiPass::create(const vk::Device& device, GLFWwin
     return Error{"ImGui could not initialise its Vulkan backend"};
   u->m_vulkanInit = true;
 
-  auto commands = vk::CommandContext::create(device);
+  auto commands = CommandContext::create(device);
   if (!commands) return commands.failure();
   auto cmd = (*commands)->begin();
   if (!cmd) return cmd.failure();
@@ -137,7 +137,7 @@ void UiPass::newFrame() {
   ImGui::NewFrame();
 }
 
-Status UiPass::prepare(const vk::Swapchain& sc) {
+Status UiPass::prepare(const Swapchain& sc) {
   if (sc.generation() == m_generation) return Ok{};
   if (sc.format() != m_format)
     return Error{"the swapchain changed its format; the UI render pass was made for another"};
@@ -146,7 +146,7 @@ Status UiPass::prepare(const vk::Swapchain& sc) {
   destroyFramebuffers();
   m_extent = {sc.width(), sc.height()};
   for (uint32_t i = 0; i < sc.imageCount(); ++i) {
-    auto vi = vk::vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
+    auto vi = vkStruct<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
     vi.image = sc.image(int(i));
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
     vi.format = m_format;
@@ -155,7 +155,7 @@ Status UiPass::prepare(const vk::Swapchain& sc) {
     BL_VK_TRY(vkCreateImageView(d, &vi, nullptr, &view));
     m_views.push_back(view);
     m_device->name(VK_OBJECT_TYPE_IMAGE_VIEW, view, "swapchain image view " + std::to_string(i));
-    auto fi = vk::vkStruct<VkFramebufferCreateInfo>(VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO);
+    auto fi = vkStruct<VkFramebufferCreateInfo>(VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO);
     fi.renderPass = m_renderPass;
     fi.attachmentCount = 1;
     fi.pAttachments = &view;
@@ -172,7 +172,7 @@ Status UiPass::prepare(const vk::Swapchain& sc) {
 }
 
 void UiPass::record(VkCommandBuffer cmd, int index) const {
-  auto bi = vk::vkStruct<VkRenderPassBeginInfo>(VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO);
+  auto bi = vkStruct<VkRenderPassBeginInfo>(VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO);
   bi.renderPass = m_renderPass;
   bi.framebuffer = m_framebuffers[size_t(index)];
   bi.renderArea = {{0, 0}, m_extent};
@@ -181,4 +181,4 @@ void UiPass::record(VkCommandBuffer cmd, int index) const {
   vkCmdEndRenderPass(cmd);
 }
 
-}  // namespace bl::app::viewer
+}  // namespace bl::vk
