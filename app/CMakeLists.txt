@@ -1,12 +1,7 @@
 # The `bricklayer` CLI: one file per command (cmd_<name>.cpp), all thin over core/.
-# Only backend_choice.cpp (the backend registry) tests BL_HAVE_*; what a build lacks is chosen
-# here by file: app/without/ holds the one-line errors that stand in for the viewer and the
-# D3D12 window.
+# Only backend_choice.cpp (the backend registry) tests BL_HAVE_*; a build without the viewer
+# compiles app/without/viewer_none.cpp (its one-line error) instead of app/viewer/.
 file(GLOB BL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT BL_WITH_D3D12)
-  list(FILTER BL_APP_SOURCES EXCLUDE REGEX "/cmd_view_d3d12\\.cpp$")
-  list(APPEND BL_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/without/view_d3d12_none.cpp)
-endif()
 if(NOT BL_WITH_VIEWER)
   list(APPEND BL_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/without/viewer_none.cpp)
 endif()
@@ -29,4 +24,27 @@ if(BL_WITH_VIEWER)
   target_sources(bricklayer PRIVATE ${BL_VIEWER_SOURCES})
   target_link_libraries(bricklayer PRIVATE bl_vulkan_present bl_imgui_backends)
   target_compile_definitions(bricklayer PRIVATE BL_HAVE_VIEWER=1)
+endif()
+
+# The MinGW check build (ci/build-windows.sh): the viewer with the D3D12 window presenter,
+# compiled against Debian's GLFW and Dear ImGui headers and never linked (Debian has no GLFW or
+# Dear ImGui for Windows; the MSVC build, with GLFW from vcpkg, is what would link it).
+if(CMAKE_CROSSCOMPILING AND BL_WITH_D3D12 AND BL_CROSS_HEADERS_DIR
+   AND EXISTS ${BL_CROSS_HEADERS_DIR}/GLFW AND EXISTS ${BL_CROSS_HEADERS_DIR}/imgui)
+  file(GLOB BL_VIEWER_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
+  add_library(bl_viewer_check OBJECT ${BL_VIEWER_CHECK_SOURCES}
+              ${CMAKE_CURRENT_SOURCE_DIR}/backend_choice.cpp
+              ${PROJECT_SOURCE_DIR}/backends/d3d12/ui_pass.cpp
+              ${PROJECT_SOURCE_DIR}/backends/d3d12/window_presenter.cpp)
+  target_include_directories(bl_viewer_check SYSTEM PRIVATE ${BL_CROSS_HEADERS_DIR}/imgui
+                                                            ${BL_CROSS_HEADERS_DIR}/imgui/backends)
+  target_compile_definitions(bl_viewer_check PRIVATE BL_HAVE_VIEWER=1 BL_HAVE_D3D12=1
+                                                     BL_HAVE_VULKAN=1)
+  if(BL_DIRECTX_HEADERS_DIR)  # as bl_d3d12 (backends/d3d12/CMakeLists.txt)
+    target_include_directories(bl_viewer_check SYSTEM PRIVATE ${BL_DIRECTX_HEADERS_DIR}/directx
+                                                              ${BL_DIRECTX_HEADERS_DIR}/dxguids)
+    target_compile_definitions(bl_viewer_check PRIVATE BL_USE_DXGUIDS=1)
+  endif()
+  target_link_libraries(bl_viewer_check PRIVATE bl_d3d12 bl_core)
+  bl_target_defaults(bl_viewer_check)
 endif()

@@ -8,8 +8,11 @@
 #ifdef BL_HAVE_VULKAN
 #include "backends/vulkan/vulkan_backend.h"
 #endif
-#ifdef BL_HAVE_VIEWER
+#if defined(BL_HAVE_VIEWER) && defined(BL_HAVE_VULKAN)
 #include "backends/vulkan/window_presenter.h"
+#endif
+#if defined(BL_HAVE_VIEWER) && defined(BL_HAVE_D3D12)
+#include "backends/d3d12/window_presenter.h"
 #endif
 #ifdef BL_HAVE_D3D12
 #include "backends/d3d12/adapter.h"
@@ -116,13 +119,25 @@ Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& ch
   return makeCpuBackend();  // auto: no usable GPU backend
 }
 
-Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(const PresenterChoice& choice,
+Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(const BackendChoice& choice,
                                                              GLFWwindow* window, bool vsync) {
 #ifdef BL_HAVE_VIEWER
-  return vk::makeWindowPresenter(window, {.deviceIndex = choice.device,
-                                          .validation = choice.validation,
-                                          .memoryLimitBytes = choice.gpuMemory,
-                                          .vsync = vsync});
+#ifdef BL_HAVE_D3D12
+  if (choice.name == "d3d12" || choice.warp)
+    return d3d12::makeWindowPresenter(window, {.deviceIndex = choice.device,
+                                               .warp = choice.warp,
+                                               .validation = choice.validation,
+                                               .memoryLimitBytes = choice.gpuMemory,
+                                               .vsync = vsync});
+#endif
+#ifdef BL_HAVE_VULKAN
+  if (choice.name != "d3d12")
+    return vk::makeWindowPresenter(window, {.deviceIndex = choice.device,
+                                            .validation = choice.validation,
+                                            .memoryLimitBytes = choice.gpuMemory,
+                                            .vsync = vsync});
+#endif
+  return Error{notCompiledInError(choice.name)};
 #else
   (void)choice, (void)window, (void)vsync;
   return Error{"this build has no viewer"};

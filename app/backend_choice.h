@@ -37,14 +37,9 @@ void applyBudgets(BuildOptions& options, const ConstructionBackend& backend,
 // Whether this build has the backend ("cpu" always; "vulkan" / "d3d12" where compiled in).
 bool backendCompiledIn(const std::string& name);
 // The viewer's window presenter (core/gpu/window_presenter.h) on `window` (a GLFW window made
-// with GLFW_NO_API, its callbacks installed): a Vulkan device that presents; the error where
-// this build has no viewer.
-struct PresenterChoice {
-  int device = -1;  // --device N
-  bool validation = false;
-  uint64_t gpuMemory = 0;
-};
-Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(const PresenterChoice& choice,
+// with GLFW_NO_API, its callbacks installed) for the backend asked for: D3D12 for d3d12 (Windows
+// builds), else Vulkan; the one-line error where this build lacks it or the viewer.
+Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(const BackendChoice& choice,
                                                              GLFWwindow* window, bool vsync);
 // `bricklayer devices`: every API's devices on stdout (D3D12 adapters in Windows builds, then
 // the Vulkan devices) with the index --device takes; the exit code.

@@ -45,8 +45,11 @@ const char* kHelp =
     "  --no-ui                 start with the panel hidden (screenshots then show only the "
     "render)\n"
     "  --print-stats           print one line per frame (bricks, trace time) to stdout\n"
-    "  --device N              Vulkan device index (see bricklayer devices)\n"
-    "  --validation            enable the Vulkan validation layer; any error -> exit 1\n"
+    "  --backend vulkan|d3d12|auto   the GPU API (default auto: Vulkan where a device exists;\n"
+    "                          d3d12 in Windows builds: inline ray queries only)\n"
+    "  --device N|warp         device index (see bricklayer devices); warp: D3D12's software\n"
+    "                          adapter\n"
+    "  --validation            enable the validation (D3D12: debug) layer; any error -> exit 1\n"
     "  --gpu-memory N          the most device memory (bytes) a build may take\n"
     "\n"
     "exit status: 0 success, 1 validation errors (with --validation), 2 error\n";
@@ -75,7 +78,7 @@ int cmdView(const Args& args) {
   const auto trace = r.value("--trace");
   const bool noUi = r.flag("--no-ui");
   const bool printStats = r.flag("--print-stats");
-  const BackendChoice choice = readBackendChoice(r);
+  const BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
   const auto inputs = r.positionals();
   if (r.failed()) return r.fail();
   if (inputs.size() != 1)
@@ -99,9 +102,14 @@ int cmdView(const Args& args) {
   if (trace && *trace != "auto" && *trace != "rayquery" && *trace != "pipeline" &&
       *trace != "compute")
     r.setError("--trace must be auto, rayquery, pipeline or compute");
-  if (choice.name == "cpu") r.setError("--backend cpu: the viewer runs on Vulkan only");
+  if (choice.name == "cpu") r.setError("--backend cpu: the viewer runs on a GPU backend only");
   if (r.failed()) return r.fail();
+  if (!backendCompiledIn(choice.name) && choice.name != "auto") {
+    std::fprintf(stderr, "bricklayer view: %s\n", notCompiledInError(choice.name).c_str());
+    return 2;
+  }
 
+#ifndef _WIN32  // X11 / Wayland: without a display GLFW cannot open a window
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland)) {
@@ -110,6 +118,7 @@ int cmdView(const Args& args) {
         stderr);
     return 2;
   }
+#endif
   viewer::ViewerOptions o;
   o.scenePath = inputs[0];
   if (width) o.width = int(*width);
@@ -131,9 +140,7 @@ int cmdView(const Args& args) {
     if (fov) c.fovDegrees = *fov;
     o.camera = c;
   }
-  o.device = choice.device;
-  o.validation = choice.validation;
-  o.gpuMemory = choice.gpuMemory;
+  o.backend = choice;
   if (trace) o.trace = *trace;
   o.noUi = noUi;
   o.printStats = printStats;

@@ -34,6 +34,5 @@ int cmdBench(const Args& args);
 int cmdMesh(const Args& args);
 int cmdVdb(const Args& args);
 int cmdView(const Args& args);
-int cmdViewD3d12(const Args& args);  // view --backend d3d12 (app/cmd_view_d3d12.cpp)
 
 }  // namespace bl::app

@@ -39,13 +39,6 @@ std::string shownName(const char* s) {
 
 using Command = int (*)(const bl::app::Args&);
 
-int cmdView(const bl::app::Args& args) {
-  // `view --backend d3d12` is the D3D12 viewer (Windows builds); every other view is Vulkan's.
-  for (size_t i = 0; i + 1 < args.size(); ++i)
-    if (args[i] == "--backend" && args[i + 1] == "d3d12") return bl::app::cmdViewD3d12(args);
-  return bl::app::cmdView(args);
-}
-
 Command findCommand(const char* name) {
   static const std::pair<const char*, Command> kCommands[] = {
       {"build", bl::app::cmdBuild},
@@ -58,7 +51,7 @@ Command findCommand(const char* name) {
       {"bench", bl::app::cmdBench},
       {"mesh", bl::app::cmdMesh},
       {"vdb", bl::app::cmdVdb},
-      {"view", cmdView},
+      {"view", bl::app::cmdView},
   };
   for (const auto& [n, fn] : kCommands)
     if (!std::strcmp(n, name)) return fn;

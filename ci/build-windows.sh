@@ -11,7 +11,8 @@
 #      in for /usr/include, which must never reach the MinGW compiler (Linux C library headers);
 #   3. CMake configures with ci/mingw-w64.cmake (DirectX-Headers from directx-headers-dev) and
 #      builds bricklayer.exe, linked -static; the D3D12 conformance tests (tests/d3d12) are
-#      registered and listed, not run.
+#      registered and listed, not run; the viewer with its D3D12 window presenter is compiled
+#      against Debian's GLFW and Dear ImGui headers (bl_viewer_check), not linked.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BL_WIN_BUILD_DIR:-build-win}
@@ -34,7 +35,7 @@ if [ ! -x "$host_tool" ] || [ shaders/spirv_no_contraction.cpp -nt "$host_tool" 
   fi
 fi
 
-for dep in nlohmann stb vulkan vk_video volk.h volk.c; do
+for dep in nlohmann stb vulkan vk_video volk.h volk.c GLFW imgui; do
   [ -e "/usr/include/$dep" ] || fail "/usr/include/$dep not found (ci/install.sh installs it)"
   ln -sfn "/usr/include/$dep" "$build_dir/cross-headers/$dep"
 done
@@ -46,7 +47,7 @@ if ! cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DBL_HOST_SPIRV_NO_CONTRACTION="$PWD/$host_tool" >>"$log" 2>&1; then
   cat "$log"; fail "cmake configure failed"
 fi
-if ! cmake --build "$build_dir" --target bricklayer -- -j"$jobs" >>"$log" 2>&1; then
+if ! cmake --build "$build_dir" --target bricklayer bl_viewer_check -- -j"$jobs" >>"$log" 2>&1; then
   grep -E "error|Error|FAILED|undefined reference" "$log" | head -60
   fail "cross build failed"
 fi

@@ -1,7 +1,8 @@
 // file_watch.cpp — see file_watch.h.
 #include "file_watch.h"
 
-#include <sys/stat.h>
+#include <filesystem>
+#include <system_error>
 
 namespace bl::app::viewer {
 
@@ -11,9 +12,15 @@ FileWatch::FileWatch(std::string path)
       m_nextCheck(std::chrono::steady_clock::now() + kInterval) {}
 
 FileWatch::Stamp FileWatch::stamp(const std::string& path) {
-  struct stat st {};
-  if (path.empty() || stat(path.c_str(), &st) != 0) return {};
-  return {int64_t(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec, int64_t(st.st_size)};
+  // std::filesystem, not stat(): st_mtim is POSIX (the viewer also builds for Windows).
+  if (path.empty()) return {};
+  std::error_code e1, e2;
+  const auto time = std::filesystem::last_write_time(path, e1);
+  const auto size = std::filesystem::file_size(path, e2);
+  if (e1 || e2) return {};
+  const auto ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(time.time_since_epoch()).count();
+  return {true, int64_t(ns), int64_t(size)};
 }
 
 bool FileWatch::changed() {
@@ -21,7 +28,7 @@ bool FileWatch::changed() {
   if (now < m_nextCheck) return false;
   m_nextCheck = now + kInterval;
   const Stamp s = stamp(m_path);
-  if (s.mtimeNs < 0 || s == m_last) return false;
+  if (!s.exists || s == m_last) return false;
   m_last = s;
   return true;
 }

@@ -19,7 +19,9 @@ class FileWatch {
 
  private:
   struct Stamp {
-    int64_t mtimeNs = -1, size = -1;
+    bool exists = false;
+    int64_t mtimeNs = 0, size = 0;  // mtime in std::filesystem's clock (its epoch is the
+                                    // library's: libstdc++'s makes today's times negative)
     bool operator==(const Stamp&) const = default;
   };
   static Stamp stamp(const std::string& path);

@@ -236,9 +236,7 @@ int run(const ViewerOptions& o) {
   glfwSetDropCallback(window, onDrop);
   // After ours: ImGui chains its callbacks to these. The presenter is the only part of the
   // viewer that knows the graphics API (app/backend_choice.cpp picks it).
-  auto made = makeWindowPresenter(
-      {.device = o.device, .validation = o.validation, .gpuMemory = o.gpuMemory}, window,
-      o.vsync);
+  auto made = makeWindowPresenter(o.backend, window, o.vsync);
   if (!made) return fail(made.failure());
   WindowPresenter& presenter = **made;
   GpuBackend& backend = presenter.backend();
@@ -482,7 +480,7 @@ int run(const ViewerOptions& o) {
   }
   // Every GPU object goes before counting: destruction is validated too.
   const uint32_t validationErrors = presenter.shutdown();
-  if (o.validation && validationErrors > 0) {
+  if (o.backend.validation && validationErrors > 0) {
     std::fprintf(stderr, "bricklayer view: %u validation errors\n", validationErrors);
     return 1;
   }

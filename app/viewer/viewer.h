@@ -1,11 +1,12 @@
 // viewer.h — `bricklayer view`: a GLFW window showing the scene built and ray-traced on the
-// Vulkan device every frame it changes (camera moves, --animate, panel edits, the file changing
+// GPU (Vulkan, or D3D12 in Windows builds: core/gpu/window_presenter.h) every frame it changes (camera moves, --animate, panel edits, the file changing
 // on disk, a dropped file), blitted to the swapchain, with a Dear ImGui panel drawn over it.
 #pragma once
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "app/backend_choice.h"
 #include "core/scene.h"
 
 namespace bl::app::viewer {
@@ -23,10 +24,9 @@ struct ViewerOptions {
   bool animate = false;                   // edits move every frame; the SDF is rebuilt every frame
   double voxelSize = 0;                   // 0: the scene's
   std::optional<Camera> camera;           // overrides the scene's camera
-  int device = -1;
-  bool validation = false;
-  uint64_t gpuMemory = 0;      // --gpu-memory: the most device memory a build may take; 0: all free
-  std::string trace = "auto";  // auto | rayquery | pipeline (vk::parseTracePath)
+  // --backend (auto | vulkan | d3d12), --device, --validation, --gpu-memory.
+  BackendChoice backend;
+  std::string trace = "auto";  // auto | rayquery | pipeline | compute (parseTracePath)
   bool noUi = false;           // start with the panel hidden (H shows it)
   bool printStats = false;     // one stdout line per frame: bricks, trace time (tests)
 };

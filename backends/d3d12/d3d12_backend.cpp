@@ -10,16 +10,15 @@
 #include "core/gpu/keeping_replayer.h"
 #include "debug.h"
 #include "render.h"
-#include "swapchain.h"
 
 namespace bl::d3d12 {
 
 namespace {
 
-class D3d12Replayer final : public KeepingReplayer<GpuReplayer, Construction, GpuBuild> {
+class D3d12ReplayerImpl final : public KeepingReplayer<D3d12Replayer, Construction, GpuBuild> {
  public:
   // The base's build and construction hold this device's resources: they go first.
-  ~D3d12Replayer() override {
+  ~D3d12ReplayerImpl() override {
     m_last.reset();
     m_construction.reset();
   }
@@ -29,7 +28,7 @@ class D3d12Replayer final : public KeepingReplayer<GpuReplayer, Construction, Gp
     return m_device->info().name + " (" + m_device->info().type + ")";
   }
   uint32_t validationErrors() const override { return debugLayerErrorCount(); }
-  const Device& device() const { return *m_device; }
+  const Device& device() const override { return *m_device; }
 
   Status init(const D3d12Options& options) {
     auto d = Device::create({.adapter = {.index = options.deviceIndex, .warp = options.warp},
@@ -76,7 +75,8 @@ class D3d12Replayer final : public KeepingReplayer<GpuReplayer, Construction, Gp
     return renderTo(step, RenderTarget{});
   }
   // The ray-query render step into `target` (the window presenter's swapchain).
-  Result<GpuRenderResult> renderTo(const render::RenderStep& step, const RenderTarget& target) {
+  Result<GpuRenderResult> renderTo(const render::RenderStep& step,
+                                   const RenderTarget& target) override {
     if (!m_last) return Error{"internal: no D3D12 build to render"};
     if (!m_renderer) {
       auto r = RayQueryRenderer::create(*m_device, *m_dxc);
@@ -95,47 +95,11 @@ class D3d12Replayer final : public KeepingReplayer<GpuReplayer, Construction, Gp
   std::unique_ptr<RayQueryRenderer> m_renderer;  // created on the first render
 };
 
-// The window presenter (d3d12_backend.h): core plans the step, the replayer renders it into
-// the swapchain's back buffer.
-class WindowPresenterImpl final : public WindowPresenter {
- public:
-  WindowPresenterImpl(GpuBackend& backend, D3d12Replayer& replayer,
-                      std::unique_ptr<Swapchain> swapchain)
-      : m_backend(backend), m_replayer(replayer), m_swapchain(std::move(swapchain)) {}
-
-  Result<GpuRenderResult> renderAndPresent(const BrickAtlas& atlas,
-                                           const render::RenderOptions& options,
-                                           bool readback) override {
-    if (auto s = m_swapchain->resize(uint32_t(options.width), uint32_t(options.height)); !s)
-      return s.failure();
-    auto step = m_backend.planRender(atlas, options);
-    if (!step) return step.failure();
-    const RenderTarget target{.readback = readback, .present = m_swapchain.get()};
-    auto out = m_replayer.renderTo(*step, target);
-    if (!out) return out;
-    if (auto s = m_swapchain->present(); !s) return s.failure();
-    return out;
-  }
-
- private:
-  GpuBackend& m_backend;
-  D3d12Replayer& m_replayer;
-  std::unique_ptr<Swapchain> m_swapchain;
-};
-
 }  // namespace
 
-Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(ConstructionBackend& backend,
-                                                             void* window, int width, int height,
-                                                             bool vsync) {
+D3d12Replayer* d3d12Replayer(ConstructionBackend& backend) {
   GpuBackend* gpu = GpuBackend::of(backend);
-  auto* replayer = gpu ? dynamic_cast<D3d12Replayer*>(&gpu->replayer()) : nullptr;
-  if (!replayer) return Error{"internal: the window presenter needs the D3D12 backend"};
-  if (width < 1 || height < 1) return Error{"the window has no area"};
-  auto s = Swapchain::create(replayer->device(), static_cast<HWND>(window), uint32_t(width),
-                             uint32_t(height), vsync);
-  if (!s) return s.failure();
-  return std::unique_ptr<WindowPresenter>(new WindowPresenterImpl(*gpu, *replayer, std::move(*s)));
+  return gpu ? dynamic_cast<D3d12Replayer*>(&gpu->replayer()) : nullptr;
 }
 
 uint32_t validationErrorCount() {
@@ -143,7 +107,7 @@ uint32_t validationErrorCount() {
 }
 
 Result<std::unique_ptr<ConstructionBackend>> makeD3d12Backend(const D3d12Options& options) {
-  auto replayer = std::make_unique<D3d12Replayer>();
+  auto replayer = std::make_unique<D3d12ReplayerImpl>();
   if (auto s = replayer->init(options); !s) return s.failure();
   return std::unique_ptr<ConstructionBackend>(
       std::make_unique<GpuBackend>(std::move(replayer), options.memoryLimitBytes));

@@ -12,6 +12,7 @@
 
 #include "core/atlas.h"
 #include "core/backend.h"
+#include "core/gpu/replayer.h"
 #include "core/gpu/trace_path.h"
 #include "core/render/render_image.h"
 #include "core/result.h"
@@ -29,21 +30,19 @@ struct D3d12Options {
 Result<std::unique_ptr<ConstructionBackend>> makeD3d12Backend(const D3d12Options& options);
 uint32_t validationErrorCount();  // debug-layer errors reported so far in this process
 
-// The window presenter of `bricklayer view --backend d3d12`: a DXGI flip-model swapchain on a
-// Win32 window (swapchain.h); each frame is the render step over the backend's last build, its
-// colour image copied into the back buffer on the GPU and presented.
-class WindowPresenter {
+class Device;
+struct RenderTarget;
+
+// The D3D12 replayer under a backend makeD3d12Backend() made (a GpuBackend, core/gpu), for the
+// viewer's window presenter (window_presenter.h).
+class D3d12Replayer : public GpuReplayer {
  public:
-  virtual ~WindowPresenter() = default;
-  // options.width x height is the window's client size (the swapchain follows it). With
-  // `readback` the frame is also read back (GpuRenderResult::rgba, for screenshots).
-  virtual Result<GpuRenderResult> renderAndPresent(const BrickAtlas& atlas,
-                                                   const render::RenderOptions& options,
-                                                   bool readback) = 0;
+  virtual const Device& device() const = 0;
+  // The ray-query render step over the last build into `target` (render.h).
+  virtual Result<GpuRenderResult> renderTo(const render::RenderStep& step,
+                                           const RenderTarget& target) = 0;
 };
-// `backend`: one makeD3d12Backend() made; `window` is the HWND.
-Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(ConstructionBackend& backend,
-                                                             void* window, int width, int height,
-                                                             bool vsync);
+// `backend`'s D3D12 replayer, or null when it is not a D3D12 backend.
+D3d12Replayer* d3d12Replayer(ConstructionBackend& backend);
 
 }  // namespace bl::d3d12

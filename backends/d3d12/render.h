@@ -8,6 +8,7 @@
 // twin of backends/vulkan/render.h.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -30,6 +31,8 @@ class Swapchain;
 struct RenderTarget {
   bool readback = true;                // colour and per-pixel results to the host
   const Swapchain* present = nullptr;  // also copy the colour image into its back buffer
+  std::function<void(ID3D12GraphicsCommandList*, D3D12_CPU_DESCRIPTOR_HANDLE)>
+      overlay;  // and record this over it (the viewer's panel: Swapchain::recordCopy)
 };
 
 class RayQueryRenderer {

@@ -1,4 +1,4 @@
-// swapchain.cpp — DXGI flip-model swapchain (the window presenter is in d3d12_backend.cpp).
+// swapchain.cpp — DXGI flip-model swapchain (see swapchain.h).
 #include "swapchain.h"
 
 #include "commands.h"
@@ -6,12 +6,18 @@
 namespace bl::d3d12 {
 
 namespace {
-constexpr UINT kBufferCount = 2;
+constexpr UINT kBufferCount = UINT(Swapchain::bufferCount());
 }
 
 Result<std::unique_ptr<Swapchain>> Swapchain::create(const Device& device, HWND window,
                                                      uint32_t width, uint32_t height, bool vsync) {
   std::unique_ptr<Swapchain> s(new Swapchain());
+  s->m_device = &device;
+  D3D12_DESCRIPTOR_HEAP_DESC rtv{};
+  rtv.Type = D3D12_DESCRIPTOR_HEAP_TYPE_RTV;
+  rtv.NumDescriptors = kBufferCount;
+  BL_D3D_TRY(device.handle()->CreateDescriptorHeap(&rtv, IID_PPV_ARGS(&s->m_rtvHeap)));
+  s->m_rtvSize = device.handle()->GetDescriptorHandleIncrementSize(D3D12_DESCRIPTOR_HEAP_TYPE_RTV);
   s->m_width = width;
   s->m_height = height;
   s->m_vsync = vsync;
@@ -47,6 +53,9 @@ Status Swapchain::getBuffers() {
   for (UINT i = 0; i < kBufferCount; ++i) {
     BL_D3D_TRY(m_swapchain->GetBuffer(i, IID_PPV_ARGS(&m_buffers[i])));
     setName(m_buffers[i].Get(), "swapchain buffer " + std::to_string(i));
+    D3D12_CPU_DESCRIPTOR_HANDLE rtv = cpuHeapStart(m_rtvHeap.Get());
+    rtv.ptr += size_t(i) * m_rtvSize;
+    m_device->handle()->CreateRenderTargetView(m_buffers[i].Get(), nullptr, rtv);
   }
   return Ok{};
 }
@@ -61,11 +70,21 @@ Status Swapchain::resize(uint32_t width, uint32_t height) {
   return getBuffers();
 }
 
-void Swapchain::recordCopy(ID3D12GraphicsCommandList* list, ID3D12Resource* color) const {
-  ID3D12Resource* back = m_buffers[m_swapchain->GetCurrentBackBufferIndex()].Get();
+void Swapchain::recordCopy(ID3D12GraphicsCommandList* list, ID3D12Resource* color,
+                           const Overlay& overlay) const {
+  const UINT index = m_swapchain->GetCurrentBackBufferIndex();
+  ID3D12Resource* back = m_buffers[index].Get();
   transition(list, back, D3D12_RESOURCE_STATE_PRESENT, D3D12_RESOURCE_STATE_COPY_DEST);
   list->CopyResource(back, color);
-  transition(list, back, D3D12_RESOURCE_STATE_COPY_DEST, D3D12_RESOURCE_STATE_PRESENT);
+  if (!overlay) {
+    transition(list, back, D3D12_RESOURCE_STATE_COPY_DEST, D3D12_RESOURCE_STATE_PRESENT);
+    return;
+  }
+  transition(list, back, D3D12_RESOURCE_STATE_COPY_DEST, D3D12_RESOURCE_STATE_RENDER_TARGET);
+  D3D12_CPU_DESCRIPTOR_HANDLE rtv = cpuHeapStart(m_rtvHeap.Get());
+  rtv.ptr += size_t(index) * m_rtvSize;
+  overlay(list, rtv);
+  transition(list, back, D3D12_RESOURCE_STATE_RENDER_TARGET, D3D12_RESOURCE_STATE_PRESENT);
 }
 
 Status Swapchain::present() {

@@ -73,11 +73,8 @@ void recordPresentCopy(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t 
 
 class VulkanWindowPresenter final : public WindowPresenter {
  public:
-  ~VulkanWindowPresenter() override {
-    // Every Vulkan object before the device: destruction is validated too.
-    m_ui.reset();
-    m_swapchain.reset();
-  }
+  // Every Vulkan object before the device: destruction is validated too.
+  ~VulkanWindowPresenter() override { shutdown(); }
 
   Status init(GLFWwindow* window, const PresenterOptions& o) {
     auto extensions = surfaceInstanceExtensions();
