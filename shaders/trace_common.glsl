@@ -1,7 +1,7 @@
 // trace_common.glsl — what the render step's three trace paths share (GLSL only): the bindings
 // and push constants of core/render/render_step.h (all but the structure a path walks: the
 // includer declares its TLAS or cell table), hardware-filtered atlas samples, the camera ray,
-// and the shading of core/render/shading.cpp (ported here: that file is C++ only). Includers:
+// and the per-view colour of each pixel (the formulas: lib/shading.h, as the CPU's). Includers:
 // trace_rayquery.comp.glsl (ray query in a compute shader), trace_pipeline.*.glsl (a
 // ray-tracing pipeline) and trace_compute.comp.glsl (compute only: a DDA over a cell table).
 // The includer defines shadowRayHits() (declared below) and calls writePixel() with its
@@ -12,6 +12,7 @@
 #include "shared/bl_types.h"
 #include "lib/trace.h"
 #include "lib/albedo.h"
+#include "lib/shading.h"
 
 layout(push_constant) uniform TraceConstantsBlock { TraceConstants pc; };
 layout(set = 0, binding = BL_TRACE_BINDING_ATLAS) uniform sampler3D atlasTex;
@@ -163,19 +164,7 @@ vec3 pixelRay(uvec2 px) {
   return dir;
 }
 
-// ---- Shading: core/render/shading.cpp in GLSL ----
-const vec3 kLightDir = vec3(-0.5209f, 0.8050f, 0.2841f);
-const float kAmbient = 0.22f;
-const vec3 kAlbedo = vec3(0.72f, 0.70f, 0.66f);
-const float kStepsHeatmapScale = 48.0f;
-const float kEditsHeatmapScale = 64.0f;  // core/render/shading.h
-
-vec3 skyColor(vec3 dir) {
-  const vec3 horizon = vec3(0.78f, 0.84f, 0.92f), zenith = vec3(0.28f, 0.45f, 0.78f),
-             below = vec3(0.42f, 0.45f, 0.50f);
-  if (dir.y < 0.0f) return mix(horizon, below, min(-dir.y * 2.0f, 1.0f));
-  return mix(horizon, zenith, sqrt(dir.y));
-}
+// ---- Shading (lib/shading.h; the view switch as core/render/render_image.cpp) ----
 
 // The stored colour at local coordinates u of brick b (shaders/lib/albedo.h), or kAlbedo when
 // the build stored none (pc.options.w = 0).
@@ -187,47 +176,6 @@ vec3 surfaceAlbedo(uint b, vec3 u) {
   for (uint k = 0u; k < 8u; ++k) c[k] = albedoColors[base + albedoSampleIndex(cx, cy, cz, k)];
   vec3 f = vec3(albedoFraction(u.x, cx), albedoFraction(u.y, cy), albedoFraction(u.z, cz));
   return mixAlbedo(c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], f);
-}
-
-vec3 shadeSurface(vec3 n, float lit, vec3 albedo) {
-  float diffuse = max(dot(n, kLightDir), 0.0f) * lit;
-  float hemi = 0.5f + 0.5f * n.y;
-  vec3 ambient = mix(vec3(0.6f, 0.55f, 0.5f), vec3(0.8f, 0.9f, 1.1f), hemi) * kAmbient;
-  return albedo * (vec3(1.0f, 0.95f, 0.88f) * diffuse + ambient);
-}
-
-vec3 heatColor(float x) {
-  const vec3 stops[6] = vec3[6](vec3(0.0f), vec3(0.1f, 0.2f, 0.9f), vec3(0.1f, 0.85f, 0.9f),
-                                vec3(0.95f, 0.9f, 0.1f), vec3(0.95f, 0.15f, 0.05f), vec3(1.0f));
-  float s = clamp(x, 0.0f, 1.0f) * 5.0f;
-  int i = min(int(s), 4);
-  return mix(stops[i], stops[i + 1], s - float(i));
-}
-
-uint hash32(uint x) {  // lowbias32, as shading.cpp
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
-
-vec3 brickColor(uvec3 c, vec3 n, vec3 local) {
-  uint h = hash32(c.x * 73856093u ^ c.y * 19349663u ^ c.z * 83492791u);
-  vec3 base = vec3(0.25f) + 0.7f * vec3(float(h & 255u), float((h >> 8) & 255u),
-                                        float((h >> 16) & 255u)) / 255.0f;
-  float lambert = 0.35f + 0.65f * max(dot(n, kLightDir), 0.0f);
-  const float kEdge = 0.2f;
-  bool edge = any(lessThan(local, vec3(kEdge))) || any(greaterThan(local, vec3(7.0f - kEdge)));
-  return base * (lambert * (edge ? 0.25f : 1.0f));
-}
-
-vec3 toSrgb(vec3 v) {
-  v = clamp(v, 0.0f, 1.0f);
-  vec3 s = mix(1.055f * pow(v, vec3(1.0f / 2.4f)) - 0.055f, 12.92f * v,
-               lessThanEqual(v, vec3(0.0031308f)));
-  return floor(s * 255.0f + 0.5f) / 255.0f;
 }
 
 // True when the ray o + t * dir (t > 0) hits any brick surface: the includer's trace.
@@ -262,11 +210,11 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
     }
   } else if (view == BL_VIEW_NORMALS) {
     linear = true;
-    color = isHit ? n * 0.5f + 0.5f : vec3(0.0f);
+    color = isHit ? normalColor(n) : vec3(0.0f);
   } else if (view == BL_VIEW_DEPTH) {
     linear = true;
     float t01 = (hit.t - pc.depth.x) / (pc.depth.y - pc.depth.x);
-    color = isHit ? vec3(1.0f - 0.85f * clamp(t01, 0.0f, 1.0f)) : vec3(0.0f);
+    color = isHit ? depthColor(t01) : vec3(0.0f);
   } else if (view == BL_VIEW_STEPS) {
     linear = true;
     color = heatColor(float(hit.steps) / kStepsHeatmapScale);
@@ -275,10 +223,14 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
   } else if (view == BL_VIEW_EDITS) {
     linear = true;
     color = isHit ? heatColor(float(bricks[hit.brick].list.y) / kEditsHeatmapScale) : skyColor(dir);
+  } else if (isHit) {  // BL_VIEW_BRICKS
+    uvec4 c = bricks[hit.brick].coord;
+    color = brickColor(c.x, c.y, c.z, n, local);
   } else {
-    color = isHit ? brickColor(bricks[hit.brick].coord.xyz, n, local) : skyColor(dir);
+    color = skyColor(dir);
   }
-  vec3 encoded = linear ? floor(clamp(color, 0.0f, 1.0f) * 255.0f + 0.5f) / 255.0f : toSrgb(color);
+  vec3 encoded = linear ? vec3(unorm8(color.x), unorm8(color.y), unorm8(color.z)) / 255.0f
+                        : vec3(srgb8(color.x), srgb8(color.y), srgb8(color.z)) / 255.0f;
   imageStore(colorOut, ivec2(px), vec4(encoded, 1.0f));
   uint i = px.y * pc.size.x + px.x;
   pixels[i].t = hit.t;
