@@ -1,6 +1,9 @@
-# bl_d3d12_layout: the backend's translation of the pass list (root signature, command signature,
-# resource states) with no D3D12 header, built everywhere so the Linux unit tests check it.
-add_library(bl_d3d12_layout STATIC ${CMAKE_CURRENT_SOURCE_DIR}/layout.cpp)
+# bl_d3d12_layout: the backend's translations with no D3D12 header (layout.h: root and command
+# signatures, resource states, the atlas readback layout, the adapter choice), built everywhere
+# so the Linux unit tests check it.
+set(BL_D3D12_LAYOUT_SOURCES adapter_choice.cpp readback_layout.cpp root_layout.cpp state_plan.cpp)
+list(TRANSFORM BL_D3D12_LAYOUT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+add_library(bl_d3d12_layout STATIC ${BL_D3D12_LAYOUT_SOURCES})
 target_include_directories(bl_d3d12_layout PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bl_d3d12_layout PUBLIC bl_core)
 bl_target_defaults(bl_d3d12_layout)

@@ -1,20 +1,13 @@
-// layout.cpp — root-signature, command-signature and resource-state layouts (see layout.h).
-#include "layout.h"
+// root_layout.cpp — the root-signature and command-signature layouts (see root_layout.h).
+#include "root_layout.h"
 
 #include <algorithm>
-#include <cstring>
-#include <map>
 
 #include "core/check.h"
-#include "core/passes/atlas_readback.h"
 #include "core/render/render_step.h"
 
 namespace bl::d3d12 {
 
-using passes::Barrier;
-using passes::ConstructionPlan;
-using passes::InitialData;
-using passes::ResourceId;
 using passes::SlotClass;
 using passes::SlotInfo;
 using passes::SlotType;
@@ -92,73 +85,6 @@ CommandSignatureLayout dispatchCommandSignature() {
                                 .dispatchArgumentsBytes = 3 * sizeof(uint32_t),
                                 .needsRootSignature = false};
 }
-
-std::string stateName(uint32_t state) {
-  if (state == StateCommon) return "COMMON";
-  static const std::pair<uint32_t, const char*> kNames[] = {
-      {StateUnorderedAccess, "UNORDERED_ACCESS"},
-      {StateNonPixelShaderResource, "NON_PIXEL_SHADER_RESOURCE"},
-      {StateIndirectArgument, "INDIRECT_ARGUMENT"},
-      {StateCopyDest, "COPY_DEST"},
-      {StateCopySource, "COPY_SOURCE"}};
-  std::string out;
-  for (auto [bit, name] : kNames)
-    if (state & bit) {
-      if (!out.empty()) out += '|';
-      out += name;
-    }
-  if (state & ~(StateUnorderedAccess | kReadStates | StateCopyDest))
-    out += out.empty() ? "?" : "|?";
-  return out;
-}
-
-Result<std::vector<std::pair<ResourceId, uint32_t>>> passStates(const passes::Pass& pass) {
-  std::map<uint32_t, uint32_t> need;  // resource index -> state bits
-  for (const passes::Binding& b : pass.bindings) {
-    const SlotInfo* slot = passes::findSlot(b.slot);
-    BL_CHECK(slot != nullptr);
-    need[b.resource.index] |=
-        slot->slotClass() == SlotClass::Srv ? StateNonPixelShaderResource : StateUnorderedAccess;
-  }
-  if (pass.dispatch.indirect()) need[pass.dispatch.argsBuffer.index] |= StateIndirectArgument;
-  std::vector<std::pair<ResourceId, uint32_t>> out;
-  for (auto [index, state] : need) {
-    if ((state & StateUnorderedAccess) && state != StateUnorderedAccess)
-      return Error{"pass " + pass.label + " needs resource " + std::to_string(index) +
-                   " both writable and readable (" + stateName(state) + "), which D3D12 cannot do"};
-    out.emplace_back(ResourceId{index}, state);
-  }
-  return out;
-}
-
-Result<StatePlan> planStates(const ConstructionPlan& plan) {
-  StatePlan sp;
-  sp.initial.assign(plan.resources.size(), StateCommon);
-  std::vector<uint32_t> current = sp.initial;
-  auto to = [&](std::vector<Transition>& list, ResourceId id, uint32_t state) {
-    if (current[id.index] == state) return;
-    list.push_back({id, current[id.index], state});
-    current[id.index] = state;
-  };
-  for (size_t i = 0; i < plan.resources.size(); ++i)
-    if (plan.resources[i].initial == InitialData::Upload && !plan.resources[i].data.empty())
-      to(sp.upload, ResourceId{uint32_t(i)}, StateCopyDest);
-  for (const passes::Pass& p : plan.passes) {
-    auto states = passStates(p);
-    if (!states) return states.failure();
-    PassBarriers pb;
-    for (auto [id, state] : *states) to(pb.transitions, id, state);
-    pb.uavBarrier = p.barrier != Barrier::None;
-    sp.passes.push_back(std::move(pb));
-  }
-  for (size_t i = 0; i < plan.resources.size(); ++i)
-    if (plan.resources[i].readback) to(sp.readback, ResourceId{uint32_t(i)}, StateCopySource);
-  // The leaf bricks are read back too (Construction::readAtlas copies them with the atlas).
-  if (plan.leafBricks.valid()) to(sp.readback, plan.leafBricks, StateCopySource);
-  sp.final = current;
-  return sp;
-}
-
 uint32_t TraceRootLayout::parameterIndex(RootParameterKind kind) const {
   for (size_t i = 0; i < parameters.size(); ++i)
     if (parameters[i].kind == kind) return uint32_t(i);
@@ -244,61 +170,4 @@ TraceRootLayout traceRootLayout() {
     if (s.type == TraceSlotType::SampledImage3D) layout.staticSamplers.push_back(s.binding);
   return layout;
 }
-
-Result<uint32_t> chooseAdapter(std::span<const AdapterCandidate> candidates, int requested) {
-  if (requested >= 0) {
-    if (size_t(requested) >= candidates.size())
-      return Error{"--device " + std::to_string(requested) + ": there are " +
-                   std::to_string(candidates.size()) + " DXGI adapters (0.." +
-                   std::to_string(int(candidates.size()) - 1) + "; or --device warp)"};
-    const AdapterCandidate& c = candidates[size_t(requested)];
-    if (!c.d3d12)
-      return Error{"--device " + std::to_string(requested) + " (" + c.name +
-                   ") does not support D3D12 at feature level 12_0"};
-    return uint32_t(requested);
-  }
-  int best = -1;
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    const AdapterCandidate& c = candidates[i];
-    if (c.software || !c.d3d12) continue;
-    if (best < 0 || c.dedicatedVideoMemory > candidates[size_t(best)].dedicatedVideoMemory)
-      best = int(i);
-  }
-  if (best < 0)
-    return Error{"no hardware D3D12 adapter (use --device warp for the WARP software adapter)"};
-  return uint32_t(best);
-}
-
-namespace {
-uint64_t alignUp(uint64_t v, uint64_t a) {
-  return (v + a - 1) / a * a;
-}
-}  // namespace
-
-AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> slots,
-                                        uint32_t texelBytes) {
-  AtlasReadbackLayout l;
-  l.count = count;
-  l.slots = slots;
-  l.texelBytes = texelBytes;
-  l.brickBytes = uint64_t(count) * sizeof(glsl::Brick);
-  if (count == 0) return l;
-  const passes::AtlasBox box = passes::usedAtlasBox(count, slots);
-  l.width = box.width;
-  l.height = box.height;
-  l.depth = box.depth;
-  l.rowPitch = alignUp(uint64_t(l.width) * texelBytes, kTexturePitchAlignment);
-  l.textureOffset = alignUp(l.brickBytes, kTexturePlacementAlignment);
-  l.totalBytes = l.textureOffset + l.rowPitch * l.height * l.depth;
-  return l;
-}
-
-void unpackAtlasSamples(const AtlasReadbackLayout& l, const uint8_t* buffer, uint8_t* samples) {
-  passes::unpackAtlasSlots({.texels = buffer + l.textureOffset,
-                            .rowPitch = l.rowPitch,
-                            .slicePitch = l.rowPitch * l.height,
-                            .texelBytes = l.texelBytes},
-                           l.count, l.slots, samples);
-}
-
 }  // namespace bl::d3d12

@@ -1,29 +1,19 @@
-// scene_json.cpp — scene files: strict validation (every key, type, range) on the way in, and an
-// exact, readable writer on the way out. The format is documented in docs/FORMATS.md.
-#include "scene_json.h"
-
+// scene_json_validate.cpp — the checks of a parsed scene document: every key, type and range,
+// one error line for the first that fails ("<name>: <json path>: <reason>"). The format is
+// documented in docs/FORMATS.md.
 #include <algorithm>
-#include <cerrno>
 #include <cfloat>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <exception>
-#include <filesystem>
-#include <nlohmann/json.hpp>
-#include <set>
 #include <utility>
-#include <vector>
+
+#include "scene_json.h"
+#include "scene_json_internal.h"
 
 namespace bl {
 
+namespace scene_json {
 namespace {
 
-// ordered_json keeps document order, so "the first unknown key" is the first one in the file.
-using Json = nlohmann::ordered_json;
-
-constexpr int kFormatVersion = 1;
 constexpr double kFloatMax = double(FLT_MAX);  // every number must fit a float (3.4e38)
 // Largest size, scale, blend radius and |position| component, in world units. Far beyond any
 // useful scene, and small enough that products of two of them stay well inside float range.
@@ -35,187 +25,6 @@ constexpr double kQuatTolerance = 1e-3;  // most | |q| - 1 | accepted for a writ
 // A quaternion whose squared norm is this close to 1 is kept bit for bit (so that writing and
 // reading back a normalized quaternion is exact); any other is divided by its norm.
 constexpr double kQuatKeepTolerance = 16 * DBL_EPSILON;
-constexpr size_t kMaxDepth = 32;       // a valid scene nests 4 deep; deeper input stops early
-constexpr size_t kMaxObjectKeys = 64;  // a valid scene object has at most 9 keys
-constexpr size_t kMaxShownChars = 60;  // longest key or string echoed back in an error
-
-// ---- formatting ---------------------------------------------------------------------------
-
-// Shortest decimal that reads back as exactly x. "-0" would read back as the integer 0, so
-// negative zero is written "-0.0".
-std::string formatDouble(double x) {
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, x);
-  std::string s(buf, res.ptr);
-  if (x == 0 && std::signbit(x)) s = "-0.0";
-  return s;
-}
-
-// Shortest decimal of a float, if reading it as a double and rounding that to float gives the
-// same float back (double rounding can break it in rare cases); else the exact double value.
-std::string formatFloat(float x) {
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, x);
-  double back = 0;
-  auto parsed = std::from_chars(buf, res.ptr, back);
-  if (parsed.ec == std::errc() && float(back) == x && !(x == 0 && std::signbit(x)))
-    return std::string(buf, res.ptr);
-  return formatDouble(double(x));
-}
-
-// Text taken from the input, made safe to echo: one line, printable, not too long.
-std::string shown(const std::string& s, bool escapeNonAscii, size_t maxChars = kMaxShownChars) {
-  std::string out;
-  for (unsigned char c : s) {
-    if (out.size() >= maxChars) {
-      out += "...";
-      break;
-    }
-    if (c < 0x20 || c == 0x7f || (escapeNonAscii && c >= 0x80)) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    } else {
-      out += char(c);
-    }
-  }
-  return out;
-}
-
-std::string childPath(const std::string& parent, const std::string& key) {
-  std::string k = shown(key, false);
-  return parent.empty() ? k : parent + "." + k;
-}
-std::string indexPath(const std::string& parent, size_t i) {
-  return parent + "[" + std::to_string(i) + "]";
-}
-std::string pathOrRoot(const std::string& path) {
-  return path.empty() ? "(root)" : path;
-}
-
-// "too large: 70000000 bytes, more than the 64 MiB (67108864 bytes) a scene file may hold".
-// bytes 0: the size is not known (a pipe or device, read up to the limit and no further).
-std::string tooLarge(uint64_t bytes) {
-  const std::string limit = std::to_string(kMaxSceneFileBytes >> 20) + " MiB (" +
-                            std::to_string(kMaxSceneFileBytes) + " bytes)";
-  if (!bytes)
-    return "too large: more than the " + limit + " a scene file may hold (read stopped there)";
-  return "too large: " + std::to_string(bytes) + " bytes, more than the " + limit +
-         " a scene file may hold";
-}
-
-// ---- parse-time tracking ------------------------------------------------------------------
-
-// Thrown from the parser callback and caught in parseScene (never crosses the API).
-struct ParseAbort {
-  std::string path;
-  std::string reason;
-};
-
-// Follows the parser through the document so that errors the JSON parser itself raises get a
-// path too, and rejects what the DOM would silently accept or choke on: duplicate keys (the DOM
-// keeps the last), absurd nesting, objects with thousands of keys.
-class PathTracker {
- public:
-  bool onEvent(Json::parse_event_t event, const Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start:
-      case Json::parse_event_t::array_start:
-        if (m_frames.size() >= kMaxDepth)
-          throw ParseAbort{nextPath(), "nested deeper than " + std::to_string(kMaxDepth) +
-                                           " levels (a scene nests 4 deep)"};
-        m_frames.emplace_back();
-        m_frames.back().array = event == Json::parse_event_t::array_start;
-        m_frames.back().path = m_frames.size() > 1 ? nextPathIn(m_frames[m_frames.size() - 2]) : "";
-        // The scene's own edit list (root key "edits"): counted as it is read.
-        m_frames.back().edits =
-            m_frames.back().array && m_frames.size() == 2 && m_frames.back().path == "edits";
-        break;
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        m_frames.pop_back();
-        finishValue();
-        break;
-      case Json::parse_event_t::key: {
-        Frame& f = m_frames.back();
-        std::string key = parsed.get<std::string>();
-        if (!f.keys.insert(key).second) throw ParseAbort{childPath(f.path, key), "duplicate key"};
-        if (f.keys.size() > kMaxObjectKeys)
-          throw ParseAbort{pathOrRoot(f.path),
-                           "object has more than " + std::to_string(kMaxObjectKeys) + " keys"};
-        f.key = key;
-        f.haveKey = true;
-        break;
-      }
-      case Json::parse_event_t::value:
-        finishValue();
-        break;
-    }
-    return true;
-  }
-
-  // Path of the value the parser reads next (or of the object it is in, between members).
-  std::string nextPath() const { return m_frames.empty() ? "" : nextPathIn(m_frames.back()); }
-
- private:
-  struct Frame {
-    bool array = false;
-    std::string path;
-    size_t count = 0;      // arrays: elements finished
-    bool haveKey = false;  // objects: a key was read and its value is not finished yet
-    bool edits = false;    // the root's "edits" array
-    std::string key;
-    std::set<std::string> keys;
-  };
-
-  static std::string nextPathIn(const Frame& f) {
-    if (f.array) return indexPath(f.path, f.count);
-    return f.haveKey ? childPath(f.path, f.key) : f.path;
-  }
-
-  void finishValue() {
-    if (m_frames.empty()) return;
-    Frame& f = m_frames.back();
-    if (f.array)
-      ++f.count;
-    else
-      f.haveKey = false;
-    // Stop at the first edit past the limit, not after parsing (and validating) the rest.
-    if (f.edits && f.count > kMaxEdits)
-      throw ParseAbort{"edits", "too many edits (more than " + std::to_string(kMaxEdits) +
-                                    "; stopped reading at edits[" + std::to_string(kMaxEdits) +
-                                    "])"};
-  }
-
-  std::vector<Frame> m_frames;
-};
-
-// nlohmann's message without its "[json.exception.xxx.nnn] " prefix, safe to echo.
-std::string jsonReason(const std::exception& e) {
-  std::string what = e.what();
-  if (!what.empty() && what[0] == '[') {
-    size_t close = what.find("] ");
-    if (close != std::string::npos) what = what.substr(close + 2);
-  }
-  return shown(what, true, 400);
-}
-
-// ---- validation ---------------------------------------------------------------------------
-
-// Collects the first error; every check returns false once it has failed.
-class Reader {
- public:
-  explicit Reader(const std::string& name) : m_name(name) {}
-  bool fail(const std::string& path, const std::string& reason) {
-    if (m_error.empty()) m_error = m_name + ": " + pathOrRoot(path) + ": " + reason;
-    return false;
-  }
-  const std::string& error() const { return m_error; }
-
- private:
-  const std::string& m_name;
-  std::string m_error;
-};
 
 std::string typeOf(const Json& v) {
   if (v.is_number()) return "a number";
@@ -284,8 +93,6 @@ bool readNumbers(Reader& r, const Json& v, const std::string& path, size_t n, do
   return true;
 }
 
-enum class Range { Positive, NonNegative };
-
 // A size (world units) or scale: sign, then the [1e-6, 1e7] window for non-zero values.
 bool checkLength(Reader& r, const std::string& path, double x, Range range) {
   if (range == Range::Positive && !(x > 0))
@@ -312,14 +119,7 @@ bool readPoint(Reader& r, const Json& v, const std::string& path, dvec3& out) {
   return true;
 }
 
-// One shape parameter as written in the file, and where it lands in Edit::params.
-struct ParamSpec {
-  const char* key;
-  uint32_t count;  // 1 number or 3 (half extents)
-  uint32_t index;  // first slot in Edit::params
-  Range range;
-  bool optional;  // optional parameters default to 0
-};
+}  // namespace
 
 const std::vector<ParamSpec>& shapeParams(Shape shape) {
   using R = Range;
@@ -343,6 +143,8 @@ const std::vector<ParamSpec>& shapeParams(Shape shape) {
   };
   return kParams[uint32_t(shape)];
 }
+
+namespace {
 
 const std::vector<std::string> kEditKeys = {"shape", "position", "rotation", "scale",
                                             "op",    "blend",    "color"};
@@ -487,6 +289,8 @@ bool readCamera(Reader& r, const Json& j, Camera& cam) {
   return true;
 }
 
+}  // namespace
+
 bool readScene(Reader& r, const Json& j, Scene& scene) {
   if (!j.is_object()) return r.fail("", "must be a JSON object (got " + typeOf(j) + ")");
   // The version first: a file of a later version should say so, not "unknown key".
@@ -524,84 +328,7 @@ bool readScene(Reader& r, const Json& j, Scene& scene) {
   return true;
 }
 
-// ---- writing ------------------------------------------------------------------------------
-
-std::string numbers(const double* v, size_t n) {
-  std::string s = "[";
-  for (size_t i = 0; i < n; ++i) s += (i ? ", " : "") + formatDouble(v[i]);
-  return s + "]";
-}
-
-std::string editToJson(const Edit& e) {
-  std::string s = std::string("{ \"shape\": \"") + shapeName(e.shape) + "\"";
-  auto field = [&](const char* key, const std::string& value) {
-    s += std::string(", \"") + key + "\": " + value;
-  };
-  for (const ParamSpec& p : shapeParams(e.shape)) {
-    if (p.optional && e.params[p.index] == 0 && !std::signbit(e.params[p.index])) continue;
-    field(p.key, p.count == 1 ? formatDouble(e.params[p.index]) : numbers(&e.params[p.index], 3));
-  }
-  field("position", numbers(e.position.data(), 3));
-  if (e.rotation != dquat{0, 0, 0, 1}) field("rotation", numbers(e.rotation.data(), 4));
-  if (e.scale != 1) field("scale", formatDouble(e.scale));
-  if (e.op != Op::Union) field("op", std::string("\"") + opName(e.op) + "\"");
-  if (!(e.blend == 0 && !std::signbit(e.blend))) field("blend", formatDouble(e.blend));
-  if (e.color != std::array<float, 3>{1, 1, 1})
-    field("color", "[" + formatFloat(e.color[0]) + ", " + formatFloat(e.color[1]) + ", " +
-                       formatFloat(e.color[2]) + "]");
-  return s + " }";
-}
-
-}  // namespace
-
-Result<Scene> parseScene(const std::string& text, const std::string& name) {
-  if (text.size() > kMaxSceneFileBytes) return Error{name + ": " + tooLarge(text.size())};
-  try {
-    PathTracker tracker;
-    Json json;
-    try {
-      json = Json::parse(text, [&tracker](int, Json::parse_event_t event, Json& parsed) {
-        return tracker.onEvent(event, parsed);
-      });
-    } catch (const ParseAbort& a) {
-      return Error{name + ": " + pathOrRoot(a.path) + ": " + a.reason};
-    } catch (const Json::parse_error& e) {
-      return Error{name + ": " + pathOrRoot(tracker.nextPath()) + ": malformed JSON at byte " +
-                   std::to_string(e.byte) + ": " + jsonReason(e)};
-    } catch (const Json::exception& e) {  // e.g. out_of_range.406: number overflow
-      return Error{name + ": " + pathOrRoot(tracker.nextPath()) + ": " + jsonReason(e) +
-                   " (numbers must fit a float, |x| <= 3.4e38)"};
-    }
-    Scene scene;
-    Reader reader(name);
-    if (!readScene(reader, json, scene)) return Error{reader.error()};
-    return scene;
-  } catch (const std::exception& e) {  // out of memory; never expected otherwise
-    return Error{name + ": (root): cannot parse: " + shown(e.what(), true)};
-  }
-}
-
-Result<Scene> loadScene(const std::string& path) {
-  // A regular file's size is checked before reading it; anything else (a pipe, /dev/zero) is
-  // read up to one byte past the limit.
-  std::error_code ec;
-  if (std::filesystem::is_regular_file(path, ec)) {
-    const uintmax_t size = std::filesystem::file_size(path, ec);
-    if (!ec && size > kMaxSceneFileBytes) return Error{path + ": " + tooLarge(size)};
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return Error{path + ": cannot read: " + std::strerror(errno)};
-  std::string text;
-  char buf[1 << 16];
-  size_t n;
-  while (text.size() <= kMaxSceneFileBytes && (n = std::fread(buf, 1, sizeof buf, f)) > 0)
-    text.append(buf, n);
-  int err = std::ferror(f) ? errno : 0;
-  std::fclose(f);
-  if (err) return Error{path + ": cannot read: " + std::strerror(err)};
-  if (text.size() > kMaxSceneFileBytes) return Error{path + ": " + tooLarge(0)};
-  return parseScene(text, path);
-}
+}  // namespace scene_json
 
 Status validateScene(const Scene& scene, const std::string& name) {
   // One validator: the scene written out exactly (sceneToJson round-trips every value bit for
@@ -609,22 +336,6 @@ Status validateScene(const Scene& scene, const std::string& name) {
   auto parsed = parseScene(sceneToJson(scene), name);
   if (!parsed) return Error{parsed.error()};
   return Ok{};
-}
-
-std::string sceneToJson(const Scene& scene) {
-  std::string s = "{\n  \"bricklayer\": " + std::to_string(kFormatVersion) + ",\n";
-  s += "  \"voxel_size\": " + formatDouble(scene.voxelSize) + ",\n";
-  if (scene.camera) {
-    const Camera& c = *scene.camera;
-    s += "  \"camera\": { \"eye\": " + numbers(c.eye.data(), 3) +
-         ", \"target\": " + numbers(c.target.data(), 3) +
-         ", \"fov\": " + formatDouble(c.fovDegrees) + " },\n";
-  }
-  s += "  \"edits\": [\n";
-  for (size_t i = 0; i < scene.edits.size(); ++i)
-    s += "    " + editToJson(scene.edits[i]) + (i + 1 < scene.edits.size() ? ",\n" : "\n");
-  s += "  ]\n}\n";
-  return s;
 }
 
 }  // namespace bl

@@ -1,0 +1,40 @@
+// readback_layout.cpp — the atlas readback buffer's layout (see readback_layout.h).
+#include "readback_layout.h"
+
+#include "core/gpu_types.h"
+#include "core/passes/atlas_readback.h"
+
+namespace bl::d3d12 {
+
+namespace {
+uint64_t alignUp(uint64_t v, uint64_t a) {
+  return (v + a - 1) / a * a;
+}
+}  // namespace
+
+AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> slots,
+                                        uint32_t texelBytes) {
+  AtlasReadbackLayout l;
+  l.count = count;
+  l.slots = slots;
+  l.texelBytes = texelBytes;
+  l.brickBytes = uint64_t(count) * sizeof(glsl::Brick);
+  if (count == 0) return l;
+  const passes::AtlasBox box = passes::usedAtlasBox(count, slots);
+  l.width = box.width;
+  l.height = box.height;
+  l.depth = box.depth;
+  l.rowPitch = alignUp(uint64_t(l.width) * texelBytes, kTexturePitchAlignment);
+  l.textureOffset = alignUp(l.brickBytes, kTexturePlacementAlignment);
+  l.totalBytes = l.textureOffset + l.rowPitch * l.height * l.depth;
+  return l;
+}
+
+void unpackAtlasSamples(const AtlasReadbackLayout& l, const uint8_t* buffer, uint8_t* samples) {
+  passes::unpackAtlasSlots({.texels = buffer + l.textureOffset,
+                            .rowPitch = l.rowPitch,
+                            .slicePitch = l.rowPitch * l.height,
+                            .texelBytes = l.texelBytes},
+                           l.count, l.slots, samples);
+}
+}  // namespace bl::d3d12
