@@ -98,10 +98,10 @@ TEST(D3D12Hlsl, PassesDeclareOnlyTheRegistersTheyBind) {
 }
 
 TEST(D3D12Hlsl, TraceRegistersAreTheTraceRootLayout) {
-  const d3d12::TraceRootLayout layout = d3d12::traceRootLayout();
+  const d3d12::RootLayout layout = d3d12::traceRootLayout();
   std::set<std::string> expected = {"b0"};
-  for (const d3d12::TraceRootParameter& p : layout.parameters)
-    for (const d3d12::TraceTableEntry& e : p.entries)
+  for (const d3d12::RootParameter& p : layout.parameters)
+    for (const d3d12::TableEntry& e : p.entries)
       expected.insert(reg(p.kind == d3d12::RootParameterKind::SrvTable ? 't' : 'u', e.binding));
   for (uint32_t s : layout.staticSamplers) expected.insert(reg('s', s));
   EXPECT_EQ(registers(passes::findHlsl("trace_rayquery")->text), expected);

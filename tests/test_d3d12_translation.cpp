@@ -206,7 +206,7 @@ TEST(D3D12Translation, TraceRootLayoutMatchesTheGeneratedHlsl) {
   // shaders/trace_rayquery.comp.glsl through spirv-cross: tlas t0, atlas Texture3D t1 (+ s1),
   // bricks ByteAddressBuffer t2, albedo ByteAddressBuffer t3, colour RWTexture2D u4, pixels
   // RWByteAddressBuffer u5, and the TraceConstants cbuffer b0.
-  const d3d12::TraceRootLayout layout = d3d12::traceRootLayout();
+  const d3d12::RootLayout layout = d3d12::traceRootLayout();
   ASSERT_EQ(layout.parameters.size(), 3u);
   const auto& constants =
       layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::Constants)];
@@ -216,17 +216,17 @@ TEST(D3D12Translation, TraceRootLayoutMatchesTheGeneratedHlsl) {
   const auto& srv = layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::SrvTable)];
   EXPECT_EQ(srv.baseRegister, BL_TRACE_BINDING_TLAS);
   ASSERT_EQ(srv.entries.size(), 4u);
-  EXPECT_EQ(srv.entries[0].view, d3d12::TraceView::AccelerationStructure);
-  EXPECT_EQ(srv.entries[1].view, d3d12::TraceView::Texture3DSnorm);
-  EXPECT_EQ(srv.entries[2].view, d3d12::TraceView::RawBuffer);
+  EXPECT_EQ(srv.entries[0].view, ViewKind::AccelerationStructure);
+  EXPECT_EQ(srv.entries[1].view, ViewKind::Texture3DSnorm);
+  EXPECT_EQ(srv.entries[2].view, ViewKind::RawBuffer);
   EXPECT_EQ(srv.entries[2].binding, BL_TRACE_BINDING_BRICKS);
-  EXPECT_EQ(srv.entries[3].view, d3d12::TraceView::RawBuffer);
+  EXPECT_EQ(srv.entries[3].view, ViewKind::RawBuffer);
   EXPECT_EQ(srv.entries[3].binding, BL_TRACE_BINDING_ALBEDO);
   const auto& uav = layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::UavTable)];
   EXPECT_EQ(uav.baseRegister, BL_TRACE_BINDING_COLOR);
   ASSERT_EQ(uav.entries.size(), 2u);
-  EXPECT_EQ(uav.entries[0].view, d3d12::TraceView::Texture2DUnorm);
-  EXPECT_EQ(uav.entries[1].view, d3d12::TraceView::RawBuffer);
+  EXPECT_EQ(uav.entries[0].view, ViewKind::Texture2DUnorm);
+  EXPECT_EQ(uav.entries[1].view, ViewKind::RawBuffer);
   EXPECT_EQ(uav.entries[1].binding, BL_TRACE_BINDING_PIXELS);
   EXPECT_EQ(layout.descriptorsPerPass, 6u);
   EXPECT_EQ(layout.descriptorIndex(BL_TRACE_BINDING_PIXELS), 5u);

@@ -27,6 +27,59 @@ Result<ComPtr<ID3D12RootSignature>> createRootSignature(const Device& device,
   return root;
 }
 
+Result<ComPtr<ID3D12RootSignature>> createRootSignature(const Device& device,
+                                                        const std::string& name,
+                                                        const RootLayout& layout) {
+  // root_layout.h's parameters, one to one. Descriptors are written once per build (or render)
+  // before the command list runs (static descriptors); SRV data is written by earlier passes
+  // only (DATA_STATIC_WHILE_SET_AT_EXECUTE), UAV data by the pass itself (DATA_VOLATILE).
+  std::vector<D3D12_DESCRIPTOR_RANGE1> ranges(layout.parameters.size());  // one per table
+  std::vector<D3D12_ROOT_PARAMETER1> params(layout.parameters.size());
+  for (size_t i = 0; i < layout.parameters.size(); ++i) {
+    const RootParameter& rp = layout.parameters[i];
+    D3D12_ROOT_PARAMETER1& out = params[i];
+    out.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
+    if (rp.kind == RootParameterKind::Constants) {
+      out.ParameterType = D3D12_ROOT_PARAMETER_TYPE_32BIT_CONSTANTS;
+      out.Constants = {rp.baseRegister, rp.space, rp.constantCount};
+      continue;
+    }
+    D3D12_DESCRIPTOR_RANGE1& r = ranges[i];
+    r.RangeType = rp.kind == RootParameterKind::SrvTable ? D3D12_DESCRIPTOR_RANGE_TYPE_SRV
+                                                         : D3D12_DESCRIPTOR_RANGE_TYPE_UAV;
+    r.NumDescriptors = UINT(rp.entries.size());
+    r.BaseShaderRegister = rp.baseRegister;
+    r.RegisterSpace = rp.space;
+    r.Flags = rp.kind == RootParameterKind::SrvTable
+                  ? D3D12_DESCRIPTOR_RANGE_FLAG_DATA_STATIC_WHILE_SET_AT_EXECUTE
+                  : D3D12_DESCRIPTOR_RANGE_FLAG_DATA_VOLATILE;
+    r.OffsetInDescriptorsFromTableStart = 0;
+    out.ParameterType = D3D12_ROOT_PARAMETER_TYPE_DESCRIPTOR_TABLE;
+    out.DescriptorTable = {1, &r};
+  }
+  // Trilinear, clamped (as the Vulkan sampler): the shader keeps coordinates inside a brick.
+  std::vector<D3D12_STATIC_SAMPLER_DESC> samplers;
+  for (uint32_t reg : layout.staticSamplers) {
+    D3D12_STATIC_SAMPLER_DESC s{};
+    s.Filter = D3D12_FILTER_MIN_MAG_LINEAR_MIP_POINT;
+    s.AddressU = s.AddressV = s.AddressW = D3D12_TEXTURE_ADDRESS_MODE_CLAMP;
+    s.MaxLOD = 0.0f;
+    s.MaxAnisotropy = 1;
+    s.ComparisonFunc = D3D12_COMPARISON_FUNC_NEVER;
+    s.ShaderRegister = reg;
+    s.RegisterSpace = 0;
+    s.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
+    samplers.push_back(s);
+  }
+  D3D12_ROOT_SIGNATURE_DESC1 rs{};
+  rs.NumParameters = UINT(params.size());
+  rs.pParameters = params.data();
+  rs.NumStaticSamplers = UINT(samplers.size());
+  rs.pStaticSamplers = samplers.empty() ? nullptr : samplers.data();
+  rs.Flags = D3D12_ROOT_SIGNATURE_FLAG_NONE;
+  return createRootSignature(device, name, rs);
+}
+
 Result<ComPtr<ID3D12PipelineState>> createComputePipeline(const Device& device,
                                                           const std::string& name,
                                                           ID3D12RootSignature* root,
@@ -47,39 +100,7 @@ Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& devic
   p->m_layout = constructionRootLayout();
   const RootLayout& layout = p->m_layout;
 
-  // layout.h's parameters, one to one. Descriptors are written once per build before the
-  // command list runs (static descriptors); SRV data is written by earlier passes only
-  // (DATA_STATIC_WHILE_SET_AT_EXECUTE), UAV data by the pass itself (DATA_VOLATILE).
-  std::vector<std::vector<D3D12_DESCRIPTOR_RANGE1>> ranges(layout.parameters.size());
-  std::vector<D3D12_ROOT_PARAMETER1> params(layout.parameters.size());
-  for (size_t i = 0; i < layout.parameters.size(); ++i) {
-    const RootParameter& rp = layout.parameters[i];
-    D3D12_ROOT_PARAMETER1& out = params[i];
-    out.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
-    if (rp.kind == RootParameterKind::Constants) {
-      out.ParameterType = D3D12_ROOT_PARAMETER_TYPE_32BIT_CONSTANTS;
-      out.Constants = {rp.baseRegister, rp.space, rp.constantCount};
-      continue;
-    }
-    D3D12_DESCRIPTOR_RANGE1 r{};
-    r.RangeType = rp.kind == RootParameterKind::SrvTable ? D3D12_DESCRIPTOR_RANGE_TYPE_SRV
-                                                         : D3D12_DESCRIPTOR_RANGE_TYPE_UAV;
-    r.NumDescriptors = UINT(rp.entries.size());
-    r.BaseShaderRegister = rp.baseRegister;
-    r.RegisterSpace = rp.space;
-    r.Flags = rp.kind == RootParameterKind::SrvTable
-                  ? D3D12_DESCRIPTOR_RANGE_FLAG_DATA_STATIC_WHILE_SET_AT_EXECUTE
-                  : D3D12_DESCRIPTOR_RANGE_FLAG_DATA_VOLATILE;
-    r.OffsetInDescriptorsFromTableStart = 0;
-    ranges[i].push_back(r);
-    out.ParameterType = D3D12_ROOT_PARAMETER_TYPE_DESCRIPTOR_TABLE;
-    out.DescriptorTable = {UINT(ranges[i].size()), ranges[i].data()};
-  }
-  D3D12_ROOT_SIGNATURE_DESC1 rs{};
-  rs.NumParameters = UINT(params.size());
-  rs.pParameters = params.data();
-  rs.Flags = D3D12_ROOT_SIGNATURE_FLAG_NONE;
-  auto root = createRootSignature(device, "pass root signature", rs);
+  auto root = createRootSignature(device, "pass root signature", layout);
   if (!root) return root.failure();
   p->m_root = *root;
 

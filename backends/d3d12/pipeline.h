@@ -18,6 +18,10 @@ namespace bl::d3d12 {
 Result<ComPtr<ID3D12RootSignature>> createRootSignature(const Device& device,
                                                         const std::string& name,
                                                         const D3D12_ROOT_SIGNATURE_DESC1& desc);
+// The root signature of `layout` (root_layout.h: the passes' or the trace's), one to one.
+Result<ComPtr<ID3D12RootSignature>> createRootSignature(const Device& device,
+                                                        const std::string& name,
+                                                        const RootLayout& layout);
 // A compute PSO from DXIL.
 Result<ComPtr<ID3D12PipelineState>> createComputePipeline(const Device& device,
                                                           const std::string& name,

@@ -50,53 +50,9 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
   if (!c) return c.failure();
   r->m_commands = std::move(*c);
   r->m_layout = traceRootLayout();
-  const TraceRootLayout& layout = r->m_layout;
+  const RootLayout& layout = r->m_layout;
 
-  std::vector<std::vector<D3D12_DESCRIPTOR_RANGE1>> ranges(layout.parameters.size());
-  std::vector<D3D12_ROOT_PARAMETER1> params(layout.parameters.size());
-  for (size_t i = 0; i < layout.parameters.size(); ++i) {
-    const TraceRootParameter& rp = layout.parameters[i];
-    D3D12_ROOT_PARAMETER1& out = params[i];
-    out.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
-    if (rp.kind == RootParameterKind::Constants) {
-      out.ParameterType = D3D12_ROOT_PARAMETER_TYPE_32BIT_CONSTANTS;
-      out.Constants = {rp.baseRegister, 0, rp.constantCount};
-      continue;
-    }
-    D3D12_DESCRIPTOR_RANGE1 range{};
-    range.RangeType = rp.kind == RootParameterKind::SrvTable ? D3D12_DESCRIPTOR_RANGE_TYPE_SRV
-                                                             : D3D12_DESCRIPTOR_RANGE_TYPE_UAV;
-    range.NumDescriptors = UINT(rp.entries.size());
-    range.BaseShaderRegister = rp.baseRegister;
-    range.RegisterSpace = 0;
-    range.Flags = rp.kind == RootParameterKind::SrvTable
-                      ? D3D12_DESCRIPTOR_RANGE_FLAG_DATA_STATIC_WHILE_SET_AT_EXECUTE
-                      : D3D12_DESCRIPTOR_RANGE_FLAG_DATA_VOLATILE;
-    range.OffsetInDescriptorsFromTableStart = 0;
-    ranges[i].push_back(range);
-    out.ParameterType = D3D12_ROOT_PARAMETER_TYPE_DESCRIPTOR_TABLE;
-    out.DescriptorTable = {1, ranges[i].data()};
-  }
-  // Trilinear, clamped (as the Vulkan sampler): the shader keeps coordinates inside a brick.
-  std::vector<D3D12_STATIC_SAMPLER_DESC> samplers;
-  for (uint32_t reg : layout.staticSamplers) {
-    D3D12_STATIC_SAMPLER_DESC s{};
-    s.Filter = D3D12_FILTER_MIN_MAG_LINEAR_MIP_POINT;
-    s.AddressU = s.AddressV = s.AddressW = D3D12_TEXTURE_ADDRESS_MODE_CLAMP;
-    s.MaxLOD = 0.0f;
-    s.MaxAnisotropy = 1;
-    s.ComparisonFunc = D3D12_COMPARISON_FUNC_NEVER;
-    s.ShaderRegister = reg;
-    s.RegisterSpace = 0;
-    s.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
-    samplers.push_back(s);
-  }
-  D3D12_ROOT_SIGNATURE_DESC1 rs{};
-  rs.NumParameters = UINT(params.size());
-  rs.pParameters = params.data();
-  rs.NumStaticSamplers = UINT(samplers.size());
-  rs.pStaticSamplers = samplers.data();
-  auto root = createRootSignature(device, "trace root signature", rs);
+  auto root = createRootSignature(device, "trace root signature", layout);
   if (!root) return root.failure();
   r->m_root = *root;
 
@@ -168,8 +124,8 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
                                  at(BL_TRACE_BINDING_PIXELS));
   }
   // Every table entry is a slot of the trace scheme (no gaps to fill with null descriptors).
-  for (const TraceRootParameter& p : m_layout.parameters)
-    for (const TraceTableEntry& e : p.entries) BL_CHECK(e.used);
+  for (const RootParameter& p : m_layout.parameters)
+    for (const TableEntry& e : p.entries) BL_CHECK(e.used);
 
   std::unique_ptr<TimestampQueries> queries;
   if (device.timestampFrequency() > 0) {

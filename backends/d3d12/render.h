@@ -2,7 +2,7 @@
 // RenderStep over the resources of a GpuBuild (atlas texture, leaf bricks, AABBs): the
 // acceleration structures (accel.h), then the trace pass — the HLSL spirv-cross generates from
 // shaders/trace_rayquery.comp.glsl, compiled by dxc.h — into an R8G8B8A8_UNORM texture and a
-// per-pixel buffer (depth, brick, steps), both read back. Root signature from layout.h's
+// per-pixel buffer (depth, brick, steps), both read back. Root signature from root_layout.h's
 // traceRootLayout(); the atlas is sampled through its SNORM view with a trilinear clamp
 // static sampler. One submission, timestamps around the AS build and the trace. The D3D12
 // twin of backends/vulkan/render.h.
@@ -53,7 +53,7 @@ class RayQueryRenderer {
   RayQueryRenderer() = default;
   const Device* m_device = nullptr;
   std::unique_ptr<CommandContext> m_commands;
-  TraceRootLayout m_layout;
+  RootLayout m_layout;
   ComPtr<ID3D12RootSignature> m_root;
   ComPtr<ID3D12PipelineState> m_pipeline;
 };

@@ -4,13 +4,14 @@
 #include <algorithm>
 
 #include "core/check.h"
-#include "core/render/render_step.h"
 
 namespace bl::d3d12 {
 
 using passes::SlotClass;
 using passes::SlotInfo;
 using passes::SlotType;
+using render::TraceSlot;
+using render::TraceSlotType;
 
 const RootParameter& RootLayout::parameter(RootParameterKind kind) const {
   return parameters[parameterIndex(kind)];
@@ -42,40 +43,84 @@ uint32_t RootLayout::costInDwords() const {
   return cost;
 }
 
-RootLayout rootLayout(std::span<const SlotInfo> slots) {
-  static_assert(sizeof(glsl::PassConstants) % 4 == 0);
+RootLayout rootLayout(uint32_t constantDwords, std::span<const RootSlot> slots) {
   RootLayout layout;
-  layout.parameters.push_back(
-      RootParameter{.kind = RootParameterKind::Constants,
-                    .baseRegister = 0,
-                    .constantCount = uint32_t(sizeof(glsl::PassConstants) / 4),
-                    .entries = {}});
-  for (SlotClass cls : {SlotClass::Srv, SlotClass::Uav}) {
+  layout.parameters.push_back(RootParameter{.kind = RootParameterKind::Constants,
+                                            .baseRegister = 0,
+                                            .constantCount = constantDwords,
+                                            .entries = {}});
+  for (RootParameterKind kind : {RootParameterKind::SrvTable, RootParameterKind::UavTable}) {
     uint32_t lo = UINT32_MAX, hi = 0;
-    for (const SlotInfo& s : slots)
-      if (s.slotClass() == cls) lo = std::min(lo, s.binding), hi = std::max(hi, s.binding);
+    for (const RootSlot& s : slots)
+      if (s.table == kind) lo = std::min(lo, s.binding), hi = std::max(hi, s.binding);
     if (lo == UINT32_MAX) continue;  // no slot of this class: no table
     RootParameter table{
-        .kind = cls == SlotClass::Srv ? RootParameterKind::SrvTable : RootParameterKind::UavTable,
-        .baseRegister = lo,
-        .entries = {},
-        .heapOffset = layout.descriptorsPerPass};
+        .kind = kind, .baseRegister = lo, .entries = {}, .heapOffset = layout.descriptorsPerPass};
     for (uint32_t b = lo; b <= hi; ++b) {
       auto it = std::find_if(slots.begin(), slots.end(),
-                             [&](const SlotInfo& s) { return s.binding == b; });
+                             [&](const RootSlot& s) { return s.binding == b && s.table == kind; });
       bool used = it != slots.end();
-      // Only UAV slots may be images (RWTexture3D); an SRV image would need a different view.
-      BL_CHECK(!used || it->type != SlotType::StorageImage || cls == SlotClass::Uav);
-      table.entries.push_back(TableEntry{.binding = b,
-                                         .view = used && it->type == SlotType::StorageImage
-                                                     ? ViewKind::Texture3DSint
-                                                     : ViewKind::RawBuffer,
-                                         .used = used});
+      table.entries.push_back(TableEntry{
+          .binding = b, .view = used ? it->view : ViewKind::RawBuffer, .used = used});
     }
     layout.descriptorsPerPass += uint32_t(table.entries.size());
     layout.parameters.push_back(std::move(table));
   }
+  for (const RootSlot& s : slots)
+    if (s.staticSampler) layout.staticSamplers.push_back(s.binding);
   return layout;
+}
+
+std::vector<RootSlot> rootSlots(std::span<const SlotInfo> slots) {
+  std::vector<RootSlot> out;
+  for (const SlotInfo& s : slots) {
+    const bool uav = s.slotClass() == SlotClass::Uav;
+    // Only UAV slots may be images (RWTexture3D); an SRV image would need a different view.
+    BL_CHECK(s.type != SlotType::StorageImage || uav);
+    out.push_back(RootSlot{
+        .binding = s.binding,
+        .table = uav ? RootParameterKind::UavTable : RootParameterKind::SrvTable,
+        .view = s.type == SlotType::StorageImage ? ViewKind::Texture3DSint : ViewKind::RawBuffer});
+  }
+  return out;
+}
+
+std::vector<RootSlot> rootSlots(std::span<const TraceSlot> slots) {
+  std::vector<RootSlot> out;
+  for (const TraceSlot& s : slots) {
+    RootSlot r{.binding = s.binding, .table = RootParameterKind::SrvTable, .view = ViewKind::RawBuffer};
+    switch (s.type) {
+      case TraceSlotType::AccelerationStructure:
+        r.view = ViewKind::AccelerationStructure;
+        break;
+      case TraceSlotType::SampledImage3D:
+        r.view = ViewKind::Texture3DSnorm;
+        r.staticSampler = true;
+        break;
+      case TraceSlotType::StorageImage2D:
+        r.table = RootParameterKind::UavTable;
+        r.view = ViewKind::Texture2DUnorm;
+        break;
+      case TraceSlotType::StorageBuffer:
+        // The bricks and albedo buffers are read-only in the shader (SRVs, t registers); the
+        // pixel buffer is written.
+        if (s.binding != BL_TRACE_BINDING_BRICKS && s.binding != BL_TRACE_BINDING_ALBEDO)
+          r.table = RootParameterKind::UavTable;
+        break;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+RootLayout rootLayout(std::span<const SlotInfo> slots) {
+  static_assert(sizeof(glsl::PassConstants) % 4 == 0);
+  return rootLayout(uint32_t(sizeof(glsl::PassConstants) / 4), rootSlots(slots));
+}
+
+RootLayout traceRootLayout() {
+  static_assert(sizeof(glsl::TraceConstants) % 4 == 0);
+  return rootLayout(uint32_t(sizeof(glsl::TraceConstants) / 4), rootSlots(render::traceSlots()));
 }
 
 CommandSignatureLayout dispatchCommandSignature() {
@@ -85,89 +130,5 @@ CommandSignatureLayout dispatchCommandSignature() {
                                 .dispatchArgumentsBytes = 3 * sizeof(uint32_t),
                                 .needsRootSignature = false};
 }
-uint32_t TraceRootLayout::parameterIndex(RootParameterKind kind) const {
-  for (size_t i = 0; i < parameters.size(); ++i)
-    if (parameters[i].kind == kind) return uint32_t(i);
-  BL_CHECK(!"root parameter kind not in the trace layout");
-  return 0;
-}
 
-uint32_t TraceRootLayout::descriptorIndex(uint32_t binding) const {
-  for (const TraceRootParameter& p : parameters) {
-    if (p.kind == RootParameterKind::Constants) continue;
-    if (binding >= p.baseRegister && binding < p.baseRegister + p.entries.size()) {
-      BL_CHECK(p.entries[binding - p.baseRegister].used);
-      return p.heapOffset + (binding - p.baseRegister);
-    }
-  }
-  BL_CHECK(!"binding is no slot of the trace root layout");
-  return 0;
-}
-
-uint32_t TraceRootLayout::costInDwords() const {
-  uint32_t cost = 0;
-  for (const TraceRootParameter& p : parameters)
-    cost += p.kind == RootParameterKind::Constants ? p.constantCount : 1;
-  return cost;
-}
-
-TraceRootLayout traceRootLayout() {
-  static_assert(sizeof(glsl::TraceConstants) % 4 == 0);
-  using render::TraceSlotType;
-  TraceRootLayout layout;
-  layout.parameters.push_back(
-      TraceRootParameter{.kind = RootParameterKind::Constants,
-                         .baseRegister = 0,
-                         .constantCount = uint32_t(sizeof(glsl::TraceConstants) / 4),
-                         .entries = {}});
-  const auto slots = render::traceSlots();
-  auto isUav = [](TraceSlotType t) {
-    return t == TraceSlotType::StorageImage2D || t == TraceSlotType::StorageBuffer;
-  };
-  // The bricks and albedo buffers are read-only in the shader (SRVs, t registers); the pixel
-  // buffer is written.
-  auto viewOf = [](const render::TraceSlot& s) {
-    switch (s.type) {
-      case TraceSlotType::AccelerationStructure:
-        return TraceView::AccelerationStructure;
-      case TraceSlotType::SampledImage3D:
-        return TraceView::Texture3DSnorm;
-      case TraceSlotType::StorageImage2D:
-        return TraceView::Texture2DUnorm;
-      case TraceSlotType::StorageBuffer:
-        break;
-    }
-    return TraceView::RawBuffer;
-  };
-  auto classOf = [&](const render::TraceSlot& s) {
-    return s.binding == BL_TRACE_BINDING_BRICKS || s.binding == BL_TRACE_BINDING_ALBEDO
-               ? false
-               : isUav(s.type);
-  };
-  for (bool uav : {false, true}) {
-    uint32_t lo = UINT32_MAX, hi = 0;
-    for (const render::TraceSlot& s : slots)
-      if (classOf(s) == uav) lo = std::min(lo, s.binding), hi = std::max(hi, s.binding);
-    if (lo == UINT32_MAX) continue;
-    TraceRootParameter table{
-        .kind = uav ? RootParameterKind::UavTable : RootParameterKind::SrvTable,
-        .baseRegister = lo,
-        .entries = {},
-        .heapOffset = layout.descriptorsPerPass};
-    for (uint32_t b = lo; b <= hi; ++b) {
-      auto it = std::find_if(slots.begin(), slots.end(), [&](const render::TraceSlot& s) {
-        return s.binding == b && classOf(s) == uav;
-      });
-      table.entries.push_back(
-          TraceTableEntry{.binding = b,
-                          .view = it != slots.end() ? viewOf(*it) : TraceView::RawBuffer,
-                          .used = it != slots.end()});
-    }
-    layout.descriptorsPerPass += uint32_t(table.entries.size());
-    layout.parameters.push_back(std::move(table));
-  }
-  for (const render::TraceSlot& s : slots)
-    if (s.type == TraceSlotType::SampledImage3D) layout.staticSamplers.push_back(s.binding);
-  return layout;
-}
 }  // namespace bl::d3d12

@@ -1,31 +1,54 @@
-// root_layout.h — the root signatures of the D3D12 backend (see layout.h): the passes', derived
-// from the binding scheme (shaders/shared/bl_passes.h), the render step's trace pass's (bindings
-// of shaders/shared/bl_render.h), and the command-signature layout of ExecuteIndirect.
+// root_layout.h — the root signatures of the D3D12 backend (see layout.h), one layout type for
+// both: the passes', from the binding scheme (passes::SlotInfo, shaders/shared/bl_passes.h: one
+// root signature for every pass), and the render step's trace pass's (render::TraceSlot,
+// shaders/shared/bl_render.h), each built from the same slot description (RootSlot); and the
+// command-signature layout of ExecuteIndirect.
 #pragma once
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "core/passes/pass_list.h"
+#include "core/render/render_step.h"
 
 namespace bl::d3d12 {
 
 // ---- Root signature ---------------------------------------------------------------------------
-// Three root parameters, the same for every pass (one root signature for all of them):
-//   0: root constants = cbuffer b0, space0 (glsl::PassConstants, 20 DWORDs)
-//   1: descriptor table of SRVs t<first>..t<last> of the scheme's SRV slots
-//   2: descriptor table of UAVs u<first>..u<last> of the scheme's UAV slots
-// Tables, not root descriptors: the atlas slot is a Texture3D UAV, which cannot be a root
-// descriptor, and one table per class keeps each pass's descriptors one contiguous block of
-// the shader-visible heap. Slots a pass does not bind get null descriptors of the slot's view
-// kind, so every table entry is always initialized.
+// Three root parameters at most, in this order:
+//   0: root constants = cbuffer b0, space0 (glsl::PassConstants, 20 DWORDs; the trace's
+//      glsl::TraceConstants, 32)
+//   1: descriptor table of SRVs t<first>..t<last> of the SRV slots
+//   2: descriptor table of UAVs u<first>..u<last> of the UAV slots
+// A class without slots has no table. Tables, not root descriptors: the construction's atlas
+// slot is a Texture3D UAV, which cannot be a root descriptor, and one table per class keeps a
+// pass's descriptors one contiguous block of the shader-visible heap. Registers between two
+// slots of a class are table entries too (unused: null descriptors of a raw buffer), so every
+// table entry is always initialized; the passes' slots a pass does not bind get null
+// descriptors of the slot's view kind. A slot that is a combined image sampler in the GLSL
+// (sampler3D) also gets a static sampler at s<binding>, trilinear and clamped, as spirv-cross
+// splits it.
 enum class RootParameterKind : uint8_t { Constants, SrvTable, UavTable };
-enum class ViewKind : uint8_t { RawBuffer, Texture3DSint };  // ByteAddressBuffer / RWTexture3D<int>
+// The view of a table entry.
+enum class ViewKind : uint8_t {
+  RawBuffer,              // (RW)ByteAddressBuffer
+  Texture3DSint,          // RWTexture3D<int>: the construction's atlas
+  AccelerationStructure,  // RaytracingAccelerationStructure: the trace's TLAS
+  Texture3DSnorm,         // Texture3D<float4> through the atlas's SNORM view: the trace's atlas
+  Texture2DUnorm,         // RWTexture2D<float4> of R8G8B8A8_UNORM: the trace's colour image
+};
+
+// One binding as the root signature sees it: binding n = register n of its class.
+struct RootSlot {
+  uint32_t binding;
+  RootParameterKind table;  // SrvTable or UavTable
+  ViewKind view;
+  bool staticSampler = false;  // also a static sampler at s<binding>
+};
 
 struct TableEntry {
-  uint32_t binding;  // BL_SLOT_* (= Vulkan binding = HLSL register number)
+  uint32_t binding;  // BL_SLOT_* / BL_TRACE_BINDING_* (= Vulkan binding = HLSL register number)
   ViewKind view;
-  bool used;  // a slot of the scheme (false: a gap in the register range, always null)
+  bool used;  // a slot (false: a gap in the register range, always null)
 };
 
 struct RootParameter {
@@ -40,6 +63,7 @@ struct RootParameter {
 struct RootLayout {
   std::vector<RootParameter> parameters;
   uint32_t descriptorsPerPass = 0;  // the size of one pass's block in the CBV/SRV/UAV heap
+  std::vector<uint32_t> staticSamplers;  // s registers of the trilinear clamp sampler
 
   const RootParameter& parameter(RootParameterKind kind) const;
   uint32_t parameterIndex(RootParameterKind kind) const;
@@ -49,10 +73,29 @@ struct RootLayout {
   uint32_t costInDwords() const;
 };
 
+// The layout of `constantDwords` root constants and `slots`, as above.
+RootLayout rootLayout(uint32_t constantDwords, std::span<const RootSlot> slots);
+
+// core's two slot vocabularies as RootSlots. The passes' scheme: SRV slots t, UAV slots u
+// (raw buffers; the atlas image a RWTexture3D<int>). The trace's: the TLAS, the atlas (a
+// sampler3D: also a static sampler) and the read-only bricks and albedo buffers t, the colour
+// image and the pixel buffer u.
+std::vector<RootSlot> rootSlots(std::span<const passes::SlotInfo> slots);
+std::vector<RootSlot> rootSlots(std::span<const render::TraceSlot> slots);
+
+// The passes' layout (glsl::PassConstants) over `slots` (any slots of the scheme: tests give
+// their own).
 RootLayout rootLayout(std::span<const passes::SlotInfo> slots);
 inline RootLayout constructionRootLayout() {
   return rootLayout(passes::bindingSlots());
 }
+
+// ---- Render step root signature ---------------------------------------------------------------
+// The trace pass (shaders/trace_rayquery.comp.glsl, bindings of shared/bl_render.h) as
+// spirv-cross writes it: constants b0 (glsl::TraceConstants), an SRV table (TLAS, atlas
+// Texture3D<float4>, bricks, albedo), a UAV table (colour RWTexture2D, pixels); the atlas's
+// trilinear clamp sampler is a static sampler at s<BL_TRACE_BINDING_ATLAS>.
+RootLayout traceRootLayout();
 
 // ---- Command signature (ExecuteIndirect) --------------------------------------------------------
 // One D3D12_INDIRECT_ARGUMENT_TYPE_DISPATCH per command, read from a glsl::DispatchArgs: the
@@ -65,34 +108,5 @@ struct CommandSignatureLayout {
   bool needsRootSignature = false;
 };
 CommandSignatureLayout dispatchCommandSignature();
-
-// ---- Render step root signature ---------------------------------------------------------------
-// The trace pass (shaders/trace_rayquery.comp.glsl, bindings of shared/bl_render.h) as
-// spirv-cross writes it: binding n = register n of its class, the sampler of a combined image
-// sampler at s<n>. Root parameters: constants b0 (glsl::TraceConstants, 32 DWORDs), an SRV table
-// (TLAS, atlas Texture3D<float4>, bricks), a UAV table (colour RWTexture2D, pixels); the atlas's
-// trilinear clamp sampler is a static sampler at s<BL_TRACE_BINDING_ATLAS>.
-enum class TraceView : uint8_t { AccelerationStructure, Texture3DSnorm, RawBuffer, Texture2DUnorm };
-struct TraceTableEntry {
-  uint32_t binding;
-  TraceView view;
-  bool used;
-};
-struct TraceRootParameter {
-  RootParameterKind kind;
-  uint32_t baseRegister;
-  uint32_t constantCount = 0;
-  std::vector<TraceTableEntry> entries;
-  uint32_t heapOffset = 0;
-};
-struct TraceRootLayout {
-  std::vector<TraceRootParameter> parameters;
-  uint32_t descriptorsPerPass = 0;
-  std::vector<uint32_t> staticSamplers;  // s registers of the linear clamp sampler
-  uint32_t parameterIndex(RootParameterKind kind) const;
-  uint32_t descriptorIndex(uint32_t binding) const;
-  uint32_t costInDwords() const;
-};
-TraceRootLayout traceRootLayout();
 
 }  // namespace bl::d3d12
