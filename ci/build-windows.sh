@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Cross-compiles bricklayer.exe for Windows (x86_64: the D3D12 and the Vulkan backend, no viewer) with
-# Debian's MinGW-w64 into ./build-win (BL_WIN_BUILD_DIR overrides). The result is compiled and
-# linked only: nothing here can run it (no Windows, no D3D12 device). Quiet unless something
-# fails; prints the errors and exits non-zero then.
+# Debian's MinGW-w64 into ./build-win (BL_WIN_BUILD_DIR overrides: relative or absolute). The
+# result is compiled and linked only: nothing here can run it (no Windows, no D3D12 device).
+# Quiet unless something fails; prints the errors and exits non-zero then.
 #
 #   1. the SPIR-V post-processing tool (shaders/spirv_no_contraction.cpp) is built with the
 #      host compiler, because the cross build runs it on this machine;
@@ -15,6 +15,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BL_WIN_BUILD_DIR:-build-win}
+# Absolute from here on (CMake is given absolute paths); BL_WIN_BUILD_DIR may be relative to the
+# checkout or absolute.
+[[ "$build_dir" = /* ]] || build_dir=$PWD/$build_dir
 jobs=${BL_JOBS:-2}
 mkdir -p "$build_dir/host" "$build_dir/cross-headers"
 log="$build_dir/build.log"
@@ -42,8 +45,8 @@ done
 if ! cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_TOOLCHAIN_FILE="$PWD/ci/mingw-w64.cmake" \
       -DBL_WITH_VULKAN=ON -DBL_BUILD_TESTS=OFF -DBL_D3D12_CONFORMANCE=ON \
-      -DBL_CROSS_HEADERS_DIR="$PWD/$build_dir/cross-headers" \
-      -DBL_HOST_SPIRV_NO_CONTRACTION="$PWD/$host_tool" >>"$log" 2>&1; then
+      -DBL_CROSS_HEADERS_DIR="$build_dir/cross-headers" \
+      -DBL_HOST_SPIRV_NO_CONTRACTION="$host_tool" >>"$log" 2>&1; then
   cat "$log"; fail "cmake configure failed"
 fi
 if ! cmake --build "$build_dir" --target bricklayer -- -j"$jobs" >>"$log" 2>&1; then
