@@ -167,15 +167,39 @@ add_custom_target(bl_shaders_hlsl ALL DEPENDS ${BL_HLSL_FILES})
 
 # bl_hlsl: the HLSL of the construction passes and of the render step's trace_rayquery,
 # embedded like the SPIR-V (core/passes/hlsl_sources.h), for the D3D12 backend, which compiles
-# it to DXIL at run time (backends/d3d12/dxc.cpp).
+# it to DXIL at run time (backends/d3d12/dxc.cpp) unless the build embedded DXIL too (below).
 set(BL_HLSL_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_hlsl.cpp)
 set(BL_PASS_HLSL_FILES ${BL_PASS_HLSL_NAMES})
 list(TRANSFORM BL_PASS_HLSL_FILES PREPEND ${BL_HLSL_DIR}/)
 list(TRANSFORM BL_PASS_HLSL_FILES APPEND .hlsl)
+# DXIL at build time, for D3D12 builds that find DXC (MSVC with the Vulkan SDK, whose Bin holds
+# dxc; -DBL_DXC=PATH names another; -DBL_DXC=OFF turns it off): every embedded HLSL compiled
+# with the flags of Dxc::compile (backends/d3d12/dxc.cpp), embedded beside it, so bricklayer.exe
+# needs no dxcompiler.dll. Debian has no DXC, so the Linux and MinGW builds never take this
+# branch: it has not run with a real dxc (docs/WINDOWS.md).
+set(BL_DXIL_FILES)
+set(BL_EMBED_DXIL)
+if(BL_WITH_D3D12)
+  find_program(BL_DXC dxc HINTS "$ENV{VULKAN_SDK}/Bin" "$ENV{VULKAN_SDK}/bin")
+endif()
+if(BL_WITH_D3D12 AND BL_DXC)
+  message(STATUS "DXC (${BL_DXC}): the HLSL is compiled to DXIL at build time and embedded")
+  set(BL_DXIL_DIR ${CMAKE_CURRENT_BINARY_DIR}/dxil)
+  file(MAKE_DIRECTORY ${BL_DXIL_DIR})
+  foreach(name IN LISTS BL_PASS_HLSL_NAMES)
+    add_custom_command(OUTPUT ${BL_DXIL_DIR}/${name}.dxil
+      COMMAND ${BL_DXC} -E main -T cs_6_5 -HV 2018 -Gis -denorm preserve -O3
+              -Fo ${BL_DXIL_DIR}/${name}.dxil ${BL_HLSL_DIR}/${name}.hlsl
+      DEPENDS ${BL_HLSL_DIR}/${name}.hlsl
+      COMMENT "dxc ${name}.dxil (cs_6_5)" VERBATIM)
+    list(APPEND BL_DXIL_FILES ${BL_DXIL_DIR}/${name}.dxil)
+  endforeach()
+  set(BL_EMBED_DXIL -DDXIL_DIR=${BL_DXIL_DIR})
+endif()
 add_custom_command(OUTPUT ${BL_HLSL_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${BL_HLSL_CPP} -DHLSL_DIR=${BL_HLSL_DIR}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${BL_HLSL_CPP} -DHLSL_DIR=${BL_HLSL_DIR} ${BL_EMBED_DXIL}
           "-DNAMES=${BL_PASS_HLSL_NAMES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_hlsl.cmake
-  DEPENDS ${BL_PASS_HLSL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_hlsl.cmake
+  DEPENDS ${BL_PASS_HLSL_FILES} ${BL_DXIL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_hlsl.cmake
   COMMENT "embedding HLSL" VERBATIM)
 add_library(bl_hlsl STATIC ${BL_HLSL_CPP})
 target_include_directories(bl_hlsl PUBLIC ${PROJECT_SOURCE_DIR})

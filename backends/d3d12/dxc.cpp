@@ -1,6 +1,9 @@
-// dxc.cpp — dxcompiler.dll at run time (see dxc.h).
+// dxc.cpp — the build's DXIL, else dxcompiler.dll at run time (see dxc.h).
 #include "dxc.h"
 
+#include <string_view>
+
+#include "core/passes/hlsl_sources.h"
 #include "d3d_common.h"
 
 namespace bl::d3d12 {
@@ -51,6 +54,18 @@ std::string firstLine(std::string s) {
   return s.size() > 600 ? s.substr(0, 600) + "..." : s;
 }
 
+const char* const kNoDll =
+    "cannot load dxcompiler.dll (the DirectX Shader Compiler: from the Windows SDK, the "
+    "Vulkan SDK or a DirectXShaderCompiler release; put dxcompiler.dll and dxil.dll "
+    "beside bricklayer.exe or on PATH)";
+
+// Whether the build embedded DXIL for every shader (shaders/CMakeLists.txt, where it found DXC).
+bool allEmbedded() {
+  for (const passes::HlslSource& s : passes::embeddedHlsl())
+    if (s.dxil.empty()) return false;
+  return !passes::embeddedHlsl().empty();
+}
+
 }  // namespace
 
 struct Dxc::Impl {
@@ -69,11 +84,11 @@ Result<std::unique_ptr<Dxc>> Dxc::load() {
   std::unique_ptr<Dxc> dxc(new Dxc());
   dxc->m_impl = new Impl();
   dxc->m_impl->module = LoadLibraryW(L"dxcompiler.dll");
-  if (!dxc->m_impl->module)
-    return Error{
-        "cannot load dxcompiler.dll (the DirectX Shader Compiler: from the Windows SDK, the "
-        "Vulkan SDK or a DirectXShaderCompiler release; put dxcompiler.dll and dxil.dll "
-        "beside bricklayer.exe or on PATH)"};
+  if (!dxc->m_impl->module) {
+    // A build that compiled every shader at build time needs no DLL.
+    if (allEmbedded()) return dxc;
+    return Error{kNoDll};
+  }
   auto create = reinterpret_cast<DxcCreateInstanceProc>(
       reinterpret_cast<void*>(GetProcAddress(dxc->m_impl->module, "DxcCreateInstance")));
   if (!create) return Error{"dxcompiler.dll has no DxcCreateInstance export"};
@@ -84,6 +99,12 @@ Result<std::unique_ptr<Dxc>> Dxc::load() {
 
 Result<std::vector<uint8_t>> Dxc::compile(const std::string& name, std::string_view hlsl,
                                           const wchar_t* target) const {
+  // The build's DXIL of this very text, where it has one (compiled for cs_6_5 with the flags
+  // below: shaders/CMakeLists.txt).
+  if (const passes::HlslSource* src = passes::findHlsl(name);
+      src && !src->dxil.empty() && src->text == hlsl && std::wstring_view(target) == L"cs_6_5")
+    return std::vector<uint8_t>(src->dxil.begin(), src->dxil.end());
+  if (!m_impl->compiler) return Error{"dxc: " + name + ": " + kNoDll};
   // -Gis: IEEE strictness — no reassociation or a*b+c contraction, which would break the
   //       bit-for-bit match with the CPU reference (spirv-cross keeps GLSL's `precise` too).
   // -denorm preserve: float denormals are kept (IEEE, as on the CPU), not flushed to zero.
