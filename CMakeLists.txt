@@ -95,8 +95,21 @@ if(PKG_CONFIG_FOUND)
 endif()
 find_path(BL_IMGUI_BACKENDS_DIR imgui_impl_vulkan.cpp
   PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH)
+# MSVC: GLFW and Dear ImGui (with its glfw and dx12 bindings) from vcpkg, the D3D12 window
+# presenter only (ci/windows.yml; untried). BL_VIEWER_VULKAN / BL_VIEWER_D3D12: which window
+# presenters the viewer gets.
+if(MSVC AND BL_WITH_D3D12)
+  find_package(glfw3 CONFIG QUIET)
+  find_package(imgui CONFIG QUIET)
+endif()
+set(BL_VIEWER_VULKAN OFF)
+set(BL_VIEWER_D3D12 OFF)
 if(GLFW_FOUND AND IMGUI_FOUND AND BL_IMGUI_BACKENDS_DIR AND BL_WITH_VULKAN)
   option(BL_WITH_VIEWER "Build the viewer (bricklayer view; needs libglfw3-dev, libimgui-dev)" ON)
+  set(BL_VIEWER_VULKAN ${BL_WITH_VIEWER})
+elseif(MSVC AND BL_WITH_D3D12 AND glfw3_FOUND AND imgui_FOUND)
+  option(BL_WITH_VIEWER "Build the viewer (bricklayer view; GLFW and imgui from vcpkg)" ON)
+  set(BL_VIEWER_D3D12 ${BL_WITH_VIEWER})
 else()
   set(BL_WITH_VIEWER OFF CACHE BOOL
       "Build the viewer (bricklayer view; needs libglfw3-dev, libimgui-dev)" FORCE)
@@ -117,7 +130,7 @@ if(BL_BUILD_TESTS)
   if(BL_WITH_VULKAN)
     add_subdirectory(tests/conformance)
   endif()
-  if(BL_WITH_VIEWER)
+  if(BL_VIEWER_VULKAN)  # under Xvfb: Linux only
     add_subdirectory(tests/viewer)
   endif()
 endif()

@@ -22,8 +22,15 @@ endif()
 if(BL_WITH_VIEWER)
   file(GLOB BL_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
   target_sources(bricklayer PRIVATE ${BL_VIEWER_SOURCES})
-  target_link_libraries(bricklayer PRIVATE bl_vulkan_present bl_imgui_backends)
   target_compile_definitions(bricklayer PRIVATE BL_HAVE_VIEWER=1)
+  if(BL_VIEWER_VULKAN)
+    target_link_libraries(bricklayer PRIVATE bl_vulkan_present)
+    target_compile_definitions(bricklayer PRIVATE BL_HAVE_VULKAN_PRESENTER=1)
+  endif()
+  if(BL_VIEWER_D3D12)
+    target_link_libraries(bricklayer PRIVATE bl_d3d12_present)
+    target_compile_definitions(bricklayer PRIVATE BL_HAVE_D3D12_PRESENTER=1)
+  endif()
 endif()
 
 # The MinGW check build (ci/build-windows.sh): the viewer with the D3D12 window presenter,
@@ -39,7 +46,7 @@ if(CMAKE_CROSSCOMPILING AND BL_WITH_D3D12 AND BL_CROSS_HEADERS_DIR
   target_include_directories(bl_viewer_check SYSTEM PRIVATE ${BL_CROSS_HEADERS_DIR}/imgui
                                                             ${BL_CROSS_HEADERS_DIR}/imgui/backends)
   target_compile_definitions(bl_viewer_check PRIVATE BL_HAVE_VIEWER=1 BL_HAVE_D3D12=1
-                                                     BL_HAVE_VULKAN=1)
+                                                     BL_HAVE_D3D12_PRESENTER=1 BL_HAVE_VULKAN=1)
   if(BL_DIRECTX_HEADERS_DIR)  # as bl_d3d12 (backends/d3d12/CMakeLists.txt)
     target_include_directories(bl_viewer_check SYSTEM PRIVATE ${BL_DIRECTX_HEADERS_DIR}/directx
                                                               ${BL_DIRECTX_HEADERS_DIR}/dxguids)

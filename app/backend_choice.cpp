@@ -8,10 +8,10 @@
 #ifdef BL_HAVE_VULKAN
 #include "backends/vulkan/vulkan_backend.h"
 #endif
-#if defined(BL_HAVE_VIEWER) && defined(BL_HAVE_VULKAN)
+#ifdef BL_HAVE_VULKAN_PRESENTER
 #include "backends/vulkan/window_presenter.h"
 #endif
-#if defined(BL_HAVE_VIEWER) && defined(BL_HAVE_D3D12)
+#ifdef BL_HAVE_D3D12_PRESENTER
 #include "backends/d3d12/window_presenter.h"
 #endif
 #ifdef BL_HAVE_D3D12
@@ -122,22 +122,25 @@ Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& ch
 Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(const BackendChoice& choice,
                                                              GLFWwindow* window, bool vsync) {
 #ifdef BL_HAVE_VIEWER
-#ifdef BL_HAVE_D3D12
-  if (choice.name == "d3d12" || choice.warp)
+  // auto: Vulkan first, as makeBackend.
+#ifdef BL_HAVE_VULKAN_PRESENTER
+  if (choice.name != "d3d12" && !choice.warp)
+    return vk::makeWindowPresenter(window, {.deviceIndex = choice.device,
+                                            .validation = choice.validation,
+                                            .memoryLimitBytes = choice.gpuMemory,
+                                            .vsync = vsync});
+#endif
+#ifdef BL_HAVE_D3D12_PRESENTER
+  if (choice.name != "vulkan")
     return d3d12::makeWindowPresenter(window, {.deviceIndex = choice.device,
                                                .warp = choice.warp,
                                                .validation = choice.validation,
                                                .memoryLimitBytes = choice.gpuMemory,
                                                .vsync = vsync});
 #endif
-#ifdef BL_HAVE_VULKAN
-  if (choice.name != "d3d12")
-    return vk::makeWindowPresenter(window, {.deviceIndex = choice.device,
-                                            .validation = choice.validation,
-                                            .memoryLimitBytes = choice.gpuMemory,
-                                            .vsync = vsync});
-#endif
-  return Error{notCompiledInError(choice.name)};
+  return Error{"the viewer of this build has no " +
+               std::string(choice.name == "d3d12" || choice.warp ? "D3D12" : "Vulkan") +
+               " window presenter"};
 #else
   (void)choice, (void)window, (void)vsync;
   return Error{"this build has no viewer"};

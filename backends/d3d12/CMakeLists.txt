@@ -26,3 +26,19 @@ if(BL_WITH_D3D12)
   endif()
   bl_target_defaults(bl_d3d12)
 endif()
+
+# bl_d3d12_present: the viewer's D3D12 window presenter (window_presenter.h: DXGI swapchain on
+# the GLFW window, Dear ImGui's DX12 renderer in ui_pass.h). MSVC with GLFW and imgui from
+# vcpkg only (ci/windows.yml; untried); the MinGW build compiles these files without linking
+# (app/CMakeLists.txt: bl_viewer_check).
+if(BL_VIEWER_D3D12)
+  add_library(bl_d3d12_present STATIC ${CMAKE_CURRENT_SOURCE_DIR}/ui_pass.cpp
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/window_presenter.cpp)
+  target_link_libraries(bl_d3d12_present PUBLIC bl_d3d12 glfw imgui::imgui)
+  if(BL_DIRECTX_HEADERS_DIR)
+    target_include_directories(bl_d3d12_present SYSTEM PRIVATE ${BL_DIRECTX_HEADERS_DIR}/directx
+                                                               ${BL_DIRECTX_HEADERS_DIR}/dxguids)
+    target_compile_definitions(bl_d3d12_present PRIVATE BL_USE_DXGUIDS=1)
+  endif()
+  bl_target_defaults(bl_d3d12_present)
+endif()

@@ -14,7 +14,7 @@ bl_target_defaults(bl_vulkan)
 
 # bl_vulkan_present: the viewer's window presenter (window_presenter.h): surface + swapchain
 # (GLFW) and the Dear ImGui renderer (ui_pass.h), for the viewer only.
-if(BL_WITH_VIEWER)
+if(BL_VIEWER_VULKAN)
   # Dear ImGui's GLFW and Vulkan backends, compiled from libimgui-dev's sources (third-party
   # code: our -Werror defaults are not applied). Vulkan functions come through
   # ImGui_ImplVulkan_LoadFunctions (volk loads Vulkan; there are no prototypes to link).
