@@ -83,14 +83,21 @@ Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options) {
 }
 
 glsl::LevelConstants Grid::levelConstants(uint32_t level) const {
-  glsl::LevelConstants c{};
-  uint32_t childCells = level < leafLevel ? cells[level + 1] : 0;
-  // The leaf level has no children: radii.x is the radius of its sample octants.
-  float childTest = level < leafLevel ? testRadius[level + 1] : octantRadius;
-  c.sizes = {level, cells[level], childCells, editCount};
-  c.radii = {childTest, testRadius[level], saturation, eps};
-  c.sample = {halfVoxel, 1.0f / band, qmax, pruneMargin};
-  return c;
+  // The leaf level has no children: childRadius is the radius of its sample octants.
+  return glsl::LevelConstants{
+      .index = level,
+      .brickCells = cells[level],
+      .childCells = level < leafLevel ? cells[level + 1] : 0,
+      .editCount = editCount,
+      .childRadius = level < leafLevel ? testRadius[level + 1] : octantRadius,
+      .cullRadius = testRadius[level],
+      .saturation = saturation,
+      .eps = eps,
+      .halfVoxel = halfVoxel,
+      .invBand = 1.0f / band,
+      .qmax = qmax,
+      .pruneMargin = pruneMargin,
+  };
 }
 
 std::vector<glsl::Edit> gpuEdits(const Scene& scene, const Grid& grid) {

@@ -3,11 +3,10 @@
 // build_children — writes the children of every level-l brick at its scanned offset, in
 // parent order then Morton index m (CPU reference: bl::reference::buildChildren,
 // core/reference/build_children.cpp). One workgroup per parent (args BL_ARGS_PER_ITEM of
-// bricks[l]), thread m writes child m. pc.level = levelConstants(l).
+// bricks[l]), thread m writes child m. Constants: ChildrenConstants (bl_passes.h).
 // Variant build_children_no_cull (-DBL_NO_CULL=1): every child's list is the whole identity
 // list (0, edit count), as construct.cpp does for --no-cull.
-// params: x = capacity of the child brick pool (writes at or past it are dropped; check_budget
-// has already recorded the overflow).
+#define BL_CONSTANTS ChildrenConstants
 #define BL_USE_SRC_BRICKS
 #define BL_USE_COUNTERS
 #define BL_USE_BRICKS
@@ -19,7 +18,7 @@ layout(local_size_x = BL_WG_CHILDREN) in;
 
 void main() {
   uint i = linearGroupIndex();
-  if (i >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;
+  if (i >= counters[BL_CTR_BRICKS + pc.level.index]) return;
   uint m = gl_LocalInvocationIndex;
   Brick p = srcBricks[i];
   uint word = m < 32u ? p.list.z : p.list.w;
@@ -29,10 +28,10 @@ void main() {
   uint below = m < 32u ? uint(bitCount(p.list.z & (bit - 1u)))
                        : uint(bitCount(p.list.z)) + uint(bitCount(p.list.w & (bit - 1u)));
   uint out_ = scan[i] + below;
-  if (out_ >= pc.params.x) return;
+  if (out_ >= pc.brickCapacity) return;
   uvec3 c = childCoord(uvec3(p.coord.x, p.coord.y, p.coord.z), m);
 #if BL_NO_CULL
-  uint listCount = pc.level.sizes.w;
+  uint listCount = pc.level.editCount;
 #else
   uint listCount = 0u;
 #endif

@@ -3,8 +3,9 @@
 // check_budget — compares a new pool total with the pool's capacity; the first overflow of
 // the build is recorded (kind, level, need) and makes every later write_args write zero
 // workgroups. The CPU reference checks the same totals against the budgets (construct.cpp).
-// params: x = counter holding the total, y = capacity, z = BL_OVERFLOW_*, w = level.
+// Constants: CheckBudgetConstants (bl_passes.h).
 // One thread, direct dispatch (1, 1, 1).
+#define BL_CONSTANTS CheckBudgetConstants
 #define BL_USE_COUNTERS
 #include "pass_common.glsl"
 
@@ -12,10 +13,10 @@ layout(local_size_x = 1) in;
 
 void main() {
   if (counters[BL_CTR_OVERFLOW_KIND] != 0u) return;
-  uint need = counters[pc.params.x];
-  if (need > pc.params.y) {
-    counters[BL_CTR_OVERFLOW_KIND] = pc.params.z;
-    counters[BL_CTR_OVERFLOW_LEVEL] = pc.params.w;
+  uint need = counters[pc.totalCounter];
+  if (need > pc.capacity) {
+    counters[BL_CTR_OVERFLOW_KIND] = pc.overflowKind;
+    counters[BL_CTR_OVERFLOW_LEVEL] = pc.level;
     counters[BL_CTR_OVERFLOW_NEED] = need;
   }
 }

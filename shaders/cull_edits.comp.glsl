@@ -13,15 +13,15 @@
 //     lists[offset ..]; bricks[j].list.x = offset, and clears bricks[j].list.zw.
 // Leaf variants cull_edits_count_leaf / cull_edits_write_leaf (-DBL_CULL_LEAF=1): a leaf's
 // list must be exact only at its 8^3 samples, so the test runs on the 8 octants of samples
-// (4^3 each, radius radii.x of levelConstants(leaf)) and an edit is dropped (restarts) only if
+// (4^3 each, radius childRadius of levelConstants(leaf)) and an edit is dropped (restarts) only if
 // it is dropped (restarts) in all 8.
 // Wide variants cull_edits_count_wide / cull_edits_write_wide (-DBL_CULL_WIDE=1), for the top
 // levels, where few bricks walk long lists (1024 edits at level 1) and one thread per child
 // would be a long chain of dependent loads: one workgroup per child (args BL_ARGS_PER_ITEM of
 // bricks[l+1]); its 64 threads evaluate 64 edits of the parent's list at once into shared
 // memory, then thread 0 walks them in order. Same decisions, same results as the others.
-// pc.level = levelConstants(l + 1). params: x = capacity of the list pool (write variant),
-// w = the first child brick of this dispatch (a ranged pass, pass_common.glsl).
+// A ranged pass (pass_common.glsl). Constants: CullEditsConstants (bl_passes.h).
+#define BL_CONSTANTS CullEditsConstants
 #define BL_USE_EDITS
 #define BL_USE_SRC_BRICKS
 #define BL_USE_SRC_LISTS
@@ -61,7 +61,7 @@ void record(inout Walk w, bool drop, bool restart, uint i, uint index, uint offs
   }
   if (drop) return;
 #if BL_CULL_WRITE
-  if (offset + w.kept < pc.params.x) lists[offset + w.kept] = index;
+  if (offset + w.kept < pc.listCapacity) lists[offset + w.kept] = index;
 #else
   if (i < 32u) w.mask.x |= 1u << i;
   else if (i < 64u) w.mask.y |= 1u << (i - 32u);
@@ -89,7 +89,7 @@ void finish(uint j, Walk w, uint parentCount, uint offset) {
 #if !BL_CULL_WIDE
 void main() {
   uint j = rangedThreadIndex(BL_WG_LINEAR);
-  if (j >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;
+  if (j >= counters[BL_CTR_BRICKS + pc.level.index]) return;
   Brick child = bricks[j];
   Brick parent = srcBricks[child.coord.w];
 #if BL_CULL_WRITE
@@ -102,7 +102,7 @@ void main() {
         uint i = 32u * w + uint(findLSB(bits));
         bits &= bits - 1u;
         uint at = offset + k;
-        if (at < pc.params.x) lists[at] = srcLists[parent.list.x + i];
+        if (at < pc.listCapacity) lists[at] = srcLists[parent.list.x + i];
         ++k;
       }
     }
@@ -115,19 +115,19 @@ void main() {
   float g[BL_CULL_REGIONS];  // the running value at each region's centre
   for (uint o = 0u; o < BL_CULL_REGIONS; ++o) {
 #if BL_CULL_LEAF
-    centres[o] = leafOctantCentre(c, o, pc.level.sampleParams.x);
+    centres[o] = leafOctantCentre(c, o, pc.level.halfVoxel);
 #else
-    centres[o] = brickCentre(c, pc.level.sizes.y, pc.level.sampleParams.x);
+    centres[o] = brickCentre(c, pc.level.brickCells, pc.level.halfVoxel);
 #endif
-    g[o] = pc.level.radii.z;
+    g[o] = pc.level.saturation;
   }
 #if BL_CULL_LEAF
-  float rho = pc.level.radii.x;
+  float rho = pc.level.childRadius;
 #else
-  float rho = pc.level.radii.y;
+  float rho = pc.level.cullRadius;
 #endif
-  float sat = pc.level.radii.z;
-  float m = pc.level.sampleParams.w;
+  float sat = pc.level.saturation;
+  float m = pc.level.pruneMargin;
 #if BL_CULL_WRITE
   uint start = child.list.z;  // the last restart (0: none), found by the count variant
 #else
@@ -162,7 +162,7 @@ shared uint wideIndex[BL_WG_LINEAR];
 
 void main() {
   uint j = rangedGroupIndex();
-  if (j >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;  // uniform per workgroup
+  if (j >= counters[BL_CTR_BRICKS + pc.level.index]) return;  // uniform per workgroup
   uint t = gl_LocalInvocationIndex;
   Brick child = bricks[j];
   Brick parent = srcBricks[child.coord.w];
@@ -174,7 +174,7 @@ void main() {
     if ((word & bit) != 0u) {
       uint rank = t < 32u ? uint(bitCount(child.list.z & (bit - 1u)))
                           : uint(bitCount(child.list.z)) + uint(bitCount(child.list.w & (bit - 1u)));
-      if (offset + rank < pc.params.x) lists[offset + rank] = srcLists[parent.list.x + t];
+      if (offset + rank < pc.listCapacity) lists[offset + rank] = srcLists[parent.list.x + t];
     }
     barrier();  // every thread has read bricks[j] before thread 0 rewrites it
     if (t == 0u) finish(j, Walk(0u, 0u, uvec2(0u, 0u)), parent.list.y, offset);
@@ -184,11 +184,11 @@ void main() {
 #else
   uint start = 0u, offset = 0u;
 #endif
-  vec3 centre = brickCentre(uvec3(child.coord.x, child.coord.y, child.coord.z), pc.level.sizes.y,
-                            pc.level.sampleParams.x);
-  float rho = pc.level.radii.y;
-  float sat = pc.level.radii.z;
-  float m = pc.level.sampleParams.w;
+  vec3 centre = brickCentre(uvec3(child.coord.x, child.coord.y, child.coord.z), pc.level.brickCells,
+                            pc.level.halfVoxel);
+  float rho = pc.level.cullRadius;
+  float sat = pc.level.saturation;
+  float m = pc.level.pruneMargin;
   float g = sat;  // thread 0: the running value at the centre
   Walk w = Walk(0u, start, uvec2(0u, 0u));
   for (uint base = start; base < parent.list.y; base += BL_WG_LINEAR) {

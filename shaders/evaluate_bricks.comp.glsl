@@ -11,13 +11,13 @@
 // Kernels (BuildOptions::evalKernel, `--eval-kernel`): column (BL_EVAL_SPT 8, no staging),
 // column_shared (8, staged), half_shared (4, staged), sample_shared (1, staged). Each in two
 // storage variants: evaluate_bricks_<8|16>[_<kernel>] (-DBL_ATLAS_BITS=8 / 16).
-// Brick b goes to atlas slot (b % nx, (b / nx) % ny, b / (nx ny)), 8 texels per axis, through
+// Brick b goes to atlas slot (b % nx, (b / nx) % ny, b / (nx ny)) (nx, ny = pc.atlasSlotsX, Y), 8 texels per axis, through
 // an integer view (r8i / r16i) so the stored bits are exactly the quantized value.
-// With params.z = 1 the running colour is blended along (shaders/lib/color.h) and stored as
+// With pc.color = 1 the running colour is blended along (shaders/lib/color.h) and stored as
 // RGBA8 in colors[b * 512 + x + 8 y + 64 z] (the CPU reference's order); with 0 it is not
 // computed and colors is a placeholder.
-// pc.level = levelConstants(leaf). params: x = nx, y = ny (atlas slots per axis), z = colour,
-// w = the first brick of this dispatch (the pass is split into ranges, pass_common.glsl).
+// A ranged pass (pass_common.glsl). Constants: EvaluateBricksConstants (bl_passes.h).
+#define BL_CONSTANTS EvaluateBricksConstants
 #define BL_USE_EDITS
 #define BL_USE_SRC_BRICKS
 #define BL_USE_SRC_LISTS
@@ -45,22 +45,22 @@ shared Edit chunkEdits[BL_EVAL_CHUNK];
 
 // One edit at sample (s, z) of the brick at c: the colour first (it needs the value before).
 void applyEditWithColor(inout float f, inout vec3 rgb, bool color, Edit e, uvec3 c, uvec2 s, uint z, float sat) {
-  float d = editDistance(e, leafSamplePosition(c, s.x, s.y, z, pc.level.sampleParams.x));
+  float d = editDistance(e, leafSamplePosition(c, s.x, s.y, z, pc.level.halfVoxel));
   if (color) rgb = blendEditColor(rgb, e, f, d);
   f = combineEdit(f, d, e.kind.y, e.transform.z, e.transform.w, sat);
 }
 
 void main() {
   uint b = rangedGroupIndex();
-  if (b >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;  // uniform per workgroup
+  if (b >= counters[BL_CTR_BRICKS + pc.level.index]) return;  // uniform per workgroup
   Brick brick = srcBricks[b];
   uvec3 c = uvec3(brick.coord.x, brick.coord.y, brick.coord.z);
   uvec2 s = gl_LocalInvocationID.xy;
   uint z0 = gl_LocalInvocationID.z * BL_EVAL_SPT;
   float f[BL_EVAL_SPT];
   vec3 rgb[BL_EVAL_SPT];
-  float sat = pc.level.radii.z;  // the running field starts at +sat, saturated to [-sat, sat]
-  bool color = pc.params.z != 0u;  // uniform
+  float sat = pc.level.saturation;  // the running field starts at +sat, saturated to [-sat, sat]
+  bool color = pc.color != 0u;  // uniform
   for (uint i = 0u; i < BL_EVAL_SPT; ++i) {
     f[i] = sat;
     rgb[i] = vec3(kStartColor);
@@ -84,10 +84,10 @@ void main() {
     for (uint i = 0u; i < BL_EVAL_SPT; ++i) applyEditWithColor(f[i], rgb[i], color, e, c, s, z0 + i, sat);
   }
 #endif
-  uint nx = pc.params.x, ny = pc.params.y;
+  uint nx = pc.atlasSlotsX, ny = pc.atlasSlotsY;
   uvec3 slot = uvec3(b % nx, (b / nx) % ny, b / (nx * ny));
   for (uint i = 0u; i < BL_EVAL_SPT; ++i) {
-    int q = quantizeDistance(f[i], pc.level.sampleParams.y, pc.level.sampleParams.z);
+    int q = quantizeDistance(f[i], pc.level.invBand, pc.level.qmax);
     imageStore(atlas, ivec3(slot * BL_BRICK_SAMPLES + uvec3(s, z0 + i)), ivec4(q, 0, 0, 0));
     if (color)
       colors[b * BL_BRICK_SAMPLE_COUNT + s.x + 8u * s.y + 64u * (z0 + i)] = packStoredColor(rgb[i]);

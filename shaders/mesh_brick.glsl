@@ -7,10 +7,10 @@
 
 shared int meshQ[BL_BRICK_SAMPLE_COUNT];
 
-// Brick b's samples into meshQ (atlas slot as evaluate_bricks stores it: params x, y = nx, ny);
+// Brick b's samples into meshQ (atlas slot as evaluate_bricks stores it, from pc.atlasSlotsX, Y);
 // thread t reads the z column (t % 8, t / 8). Ends with a barrier.
 void meshLoadBrick(uint b) {
-  uint nx = pc.params.x, ny = pc.params.y;
+  uint nx = pc.atlasSlotsX, ny = pc.atlasSlotsY;
   uvec3 slot = uvec3(b % nx, (b / nx) % ny, b / (nx * ny));
   uint x = gl_LocalInvocationIndex % 8u, y = gl_LocalInvocationIndex / 8u;
   for (uint z = 0u; z < 8u; ++z)

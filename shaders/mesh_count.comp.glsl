@@ -6,8 +6,9 @@
 // meshTriangleOffsets[b], which two scans then turn into each brick's first vertex and first
 // triangle (CPU reference: bl::mesh::meshCount, core/mesh/extract_mesh.cpp). One workgroup of
 // BL_WG_MESH threads per leaf brick (args BL_ARGS_PER_ITEM of bricks[leaf]).
-// pc.level = levelConstants(leaf). params: x = nx, y = ny (atlas slots per axis).
+// Constants: MeshConstants (bl_passes.h).
 // Variants mesh_count_8 / mesh_count_16 (-DBL_ATLAS_BITS).
+#define BL_CONSTANTS MeshConstants
 #define BL_USE_COUNTERS
 #define BL_USE_ATLAS
 #define BL_READ_ATLAS
@@ -21,7 +22,7 @@ shared uint vertexTotal, triangleTotal;
 
 void main() {
   uint b = linearGroupIndex();
-  if (b >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;  // uniform per workgroup
+  if (b >= counters[BL_CTR_BRICKS + pc.level.index]) return;  // uniform per workgroup
   uint t = gl_LocalInvocationIndex;
   if (t == 0u) {
     vertexTotal = 0u;

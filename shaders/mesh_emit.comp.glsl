@@ -8,9 +8,9 @@
 // overflow gives this pass zero workgroups, so every index below is inside its buffer.
 // One workgroup of BL_WG_MESH threads per leaf brick; thread t numbers the 8 consecutive points
 // 8t .. 8t+7 and the cells 6t .. 6t+5, and a scan of the threads' totals places them.
-// pc.level = levelConstants(leaf); pc.origin = grid origin, voxel size. params: x = nx, y = ny
-// (atlas slots per axis), z = colour (colors holds RGBA8 per sample). Variants mesh_emit_8 /
-// mesh_emit_16 (-DBL_ATLAS_BITS).
+// Constants: MeshConstants (bl_passes.h; with pc.color = 1 colors holds RGBA8 per sample).
+// Variants mesh_emit_8 / mesh_emit_16 (-DBL_ATLAS_BITS).
+#define BL_CONSTANTS MeshConstants
 #define BL_USE_SRC_BRICKS
 #define BL_USE_COUNTERS
 #define BL_USE_ATLAS
@@ -51,7 +51,7 @@ uint vertexIndex(uint base, uint name) {
 
 void main() {
   uint b = linearGroupIndex();
-  if (b >= counters[BL_CTR_BRICKS + pc.level.sizes.x]) return;  // uniform per workgroup
+  if (b >= counters[BL_CTR_BRICKS + pc.level.index]) return;  // uniform per workgroup
   uint t = gl_LocalInvocationIndex;
   meshLoadBrick(b);
 
@@ -69,7 +69,8 @@ void main() {
 
   uint vertexBase = meshVertexOffsets[b];
   uvec3 coord = uvec3(srcBricks[b].coord.x, srcBricks[b].coord.y, srcBricks[b].coord.z);
-  bool color = pc.params.z != 0u;
+  bool color = pc.color != 0u;
+  vec4 originVoxel = vec4(pc.originX, pc.originY, pc.originZ, pc.voxelSize);
   for (uint i = 0u; i < 8u; ++i) {
     uint p = 8u * t + i;
     uint m = pointMask[p];
@@ -83,7 +84,7 @@ void main() {
       vec4 hi = vec4(float(sampleAt(c, 4u)), float(sampleAt(c, 5u)), float(sampleAt(c, 6u)), float(sampleAt(c, 7u)));
       uint colP = color ? colors[b * BL_BRICK_SAMPLE_COUNT + p] : 0u;
       uint colQ = color ? colors[b * BL_BRICK_SAMPLE_COUNT + far] : 0u;
-      meshVertices[r] = meshEdgeVertex(coord, pt, d, meshQ[p], meshQ[far], color, colP, colQ, lo, hi, pc.origin);
+      meshVertices[r] = meshEdgeVertex(coord, pt, d, meshQ[p], meshQ[far], color, colP, colQ, lo, hi, originVoxel);
       r += 1u;
     }
   }

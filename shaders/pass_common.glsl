@@ -1,16 +1,20 @@
 // pass_common.glsl — GLSL-only glue of the pass entry points: the binding declarations of the
 // roles in shaders/shared/bl_passes.h and a few helpers. An entry defines BL_USE_<ROLE> for
 // each role it uses before including this file, so its SPIR-V declares exactly the bindings
-// its pass description lists (tests/conformance compares them).
+// its pass description lists (tests/conformance compares them), and names its push-constant
+// struct (bl_passes.h) in BL_CONSTANTS.
 #ifndef BL_PASS_COMMON_GLSL
 #define BL_PASS_COMMON_GLSL
 
-// `sample` is a GLSL keyword (LevelConstants.sample in bl_types.h): rename it for GLSL.
-#define sample sampleParams
 #include "shared/bl_passes.h"
 #include "lib/scan.h"
 
-layout(push_constant) uniform PassConstantsBlock { PassConstants pc; };
+#ifndef BL_CONSTANTS
+#error "define BL_CONSTANTS (the pass's push-constant struct, shared/bl_passes.h) first"
+#endif
+// The block keeps one name for every pass: shaders/check_hlsl_bindings.cmake and the D3D12 root
+// signature expect `cbuffer PassConstantsBlock` at b0.
+layout(push_constant) uniform PassConstantsBlock { BL_CONSTANTS pc; };
 
 #ifdef BL_USE_EDITS
 layout(std430, set = 0, binding = BL_SLOT_EDITS) readonly buffer EditsBuffer { Edit edits[]; };
@@ -77,8 +81,9 @@ uint linearThreadIndex(uint groupSize) {
   return linearGroupIndex() * groupSize + gl_LocalInvocationIndex;
 }
 // The item of a pass the planner may split into ranges (core/passes/dispatch_split.h): the
-// dispatch of range r covers items params.w = r * length onwards (0 for a whole dispatch).
-uint rangedGroupIndex() { return pc.params.w + linearGroupIndex(); }
-uint rangedThreadIndex(uint groupSize) { return pc.params.w + linearThreadIndex(groupSize); }
+// dispatch of range r covers items pc.firstItem = r * length onwards (0 for a whole dispatch).
+// Macros, so that passes whose constants have no firstItem still compile.
+#define rangedGroupIndex() (pc.firstItem + linearGroupIndex())
+#define rangedThreadIndex(groupSize) (pc.firstItem + linearThreadIndex(groupSize))
 
 #endif  // BL_PASS_COMMON_GLSL

@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // scan_add — down-sweep of the prefix sum: adds the scanned block totals of level k + 1
 // (scanSums) to every value of level k (scan). See scan_blocks.comp.glsl.
-// params: x = counter holding n, y = k. Args: BL_ARGS_SCAN + k.
+// Constants: ScanConstants (bl_passes.h; k = scanLevel). Args: BL_ARGS_SCAN + k.
+#define BL_CONSTANTS ScanConstants
 #define BL_USE_COUNTERS
 #define BL_USE_SCAN
 #define BL_USE_SCAN_SUMS
@@ -11,7 +12,7 @@
 layout(local_size_x = BL_SCAN_THREADS) in;
 
 void main() {
-  uint n = scanLevelItems(counters[pc.params.x], pc.params.y);
+  uint n = scanLevelItems(counters[pc.countCounter], pc.scanLevel);
   uint block = linearGroupIndex();
   if (block * BL_SCAN_BLOCK >= n) return;
   uint add = scanSums[block];

@@ -4,9 +4,9 @@
 // exclusiveScan, core/reference/build_children.cpp). Scan level k holds
 // scanLevelItems(n, k) values; each workgroup scans BL_SCAN_BLOCK of them in place and writes
 // its block total to scanSums (the values of level k + 1), or, at the top level (one block),
-// to counters[params.z]: the total of the whole scan.
-// params: x = counter holding n (items of level 0), y = k, z = counter receiving the total,
-// w = 1 at the top level. Args: BL_ARGS_SCAN + k of the block made from counters[x].
+// to counters[pc.totalCounter]: the total of the whole scan. Constants: ScanConstants
+// (bl_passes.h). Args: BL_ARGS_SCAN + k of the block made from counters[pc.countCounter].
+#define BL_CONSTANTS ScanConstants
 #define BL_USE_COUNTERS
 #define BL_USE_SCAN
 #define BL_USE_SCAN_SUMS
@@ -17,7 +17,7 @@ layout(local_size_x = BL_SCAN_THREADS) in;
 shared uint partial[BL_SCAN_THREADS];
 
 void main() {
-  uint n = scanLevelItems(counters[pc.params.x], pc.params.y);
+  uint n = scanLevelItems(counters[pc.countCounter], pc.scanLevel);
   uint block = linearGroupIndex();
   if (block * BL_SCAN_BLOCK >= n) return;  // uniform per workgroup
   uint t = gl_LocalInvocationIndex;
@@ -44,8 +44,8 @@ void main() {
     running = saturatingAdd(running, v[j]);
   }
   if (t == BL_SCAN_THREADS - 1u) {
-    if (pc.params.w != 0u)
-      counters[pc.params.z] = partial[t];
+    if (pc.writeTotal != 0u)
+      counters[pc.totalCounter] = partial[t];
     else
       scanSums[block] = partial[t];
   }

@@ -5,8 +5,8 @@
 // guess is moved by -2..+2 floats, chosen by a hash of the input. lavapipe's own sqrt is already
 // correctly rounded, so without this the correction's steps never run in CI; GPUs whose sqrt is
 // 1 ulp off (NVIDIA) take them. tests/conformance/test_sqrt_check.cpp compares with std::sqrt.
-// A direct dispatch of any size: thread t takes values t, t + threads, ... params: x = count,
-// y = threads dispatched.
+// A direct dispatch of any size: thread t takes values t, t + threads, ... Constants:
+// SqrtCheckConstants (bl_passes.h).
 // Bindings: src_lists (SRV 2) = input float bits, lists (UAV 2) = output float bits.
 
 // The perturbed guess (0, inf and NaN unchanged; a positive normal root moved by -2..+2 ulps
@@ -19,6 +19,7 @@ float blPerturbedSqrt(float v) {
 }
 #define BL_DEVICE_SQRT(v) blPerturbedSqrt(v)
 
+#define BL_CONSTANTS SqrtCheckConstants
 #define BL_USE_SRC_LISTS
 #define BL_USE_LISTS
 #include "pass_common.glsl"
@@ -26,7 +27,7 @@ float blPerturbedSqrt(float v) {
 layout(local_size_x = BL_WG_LINEAR) in;
 
 void main() {
-  uint stride = pc.params.y;  // threads dispatched (no gl_NumWorkGroups: HLSL has no register for it)
-  for (uint i = gl_GlobalInvocationID.x; i < pc.params.x; i += stride)
+  uint stride = pc.stride;  // threads dispatched (no gl_NumWorkGroups: HLSL has no register for it)
+  for (uint i = gl_GlobalInvocationID.x; i < pc.count; i += stride)
     lists[i] = floatBitsToUint(blSqrt(uintBitsToFloat(srcLists[i])));
 }

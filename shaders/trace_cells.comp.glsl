@@ -6,7 +6,6 @@
 // writes the cell's first-leaf index. The table was zero-filled before (vkCmdFillBuffer); thread
 // 0 writes the grid header. OR is order-independent, so the table is the same on every run.
 #include "shared/bl_render.h"
-#define sample sampleParams
 #include "shared/bl_types.h"
 #include "lib/trace_cells.h"
 

@@ -7,8 +7,6 @@
 // The includer defines shadowRayHits() (declared below) and calls writePixel() with its
 // primary hit.
 #include "shared/bl_render.h"
-// `sample` is a GLSL keyword (LevelConstants.sample in bl_types.h): rename it for GLSL.
-#define sample sampleParams
 #include "shared/bl_types.h"
 #include "lib/trace.h"
 #include "lib/albedo.h"
@@ -25,10 +23,10 @@ layout(std430, set = 0, binding = BL_TRACE_BINDING_PIXELS) writeonly buffer Pixe
 // Interpolated distance (world units) of brick b at local sample coordinates u (clamped to the
 // brick, like core/render/atlas_sampler.h). Texel centres sit at slot * 8 + s + 0.5.
 float brickDistance(uint b, vec3 u) {
-  uvec3 slot = uvec3(b % pc.size.z, (b / pc.size.z) % pc.size.w, b / (pc.size.z * pc.size.w));
+  uvec3 slot = uvec3(b % pc.atlasSlotsX, (b / pc.atlasSlotsX) % pc.atlasSlotsY, b / (pc.atlasSlotsX * pc.atlasSlotsY));
   vec3 c = clamp(u, vec3(0.0f), vec3(float(BL_BRICK_CELLS)));
   vec3 texel = vec3(slot) * float(BL_BRICK_SAMPLES) + c + 0.5f;
-  return textureLod(atlasTex, texel * pc.atlas.xyz, 0.0f).x * pc.depth.z;
+  return textureLod(atlasTex, texel * pc.invAtlasExtent, 0.0f).x * pc.band;
 }
 
 vec3 brickNormal(uint b, vec3 u) {
@@ -42,7 +40,7 @@ vec3 brickNormal(uint b, vec3 u) {
 
 vec3 brickLo(uint b) {
   return vec3(float(bricks[b].coord.x * BL_BRICK_CELLS), float(bricks[b].coord.y * BL_BRICK_CELLS),
-              float(bricks[b].coord.z * BL_BRICK_CELLS)) * pc.eye.w;
+              float(bricks[b].coord.z * BL_BRICK_CELLS)) * pc.voxelSize;
 }
 
 struct TraceHit {
@@ -117,20 +115,20 @@ RayMarch rayMarchBegin() {
 // dir), after the bricks marched before it (cpu_tracer.cpp's visitLeaf).
 void rayMarchBrick(inout RayMarch r, uint b, vec3 o, vec3 dir, vec3 invDir, float tMin,
                    float tMax, TraceParams params) {
-  const uint budget = pc.options.y;
+  const uint budget = pc.maxSteps;
   const uint refine = params.refineSteps;
   if (r.hit.steps + refine >= budget) {  // out of budget: stop (a miss unless pending)
     r.done = true;
     return;
   }
   vec3 lo = brickLo(b);
-  vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
+  vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);
   span.y = min(span.y, tMax);
   TraceParams p = params;
   p.maxSteps = min(p.maxSteps, budget - r.hit.steps - refine);
   BrickMarch m = brickMarchContinue(r.last, span.x, span.y);
   while (brickMarchRunning(m))
-    m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.atlas.w), p);
+    m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.invVoxelSize), p);
   r.hit.steps += m.steps;
   if (m.state == BL_MARCH_LEFT) return;  // (a missed box keeps an earlier pending hit)
   if ((m.state == BL_MARCH_HIT || m.state == BL_MARCH_PENDING) && m.bestHere != 0u) {
@@ -157,9 +155,9 @@ TraceHit rayMarchEnd(RayMarch r) {
 
 // The ray through the pixel centre (core/render/camera.cpp: pixelDirection, in float here).
 vec3 pixelRay(uvec2 px) {
-  float x = (2.0f * (float(px.x) + 0.5f) / float(pc.size.x) - 1.0f) * pc.forward.w;
-  float y = (1.0f - 2.0f * (float(px.y) + 0.5f) / float(pc.size.y)) * pc.right.w;
-  vec3 dir = normalize(pc.forward.xyz + x * pc.right.xyz + y * pc.up.xyz);
+  float x = (2.0f * (float(px.x) + 0.5f) / float(pc.width) - 1.0f) * pc.tanHalfFovX;
+  float y = (1.0f - 2.0f * (float(px.y) + 0.5f) / float(pc.height)) * pc.tanHalfFovY;
+  vec3 dir = normalize(pc.forward + x * pc.right + y * pc.up);
   return dir;
 }
 
@@ -178,9 +176,9 @@ vec3 skyColor(vec3 dir) {
 }
 
 // The stored colour at local coordinates u of brick b (shaders/lib/albedo.h), or kAlbedo when
-// the build stored none (pc.options.w = 0).
+// the build stored none (pc.color = 0).
 vec3 surfaceAlbedo(uint b, vec3 u) {
-  if (pc.options.w == 0u) return kAlbedo;
+  if (pc.color == 0u) return kAlbedo;
   uint cx = albedoCorner(u.x), cy = albedoCorner(u.y), cz = albedoCorner(u.z);
   uint base = b * BL_BRICK_SAMPLE_COUNT;
   uint c[8];
@@ -236,26 +234,26 @@ bool shadowRayHits(vec3 o, vec3 dir);
 // Shades pixel px (primary ray direction dir, its hit) and writes the colour image and the
 // per-pixel buffer.
 void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
-  vec3 eye = pc.eye.xyz;
+  vec3 eye = pc.eye;
   bool isHit = hit.t < kInf;
   vec3 n = vec3(0.0f);
   vec3 local = vec3(0.0f);
   if (isHit) {
-    local = (eye + dir * hit.t - brickLo(hit.brick)) * pc.atlas.w;
+    local = (eye + dir * hit.t - brickLo(hit.brick)) * pc.invVoxelSize;
     n = brickNormal(hit.brick, local);
   }
   vec3 color;
   bool linear = false;
   bool shadowRay = false;
-  uint view = pc.options.z;
+  uint view = pc.view;
   if (view == BL_VIEW_SHADED) {
     if (!isHit) {
       color = skyColor(dir);
     } else {
       float lit = 1.0f;
-      if (pc.options.x != 0u && dot(n, kLightDir) > 0.0f) {
+      if (pc.shadows != 0u && dot(n, kLightDir) > 0.0f) {
         shadowRay = true;
-        vec3 so = eye + dir * hit.t + n * pc.up.w;
+        vec3 so = eye + dir * hit.t + n * pc.shadowOffset;
         if (shadowRayHits(so, kLightDir)) lit = 0.0f;
       }
       color = shadeSurface(n, lit, surfaceAlbedo(hit.brick, local));
@@ -265,7 +263,7 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
     color = isHit ? n * 0.5f + 0.5f : vec3(0.0f);
   } else if (view == BL_VIEW_DEPTH) {
     linear = true;
-    float t01 = (hit.t - pc.depth.x) / (pc.depth.y - pc.depth.x);
+    float t01 = (hit.t - pc.depthNear) / (pc.depthFar - pc.depthNear);
     color = isHit ? vec3(1.0f - 0.85f * clamp(t01, 0.0f, 1.0f)) : vec3(0.0f);
   } else if (view == BL_VIEW_STEPS) {
     linear = true;
@@ -280,7 +278,7 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
   }
   vec3 encoded = linear ? floor(clamp(color, 0.0f, 1.0f) * 255.0f + 0.5f) / 255.0f : toSrgb(color);
   imageStore(colorOut, ivec2(px), vec4(encoded, 1.0f));
-  uint i = px.y * pc.size.x + px.x;
+  uint i = px.y * pc.width + px.x;
   pixels[i].t = hit.t;
   pixels[i].brick = hit.brick;
   pixels[i].steps = hit.steps;

@@ -18,13 +18,13 @@ layout(std430, set = 0, binding = BL_TRACE_BINDING_CELLS) readonly buffer CellsB
 
 // Traces o + t * dir for t in [tMin, tMax], with the CPU tracer's rules.
 TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
-  TraceParams params = defaultTraceParams(pc.eye.w);
+  TraceParams params = defaultTraceParams(pc.voxelSize);
   const vec3 invDir = vec3(safeInverse(dir.x), safeInverse(dir.y), safeInverse(dir.z));
   RayMarch r = rayMarchBegin();
   const uvec3 gridLo = uvec3(cells[0], cells[1], cells[2]);
   const ivec3 dims = ivec3(cells[4], cells[5], cells[6]);
   // Cells are BL_TRACE_CELL_LEAVES leaf bricks (28 voxels) per side, in grid-relative units.
-  const float size = float(BL_TRACE_CELL_LEAVES * BL_BRICK_CELLS) * pc.eye.w;
+  const float size = float(BL_TRACE_CELL_LEAVES * BL_BRICK_CELLS) * pc.voxelSize;
   const vec3 lo = vec3(gridLo) * size;
   vec2 span = rayBoxClip(o, invDir, lo, lo + vec3(dims) * size, tMin);
   const float tEnd = min(span.y, tMax);
@@ -39,7 +39,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   vec3 tDelta = abs(invDir) * size;
 
   // Leaf bricks are 7 voxels; a cell is BL_TRACE_CELL_LEAVES of them per side.
-  const float leaf = float(BL_BRICK_CELLS) * pc.eye.w;
+  const float leaf = float(BL_BRICK_CELLS) * pc.voxelSize;
   float tIn = span.x;  // where the ray enters the current cell
   float keyT[BL_TRACE_WINDOW];
   uint keyB[BL_TRACE_WINDOW];
@@ -81,8 +81,8 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
             restHi &= restHi - 1u;
           }
           uint b = first + cellLeavesBelow(maskLo, maskHi, slot);
-          vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.eye.w;
-          vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
+          vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.voxelSize;
+          vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);
           if (s.x > min(s.y, tMax) || !keyLess(lastT, lastB, s.x, b)) continue;
           if (windowOffer(keyT, keyB, count, s.x, b) != BL_WINDOW_INSERTED) more = true;
         }

@@ -38,21 +38,21 @@ TraceHit traceClosest(vec3 o, vec3 dir) {
   last.tBest = payload.hit.t;
   last.dBest = payload.hit.dBest;
   last.refine = payload.hit.refine;
-  const TraceParams params = defaultTraceParams(pc.eye.w);
+  const TraceParams params = defaultTraceParams(pc.voxelSize);
   const vec3 invDir = vec3(safeInverse(dir.x), safeInverse(dir.y), safeInverse(dir.z));
   vec3 lo = brickLo(hit.brick);
-  float exitT = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.eye.w, 0.0f).y;
+  float exitT = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.voxelSize, 0.0f).y;
   for (uint k = 0u; k < BL_PENDING_MAX_BRICKS; ++k) {
     traceBricks(o, dir, exitT, 1u);  // the next brick along the ray
     if (payload.hit.t == kInf) break;
     uint b = payload.brick;
     lo = brickLo(b);
-    vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.eye.w, 0.0f);
+    vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.voxelSize, 0.0f);
     span.y = min(span.y, 1.0e30f);
     exitT = span.y;
     BrickMarch m = brickMarchContinue(last, span.x, span.y);
     while (brickMarchRunning(m))
-      m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.atlas.w), params);
+      m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.invVoxelSize), params);
     hit.steps += m.steps;
     if (m.state == BL_MARCH_LEFT) continue;  // (a missed box keeps the pending hit)
     if ((m.state == BL_MARCH_HIT || m.state == BL_MARCH_PENDING) && m.bestHere != 0u) {
@@ -76,7 +76,7 @@ bool shadowRayHits(vec3 o, vec3 dir) {
 
 void main() {
   uvec2 px = gl_LaunchIDEXT.xy;
-  if (px.x >= pc.size.x || px.y >= pc.size.y) return;
+  if (px.x >= pc.width || px.y >= pc.height) return;
   vec3 dir = pixelRay(px);
-  writePixel(px, dir, traceClosest(pc.eye.xyz, dir));
+  writePixel(px, dir, traceClosest(pc.eye, dir));
 }

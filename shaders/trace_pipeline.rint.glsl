@@ -20,7 +20,7 @@ void main() {
   const vec3 lo = brickLo(b);
   // Clipped at t >= 0 and the original tMax (every trace uses 1e30), not the current tMin/tMax,
   // so entries and marches are the same whatever order the traversal visits bricks in.
-  vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.eye.w, 0.0f);
+  vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.voxelSize, 0.0f);
   span.y = min(span.y, 1.0e30f);
 #if BL_NEXT_BRICK
   // (The attributes are written only for a report that will be accepted: lavapipe lets a
@@ -37,10 +37,10 @@ void main() {
   }
 #else
   if (span.x < gl_RayTminEXT) span.x = gl_RayTminEXT;
-  const TraceParams params = defaultTraceParams(pc.eye.w);
+  const TraceParams params = defaultTraceParams(pc.voxelSize);
   BrickMarch m = brickMarchBegin(span.x, span.y);
   while (brickMarchRunning(m))
-    m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.atlas.w), params);
+    m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.invVoxelSize), params);
   if ((m.state == BL_MARCH_HIT || m.state == BL_MARCH_PENDING) && m.tBest <= gl_RayTmaxEXT) {
     attribs.t = m.tBest;
     attribs.steps = m.steps;

@@ -8,7 +8,7 @@ bool shadowRayHits(vec3 o, vec3 dir) { return traceRay(o, dir, 0.0f, 1.0e30f).t 
 
 void main() {
   uvec2 px = gl_GlobalInvocationID.xy;
-  if (px.x >= pc.size.x || px.y >= pc.size.y) return;
+  if (px.x >= pc.width || px.y >= pc.height) return;
   vec3 dir = pixelRay(px);
-  writePixel(px, dir, traceRay(pc.eye.xyz, dir, 0.0f, 1.0e30f));
+  writePixel(px, dir, traceRay(pc.eye, dir, 0.0f, 1.0e30f));
 }

@@ -23,7 +23,7 @@ layout(set = 0, binding = BL_TRACE_BINDING_TLAS) uniform accelerationStructureEX
 
 // Traces o + t * dir for t in [tMin, tMax], with the CPU tracer's rules.
 TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
-  TraceParams params = defaultTraceParams(pc.eye.w);
+  TraceParams params = defaultTraceParams(pc.voxelSize);
   const vec3 invDir = vec3(safeInverse(dir.x), safeInverse(dir.y), safeInverse(dir.z));
   RayMarch r = rayMarchBegin();
   float lastT = -kInf;  // key of the last brick marched
@@ -41,7 +41,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
         continue;
       uint b = uint(rayQueryGetIntersectionPrimitiveIndexEXT(q, false));
       vec3 lo = brickLo(b);
-      vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.eye.w, tMin);
+      vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);
       if (span.x > min(span.y, tMax) || !keyLess(lastT, lastB, span.x, b)) continue;
       uint offered = windowOffer(keyT, keyB, count, span.x, b);
       if (offered != BL_WINDOW_INSERTED) more = true;

@@ -46,6 +46,15 @@ uint32_t levelCount(const ConstructionPlan& plan, uint32_t level, double fill) {
   return uint32_t(double(std::min<uint64_t>(most, plan.capacities.bricks)) * fill);
 }
 
+// The first item of a list-walking pass's dispatch (its constants' firstItem).
+uint32_t firstItem(const Pass& p) {
+  const std::string pass = passes::passName(p.shader);
+  if (pass == "count_children") return p.constantsAs<glsl::ChildrenConstants>().firstItem;
+  if (pass == "cull_edits") return p.constantsAs<glsl::CullEditsConstants>().firstItem;
+  EXPECT_EQ(pass, "evaluate_bricks") << p.label;
+  return p.constantsAs<glsl::EvaluateBricksConstants>().firstItem;
+}
+
 struct Replay {
   uint64_t maxWork = 0;        // the most work of one dispatch
   uint32_t splitPasses = 0;    // passes recorded as more than one dispatch
@@ -64,10 +73,10 @@ Replay replay(const PlanCase& c, double fill) {
   std::map<std::string, uint32_t> itemsOf;
   Replay out;
   for (const Pass& p : plan.passes) {
-    const glsl::uvec4 params = p.constants.params;
     if (p.shader == ShaderId::WriteArgs) {
+      const auto a = p.constantsAs<glsl::WriteArgsConstants>();
       for (uint32_t r = 0; r < p.dispatch.groups[0]; ++r)
-        blocks[params.y / BL_ARGS_BLOCK + r] = {params.x, params.z, r};
+        blocks[a.firstArgs / BL_ARGS_BLOCK + r] = {a.countCounter, a.rangeLength, r};
       continue;
     }
     const uint64_t perItem = passes::workPerItem(p.shader, plan.editCount);
@@ -84,7 +93,7 @@ Replay replay(const PlanCase& c, double fill) {
     const uint32_t items = src.length ? glsl::rangeItems(n, src.range, src.length) : n;
     const uint32_t groups = glsl::argsGroups(items, entry);
     const uint32_t perGroup = entry == BL_ARGS_PER_THREAD ? BL_WG_LINEAR : 1;
-    const uint32_t first = params.w;  // the shader skips items at or past n
+    const uint32_t first = firstItem(p);  // the shader skips items at or past n
     const uint32_t end = std::min<uint64_t>(uint64_t(first) + uint64_t(groups) * perGroup, n);
     const uint64_t work = uint64_t(end > first ? end - first : 0) * perItem;
     EXPECT_LE(work, c.options.dispatchWork) << p.label << ": " << end - first << " items";
@@ -143,7 +152,7 @@ TEST(DispatchSplit, ASmallBoundSplitsEveryListPassOfASmallScene) {
   // Thread-per-item cull passes: whole workgroups (64 items) per range, none straddling two.
   for (const Pass& p : c.plan.passes) {
     if (p.shader == ShaderId::CullEditsCount || p.shader == ShaderId::CullEditsWriteLeaf) {
-      EXPECT_EQ(p.constants.params.w % BL_WG_LINEAR, 0u) << p.label;
+      EXPECT_EQ(firstItem(p) % BL_WG_LINEAR, 0u) << p.label;
     }
   }
 }

@@ -116,7 +116,7 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   const Device& device = *m_device;
   ID3D12Device5* d = device.handle();
   const glsl::TraceConstants& pc = step.trace.constants;
-  const uint32_t w = pc.size.x, h = pc.size.y;
+  const uint32_t w = pc.width, h = pc.height;
   const uint64_t pixels = uint64_t(w) * h;
 
   auto accel = BrickAccel::create(device, build, step.accel);

@@ -223,7 +223,7 @@ Result<GpuRenderResult> RtPipelineRenderer::render(const GpuBuild& build,
                                            layout.pipelineLayout(), 0, 1, &set, 0, nullptr);
                    vkCmdPushConstants(cmd, layout.pipelineLayout(), kStages, 0, sizeof pc, &pc);
                    vkCmdTraceRaysKHR(cmd, &m_raygenRegion, &m_missRegion, &m_hitRegion,
-                                     &m_callableRegion, pc.size.x, pc.size.y, 1);
+                                     &m_callableRegion, pc.width, pc.height, 1);
                  });
   if (out) out->accelSizes = accel->sizes();
   return out;

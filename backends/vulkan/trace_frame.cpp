@@ -207,7 +207,7 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
                                    const RecordTrace& recordTrace) {
   VkDevice d = device.handle();
   const glsl::TraceConstants& pc = step.trace.constants;
-  const uint32_t w = pc.size.x, h = pc.size.y;
+  const uint32_t w = pc.width, h = pc.height;
   const uint64_t pixels = uint64_t(w) * h;
 
   ColorImage color;

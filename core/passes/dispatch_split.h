@@ -5,7 +5,8 @@
 // dispatches over item ranges [r * length, (r + 1) * length) of at most `maxWork` edit
 // evaluations each (BuildOptions::dispatchWork; docs/DESIGN.md, "Dispatch bound"). The item
 // count is known only on the GPU: one write_args dispatch writes the indirect arguments of every
-// range (shaders/lib/scan.h rangeItems), and each range's dispatch starts at params.w.
+// range (shaders/lib/scan.h rangeItems), and each range's dispatch starts at the firstItem of
+// its constants (shaders/shared/bl_passes.h).
 #pragma once
 #include <cstdint>
 

@@ -8,12 +8,17 @@
 
 #include "dispatch_split.h"
 
+// The push-constant structs (shaders/shared/bl_passes.h) are shared with GLSL, so they cannot
+// carry default member initializers; the planner fills them with designated initializers that
+// name every field that matters and leave the rest (padding; firstItem, which ranged() sets)
+// zero. GCC's -Wextra would flag each omitted field.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
 namespace bl::passes {
 
 using glsl::Brick;
 using glsl::DispatchArgs;
 using glsl::LevelConstants;
-using glsl::PassConstants;
 using glsl::uvec4;
 
 namespace {
@@ -86,18 +91,6 @@ std::string levelLabel(const char* name, uint32_t level) {
   return std::string(name) + " L" + std::to_string(level);
 }
 
-// A pass not yet recorded (Planner::ranged records it, whole or in ranges).
-Pass proto(ShaderId shader, std::string label, std::vector<Binding> bindings,
-           const LevelConstants& level, uvec4 params) {
-  Pass p;
-  p.shader = shader;
-  p.label = std::move(label);
-  p.bindings = std::move(bindings);
-  p.constants.level = level;
-  p.constants.params = params;
-  return p;
-}
-
 // Records passes and resources in order; the plan's small grammar.
 class Planner {
  public:
@@ -122,9 +115,14 @@ class Planner {
   }
   ResourceDesc& desc(ResourceId id) { return m_plan.resources[id.index]; }
 
+  template <class C>
   Pass& pass(ShaderId shader, std::string label, std::vector<Binding> bindings,
-             const LevelConstants& level, uvec4 params) {
-    Pass p = proto(shader, std::move(label), std::move(bindings), level, params);
+             const C& constants) {
+    Pass p;
+    p.shader = shader;
+    p.label = std::move(label);
+    p.bindings = std::move(bindings);
+    p.setConstants(constants);
     p.barrier = m_plan.passes.empty() ? Barrier::None : Barrier::Compute;
     m_plan.passes.push_back(std::move(p));
     return m_plan.passes.back();
@@ -139,37 +137,38 @@ class Planner {
   uint32_t writeArgs(uint32_t counter, const std::string& label) {
     uint32_t block = m_argsBlocks++;
     pass(ShaderId::WriteArgs, label, {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_DISPATCH, m_args}},
-         LevelConstants{}, uvec4(counter, block * BL_ARGS_BLOCK, 0, 0));
+         glsl::WriteArgsConstants{.countCounter = counter, .firstArgs = block * BL_ARGS_BLOCK});
     return block;
   }
 
-  // `proto` (an indirect pass over the items of counters[counter], covered by entry `entry` of
+  // Pass `shader` (indirect, over the items of counters[counter], covered by entry `entry` of
   // args block `argsBlock`) as one dispatch, or, when its items (at most maxItems) may cost more
   // than the dispatch bound, as one dispatch per range of items after a write_args of their
-  // arguments (dispatch_split.h). Ranges after the first need no barrier: they touch other items.
-  void ranged(const Pass& proto, uint32_t counter, uint32_t argsBlock, uint32_t entry,
+  // arguments (dispatch_split.h), each with its first item in constants.firstItem. Ranges
+  // after the first need no barrier: they touch other items.
+  template <class C>
+  void ranged(ShaderId shader, const std::string& label, const std::vector<Binding>& bindings,
+              C constants, uint32_t counter, uint32_t argsBlock, uint32_t entry,
               uint64_t maxItems) {
     const uint32_t align = entry == BL_ARGS_PER_THREAD ? BL_WG_LINEAR : 1;
-    const uint32_t length =
-        rangeLength(proto.shader, m_editCount, maxItems, m_dispatchWork, align);
+    const uint32_t length = rangeLength(shader, m_editCount, maxItems, m_dispatchWork, align);
+    constants.firstItem = 0;
     if (length >= maxItems) {
-      indirect(pass(proto.shader, proto.label, proto.bindings, proto.constants.level,
-                    proto.constants.params),
-               argsBlock, entry);
+      indirect(pass(shader, label, bindings, constants), argsBlock, entry);
       return;
     }
     const uint32_t ranges = uint32_t((maxItems + length - 1) / length);
     const uint32_t first = m_argsBlocks;
     m_argsBlocks += ranges;
-    Pass& args = pass(ShaderId::WriteArgs, proto.label + " ranges",
+    Pass& args = pass(ShaderId::WriteArgs, label + " ranges",
                       {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_DISPATCH, m_args}},
-                      LevelConstants{}, uvec4(counter, first * BL_ARGS_BLOCK, length, 0));
+                      glsl::WriteArgsConstants{.countCounter = counter,
+                                               .firstArgs = first * BL_ARGS_BLOCK,
+                                               .rangeLength = length});
     args.dispatch.groups = {ranges, 1, 1};
     for (uint32_t r = 0; r < ranges; ++r) {
-      uvec4 params = proto.constants.params;
-      params.w = r * length;
-      Pass& p = pass(proto.shader, proto.label + " [" + std::to_string(r) + "]", proto.bindings,
-                     proto.constants.level, params);
+      constants.firstItem = r * length;
+      Pass& p = pass(shader, label + " [" + std::to_string(r) + "]", bindings, constants);
       indirect(p, first + r, entry);
       if (r > 0) p.barrier = Barrier::None;
     }
@@ -178,7 +177,8 @@ class Planner {
   void checkBudget(uint32_t counter, uint32_t capacity, uint32_t kind, uint32_t level,
                    const char* what) {
     pass(ShaderId::CheckBudget, levelLabel(what, level), {{BL_SLOT_COUNTERS, m_counters}},
-         LevelConstants{}, uvec4(counter, capacity, kind, level));
+         glsl::CheckBudgetConstants{
+             .totalCounter = counter, .capacity = capacity, .overflowKind = kind, .level = level});
   }
 
   // Exclusive prefix sum of values[0 .. counters[countCounter]) in place (values: the scan
@@ -194,7 +194,10 @@ class Planner {
           ShaderId::ScanBlocks,
           prefix + levelLabel("scan_blocks", level) + "." + std::to_string(k),
           {{BL_SLOT_COUNTERS, m_counters}, {BL_SLOT_SCAN, at(k)}, {BL_SLOT_SCAN_SUMS, sums}},
-          LevelConstants{}, uvec4(countCounter, k, totalCounter, k + 1 == levels ? 1 : 0));
+          glsl::ScanConstants{.countCounter = countCounter,
+                              .scanLevel = k,
+                              .totalCounter = totalCounter,
+                              .writeTotal = k + 1 == levels ? 1u : 0u});
       indirect(p, argsBlock, BL_ARGS_SCAN + k);
     }
     for (uint32_t k = levels - 1; k-- > 0;) {
@@ -203,7 +206,7 @@ class Planner {
                      {{BL_SLOT_COUNTERS, m_counters},
                       {BL_SLOT_SCAN, at(k)},
                       {BL_SLOT_SCAN_SUMS, at(k + 1)}},
-                     LevelConstants{}, uvec4(countCounter, k, 0, 0));
+                     glsl::ScanConstants{.countCounter = countCounter, .scanLevel = k});
       indirect(p, argsBlock, BL_ARGS_SCAN + k);
     }
   }
@@ -225,16 +228,22 @@ class Planner {
 // checks, and mesh_emit from arguments written after them.
 void planMesh(Planner& pl, ConstructionPlan& plan, const Grid& grid, uint32_t argsOfLeaves) {
   const uint32_t leaf = grid.leafLevel;
-  const LevelConstants lc = grid.levelConstants(leaf);
   const bool wide = grid.quantBits == 16;
-  const uvec4 slots(plan.atlasSlots[0], plan.atlasSlots[1], plan.color ? 1 : 0, 0);
+  const glsl::MeshConstants mc{.level = grid.levelConstants(leaf),
+                               .atlasSlotsX = plan.atlasSlots[0],
+                               .atlasSlotsY = plan.atlasSlots[1],
+                               .color = plan.color ? 1u : 0u,
+                               .originX = float(grid.origin[0]),
+                               .originY = float(grid.origin[1]),
+                               .originZ = float(grid.origin[2]),
+                               .voxelSize = float(grid.voxelSize)};
   Pass& count = pl.pass(wide ? ShaderId::MeshCount16 : ShaderId::MeshCount8,
                         levelLabel("mesh_count", leaf),
                         {{BL_SLOT_COUNTERS, plan.counters},
                          {BL_SLOT_ATLAS, plan.atlas},
                          {BL_SLOT_MESH_VERTEX_OFFSETS, plan.meshVertexOffsets},
                          {BL_SLOT_MESH_TRIANGLE_OFFSETS, plan.meshTriangleOffsets}},
-                        lc, slots);
+                        mc);
   pl.indirect(count, argsOfLeaves, BL_ARGS_PER_ITEM);
   pl.scan(BL_CTR_BRICKS + leaf, BL_CTR_MESH_VERTICES, argsOfLeaves, leaf, plan.meshVertexOffsets,
           "mesh_vertices ");
@@ -255,9 +264,7 @@ void planMesh(Planner& pl, ConstructionPlan& plan, const Grid& grid, uint32_t ar
                         {BL_SLOT_MESH_TRIANGLE_OFFSETS, plan.meshTriangleOffsets},
                         {BL_SLOT_MESH_VERTICES, plan.meshVertices},
                         {BL_SLOT_MESH_TRIANGLES, plan.meshTriangles}},
-                       lc, slots);
-  emit.constants.origin = {float(grid.origin[0]), float(grid.origin[1]), float(grid.origin[2]),
-                           float(grid.voxelSize)};
+                       mc);
   pl.indirect(emit, argsOfEmit, BL_ARGS_PER_ITEM);
 }
 
@@ -418,14 +425,14 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
     const LevelConstants cc = grid.levelConstants(l + 1);
     const ResourceId parents = bricks[l % 2], children = bricks[(l + 1) % 2];
 
-    pl.ranged(proto(ShaderId::CountChildren, levelLabel("count_children", l),
-                    {{BL_SLOT_EDITS, plan.edits},
-                     {BL_SLOT_SRC_LISTS, srcLists(l)},
-                     {BL_SLOT_COUNTERS, plan.counters},
-                     {BL_SLOT_BRICKS, parents},
-                     {BL_SLOT_SCAN, pl.m_scan[0]}},
-                    pc, uvec4(0, 0, 0, 0)),
-              BL_CTR_BRICKS + l, argsOfLevel, BL_ARGS_PER_ITEM, levelItems(l));
+    pl.ranged(ShaderId::CountChildren, levelLabel("count_children", l),
+              {{BL_SLOT_EDITS, plan.edits},
+               {BL_SLOT_SRC_LISTS, srcLists(l)},
+               {BL_SLOT_COUNTERS, plan.counters},
+               {BL_SLOT_BRICKS, parents},
+               {BL_SLOT_SCAN, pl.m_scan[0]}},
+              glsl::ChildrenConstants{.level = pc}, BL_CTR_BRICKS + l, argsOfLevel,
+              BL_ARGS_PER_ITEM, levelItems(l));
     pl.scan(BL_CTR_BRICKS + l, BL_CTR_BRICKS + l + 1, argsOfLevel, l);
     pl.checkBudget(BL_CTR_BRICKS + l + 1, caps.bricks, BL_OVERFLOW_BRICKS, l + 1, "check_bricks");
     uint32_t argsOfChildren = pl.writeArgs(BL_CTR_BRICKS + l + 1, levelLabel("write_args", l + 1));
@@ -436,7 +443,7 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
                            {BL_SLOT_COUNTERS, plan.counters},
                            {BL_SLOT_BRICKS, children},
                            {BL_SLOT_SCAN, pl.m_scan[0]}},
-                          pc, uvec4(caps.bricks, 0, 0, 0));
+                          glsl::ChildrenConstants{.level = pc, .brickCapacity = caps.bricks});
     pl.indirect(build, argsOfLevel, BL_ARGS_PER_ITEM);
 
     if (options.cull) {
@@ -449,22 +456,23 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
       const bool leafCull = l + 1 == leaf;
       const bool wideCull = !leafCull && l + 1 <= kWideCullLevels;
       const uint32_t cullArgs = wideCull ? BL_ARGS_PER_ITEM : BL_ARGS_PER_THREAD;
-      pl.ranged(proto(leafCull   ? ShaderId::CullEditsCountLeaf
-                      : wideCull ? ShaderId::CullEditsCountWide
-                                 : ShaderId::CullEditsCount,
-                      levelLabel("cull_edits_count", l + 1), cullBindings, cc, uvec4(0, 0, 0, 0)),
-                BL_CTR_BRICKS + l + 1, argsOfChildren, cullArgs, levelItems(l + 1));
+      pl.ranged(leafCull   ? ShaderId::CullEditsCountLeaf
+                : wideCull ? ShaderId::CullEditsCountWide
+                           : ShaderId::CullEditsCount,
+                levelLabel("cull_edits_count", l + 1), cullBindings,
+                glsl::CullEditsConstants{.level = cc}, BL_CTR_BRICKS + l + 1, argsOfChildren,
+                cullArgs, levelItems(l + 1));
       pl.scan(BL_CTR_BRICKS + l + 1, BL_CTR_LISTS + l + 1, argsOfChildren, l + 1);
       pl.checkBudget(BL_CTR_LISTS + l + 1, caps.listEntries, BL_OVERFLOW_LISTS, l + 1,
                      "check_lists");
       // Written after the list check, so that an overflow stops everything that follows.
       argsOfChildren = pl.writeArgs(BL_CTR_BRICKS + l + 1, levelLabel("write_args", l + 1));
       cullBindings.push_back({BL_SLOT_LISTS, lists[(l + 1) % 2]});
-      pl.ranged(proto(leafCull   ? ShaderId::CullEditsWriteLeaf
-                      : wideCull ? ShaderId::CullEditsWriteWide
-                                 : ShaderId::CullEditsWrite,
-                      levelLabel("cull_edits_write", l + 1), cullBindings, cc,
-                      uvec4(caps.listEntries, 0, 0, 0)),
+      pl.ranged(leafCull   ? ShaderId::CullEditsWriteLeaf
+                : wideCull ? ShaderId::CullEditsWriteWide
+                           : ShaderId::CullEditsWrite,
+                levelLabel("cull_edits_write", l + 1), cullBindings,
+                glsl::CullEditsConstants{.level = cc, .listCapacity = caps.listEntries},
                 BL_CTR_BRICKS + l + 1, argsOfChildren, cullArgs, levelItems(l + 1));
     }
     argsOfLevel = argsOfChildren;
@@ -472,23 +480,28 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
 
   const LevelConstants lc = grid.levelConstants(leaf);
   plan.leafBricks = bricks[leaf % 2];
-  pl.ranged(proto(evaluateBricksShader(options.evalKernel, grid.quantBits),
-                  levelLabel("evaluate_bricks", leaf),
-                  {{BL_SLOT_EDITS, plan.edits},
-                   {BL_SLOT_SRC_BRICKS, plan.leafBricks},
-                   {BL_SLOT_SRC_LISTS, srcLists(leaf)},
-                   {BL_SLOT_COUNTERS, plan.counters},
-                   {BL_SLOT_ATLAS, plan.atlas},
-                   {BL_SLOT_COLORS, plan.colors}},
-                  lc, uvec4(plan.atlasSlots[0], plan.atlasSlots[1], options.color ? 1 : 0, 0)),
+  pl.ranged(evaluateBricksShader(options.evalKernel, grid.quantBits),
+            levelLabel("evaluate_bricks", leaf),
+            {{BL_SLOT_EDITS, plan.edits},
+             {BL_SLOT_SRC_BRICKS, plan.leafBricks},
+             {BL_SLOT_SRC_LISTS, srcLists(leaf)},
+             {BL_SLOT_COUNTERS, plan.counters},
+             {BL_SLOT_ATLAS, plan.atlas},
+             {BL_SLOT_COLORS, plan.colors}},
+            glsl::EvaluateBricksConstants{.level = lc,
+                                          .atlasSlotsX = plan.atlasSlots[0],
+                                          .atlasSlotsY = plan.atlasSlots[1],
+                                          .color = options.color ? 1u : 0u},
             BL_CTR_BRICKS + leaf, argsOfLevel, BL_ARGS_PER_ITEM, levelItems(leaf));
   Pass& aabb = pl.pass(ShaderId::WriteAabbs, levelLabel("write_aabbs", leaf),
                        {{BL_SLOT_SRC_BRICKS, plan.leafBricks},
                         {BL_SLOT_COUNTERS, plan.counters},
                         {BL_SLOT_AABBS, plan.aabbs}},
-                       lc, uvec4(0, 0, 0, 0));
-  aabb.constants.origin = {float(grid.origin[0]), float(grid.origin[1]), float(grid.origin[2]),
-                           float(grid.voxelSize)};
+                       glsl::WriteAabbsConstants{.level = lc,
+                                                 .originX = float(grid.origin[0]),
+                                                 .originY = float(grid.origin[1]),
+                                                 .originZ = float(grid.origin[2]),
+                                                 .voxelSize = float(grid.voxelSize)});
   pl.indirect(aabb, argsOfLevel, BL_ARGS_PER_THREAD);
   if (options.mesh) planMesh(pl, plan, grid, argsOfLevel);
 

@@ -10,8 +10,10 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "../../shaders/shared/bl_passes.h"
@@ -98,9 +100,34 @@ struct Pass {
   ShaderId shader = ShaderId::CountChildren;
   std::string label;  // debug label, e.g. "count_children L2"
   std::vector<Binding> bindings;
+  // The push constants as uploaded: the pass's struct of shaders/shared/bl_passes.h
+  // (ScanConstants, CullEditsConstants, ...) at offset 0, zero-padded to the block every
+  // pipeline layout declares. Written and read through the struct, never by offset.
   glsl::PassConstants constants{};
   Dispatch dispatch;
   Barrier barrier = Barrier::Compute;  // before the pass
+
+  template <class C>
+  void setConstants(const C& c) {
+    checkConstantsType<C>();
+    constants = {};
+    std::memcpy(&constants, &c, sizeof c);
+  }
+  template <class C>
+  C constantsAs() const {
+    checkConstantsType<C>();
+    C c;
+    std::memcpy(&c, &constants, sizeof c);
+    return c;
+  }
+
+ private:
+  template <class C>
+  static constexpr void checkConstantsType() {
+    static_assert(std::is_trivially_copyable_v<C> && sizeof(C) % 16 == 0 &&
+                      sizeof(C) <= sizeof(glsl::PassConstants),
+                  "a pass's constants are a bl_passes.h struct of whole 16-byte groups");
+  }
 };
 
 // Pool sizes, in elements. Every GPU write is guarded by them; totals above them are recorded

@@ -24,12 +24,12 @@ void countChildren(const LevelConstants& c, const std::vector<Edit>& edits, Leve
       uint64_t mask = 0;
       for (uint32_t m = 0; m < BL_CHILDREN; ++m) {
         // The field's interval over the child's bounding sphere, from its parent's list.
-        vec3 p = brickCentre(childCoord(coord, m), c.sizes.z, c.sample.x);
-        float sat = c.radii.z;
+        vec3 p = brickCentre(childCoord(coord, m), c.childCells, c.halfVoxel);
+        float sat = c.saturation;
         vec2 f(sat, sat);
         for (uint32_t k = 0; k < b.list.y; ++k)
-          f = applyEditInterval(f, edits[list[k]], p, c.radii.x, sat);
-        if (intervalMayContainSurface(f, c.radii.w)) mask |= uint64_t(1) << m;
+          f = applyEditInterval(f, edits[list[k]], p, c.childRadius, sat);
+        if (intervalMayContainSurface(f, c.eps)) mask |= uint64_t(1) << m;
       }
       b.list.z = uint32_t(mask);
       b.list.w = uint32_t(mask >> 32);

@@ -34,10 +34,10 @@ Walk walkList(const LevelConstants& c, bool leaf, const std::vector<Edit>& edits
   float g[8];  // the running value at each region's centre
   for (uint32_t o = 0; o < regions; ++o) {
     centres[o] =
-        leaf ? leafOctantCentre(coord, o, c.sample.x) : brickCentre(coord, c.sizes.y, c.sample.x);
-    g[o] = c.radii.z;
+        leaf ? leafOctantCentre(coord, o, c.halfVoxel) : brickCentre(coord, c.brickCells, c.halfVoxel);
+    g[o] = c.saturation;
   }
-  float rho = leaf ? c.radii.x : c.radii.y, sat = c.radii.z, m = c.sample.w;
+  float rho = leaf ? c.childRadius : c.cullRadius, sat = c.saturation, m = c.pruneMargin;
   Walk w{0, start, 0};
   for (uint32_t i = start; i < count; ++i) {
     const Edit& e = edits[list[i]];

@@ -10,7 +10,7 @@ using glsl::Edit;  // the evaluation form, not bl::Edit
 
 void evaluateBricks(const LevelConstants& c, const std::vector<Edit>& edits,
                     const LevelData& leaves, bool color, BrickAtlas& atlas, unsigned threads) {
-  const float sat = c.radii.z;
+  const float sat = c.saturation;
   parallelFor(leaves.bricks.size(), threads, [&](size_t begin, size_t end) {
     for (size_t b = begin; b < end; ++b) {
       const Brick& brick = leaves.bricks[b];
@@ -19,7 +19,7 @@ void evaluateBricks(const LevelConstants& c, const std::vector<Edit>& edits,
       for (uint32_t z = 0; z < BL_BRICK_SAMPLES; ++z)
         for (uint32_t y = 0; y < BL_BRICK_SAMPLES; ++y)
           for (uint32_t x = 0; x < BL_BRICK_SAMPLES; ++x) {
-            vec3 p = leafSamplePosition(coord, x, y, z, c.sample.x);
+            vec3 p = leafSamplePosition(coord, x, y, z, c.halfVoxel);
             float f = sat;
             vec3 rgb(kStartColor);
             for (uint32_t k = 0; k < brick.list.y; ++k) {
@@ -28,7 +28,7 @@ void evaluateBricks(const LevelConstants& c, const std::vector<Edit>& edits,
               if (color) rgb = blendEditColor(rgb, e, f, d);
               f = combineEdit(f, d, e.kind.y, e.transform.z, e.transform.w, sat);
             }
-            atlas.setSample(b, x, y, z, quantizeDistance(f, c.sample.y, c.sample.z));
+            atlas.setSample(b, x, y, z, quantizeDistance(f, c.invBand, c.qmax));
             if (color) atlas.colors[b * 512 + x + 8 * y + 64 * z] = packStoredColor(rgb);
           }
     }

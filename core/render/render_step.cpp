@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "../../shaders/lib/trace_cells.h"
 
@@ -9,6 +10,27 @@ namespace bl::render {
 
 // std430 / push-constant layout of the shared structs (shaders/shared/bl_render.h).
 static_assert(sizeof(glsl::TraceConstants) == 128, "maxPushConstantsSize is at least 128");
+static_assert(offsetof(glsl::TraceConstants, eye) == 0 &&
+              offsetof(glsl::TraceConstants, voxelSize) == 12 &&
+              offsetof(glsl::TraceConstants, forward) == 16 &&
+              offsetof(glsl::TraceConstants, tanHalfFovX) == 28 &&
+              offsetof(glsl::TraceConstants, right) == 32 &&
+              offsetof(glsl::TraceConstants, tanHalfFovY) == 44 &&
+              offsetof(glsl::TraceConstants, up) == 48 &&
+              offsetof(glsl::TraceConstants, shadowOffset) == 60 &&
+              offsetof(glsl::TraceConstants, invAtlasExtent) == 64 &&
+              offsetof(glsl::TraceConstants, invVoxelSize) == 76);
+static_assert(offsetof(glsl::TraceConstants, depthNear) == 80 &&
+              offsetof(glsl::TraceConstants, depthFar) == 84 &&
+              offsetof(glsl::TraceConstants, band) == 88 &&
+              offsetof(glsl::TraceConstants, width) == 96 &&
+              offsetof(glsl::TraceConstants, height) == 100 &&
+              offsetof(glsl::TraceConstants, atlasSlotsX) == 104 &&
+              offsetof(glsl::TraceConstants, atlasSlotsY) == 108 &&
+              offsetof(glsl::TraceConstants, shadows) == 112 &&
+              offsetof(glsl::TraceConstants, maxSteps) == 116 &&
+              offsetof(glsl::TraceConstants, view) == 120 &&
+              offsetof(glsl::TraceConstants, color) == 124);
 static_assert(sizeof(glsl::TracePixel) == 16);
 static_assert(sizeof(glsl::TraceCellGrid) == 32);
 
@@ -58,8 +80,8 @@ CellBuildDesc planCells(const RenderStepInput& in) {
   return c;
 }
 
-glsl::vec4 vec4Of(const dvec3& v, double w) {
-  return glsl::vec4(float(v[0]), float(v[1]), float(v[2]), float(w));
+glsl::vec3 vec3Of(const dvec3& v) {
+  return glsl::vec3(float(v[0]), float(v[1]), float(v[2]));
 }
 }  // namespace
 
@@ -92,12 +114,17 @@ Result<RenderStep> planRenderStep(const RenderStepInput& in) {
   glsl::TraceConstants& c = step.trace.constants;
   // Grid-relative eye, subtracted in double (as render_image.cpp).
   const dvec3 eye{pin.eye[0] - in.origin[0], pin.eye[1] - in.origin[1], pin.eye[2] - in.origin[2]};
-  c.eye = vec4Of(eye, in.voxelSize);
-  c.forward = vec4Of(pin.forward, pin.tanHalfX);
-  c.right = vec4Of(pin.right, pin.tanHalfY);
-  c.up = vec4Of(pin.up, double(kShadowOffsetVoxels) * in.voxelSize);
-  c.atlas = glsl::vec4(float(1.0 / in.atlasExtent[0]), float(1.0 / in.atlasExtent[1]),
-                       float(1.0 / in.atlasExtent[2]), float(1.0 / in.voxelSize));
+  c.eye = vec3Of(eye);
+  c.voxelSize = float(in.voxelSize);
+  c.forward = vec3Of(pin.forward);
+  c.tanHalfFovX = float(pin.tanHalfX);
+  c.right = vec3Of(pin.right);
+  c.tanHalfFovY = float(pin.tanHalfY);
+  c.up = vec3Of(pin.up);
+  c.shadowOffset = float(double(kShadowOffsetVoxels) * in.voxelSize);
+  c.invAtlasExtent = glsl::vec3(float(1.0 / in.atlasExtent[0]), float(1.0 / in.atlasExtent[1]),
+                                float(1.0 / in.atlasExtent[2]));
+  c.invVoxelSize = float(1.0 / in.voxelSize);
   // Depth view range: the bricks' bounding sphere as seen from the eye (as render_image.cpp).
   float nearT = 0, farT = 1;
   if (!in.bounds.empty) {
@@ -111,10 +138,17 @@ Result<RenderStep> planRenderStep(const RenderStepInput& in) {
     nearT = float(std::max(0.0, std::sqrt(c2) - std::sqrt(r2)));
     farT = float(std::sqrt(c2) + std::sqrt(r2));
   }
-  c.depth = glsl::vec4(nearT, farT, in.band, 0.0f);
-  c.size = glsl::uvec4(uint32_t(in.width), uint32_t(in.height), in.atlasSlots[0], in.atlasSlots[1]);
-  c.options =
-      glsl::uvec4(in.shadows ? 1u : 0u, in.maxStepsPerRay, uint32_t(in.view), in.color ? 1u : 0u);
+  c.depthNear = nearT;
+  c.depthFar = farT;
+  c.band = in.band;
+  c.width = uint32_t(in.width);
+  c.height = uint32_t(in.height);
+  c.atlasSlotsX = in.atlasSlots[0];
+  c.atlasSlotsY = in.atlasSlots[1];
+  c.shadows = in.shadows ? 1u : 0u;
+  c.maxSteps = in.maxStepsPerRay;
+  c.view = uint32_t(in.view);
+  c.color = in.color ? 1u : 0u;
   step.trace.groups = {(uint32_t(in.width) + BL_TRACE_WG_X - 1) / BL_TRACE_WG_X,
                        (uint32_t(in.height) + BL_TRACE_WG_Y - 1) / BL_TRACE_WG_Y, 1};
   return step;

@@ -12,7 +12,7 @@
 // list may start at a restart), so that edit is tested against the whole range [-sat, sat].
 //
 // dc: the edit's distance at c; rho: the region's radius (half diagonal + eps);
-// f: (lo, hi) bounds of the running value on the region; m: LevelConstants.sample.w.
+// f: (lo, hi) bounds of the running value on the region; m: LevelConstants.pruneMargin.
 #ifndef BL_CULL_H
 #define BL_CULL_H
 #include "sdf_ops.h"

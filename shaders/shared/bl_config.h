@@ -29,7 +29,7 @@
 #define BL_OP_SUBTRACT 1u   // max(f, -d)       / smooth: smax(f, -d, r)
 #define BL_OP_INTERSECT 2u  // max(f, d)        / smooth: smax(f, d, r)
 
-// The running field is saturated to [-sat, sat] (LevelConstants.radii.z, Grid::saturation) and
+// The running field is saturated to [-sat, sat] (LevelConstants.saturation, Grid::saturation) and
 // starts at +sat ("nothing here"); see docs/DESIGN.md for why that makes culling exact.
 
 // Hierarchy limits. Leaf coordinates are < 4^BL_MAX_LEVELS per axis; sample positions are

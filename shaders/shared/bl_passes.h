@@ -1,6 +1,6 @@
 // bl_passes.h — what the construction passes share with the C++ pass list (core/passes):
 // the binding scheme, the counters buffer, indirect-dispatch argument blocks, workgroup sizes
-// and the push-constant block. Included by C++ and GLSL; plain #defines and bl_types structs.
+// and every pass's push constants. Included by C++ and GLSL; plain #defines and structs.
 #ifndef BL_PASSES_H
 #define BL_PASSES_H
 #include "bl_config.h"
@@ -11,7 +11,8 @@
 // bindings 0..15 = HLSL registers t0..t15; read-write buffers and storage images (UAV class)
 // take bindings 16..31 = registers u16..u31. The Vulkan binding number IS the HLSL register
 // number, which is what spirv-cross emits by default, so no remapping table is needed. The
-// push-constant block (PassConstants, 80 bytes) is HLSL cbuffer b0 (root constants).
+// push-constant block (BL_PASS_CONSTANT_BYTES, one pass's constants struct below) is HLSL
+// cbuffer b0 (root constants).
 // GLSL rule: SRV-slot buffers are declared `readonly`, UAV-slot buffers never are (spirv-cross
 // turns readonly buffers into t-register ByteAddressBuffers).
 #define BL_SRV(n) (n)
@@ -90,12 +91,107 @@ struct DispatchArgs {
   uvec4 groups;
 };
 
-// Push constants of every pass (80 bytes; HLSL cbuffer b0).
-struct PassConstants {
-  LevelConstants level;  // Grid::levelConstants of the level the pass works on
-  uvec4 params;          // per pass, documented in its .comp.glsl
-  vec4 origin;           // xyz: grid origin in world units (float), w: voxel size
+// ---- Push constants --------------------------------------------------------------------------
+// Every pass's pipeline layout has one push-constant range of BL_PASS_CONSTANT_BYTES (D3D12: as
+// many root constants at b0); a pass reads its own struct below from offset 0 (its entry names
+// it in BL_CONSTANTS before including pass_common.glsl) and the rest of the block is zero.
+// Fields are named scalars in groups of four, 16 bytes each (no vectors, nothing straddling a
+// 16-byte boundary), so that std430 and HLSL cbuffer packing agree; sizes and offsets are
+// checked in core/gpu_layout_checks.cpp. firstItem, in every pass the planner may split into
+// ranges (core/passes/dispatch_split.h), is the first item of the dispatch (0 for a whole one).
+
+// scan_blocks and scan_add: one level k of the prefix sum over counters[countCounter] items.
+struct ScanConstants {
+  uint countCounter;  // counter holding n, the items of scan level 0
+  uint scanLevel;     // k (args BL_ARGS_SCAN + k of the block made from countCounter)
+  uint totalCounter;  // scan_blocks: counter receiving the total of the whole scan
+  uint writeTotal;    // scan_blocks: 1 at the top level (one block), whose sum is the total
 };
+
+// check_budget: counters[totalCounter] against a pool capacity.
+struct CheckBudgetConstants {
+  uint totalCounter;  // counter holding the total
+  uint capacity;      // the pool's capacity, in elements
+  uint overflowKind;  // BL_OVERFLOW_* recorded when the total exceeds it
+  uint level;         // level recorded with it
+};
+
+// write_args: the block(s) of dispatch arguments for counters[countCounter] items.
+struct WriteArgsConstants {
+  uint countCounter;  // counter holding the count
+  uint firstArgs;     // index of the first DispatchArgs written (a block's first entry)
+  uint rangeLength;   // > 0: ranged, workgroup r writes the block of range r of this length
+  uint pad0;
+};
+
+// count_children and build_children over the bricks of level l.
+struct ChildrenConstants {
+  LevelConstants level;  // Grid::levelConstants(l)
+  uint brickCapacity;    // build_children: capacity of the child brick pool (writes past it
+                         // are dropped; check_budget has recorded the overflow)
+  uint pad0;
+  uint pad1;
+  uint firstItem;        // count_children: first brick of this dispatch
+};
+
+// cull_edits (every variant) over the bricks of level l + 1.
+struct CullEditsConstants {
+  LevelConstants level;  // Grid::levelConstants(l + 1)
+  uint listCapacity;     // write variants: capacity of the list pool (writes past it dropped)
+  uint pad0;
+  uint pad1;
+  uint firstItem;        // first child brick of this dispatch
+};
+
+// evaluate_bricks (every kernel) over the leaf bricks. Brick b's atlas slot is
+// (b % atlasSlotsX, b / atlasSlotsX % atlasSlotsY, b / (atlasSlotsX atlasSlotsY)).
+struct EvaluateBricksConstants {
+  LevelConstants level;  // Grid::levelConstants(leaf)
+  uint atlasSlotsX;      // atlas slots per row
+  uint atlasSlotsY;      // atlas rows per layer
+  uint color;            // 1: colours are blended along and stored, 0: distances only
+  uint firstItem;        // first leaf brick of this dispatch
+};
+
+// mesh_count and mesh_emit over the leaf bricks (atlas slots as in EvaluateBricksConstants).
+struct MeshConstants {
+  LevelConstants level;  // Grid::levelConstants(leaf)
+  uint atlasSlotsX;
+  uint atlasSlotsY;
+  uint color;            // mesh_emit: 1: vertices get the stored colours
+  uint pad0;
+  float originX;         // mesh_emit: the grid origin in world units, rounded to float
+  float originY;
+  float originZ;
+  float voxelSize;       // mesh_emit: the voxel size in world units
+};
+
+// write_aabbs over the leaf bricks.
+struct WriteAabbsConstants {
+  LevelConstants level;  // Grid::levelConstants(leaf)
+  float originX;         // the grid origin in world units, rounded to float
+  float originY;
+  float originZ;
+  float voxelSize;       // the voxel size in world units
+};
+
+// sqrt_check (a self-check, not a construction pass; tests/conformance/test_sqrt_check.cpp).
+struct SqrtCheckConstants {
+  uint count;   // values to take the root of
+  uint stride;  // threads dispatched (HLSL has no register for gl_NumWorkGroups)
+  uint pad0;
+  uint pad1;
+};
+
+#define BL_PASS_CONSTANT_BYTES 80u  // the largest struct above (MeshConstants)
+
+#ifdef __cplusplus
+// The push-constant block as the backends upload it: one pass's struct, zero-padded to
+// BL_PASS_CONSTANT_BYTES (Pass::setConstants, core/passes/pass_list.h).
+struct alignas(16) PassConstants {
+  uint words[BL_PASS_CONSTANT_BYTES / 4u];
+};
+#endif
 
 #ifdef __cplusplus
 }  // namespace bl::glsl

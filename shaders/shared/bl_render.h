@@ -29,7 +29,7 @@
 // Largest cell table of the compute path: 2^22 cells of 16 bytes = 64 MiB.
 #define BL_TRACE_MAX_CELLS 4194304u
 
-// TraceConstants.options.z: the view (same numbering as bl::render::View).
+// TraceConstants.view: the view (same numbering as bl::render::View).
 #define BL_VIEW_SHADED 0u
 #define BL_VIEW_NORMALS 1u
 #define BL_VIEW_DEPTH 2u
@@ -44,15 +44,31 @@ namespace bl::glsl {
 
 // Push constants of the trace pass (8 x 16 = 128 bytes, the guaranteed minimum). Positions
 // are grid-relative (world minus the grid origin, in double before rounding), as on the CPU.
+// Named fields in 16-byte groups (a vec3 only ever followed by one scalar), so that std430 and
+// HLSL cbuffer packing agree; offsets are checked in core/render/render_step.cpp.
 struct TraceConstants {
-  vec4 eye;      // xyz: camera position; w: voxel size
-  vec4 forward;  // xyz: unit view direction; w: tan(fov_x / 2)
-  vec4 right;    // xyz: unit right vector; w: tan(fov_y / 2)
-  vec4 up;       // xyz: unit up vector; w: shadow ray offset along the normal (world units)
-  vec4 atlas;    // xyz: 1 / atlas extent in texels; w: 1 / voxel size
-  vec4 depth;    // x: near t, y: far t (depth view range), z: band (world units), w: 0
-  uvec4 size;    // x: width, y: height, z: atlas slots per row (nx), w: slots per layer (ny)
-  uvec4 options; // x: shadows (0/1), y: step budget per ray, z: BL_VIEW_*, w: colours (0/1)
+  vec3 eye;              // camera position
+  float voxelSize;       // world units
+  vec3 forward;          // unit view direction
+  float tanHalfFovX;     // tan(fov_x / 2)
+  vec3 right;            // unit right vector
+  float tanHalfFovY;     // tan(fov_y / 2)
+  vec3 up;               // unit up vector
+  float shadowOffset;    // the shadow ray's offset along the normal (world units)
+  vec3 invAtlasExtent;   // 1 / atlas extent in texels, per axis
+  float invVoxelSize;    // 1 / voxel size
+  float depthNear;       // the depth view's range of t: near
+  float depthFar;        // and far
+  float band;            // storage band (world units): a stored 1.0 is this far
+  float pad0;
+  uint width;            // the picture, in pixels
+  uint height;
+  uint atlasSlotsX;      // atlas slots per row (nx)
+  uint atlasSlotsY;      // atlas rows per layer (ny)
+  uint shadows;          // 1: trace the shadow ray
+  uint maxSteps;         // step budget per ray
+  uint view;             // BL_VIEW_*
+  uint color;            // 1: the build stored colours (the albedo binding holds them)
 };
 
 // The compute path's cell grid: a dense grid over the leaf bricks' box whose cells are bricks of

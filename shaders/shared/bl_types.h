@@ -37,16 +37,23 @@ struct MeshVertex {
   uint edge;      // the brick-local edge name: point (x + 8 y + 64 z) * 8 + direction bits
 };
 
-// Constants of one level's passes (uniform block / push constants).
+// Constants of the passes over one level l (Grid::levelConstants; the first 48 bytes of the
+// push constants of every pass that reads bricks, bl_passes.h). Named scalars in groups of four
+// (no vectors), so that std430 and HLSL cbuffer packing agree.
 struct LevelConstants {
-  uvec4 sizes;  // x: level l of the bricks read, y: voxels per side of a level-l brick,
-                // z: voxels per side of a child (level l+1) brick, w: edit count of the scene
-  vec4 radii;   // x: child test radius (child half diagonal + eps; at the leaf level the
-                // radius of a leaf's 8 sample octants), y: cull region radius of
-                // the bricks being culled (their half diagonal + eps), z: field saturation
-                // (the running field is clamped to [-z, z]), w: eps
-  vec4 sample;  // x: half voxel size, y: 1 / storage band, z: qmax (127 or 32767), w: margin
-                // of the pruning and brick tests (Grid::pruneMargin, shaders/lib/cull.h)
+  uint index;          // l: the level of the bricks read
+  uint brickCells;     // voxels per side of a level-l brick
+  uint childCells;     // voxels per side of a child (level l+1) brick; 0 at the leaf level
+  uint editCount;      // edits of the scene
+  float childRadius;   // child test radius: the child's half diagonal + eps; at the leaf level
+                       // the radius of a leaf's 8 sample octants (leaf cull_edits)
+  float cullRadius;    // cull region radius of the level-l bricks: their half diagonal + eps
+  float saturation;    // the running field is clamped to [-saturation, saturation]
+  float eps;           // rounding margin (docs/DESIGN.md)
+  float halfVoxel;     // half the voxel size
+  float invBand;       // 1 / storage band (world units)
+  float qmax;          // largest stored magnitude: 127 or 32767
+  float pruneMargin;   // margin of the pruning and brick tests (Grid::pruneMargin, lib/cull.h)
 };
 
 #ifdef __cplusplus

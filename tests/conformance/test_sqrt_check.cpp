@@ -77,9 +77,12 @@ TEST(SqrtCheck, DeviceSqrtWithPerturbedGuessesIsCorrectlyRounded) {
   ASSERT_TRUE(commands.ok()) << commands.error();
   auto cmd = (*commands)->begin();
   ASSERT_TRUE(cmd.ok()) << cmd.error();
-  glsl::PassConstants pc{};
   const uint32_t groups = 1024;
-  pc.params = glsl::uvec4(uint32_t(in.size()), groups * BL_WG_LINEAR, 0, 0);
+  glsl::SqrtCheckConstants constants{};
+  constants.count = uint32_t(in.size());
+  constants.stride = groups * BL_WG_LINEAR;
+  glsl::PassConstants pc{};  // the block the pipeline layout declares, zero-padded
+  std::memcpy(&pc, &constants, sizeof constants);
   vkCmdBindPipeline(*cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *pipeline);
   vkCmdBindDescriptorSets(*cmd, VK_PIPELINE_BIND_POINT_COMPUTE, (*pipelines)->layout(), 0, 1, &set,
                           0, nullptr);
