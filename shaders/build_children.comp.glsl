@@ -5,7 +5,7 @@
 // core/reference/build_children.cpp). One workgroup per parent (args BL_ARGS_PER_ITEM of
 // bricks[l]), thread m writes child m. Constants: ChildrenConstants (bl_passes.h).
 // Variant build_children_no_cull (-DBL_NO_CULL=1): every child's list is the whole identity
-// list (0, edit count), as construct.cpp does for --no-cull.
+// list (0, edit count): with --no-cull every brick evaluates every edit.
 #define BL_CONSTANTS ChildrenConstants
 #define BL_USE_SRC_BRICKS
 #define BL_USE_COUNTERS

@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // check_budget — compares a new pool total with the pool's capacity; the first overflow of
 // the build is recorded (kind, level, need) and makes every later write_args write zero
-// workgroups. The CPU reference checks the same totals against the budgets (construct.cpp).
+// workgroups (CPU reference: bl::reference::checkBudget, core/reference/check_budget.cpp).
 // Constants: CheckBudgetConstants (bl_passes.h).
 // One thread, direct dispatch (1, 1, 1).
 #define BL_CONSTANTS CheckBudgetConstants

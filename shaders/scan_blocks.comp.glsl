@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // scan_blocks — up-sweep of the exclusive prefix sum (CPU reference: bl::reference::
-// exclusiveScan, core/reference/build_children.cpp). Scan level k holds
+// scanBlocks, core/reference/scan.cpp). Scan level k holds
 // scanLevelItems(n, k) values; each workgroup scans BL_SCAN_BLOCK of them in place and writes
 // its block total to scanSums (the values of level k + 1), or, at the top level (one block),
 // to counters[pc.totalCounter]: the total of the whole scan. Constants: ScanConstants

@@ -415,7 +415,7 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   }
   if (!pl.m_error.empty()) return Error{pl.m_error};
 
-  // ---- Passes, level by level (core/reference/construct.cpp runs the same steps) ----
+  // ---- Passes, level by level (the CPU reference replays them: core/reference/replay.h) ----
   auto srcLists = [&](uint32_t level) {
     return level == 0 || !options.cull ? identity : lists[level % 2];
   };

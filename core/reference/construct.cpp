@@ -1,11 +1,18 @@
-// construct — the whole construction on the CPU, pass by pass, as the GPU runs it.
+// construct — the CPU backend's build: the construction plan of core/passes (the one the GPU
+// backends replay), replayed on the host (replay.h), its pools grown and the plan replayed
+// again after an overflow (passes::runGrowing, as on a GPU, so a total above a budget is the
+// same error); then the atlas, colours, mesh and report from host memory.
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <numeric>
+#include <cstring>
+#include <optional>
 #include <thread>
 
+#include "../passes/atlas_readback.h"
+#include "../passes/capacity.h"
+#include "../passes/gpu_report.h"
 #include "reference.h"
+#include "replay.h"
 
 namespace bl::reference {
 
@@ -18,15 +25,13 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-std::string budgetError(const char* what, uint32_t level, uint64_t need, uint64_t budget,
-                        double voxelSize, const char* option) {
-  char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "voxel_size %g needs %llu %s at level %u, more than the budget of %llu "
-                "(raise %s or use a larger voxel size)",
-                voxelSize, (unsigned long long)need, what, level, (unsigned long long)budget, option);
-  return buf;
-}
+// One replay of a plan and what runGrowing asks of it.
+struct Replayed {
+  passes::ConstructionPlan plan;
+  HostMemory memory;
+  std::vector<std::pair<std::string, double>> timingsMs;
+  std::optional<passes::Overflow> overflow;
+};
 }  // namespace
 
 Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
@@ -37,7 +42,8 @@ Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
   out.grid = *gridResult;
   const Grid& grid = out.grid;
   BuildReport& report = out.report;
-  unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  unsigned threads =
+      options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   report.backend = "cpu";
   report.device = "cpu: " + std::to_string(threads) + " threads";
 
@@ -46,98 +52,80 @@ Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
   report.addTiming("upload_edits", msSince(t0));
   const uint32_t n = uint32_t(edits.size());
 
-  // Level 0: the top brick with every edit. With --no-cull every level shares this list.
-  LevelData level;
-  level.lists.resize(n);
-  std::iota(level.lists.begin(), level.lists.end(), 0u);
-  level.bricks.push_back(Brick{uvec4(0, 0, 0, 0), uvec4(0, n, 0, 0)});
-  report.bricksPerLevel.push_back(1);
-  report.listEntriesPerLevel.push_back(n);
+  // Host memory: no device limits on a buffer or the atlas (4096 slots a side hold any
+  // capacity), and only the budgets bound the pools.
+  passes::PlanLimits limits;
+  limits.maxAtlasSlotsPerAxis = 4096;
+  limits.maxBufferBytes = UINT64_MAX;
+  auto ran = passes::runGrowing<Replayed>(
+      grid, options, edits, limits, [&](const passes::ConstructionPlan& plan) -> Result<Replayed> {
+        Replayed r{plan, HostMemory(plan), {}, std::nullopt};
+        replayPlan(r.plan, r.memory, threads,
+                   [&](const char* pass, double ms) { addTiming(r.timingsMs, pass, ms); });
+        const uint32_t* counters = r.memory.as<uint32_t>(r.plan.counters);
+        if (counters[BL_CTR_OVERFLOW_KIND] != 0)
+          r.overflow =
+              passes::Overflow{counters[BL_CTR_OVERFLOW_KIND], counters[BL_CTR_OVERFLOW_LEVEL],
+                               counters[BL_CTR_OVERFLOW_NEED]};
+        return r;
+      });
+  if (!ran) return ran.failure();
+  Replayed& r = *ran;
+  const passes::ConstructionPlan& plan = r.plan;
+  for (const auto& [pass, ms] : r.timingsMs) report.addTiming(pass, ms);
+
+  const uint32_t* counterWords = r.memory.as<uint32_t>(plan.counters);
+  const std::vector<uint32_t> counters(counterWords, counterWords + BL_CTR_COUNT);
+  const uint32_t leaf = grid.leafLevel;
+  const uint32_t leafBricks = counters[BL_CTR_BRICKS + leaf];
+  // Per level: bricks, and the edit list entries it holds (unculled: every brick shares the
+  // identity list of every edit).
   uint64_t peakBytes = 0;
-
-  for (uint32_t l = 0; l < grid.leafLevel; ++l) {
-    const LevelConstants pc = grid.levelConstants(l);
-    const LevelConstants cc = grid.levelConstants(l + 1);
-
-    t0 = Clock::now();
-    countChildren(pc, edits, level, threads);
-    report.addTiming("count_children", msSince(t0));
-
-    t0 = Clock::now();
-    std::vector<uint32_t> childOffsets;
-    uint64_t childTotal = exclusiveScan(childCounts(level), childOffsets);
-    report.addTiming("scan", msSince(t0));
-    if (childTotal > options.brickBudget)
-      return Error{budgetError("bricks", l + 1, childTotal, options.brickBudget, grid.voxelSize,
-                               "--brick-budget")};
-
-    LevelData next;
-    next.bricks.resize(childTotal);
-    t0 = Clock::now();
-    buildChildren(level, childOffsets, next.bricks, threads);
-    report.addTiming("build_children", msSince(t0));
-
-    if (options.cull) {
-      t0 = Clock::now();
-      std::vector<uint32_t> counts, offsets;
-      cullEditsCount(cc, l + 1 == grid.leafLevel, edits, level, next.bricks, counts, threads);
-      uint64_t listTotal = exclusiveScan(counts, offsets);
-      if (listTotal > options.listBudget)
-        return Error{budgetError("edit-list entries", l + 1, listTotal, options.listBudget,
-                                 grid.voxelSize, "--list-budget")};
-      for (size_t j = 0; j < next.bricks.size(); ++j) next.bricks[j].list.y = counts[j];
-      next.lists.resize(listTotal);
-      cullEditsWrite(cc, l + 1 == grid.leafLevel, edits, level, next, offsets, threads);
-      report.addTiming("cull_edits", msSince(t0));
-    } else {
-      next.lists = level.lists;  // the identity list
-      for (Brick& b : next.bricks) b.list = uvec4(0, n, 0, 0);
-    }
-    peakBytes = std::max<uint64_t>(peakBytes, (level.bricks.size() + next.bricks.size()) * sizeof(Brick) +
-                                                  (level.lists.size() + next.lists.size()) * 4);
-    level = std::move(next);
-    report.bricksPerLevel.push_back(level.bricks.size());
-    report.listEntriesPerLevel.push_back(options.cull ? level.lists.size() : uint64_t(n) * level.bricks.size());
-    if (progress) progress(l + 1, grid.leafLevel, level.bricks.size());
+  for (uint32_t l = 0; l <= leaf; ++l) {
+    const uint64_t bricks = counters[BL_CTR_BRICKS + l];
+    report.bricksPerLevel.push_back(bricks);
+    report.listEntriesPerLevel.push_back(options.cull ? counters[BL_CTR_LISTS + l] : n * bricks);
+    if (l == leaf) break;
+    const uint64_t lists =
+        options.cull ? uint64_t(counters[BL_CTR_LISTS + l]) + counters[BL_CTR_LISTS + l + 1]
+                     : 2ull * n;
+    peakBytes =
+        std::max(peakBytes, (bricks + counters[BL_CTR_BRICKS + l + 1]) * sizeof(Brick) + lists * 4);
   }
 
   BrickAtlas& atlas = out.atlas;
-  atlas.voxelSize = grid.voxelSize;
-  atlas.origin = grid.origin;
-  atlas.leafLevel = grid.leafLevel;
-  atlas.band = grid.band;
-  atlas.quantBits = grid.quantBits;
-  atlas.coords.resize(level.bricks.size());
-  atlas.editCounts.resize(level.bricks.size());
-  for (size_t b = 0; b < level.bricks.size(); ++b) {
-    atlas.coords[b] = {level.bricks[b].coord.x, level.bricks[b].coord.y, level.bricks[b].coord.z};
-    atlas.editCounts[b] = level.bricks[b].list.y;
+  passes::setAtlasHeader(atlas, grid);
+  const Brick* leaves = r.memory.as<Brick>(plan.leafBricks);
+  atlas.coords.resize(leafBricks);
+  atlas.editCounts.resize(leafBricks);
+  for (uint32_t b = 0; b < leafBricks; ++b) {
+    atlas.coords[b] = {leaves[b].coord.x, leaves[b].coord.y, leaves[b].coord.z};
+    atlas.editCounts[b] = leaves[b].list.y;
   }
-  atlas.samples.assign(level.bricks.size() * BL_BRICK_SAMPLE_COUNT * atlas.bytesPerSample(), 0);
-  t0 = Clock::now();
-  if (options.color) atlas.colors.assign(level.bricks.size() * BL_BRICK_SAMPLE_COUNT, 0);
-  evaluateBricks(grid.levelConstants(grid.leafLevel), edits, level, options.color, atlas, threads);
-  report.addTiming("evaluate_bricks", msSince(t0));
-  if (options.mesh) {  // mesh_count, the scans and mesh_emit (core/mesh/extract_mesh.cpp)
-    t0 = Clock::now();
-    out.mesh = mesh::extractMeshSoup(atlas, threads);
-    report.addTiming("mesh", msSince(t0));
-  }
+  const passes::ResourceDesc& image = plan.resource(plan.atlas);
+  const uint32_t texelBytes = image.format == passes::ImageFormat::R16Snorm ? 2 : 1;
+  atlas.samples.resize(size_t(leafBricks) * BL_BRICK_SAMPLE_COUNT * texelBytes);
+  const uint64_t row = uint64_t(image.extent[0]) * texelBytes;
+  passes::unpackAtlasSlots({.texels = r.memory.bytes(plan.atlas),
+                            .rowPitch = row,
+                            .slicePitch = row * image.extent[1],
+                            .texelBytes = texelBytes},
+                           leafBricks, plan.atlasSlots, atlas.samples.data(), threads);
+  auto read = [&](passes::ResourceId id, uint64_t offset,
+                  uint64_t bytes) -> Result<std::vector<uint8_t>> {
+    const uint8_t* from = r.memory.bytes(id) + offset;
+    return std::vector<uint8_t>(from, from + bytes);
+  };
+  if (auto s = passes::readColors(plan, leafBricks, atlas, read); !s) return s.failure();
+  if (auto s = passes::readMesh(plan, counters, leafBricks, out.mesh, read); !s) return s.failure();
+  if (options.mesh) out.mesh.colors = atlas.hasColors();
 
-  EditsPerBrick& s = report.editsPerBrick;
-  if (!level.bricks.empty()) {
-    s.min = UINT32_MAX;
-    for (const Brick& b : level.bricks) {
-      s.min = std::min(s.min, b.list.y);
-      s.max = std::max(s.max, b.list.y);
-      s.total += b.list.y;
-    }
-    s.mean = double(s.total) / double(level.bricks.size());
-  }
+  report.editsPerBrick = passes::editsPerBrick({leaves, leafBricks});
   report.memoryBytes = {{"edits", uint64_t(n) * sizeof(Edit)},
                         {"bricks_and_lists_peak", peakBytes},
                         {"atlas", atlas.samples.size()}};
   if (options.color) report.memoryBytes.emplace_back("colors", atlas.colors.size() * 4);
+  passes::reportProgress(progress, report, grid);
   return out;
 }
 
