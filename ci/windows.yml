@@ -7,7 +7,8 @@
 # what a Windows runner should do; expect to fix details (tool versions, paths) the first time
 # it runs. Nothing in the repository claims it passed.
 #
-# What it does: an MSVC build of bricklayer.exe with the D3D12 backend (no Vulkan, no viewer),
+# What it does: an MSVC build of bricklayer.exe with the D3D12 backend and the GLFW viewer over
+# its D3D12 window presenter (GLFW and imgui from vcpkg; no Vulkan),
 # then the D3D12 compute conformance tests on WARP (tests/d3d12: `bricklayer compare --backends
 # d3d12,cpu --device warp --validation` on the bundled, drops and random scenes — byte-identical
 # atlases, no debug-layer error), a D3D12 render on WARP and a 3-frame D3D12 viewer screenshot
@@ -39,9 +40,9 @@ jobs:
           "C:\VulkanSDK\Bin" | Out-File -FilePath $env:GITHUB_PATH -Append
           "VULKAN_SDK=C:\VulkanSDK" | Out-File -FilePath $env:GITHUB_ENV -Append
 
-      - name: "Libraries (vcpkg: nlohmann-json, stb, directx-headers)"
+      - name: "Libraries (vcpkg: nlohmann-json, stb, directx-headers; glfw3 + imgui for the viewer)"
         run: |
-          & "$env:VCPKG_INSTALLATION_ROOT\vcpkg.exe" install nlohmann-json stb directx-headers --triplet x64-windows
+          & "$env:VCPKG_INSTALLATION_ROOT\vcpkg.exe" install nlohmann-json stb directx-headers glfw3 "imgui[glfw-binding,dx12-binding]" --triplet x64-windows
 
       - name: D3D12 debug layer (Graphics Tools optional feature, for --validation)
         run: |
