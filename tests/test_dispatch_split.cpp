@@ -183,5 +183,35 @@ TEST(DispatchSplit, RangeLengthModel) {
   EXPECT_LE((items + len - 1) / len, passes::kMaxRanges);
 }
 
+// A range wider than one row of the dispatch grid (BL_DISPATCH_WIDTH workgroups) is whole rows:
+// write_args' grid covers whole rows, so a partial last row would run the next range's first
+// items a second time, concurrently with that range.
+TEST(DispatchSplit, RangesWiderThanARowAreWholeRows) {
+  using passes::rangeLength;
+  struct Case {
+    ShaderId shader;
+    uint32_t edits;
+    uint32_t align;
+  };
+  for (const Case& c : {Case{ShaderId::EvaluateBricks8, 3, 1}, Case{ShaderId::EvaluateBricks8, 1, 1},
+                        Case{ShaderId::CountChildren, 5, 1},
+                        Case{ShaderId::CullEditsCountLeaf, 7, 64}}) {
+    for (uint32_t items : {3u << 20, 10000000u, 100000000u}) {
+      const uint32_t len = rangeLength(c.shader, c.edits, items, 1ull << 30, c.align);
+      const uint64_t row = uint64_t(BL_DISPATCH_WIDTH) * c.align;
+      SCOPED_TRACE(std::string(passes::shaderVariantName(c.shader)) + ", " +
+                   std::to_string(items) + " items: length " + std::to_string(len));
+      EXPECT_EQ(len % c.align, 0u);
+      if (len < items && len > row) {
+        EXPECT_EQ(len % row, 0u);
+      }
+      EXPECT_LE((uint64_t(items) + len - 1) / len, passes::kMaxRanges);
+    }
+  }
+  // evaluate_bricks with 3 edits: 2^30 / 1536 = 699050 bricks, 21.3 rows, down to 21 rows.
+  EXPECT_EQ(rangeLength(ShaderId::EvaluateBricks8, 3, 10000000, 1ull << 30, 1),
+            21u * BL_DISPATCH_WIDTH);
+}
+
 }  // namespace
 }  // namespace bl

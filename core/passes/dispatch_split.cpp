@@ -41,6 +41,17 @@ uint32_t rangeLength(ShaderId shader, uint32_t editCount, uint64_t maxItems, uin
   // At most kMaxRanges ranges: longer ones beyond that (dispatch_split.h).
   const uint64_t fewest = (whole + kMaxRanges - 1) / kMaxRanges;
   if (length < fewest) length = (fewest + itemAlign - 1) / itemAlign * itemAlign;
+  // A range of more than BL_DISPATCH_WIDTH workgroups is dispatched as a grid BL_DISPATCH_WIDTH
+  // wide (write_args), which covers whole rows of it: groups past the range's end would run
+  // the next range's first items again, concurrently with that range (ranges after the first
+  // have no barrier, and cull_edits_write is not idempotent: it clears what it reads). Such a
+  // range is therefore a whole number of rows; only the last range may end inside one, where
+  // the passes' bound (the item count) stops the overshoot.
+  const uint64_t row = uint64_t(BL_DISPATCH_WIDTH) * itemAlign;
+  if (length > row && length < whole) {
+    const uint64_t down = length / row * row;
+    length = (whole + down - 1) / down <= kMaxRanges ? down : (length + row - 1) / row * row;
+  }
   return uint32_t(std::min(length, whole));
 }
 
