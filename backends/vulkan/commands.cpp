@@ -72,6 +72,20 @@ void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags src, VkAccessFlags 
   vkCmdPipelineBarrier(cmd, src, dst, 0, 1, &b, 0, nullptr, 0, nullptr);
 }
 
+void imageLayoutBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
+                        VkAccessFlags srcAccess, VkAccessFlags dstAccess,
+                        VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
+  auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
+  ib.srcAccessMask = srcAccess;
+  ib.dstAccessMask = dstAccess;
+  ib.oldLayout = from;
+  ib.newLayout = to;
+  ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  ib.image = image;
+  ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &ib);
+}
+
 Result<std::unique_ptr<TimestampQueries>> TimestampQueries::create(const Device& device,
                                                                    uint32_t count) {
   std::unique_ptr<TimestampQueries> t(new TimestampQueries());

@@ -35,6 +35,10 @@ class CommandContext {
 // A global memory barrier between stages (construction's passes touch whole buffers).
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags src, VkAccessFlags srcAccess,
                    VkPipelineStageFlags dst, VkAccessFlags dstAccess);
+// A layout transition of a whole single-mip, single-layer colour image, and nothing else.
+void imageLayoutBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
+                        VkAccessFlags srcAccess, VkAccessFlags dstAccess,
+                        VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage);
 
 class TimestampQueries {
  public:

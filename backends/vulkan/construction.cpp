@@ -293,15 +293,7 @@ Status Construction::readBack(const GpuBuild& build, bool samples, std::vector<g
     auto layoutBarrier = [&](VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
                              VkAccessFlags dstAccess, VkPipelineStageFlags src,
                              VkPipelineStageFlags dst) {
-      auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
-      ib.srcAccessMask = srcAccess;
-      ib.dstAccessMask = dstAccess;
-      ib.oldLayout = from;
-      ib.newLayout = to;
-      ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      ib.image = build.atlas.handle();
-      ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-      vkCmdPipelineBarrier(*cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &ib);
+      imageLayoutBarrier(*cmd, build.atlas.handle(), from, to, srcAccess, dstAccess, src, dst);
     };
     layoutBarrier(VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                   VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,

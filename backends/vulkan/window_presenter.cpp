@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "buffer.h"
+#include "commands.h"
 #include "device.h"
 #include "render.h"
 #include "render_pipeline.h"
@@ -24,15 +25,7 @@ void recordPresentCopy(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t 
                        VkBuffer shot, const UiPass* ui, int index) {
   auto barrier = [&](VkImageLayout from, VkImageLayout to, VkAccessFlags src, VkAccessFlags dstA,
                      VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
-    auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
-    ib.srcAccessMask = src;
-    ib.dstAccessMask = dstA;
-    ib.oldLayout = from;
-    ib.newLayout = to;
-    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    ib.image = dst;
-    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &ib);
+    imageLayoutBarrier(cmd, dst, from, to, src, dstA, srcStage, dstStage);
   };
   barrier(VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
           VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
