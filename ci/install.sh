@@ -10,6 +10,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-cross spirv-tools vulkan-validationlayers
   directx-headers-dev libglfw3-dev libimgui-dev libglm-dev nlohmann-json3-dev libstb-dev libgtest-dev
+  libcli11-dev libtbb-dev
   libopenvdb-dev libopenvdb-tools libboost-iostreams-dev
   xvfb xauth g++-mingw-w64-x86-64
   clang-14 libclang-rt-14-dev  # the fuzz build (ci/build-fuzz.sh): clang's libFuzzer, ASan, UBSan
