@@ -76,6 +76,9 @@ static_assert(sizeof(WriteAabbsConstants) == 64 && offsetof(WriteAabbsConstants,
               offsetof(WriteAabbsConstants, originY) == 52 &&
               offsetof(WriteAabbsConstants, originZ) == 56 &&
               offsetof(WriteAabbsConstants, voxelSize) == 60);
+static_assert(sizeof(LoadAtlasConstants) == 16 && offsetof(LoadAtlasConstants, brickCount) == 0 &&
+              offsetof(LoadAtlasConstants, atlasSlotsX) == 4 &&
+              offsetof(LoadAtlasConstants, atlasSlotsY) == 8);
 static_assert(sizeof(SqrtCheckConstants) == 16 && offsetof(SqrtCheckConstants, count) == 0 &&
               offsetof(SqrtCheckConstants, stride) == 4);
 

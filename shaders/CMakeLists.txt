@@ -49,6 +49,8 @@ set(BL_SHADER_VARIANTS
   "mesh_count_16|mesh_count|BL_ATLAS_BITS=16"
   "mesh_emit_8|mesh_emit|BL_ATLAS_BITS=8"
   "mesh_emit_16|mesh_emit|BL_ATLAS_BITS=16"
+  "load_atlas_8|load_atlas|BL_ATLAS_BITS=8"    # a saved atlas into the image (render F.brk)
+  "load_atlas_16|load_atlas|BL_ATLAS_BITS=16"
   "sqrt_check|sqrt_check|"  # a self-check of blSqrt with perturbed guesses (not a pass)
   "trace_rayquery|trace_rayquery|"  # render step (GL_EXT_ray_query: SPIR-V 1.4+, vulkan1.2 gives 1.5)
   "trace_cells|trace_cells|"      # render step, compute path: the cell table from the leaf bricks

@@ -25,6 +25,9 @@ layout(std430, set = 0, binding = BL_SLOT_SRC_BRICKS) readonly buffer SrcBricksB
 #ifdef BL_USE_SRC_LISTS
 layout(std430, set = 0, binding = BL_SLOT_SRC_LISTS) readonly buffer SrcListsBuffer { uint srcLists[]; };
 #endif
+#ifdef BL_USE_SAMPLES
+layout(std430, set = 0, binding = BL_SLOT_SAMPLES) readonly buffer SamplesBuffer { uint samples[]; };
+#endif
 #ifdef BL_USE_COUNTERS
 layout(std430, set = 0, binding = BL_SLOT_COUNTERS) buffer CountersBuffer { uint counters[]; };
 #endif

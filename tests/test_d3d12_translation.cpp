@@ -33,12 +33,12 @@ TEST(D3D12Translation, RootLayoutFollowsTheBindingScheme) {
   const auto& srv = layout.parameter(RootParameterKind::SrvTable);
   const auto& uav = layout.parameter(RootParameterKind::UavTable);
   EXPECT_EQ(srv.baseRegister, uint32_t(BL_SLOT_EDITS));     // t0
-  EXPECT_EQ(srv.entries.size(), 3u);                        // t0..t2
+  EXPECT_EQ(srv.entries.size(), 4u);                        // t0..t3
   EXPECT_EQ(uav.baseRegister, uint32_t(BL_SLOT_COUNTERS));  // u16
   EXPECT_EQ(uav.entries.size(), 13u);                       // u16..u28
   EXPECT_EQ(srv.heapOffset, 0u);
-  EXPECT_EQ(uav.heapOffset, 3u);
-  EXPECT_EQ(layout.descriptorsPerPass, 16u);
+  EXPECT_EQ(uav.heapOffset, 4u);
+  EXPECT_EQ(layout.descriptorsPerPass, 17u);
   EXPECT_LE(layout.costInDwords(), 64u);  // D3D12's root-signature limit
   EXPECT_EQ(layout.costInDwords(), 22u);
 
@@ -57,7 +57,7 @@ TEST(D3D12Translation, RootLayoutFollowsTheBindingScheme) {
     EXPECT_EQ(index, table.heapOffset + s.binding - table.baseRegister) << s.role;
     EXPECT_TRUE(indices.insert(index).second) << s.role << ": descriptor shared with another slot";
   }
-  EXPECT_EQ(layout.descriptorIndex(BL_SLOT_ATLAS), 3u + 6u);
+  EXPECT_EQ(layout.descriptorIndex(BL_SLOT_ATLAS), 4u + 6u);
   EXPECT_EQ(uav.entries[BL_SLOT_ATLAS - BL_SLOT_COUNTERS].view, ViewKind::Texture3DSint);
 }
 

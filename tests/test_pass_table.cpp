@@ -33,7 +33,8 @@ std::string shaderFile(ShaderId id) {
   const std::string variant = passes::shaderVariantName(id);
   for (const char* file : {"count_children", "scan_blocks", "scan_add", "check_budget",
                            "write_args", "build_children", "cull_edits_count", "cull_edits_write",
-                           "evaluate_bricks", "write_aabbs", "mesh_count", "mesh_emit"})
+                           "evaluate_bricks", "write_aabbs", "mesh_count", "mesh_emit",
+                           "load_atlas"})
     if (variant.rfind(file, 0) == 0) return file;
   return variant;
 }

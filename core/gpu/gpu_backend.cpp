@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "../grid.h"
+#include "../system_memory.h"
 #include "../passes/gpu_report.h"
 
 namespace bl {
@@ -88,6 +89,28 @@ Result<BuildOutput> GpuBackend::buildWithReadback(const Scene& scene, const Buil
   report.editsPerBrick = passes::editsPerBrick(leaves);
   passes::reportProgress(progress, report, grid);
   return out;
+}
+
+Status GpuBackend::load(const BrickAtlas& atlas, uint32_t slotCapacity) {
+  GpuReplayer& gpu = *m_replayer;
+  gpu.release();
+  passes::PlanLimits limits = gpu.planLimits();
+  if (m_memoryLimit && (limits.memoryBytes == 0 || m_memoryLimit < limits.memoryBytes)) {
+    limits.memoryBytes = m_memoryLimit;
+    limits.memorySource = "--gpu-memory; " + limits.memorySource;
+  }
+  auto plan = passes::planAtlasLoad(atlas, limits, slotCapacity);
+  if (!plan) return plan.failure();
+  if (const uint64_t need = passes::planBytes(*plan); limits.memoryBytes && need > limits.memoryBytes)
+    return Error{"the atlas needs " + bytesText(need) + " of GPU memory to render, more than the " +
+                 bytesText(limits.memoryBytes) + " available (" +
+                 (limits.memorySource.empty() ? "device memory" : limits.memorySource) + ")"};
+  auto ran = gpu.run(*plan, AtlasReadback::Bricks);
+  if (!ran) {
+    gpu.release();
+    return ran.failure();
+  }
+  return Ok{};
 }
 
 Result<render::RenderStep> GpuBackend::planRender(const BrickAtlas& atlas,

@@ -33,6 +33,11 @@ class GpuBackend final : public ConstructionBackend {
                                         const ProgressFn& progress,
                                         AtlasReadback readback) override;
 
+  // Puts a saved atlas (with its samples: a .brk file's) on the GPU as a build would have left
+  // it (passes::planAtlasLoad), so that render() traces it; it replaces the last build.
+  // `slotCapacity`: atlas slots (0: the atlas's bricks), see planAtlasLoad.
+  Status load(const BrickAtlas& atlas, uint32_t slotCapacity = 0);
+
   // The trace path `requested` resolves to here, or why the device cannot trace.
   Result<TracePath> chooseTracePath(TracePath requested) const {
     return m_replayer->chooseTracePath(requested);

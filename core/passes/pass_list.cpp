@@ -58,12 +58,15 @@ constexpr VariantInfo kVariants[kShaderCount] = {
     {"mesh_count_16", "mesh_count"},
     {"mesh_emit_8", "mesh_emit"},
     {"mesh_emit_16", "mesh_emit"},
+    {"load_atlas_8", "load_atlas"},
+    {"load_atlas_16", "load_atlas"},
 };
 
 constexpr SlotInfo kSlots[] = {
     {BL_SLOT_EDITS, "edits", SlotType::StorageBuffer},
     {BL_SLOT_SRC_BRICKS, "src_bricks", SlotType::StorageBuffer},
     {BL_SLOT_SRC_LISTS, "src_lists", SlotType::StorageBuffer},
+    {BL_SLOT_SAMPLES, "samples", SlotType::StorageBuffer},
     {BL_SLOT_COUNTERS, "counters", SlotType::StorageBuffer},
     {BL_SLOT_BRICKS, "bricks", SlotType::StorageBuffer},
     {BL_SLOT_LISTS, "lists", SlotType::StorageBuffer},
@@ -223,6 +226,33 @@ class Planner {
   const PlanLimits& m_limits;
 };
 
+// The atlas image of `bricks` slots: as flat as the device allows (x first), 8 texels per
+// brick per axis; sets plan.atlasSlots and plan.atlas.
+Status addAtlas(ConstructionPlan& plan, uint32_t bricks, uint32_t quantBits,
+                const PlanLimits& limits) {
+  const uint32_t s = std::max(1u, limits.maxAtlasSlotsPerAxis);
+  uint32_t nx = std::min(bricks, s);
+  uint32_t ny = std::min((bricks + nx - 1) / nx, s);
+  uint64_t nz = (uint64_t(bricks) + uint64_t(nx) * ny - 1) / (uint64_t(nx) * ny);
+  if (nz > s) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "an atlas of %u bricks does not fit one 3D image of %u bricks per axis", bricks,
+                  s);
+    return Error{buf};
+  }
+  plan.atlasSlots = {nx, ny, uint32_t(nz)};
+  ResourceDesc d;
+  d.name = "atlas";
+  d.kind = ResourceKind::Image3D;
+  d.extent = {nx * BL_BRICK_SAMPLES, ny * BL_BRICK_SAMPLES, uint32_t(nz) * BL_BRICK_SAMPLES};
+  d.format = quantBits == 16 ? ImageFormat::R16Snorm : ImageFormat::R8Snorm;
+  d.readback = true;
+  plan.resources.push_back(std::move(d));
+  plan.atlas = ResourceId{uint32_t(plan.resources.size() - 1)};
+  return Ok{};
+}
+
 // The mesh export after the leaf level (core/mesh/extract_mesh.cpp runs the same steps):
 // mesh_count, a scan of the vertex counts and one of the triangle counts, the two capacity
 // checks, and mesh_emit from arguments written after them.
@@ -378,29 +408,7 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   pl.m_args = pl.buffer("dispatch_args", 16);  // sized below, once the blocks are counted
   pl.desc(pl.m_args).indirectArgs = true;
 
-  // The atlas: as flat as the device allows (x first), 8 texels per brick per axis.
-  {
-    const uint32_t s = std::max(1u, limits.maxAtlasSlotsPerAxis);
-    uint32_t nx = std::min(caps.bricks, s);
-    uint32_t ny = std::min((caps.bricks + nx - 1) / nx, s);
-    uint64_t nz = (uint64_t(caps.bricks) + uint64_t(nx) * ny - 1) / (uint64_t(nx) * ny);
-    if (nz > s) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf,
-                    "an atlas of %u bricks does not fit one 3D image of %u bricks per axis",
-                    caps.bricks, s);
-      return Error{buf};
-    }
-    plan.atlasSlots = {nx, ny, uint32_t(nz)};
-    ResourceDesc d;
-    d.name = "atlas";
-    d.kind = ResourceKind::Image3D;
-    d.extent = {nx * BL_BRICK_SAMPLES, ny * BL_BRICK_SAMPLES, uint32_t(nz) * BL_BRICK_SAMPLES};
-    d.format = grid.quantBits == 16 ? ImageFormat::R16Snorm : ImageFormat::R8Snorm;
-    d.readback = true;
-    plan.resources.push_back(std::move(d));
-    plan.atlas = ResourceId{uint32_t(plan.resources.size() - 1)};
-  }
+  if (auto a = addAtlas(plan, caps.bricks, grid.quantBits, limits); !a) return a.failure();
   plan.aabbs = pl.buffer("aabbs", uint64_t(caps.bricks) * 6 * sizeof(float));
   plan.color = options.color;
   plan.colors = pl.buffer(
@@ -506,6 +514,87 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   if (options.mesh) planMesh(pl, plan, grid, argsOfLevel);
 
   pl.desc(pl.m_args).bytes = uint64_t(pl.m_argsBlocks) * BL_ARGS_BLOCK * sizeof(DispatchArgs);
+  return plan;
+}
+
+Result<ConstructionPlan> planAtlasLoad(const BrickAtlas& atlas, const PlanLimits& limits,
+                                       uint32_t slotCapacity) {
+  const uint32_t count = uint32_t(atlas.brickCount());
+  if (atlas.brickCount() == 0) return Error{"the atlas has no bricks: nothing to render"};
+  if (atlas.brickCount() > UINT32_MAX / BL_BRICK_SAMPLE_COUNT)
+    return Error{"the atlas has more bricks than a GPU build can hold"};
+  if (!atlas.hasSamples()) return Error{"the atlas holds no samples (they stayed on a GPU)"};
+  if (atlas.leafLevel > BL_MAX_LEVELS) return Error{"the atlas's leaf level is out of range"};
+  ConstructionPlan plan;
+  plan.capacities.bricks = count;
+  plan.leafLevel = atlas.leafLevel;
+  Planner pl(plan, limits);
+
+  // The leaf bricks as a construction leaves them: coordinates, and the edit count the edits
+  // heatmap shows (0 for an atlas read from a file, which stores none).
+  plan.leafBricks = pl.buffer("leaf_bricks", uint64_t(count) * sizeof(Brick));
+  {
+    std::vector<Brick> leaves(count);
+    for (uint32_t b = 0; b < count; ++b) {
+      const auto& c = atlas.coords[b];
+      const uint32_t edits = b < atlas.editCounts.size() ? atlas.editCounts[b] : 0;
+      leaves[b] = Brick{uvec4(c[0], c[1], c[2], 0), uvec4(0, edits, 0, 0)};
+    }
+    pl.desc(plan.leafBricks).initial = InitialData::Upload;
+    pl.desc(plan.leafBricks).data = bytesOf(leaves.data(), leaves.size());
+  }
+  plan.counters = pl.buffer("counters", BL_CTR_COUNT * 4);
+  {
+    std::vector<uint32_t> c(BL_CTR_COUNT, 0);
+    c[BL_CTR_BRICKS + plan.leafLevel] = count;
+    pl.desc(plan.counters).initial = InitialData::Upload;
+    pl.desc(plan.counters).data = bytesOf(c.data(), c.size());
+    pl.desc(plan.counters).readback = true;
+  }
+  pl.m_counters = plan.counters;
+  // The samples as the file holds them (brick order), whole words.
+  const ResourceId samples = pl.buffer("samples", atlas.samples.size());
+  pl.desc(samples).initial = InitialData::Upload;
+  pl.desc(samples).data.assign(atlas.samples.begin(), atlas.samples.end());
+  if (auto a = addAtlas(plan, std::max(count, slotCapacity), atlas.quantBits, limits); !a)
+    return a.failure();
+  plan.aabbs = pl.buffer("aabbs", uint64_t(count) * 6 * sizeof(float));
+  plan.color = atlas.hasColors();
+  plan.colors = pl.buffer("colors", plan.color ? uint64_t(count) * BL_BRICK_SAMPLE_COUNT * 4 : 4);
+  if (plan.color) {
+    pl.desc(plan.colors).initial = InitialData::Upload;
+    pl.desc(plan.colors).data = bytesOf(atlas.colors.data(), atlas.colors.size());
+  }
+  plan.edits = pl.buffer("edits", 16);  // bound by no pass; a plan always names one
+  pl.m_args = pl.buffer("dispatch_args", 16);
+  pl.desc(pl.m_args).indirectArgs = true;
+  if (!pl.m_error.empty()) return Error{pl.m_error};
+
+  // Direct dispatches: the counts are known here. Group counts past BL_DISPATCH_WIDTH continue
+  // along y, as write_args lays them out (the shaders rebuild the linear index).
+  auto groupsOf = [](uint64_t threads) {
+    const uint64_t groups = (threads + BL_WG_LINEAR - 1) / BL_WG_LINEAR;
+    const uint64_t x = std::min<uint64_t>(groups, BL_DISPATCH_WIDTH);
+    return std::array<uint32_t, 3>{uint32_t(x), uint32_t((groups + x - 1) / x), 1};
+  };
+  const bool wide = atlas.quantBits == 16;
+  Pass& load = pl.pass(wide ? ShaderId::LoadAtlas16 : ShaderId::LoadAtlas8, "load_atlas",
+                       {{BL_SLOT_SAMPLES, samples}, {BL_SLOT_ATLAS, plan.atlas}},
+                       glsl::LoadAtlasConstants{.brickCount = count,
+                                                .atlasSlotsX = plan.atlasSlots[0],
+                                                .atlasSlotsY = plan.atlasSlots[1]});
+  load.dispatch.groups = groupsOf(uint64_t(count) * BL_BRICK_SAMPLE_COUNT / (wide ? 2 : 4));
+  // write_aabbs reads only the level's index of its LevelConstants (the leaf brick count).
+  Pass& aabb = pl.pass(ShaderId::WriteAabbs, levelLabel("write_aabbs", plan.leafLevel),
+                       {{BL_SLOT_SRC_BRICKS, plan.leafBricks},
+                        {BL_SLOT_COUNTERS, plan.counters},
+                        {BL_SLOT_AABBS, plan.aabbs}},
+                       glsl::WriteAabbsConstants{.level = {.index = plan.leafLevel},
+                                                 .originX = float(atlas.origin[0]),
+                                                 .originY = float(atlas.origin[1]),
+                                                 .originZ = float(atlas.origin[2]),
+                                                 .voxelSize = float(atlas.voxelSize)});
+  aabb.dispatch.groups = groupsOf(count);
   return plan;
 }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "../../shaders/shared/bl_passes.h"
+#include "../atlas.h"
 #include "../gpu_types.h"
 #include "../grid.h"
 #include "../result.h"
@@ -54,8 +55,11 @@ enum class ShaderId : uint32_t {
   MeshCount16,
   MeshEmit8,
   MeshEmit16,
+  // A saved atlas into the image (planAtlasLoad), 8 / 16 bits.
+  LoadAtlas8,
+  LoadAtlas16,
 };
-constexpr uint32_t kShaderCount = 26;
+constexpr uint32_t kShaderCount = 28;
 
 // The evaluate_bricks variant of a kernel and storage width.
 ShaderId evaluateBricksShader(EvalKernel kernel, uint32_t quantBits);
@@ -179,5 +183,16 @@ struct ConstructionPlan {
 Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& options,
                                           const std::vector<glsl::Edit>& edits,
                                           const Capacities& capacities, const PlanLimits& limits);
+
+// The plan that puts a saved atlas (a .brk file's, with its samples) on a GPU as a construction
+// would have left it, so that the render step can trace it: the leaf bricks, counters and
+// colours uploaded, the samples uploaded and stored into the atlas image by load_atlas, and the
+// AABBs written by write_aabbs, the construction's own pass. Errors: no bricks, no samples.
+// The atlas image has max(bricks, slotCapacity) slots: the render step samples it through
+// coordinates normalized by its extent, so only an image of a build's own slot count
+// (Capacities::bricks) renders that build's image bit for bit; any size renders the same
+// surface (tests/conformance/test_atlas_load.cpp).
+Result<ConstructionPlan> planAtlasLoad(const BrickAtlas& atlas, const PlanLimits& limits,
+                                       uint32_t slotCapacity = 0);
 
 }  // namespace bl::passes

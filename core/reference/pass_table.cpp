@@ -39,6 +39,8 @@ constexpr Row kTable[] = {
     {ShaderId::MeshCount16, {"meshCount", meshCount}},
     {ShaderId::MeshEmit8, {"meshEmit", meshEmit}},
     {ShaderId::MeshEmit16, {"meshEmit", meshEmit}},
+    {ShaderId::LoadAtlas8, {"loadAtlas", loadAtlas}},
+    {ShaderId::LoadAtlas16, {"loadAtlas", loadAtlas}},
 };
 static_assert(std::size(kTable) == passes::kShaderCount, "one row per shader variant");
 

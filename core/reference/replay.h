@@ -106,5 +106,6 @@ void evaluateBricks(const PassRun& r);
 void writeAabbs(const PassRun& r);
 void meshCount(const PassRun& r);
 void meshEmit(const PassRun& r);
+void loadAtlas(const PassRun& r);
 
 }  // namespace bl::reference

@@ -23,6 +23,7 @@
 #define BL_SLOT_EDITS BL_SRV(0)       // Edit[]: the scene, grid-relative evaluation form
 #define BL_SLOT_SRC_BRICKS BL_SRV(1)  // Brick[]: the bricks a pass reads (parents / leaves)
 #define BL_SLOT_SRC_LISTS BL_SRV(2)   // uint[]: the edit lists of those bricks
+#define BL_SLOT_SAMPLES BL_SRV(3)     // uint[]: stored samples in brick order (load_atlas)
 #define BL_SLOT_COUNTERS BL_UAV(0)    // uint[BL_CTR_COUNT]: counts and the overflow record
 #define BL_SLOT_BRICKS BL_UAV(1)      // Brick[]: the bricks a pass writes
 #define BL_SLOT_LISTS BL_UAV(2)       // uint[]: the edit lists a pass writes
@@ -173,6 +174,15 @@ struct WriteAabbsConstants {
   float originY;
   float originZ;
   float voxelSize;       // the voxel size in world units
+};
+
+// load_atlas: a saved atlas's samples (a .brk file's, brick order, packed 4 (8-bit) or 2
+// (16-bit) to a word, little-endian) into the atlas image, slots as in EvaluateBricksConstants.
+struct LoadAtlasConstants {
+  uint brickCount;   // bricks to load
+  uint atlasSlotsX;  // atlas slots per row
+  uint atlasSlotsY;  // atlas rows per layer
+  uint pad0;
 };
 
 // sqrt_check (a self-check, not a construction pass; tests/conformance/test_sqrt_check.cpp).

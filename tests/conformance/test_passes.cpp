@@ -92,6 +92,21 @@ TEST(Passes, BindingsMatchShaderReflection) {
                 << p.label << ": bindings differ between passes of one shader";
           }
         }
+  // The load plan of a saved atlas (render F.brk on a GPU), 8 and 16 bits.
+  for (uint32_t bits : {8u, 16u}) {
+    BrickAtlas atlas;
+    atlas.quantBits = bits;
+    atlas.coords = {{0, 0, 0}, {1, 0, 0}};
+    atlas.samples.assign(atlas.coords.size() * 512 * (bits / 8), 0);
+    auto plan = passes::planAtlasLoad(atlas, passes::PlanLimits{256, 1ull << 31});
+    ASSERT_TRUE(plan.ok()) << plan.error();
+    for (const passes::Pass& p : plan->passes) {
+      std::set<uint32_t> slots;
+      for (const passes::Binding& b : p.bindings) slots.insert(b.slot);
+      auto [it, inserted] = used.emplace(p.shader, slots);
+      EXPECT_EQ(it->second, slots) << p.label << ": bindings differ between passes of one shader";
+    }
+  }
   EXPECT_EQ(used.size(), passes::kShaderCount) << "every shader variant is used by some plan";
 
   for (auto& [shader, slots] : used) {
