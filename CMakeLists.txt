@@ -23,6 +23,9 @@ endif()
 # two folders go on the include path). Empty: the Windows SDK's own headers (MSVC).
 set(BL_DIRECTX_HEADERS_DIR "" CACHE PATH "Root of DirectX-Headers' include tree (directx/, dxguids/)")
 
+# bl_export_dependency(): packages the installed CMake package looks for (cmake/bl_install.cmake).
+include(cmake/bl_package.cmake)
+
 # Our own targets: strict warnings, and no floating-point contraction anywhere. The CPU reference
 # must not fuse a*b+c into FMA (GPU results are compared with it bit for bit); never -ffast-math.
 function(bl_target_defaults target)
@@ -56,6 +59,7 @@ else()
   find_package(PkgConfig REQUIRED)
 endif()
 find_package(Threads REQUIRED)
+bl_export_dependency(Threads)
 if(BL_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
@@ -72,6 +76,7 @@ else()
   find_package(nlohmann_json 3 REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 endif()
+bl_export_dependency(nlohmann_json 3)  # bl_core links it PUBLIC
 
 # Vulkan: headers only (volk loads libvulkan at run time); volk is compiled from its source.
 if(BL_WITH_VULKAN AND CMAKE_CROSSCOMPILING AND BL_CROSS_HEADERS_DIR)
@@ -148,3 +153,7 @@ if(BL_D3D12_CONFORMANCE)
   enable_testing()
   add_subdirectory(tests/d3d12)
 endif()
+
+# cmake --install: the CLI, the libraries, their headers and the CMake package (docs/LIBRARY.md),
+# and the test that builds a program against them (tests/install). Last: every target exists.
+include(cmake/bl_install.cmake)
