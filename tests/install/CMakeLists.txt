@@ -22,5 +22,6 @@ endif()
 add_test(NAME library_doc_example
          COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/LIBRARY.md
                  -DSOURCE=${PROJECT_SOURCE_DIR}/tests/install_consumer/main.cpp
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/doc_example.cpp
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_example.cmake)
 set_tests_properties(library_doc_example PROPERTIES LABELS "unit")

@@ -1,6 +1,7 @@
 # check_doc_example.cmake — the library_doc_example test: the first ```cpp block of DOC
-# (docs/LIBRARY.md) must equal SOURCE (tests/install_consumer/main.cpp), byte for byte.
-#   cmake -DDOC=... -DSOURCE=... -P check_doc_example.cmake
+# (docs/LIBRARY.md) must equal SOURCE (tests/install_consumer/main.cpp), byte for byte; where
+# not, the block is written to OUT for a diff.
+#   cmake -DDOC=... -DSOURCE=... -DOUT=... -P check_doc_example.cmake
 file(READ ${DOC} doc)
 file(READ ${SOURCE} source)
 string(FIND "${doc}" "\n```cpp\n" begin)
@@ -16,8 +17,7 @@ endif()
 math(EXPR end "${end} + 1")  # the block's last newline is the file's
 string(SUBSTRING "${rest}" 0 ${end} block)
 if(NOT block STREQUAL source)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/doc_example.cpp "${block}")
-  message(FATAL_ERROR "${DOC}'s ```cpp block differs from ${SOURCE} (the block: "
-                      "${CMAKE_CURRENT_BINARY_DIR}/doc_example.cpp; diff them, then copy the "
-                      "file into the doc)")
+  file(WRITE ${OUT} "${block}")
+  message(FATAL_ERROR "${DOC}'s ```cpp block differs from ${SOURCE} (the block: ${OUT}; "
+                      "diff them, then copy the file into the doc)")
 endif()
