@@ -56,3 +56,12 @@ if(TARGET bl_shaders)
     PASS_REGULAR_EXPRESSION "modules that declare a 64-bit float:.*fp64_probe\\.spv")
   set_tests_properties(spirv_no_fp64 spirv_no_fp64_catches_a_double PROPERTIES LABELS "unit")
 endif()
+
+# The figures README.md and docs/FORMATS.md quote (tests/doc_figures/doc_figures.cpp): the quick
+# ones recomputed and compared; `bl_doc_figures --write --root .` rewrites them all.
+add_executable(bl_doc_figures doc_figures/doc_figures.cpp)
+target_link_libraries(bl_doc_figures PRIVATE bl_core)
+bl_target_defaults(bl_doc_figures)
+add_test(NAME DocFigures.Quick
+         COMMAND bl_doc_figures --check --quick --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(DocFigures.Quick PROPERTIES LABELS "docs" TIMEOUT 600)
