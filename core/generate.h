@@ -18,8 +18,9 @@ struct DropsOptions {
 // The benchmark scene, of the seed project's "Drops" kind: a wide shallow pool (a flattened
 // rounded box) with edits - 1 drops (mostly spheres, some capsules; radius 0.03..0.15) in
 // clusters over a region about 4 units wide and 1.5 high, smooth-unioned with blend radii
-// 0.05..0.2, and a few smooth subtracts. The region does not grow with the edit count, so many
-// drops overlap. Brick counts are listed in docs/FORMATS.md (voxel size -> leaf bricks).
+// 0.05..0.2, and a few smooth subtracts, every length then scaled by 1.7 (generate.cpp's
+// kDropsScale; docs/FORMATS.md quotes the scaled sizes). The region does not grow with the edit
+// count, so many drops overlap. Brick counts are listed in docs/FORMATS.md (voxel size -> leaf bricks).
 Scene dropsScene(const DropsOptions& o);
 
 struct RandomSceneOptions {
