@@ -20,14 +20,17 @@ const char* kHelp =
     "Opens a window that shows the scene built and traced on the Vulkan device (ray queries,\n"
     "the ray-tracing pipeline, or compute only: --trace), copied to the window's\n"
     "swapchain on the GPU, with a panel (Dear ImGui): bricks per level, GPU times per pass,\n"
-    "memory, the view, trace path, culling, voxel size, animation and the edit list (select an\n"
-    "edit and change it: the field is rebuilt on the next frame). The scene is reloaded when its\n"
-    "file changes (checked once a second; a bad file keeps the old scene and shows the error);\n"
-    "drop a .json file on the window to open it.\n"
+    "memory, the view, trace path, culling, voxel size, animation and the edit list (add,\n"
+    "duplicate, remove, reorder; select an edit and change it: the field is rebuilt on the next\n"
+    "frame; undo / redo; save). The panel sits along the right edge (drag its left edge to\n"
+    "resize it, collapse it from its title bar); the model is traced into the rest of the\n"
+    "window. The scene is reloaded when its file changes (checked once a second; a bad file\n"
+    "keeps the old scene and shows the error); drop a .json file on the window to open it.\n"
     "\n"
     "mouse and keys: left-drag orbit, right/middle-drag pan, wheel zoom, F frame the bricks,\n"
     "R reset the camera, P screenshot (bricklayer-view-N.png, what the window shows, panel\n"
-    "included), H show/hide the panel, Esc/Q quit\n"
+    "included), H show/hide the panel, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo, Ctrl+S save,\n"
+    "Esc/Q quit\n"
     "\n"
     "options:\n"
     "  --width W, --height H   initial window size (default 960 x 540)\n"
@@ -45,6 +48,10 @@ const char* kHelp =
     "  --no-ui                 start with the panel hidden (screenshots then show only the "
     "render)\n"
     "  --print-stats           print one line per frame (bricks, trace time) to stdout\n"
+    "  --save-to F.json        where Save / Ctrl+S writes the scene (default: the opened file)\n"
+    "  --script F.txt          panel actions at given frames, one a line: FRAME ACTION [ARG];\n"
+    "                          add SHAPE, remove|duplicate|up|down|select I, undo, redo, save,\n"
+    "                          view NAME, collapse, expand (tests; docs/VIEWER.md)\n"
     "  --backend vulkan|d3d12|auto   the GPU API (default auto: Vulkan where a device exists;\n"
     "                          d3d12 in Windows builds: inline ray queries only)\n"
     "  --device N|warp         device index (see bricklayer devices); warp: D3D12's software\n"
@@ -78,6 +85,8 @@ int cmdView(const Args& args) {
   const auto trace = r.value("--trace");
   const bool noUi = r.flag("--no-ui");
   const bool printStats = r.flag("--print-stats");
+  const auto saveTo = r.value("--save-to");
+  const auto script = r.value("--script");
   const BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
   const auto inputs = r.positionals();
   if (r.failed()) return r.fail();
@@ -144,6 +153,8 @@ int cmdView(const Args& args) {
   if (trace) o.trace = *trace;
   o.noUi = noUi;
   o.printStats = printStats;
+  if (saveTo) o.saveTo = *saveTo;
+  if (script) o.script = *script;
   return viewer::run(o);  // app/without/viewer_none.cpp in a build without the viewer
 }
 

@@ -219,7 +219,7 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
   } else if (view == BL_VIEW_ALBEDO) {
     color = isHit ? surfaceAlbedo(hit.brick, local) : skyColor(dir);
   } else if (view == BL_VIEW_EDITS) {
-    linear = true;
+    linear = isHit;  // a data view, as steps; the sky of a miss keeps the sRGB curve (as the CPU)
     color = isHit ? heatColor(float(bricks[hit.brick].list.y) / kEditsHeatmapScale) : skyColor(dir);
   } else if (isHit) {  // BL_VIEW_BRICKS
     uvec4 c = bricks[hit.brick].coord;

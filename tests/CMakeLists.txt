@@ -4,9 +4,13 @@ if(NOT TARGET bl_hlsl)  # no shaders in this build: no embedded HLSL to check
   list(REMOVE_ITEM BL_UNIT_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_d3d12_hlsl.cpp)
 endif()
 # app/orbit_camera.cpp: the viewers' camera, plain math (no window system); app/command_guard.cpp:
-# the CLI's last-resort exception handler.
+# the CLI's last-resort exception handler; app/viewer/edit_{list,history}.cpp, viewer_script.cpp:
+# the viewer's edit list, undo and --script, on Scene only (no ImGui).
 add_executable(bl_unit_tests ${BL_UNIT_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/app/orbit_camera.cpp
-                             ${PROJECT_SOURCE_DIR}/app/command_guard.cpp)
+                             ${PROJECT_SOURCE_DIR}/app/command_guard.cpp
+                             ${PROJECT_SOURCE_DIR}/app/viewer/edit_list.cpp
+                             ${PROJECT_SOURCE_DIR}/app/viewer/edit_history.cpp
+                             ${PROJECT_SOURCE_DIR}/app/viewer/viewer_script.cpp)
 target_link_libraries(bl_unit_tests PRIVATE bl_core bl_vdb bl_d3d12_layout GTest::gtest_main)
 # test_vdb.cpp: the OpenVDB export where this build has it, the one-line refusal where not.
 if(BL_HAVE_OPENVDB)

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/render/legend.h"
+
 namespace bl::app::viewer {
 
 void History::push(float v) {
@@ -20,6 +22,14 @@ float History::max() const {
   return m;
 }
 
+float panelMaxWidth(float displayWidth) { return std::max(1.0f, displayWidth * 0.6f); }
+float panelMinWidth(float displayWidth) {
+  return std::min(PanelControls::kPanelMinWidth, panelMaxWidth(displayWidth));
+}
+float clampPanelWidth(float width, float displayWidth) {
+  return std::clamp(width, panelMinWidth(displayWidth), panelMaxWidth(displayWidth));
+}
+
 namespace {
 
 // Mouse and keys, as in common DCC viewers (also in the README).
@@ -30,6 +40,8 @@ constexpr const char* kHelpLines[] = {
     "F: frame the bricks   R: reset the camera",
     "P: screenshot (bricklayer-view-N.png, panel included)",
     "V: vsync on / off   H: hide / show this panel",
+    "Ctrl+Z: undo   Ctrl+Shift+Z or Ctrl+Y: redo   Ctrl+S: save",
+    "drag the panel's left edge to resize it; its title bar collapses it",
     "Esc or Q: quit",
     "drop a scene .json on the window to open it;",
     "the scene reloads when its file changes on disk",
@@ -90,6 +102,31 @@ int shapeParams(Shape s, const char* names[4]) {
   return 0;
 }
 
+// The heat ramp of a heatmap view with its range (core/render/legend.h: the colours and labels
+// `render --legend` draws into its image).
+void heatmapLegendWidget(const render::HeatmapLegend& legend) {
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = std::max(32.0f, ImGui::GetContentRegionAvail().x), h = 12;
+  constexpr int kColumns = 64;  // quads along the bar, each a linear mix (the ramp is piecewise)
+  auto color = [](float x) {
+    const render::Rgb8 c = render::heatmapLegendColor(x);
+    return IM_COL32(c.r, c.g, c.b, 255);
+  };
+  for (int i = 0; i < kColumns; ++i) {
+    const float x0 = float(i) / kColumns, x1 = float(i + 1) / kColumns;
+    draw->AddRectFilledMultiColor(ImVec2(p.x + w * x0, p.y), ImVec2(p.x + w * x1, p.y + h),
+                                  color(x0), color(x1), color(x1), color(x0));
+  }
+  ImGui::Dummy(ImVec2(w, h));
+  const std::string lo = render::legendMinLabel(legend), hi = render::legendMaxLabel(legend);
+  ImGui::TextUnformatted(lo.c_str());
+  ImGui::SameLine(std::max(0.0f, ImGui::GetWindowContentRegionMax().x -
+                                     ImGui::CalcTextSize(hi.c_str()).x));
+  ImGui::TextUnformatted(hi.c_str());
+  ImGui::TextDisabled("%s", legend.unit);
+}
+
 bool editWidgets(Edit& e) {
   bool changed = false;
   int shape = int(e.shape);
@@ -120,13 +157,39 @@ bool editWidgets(Edit& e) {
 
 PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
   PanelChange change;
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowBgAlpha(0.85f);
-  ImGui::Begin("bricklayer");
+  // A side panel on the right edge, the whole window's height: the model is traced into the
+  // rest (the viewer sizes the render to the window less c.panelWidth). Its width is the
+  // user's (its left edge or lower-left corner is dragged), within limits that keep a viewport.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float maxWidth = panelMaxWidth(display.x);
+  ImGui::SetNextWindowPos(ImVec2(display.x, 0), ImGuiCond_Always, ImVec2(1, 0));
+  ImGui::SetNextWindowSize(ImVec2(clampPanelWidth(c.panelWidth, display.x), display.y),
+                           ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(panelMinWidth(display.x), display.y),
+                                      ImVec2(maxWidth, display.y));
+  if (c.setCollapsed) ImGui::SetNextWindowCollapsed(*c.setCollapsed, ImGuiCond_Always);
+  c.setCollapsed.reset();
+  const bool open = ImGui::Begin("bricklayer", nullptr,
+                                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  c.panelCollapsed = ImGui::IsWindowCollapsed();
+  c.panelWidth = ImGui::GetWindowWidth();
+  if (!open) {
+    ImGui::End();
+    return change;
+  }
   ImGui::TextWrapped("%s", s.scenePath.c_str());
   ImGui::TextDisabled("%s", s.device.c_str());
   if (!s.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", s.error.c_str());
+  ImGui::BeginDisabled(!s.canUndo);
+  change.undo = ImGui::Button("undo");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!s.canRedo);
+  change.redo = ImGui::Button("redo");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  change.save = ImGui::Button("save");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Ctrl+S: write the scene to %s", s.savePath.c_str());
 
   if (ImGui::CollapsingHeader("build", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::Text("%llu leaf bricks, build %.2f ms (GPU)", (unsigned long long)s.bricks, s.buildMs);
@@ -164,6 +227,7 @@ PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
       c.view = kViews[view];
       change.retrace = true;
     }
+    if (auto legend = render::heatmapLegend(c.view)) heatmapLegendWidget(*legend);
     int path = c.tracePath;
     bool pathChanged = false;
     ImGui::BeginDisabled(!s.rayQuery);
@@ -193,8 +257,32 @@ PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
     ImGui::SameLine();
     ImGui::TextDisabled("(%s)", s.presentMode);
   }
-  if (ImGui::CollapsingHeader("edits")) {
+  if (ImGui::CollapsingHeader("edits", ImGuiTreeNodeFlags_DefaultOpen)) {
     const int n = int(scene.edits.size());
+    const bool selected = c.selectedEdit >= 0 && c.selectedEdit < n;
+    const char* shapes[kShapeCount];
+    for (uint32_t i = 0; i < kShapeCount; ++i) shapes[i] = shapeName(Shape(i));
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
+    ImGui::Combo("##add shape", &c.addShape, shapes, int(kShapeCount));
+    ImGui::SameLine();
+    if (ImGui::Button("add")) {
+      change.action = EditAction::Add;
+      change.addShape = Shape(std::clamp(c.addShape, 0, int(kShapeCount) - 1));
+    }
+    ImGui::BeginDisabled(!selected);
+    ImGui::SameLine();
+    if (ImGui::Button("duplicate")) change.action = EditAction::Duplicate;
+    ImGui::SameLine();
+    if (ImGui::Button("remove")) change.action = EditAction::Remove;
+    ImGui::SameLine();
+    ImGui::BeginDisabled(c.selectedEdit <= 0);
+    if (ImGui::ArrowButton("##up", ImGuiDir_Up)) change.action = EditAction::MoveUp;
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(c.selectedEdit >= n - 1);
+    if (ImGui::ArrowButton("##down", ImGuiDir_Down)) change.action = EditAction::MoveDown;
+    ImGui::EndDisabled();
+    ImGui::EndDisabled();
     if (ImGui::BeginListBox("##edits", ImVec2(-1, 6 * ImGui::GetTextLineHeightWithSpacing()))) {
       ImGuiListClipper clipper;
       clipper.Begin(n);
@@ -217,7 +305,8 @@ PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
     for (const char* line : kHelpLines) ImGui::BulletText("%s", line);
   }
   ImGui::Separator();
-  ImGui::TextDisabled("H: hide   F: frame   R: reset camera   P: screenshot   V: vsync");
+  ImGui::TextWrapped("H: hide   F: frame   R: reset camera   P: screenshot   V: vsync   "
+                     "Ctrl+Z / Ctrl+Y: undo / redo   Ctrl+S: save");
   ImGui::End();
   return change;
 }

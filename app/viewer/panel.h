@@ -1,7 +1,11 @@
-// panel.h — the viewer's Dear ImGui panel: what was built (bricks, bricks per level, memory),
-// GPU times per pass with a history plot, the render controls (culling, debug view, trace path,
-// voxel size, animation) and the edit list with the selected edit's parameters. Widgets only:
-// the viewer decides what a change costs (a rebuild or just a new trace).
+// panel.h — the viewer's Dear ImGui panel, a side panel along the window's right edge (the
+// render viewport is the window less it; collapsible, its width dragged at its left edge): what
+// was built (bricks, bricks per level, memory), GPU times per pass with a history plot, the
+// render controls (culling, debug view with the heatmaps' legend, trace path, voxel size,
+// animation), undo / redo / save, and the edit list (add, duplicate, remove, reorder) with the
+// selected edit's parameters. Widgets only: the viewer applies the edit-list actions
+// (edit_list.h), the history (edit_history.h) and the save, and decides what a change costs (a
+// rebuild or just a new trace).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -9,8 +13,11 @@
 #include <utility>
 #include <vector>
 
+#include <optional>
+
 #include "core/render/shading.h"
 #include "core/scene.h"
+#include "edit_list.h"
 
 namespace bl::app::viewer {
 
@@ -43,6 +50,8 @@ struct PanelStats {
   const History* traceHistory = nullptr;    // traceMs per frame
   bool rayQuery = false, pipeline = false;  // which trace paths the device has
   const char* presentMode = "";             // the swapchain's present mode
+  bool canUndo = false, canRedo = false;
+  std::string savePath;  // where Save writes (--save-to, else the opened file)
 };
 
 // PanelControls::tracePath: the trace path shown (the panel's radio buttons).
@@ -56,14 +65,31 @@ struct PanelControls {
   bool animate = false;
   bool vsync = true;  // present with vsync (V toggles)
   int selectedEdit = -1;
+  int addShape = 0;  // the shape Add makes (a Shape)
+  // The panel's width in window coordinates (kept by the panel as the user drags its left
+  // edge) and whether it is collapsed to its title bar (the viewport then is the whole window).
+  float panelWidth = kPanelDefaultWidth;
+  bool panelCollapsed = false;
+  std::optional<bool> setCollapsed;  // collapse (true) or expand at the next frame (--script)
+  static constexpr float kPanelDefaultWidth = 340, kPanelMinWidth = 220;
 };
+
+// The panel's width limits for a window `displayWidth` wide (window coordinates): at most 60%
+// of the window, so that a viewport stays; at least kPanelMinWidth where that fits.
+float panelMaxWidth(float displayWidth);
+float panelMinWidth(float displayWidth);
+float clampPanelWidth(float width, float displayWidth);
 
 struct PanelChange {
   bool rebuild = false;  // the scene or the build options changed: build again
   bool retrace = false;  // only the render changed (view, trace path): trace again
+  std::optional<EditAction> action;  // an edit-list button: on controls.selectedEdit
+  Shape addShape = Shape::Sphere;     // with EditAction::Add
+  bool undo = false, redo = false, save = false;
 };
 
-// Draws the panel window; edits `controls` and `scene` in place.
+// Draws the panel window; edits `controls` and `scene` in place (the parameters of the selected
+// edit); the edit-list actions, undo, redo and save are returned for the viewer to apply.
 PanelChange drawPanel(const PanelStats& stats, PanelControls& controls, Scene& scene);
 
 }  // namespace bl::app::viewer

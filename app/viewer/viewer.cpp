@@ -2,14 +2,20 @@
 // swapchain image (host waits on a fence), rebuild the SDF if the scene changed (animation, a
 // panel edit, a reload, a dropped file), run the render step (ray queries, or the ray-tracing
 // pipeline where the device has no ray queries) whose command buffer also blits the colour
-// image into the swapchain image, draws the ImGui panel over it (ui_pass.h) and copies it to a
-// host buffer when a screenshot is due; present.
+// image into the swapchain image's viewport (the window less the side panel), draws the ImGui
+// panel beside it (ui_pass.h) and copies it to a host buffer when a screenshot is due; present.
+// Panel edits go through edit_list.h and edit_history.h (undo / redo), as --script's actions.
 #include "viewer.h"
 
+#include <unistd.h>  // isatty (app/msvc_compat for MSVC)
+
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <utility>
@@ -27,8 +33,11 @@
 #include "app/backend_choice.h"
 #include "app/commands.h"
 #include "app/orbit_camera.h"
+#include "edit_history.h"
+#include "edit_list.h"
 #include "file_watch.h"
 #include "panel.h"
+#include "viewer_script.h"
 
 namespace bl::app::viewer {
 
@@ -36,9 +45,9 @@ namespace {
 
 const char* kKeys =
     "bricklayer view: left-drag orbit, right/middle-drag pan, wheel zoom, F frame the bricks, "
-    "R reset the camera, P screenshot (PNG), V vsync, H panel and help, Esc/Q quit; drop a .json "
-    "file "
-    "on the window to open it; the scene reloads when its file changes\n";
+    "R reset the camera, P screenshot (PNG), V vsync, H panel and help, Ctrl+Z undo, Ctrl+Y or "
+    "Ctrl+Shift+Z redo, Ctrl+S save, Esc/Q quit; drop a .json file on the window to open it; the "
+    "scene reloads when its file changes\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "bricklayer view: %s\n", message.c_str());
@@ -68,6 +77,7 @@ struct Input {
   bool left = false, pan = false;
   bool frameRequested = false, resetRequested = false, screenshotRequested = false;
   bool vsyncToggled = false;
+  bool undoRequested = false, redoRequested = false, saveRequested = false;  // Ctrl+Z/Y/S
   bool dirty = true;    // the image must be traced again
   bool ui = true;       // the panel is shown (H toggles)
   int uiFrames = 0;     // > 0: draw this many more frames for the panel (hover, typing)
@@ -90,9 +100,20 @@ void uiEvent(Input& in) {
   if (in.ui) in.uiFrames = 3;
 }
 
-void onKey(GLFWwindow* w, int key, int, int action, int) {
+void onKey(GLFWwindow* w, int key, int, int action, int mods) {
   Input& in = input(w);
   uiEvent(in);
+  // Ctrl+Z (undo), Ctrl+Shift+Z or Ctrl+Y (redo), Ctrl+S (save); repeats too (a held Ctrl+Z
+  // walks back). A text field being typed in keeps them (its own undo).
+  if ((action == GLFW_PRESS || action == GLFW_REPEAT) && (mods & GLFW_MOD_CONTROL) &&
+      !uiWantsKeyboard(in)) {
+    if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) in.redoRequested = true;
+    else if (key == GLFW_KEY_Z) in.undoRequested = true;
+    else if (key == GLFW_KEY_Y) in.redoRequested = true;
+    else if (key == GLFW_KEY_S && action == GLFW_PRESS) in.saveRequested = true;
+    in.dirty = true;
+    return;
+  }
   if (action != GLFW_PRESS || uiWantsKeyboard(in)) return;
   switch (key) {
     case GLFW_KEY_F:
@@ -209,6 +230,13 @@ int run(const ViewerOptions& o) {
     if (!scene) return fail(scene.failure());
     shown.scene = std::move(*scene);
   }
+  std::vector<ScriptStep> script;
+  if (!o.script.empty()) {
+    auto loaded = loadViewerScript(o.script);
+    if (!loaded) return fail(loaded.error());
+    script = std::move(*loaded);
+  }
+  size_t nextStep = 0;  // the first script step not yet run
 
   glfwSetErrorCallback(onGlfwError);
   GlfwSession glfw;
@@ -300,18 +328,89 @@ int run(const ViewerOptions& o) {
   // The first build: its atlas bounds frame the default camera.
   if (Status s = build(0); !s) return fail(s.failure());
 
+  // The render viewport: the window less the side panel (when shown and not collapsed), in
+  // framebuffer pixels; the camera's aspect follows it. Before the first panel frame: its
+  // default width.
+  auto viewportWidth = [&]() -> uint32_t {
+    const uint32_t w = presenter.width();
+    if (!in.ui || controls.panelCollapsed) return w;
+    // Window coordinates -> framebuffer pixels (1 but on high-DPI displays).
+    int windowW = 0, windowH = 0;
+    glfwGetWindowSize(window, &windowW, &windowH);
+    const float scale = windowW > 0 ? float(w) / float(windowW) : 1.0f;
+    const float panelW = clampPanelWidth(controls.panelWidth, float(windowW > 0 ? windowW : w));
+    const auto panel = uint32_t(std::lround(panelW * scale));
+    return panel + 1 < w ? w - panel : 1;
+  };
+  auto viewportAspect = [&] {
+    return double(viewportWidth()) / std::max(1u, presenter.height());
+  };
   auto initialCamera = [&] {
     if (o.camera) return *o.camera;
     if (shown.scene.camera) return *shown.scene.camera;
-    return render::frameBox(shown.bounds, double(presenter.width()) / std::max(1u, presenter.height()));
+    return render::frameBox(shown.bounds, viewportAspect());
   };
   orbit.set(initialCamera());
   FileWatch watch(shown.path);
+  bool needBuild = false;
+
+  // Panel edits, --script actions, undo / redo: the scene changed in memory. It must pass the
+  // scene file's checks (no silent clamp): until it does, the last good build stays and the
+  // panel shows why.
+  EditHistory history(shown.scene);
+  auto sceneEdited = [&] {
+    needBuild = in.dirty = true;
+    if (Status valid = validateScene(shown.scene, shown.path); !valid) {
+      sceneInvalid = valid.error();
+      reportError(sceneInvalid);
+    } else if (!sceneInvalid.empty()) {  // valid again: its message goes
+      sceneInvalid.clear();
+      stats.error.clear();
+      lastPrintedError.clear();
+    }
+  };
+  auto editAction = [&](EditAction action, int index, Shape shape) {
+    if (auto selected = applyEditAction(shown.scene, action, index, shape)) {
+      controls.selectedEdit = *selected;
+      history.commit(shown.scene);
+      sceneEdited();
+    }
+  };
+  auto showState = [&](const std::optional<Scene>& state) {
+    if (!state) return;
+    shown.scene = *state;
+    controls.selectedEdit = std::min(controls.selectedEdit, int(shown.scene.edits.size()) - 1);
+    sceneEdited();
+  };
+  // Save: the scene as shown (at the panel's voxel size) to --save-to or the opened file, in
+  // the format parseScene reads (sceneToJson). Our own write to the watched file is no reload.
+  const auto savePath = [&] { return o.saveTo.empty() ? shown.path : o.saveTo; };
+  auto save = [&] {
+    Scene out = shown.scene;
+    out.voxelSize = controls.voxelSize;
+    const std::string path = savePath();
+    {
+      std::ofstream f(path, std::ios::binary | std::ios::trunc);
+      f << sceneToJson(out);
+      f.close();
+      if (!f) {
+        reportError(path + ": cannot write the scene: " + std::strerror(errno));
+        return;
+      }
+    }
+    if (path == watch.path()) watch = FileWatch(path);
+    std::printf("bricklayer view: saved %s (%zu edits)\n", path.c_str(), out.edits.size());
+    std::fflush(stdout);
+  };
+  // --frames N: a progress line on stderr about once a second (rewritten in place on a
+  // terminal), so that a long run on a software device is not silent.
+  const bool progressTty = isatty(2);
+  const auto runStart = std::chrono::steady_clock::now();
+  auto nextProgress = runStart + std::chrono::seconds(1);
 
   int shots = 0;
   int frame = 0;
   double frameMs = 0;
-  bool needBuild = false;
   for (; !glfwWindowShouldClose(window);) {
     const auto frameStart = std::chrono::steady_clock::now();
     if (o.frames > 0 && frame >= o.frames) break;
@@ -347,8 +446,43 @@ int run(const ViewerOptions& o) {
       lastPrintedError.clear();
       if (o.voxelSize <= 0) controls.voxelSize = shown.scene.voxelSize;
       controls.selectedEdit = -1;
+      history.reset(shown.scene);
       needBuild = in.dirty = true;
     }
+    // --script: this frame's actions, through the functions the panel's buttons call.
+    for (; nextStep < script.size() && script[nextStep].frame <= frame + 1; ++nextStep) {
+      const ScriptStep& step = script[nextStep];
+      using Kind = ScriptStep::Kind;
+      switch (step.kind) {
+        case Kind::Edit:
+          editAction(step.action, step.action == EditAction::Add ? controls.selectedEdit : step.index,
+                     step.shape);
+          break;
+        case Kind::Select:
+          controls.selectedEdit = step.index < int(shown.scene.edits.size()) ? step.index : -1;
+          break;
+        case Kind::Undo:
+          showState(history.undo());
+          break;
+        case Kind::Redo:
+          showState(history.redo());
+          break;
+        case Kind::Save:
+          save();
+          break;
+        case Kind::View:
+          controls.view = step.view;
+          break;
+        case Kind::Collapse:
+        case Kind::Expand:
+          controls.setCollapsed = step.kind == Kind::Collapse;
+          break;
+      }
+      in.dirty = true;
+    }
+    if (std::exchange(in.undoRequested, false)) showState(history.undo());
+    if (std::exchange(in.redoRequested, false)) showState(history.redo());
+    if (std::exchange(in.saveRequested, false)) save();
     if (in.vsyncToggled) {
       controls.vsync = !controls.vsync;
       in.vsyncToggled = false;
@@ -361,8 +495,7 @@ int run(const ViewerOptions& o) {
     }
     if (in.frameRequested) {
       const Camera c = orbit.camera();
-      orbit.set(render::frameBox(shown.bounds, double(presenter.width()) / std::max(1u, presenter.height()),
-                                 c.fovDegrees));
+      orbit.set(render::frameBox(shown.bounds, viewportAspect(), c.fovDegrees));
       in.frameRequested = false;
       in.dirty = true;
     }
@@ -384,22 +517,23 @@ int run(const ViewerOptions& o) {
       if (auto s = presenter.newUiFrame(); !s) return fail(s.failure());
       stats.scenePath = shown.path;
       stats.presentMode = presenter.presentModeName();
+      stats.canUndo = history.canUndo();
+      stats.canRedo = history.canRedo();
+      stats.savePath = savePath();
       const bool wasAnimating = controls.animate;
+      const uint32_t viewportBefore = viewportWidth();
       const PanelChange change = drawPanel(stats, controls, shown.scene);
       ImGui::Render();
-      needBuild |= change.rebuild || wasAnimating != controls.animate;
-      // A panel edit must pass the scene file's checks (no silent clamp): until it does, the
-      // last good build stays and the panel shows why.
-      if (change.rebuild) {
-        if (Status valid = validateScene(shown.scene, shown.path); !valid) {
-          sceneInvalid = valid.error();
-          reportError(sceneInvalid);
-        } else if (!sceneInvalid.empty()) {  // valid again: its message goes
-          sceneInvalid.clear();
-          stats.error.clear();
-          lastPrintedError.clear();
-        }
-      }
+      needBuild |= wasAnimating != controls.animate;
+      if (change.rebuild) sceneEdited();
+      // One undo step per gesture (a drag, a typed value, a combo): committed once no widget is
+      // active (commit ignores a scene that did not change).
+      if (!ImGui::IsAnyItemActive()) history.commit(shown.scene);
+      if (change.action) editAction(*change.action, controls.selectedEdit, change.addShape);
+      if (change.undo) showState(history.undo());
+      if (change.redo) showState(history.redo());
+      if (change.save) save();
+      if (viewportWidth() != viewportBefore) in.dirty = true;  // the panel was resized
     }
 
     if (needBuild || (controls.animate && frame > 0)) {
@@ -410,7 +544,7 @@ int run(const ViewerOptions& o) {
       needBuild = false;
     }
     render::RenderOptions ro;
-    ro.width = int(presenter.width());
+    ro.width = int(viewportWidth());  // the side panel takes the rest of the window
     ro.height = int(presenter.height());
     ro.camera = orbit.camera();
     ro.view = controls.view;
@@ -439,7 +573,9 @@ int run(const ViewerOptions& o) {
     traceHistory.push(float(rendered->traceMs));
 
     if (!shotPath.empty()) {
-      if (Status s = writePng(shotPath, ro.width, ro.height, presented->rgba); !s)
+      if (Status s = writePng(shotPath, int(presented->width), int(presented->height),
+                              presented->rgba);
+          !s)
         return fail(s.failure());
       std::printf("bricklayer view: wrote %s (frame %d)\n", shotPath.c_str(), number);
     }
@@ -460,13 +596,25 @@ int run(const ViewerOptions& o) {
     stats.frameMs = frameMs;
     if (o.printStats) {
       std::printf(
-          "bricklayer view: frame %d: %zu bricks, trace %.2f ms (%s), frame %.1f ms, present %s\n",
+          "bricklayer view: frame %d: %zu bricks, trace %.2f ms (%s), frame %.1f ms, present %s, "
+          "viewport %dx%d\n",
           number, shown.atlas.brickCount(), rendered->traceMs,
           controls.tracePath == kPanelCompute                      ? "compute"
           : controls.tracePath == kPanelPipeline && stats.pipeline ? "pipeline"
                                                                    : "rayquery",
-          frameMs, presenter.presentModeName());
+          frameMs, presenter.presentModeName(), ro.width, ro.height);
       std::fflush(stdout);
+    }
+    if (o.frames > 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now >= nextProgress || number == o.frames) {  // and always the last frame
+        const double s = std::chrono::duration<double>(now - runStart).count();
+        std::fprintf(stderr, progressTty ? "\rbricklayer view: frame %d/%d (%.1f s)%s"
+                                         : "bricklayer view: frame %d/%d (%.1f s)%s",
+                     number, o.frames, s, progressTty && number < o.frames ? "" : "\n");
+        std::fflush(stderr);
+        nextProgress = now + std::chrono::seconds(1);
+      }
     }
     char title[512];
     std::snprintf(title, sizeof title,

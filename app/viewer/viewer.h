@@ -1,6 +1,7 @@
 // viewer.h — `bricklayer view`: a GLFW window showing the scene built and ray-traced on the
 // GPU (Vulkan, or D3D12 in Windows builds: core/gpu/window_presenter.h) every frame it changes (camera moves, --animate, panel edits, the file changing
-// on disk, a dropped file), blitted to the swapchain, with a Dear ImGui panel drawn over it.
+// on disk, a dropped file), blitted to the swapchain beside a Dear ImGui side panel (panel.h:
+// the render viewport is the window less the panel).
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -29,6 +30,8 @@ struct ViewerOptions {
   std::string trace = "auto";  // auto | rayquery | pipeline | compute (parseTracePath)
   bool noUi = false;           // start with the panel hidden (H shows it)
   bool printStats = false;     // one stdout line per frame: bricks, trace time (tests)
+  std::string saveTo;          // where Save (Ctrl+S) writes; "" -> the opened scene file
+  std::string script;          // --script FILE: panel actions at given frames (viewer_script.h)
 };
 
 // Runs the window loop; returns the process exit code (0 ok, 1 validation errors, 2 errors).

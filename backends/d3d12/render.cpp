@@ -185,7 +185,7 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
     dst.PlacedFootprint.Footprint = {DXGI_FORMAT_R8G8B8A8_UNORM, w, h, 1, UINT(rowPitch)};
     list->CopyTextureRegion(&dst, 0, 0, 0, &src, nullptr);
   }
-  if (target.present) target.present->recordCopy(list, color->Get(), target.overlay);
+  if (target.present) target.present->recordCopy(list, color->Get(), w, h, target.overlay);
   if (queries) queries->resolve(list);
   endEvent(list);
   if (auto s = m_commands->submitAndWait(); !s) return s.failure();

@@ -1,6 +1,8 @@
 // swapchain.cpp — DXGI flip-model swapchain (see swapchain.h).
 #include "swapchain.h"
 
+#include <algorithm>
+
 #include "commands.h"
 
 namespace bl::d3d12 {
@@ -70,19 +72,36 @@ Status Swapchain::resize(uint32_t width, uint32_t height) {
   return getBuffers();
 }
 
-void Swapchain::recordCopy(ID3D12GraphicsCommandList* list, ID3D12Resource* color,
-                           const Overlay& overlay) const {
+void Swapchain::recordCopy(ID3D12GraphicsCommandList* list, ID3D12Resource* color, uint32_t w,
+                           uint32_t h, const Overlay& overlay) const {
   const UINT index = m_swapchain->GetCurrentBackBufferIndex();
   ID3D12Resource* back = m_buffers[index].Get();
-  transition(list, back, D3D12_RESOURCE_STATE_PRESENT, D3D12_RESOURCE_STATE_COPY_DEST);
-  list->CopyResource(back, color);
+  D3D12_CPU_DESCRIPTOR_HANDLE rtv = cpuHeapStart(m_rtvHeap.Get());
+  rtv.ptr += size_t(index) * m_rtvSize;
+  if (w == m_width && h == m_height) {
+    transition(list, back, D3D12_RESOURCE_STATE_PRESENT, D3D12_RESOURCE_STATE_COPY_DEST);
+    list->CopyResource(back, color);
+  } else {
+    // The viewer's viewport (the window less its panel): clear the back buffer, then copy the
+    // traced image into its top-left corner.
+    transition(list, back, D3D12_RESOURCE_STATE_PRESENT, D3D12_RESOURCE_STATE_RENDER_TARGET);
+    const float clear[4] = {0.1f, 0.1f, 0.1f, 1.0f};
+    list->ClearRenderTargetView(rtv, clear, 0, nullptr);
+    transition(list, back, D3D12_RESOURCE_STATE_RENDER_TARGET, D3D12_RESOURCE_STATE_COPY_DEST);
+    D3D12_TEXTURE_COPY_LOCATION src{};
+    src.pResource = color;
+    src.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
+    D3D12_TEXTURE_COPY_LOCATION dst{};
+    dst.pResource = back;
+    dst.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
+    const D3D12_BOX box{0, 0, 0, std::min(w, m_width), std::min(h, m_height), 1};
+    list->CopyTextureRegion(&dst, 0, 0, 0, &src, &box);
+  }
   if (!overlay) {
     transition(list, back, D3D12_RESOURCE_STATE_COPY_DEST, D3D12_RESOURCE_STATE_PRESENT);
     return;
   }
   transition(list, back, D3D12_RESOURCE_STATE_COPY_DEST, D3D12_RESOURCE_STATE_RENDER_TARGET);
-  D3D12_CPU_DESCRIPTOR_HANDLE rtv = cpuHeapStart(m_rtvHeap.Get());
-  rtv.ptr += size_t(index) * m_rtvSize;
   overlay(list, rtv);
   transition(list, back, D3D12_RESOURCE_STATE_RENDER_TARGET, D3D12_RESOURCE_STATE_PRESENT);
 }

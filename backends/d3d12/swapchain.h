@@ -23,10 +23,12 @@ class Swapchain {
   // The buffers are resized (the window's client area changed); the GPU must be idle.
   Status resize(uint32_t width, uint32_t height);
   // Records the copy of `color` (w x h R8G8B8A8_UNORM, in COPY_SOURCE) into the current back
-  // buffer: PRESENT -> COPY_DEST, CopyResource, then with an `overlay` -> RENDER_TARGET and
-  // the overlay (the viewer's panel, ui_pass.h) recorded onto that buffer's view, -> PRESENT.
+  // buffer: PRESENT -> COPY_DEST, CopyResource (or, when `color` is smaller than the buffer:
+  // the viewer's viewport, the window less its panel, a clear and a copy into the top-left
+  // corner), then with an `overlay` -> RENDER_TARGET and the overlay (the viewer's panel,
+  // ui_pass.h) recorded onto that buffer's view, -> PRESENT.
   using Overlay = std::function<void(ID3D12GraphicsCommandList*, D3D12_CPU_DESCRIPTOR_HANDLE)>;
-  void recordCopy(ID3D12GraphicsCommandList* list, ID3D12Resource* color,
+  void recordCopy(ID3D12GraphicsCommandList* list, ID3D12Resource* color, uint32_t w, uint32_t h,
                   const Overlay& overlay = {}) const;
   Status present();
 

@@ -87,6 +87,8 @@ class D3d12WindowPresenter final : public WindowPresenter {
     if (auto s = m_swapchain->present(); !s) return s.failure();
     PresentedFrame frame;
     frame.rgba = std::move(rendered->rgba);
+    frame.width = uint32_t(rendered->width);
+    frame.height = uint32_t(rendered->height);
     frame.render = std::move(*rendered);
     return frame;
   }

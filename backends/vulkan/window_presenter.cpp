@@ -1,6 +1,7 @@
 // window_presenter.cpp — see window_presenter.h.
 #include "window_presenter.h"
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 #include <utility>
@@ -18,11 +19,13 @@ namespace bl::vk {
 
 namespace {
 
-// Records: swapchain image UNDEFINED -> TRANSFER_DST, blit (or copy) colour -> swapchain,
-// optionally the UI render pass over it (-> COLOR_ATTACHMENT), optionally -> TRANSFER_SRC and a
-// copy into `shot` (the screenshot is what the window shows), -> PRESENT_SRC.
+// Records: swapchain image UNDEFINED -> TRANSFER_DST, blit colour (w x h) -> the swapchain
+// image's top-left corner (the viewer's viewport: the window less its panel; the rest is
+// cleared first when the colour image is smaller), optionally the UI render pass over it
+// (-> COLOR_ATTACHMENT), optionally -> TRANSFER_SRC and a copy of the whole dstW x dstH image
+// into `shot` (the screenshot is what the window shows), -> PRESENT_SRC.
 void recordPresentCopy(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t h, VkImage dst,
-                       VkBuffer shot, const UiPass* ui, int index) {
+                       uint32_t dstW, uint32_t dstH, VkBuffer shot, const UiPass* ui, int index) {
   auto barrier = [&](VkImageLayout from, VkImageLayout to, VkAccessFlags src, VkAccessFlags dstA,
                      VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
     imageLayoutBarrier(cmd, dst, from, to, src, dstA, srcStage, dstStage);
@@ -30,7 +33,17 @@ void recordPresentCopy(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t 
   barrier(VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
           VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
           VK_PIPELINE_STAGE_TRANSFER_BIT);
-  // Same size: a 1:1 blit, which also swizzles RGBA -> BGRA.
+  if (w < dstW || h < dstH) {
+    const VkClearColorValue grey{{0.1f, 0.1f, 0.1f, 1.0f}};
+    const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdClearColorImage(cmd, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &grey, 1, &all);
+    // The clear's writes before the blit's (they overlap).
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+  }
+  w = std::min(w, dstW);
+  h = std::min(h, dstH);
+  // 1:1 (no scaling), which also swizzles RGBA -> BGRA.
   VkImageBlit blit{};
   blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
@@ -52,7 +65,7 @@ void recordPresentCopy(VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t 
             stage, VK_PIPELINE_STAGE_TRANSFER_BIT);
     VkBufferImageCopy ic{};
     ic.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    ic.imageExtent = {w, h, 1};
+    ic.imageExtent = {dstW, dstH, 1};
     vkCmdCopyImageToBuffer(cmd, dst, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, shot, 1, &ic);
     memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                       VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
@@ -137,7 +150,8 @@ class VulkanWindowPresenter final : public WindowPresenter {
     const UiPass* uiPass = ui ? m_ui.get() : nullptr;
     const int image = m_image;
     target.recordCopy = [&](VkCommandBuffer cmd, VkImage color, uint32_t w, uint32_t h) {
-      recordPresentCopy(cmd, color, w, h, dst, shotBuffer, uiPass, image);
+      recordPresentCopy(cmd, color, w, h, dst, sc.width(), sc.height(), shotBuffer, uiPass,
+                        image);
     };
     auto rendered = m_vulkan->renderTo(step, path, target);
     if (!rendered) return rendered.failure();
@@ -145,6 +159,8 @@ class VulkanWindowPresenter final : public WindowPresenter {
     m_image = -1;
     PresentedFrame frame;
     frame.render = std::move(*rendered);
+    frame.width = sc.width();
+    frame.height = sc.height();
     if (shot) {
       frame.rgba.resize(shotBytes);
       std::memcpy(frame.rgba.data(), shot->mapped(), shotBytes);

@@ -20,6 +20,7 @@ namespace bl {
 struct PresentedFrame {
   GpuRenderResult render;       // GPU times and sizes (no host copy of the image)
   std::vector<uint8_t> rgba;    // the presented image as RGBA8, row 0 at the top (screenshot)
+  uint32_t width = 0, height = 0;  // of `rgba`: the window (Vulkan) or the traced image (D3D12)
 };
 
 class WindowPresenter {
@@ -42,7 +43,9 @@ class WindowPresenter {
   virtual Result<bool> acquire() = 0;
   // Starts a Dear ImGui frame for the acquired image (then build widgets, then ImGui::Render).
   virtual Status newUiFrame() = 0;
-  // Traces `step` on `path` over the backend's last build into the acquired image, draws
+  // Traces `step` on `path` over the backend's last build into the acquired image (the step's
+  // size may be smaller than the window's: the image goes to its top-left corner, the rest is
+  // cleared; the viewer's panel is drawn there), draws
   // ImGui's draw data over it when `ui`, and presents; with `screenshot` also reads the
   // presented image back.
   virtual Result<PresentedFrame> present(const render::RenderStep& step, TracePath path, bool ui,

@@ -138,6 +138,7 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
               color = skyColor(dir);
               break;
             }
+            linear = true;  // a data view, as steps (the sky of a miss keeps the sRGB curve)
             float edits =
                 hit.brick < atlas.editCounts.size() ? float(atlas.editCounts[hit.brick]) : 0.0f;
             color = heatColor(edits / kEditsHeatmapScale);

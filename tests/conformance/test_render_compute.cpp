@@ -32,6 +32,14 @@ TEST(RenderCompute, AlbedoViewMatchesCpu) {
                    "compute, scenes/default.json, albedo view");
 }
 
+// The edit-count heatmap: a data view stored without the sRGB curve on both sides (the GPU
+// trace wrote it linear and the CPU sRGB-encoded until issue 12), misses the sky in sRGB.
+TEST(RenderCompute, EditsViewMatchesCpu) {
+  ValidationScope validation;
+  expectMatchesCpu(bundledScene("default.json"), kPath, render::View::Edits,
+                   "compute, scenes/default.json, edits view");
+}
+
 TEST(RenderCompute, SphereMatchesCpu) {
   ValidationScope validation;
   expectMatchesCpu(sphereTestScene(), kPath, render::View::Shaded, "compute, sphere");

@@ -1,6 +1,7 @@
 // test_viewer.cpp — `bricklayer view` under Xvfb: 30 frames with validation on, the window's
-// screenshot against `bricklayer render --backend vulkan` of the same camera, and --animate
-// (frames differ, clean exit). Starts its own Xvfb on the first free display from :97.
+// screenshot against `bricklayer render --backend vulkan` of the same camera, --animate
+// (frames differ, clean exit), the side panel beside the viewport, and the edit list driven by
+// --script (add, remove, undo, redo, save) against `render` of the expected scenes. Starts its own Xvfb on the first free display from :97.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -250,22 +251,214 @@ TEST(Viewer, VsyncOffPresentsWithoutVsync) {
       << off.output;
 }
 
-// The panel is drawn over the render at the top left (ImGui at 8,8, 360 wide); the rest of the
-// window is the render unchanged.
-TEST(Viewer, PanelIsDrawnOverTheRender) {
-  const std::string withUi = kOut + "/viewer_panel.png", without = kOut + "/viewer_nopanel.png";
+// Fraction of close pixels of `a`'s rectangle [x0, x0 + b.w) x [y0, y1) against `b`'s
+// [0, b.w) x [y0, y1): the viewer's viewport (the top-left b.w columns of its screenshot)
+// against a render of that size.
+double fractionCloseCrop(const Png& a, const Png& b, int y0, int y1, int tolerance) {
+  size_t close = 0, n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < b.w; ++x, ++n) {
+      const size_t i = (size_t(y) * size_t(a.w) + size_t(x)) * 4;
+      const size_t j = (size_t(y) * size_t(b.w) + size_t(x)) * 4;
+      bool ok = true;
+      for (size_t c = 0; c < 3; ++c)
+        ok = ok && std::abs(int(a.rgba[i + c]) - int(b.rgba[j + c])) <= tolerance;
+      close += ok;
+    }
+  return n ? double(close) / double(n) : 0;
+}
+
+// The viewport of the last "--print-stats" line: "... viewport WxH".
+bool lastViewport(const std::string& output, int& w, int& h) {
+  const size_t at = output.rfind("viewport ");
+  return at != std::string::npos &&
+         std::sscanf(output.c_str() + at, "viewport %dx%d", &w, &h) == 2;
+}
+
+// The panel is a side panel along the window's right edge that hides none of the model: the
+// render viewport is the window less the panel, traced at the viewport's size (the camera's
+// aspect follows it) into the window's left columns. So the screenshot (the whole window) is
+// cropped to the viewport, printed by --print-stats, and compared with `render` at that size.
+TEST(Viewer, PanelSitsBesideTheRender) {
+  const std::string withUi = kOut + "/viewer_panel.png", ref = kOut + "/viewer_panel_ref.png";
   std::remove(withUi.c_str());
-  std::remove(without.c_str());
-  CliRun a = view("--frames 3 --screenshot " + withUi + " --width 640 --height 360 --validation");
+  std::remove(ref.c_str());
+  CliRun a = view("--frames 3 --screenshot " + withUi +
+                  " --width 640 --height 360 --print-stats --validation");
   ASSERT_EQ(a.exitCode, 0) << a.output;
-  CliRun b =
-      view("--frames 3 --screenshot " + without + " --width 640 --height 360 --no-ui --validation");
-  ASSERT_EQ(b.exitCode, 0) << b.output;
-  Png p = readPng(withUi), q = readPng(without);
+  int vw = 0, vh = 0;
+  ASSERT_TRUE(lastViewport(a.output, vw, vh)) << a.output;
+  EXPECT_EQ(vh, 360);
+  EXPECT_LT(vw, 640 - 200) << "no room for the panel";
+  EXPECT_GE(vw, 640 * 4 / 10) << "the panel takes more than 60% of the window";
+  CliRun r = run("render " + kScene + " --backend vulkan --width " + std::to_string(vw) +
+                     " --height 360 --out " + ref,
+                 "");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  Png p = readPng(withUi), q = readPng(ref);
   ASSERT_EQ(p.w, 640);
-  ASSERT_EQ(q.w, 640);
-  EXPECT_LT(fractionCloseIn(p, q, 10, 10, 330, 60, 2), 0.5) << "no panel at the top left";
-  EXPECT_GE(fractionCloseIn(p, q, 380, 0, 640, 360, 2), 0.99) << "the panel changed the render";
+  ASSERT_EQ(p.h, 360);
+  ASSERT_EQ(q.w, vw);
+  EXPECT_GE(fractionCloseCrop(p, q, 0, 360, 2), 0.99) << "the viewport is not the render";
+  // The panel's columns are the panel: not the render's sky continued.
+  Png full = readPng(withUi);
+  CliRun b = run("render " + kScene + " --backend vulkan --width 640 --height 360 --out " + ref,
+                 "");
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  Png whole = readPng(ref);
+  EXPECT_LT(fractionCloseIn(full, whole, vw + 20, 40, 630, 350, 2), 0.5) << "no panel at the right";
+}
+
+// Collapsed (--script: as its title bar's arrow), the panel is a title bar in the top-right
+// corner and the viewport is the whole window: below the title bar the window is the render.
+TEST(Viewer, CollapsedPanelLeavesTheWholeWindow) {
+  const std::string script = kOut + "/viewer_collapse.txt", shot = kOut + "/viewer_collapsed.png",
+                    ref = kOut + "/viewer_collapsed_ref.png";
+  std::ofstream(script) << "1 collapse\n";
+  std::remove(shot.c_str());
+  CliRun a = view("--frames 3 --screenshot " + shot + " --width 320 --height 240 --print-stats " +
+                  "--validation --script " + script);
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  int vw = 0, vh = 0;
+  ASSERT_TRUE(lastViewport(a.output, vw, vh)) << a.output;
+  EXPECT_EQ(vw, 320);
+  CliRun r =
+      run("render " + kScene + " --backend vulkan --width 320 --height 240 --out " + ref, "");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  Png p = readPng(shot), q = readPng(ref);
+  ASSERT_EQ(p.w, 320);
+  ASSERT_EQ(q.w, 320);
+  // Rows 0..29: the title bar (ImGui's default font: 13 px + padding) at the right.
+  EXPECT_GE(fractionCloseCrop(p, q, 30, 240, 2), 0.99);
+}
+
+namespace {
+
+// Two edits, a camera: what --script edits in the tests below (the colours tell them apart).
+const char* kTwoEdits = R"({ "bricklayer": 1, "voxel_size": 0.02,
+  "camera": { "eye": [0, 0.8, 3], "target": [0, 0, 0], "fov": 40 },
+  "edits": [
+    { "shape": "sphere", "radius": 0.3, "position": [-0.6, 0, 0] },
+    { "shape": "box", "half_extents": [0.25, 0.25, 0.25], "position": [0.6, 0, 0],
+      "color": [0.2, 0.5, 0.9] } ] }
+)";
+// kTwoEdits after "remove 0" then "add torus" (app/viewer/edit_list.cpp defaultEdit: major 0.2,
+// minor 0.07, at the origin, appended after the selection: the box).
+const char* kBoxAndTorus = R"({ "bricklayer": 1, "voxel_size": 0.02,
+  "camera": { "eye": [0, 0.8, 3], "target": [0, 0, 0], "fov": 40 },
+  "edits": [
+    { "shape": "box", "half_extents": [0.25, 0.25, 0.25], "position": [0.6, 0, 0],
+      "color": [0.2, 0.5, 0.9] },
+    { "shape": "torus", "major_radius": 0.2, "minor_radius": 0.07 } ] }
+)";
+const char* kBoxOnly = R"({ "bricklayer": 1, "voxel_size": 0.02,
+  "camera": { "eye": [0, 0.8, 3], "target": [0, 0, 0], "fov": 40 },
+  "edits": [
+    { "shape": "box", "half_extents": [0.25, 0.25, 0.25], "position": [0.6, 0, 0],
+      "color": [0.2, 0.5, 0.9] } ] }
+)";
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const std::string path = kOut + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// `render` of `scene` at w x h into `out`; false (with the output in `log`) on failure.
+bool renderScene(const std::string& scene, int w, int h, const std::string& out,
+                 std::string& log) {
+  CliRun r = run("render " + scene + " --backend vulkan --width " + std::to_string(w) +
+                     " --height " + std::to_string(h) + " --out " + out,
+                 "");
+  log = r.output;
+  return r.exitCode == 0;
+}
+
+}  // namespace
+
+// Remove and add through --script (the functions the panel's buttons call), then save to
+// --save-to: the window shows `render` of the expected scene, and the saved file renders the
+// same (it is the scene the parser reads).
+TEST(Viewer, AddAndRemoveMatchRenderAndSaveRoundTrips) {
+  const std::string scene = writeFile("viewer_edit.json", kTwoEdits);
+  const std::string expected = writeFile("viewer_edit_expected.json", kBoxAndTorus);
+  const std::string script = writeFile("viewer_edit.txt",
+                                       "# select the box after the removal, add after it\n"
+                                       "2 remove 0\n2 add torus\n3 save\n");
+  const std::string saved = kOut + "/viewer_edit_saved.json", shot = kOut + "/viewer_edit.png",
+                    ref = kOut + "/viewer_edit_ref.png", savedRef = kOut + "/viewer_edit_saved.png";
+  for (const std::string& f : {saved, shot, ref, savedRef}) std::remove(f.c_str());
+  CliRun v = run("view " + scene + " --frames 4 --no-ui --width 200 --height 150 --validation " +
+                     "--script " + script + " --save-to " + saved + " --screenshot " + shot,
+                 "DISPLAY=" + XvfbEnvironment::display());
+  ASSERT_EQ(v.exitCode, 0) << v.output;
+  EXPECT_NE(v.output.find("bricklayer view: saved " + saved + " (2 edits)"), std::string::npos)
+      << v.output;
+  std::string log;
+  ASSERT_TRUE(renderScene(expected, 200, 150, ref, log)) << log;
+  Png a = readPng(shot), b = readPng(ref);
+  ASSERT_EQ(a.w, 200);
+  ASSERT_EQ(b.w, 200);
+  EXPECT_GE(fractionClose(a, b, 2), 0.99) << "the edited scene is not the expected one";
+
+  ASSERT_TRUE(renderScene(saved, 200, 150, savedRef, log)) << "the saved scene: " << log;
+  Png c = readPng(savedRef);
+  ASSERT_EQ(c.w, 200);
+  EXPECT_GE(fractionClose(b, c, 0), 0.999) << "the saved scene renders differently";
+  std::ifstream in(saved);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("\"torus\""), std::string::npos) << text.str();
+  EXPECT_EQ(text.str().find("\"sphere\""), std::string::npos) << text.str();
+}
+
+// Undo and redo through --script: after "remove 0" and "undo" the window shows the scene as
+// loaded, after "redo" the scene without edit 0; saving over the opened file (no --save-to)
+// is not taken for a change on disk (no reload message) and the file reads back.
+TEST(Viewer, UndoRedoAndSaveToTheOpenedFile) {
+  const std::string scene = writeFile("viewer_undo.json", kTwoEdits);
+  const std::string boxOnly = writeFile("viewer_undo_box.json", kBoxOnly);
+  const std::string script =
+      writeFile("viewer_undo.txt", "2 remove 0\n3 undo\n4 redo\n4 save\n");
+  const std::string undone = kOut + "/viewer_undone.png", redone = kOut + "/viewer_redone.png",
+                    refA = kOut + "/viewer_undo_ref_a.png", refB = kOut + "/viewer_undo_ref_b.png";
+  for (const std::string& f : {undone, redone, refA, refB}) std::remove(f.c_str());
+  std::string log;
+  // Before the viewer overwrites it.
+  ASSERT_TRUE(renderScene(scene, 160, 120, refA, log)) << log;
+  ASSERT_TRUE(renderScene(boxOnly, 160, 120, refB, log)) << log;
+  CliRun v = run("view " + scene + " --frames 6 --no-ui --width 160 --height 120 --validation " +
+                     "--script " + script + " --screenshot-frame 3 --screenshot-at " + undone +
+                     " --screenshot " + redone,
+                 "DISPLAY=" + XvfbEnvironment::display());
+  ASSERT_EQ(v.exitCode, 0) << v.output;
+  EXPECT_NE(v.output.find("saved " + scene + " (1 edits)"), std::string::npos) << v.output;
+  EXPECT_EQ(v.output.find("reload"), std::string::npos) << v.output;
+  Png u = readPng(undone), r = readPng(redone), a = readPng(refA), b = readPng(refB);
+  ASSERT_EQ(u.w, 160);
+  ASSERT_EQ(r.w, 160);
+  ASSERT_EQ(a.w, 160);
+  ASSERT_EQ(b.w, 160);
+  EXPECT_GE(fractionClose(u, a, 2), 0.99) << "undo did not restore the scene";
+  EXPECT_GE(fractionClose(r, b, 2), 0.99) << "redo did not remove edit 0 again";
+  const std::string savedRender = kOut + "/viewer_undo_saved.png";
+  ASSERT_TRUE(renderScene(scene, 160, 120, savedRender, log)) << log;
+  EXPECT_GE(fractionClose(readPng(savedRender), b, 0), 0.999) << "the saved file";
+}
+
+// --frames N prints its progress on stderr (about once a second, and at the last frame).
+TEST(Viewer, FramesPrintProgress) {
+  CliRun v = view("--frames 3 --width 96 --height 64 --no-ui");
+  ASSERT_EQ(v.exitCode, 0) << v.output;
+  EXPECT_NE(v.output.find("bricklayer view: frame 3/3 ("), std::string::npos) << v.output;
+}
+
+// A bad --script is one error line naming the file and line, before any window opens.
+TEST(Viewer, BadScriptIsAClearError) {
+  const std::string script = writeFile("viewer_bad.txt", "1 add\n");
+  CliRun v = view("--frames 1 --script " + script);
+  EXPECT_EQ(v.exitCode, 2) << v.output;
+  EXPECT_NE(v.output.find(script + ":1: add needs a shape name"), std::string::npos) << v.output;
 }
 
 // The scene file changes while the viewer runs: a bad file is reported and the scene stays; a
