@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "backends/vulkan/device.h"
+#include "core/reference/reference.h"
 #include "core/render/render_step.h"
 #include "core/scene_json.h"
 
@@ -53,6 +54,15 @@ BothImages renderBoth(const Scene& scene, TracePath path, render::View view) {
   EXPECT_TRUE(built.ok()) << (built.ok() ? "" : built.error());
   if (!built.ok()) return out;
   out.atlas = std::move(built->atlas);
+  if (view == render::View::Edits) {
+    // A GPU build's atlas has no per-brick edit counts (the GPU trace reads them from its
+    // brick records); the CPU reference's atlas, the same bricks in the same order, has.
+    auto reference = reference::construct(scene, BuildOptions{});
+    EXPECT_TRUE(reference.ok()) << (reference.ok() ? "" : reference.error());
+    if (!reference.ok()) return out;
+    EXPECT_EQ(reference->atlas.coords, out.atlas.coords) << "the CPU and GPU bricks differ";
+    out.atlas.editCounts = reference->atlas.editCounts;
+  }
   const vk::GpuBuild* build = vulkan().lastBuild();
   EXPECT_NE(build, nullptr);
   if (!build) return out;

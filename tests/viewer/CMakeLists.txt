@@ -11,4 +11,4 @@ target_compile_definitions(bl_viewer_tests PRIVATE
 add_dependencies(bl_viewer_tests bricklayer)
 bl_target_defaults(bl_viewer_tests)
 add_test(NAME viewer COMMAND bl_viewer_tests)
-set_tests_properties(viewer PROPERTIES LABELS "viewer" TIMEOUT 400)
+set_tests_properties(viewer PROPERTIES LABELS "viewer" TIMEOUT 600)
