@@ -23,7 +23,9 @@ Scene threeEdits() {
   return s;
 }
 
-double x(const Scene& s, size_t i) { return s.edits[i].position[0]; }
+double x(const Scene& s, size_t i) {
+  return s.edits[i].position[0];
+}
 
 }  // namespace
 
@@ -54,7 +56,7 @@ TEST(EditList, RemoveDuplicateAndMove) {
   ASSERT_EQ(s.edits.size(), 2u);
   EXPECT_EQ(x(s, 0), 0);
   EXPECT_EQ(x(s, 1), 2);
-  EXPECT_EQ(applyEditAction(s, EditAction::Remove, 1), 0);  // the last: the one before it
+  EXPECT_EQ(applyEditAction(s, EditAction::Remove, 1), 0);   // the last: the one before it
   EXPECT_EQ(applyEditAction(s, EditAction::Remove, 0), -1);  // none left
   EXPECT_TRUE(s.edits.empty());
   EXPECT_EQ(applyEditAction(s, EditAction::Remove, 0), std::nullopt);

@@ -189,7 +189,8 @@ PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
   ImGui::EndDisabled();
   ImGui::SameLine();
   change.save = ImGui::Button("save");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Ctrl+S: write the scene to %s", s.savePath.c_str());
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Ctrl+S: write the scene to %s", s.savePath.c_str());
 
   if (ImGui::CollapsingHeader("build", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::Text("%llu leaf bricks, build %.2f ms (GPU)", (unsigned long long)s.bricks, s.buildMs);

@@ -455,7 +455,8 @@ int run(const ViewerOptions& o) {
       using Kind = ScriptStep::Kind;
       switch (step.kind) {
         case Kind::Edit:
-          editAction(step.action, step.action == EditAction::Add ? controls.selectedEdit : step.index,
+          editAction(step.action,
+                     step.action == EditAction::Add ? controls.selectedEdit : step.index,
                      step.shape);
           break;
         case Kind::Select:

@@ -59,8 +59,10 @@ Result<std::vector<ScriptStep>> parseViewerScript(const std::string& text,
       s.view = *v;
     } else {
       const std::pair<const char*, ScriptStep::Kind> plain[] = {
-          {"undo", ScriptStep::Kind::Undo},         {"redo", ScriptStep::Kind::Redo},
-          {"save", ScriptStep::Kind::Save},         {"collapse", ScriptStep::Kind::Collapse},
+          {"undo", ScriptStep::Kind::Undo},
+          {"redo", ScriptStep::Kind::Redo},
+          {"save", ScriptStep::Kind::Save},
+          {"collapse", ScriptStep::Kind::Collapse},
           {"expand", ScriptStep::Kind::Expand}};
       bool found = false;
       for (const auto& [word, kind] : plain)

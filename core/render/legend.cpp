@@ -22,10 +22,9 @@ struct Glyph {
   uint8_t rows[5];
 };
 constexpr Glyph kFont[] = {
-    {'0', {7, 5, 5, 5, 7}}, {'1', {2, 6, 2, 2, 7}}, {'2', {7, 1, 7, 4, 7}},
-    {'3', {7, 1, 7, 1, 7}}, {'4', {5, 5, 7, 1, 1}}, {'5', {7, 4, 7, 1, 7}},
-    {'6', {7, 4, 7, 5, 7}}, {'7', {7, 1, 1, 1, 1}}, {'8', {7, 5, 7, 5, 7}},
-    {'9', {7, 5, 7, 1, 7}}, {'.', {0, 0, 0, 0, 2}}, {'-', {0, 0, 7, 0, 0}},
+    {'0', {7, 5, 5, 5, 7}}, {'1', {2, 6, 2, 2, 7}}, {'2', {7, 1, 7, 4, 7}}, {'3', {7, 1, 7, 1, 7}},
+    {'4', {5, 5, 7, 1, 1}}, {'5', {7, 4, 7, 1, 7}}, {'6', {7, 4, 7, 5, 7}}, {'7', {7, 1, 1, 1, 1}},
+    {'8', {7, 5, 7, 5, 7}}, {'9', {7, 5, 7, 1, 7}}, {'.', {0, 0, 0, 0, 2}}, {'-', {0, 0, 7, 0, 0}},
     {'+', {0, 2, 7, 2, 0}},
 };
 
@@ -35,7 +34,9 @@ const Glyph* glyph(char c) {
   return nullptr;  // not in the font: a blank cell
 }
 
-int textWidth(const std::string& s) { return int(s.size()) * kLegendGlyphW - kLegendGlyphScale; }
+int textWidth(const std::string& s) {
+  return int(s.size()) * kLegendGlyphW - kLegendGlyphScale;
+}
 
 void put(RgbaImage& im, int x, int y, Rgb8 c) {
   if (x < 0 || y < 0 || x >= im.width || y >= im.height) return;
@@ -69,8 +70,10 @@ std::string number(double v) {
 }  // namespace
 
 std::optional<HeatmapLegend> heatmapLegend(View view) {
-  if (view == View::Steps) return HeatmapLegend{0, kStepsHeatmapScale, "distance samples per primary ray"};
-  if (view == View::Edits) return HeatmapLegend{0, kEditsHeatmapScale, "edits in the hit brick's list"};
+  if (view == View::Steps)
+    return HeatmapLegend{0, kStepsHeatmapScale, "distance samples per primary ray"};
+  if (view == View::Edits)
+    return HeatmapLegend{0, kEditsHeatmapScale, "edits in the hit brick's list"};
   return std::nullopt;
 }
 
@@ -79,8 +82,12 @@ Rgb8 heatmapLegendColor(float x01) {
   return {toUnorm8(c.x), toUnorm8(c.y), toUnorm8(c.z)};
 }
 
-std::string legendMinLabel(const HeatmapLegend& legend) { return number(legend.min); }
-std::string legendMaxLabel(const HeatmapLegend& legend) { return number(legend.max) + "+"; }
+std::string legendMinLabel(const HeatmapLegend& legend) {
+  return number(legend.min);
+}
+std::string legendMaxLabel(const HeatmapLegend& legend) {
+  return number(legend.max) + "+";
+}
 
 std::optional<LegendLayout> heatmapLegendLayout(int width, int height,
                                                 const HeatmapLegend& legend) {

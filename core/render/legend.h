@@ -47,9 +47,9 @@ struct LegendLayout {
   int barX = 0, barY = 0, barW = 0, barH = 0;
   int minLabelX = 0, maxLabelX = 0, labelY = 0;
 };
-constexpr int kLegendGlyphScale = 2;                   // each font pixel is 2 x 2 image pixels
-constexpr int kLegendGlyphW = 4 * kLegendGlyphScale;   // 3 font columns + 1 of spacing
-constexpr int kLegendGlyphH = 5 * kLegendGlyphScale;   // 5 font rows
+constexpr int kLegendGlyphScale = 2;                  // each font pixel is 2 x 2 image pixels
+constexpr int kLegendGlyphW = 4 * kLegendGlyphScale;  // 3 font columns + 1 of spacing
+constexpr int kLegendGlyphH = 5 * kLegendGlyphScale;  // 5 font rows
 // The layout for an image of this size; nullopt when the image is too small to hold a key
 // (under 64 x 56 pixels, or labels wider than the bar): nothing is drawn then.
 std::optional<LegendLayout> heatmapLegendLayout(int width, int height, const HeatmapLegend& legend);

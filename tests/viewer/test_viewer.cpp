@@ -1,7 +1,8 @@
 // test_viewer.cpp — `bricklayer view` under Xvfb: 30 frames with validation on, the window's
 // screenshot against `bricklayer render --backend vulkan` of the same camera, --animate
 // (frames differ, clean exit), the side panel beside the viewport, and the edit list driven by
-// --script (add, remove, undo, redo, save) against `render` of the expected scenes. Starts its own Xvfb on the first free display from :97.
+// --script (add, remove, undo, redo, save) against `render` of the expected scenes. Starts its
+// own Xvfb on the first free display from :97.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
