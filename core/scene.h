@@ -58,6 +58,8 @@ struct Camera {
 };
 
 struct Scene {
+  std::string name;         // the file's "name" and "description" (free text; "" when absent),
+  std::string description;  // kept so that a scene saved by the viewer keeps them
   double voxelSize = 0.02;
   std::vector<Edit> edits;
   std::optional<Camera> camera;

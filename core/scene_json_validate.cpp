@@ -304,9 +304,9 @@ bool readScene(Reader& r, const Json& j, Scene& scene) {
   if (!checkKeys(r, j, "", {"bricklayer", "name", "description", "voxel_size", "camera", "edits"},
                  "a scene"))
     return false;
-  std::string text;
-  for (const char* key : {"name", "description"})
-    if (j.contains(key) && !readString(r, j[key], key, text)) return false;
+  if (j.contains("name") && !readString(r, j["name"], "name", scene.name)) return false;
+  if (j.contains("description") && !readString(r, j["description"], "description", scene.description))
+    return false;
   if (j.contains("voxel_size")) {
     if (!readNumber(r, j["voxel_size"], "voxel_size", scene.voxelSize)) return false;
     if (!checkLength(r, "voxel_size", scene.voxelSize, Range::Positive)) return false;

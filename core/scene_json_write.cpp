@@ -46,6 +46,9 @@ using namespace scene_json;
 
 std::string sceneToJson(const Scene& scene) {
   std::string s = "{\n  \"bricklayer\": " + std::to_string(kFormatVersion) + ",\n";
+  if (!scene.name.empty()) s += "  \"name\": " + Json(scene.name).dump() + ",\n";
+  if (!scene.description.empty())
+    s += "  \"description\": " + Json(scene.description).dump() + ",\n";
   s += "  \"voxel_size\": " + formatDouble(scene.voxelSize) + ",\n";
   if (scene.camera) {
     const Camera& c = *scene.camera;

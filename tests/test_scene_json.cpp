@@ -53,6 +53,8 @@ bool sameBits(float a, float b) {
 }
 
 void expectSameScene(const Scene& a, const Scene& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
   EXPECT_TRUE(sameBits(a.voxelSize, b.voxelSize));
   ASSERT_EQ(a.camera.has_value(), b.camera.has_value());
   if (a.camera) {

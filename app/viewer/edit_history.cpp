@@ -17,7 +17,8 @@ bool sameEdit(const Edit& a, const Edit& b) {
 }  // namespace
 
 bool sameScene(const Scene& a, const Scene& b) {
-  if (a.voxelSize != b.voxelSize || a.edits.size() != b.edits.size() ||
+  if (a.name != b.name || a.description != b.description || a.voxelSize != b.voxelSize ||
+      a.edits.size() != b.edits.size() ||
       a.camera.has_value() != b.camera.has_value())
     return false;
   if (a.camera && (a.camera->eye != b.camera->eye || a.camera->target != b.camera->target ||
