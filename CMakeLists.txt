@@ -60,7 +60,7 @@ if(BL_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 # Header-only dependencies. Cross-compiling (ci/build-windows.sh), BL_CROSS_HEADERS_DIR is a
-# folder holding just nlohmann/ and stb/ (and vulkan/, vk_video/, volk.h, volk.c for the Vulkan
+# folder holding just nlohmann/, CLI/ and stb/ (and vulkan/, vk_video/, volk.h, volk.c for the Vulkan
 # backend: links to the host's copies), so that the host's /usr/include, with its Linux C
 # library headers, never reaches the MinGW compiler.
 if(CMAKE_CROSSCOMPILING AND BL_CROSS_HEADERS_DIR)
@@ -68,7 +68,10 @@ if(CMAKE_CROSSCOMPILING AND BL_CROSS_HEADERS_DIR)
   set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES ${BL_CROSS_HEADERS_DIR})
   set(STB_INCLUDE_DIR ${BL_CROSS_HEADERS_DIR}/stb)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)  # the CLI's parser: BL_CROSS_HEADERS_DIR/CLI
+  set_target_properties(CLI11::CLI11 PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${BL_CROSS_HEADERS_DIR})
 else()
+  find_package(CLI11 CONFIG REQUIRED)  # the CLI's parser (Debian: libcli11-dev; vcpkg: cli11)
   find_package(nlohmann_json 3 REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 endif()

@@ -6,7 +6,25 @@ if(NOT BL_WITH_VIEWER)
   list(APPEND BL_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/without/viewer_none.cpp)
 endif()
 add_executable(bricklayer ${BL_APP_SOURCES})
-target_link_libraries(bricklayer PRIVATE bl_core bl_vdb)
+target_link_libraries(bricklayer PRIVATE bl_core bl_vdb CLI11::CLI11)
+
+# `bricklayer --version`: the project version and the git revision of the source at configure
+# time (`git describe --always --dirty`; "unknown" outside a git checkout or without git).
+# Re-run CMake to refresh the revision after a commit.
+set(BL_GIT_REVISION unknown)
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE BL_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE BL_GIT_RESULT ERROR_QUIET)
+  if(BL_GIT_RESULT EQUAL 0 AND BL_GIT_DESCRIBE)
+    set(BL_GIT_REVISION ${BL_GIT_DESCRIBE})
+  endif()
+endif()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h @ONLY)
+target_include_directories(bricklayer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 bl_target_defaults(bricklayer)
 if(MSVC)
   target_include_directories(bricklayer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/msvc_compat)  # isatty

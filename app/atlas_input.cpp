@@ -4,8 +4,8 @@
 #include <chrono>
 
 #include "app/cpu_memory.h"
+#include "app/scene_input.h"
 #include "core/atlas_file.h"
-#include "core/scene_json.h"
 
 namespace bl::app {
 
@@ -13,30 +13,38 @@ bool isAtlasPath(const std::string& path) {
   return path.size() >= 4 && path.compare(path.size() - 4, 4, ".brk") == 0;
 }
 
-ExportArgs readExportArgs(ArgReader& r, const std::string& command, const std::string& outWhat) {
-  ExportArgs a;
-  a.choice = readBackendChoice(r, /*allowD3d12=*/true);
-  a.json = r.flag("--json");
-  a.quiet = r.flag("--quiet");
-  const auto out = r.value("--out");
-  a.voxelSize = readVoxelSize(r);
-  a.threads = readThreads(r);
-  a.maxMemory = readMaxMemory(r);
-  const auto inputs = r.positionals();
-  if (!r.failed() && inputs.size() != 1)
-    r.setError("expected one SCENE.json or F.brk, got " + std::to_string(inputs.size()) +
-               " (see bricklayer " + command + " --help)");
-  if (!r.failed() && !out) r.setError("--out " + outWhat + " is required");
-  if (r.failed()) return a;
-  a.input = inputs[0];
-  a.out = *out;
-  a.ok = true;
-  return a;
+void exportOptions(CommandLine& cl, ExportArgs& a, const std::string& outWhat,
+                   const std::string& outHelp) {
+  const auto& out = cl.text("--out", "F", outHelp);
+  backendOptions(cl, a.choice);
+  const auto& voxelSize =
+      voxelSizeOption(cl,
+                      "override the scene's voxel_size (scene files only; world units,\n"
+                      "in [1e-6, 1e7])");
+  const auto& threads = threadsOption(cl);
+  const auto& maxMemory = maxMemoryOption(cl);
+  const JsonFlags json = jsonOptions(cl, "print one JSON object on stdout instead of the summary");
+  const bool& quiet = cl.flag("--quiet", "no progress output");
+  const auto& inputs = cl.positionals("INPUT", "SCENE.json (or - for stdin) or F.brk");
+  cl.afterParse([&cl, &a, &out, &voxelSize, &threads, &maxMemory, json, &quiet, &inputs, outWhat] {
+    a.voxelSize = voxelSize;
+    a.threads = threads;
+    a.maxMemory = maxMemory;
+    a.json = json.json;
+    a.pretty = json.pretty;
+    a.quiet = quiet;
+    if (!cl.failed() && inputs.size() != 1)
+      cl.setError("expected one SCENE.json or F.brk, got " + std::to_string(inputs.size()) +
+                  " (see bricklayer " + cl.command() + " --help)");
+    if (!cl.failed() && !out) cl.setError("--out " + outWhat + " is required");
+    if (cl.failed()) return;
+    a.input = inputs[0];
+    a.out = *out;
+  });
 }
 
 Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice& choice,
-                                  std::optional<double> voxelSize,
-                                  std::optional<uint64_t> threads,
+                                  std::optional<double> voxelSize, std::optional<uint64_t> threads,
                                   std::optional<uint64_t> maxMemory, bool mesh) {
   auto t0 = std::chrono::steady_clock::now();
   AtlasInput in;
@@ -48,7 +56,7 @@ Result<AtlasInput> loadAtlasInput(const std::string& input, const BackendChoice&
     in.atlas = std::move(*a);
     in.backend = "file";
   } else {
-    auto scene = loadScene(input);
+    auto scene = loadSceneInput(input);
     if (!scene) return scene.failure();
     auto backend = makeBackend(choice);
     if (!backend) return backend.failure();

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/backend_choice.h"
+#include "app/cli.h"
 #include "core/atlas.h"
 #include "core/mesh/mesh.h"
 
@@ -23,19 +24,19 @@ struct AtlasInput {
 
 bool isAtlasPath(const std::string& path);  // ends in .brk
 
-// The arguments `mesh` and `vdb` share: one SCENE.json|F.brk, --out (required; `outWhat`
-// names it in the error, e.g. "F.vdb"), --backend/--device/--validation/--gpu-memory,
-// --voxel-size, --threads, --max-memory, --json, --quiet. Errors go to `r` (then `ok` is false).
+// The options `mesh` and `vdb` share, declared on `cl`: one SCENE.json|F.brk, --out (required;
+// `outWhat` names it in the error, e.g. "F.vdb"), --backend/--device/--validation/--gpu-memory,
+// --voxel-size, --threads, --max-memory, --json, --quiet. Filled in by cl.parse().
 struct ExportArgs {
   BackendChoice choice;
   std::string input, out;
   std::optional<double> voxelSize;
   std::optional<uint64_t> threads;
   std::optional<uint64_t> maxMemory;  // --max-memory: a CPU build's limit (app/cpu_memory.h)
-  bool json = false, quiet = false;
-  bool ok = false;
+  bool json = false, pretty = false, quiet = false;
 };
-ExportArgs readExportArgs(ArgReader& r, const std::string& command, const std::string& outWhat);
+void exportOptions(CommandLine& cl, ExportArgs& a, const std::string& outWhat,
+                   const std::string& outHelp);
 
 // Errors are the user's one line: "<file>: <reason>" or "--voxel-size applies ...". A CPU
 // build first checks its memory estimate against the machine and `maxMemory` (as `build` does,

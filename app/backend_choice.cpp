@@ -21,36 +21,58 @@
 
 namespace bl::app {
 
-BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12) {
-  BackendChoice c;
-  if (auto b = r.value("--backend")) {
-    const bool known =
-        *b == "auto" || *b == "cpu" || *b == "vulkan" || (allowD3d12 && *b == "d3d12");
-    if (!known)
-      r.setError(std::string("--backend must be ") +
-                 (allowD3d12 ? "auto, cpu, vulkan or d3d12" : "auto, cpu or vulkan") + " (got '" +
-                 *b + "')");
-    c.name = *b;
-  }
-  if (auto d = r.value("--device")) {
-    char* end = nullptr;
-    const unsigned long n = std::strtoul(d->c_str(), &end, 10);
-    if (*d == "warp" && allowD3d12)
-      c.warp = true;
-    else if (!d->empty() && *end == '\0' && (*d)[0] >= '0' && (*d)[0] <= '9' && n < 1000000)
-      c.device = int(n);
-    else
-      r.setError("--device must be a device index" + std::string(allowD3d12 ? " or warp" : "") +
-                 " (got '" + *d + "')");
-  }
-  c.validation = r.flag("--validation");
-  if (auto m = r.count("--gpu-memory")) {
-    if (*m == 0) r.setError("--gpu-memory must be > 0 bytes");
-    c.gpuMemory = *m;
-  }
-  if (c.warp && c.name != "d3d12" && c.name != "auto")
-    r.setError("--device warp is D3D12's software adapter: use it with --backend d3d12");
-  return c;
+void backendOptions(CommandLine& cl, BackendChoice& c, bool allowD3d12, bool withBackend) {
+  const auto& backend =
+      withBackend
+          ? &cl.text("--backend", "B",
+                     allowD3d12 ? "cpu | vulkan | d3d12 | auto (default auto: vulkan if a device\n"
+                                  "exists, else d3d12 where built (Windows) and an adapter\n"
+                                  "exists, else cpu)"
+                                : "cpu | vulkan | auto (default auto: vulkan if a device exists)")
+          : nullptr;
+  const auto& device =
+      cl.text("--device", allowD3d12 ? "N|warp" : "N",
+              allowD3d12 ? "Vulkan device index (see 'bricklayer devices'); d3d12: DXGI adapter\n"
+                           "index, or 'warp' (default: the adapter with the most video memory)"
+                         : "Vulkan device index (see 'bricklayer devices')");
+  const bool& validation = cl.flag("--validation",
+                                   "enable the Vulkan validation layer / the D3D12 debug layer\n"
+                                   "with GPU-based validation");
+  const auto& gpuMemory =
+      cl.count("--gpu-memory", "N",
+               "GPU backends: the most device memory (bytes) a build may take (default:\n"
+               "what the device reports free); a build that needs more fails with one\n"
+               "line naming both figures (exit 2)");
+  cl.afterParse([&cl, &c, backend, &device, &validation, &gpuMemory, allowD3d12] {
+    if (backend && *backend) {
+      const std::string& b = **backend;
+      const bool known = b == "auto" || b == "cpu" || b == "vulkan" || (allowD3d12 && b == "d3d12");
+      if (!known)
+        cl.setError(std::string("--backend must be ") +
+                    (allowD3d12 ? "auto, cpu, vulkan or d3d12" : "auto, cpu or vulkan") +
+                    " (got '" + b + "')");
+      c.name = b;
+    }
+    if (device) {
+      const std::string& d = *device;
+      char* end = nullptr;
+      const unsigned long n = std::strtoul(d.c_str(), &end, 10);
+      if (d == "warp" && allowD3d12)
+        c.warp = true;
+      else if (!d.empty() && *end == '\0' && d[0] >= '0' && d[0] <= '9' && n < 1000000)
+        c.device = int(n);
+      else
+        cl.setError("--device must be a device index" + std::string(allowD3d12 ? " or warp" : "") +
+                    " (got '" + d + "')");
+    }
+    c.validation = validation;
+    if (gpuMemory) {
+      if (*gpuMemory == 0) cl.setError("--gpu-memory must be > 0 bytes");
+      c.gpuMemory = *gpuMemory;
+    }
+    if (c.warp && c.name != "d3d12" && c.name != "auto")
+      cl.setError("--device warp is D3D12's software adapter: use it with --backend d3d12");
+  });
 }
 
 void applyBudgets(BuildOptions& options, const ConstructionBackend& backend,
@@ -147,47 +169,57 @@ Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(const BackendChoice
 #endif
 }
 
-int printDevices() {
+DeviceList listDevices() {
+  DeviceList list;
 #ifdef BL_HAVE_D3D12
+  list.hasD3d12 = true;
   if (auto adapters = d3d12::listAdapters(); !adapters) {
-    std::fprintf(stderr, "bricklayer devices: D3D12: %s\n", adapters.error().c_str());
+    list.errors.push_back("D3D12: " + adapters.error());
+    list.d3d12Failed = true;
   } else {
     auto best = d3d12::chooseAdapter(*adapters, -1);
-    std::puts("D3D12 adapters:");
     for (size_t i = 0; i < adapters->size(); ++i) {
       const d3d12::AdapterCandidate& a = (*adapters)[i];
-      std::printf("%zu%s %s, %.0f MiB dedicated%s%s\n", i,
-                  best.ok() && *best == i ? ": (default)" : ":", a.name.c_str(),
-                  double(a.dedicatedVideoMemory) / double(1 << 20), a.software ? ", software" : "",
-                  a.d3d12 ? "" : ", no D3D12");
+      list.devices.push_back({.api = "d3d12",
+                              .index = uint32_t(i),
+                              .name = a.name,
+                              .type = a.software ? "software" : "hardware",
+                              .isDefault = best.ok() && *best == i,
+                              .supported = a.d3d12,
+                              .software = a.software,
+                              .dedicatedMemoryBytes = uint64_t(a.dedicatedVideoMemory)});
     }
-    std::puts("warp: the WARP software adapter (--device warp)\nVulkan devices:");
   }
 #endif
 #ifdef BL_HAVE_VULKAN
+  list.hasVulkan = true;
   auto devices = vk::listDevices();
   if (!devices) {
-    std::fprintf(stderr, "bricklayer devices: %s\n", devices.error().c_str());
-    return 2;
-  }
-  if (devices->empty()) {
-    std::puts("no Vulkan devices (install mesa-vulkan-drivers for lavapipe)");
-    return 0;
+    list.errors.push_back(devices.error());
+    list.vulkanFailed = true;
+    return list;
   }
   auto best = vk::defaultDeviceIndex();
   for (const vk::DeviceInfo& d : *devices) {
-    std::printf("%u%s %s [%s] Vulkan %u.%u.%u, driver %s%s%s\n", d.index,
-                best.ok() && *best == d.index ? ": (default)" : ":", d.name.c_str(), d.type.c_str(),
-                (d.apiVersion >> 22) & 0x7f, (d.apiVersion >> 12) & 0x3ff, d.apiVersion & 0xfff,
-                d.driver.c_str(), d.rayQuery ? ", ray query" : "",
-                d.rayTracingPipeline ? ", ray tracing pipeline" : "");
+    char version[32];
+    std::snprintf(version, sizeof version, "%u.%u.%u", (d.apiVersion >> 22) & 0x7f,
+                  (d.apiVersion >> 12) & 0x3ff, d.apiVersion & 0xfff);
+    list.devices.push_back({.api = "vulkan",
+                            .index = d.index,
+                            .name = d.name,
+                            .type = d.type,
+                            .apiVersion = version,
+                            .driver = d.driver,
+                            .isDefault = best.ok() && *best == d.index,
+                            .supported = true,
+                            .software = d.type == "cpu",
+                            .rayQuery = d.rayQuery,
+                            .rayTracingPipeline = d.rayTracingPipeline,
+                            .dedicatedMemoryBytes = std::nullopt});
   }
-  if (!best) std::printf("none is usable for construction: %s\n", best.error().c_str());
-  return 0;
-#else
-  std::fputs("bricklayer devices: this build has no Vulkan backend (BL_WITH_VULKAN=OFF)\n", stderr);
-  return 2;
+  if (!devices->empty() && !best) list.vulkanUnusable = best.error();
 #endif
+  return list;
 }
 
 }  // namespace bl::app

@@ -6,8 +6,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
-#include "app/cli_args.h"
+#include "app/cli.h"
 #include "core/backend.h"
 #include "core/gpu/window_presenter.h"
 
@@ -23,9 +24,11 @@ struct BackendChoice {
   uint64_t gpuMemory = 0;
 };
 
-// `allowD3d12`: whether the command accepts --backend d3d12 and --device warp (the viewer
-// does not). Also reads --validation and --gpu-memory N.
-BackendChoice readBackendChoice(ArgReader& r, bool allowD3d12 = false);
+// Declares --backend B (unless !withBackend: compare takes --backends), --device N,
+// --validation and --gpu-memory N on `cl`; after parsing they are in `choice`. `allowD3d12`:
+// whether the command accepts --backend d3d12 and --device warp.
+void backendOptions(CommandLine& cl, BackendChoice& choice, bool allowD3d12 = true,
+                    bool withBackend = true);
 // The backend asked for; "auto" picks Vulkan when a device exists, else D3D12 when this build
 // has it (Windows) and an adapter exists, else the CPU reference.
 Result<std::unique_ptr<ConstructionBackend>> makeBackend(const BackendChoice& choice);
@@ -41,9 +44,30 @@ bool backendCompiledIn(const std::string& name);
 // builds), else Vulkan; the one-line error where this build lacks it or the viewer.
 Result<std::unique_ptr<WindowPresenter>> makeWindowPresenter(const BackendChoice& choice,
                                                              GLFWwindow* window, bool vsync);
-// `bricklayer devices`: every API's devices on stdout (D3D12 adapters in Windows builds, then
-// the Vulkan devices) with the index --device takes; the exit code.
-int printDevices();
+// `bricklayer devices`: every API's devices (D3D12 adapters in Windows builds, then the Vulkan
+// devices) with the index --device takes.
+struct ListedDevice {
+  std::string api;  // "vulkan" | "d3d12"
+  uint32_t index = 0;
+  std::string name;
+  std::string type;  // Vulkan: discrete, integrated, virtual, cpu, other; D3D12: hardware, software
+  std::string apiVersion;  // Vulkan "1.3.255"; "" for D3D12
+  std::string driver;      // Vulkan's driver name; "" for D3D12
+  bool isDefault = false;  // the one --device's default picks
+  bool supported = true;   // D3D12: the adapter runs D3D12
+  bool software = false;
+  bool rayQuery = false, rayTracingPipeline = false;  // Vulkan extensions
+  std::optional<uint64_t> dedicatedMemoryBytes;       // D3D12 adapters
+};
+struct DeviceList {
+  bool hasVulkan = false, hasD3d12 = false;  // compiled into this build
+  std::vector<ListedDevice> devices;
+  std::vector<std::string> errors;  // an API whose devices could not be listed
+  bool vulkanFailed = false;        // Vulkan's listing failed (exit 2)
+  bool d3d12Failed = false;
+  std::string vulkanUnusable;  // devices exist but none can construct: why
+};
+DeviceList listDevices();
 // "this build has no D3D12 backend (...)": the one-line error for a backend not compiled in.
 std::string notCompiledInError(const std::string& name);
 

@@ -3,9 +3,12 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "core/plural.h"
+
 namespace bl::app {
 
-std::string buildReportJson(const BuildOutput& out, const std::string& scenePath, bool culled) {
+nlohmann::ordered_json buildReportJson(const BuildOutput& out, const std::string& scenePath,
+                                       bool culled) {
   const BuildReport& r = out.report;
   nlohmann::ordered_json j;
   j["scene"] = scenePath;
@@ -28,22 +31,20 @@ std::string buildReportJson(const BuildOutput& out, const std::string& scenePath
   nlohmann::ordered_json m = nlohmann::ordered_json::object();
   for (const auto& [name, bytes] : r.memoryBytes) m[name] = bytes;
   j["memory_bytes"] = m;
-  if (!r.memoryUsedBytes.empty()) {
-    nlohmann::ordered_json u = nlohmann::ordered_json::object();
-    for (const auto& [name, bytes] : r.memoryUsedBytes) u[name] = bytes;
-    j["memory_used_bytes"] = u;
-  }
-  if (r.atlasReadback) {
-    j["readback_bytes"] = r.atlasReadback->bytes;
-    j["readback_ms"] = r.atlasReadback->ms;
-    j["readback_gb_per_s"] = r.atlasReadback->gbPerSecond();
-  }
-  if (r.leafReadback) {
-    j["leaf_readback_bytes"] = r.leafReadback->bytes;
-    j["leaf_readback_ms"] = r.leafReadback->ms;
-  }
+  // Every key on every backend (docs/FORMATS.md, "build --json"): null where a backend has no
+  // such figure (the CPU reference reads nothing back and allocates only what holds data).
+  nlohmann::ordered_json u = nlohmann::ordered_json::object();
+  for (const auto& [name, bytes] : r.memoryUsedBytes) u[name] = bytes;
+  j["memory_used_bytes"] = r.memoryUsedBytes.empty() ? nlohmann::ordered_json() : u;
+  const auto& atlas = r.atlasReadback;
+  j["readback_bytes"] = atlas ? nlohmann::ordered_json(atlas->bytes) : nullptr;
+  j["readback_ms"] = atlas ? nlohmann::ordered_json(atlas->ms) : nullptr;
+  j["readback_gb_per_s"] = atlas ? nlohmann::ordered_json(atlas->gbPerSecond()) : nullptr;
+  const auto& leaf = r.leafReadback;
+  j["leaf_readback_bytes"] = leaf ? nlohmann::ordered_json(leaf->bytes) : nullptr;
+  j["leaf_readback_ms"] = leaf ? nlohmann::ordered_json(leaf->ms) : nullptr;
   j["culled"] = culled;
-  return j.dump();
+  return j;
 }
 
 std::string buildSummaryText(const BuildOutput& out, const std::string& scenePath,
@@ -51,9 +52,9 @@ std::string buildSummaryText(const BuildOutput& out, const std::string& scenePat
   const BuildReport& r = out.report;
   std::string s;
   char line[256];
-  std::snprintf(line, sizeof line, "%s: %u edits, voxel %g, %u levels, backend %s (%s)\n",
-                scenePath.c_str(), out.grid.editCount, out.grid.voxelSize, out.grid.leafLevel,
-                r.backend.c_str(), r.device.c_str());
+  std::snprintf(line, sizeof line, "%s: %s, voxel %g, %s, backend %s (%s)\n", scenePath.c_str(),
+                plural(out.grid.editCount, "edit").c_str(), out.grid.voxelSize,
+                plural(out.grid.leafLevel, "level").c_str(), r.backend.c_str(), r.device.c_str());
   s += line;
   s += "  bricks per level:";
   for (size_t l = 1; l < r.bricksPerLevel.size(); ++l) {
@@ -73,7 +74,8 @@ std::string buildSummaryText(const BuildOutput& out, const std::string& scenePat
   s.back() = '\n';
   s += "  memory:";
   for (const auto& [name, bytes] : r.memoryBytes) {
-    std::snprintf(line, sizeof line, " %s %.2f MiB,", name.c_str(), double(bytes) / (1024.0 * 1024.0));
+    std::snprintf(line, sizeof line, " %s %.2f MiB,", name.c_str(),
+                  double(bytes) / (1024.0 * 1024.0));
     s += line;
   }
   s.back() = '\n';

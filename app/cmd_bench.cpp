@@ -15,52 +15,21 @@
 #include <utility>
 
 #include "app/backend_choice.h"
-#include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/cpu_memory.h"
 #include "app/min_median.h"
+#include "app/scene_input.h"
 #include "core/build_error_cause.h"
 #include "core/gpu/gpu_backend.h"
 #include "core/image_png.h"
+#include "core/plural.h"
 #include "core/render/camera.h"
 #include "core/scene_json.h"
 #include "shaders/shared/bl_config.h"
 
-
 namespace bl::app {
 
 namespace {
-const char* kHelp =
-    "usage: bricklayer bench SCENE.json [options]\n"
-    "\n"
-    "Builds the scene at each voxel size, culled and --no-cull, and prints a markdown table:\n"
-    "bricks, brick-building time (every pass but evaluate_bricks), evaluation time\n"
-    "(evaluate_bricks), their sum, the culling speed-up of evaluation, as min / median over\n"
-    "the runs, and the evaluation rate: edit evaluations (leaf bricks' list lengths x 512\n"
-    "samples) per second of evaluate_bricks, in T/s (G/s). A second table gives the memory of\n"
-    "each resource of the culled build (allocated / holding data). GPU backends report GPU\n"
-    "timestamps and keep the atlas on the GPU (nothing but the leaf bricks is read back); the\n"
-    "CPU backend reports wall time per pass.\n"
-    "\n"
-    "options:\n"
-    "  --voxel-sizes a,b,..  voxel sizes (default: the scene's)\n"
-    "  --runs N              runs per configuration after one warm-up (default 5)\n"
-    "  --no-uncull           skip the --no-cull builds\n"
-    "  --no-color            build distances only (no colour per sample)\n"
-    "  --backend B / --device N / --validation   as for build (d3d12 in Windows builds)\n"
-    "  --brick-budget N / --list-budget N        as for build (GPU default: the device's\n"
-    "                                            memory)\n"
-    "  --gpu-memory N        as for build\n"
-    "  --eval-kernel K       as for build: the GPU evaluation kernel timed\n"
-    "  --render WxH          vulkan: also time the render step on each culled build at W x H\n"
-    "                        (AS build or compute's cell table + trace, shaded view, the scene's\n"
-    "                        camera or one framing the bricks), same runs; --trace P picks the\n"
-    "                        path: rayquery | pipeline | compute | auto (as for render)\n"
-    "  --render-out PREFIX   with --render: write each voxel size's image to PREFIX<voxel>.png\n"
-    "  --no-shadows          with --render: primary rays only (no shadow ray), as the seed timed\n"
-    "  --json                one JSON object instead of the tables (keys: docs/PERFORMANCE.md)\n"
-    "  --json-out F          also write that JSON object to F (the tables still print)\n";
-
 using Stat = MinMedian;
 Stat stat(std::vector<double> v) {
   return minMedian(std::move(v));
@@ -95,6 +64,12 @@ double evalRate(uint64_t evaluations, double ms) {
   return ms > 0 ? double(evaluations) / (ms * 1e-3) : 0;
 }
 
+// A figure, or null where the backend has none (the keys stay the same on every backend).
+template <class T>
+nlohmann::ordered_json orNull(bool has, const T& value) {
+  return has ? nlohmann::ordered_json(value) : nlohmann::ordered_json();
+}
+
 nlohmann::ordered_json rateJson(double perSecond) {
   return {{"per_s", perSecond}, {"t_per_s", perSecond / 1e12}, {"g_per_s", perSecond / 1e9}};
 }
@@ -125,58 +100,80 @@ uint64_t groupBytes(const Bytes& b, const char* group) {
 }  // namespace
 
 int cmdBench(const Args& args) {
-  ArgReader r("bench", args);
-  if (r.flag("--help") || r.flag("-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
-  auto sizes = r.value("--voxel-sizes");
-  auto runs = r.count("--runs");
-  bool skipUncull = r.flag("--no-uncull");
-  bool json = r.flag("--json");
-  auto jsonOut = r.value("--json-out");
-  auto brickBudget = r.count("--brick-budget");
-  auto listBudget = r.count("--list-budget");
-  auto renderSize = r.value("--render");
-  auto renderOut = r.value("--render-out");
-  auto traceName = r.value("--trace");
-  const bool noShadows = r.flag("--no-shadows");
-  const bool noColor = r.flag("--no-color");
+  CommandLine cl(
+      "bench", "SCENE.json [options]",
+      "Builds the scene at each voxel size, culled and --no-cull, and prints a markdown table:\n"
+      "bricks, brick-building time (every pass but evaluate_bricks), evaluation time\n"
+      "(evaluate_bricks), their sum, the culling speed-up of evaluation, as min / median over\n"
+      "the runs, and the evaluation rate: edit evaluations (leaf bricks' list lengths x 512\n"
+      "samples) per second of evaluate_bricks, in T/s (G/s). A second table gives the memory of\n"
+      "each resource of the culled build (allocated / holding data). GPU backends report GPU\n"
+      "timestamps and keep the atlas on the GPU (nothing but the leaf bricks is read back); the\n"
+      "CPU backend reports wall time per pass.");
+  const auto& sizes = cl.text("--voxel-sizes", "a,b,..", "voxel sizes (default: the scene's)");
+  const auto& runs =
+      cl.count("--runs", "N", "runs per configuration after one warm-up (default 5)");
+  const bool& skipUncull = cl.flag("--no-uncull", "skip the --no-cull builds");
+  const bool& noColor = cl.flag("--no-color", "build distances only (no colour per sample)");
+  BackendChoice choice;
+  backendOptions(cl, choice);
+  const auto& brickBudget =
+      cl.count("--brick-budget", "N", "as for build (GPU default: the device's memory)");
+  const auto& listBudget =
+      cl.count("--list-budget", "N", "as for build (GPU default: the device's memory)");
   EvalKernel evalKernel = EvalKernel::Column;
-  readEvalKernel(r, evalKernel);
-  auto pos = r.positionals();
-  if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
+  evalKernelOption(cl, evalKernel, "as for build: the GPU evaluation kernel timed");
+  const auto& renderSize =
+      cl.text("--render", "WxH",
+              "GPU backends: also time the render step on each culled build at\n"
+              "W x H (AS build or compute's cell table + trace, shaded view, the\n"
+              "scene's camera or one framing the bricks), same runs");
+  const auto& traceName = cl.text(
+      "--trace", "P", "with --render: rayquery | pipeline | compute | auto (as for render)");
+  const auto& renderOut =
+      cl.text("--render-out", "PREFIX",
+              "with --render: write each voxel size's image to PREFIX<voxel>.png");
+  const bool& noShadows = cl.flag("--no-shadows",
+                                  "with --render: primary rays only (no shadow ray), as the seed\n"
+                                  "timed");
+  const JsonFlags json = jsonOptions(cl,
+                                     "one JSON object instead of the tables (keys:\n"
+                                     "docs/FORMATS.md, the same on every backend)");
+  const auto& jsonOut =
+      cl.text("--json-out", "F", "also write that JSON object to F (the tables still print)");
+  const auto& pos = cl.positionals("SCENE", "the scene (JSON), or - for stdin");
+  if (auto exit = cl.parse(args)) return *exit;
+  if (pos.size() != 1) cl.setError("expects exactly one SCENE.json (see --help)");
   std::vector<double> voxels;
-  if (!r.failed() && sizes) {
+  if (!cl.failed() && sizes) {
     std::stringstream ss(*sizes);
     for (std::string item; std::getline(ss, item, ',');) {
       char* end = nullptr;
       double v = std::strtod(item.c_str(), &end);
       std::string error;
       if (item.empty() || *end || !(v > 0)) {
-        r.setError("--voxel-sizes: '" + item + "' is not a positive number");
+        cl.setError("--voxel-sizes: '" + item + "' is not a positive number");
         break;
       }
       if (voxelSizeError("--voxel-sizes", v, error)) {
-        r.setError(error);
+        cl.setError(error);
         break;
       }
       voxels.push_back(v);
     }
   }
-  if (!r.failed() && runs && *runs == 0) r.setError("--runs must be > 0");
+  if (!cl.failed() && runs && *runs == 0) cl.setError("--runs must be > 0");
   int renderW = 0, renderH = 0;
-  if (!r.failed() && renderSize) {
+  if (!cl.failed() && renderSize) {
     char x = 0, rest = 0;
     if (std::sscanf(renderSize->c_str(), "%d%c%d%c", &renderW, &x, &renderH, &rest) != 3 ||
         x != 'x' || renderW < 1 || renderH < 1 || renderW > 16384 || renderH > 16384)
-      r.setError("--render: '" + *renderSize + "' is not WxH (1..16384 each, e.g. 3840x2160)");
+      cl.setError("--render: '" + *renderSize + "' is not WxH (1..16384 each, e.g. 3840x2160)");
   }
-  if (!r.failed() && renderOut && !renderSize) r.setError("--render-out needs --render WxH");
-  if (!r.failed() && traceName && !renderSize) r.setError("--trace needs --render WxH");
-  if (!r.failed() && noShadows && !renderSize) r.setError("--no-shadows needs --render WxH");
-  if (r.failed()) return r.fail();
+  if (!cl.failed() && renderOut && !renderSize) cl.setError("--render-out needs --render WxH");
+  if (!cl.failed() && traceName && !renderSize) cl.setError("--trace needs --render WxH");
+  if (!cl.failed() && noShadows && !renderSize) cl.setError("--no-shadows needs --render WxH");
+  if (cl.failed()) return cl.fail();
   if (jsonOut) {  // fail now, not after the runs
     std::FILE* f = std::fopen(jsonOut->c_str(), "w");
     if (!f) {
@@ -186,7 +183,7 @@ int cmdBench(const Args& args) {
     std::fclose(f);
   }
   const std::string& path = pos[0];
-  auto scene = loadScene(path);
+  auto scene = loadSceneInput(path);
   if (!scene) {
     std::fprintf(stderr, "%s\n", scene.error().c_str());
     return 2;
@@ -320,6 +317,8 @@ int cmdBench(const Args& args) {
     j["backend"] = (*backend)->name();
     j["device"] = deviceName;
     j["runs"] = n;
+    j["results"] = nlohmann::ordered_json::array();
+    j["render"] = nlohmann::ordered_json::array();
     for (const Config& c : configs) {
       nlohmann::ordered_json e = {
           {"voxel_size", c.voxel},
@@ -335,16 +334,14 @@ int cmdBench(const Args& args) {
           {"edit_evaluations", c.evaluations},
           {"eval_rate_best", rateJson(evalRate(c.evaluations, c.evalMs.min))},
           {"eval_rate_median", rateJson(evalRate(c.evaluations, c.evalMs.median))}};
-      if (c.leafReadbackMs) {
-        e["leaf_readback_ms_min"] = c.leafReadbackMs->min;
-        e["leaf_readback_ms_median"] = c.leafReadbackMs->median;
-      }
+      const Stat leaf = c.leafReadbackMs.value_or(Stat{});
+      e["leaf_readback_ms_min"] = orNull(c.leafReadbackMs.has_value(), leaf.min);
+      e["leaf_readback_ms_median"] = orNull(c.leafReadbackMs.has_value(), leaf.median);
       e["memory_bytes"] = bytesJson(c.memory);
       e["memory_total_bytes"] = total(c.memory);
-      if (!c.memoryUsed.empty()) {
-        e["memory_used_bytes"] = bytesJson(c.memoryUsed);
-        e["memory_used_total_bytes"] = total(c.memoryUsed);
-      }
+      const bool used = !c.memoryUsed.empty();
+      e["memory_used_bytes"] = orNull(used, bytesJson(c.memoryUsed));
+      e["memory_used_total_bytes"] = orNull(used, total(c.memoryUsed));
       j["results"].push_back(e);
     }
     for (const Config& c : configs)
@@ -365,13 +362,13 @@ int cmdBench(const Args& args) {
                                {"cell_bytes", c.cellBytes}});
     if (jsonOut) {
       std::FILE* f = std::fopen(jsonOut->c_str(), "w");
-      if (!f || std::fprintf(f, "%s\n", j.dump(1).c_str()) < 0 || std::fclose(f) != 0) {
+      if (!f || std::fprintf(f, "%s\n", json.dump(j).c_str()) < 0 || std::fclose(f) != 0) {
         std::fprintf(stderr, "bricklayer bench: cannot write %s\n", jsonOut->c_str());
         return 2;
       }
     }
     if (json) {
-      std::printf("%s\n", j.dump(1).c_str());
+      std::printf("%s\n", json.dump(j).c_str());
       return 0;
     }
   }
@@ -379,10 +376,10 @@ int cmdBench(const Args& args) {
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
   std::printf(
-      "Scene `%s`, %zu edits, backend %s, device %s, %s; %llu runs after a warm-up, "
+      "Scene `%s`, %s, backend %s, device %s, %s; %s after a warm-up, "
       "times as min / median ms.\n\n",
-      path.c_str(), scene->edits.size(), (*backend)->name().c_str(), deviceName.c_str(), date,
-      (unsigned long long)n);
+      path.c_str(), plural(scene->edits.size(), "edit").c_str(), (*backend)->name().c_str(),
+      deviceName.c_str(), date, plural(n, "run").c_str());
   std::printf(
       "| voxel | bricks | edits/brick (cull) | build ms (no cull) | eval ms (no cull) | "
       "build ms (cull) | eval ms (cull) | total ms (cull) | eval speed-up | "

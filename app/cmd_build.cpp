@@ -7,91 +7,81 @@
 
 #include "app/backend_choice.h"
 #include "app/build_summary.h"
-#include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/cpu_memory.h"
+#include "app/out_path.h"
+#include "app/scene_input.h"
 #include "core/atlas_file.h"
 #include "core/build_error_cause.h"
+#include "core/plural.h"
 #include "core/scene_json.h"
 
 namespace bl::app {
 
-namespace {
-const char* kHelp =
-    "usage: bricklayer build SCENE.json [options]\n"
-    "\n"
-    "Constructs the sparse SDF brick atlas of a scene and prints a summary. A GPU build reads\n"
-    "the atlas back to the CPU; the summary gives its time and rate (--json: readback_ms,\n"
-    "readback_gb_per_s).\n"
-    "\n"
-    "options:\n"
-    "  --backend B        cpu | vulkan | d3d12 | auto (default auto: vulkan if a device exists,\n"
-    "                     else d3d12 where built (Windows) and an adapter exists, else cpu)\n"
-    "  --device N         Vulkan device index (see 'bricklayer devices'); d3d12: DXGI adapter\n"
-    "                     index, or 'warp' (default: the adapter with the most video memory)\n"
-    "  --validation       enable the Vulkan validation layer / the D3D12 debug layer with\n"
-    "                     GPU-based validation\n"
-    "  --voxel-size V     override the scene's voxel_size (world units, in [1e-6, 1e7])\n"
-    "  --no-cull          every brick evaluates every edit (the reference for culling)\n"
-    "  --no-color         store distances only (no RGBA8 colour per sample; a version-1 .brk)\n"
-    "  --out F.brk        write the atlas (format: docs/FORMATS.md)\n"
-    "  --json             print one JSON object on stdout instead of the summary\n"
-    "  --band V           stored distance band in voxels (default 4, at most 6)\n"
-    "  --bits 8|16        quantization of stored samples (default 8)\n"
-    "  --brick-budget N   most bricks in any level (default: cpu 1048576; GPU backends: as\n"
-    "                     many as the device's memory holds)\n"
-    "  --list-budget N    most edit-list entries in any level (default: cpu 268435456; GPU\n"
-    "                     backends: as many as the device's memory holds)\n"
-    "  --gpu-memory N     GPU backends: the most device memory (bytes) the build may take\n"
-    "                     (default: what the device reports free); a build that needs more\n"
-    "                     fails with one line naming both figures (exit 2)\n"
-    "  --max-memory N     CPU backend: the most memory (bytes) the build may take (default: what\n"
-    "                     the machine has free, and ulimit / cgroup limits); a build whose\n"
-    "                     estimate (budgets, atlas) is larger is refused before it starts with\n"
-    "                     one line naming both figures and budgets that fit (exit 2; exit 3\n"
-    "                     when the machine's own memory is what it exceeds)\n"
-    "  --threads N        CPU threads, 1..1024 (default: all cores)\n"
-    "  --eval-kernel K    GPU evaluation kernel: column (default), column-shared, half-shared,\n"
-    "                     sample-shared (same bytes; for measuring which is fastest)\n"
-    "  --quiet            no progress output\n";
-}  // namespace
-
 int cmdBuild(const Args& args) {
-  ArgReader r("build", args);
-  if (r.flag("--help") || r.flag("-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
+  CommandLine cl(
+      "build", "SCENE.json [options]",
+      "Constructs the sparse SDF brick atlas of a scene and prints a summary. A GPU build\n"
+      "reads the atlas back to the CPU; the summary gives its time and rate (--json:\n"
+      "readback_ms, readback_gb_per_s). SCENE.json may be - (standard input).");
+  BackendChoice choice;
+  backendOptions(cl, choice);
   BuildOptions options;
-  bool json = r.flag("--json");
-  bool quiet = r.flag("--quiet");
-  options.cull = !r.flag("--no-cull");
-  options.color = !r.flag("--no-color");
-  auto out = r.value("--out");
-  auto voxel = readVoxelSize(r);
-  auto band = r.number("--band");
-  auto bits = r.count("--bits");
-  auto brickBudget = r.count("--brick-budget");
-  auto listBudget = r.count("--list-budget");
-  auto threads = readThreads(r);
-  auto maxMemory = readMaxMemory(r);
-  readEvalKernel(r, options.evalKernel);
-  auto pos = r.positionals();
-  if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
-  if (!r.failed() && band && !(*band > 0 && *band <= 6))
-    r.setError("--band must be in (0, 6] voxels");
-  if (!r.failed() && bits && *bits != 8 && *bits != 16) r.setError("--bits must be 8 or 16");
-  if (!r.failed() && brickBudget && *brickBudget == 0) r.setError("--brick-budget must be > 0");
-  if (!r.failed() && listBudget && *listBudget == 0) r.setError("--list-budget must be > 0");
-  if (r.failed()) return r.fail();
+  const auto& voxel =
+      voxelSizeOption(cl, "override the scene's voxel_size (world units, in [1e-6, 1e7])");
+  const bool& noCull = cl.flag("--no-cull",
+                               "every brick evaluates every edit (the reference for\n"
+                               "culling)");
+  const bool& noColor = cl.flag("--no-color",
+                                "store distances only (no RGBA8 colour per sample;\n"
+                                "a version-1 .brk)");
+  const auto& out = cl.text("--out", "F.brk",
+                            "write the atlas (format: docs/FORMATS.md); - writes it to stdout\n"
+                            "(the summary then goes to stderr)");
+  const JsonFlags json = jsonOptions(cl, "print one JSON object on stdout instead of the summary");
+  const auto& band =
+      cl.number("--band", "V", "stored distance band in voxels (default 4, at most 6)");
+  const auto& bits = cl.count("--bits", "8|16", "quantization of stored samples (default 8)");
+  const auto& brickBudget =
+      cl.count("--brick-budget", "N",
+               "most bricks in any level (default: cpu 1048576; GPU backends: as\n"
+               "many as the device's memory holds)");
+  const auto& listBudget =
+      cl.count("--list-budget", "N",
+               "most edit-list entries in any level (default: cpu 268435456; GPU\n"
+               "backends: as many as the device's memory holds)");
+  const auto& maxMemory = maxMemoryOption(cl);
+  const auto& threads = threadsOption(cl);
+  evalKernelOption(cl, options.evalKernel,
+                   "GPU evaluation kernel: column (default), column-shared, half-shared,\n"
+                   "sample-shared (same bytes; for measuring which is fastest)");
+  const bool& quiet = cl.flag("--quiet", "no progress output");
+  const auto& pos = cl.positionals("SCENE", "the scene (JSON, docs/FORMATS.md), or - for stdin");
+  if (auto exit = cl.parse(args)) return *exit;
+  options.cull = !noCull;
+  options.color = !noColor;
+  if (pos.size() != 1) cl.setError("expects exactly one SCENE.json (see --help)");
+  if (!cl.failed() && band && !(*band > 0 && *band <= 6))
+    cl.setError("--band must be in (0, 6] voxels");
+  if (!cl.failed() && bits && *bits != 8 && *bits != 16) cl.setError("--bits must be 8 or 16");
+  if (!cl.failed() && brickBudget && *brickBudget == 0) cl.setError("--brick-budget must be > 0");
+  if (!cl.failed() && listBudget && *listBudget == 0) cl.setError("--list-budget must be > 0");
+  if (!cl.failed() && out && *out != "-")
+    if (std::string e = outPathError("--out", *out, {".brk"}); !e.empty()) cl.setError(e);
+  const bool toStdout = out && *out == "-";
+  if (!cl.failed() && toStdout && json)
+    cl.setError("--out - and --json both write stdout: give one (or --out F.brk)");
+  if (!cl.failed() && toStdout && isatty(1))
+    cl.setError("--out -: stdout is a terminal; pipe it (| bricklayer info -) or redirect it");
+  if (cl.failed()) return cl.fail();
   if (voxel) options.voxelSize = *voxel;
   if (band) options.bandVoxels = *band;
   if (bits) options.quantBits = uint32_t(*bits);
-  if (threads) options.threads = *threads;
+  if (threads) options.threads = unsigned(*threads);
 
   const std::string& path = pos[0];
-  auto scene = loadScene(path);
+  const std::string shown = path == "-" ? "stdin" : path;  // the summary's and --json's name
+  auto scene = loadSceneInput(path);
   if (!scene) {
     std::fprintf(stderr, "%s\n", scene.error().c_str());
     return 2;
@@ -109,8 +99,8 @@ int cmdBuild(const Args& args) {
   ProgressFn onLevel;
   if (progress)
     onLevel = [](uint32_t level, uint32_t leaf, uint64_t bricks) {
-      std::fprintf(stderr, "\rbuilding: level %u/%u, %llu bricks   ", level, leaf,
-                   (unsigned long long)bricks);
+      std::fprintf(stderr, "\rbuilding: level %u/%u, %s   ", level, leaf,
+                   plural(bricks, "brick").c_str());
       std::fflush(stderr);
     };
   auto built = (*backend)->build(*scene, options, onLevel);
@@ -126,16 +116,23 @@ int cmdBuild(const Args& args) {
     return 2;
   }
   if (out) {
-    Status w = writeAtlas(*out, built->atlas);
+    Status w = toStdout ? writeStdout(encodeAtlas(built->atlas)) : writeAtlas(*out, built->atlas);
     if (!w) {
       std::fprintf(stderr, "bricklayer build: %s\n", w.error().c_str());
       return 2;
     }
   }
   if (json)
-    std::printf("%s\n", buildReportJson(*built, path).c_str());
+    std::printf("%s\n", json.dump(buildReportJson(*built, shown)).c_str());
   else
-    std::fputs(buildSummaryText(*built, path, out ? *out : "").c_str(), stdout);
+    std::fputs(buildSummaryText(*built, shown,
+                                !out       ? ""
+                                : toStdout ? "stdout"
+                                           : *out)
+                   .c_str(),
+               toStdout ? stderr : stdout);
+  if (!out && !json)
+    std::fputs("bricklayer build: no --out F.brk given: nothing was written\n", stderr);
   return 0;
 }
 

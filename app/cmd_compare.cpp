@@ -12,42 +12,18 @@
 #include <vector>
 
 #include "app/backend_choice.h"
-#include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/cpu_memory.h"
+#include "app/scene_input.h"
 #include "core/atlas_diff.h"
 #include "core/atlas_file.h"
 #include "core/gpu/gpu_backend.h"
+#include "core/plural.h"
 #include "core/scene_json.h"
-
 
 namespace bl::app {
 
 namespace {
-const char* kHelp =
-    "usage: bricklayer compare SCENE.json --backends A,B[,C] [options]\n"
-    "\n"
-    "Builds the scene on every listed backend (cpu, vulkan, d3d12) with the same options and\n"
-    "compares every pair of atlases bit for bit, as 'bricklayer diff' does: bricks by\n"
-    "coordinate, brick order, every sample. A backend this build does not have (d3d12 on\n"
-    "Linux, vulkan in the Windows build) is an error, not a skip.\n"
-    "\n"
-    "options:\n"
-    "  --backends LIST    two or more of cpu, vulkan, d3d12, comma-separated (required)\n"
-    "  --device N         the GPU backends' device: Vulkan device index / DXGI adapter index;\n"
-    "                     'warp' for D3D12's software adapter\n"
-    "  --validation       Vulkan validation layer / D3D12 debug layer on; any error it reports\n"
-    "                     makes the comparison fail (exit 1)\n"
-    "  --gpu-memory N     the GPU backends: the most device memory (bytes) a build may take\n"
-    "  --voxel-size V     override the scene's voxel_size\n"
-    "  --no-cull          build without edit culling\n"
-    "  --no-color         build distances only\n"
-    "  --bits 8|16        quantization of stored samples (default 8)\n"
-    "  --out-dir DIR      also write DIR/<backend>.brk\n"
-    "  --max-listed N     list at most N differing bricks / samples per pair (default 10)\n"
-    "  --json             print one JSON object instead of text\n"
-    "\n"
-    "exit status: 0 every pair identical, 1 some pair differs, 2 error\n";
 
 struct Built {
   std::string backend;
@@ -73,52 +49,60 @@ int fail(const std::string& message) {
 }  // namespace
 
 int cmdCompare(const Args& args) {
-  ArgReader r("compare", args);
-  if (r.flag("--help") || r.flag("-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const auto list = r.value("--backends");
-  // --backend is not an option here; reading it through readBackendChoice keeps --device and
-  // --validation parsed exactly as build does.
-  BackendChoice common = readBackendChoice(r, /*allowD3d12=*/true);
-  const bool json = r.flag("--json");
+  CommandLine cl(
+      "compare", "SCENE.json --backends A,B[,C] [options]",
+      "Builds the scene on every listed backend (cpu, vulkan, d3d12) with the same options and\n"
+      "compares every pair of atlases bit for bit, as 'bricklayer diff' does: bricks by\n"
+      "coordinate, brick order, every sample. A backend this build does not have (d3d12 on\n"
+      "Linux, vulkan in the Windows build) is an error, not a skip.");
+  const auto& list = cl.text("--backends", "LIST",
+                             "two or more of cpu, vulkan, d3d12, comma-separated (required)");
+  BackendChoice common;
+  backendOptions(cl, common, /*allowD3d12=*/true, /*withBackend=*/false);
+  const auto& voxel = voxelSizeOption(cl, "override the scene's voxel_size");
+  const bool& noCull = cl.flag("--no-cull", "build without edit culling");
+  const bool& noColor = cl.flag("--no-color", "build distances only");
+  const auto& bits = cl.count("--bits", "8|16", "quantization of stored samples (default 8)");
+  const auto& outDir = cl.text("--out-dir", "DIR", "also write DIR/<backend>.brk");
+  const auto& maxListed = cl.count(
+      "--max-listed", "N", "list at most N differing bricks / samples per pair (default 10)");
+  const JsonFlags json = jsonOptions(cl);
+  const auto& pos = cl.positionals("SCENE", "the scene (JSON), or - for stdin");
+  cl.footer(
+      "exit status: 0 every pair identical, 1 some pair differs (or the validation layer\n"
+      "reported errors), 2 error\n");
+  if (auto exit = cl.parse(args)) return *exit;
   BuildOptions options;
-  options.cull = !r.flag("--no-cull");
-  options.color = !r.flag("--no-color");
-  const auto voxel = readVoxelSize(r);
-  const auto bits = r.count("--bits");
-  const auto outDir = r.value("--out-dir");
-  const auto maxListed = r.count("--max-listed");
-  const auto pos = r.positionals();
-  if (!r.failed() && common.name != "auto")
-    r.setError("use --backends LIST (compare takes no --backend)");
-  if (!r.failed() && pos.size() != 1) r.setError("expects exactly one SCENE.json (see --help)");
-  if (!r.failed() && !list) r.setError("--backends LIST is required (e.g. --backends vulkan,cpu)");
-  if (!r.failed() && bits && *bits != 8 && *bits != 16) r.setError("--bits must be 8 or 16");
+  options.cull = !noCull;
+  options.color = !noColor;
+  if (pos.size() != 1) cl.setError("expects exactly one SCENE.json (see --help)");
+  if (!cl.failed() && !list)
+    cl.setError("--backends LIST is required (e.g. --backends vulkan,cpu)");
+  if (!cl.failed() && bits && *bits != 8 && *bits != 16) cl.setError("--bits must be 8 or 16");
   std::vector<std::string> names;
-  if (!r.failed()) {
+  if (!cl.failed()) {
     names = splitList(*list);
-    for (size_t i = 0; i < names.size() && !r.failed(); ++i) {
+    for (size_t i = 0; i < names.size() && !cl.failed(); ++i) {
       const std::string& n = names[i];
       if (n != "cpu" && n != "vulkan" && n != "d3d12")
-        r.setError("--backends: '" + n + "' is not a backend (cpu, vulkan, d3d12)");
+        cl.setError("--backends: '" + n + "' is not a backend (cpu, vulkan, d3d12)");
       for (size_t j = 0; j < i; ++j)
-        if (names[j] == n) r.setError("--backends: '" + n + "' is listed twice");
+        if (names[j] == n) cl.setError("--backends: '" + n + "' is listed twice");
     }
-    if (!r.failed() && names.size() < 2)
-      r.setError("--backends needs at least two backends to compare");
-    if (!r.failed() && common.warp && std::find(names.begin(), names.end(), "d3d12") == names.end())
-      r.setError("--device warp is D3D12's software adapter, and d3d12 is not in --backends");
+    if (!cl.failed() && names.size() < 2)
+      cl.setError("--backends needs at least two backends to compare");
+    if (!cl.failed() && common.warp &&
+        std::find(names.begin(), names.end(), "d3d12") == names.end())
+      cl.setError("--device warp is D3D12's software adapter, and d3d12 is not in --backends");
   }
-  if (r.failed()) return r.fail();
+  if (cl.failed()) return cl.fail();
   for (const std::string& n : names)
     if (!backendCompiledIn(n)) return fail(notCompiledInError(n));
   if (voxel) options.voxelSize = *voxel;
   if (bits) options.quantBits = uint32_t(*bits);
 
   const std::string& path = pos[0];
-  auto scene = loadScene(path);
+  auto scene = loadSceneInput(path);
   if (!scene) {
     std::fprintf(stderr, "%s\n", scene.error().c_str());
     return 2;
@@ -176,9 +160,9 @@ int cmdCompare(const Args& args) {
                           {"diff", nlohmann::json::parse(diffToJson(d))}});
       } else if (same) {
         char buf[200];
-        std::snprintf(buf, sizeof buf, "%s: identical (%llu bricks, %llu samples)\n", pair.c_str(),
-                      (unsigned long long)d.common,
-                      (unsigned long long)(d.common * BL_BRICK_SAMPLE_COUNT));
+        std::snprintf(buf, sizeof buf, "%s: identical (%s, %s)\n", pair.c_str(),
+                      plural(d.common, "brick").c_str(),
+                      plural(d.common * BL_BRICK_SAMPLE_COUNT, "sample").c_str());
         text += buf;
       } else {
         text += pair + ": different\n";
@@ -199,14 +183,15 @@ int cmdCompare(const Args& args) {
                                {"validation_errors", errors[i]}});
     j["pairs"] = std::move(jpairs);
     j["identical"] = allIdentical;
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", json.dump(j).c_str());
     return allIdentical ? 0 : 1;
   }
-  std::printf("compare %s (%zu backends)\n", path.c_str(), built.size());
+  std::printf("compare %s (%s)\n", path.c_str(), plural(built.size(), "backend").c_str());
   for (size_t i = 0; i < built.size(); ++i)
-    std::printf("  %s: %zu bricks, %.0f ms, %s%s\n", built[i].backend.c_str(),
-                built[i].atlas.brickCount(), built[i].wallMs, built[i].device.c_str(),
-                errors[i] ? (", " + std::to_string(errors[i]) + " validation errors").c_str() : "");
+    std::printf("  %s: %s, %.0f ms, %s%s\n", built[i].backend.c_str(),
+                plural(built[i].atlas.brickCount(), "brick").c_str(), built[i].wallMs,
+                built[i].device.c_str(),
+                errors[i] ? (", " + plural(errors[i], "validation error")).c_str() : "");
   std::fputs(text.c_str(), stdout);
   std::printf("result: %s\n", allIdentical ? "identical" : "different");
   return allIdentical ? 0 : 1;

@@ -5,25 +5,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cli_args.h"
+#include "app/cli.h"
 #include "commands.h"
 #include "core/atlas_file.h"
 #include "shaders/shared/bl_config.h"
 
 namespace bl::app {
 namespace {
-const char* kHelp =
-    "usage: bricklayer info F.brk [--json]\n"
-    "\n"
-    "Prints an atlas file's header (version, voxel size, origin, leaf level, band,\n"
-    "quantization), its brick count, the world bounds of its bricks, its size in bytes and a\n"
-    "histogram of the stored samples: how many are clamped at -band / +band and how the\n"
-    "others spread over the band.\n"
-    "\n"
-    "options:\n"
-    "  --json   print one JSON object instead of text\n"
-    "\n"
-    "exit status: 0 success, 2 error (bad arguments, unreadable or invalid file)\n";
 
 constexpr int kBins = 8;  // histogram bins over the open interval (-band, +band)
 
@@ -81,17 +69,20 @@ double percent(uint64_t n, uint64_t total) {
 }  // namespace
 
 int cmdInfo(const Args& args) {
-  ArgReader r("info", args);
-  if (r.flag("--help") || r.flag("-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  bool json = r.flag("--json");
-  auto files = r.positionals();
-  if (!r.failed() && files.size() != 1)
-    r.setError("expected one .brk file, got " + std::to_string(files.size()) +
-               " (see bricklayer info --help)");
-  if (r.failed()) return r.fail();
+  CommandLine cl(
+      "info", "F.brk [options]",
+      "Prints an atlas file's header (version, voxel size, origin, leaf level, band,\n"
+      "quantization), its brick count, the world bounds of its bricks, its size in bytes and a\n"
+      "histogram of the stored samples: how many are clamped at -band / +band and how the\n"
+      "others spread over the band.");
+  const JsonFlags json = jsonOptions(cl);
+  const auto& files = cl.positionals("FILE", "the .brk file");
+  cl.footer("exit status: 0 success, 2 error (bad arguments, unreadable or invalid file)\n");
+  if (auto exit = cl.parse(args)) return *exit;
+  if (files.size() != 1)
+    cl.setError("expected one .brk file, got " + std::to_string(files.size()) +
+                " (see bricklayer info --help)");
+  if (cl.failed()) return cl.fail();
   auto atlas = readAtlas(files[0]);
   if (!atlas) {
     std::fprintf(stderr, "bricklayer info: %s\n", atlas.error().c_str());
@@ -101,7 +92,7 @@ int cmdInfo(const Args& args) {
   SampleStats s = sampleStats(a);
   uint64_t inBand = s.total - s.clampedNegative - s.clampedPositive;
 
-  if (json) {
+  if (json.json) {
     nlohmann::json j;
     j["file"] = files[0];
     j["version"] = atlasFileVersion(a);
@@ -129,7 +120,7 @@ int cmdInfo(const Args& args) {
                     {"clamped_positive", s.clampedPositive},
                     {"in_band", inBand},
                     {"histogram", bins}};
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", json.dump(j).c_str());
     return 0;
   }
 

@@ -7,38 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include "app/atlas_input.h"
-#include "app/cli_args.h"
 #include "app/commands.h"
 #include "core/mesh/mesh_file.h"
+#include "core/plural.h"
 
 namespace bl::app {
 namespace {
-const char* kHelp =
-    "usage: bricklayer mesh SCENE.json|F.brk --out F.ply|F.obj [options]\n"
-    "\n"
-    "Writes the zero level set of the field as a triangle mesh: marching tetrahedra over the\n"
-    "leaf bricks' samples, welded across brick faces (crack-free), per-vertex normals from the\n"
-    "field's gradient, triangles wound counter-clockwise seen from outside. PLY is binary\n"
-    "little-endian (Blender, MeshLab: File > Import), OBJ is text. A scene is built first\n"
-    "(as 'bricklayer build' does) and meshed by the same backend (on a GPU by compute passes,\n"
-    "the same vertices and triangles as the CPU's); a .brk file is read and meshed on the CPU.\n"
-    "Prints the vertex and triangle counts, the edges used by only one triangle\n"
-    "(0: watertight), area and enclosed volume.\n"
-    "\n"
-    "options:\n"
-    "  --out F            .ply or .obj (required; the format follows the extension)\n"
-    "  --backend B        build a scene on: cpu | vulkan | d3d12 | auto (default auto)\n"
-    "  --device N         GPU device index (see 'bricklayer devices')\n"
-    "  --validation       enable the Vulkan validation layer / the D3D12 debug layer\n"
-    "  --voxel-size V     override the scene's voxel_size (scene files only)\n"
-    "  --threads N        CPU threads, 1..1024 (default: all cores)\n"
-    "  --max-memory N     CPU backend: the most memory (bytes) the build may take, checked\n"
-    "                     before it starts, as 'bricklayer build' does\n"
-    "  --json             print one JSON object on stdout instead of the summary\n"
-    "  --quiet            no progress output\n"
-    "\n"
-    "exit status: 0 success, 2 error (bad arguments, unreadable input, unwritable output),\n"
-    "3 the machine cannot (its memory, a GPU that stopped)\n";
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -51,13 +25,23 @@ int fail(const std::string& message) {
 }  // namespace
 
 int cmdMesh(const Args& args) {
-  ArgReader r("mesh", args);
-  if (r.flag("--help") || r.flag("-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const ExportArgs a = readExportArgs(r, "mesh", "F.ply or F.obj");
-  if (!a.ok) return r.fail();
+  CommandLine cl(
+      "mesh", "SCENE.json|F.brk --out F.ply|F.obj [options]",
+      "Writes the zero level set of the field as a triangle mesh: marching tetrahedra over the\n"
+      "leaf bricks' samples, welded across brick faces (crack-free), per-vertex normals from the\n"
+      "field's gradient, triangles wound counter-clockwise seen from outside. PLY is binary\n"
+      "little-endian (Blender, MeshLab: File > Import), OBJ is text. A scene is built first\n"
+      "(as 'bricklayer build' does) and meshed by the same backend (on a GPU by compute passes,\n"
+      "the same vertices and triangles as the CPU's); a .brk file is read and meshed on the CPU.\n"
+      "Prints the vertex and triangle counts, the edges used by only one triangle\n"
+      "(0: watertight), area and enclosed volume.");
+  ExportArgs a;
+  exportOptions(cl, a, "F.ply or F.obj",
+                ".ply or .obj (required; the format follows the extension)");
+  cl.footer(
+      "exit status: 0 success, 2 error (bad arguments, unreadable input, unwritable output),\n"
+      "3 the machine cannot (its memory, a GPU that stopped)\n");
+  if (auto exit = cl.parse(args)) return *exit;
   const bool json = a.json, quiet = a.quiet;
   const auto out = &a.out;
   const auto threads = a.threads;
@@ -113,10 +97,12 @@ int cmdMesh(const Args& args) {
     nlohmann::json passes = nlohmann::json::object();
     for (const auto& [pass, ms] : loaded->timingsMs) passes[pass] = ms;
     j["build_timings_ms"] = passes;
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", (a.pretty ? j.dump(2) : j.dump()).c_str());
   } else {
-    std::printf("%s: %zu bricks -> %s: %zu vertices, %zu triangles\n", input.c_str(),
-                atlas.brickCount(), out->c_str(), m.positions.size(), m.triangles.size());
+    std::printf("%s: %s -> %s: %s, %s\n", input.c_str(),
+                plural(atlas.brickCount(), "brick").c_str(), out->c_str(),
+                plural(m.positions.size(), "vertex", "vertices").c_str(),
+                plural(m.triangles.size(), "triangle").c_str());
     std::printf("edges used by one triangle: %llu%s; area %.6g, volume %.6g\n",
                 (unsigned long long)edges.boundary,
                 edges.boundary ? " (open: the surface reaches the grid's border)" : " (watertight)",

@@ -14,68 +14,26 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "app/atlas_input.h"
 #include "app/backend_choice.h"
 #include "app/cpu_memory.h"
 #include "app/min_median.h"
-#include "cli_args.h"
+#include "app/out_path.h"
+#include "app/scene_input.h"
 #include "commands.h"
 #include "core/atlas_file.h"
 #include "core/gpu/gpu_backend.h"
 #include "core/image_png.h"
+#include "core/plural.h"
 #include "core/reference/reference.h"
 #include "core/render/camera.h"
 #include "core/render/render_image.h"
 #include "core/scene_json.h"
 
-
 namespace bl::app {
 namespace {
-const char* kHelp =
-    "usage: bricklayer render SCENE.json|F.brk --out F.png [options]\n"
-    "\n"
-    "Sphere-traces the sparse distance field and writes a PNG. A scene file is built first\n"
-    "(on the chosen backend); a .brk atlas is rendered as stored (CPU only).\n"
-    "\n"
-    "options:\n"
-    "  --out F.png        output image (required)\n"
-    "  --width W          image width in pixels (default 960)\n"
-    "  --height H         image height in pixels (default 540)\n"
-    "  --eye x,y,z        camera position     (default: the scene's camera, else a view\n"
-    "  --target x,y,z     point looked at      that frames the atlas's bricks)\n"
-    "  --fov deg          vertical field of view, 0 < deg < 180 (default: the scene's, else 45)\n"
-    "  --view V           shaded | normals | depth | steps | bricks | edits | albedo\n"
-    "                     (default shaded: the stored colours, lit; albedo: unlit)\n"
-    "                     edits: how many edits the hit brick evaluates, 0 black .. 64+ white\n"
-    "                     steps: sphere-trace samples per pixel, 0 black .. 48+ white;\n"
-    "                     bricks: a colour per brick, dark lines where brick faces cross\n"
-    "  --voxel-size V     build the scene at this voxel size (scene files only)\n"
-    "  --no-shadows       shaded view without the shadow ray\n"
-    "  --threads N        worker threads, 1..1024 (default: all cores)\n"
-    "  --backend B        cpu | vulkan | d3d12 | auto (default cpu). vulkan: build and trace on\n"
-    "                     the GPU; auto: vulkan when there is a Vulkan device, else cpu.\n"
-    "                     d3d12 (Windows builds): DXR 1.1 inline ray queries\n"
-    "                     (backends/d3d12/render.h)\n"
-    "  --trace P          rayquery | pipeline | compute | auto; vulkan only. rayquery\n"
-    "                     (VK_KHR_ray_query) and pipeline (VK_KHR_ray_tracing_pipeline) trace\n"
-    "                     the brick boxes' acceleration structure; compute needs only Vulkan\n"
-    "                     1.2 compute: a DDA over a cell table built on the GPU from the leaf\n"
-    "                     bricks. auto (default): compute on a CPU device (lavapipe, where\n"
-    "                     it is fastest), else ray queries if the device has them, else the\n"
-    "                     pipeline, else compute\n"
-    "  --device N         Vulkan device index (see bricklayer devices); d3d12: DXGI adapter\n"
-    "                     index or 'warp'\n"
-    "  --validation       enable the Vulkan validation layer\n"
-    "  --gpu-memory N     GPU builds: the most device memory (bytes) the build may take\n"
-    "  --runs N           vulkan: one warm-up render, then N timed renders (each rebuilds the\n"
-    "                     acceleration structures); reports min / median GPU times\n"
-    "  --json             print one JSON object (sizes, hit pixels, rays/s, times; vulkan:\n"
-    "                     trace_path, as_build_ms, trace_ms from GPU timestamps,\n"
-    "                     blas/tlas/scratch bytes)\n"
-    "\n"
-    "exit status: 0 success, 2 error (bad arguments, unreadable scene or atlas, cannot write)\n";
-
 constexpr uint64_t kMaxImageSide = 16384;
 
 double msSince(std::chrono::steady_clock::time_point t0) {
@@ -93,13 +51,72 @@ std::string fixed(double v, int digits) {
   return b;
 }
 
+// What `render --json` prints, the same keys on every backend (docs/FORMATS.md, "render
+// --json"): a key a backend has no figure for is null.
+struct RenderJson {
+  std::string backend, device, tracePath;
+  int width = 0, height = 0;
+  uint64_t hitPixels = 0, rays = 0;
+  double raysPerSecond = 0;
+  int runs = 1;
+  MinMedian asBuildMs, traceMs;  // the CPU's "AS build" is its tracer's brick index
+  double wallMs = 0;
+  std::optional<double> buildMs, readMs;  // a scene built, or a .brk read
+  bool gpuBytes = false;                  // the four sizes below are the GPU's
+  uint64_t blasBytes = 0, tlasBytes = 0, scratchBytes = 0, cellBytes = 0;
+};
+
+std::string cpuDeviceName(unsigned threads) {
+  return "cpu: " +
+         plural(threads ? threads : std::max(1u, std::thread::hardware_concurrency()), "thread");
+}
+
+nlohmann::ordered_json orNull(std::optional<double> v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
+}
+
+nlohmann::ordered_json renderJson(const RenderJson& r, const std::string& input,
+                                  const std::string& out, const BrickAtlas& atlas,
+                                  const render::RenderOptions& ro) {
+  nlohmann::ordered_json j;
+  j["input"] = input;
+  j["out"] = out;
+  j["backend"] = r.backend;
+  j["device"] = r.device;
+  j["trace_path"] = r.tracePath;
+  j["view"] = render::viewName(ro.view);
+  j["width"] = r.width;
+  j["height"] = r.height;
+  j["bricks"] = atlas.brickCount();
+  j["hit_pixels"] = r.hitPixels;
+  j["hit_fraction"] = double(r.hitPixels) / (double(r.width) * double(r.height));
+  j["rays"] = r.rays;
+  j["rays_per_s"] = r.raysPerSecond;
+  j["runs"] = r.runs;
+  j["as_build_ms"] = r.asBuildMs.median;
+  j["as_build_ms_min"] = r.asBuildMs.min;
+  j["trace_ms"] = r.traceMs.median;
+  j["trace_ms_min"] = r.traceMs.min;
+  j["wall_ms"] = r.wallMs;
+  j["build_ms"] = orNull(r.buildMs);
+  j["read_ms"] = orNull(r.readMs);
+  auto bytes = [&](uint64_t b) { return r.gpuBytes ? nlohmann::ordered_json(b) : nullptr; };
+  j["blas_bytes"] = bytes(r.blasBytes);
+  j["tlas_bytes"] = bytes(r.tlasBytes);
+  j["scratch_bytes"] = bytes(r.scratchBytes);
+  j["cell_bytes"] = bytes(r.cellBytes);
+  j["camera"] = {
+      {"eye", ro.camera.eye}, {"target", ro.camera.target}, {"fov", ro.camera.fovDegrees}};
+  return j;
+}
+
 // The render step (ray queries, the ray-tracing pipeline or compute: `trace`) over the GPU
 // backend's last build (`atlas`: its header and leaf coordinates; the samples stayed on the GPU),
 // on any API. With runs > 0: one warm-up, then `runs` timed renders (each rebuilds the
 // acceleration structures); times are min / median of those.
 int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::RenderOptions& ro,
-                const std::string& input, const std::string& out, bool json, double buildMs,
-                TracePath trace, int runs) {
+                const std::string& input, const std::string& out, const JsonFlags& json,
+                double buildMs, TracePath trace, int runs) {
   auto t0 = std::chrono::steady_clock::now();
   auto rendered = backend.render(atlas, ro, trace, runs > 0 ? runs + 1 : 1);
   if (!rendered) return failCommand("render", rendered.failure());
@@ -122,36 +139,26 @@ int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::Rend
   const double traceMs = tr.median > 0 ? tr.median : wallMs;
   const double raysPerSecond = traceMs > 0 ? double(img.rays) / (traceMs / 1000) : 0;
   if (json) {
-    nlohmann::json j;
-    j["input"] = input;
-    j["out"] = out;
-    j["backend"] = backend.name();
-    j["device"] = device;
-    j["trace_path"] = pathName;
-    j["view"] = render::viewName(ro.view);
-    j["width"] = img.width;
-    j["height"] = img.height;
-    j["bricks"] = atlas.brickCount();
-    j["hit_pixels"] = img.hitPixels;
-    j["hit_fraction"] = double(img.hitPixels) / pixels;
-    j["rays"] = img.rays;
-    j["rays_per_s"] = raysPerSecond;
-    j["as_build_ms"] = as.median;
-    j["trace_ms"] = tr.median;
-    if (runs > 0) {
-      j["runs"] = runs;
-      j["as_build_ms_min"] = as.min;
-      j["trace_ms_min"] = tr.min;
-    }
-    j["wall_ms"] = wallMs;
-    j["build_ms"] = buildMs;
-    j["blas_bytes"] = img.accelSizes.blasBytes;
-    j["tlas_bytes"] = img.accelSizes.tlasBytes;
-    j["scratch_bytes"] = img.accelSizes.scratchBytes;
-    j["cell_bytes"] = img.cellBytes;
-    j["camera"] = {
-        {"eye", ro.camera.eye}, {"target", ro.camera.target}, {"fov", ro.camera.fovDegrees}};
-    std::printf("%s\n", j.dump().c_str());
+    RenderJson r{.backend = backend.name(),
+                 .device = device,
+                 .tracePath = pathName,
+                 .width = img.width,
+                 .height = img.height,
+                 .hitPixels = img.hitPixels,
+                 .rays = img.rays,
+                 .raysPerSecond = raysPerSecond,
+                 .runs = runs > 0 ? runs : 1,
+                 .asBuildMs = as,
+                 .traceMs = tr,
+                 .wallMs = wallMs,
+                 .buildMs = buildMs,
+                 .readMs = std::nullopt,
+                 .gpuBytes = true,
+                 .blasBytes = img.accelSizes.blasBytes,
+                 .tlasBytes = img.accelSizes.tlasBytes,
+                 .scratchBytes = img.accelSizes.scratchBytes,
+                 .cellBytes = img.cellBytes};
+    std::printf("%s\n", json.dump(renderJson(r, input, out, atlas, ro)).c_str());
     return 0;
   }
   std::string times =
@@ -160,61 +167,89 @@ int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::Rend
   if (runs > 0)
     times = structure + " " + fixed(as.min, 2) + " / " + fixed(as.median, 2) + " ms, trace " +
             fixed(tr.min, 2) + " / " + fixed(tr.median, 2) + " ms (min / median of " +
-            std::to_string(runs) + " runs)";
+            plural(runs, "run") + ")";
   std::printf(
-      "%s: %dx%d %s (%s %s, %s), %zu bricks, %llu hit pixels (%.1f%%), %s, "
+      "%s: %dx%d %s (%s %s, %s), %s, %s (%.1f%%), %s, "
       "%.2f Mrays/s, build %d ms\n",
       out.c_str(), img.width, img.height, render::viewName(ro.view), backend.name().c_str(),
-      pathName, device.c_str(), atlas.brickCount(), (unsigned long long)img.hitPixels,
-      100.0 * double(img.hitPixels) / pixels, times.c_str(), raysPerSecond / 1e6,
-      int(buildMs + 0.5));
+      pathName, device.c_str(), plural(atlas.brickCount(), "brick").c_str(),
+      plural(img.hitPixels, "hit pixel").c_str(), 100.0 * double(img.hitPixels) / pixels,
+      times.c_str(), raysPerSecond / 1e6, int(buildMs + 0.5));
   return 0;
 }
 }  // namespace
 
 int cmdRender(const Args& args) {
-  ArgReader r("render", args);
-  if (r.flag("--help") || r.flag("-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const bool json = r.flag("--json");
-  const bool noShadows = r.flag("--no-shadows");
-  const auto out = r.value("--out");
-  const auto width = r.count("--width");
-  const auto height = r.count("--height");
-  const auto eye = r.vec3("--eye");
-  const auto target = r.vec3("--target");
-  const auto fov = r.number("--fov");
-  const auto viewName = r.value("--view");
-  const auto voxelSize = readVoxelSize(r);
-  const auto threads = readThreads(r);
-  const auto traceName = r.value("--trace");
-  const auto runs = r.count("--runs");
-  const bool backendGiven = std::find(args.begin(), args.end(), "--backend") != args.end();
-  BackendChoice choice = readBackendChoice(r, /*allowD3d12=*/true);
-  if (!backendGiven) choice.name = "cpu";  // the GPU render step is new: opt in for now
-  const auto inputs = r.positionals();
-  if (r.failed()) return r.fail();
+  CommandLine cl(
+      "render", "SCENE.json|F.brk --out F.png [options]",
+      "Sphere-traces the sparse distance field and writes a PNG. A scene file (or - for\n"
+      "standard input) is built first, on the chosen backend; a .brk atlas is rendered\n"
+      "as stored (CPU only).");
+  const auto& out = cl.text("--out", "F.png", "output image (required; PNG)");
+  const auto& width = cl.count("--width", "W", "image width in pixels (default 960)");
+  const auto& height = cl.count("--height", "H", "image height in pixels (default 540)");
+  const auto& eye = cl.vec3("--eye",
+                            "camera position (default: the scene's camera, else a\n"
+                            "view that frames the atlas's bricks)");
+  const auto& target = cl.vec3("--target", "point looked at (default: as --eye)");
+  const auto& fov = cl.number("--fov", "deg",
+                              "vertical field of view, 0 < deg < 180 (default: the scene's,\n"
+                              "else 45)");
+  const auto& viewName =
+      cl.text("--view", "V",
+              "shaded | normals | depth | steps | bricks | edits | albedo\n"
+              "(default shaded: the stored colours, lit; albedo: unlit)\n"
+              "edits: how many edits the hit brick evaluates, 0 black .. 64+ white\n"
+              "steps: sphere-trace samples per pixel, 0 black .. 48+ white;\n"
+              "bricks: a colour per brick, dark lines where brick faces cross");
+  const auto& voxelSize =
+      voxelSizeOption(cl, "build the scene at this voxel size (scene files only)");
+  const bool& noShadows = cl.flag("--no-shadows", "shaded view without the shadow ray");
+  const auto& threads = threadsOption(cl, "worker threads, 1..1024 (default: all cores)");
+  BackendChoice choice;
+  backendOptions(cl, choice);
+  const auto& traceName =
+      cl.text("--trace", "P",
+              "rayquery | pipeline | compute | auto; GPU backends only. rayquery\n"
+              "(VK_KHR_ray_query) and pipeline (VK_KHR_ray_tracing_pipeline) trace\n"
+              "the brick boxes' acceleration structure; compute needs only Vulkan\n"
+              "1.2 compute: a DDA over a cell table built on the GPU from the leaf\n"
+              "bricks. auto (default): compute on a CPU device (lavapipe, where\n"
+              "it is fastest), else ray queries if the device has them, else the\n"
+              "pipeline, else compute");
+  const auto& runs =
+      cl.count("--runs", "N",
+               "GPU backends: one warm-up render, then N timed renders (each rebuilds\n"
+               "the acceleration structures); reports min / median GPU times");
+  const JsonFlags json = jsonOptions(cl,
+                                     "print one JSON object (keys: docs/FORMATS.md, the same on\n"
+                                     "every backend)");
+  const auto& inputs = cl.positionals("INPUT", "SCENE.json (or - for stdin) or F.brk");
+  cl.footer(
+      "exit status: 0 success, 2 error (bad arguments, unreadable scene or atlas, cannot\n"
+      "write), 3 the machine cannot (its memory, a GPU that stopped)\n");
+  if (auto exit = cl.parse(args)) return *exit;
 
   if (inputs.size() != 1)
-    r.setError("expected one SCENE.json or F.brk, got " + std::to_string(inputs.size()) +
-               " (see bricklayer render --help)");
+    cl.setError("expected one SCENE.json or F.brk, got " + std::to_string(inputs.size()) +
+                " (see bricklayer render --help)");
   else if (!out)
-    r.setError("--out F.png is required");
+    cl.setError("--out F.png is required");
+  else if (std::string e = outPathError("--out", *out, {".png"}); !e.empty())
+    cl.setError(e);
   if (width && (*width < 1 || *width > kMaxImageSide))
-    r.setError("--width must be 1.." + std::to_string(kMaxImageSide));
+    cl.setError("--width must be 1.." + std::to_string(kMaxImageSide));
   if (height && (*height < 1 || *height > kMaxImageSide))
-    r.setError("--height must be 1.." + std::to_string(kMaxImageSide));
-  if (fov && !(*fov > 0 && *fov < 180)) r.setError("--fov must be between 0 and 180 degrees");
+    cl.setError("--height must be 1.." + std::to_string(kMaxImageSide));
+  if (fov && !(*fov > 0 && *fov < 180)) cl.setError("--fov must be between 0 and 180 degrees");
   std::optional<render::View> view = render::View::Shaded;
   if (viewName) {
     view = render::viewFromName(*viewName);
     if (!view)
-      r.setError("--view must be one of " + std::string(render::viewNames()) + " (got '" +
-                 *viewName + "')");
+      cl.setError("--view must be one of " + std::string(render::viewNames()) + " (got '" +
+                  *viewName + "')");
   }
-  if (r.failed()) return r.fail();
+  if (cl.failed()) return cl.fail();
   const std::string& input = inputs[0];
   const bool isAtlas = isAtlasPath(input);
   if (isAtlas && view == render::View::Edits)
@@ -264,7 +299,7 @@ int cmdRender(const Args& args) {
     if (!a) return fail(a.error());
     atlas = std::move(*a);
   } else {
-    auto scene = loadScene(input);
+    auto scene = loadSceneInput(input);
     if (!scene) return fail(scene.error());
     sceneCamera = scene->camera;
     BuildOptions options;
@@ -323,28 +358,32 @@ int cmdRender(const Args& args) {
   const double raysPerSecond =
       img.milliseconds > 0 ? double(img.rays) / (img.milliseconds / 1000) : 0;
   if (json) {
-    nlohmann::json j;
-    j["input"] = input;
-    j["out"] = *out;
-    j["view"] = render::viewName(ro.view);
-    j["width"] = img.width;
-    j["height"] = img.height;
-    j["bricks"] = atlas.brickCount();
-    j["hit_pixels"] = img.hitPixels;
-    j["hit_fraction"] = double(img.hitPixels) / pixels;
-    j["rays"] = img.rays;
-    j["rays_per_second"] = raysPerSecond;
-    j["time_ms"] = img.milliseconds;
-    j["index_ms"] = indexMs;
-    j[isAtlas ? "read_ms" : "build_ms"] = isAtlas ? loadMs : buildMs;
-    j["camera"] = {
-        {"eye", ro.camera.eye}, {"target", ro.camera.target}, {"fov", ro.camera.fovDegrees}};
-    std::printf("%s\n", j.dump().c_str());
+    const MinMedian traced{img.milliseconds, img.milliseconds};
+    RenderJson r{.backend = "cpu",
+                 .device = cpuDeviceName(ro.threads),
+                 .tracePath = "cpu",
+                 .width = img.width,
+                 .height = img.height,
+                 .hitPixels = img.hitPixels,
+                 .rays = img.rays,
+                 .raysPerSecond = raysPerSecond,
+                 .runs = 1,
+                 .asBuildMs = MinMedian{indexMs, indexMs},
+                 .traceMs = traced,
+                 .wallMs = indexMs + img.milliseconds,
+                 .buildMs = isAtlas ? std::optional<double>() : buildMs,
+                 .readMs = isAtlas ? std::optional<double>(loadMs) : std::nullopt,
+                 .gpuBytes = false,
+                 .blasBytes = 0,
+                 .tlasBytes = 0,
+                 .scratchBytes = 0,
+                 .cellBytes = 0};
+    std::printf("%s\n", json.dump(renderJson(r, input, *out, atlas, ro)).c_str());
     return 0;
   }
-  std::printf("%s: %dx%d %s, %zu bricks, %llu hit pixels (%.1f%%), %.0f ms (%.2f Mrays/s)%s\n",
-              out->c_str(), img.width, img.height, render::viewName(ro.view), atlas.brickCount(),
-              (unsigned long long)img.hitPixels, 100.0 * double(img.hitPixels) / pixels,
+  std::printf("%s: %dx%d %s, %s, %s (%.1f%%), %.0f ms (%.2f Mrays/s)%s\n", out->c_str(), img.width,
+              img.height, render::viewName(ro.view), plural(atlas.brickCount(), "brick").c_str(),
+              plural(img.hitPixels, "hit pixel").c_str(), 100.0 * double(img.hitPixels) / pixels,
               img.milliseconds, raysPerSecond / 1e6,
               isAtlas ? "" : (", build " + std::to_string(int(buildMs + 0.5)) + " ms").c_str());
   return 0;

@@ -7,34 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include "app/atlas_input.h"
-#include "app/cli_args.h"
 #include "app/commands.h"
+#include "core/plural.h"
 #include "core/vdb/vdb_export.h"
 
 namespace bl::app {
 namespace {
-const char* kHelp =
-    "usage: bricklayer vdb SCENE.json|F.brk --out F.vdb [options]\n"
-    "\n"
-    "Writes the leaf bricks' samples as an OpenVDB narrow-band level set: a FloatGrid named\n"
-    "'surface' (class level set, voxel size and origin of the grid, background = the band),\n"
-    "inside flood-filled negative. A scene is built first (as 'bricklayer build' does); a .brk\n"
-    "file is read. Needs a build with OpenVDB (Debian: libopenvdb-dev).\n"
-    "\n"
-    "options:\n"
-    "  --out F.vdb        the file to write (required)\n"
-    "  --backend B        build a scene on: cpu | vulkan | d3d12 | auto (default auto)\n"
-    "  --device N         GPU device index (see 'bricklayer devices')\n"
-    "  --validation       enable the Vulkan validation layer / the D3D12 debug layer\n"
-    "  --voxel-size V     override the scene's voxel_size (scene files only)\n"
-    "  --threads N        CPU threads, 1..1024 (default: all cores)\n"
-    "  --max-memory N     CPU backend: the most memory (bytes) the build may take, checked\n"
-    "                     before it starts, as 'bricklayer build' does\n"
-    "  --json             print one JSON object on stdout instead of the summary\n"
-    "  --quiet            no progress output\n"
-    "\n"
-    "exit status: 0 success, 2 error (bad arguments, unreadable input, unwritable output,\n"
-    "a build without OpenVDB), 3 the machine cannot (its memory, a GPU that stopped)\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "bricklayer vdb: %s\n", message.c_str());
@@ -43,13 +21,18 @@ int fail(const std::string& message) {
 }  // namespace
 
 int cmdVdb(const Args& args) {
-  ArgReader r("vdb", args);
-  if (r.flag("--help") || r.flag("-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const ExportArgs a = readExportArgs(r, "vdb", "F.vdb");
-  if (!a.ok) return r.fail();
+  CommandLine cl(
+      "vdb", "SCENE.json|F.brk --out F.vdb [options]",
+      "Writes the leaf bricks' samples as an OpenVDB narrow-band level set: a FloatGrid named\n"
+      "'surface' (class level set, voxel size and origin of the grid, background = the band),\n"
+      "inside flood-filled negative. A scene is built first (as 'bricklayer build' does); a .brk\n"
+      "file is read. Needs a build with OpenVDB (Debian: libopenvdb-dev).");
+  ExportArgs a;
+  exportOptions(cl, a, "F.vdb", "the file to write (required)");
+  cl.footer(
+      "exit status: 0 success, 2 error (bad arguments, unreadable input, unwritable output,\n"
+      "a build without OpenVDB), 3 the machine cannot (its memory, a GPU that stopped)\n");
+  if (auto exit = cl.parse(args)) return *exit;
   const bool json = a.json, quiet = a.quiet;
   const auto out = &a.out;
   if (out->size() < 4 || out->compare(out->size() - 4, 4, ".vdb") != 0)
@@ -82,13 +65,14 @@ int cmdVdb(const Args& args) {
                         {"color_grid", probe->hasColor},
                         {"load_ms", loaded->loadMs},
                         {"write_ms", writeMs}};
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", (a.pretty ? j.dump(2) : j.dump()).c_str());
   } else {
     std::printf(
-        "%s: %zu bricks -> %s: grid 'surface' (%s), voxel size %g, background %g, "
-        "%llu active voxels%s\n",
-        input.c_str(), loaded->atlas.brickCount(), out->c_str(), probe->gridClass.c_str(),
-        probe->voxelSize, probe->background, (unsigned long long)probe->activeVoxels,
+        "%s: %s -> %s: grid 'surface' (%s), voxel size %g, background %g, "
+        "%s%s\n",
+        input.c_str(), plural(loaded->atlas.brickCount(), "brick").c_str(), out->c_str(),
+        probe->gridClass.c_str(), probe->voxelSize, probe->background,
+        plural(probe->activeVoxels, "active voxel").c_str(),
         probe->hasColor ? ", and grid 'color'" : "");
     std::printf("times: %s %.1f ms, write %.1f ms\n", isAtlasPath(input) ? "read" : "build",
                 loaded->loadMs, writeMs);

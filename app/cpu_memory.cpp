@@ -7,9 +7,16 @@
 
 namespace bl::app {
 
-std::optional<uint64_t> readMaxMemory(ArgReader& r) {
-  auto m = r.count("--max-memory");
-  if (m && *m == 0) r.setError("--max-memory must be > 0 bytes");
+const std::optional<uint64_t>& maxMemoryOption(CommandLine& cl) {
+  const auto& m = cl.count("--max-memory", "N",
+                           "CPU backend: the most memory (bytes) the build may take (default:\n"
+                           "what the machine has free, and ulimit / cgroup limits); a build\n"
+                           "whose estimate (budgets, atlas) is larger is refused before it\n"
+                           "starts with one line naming both figures and budgets that fit\n"
+                           "(exit 2; exit 3 when the machine's own memory is what it exceeds)");
+  cl.afterParse([&cl, &m] {
+    if (m && *m == 0) cl.setError("--max-memory must be > 0 bytes");
+  });
   return m;
 }
 

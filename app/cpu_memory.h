@@ -5,14 +5,14 @@
 #include <optional>
 #include <string>
 
-#include "app/cli_args.h"
+#include "app/cli.h"
 #include "core/grid.h"
 #include "core/scene.h"
 
 namespace bl::app {
 
-// `--max-memory N`: bytes, > 0. nullopt when absent.
-std::optional<uint64_t> readMaxMemory(ArgReader& r);
+// Declares `--max-memory N`: bytes, > 0; nullopt when absent.
+const std::optional<uint64_t>& maxMemoryOption(CommandLine& cl);
 
 // Ok if a CPU build of `scene` with `options` fits. Else "<scenePath>: <refusal>" (one line:
 // the estimate, the limit and its source, budgets that would fit), of kind Input when

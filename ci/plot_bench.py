@@ -199,7 +199,7 @@ def main():
             continue
         ax.plot([r["bricks"] for r in rows], [r["memory_total_bytes"] / 1e6 for r in rows], "-o",
                 color=c, label=run["label"] + ": allocated")
-        used = [r for r in rows if "memory_used_total_bytes" in r]
+        used = [r for r in rows if r.get("memory_used_total_bytes") is not None]  # null on the CPU
         if used:
             ax.plot([r["bricks"] for r in used], [r["memory_used_total_bytes"] / 1e6 for r in used],
                     "--o", color=c, mfc="none", label=run["label"] + ": holding data")

@@ -54,7 +54,7 @@ TEST(CliReadback, BuildReportsTheAtlasReadback) {
   const double ms = j["readback_ms"];
   EXPECT_GT(ms, 0);
   expectNear(j["readback_gb_per_s"].get<double>(), double(read) / (ms * 1e6), "GB/s");
-  EXPECT_FALSE(j.contains("leaf_readback_ms")) << "read in the atlas's submission";
+  EXPECT_TRUE(j["leaf_readback_ms"].is_null()) << "read in the atlas's submission";
   EXPECT_FALSE(j["timings_ms"].contains("readback")) << "not a GPU pass";
   EXPECT_EQ(j["memory_used_bytes"]["atlas"].get<uint64_t>(), bricks * 512);
   EXPECT_LE(j["memory_used_bytes"]["atlas"], j["memory_bytes"]["atlas"]);
@@ -65,13 +65,13 @@ TEST(CliReadback, BuildReportsTheAtlasReadback) {
   EXPECT_NE(text.output.find(" GB/s)"), std::string::npos) << text.output;
   EXPECT_EQ(text.output.find("vulkan error"), std::string::npos) << text.output;
 
-  // The CPU reference reads nothing back.
+  // The CPU reference reads nothing back: the same keys, null.
   auto cpu = runCli("build " + kScene + " --backend cpu --voxel-size 0.03 --json", true);
   ASSERT_EQ(cpu.code, 0) << cpu.output;
   auto c = nlohmann::json::parse(cpu.output);
   EXPECT_EQ(c["bricks"], bricks);
-  EXPECT_FALSE(c.contains("readback_ms"));
-  EXPECT_FALSE(c.contains("leaf_readback_ms"));
+  EXPECT_TRUE(c["readback_ms"].is_null());
+  EXPECT_TRUE(c["leaf_readback_ms"].is_null());
 }
 
 TEST(CliReadback, GpuBrkIsByteIdenticalToCpu) {

@@ -409,7 +409,7 @@ TEST(RenderCpu, CliRendersAtlasFile) {
   EXPECT_EQ(j["width"], 80);
   EXPECT_EQ(j["height"], 60);
   EXPECT_GT(j["hit_pixels"].get<int>(), 80 * 60 / 10);
-  EXPECT_GT(j["rays_per_second"].get<double>(), 0);
+  EXPECT_GT(j["rays_per_s"].get<double>(), 0);
   uint32_t w = 0, h = 0;
   ASSERT_TRUE(readPngSize(png, w, h));
   EXPECT_EQ(w, 80u);
@@ -425,7 +425,7 @@ TEST(RenderCpu, CliRendersDefaultScene) {
   ASSERT_TRUE(std::filesystem::exists(scene)) << scene;
   const std::string png = tempPath("default.png");
   const CliResult r =
-      runCli("render " + scene + " --out " + png + " --width 192 --height 108 --json");
+      runCli("render " + scene + " --backend cpu --out " + png + " --width 192 --height 108 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   const double hit = j["hit_fraction"].get<double>();

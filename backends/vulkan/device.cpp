@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "core/passes/pass_list.h"
+#include "core/plural.h"
 
 namespace bl::vk {
 
@@ -300,8 +301,9 @@ static Result<int> chooseDevice(const std::vector<VkPhysicalDevice>& pds, int re
     return Error{"no Vulkan device found (install mesa-vulkan-drivers for lavapipe)"};
   if (requested >= 0) {
     if (requested >= int(pds.size()))
-      return Error{"--device " + std::to_string(requested) + ": there are only " +
-                   std::to_string(pds.size()) + " Vulkan devices (see 'bricklayer devices')"};
+      return Error{"--device " + std::to_string(requested) + ": there " +
+                   (pds.size() == 1 ? "is only " : "are only ") +
+                   plural(pds.size(), "Vulkan device") + " (see 'bricklayer devices')"};
     std::string missing = missingRequirement(pds[requested]);
     if (!missing.empty())
       return Error{"Vulkan device " + std::to_string(requested) + " (" +
