@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -163,9 +164,11 @@ TEST(CliHelp, DashIsStdinForScenesAndStdoutForTheAtlas) {
   EXPECT_EQ(fileText(viaPipe), fileText(viaFile));
 
   const std::string viaStdout = tempPath("stdout.brk");
-  auto out = runCli("build '" + scene + "' --backend cpu --out - > '" + viaStdout + "'");
+  // The group's stderr (the summary) comes back; stdout (the atlas) goes to the file.
+  auto out =
+      runCli("build '" + scene + "' --backend cpu --out - > '" + viaStdout + "'; }", false, "{ ");
   ASSERT_EQ(out.code, 0) << out.output;
-  EXPECT_NE(out.output.find("wrote stdout"), std::string::npos) << "the summary, on stderr";
+  EXPECT_NE(out.output.find("wrote stdout"), std::string::npos) << out.output;
   EXPECT_EQ(fileText(viaStdout), fileText(viaFile));
   expectUsageError("build '" + scene + "' --backend cpu --out - --json",
                    "--out - and --json both write stdout");
@@ -207,4 +210,15 @@ TEST(CliHelp, CountsAreSingularForOne) {
   EXPECT_NE(r.output.find("stdin: 1 edit, "), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find(" 1 edits"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find(" 1 levels"), std::string::npos) << r.output;
+  // A --device past the last: "there is only 1 Vulkan device" on a machine with one.
+  auto devices = runCli("devices --json", true);
+  size_t count = 0;
+  for (const auto& d : nlohmann::json::parse(devices.output)["devices"])
+    count += d["api"] == "vulkan";
+  auto past = runCli("build " + kScene + " --backend vulkan --device 99");
+  EXPECT_EQ(past.code, 2) << past.output;
+  EXPECT_NE(past.output.find("there " + std::string(count == 1 ? "is" : "are") + " only " +
+                             bl::plural(count, "Vulkan device") + " (see"),
+            std::string::npos)
+      << past.output;
 }
