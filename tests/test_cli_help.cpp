@@ -212,9 +212,9 @@ TEST(CliHelp, CountsAreSingularForOne) {
   EXPECT_EQ(r.output.find(" 1 levels"), std::string::npos) << r.output;
   // A --device past the last: "there is only 1 Vulkan device" on a machine with one.
   auto devices = runCli("devices --json", true);
+  const auto listed = nlohmann::json::parse(devices.output);
   size_t count = 0;
-  for (const auto& d : nlohmann::json::parse(devices.output)["devices"])
-    count += d["api"] == "vulkan";
+  for (const auto& d : listed["devices"]) count += d["api"] == "vulkan";
   auto past = runCli("build " + kScene + " --backend vulkan --device 99");
   EXPECT_EQ(past.code, 2) << past.output;
   EXPECT_NE(past.output.find("there " + std::string(count == 1 ? "is" : "are") + " only " +
