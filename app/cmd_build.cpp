@@ -131,8 +131,10 @@ int cmdBuild(const Args& args) {
                                            : *out)
                    .c_str(),
                toStdout ? stderr : stdout);
-  if (!out && !json)
+  if (!out && !json) {
+    std::fflush(stdout);  // after the summary, when both go to one pipe
     std::fputs("bricklayer build: no --out F.brk given: nothing was written\n", stderr);
+  }
   return 0;
 }
 

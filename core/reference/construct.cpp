@@ -11,6 +11,7 @@
 #include "../passes/atlas_readback.h"
 #include "../passes/capacity.h"
 #include "../passes/gpu_report.h"
+#include "../plural.h"
 #include "reference.h"
 #include "replay.h"
 
@@ -45,7 +46,7 @@ Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
   unsigned threads =
       options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   report.backend = "cpu";
-  report.device = "cpu: " + std::to_string(threads) + " threads";
+  report.device = "cpu: " + plural(threads, "thread");
 
   auto t0 = Clock::now();
   const std::vector<Edit> edits = gpuEdits(scene, grid);
