@@ -1,9 +1,9 @@
 // cmd_render.cpp — `bricklayer render SCENE.json|F.brk --out F.png`: sphere-traces the brick
-// atlas and writes a PNG. --backend cpu (default): the scene is built with the CPU reference
-// construction and traced by core/render; a .brk is rendered as stored. --backend vulkan: the
-// scene is built on the GPU and traced there over the leaf-brick AABBs, with ray queries
-// (backends/vulkan/render.h) or a ray-tracing pipeline (backends/vulkan/render_pipeline.h),
-// the step described by core/render/render_step.h.
+// atlas and writes a PNG. --backend cpu: the scene is built with the CPU reference
+// construction and traced by core/render; a .brk is rendered as stored. A GPU backend (auto,
+// the default, takes one that can trace): the scene is built on the GPU, or a .brk uploaded
+// (GpuBackend::load), and traced there by the render step (core/render/render_step.h) on
+// ray queries, the ray-tracing pipeline or compute.
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,6 +29,7 @@
 #include "core/plural.h"
 #include "core/reference/reference.h"
 #include "core/render/camera.h"
+#include "core/render/legend.h"
 #include "core/render/render_image.h"
 #include "core/scene_json.h"
 
@@ -110,13 +111,23 @@ nlohmann::ordered_json renderJson(const RenderJson& r, const std::string& input,
   return j;
 }
 
+// The image as a PNG, with the heatmap's colour key drawn in (core/render/legend.h) if asked.
+Status writeImage(const std::string& out, int width, int height, const std::vector<uint8_t>& rgba,
+                  render::View view, bool legend) {
+  if (!legend) return writePng(out, width, height, rgba);
+  std::vector<uint8_t> keyed = rgba;
+  render::drawHeatmapLegend({width, height, keyed.data()}, *render::heatmapLegend(view));
+  return writePng(out, width, height, keyed);
+}
+
 // The render step (ray queries, the ray-tracing pipeline or compute: `trace`) over the GPU
 // backend's last build (`atlas`: its header and leaf coordinates; the samples stayed on the GPU),
 // on any API. With runs > 0: one warm-up, then `runs` timed renders (each rebuilds the
 // acceleration structures); times are min / median of those.
 int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::RenderOptions& ro,
                 const std::string& input, const std::string& out, const JsonFlags& json,
-                double buildMs, TracePath trace, int runs) {
+                std::optional<double> buildMs, std::optional<double> readMs, TracePath trace,
+                int runs, bool legend) {
   auto t0 = std::chrono::steady_clock::now();
   auto rendered = backend.render(atlas, ro, trace, runs > 0 ? runs + 1 : 1);
   if (!rendered) return failCommand("render", rendered.failure());
@@ -127,7 +138,8 @@ int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::Rend
   // What is built before the trace: acceleration structures, or the compute path's cell table.
   const bool compute = rendered->path == TracePath::Compute;
   const std::string structure = compute ? "cell table" : "AS build";
-  if (Status s = writePng(out, img.width, img.height, img.rgba); !s) return fail(s.error());
+  if (Status s = writeImage(out, img.width, img.height, img.rgba, ro.view, legend); !s)
+    return fail(s.error());
 
   std::vector<double> asMs, traceMsRuns;
   for (size_t i = runs > 0 ? 1 : 0; i < rendered->runs.size(); ++i) {
@@ -152,7 +164,7 @@ int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::Rend
                  .traceMs = tr,
                  .wallMs = wallMs,
                  .buildMs = buildMs,
-                 .readMs = std::nullopt,
+                 .readMs = readMs,
                  .gpuBytes = true,
                  .blasBytes = img.accelSizes.blasBytes,
                  .tlasBytes = img.accelSizes.tlasBytes,
@@ -170,11 +182,12 @@ int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::Rend
             plural(runs, "run") + ")";
   std::printf(
       "%s: %dx%d %s (%s %s, %s), %s, %s (%.1f%%), %s, "
-      "%.2f Mrays/s, build %d ms\n",
+      "%.2f Mrays/s, %s %d ms\n",
       out.c_str(), img.width, img.height, render::viewName(ro.view), backend.name().c_str(),
       pathName, device.c_str(), plural(atlas.brickCount(), "brick").c_str(),
       plural(img.hitPixels, "hit pixel").c_str(), 100.0 * double(img.hitPixels) / pixels,
-      times.c_str(), raysPerSecond / 1e6, int(buildMs + 0.5));
+      times.c_str(), raysPerSecond / 1e6, buildMs ? "build" : "read + upload",
+      int(buildMs.value_or(readMs.value_or(0)) + 0.5));
   return 0;
 }
 }  // namespace
@@ -184,7 +197,7 @@ int cmdRender(const Args& args) {
       "render", "SCENE.json|F.brk --out F.png [options]",
       "Sphere-traces the sparse distance field and writes a PNG. A scene file (or - for\n"
       "standard input) is built first, on the chosen backend; a .brk atlas is rendered\n"
-      "as stored (CPU only).");
+      "as stored (on a GPU backend: uploaded to the device first).");
   const auto& out = cl.text("--out", "F.png", "output image (required; PNG)");
   const auto& width = cl.count("--width", "W", "image width in pixels (default 960)");
   const auto& height = cl.count("--height", "H", "image height in pixels (default 540)");
@@ -205,6 +218,9 @@ int cmdRender(const Args& args) {
   const auto& voxelSize =
       voxelSizeOption(cl, "build the scene at this voxel size (scene files only)");
   const bool& noShadows = cl.flag("--no-shadows", "shaded view without the shadow ray");
+  const bool& legend = cl.flag("--legend",
+                               "steps and edits views: draw the colour key (bottom left;\n"
+                               "docs/VIEWER.md has the ramp)");
   const auto& threads = threadsOption(cl, "worker threads, 1..1024 (default: all cores)");
   BackendChoice choice;
   backendOptions(cl, choice);
@@ -249,6 +265,8 @@ int cmdRender(const Args& args) {
       cl.setError("--view must be one of " + std::string(render::viewNames()) + " (got '" +
                   *viewName + "')");
   }
+  if (legend && view && !render::heatmapLegend(*view))
+    cl.setError("--legend draws the key of a heatmap: use it with --view steps or edits");
   if (cl.failed()) return cl.fail();
   const std::string& input = inputs[0];
   const bool isAtlas = isAtlasPath(input);
@@ -257,9 +275,6 @@ int cmdRender(const Args& args) {
         "--view edits needs a SCENE.json: a .brk file does not store per-brick edit counts");
   if (isAtlas && voxelSize)
     return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
-  if (isAtlas && choice.name != "cpu" && choice.name != "auto")
-    return fail("--backend " + choice.name + " renders scene files only (" + input +
-                " is an atlas: use --backend cpu)");
   if (runs && (*runs < 1 || *runs > 1000)) return fail("--runs must be 1..1000");
   if (runs && choice.name == "cpu")
     return fail("--runs times the GPU render step: use it with --backend vulkan");
@@ -274,7 +289,7 @@ int cmdRender(const Args& args) {
   // The GPU path: a GPU backend whose device can trace on `trace` (auto falls back to the CPU).
   std::unique_ptr<ConstructionBackend> gpuOwner;
   GpuBackend* gpu = nullptr;
-  if (!isAtlas && choice.name != "cpu") {
+  if (choice.name != "cpu") {
     auto b = makeBackend(choice);
     if (!b) return fail(b.error());
     if (GpuBackend* g = GpuBackend::of(**b)) {
@@ -298,6 +313,8 @@ int cmdRender(const Args& args) {
     auto a = readAtlas(input);
     if (!a) return fail(a.error());
     atlas = std::move(*a);
+    if (gpu)  // the samples onto the device, as a build there would have left them
+      if (auto s = gpu->load(atlas); !s) return failCommand("render", s.failure(input + ": "));
   } else {
     auto scene = loadSceneInput(input);
     if (!scene) return fail(scene.error());
@@ -334,7 +351,10 @@ int cmdRender(const Args& args) {
   if (fov) ro.camera.fovDegrees = *fov;
   if (ro.camera.eye == ro.camera.target) return fail("--eye and --target must differ");
   if (gpu)
-    return renderOnGpu(*gpu, atlas, ro, input, *out, json, buildMs, trace, runs ? int(*runs) : 0);
+    return renderOnGpu(*gpu, atlas, ro, input, *out, json,
+                       isAtlas ? std::optional<double>() : buildMs,
+                       isAtlas ? std::optional<double>(loadMs) : std::nullopt, trace,
+                       runs ? int(*runs) : 0, legend);
 
   const bool tty = isatty(2);
   std::atomic<int> shownPercent{-1};
@@ -352,7 +372,8 @@ int cmdRender(const Args& args) {
   const render::RenderResult img = render::renderAtlas(tracer, ro);
   if (tty) std::fprintf(stderr, "\r%*s\r", 30, "");
 
-  if (Status s = writePng(*out, img.width, img.height, img.rgba); !s) return fail(s.error());
+  if (Status s = writeImage(*out, img.width, img.height, img.rgba, ro.view, legend); !s)
+    return fail(s.error());
 
   const double pixels = double(img.width) * double(img.height);
   const double raysPerSecond =
