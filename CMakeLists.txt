@@ -60,16 +60,19 @@ if(BL_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 # Header-only dependencies. Cross-compiling (ci/build-windows.sh), BL_CROSS_HEADERS_DIR is a
-# folder holding just nlohmann/ and stb/ (and vulkan/, vk_video/, volk.h, volk.c for the Vulkan
-# backend: links to the host's copies), so that the host's /usr/include, with its Linux C
+# folder holding just nlohmann/, glm/ and stb/ (and vulkan/, vk_video/, volk.h, volk.c for the
+# Vulkan backend: links to the host's copies), so that the host's /usr/include, with its Linux C
 # library headers, never reaches the MinGW compiler.
 if(CMAKE_CROSSCOMPILING AND BL_CROSS_HEADERS_DIR)
   add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
   set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES ${BL_CROSS_HEADERS_DIR})
+  add_library(glm::glm INTERFACE IMPORTED)  # glm/ (shaders/shared/bl_glm.h configures it)
+  set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${BL_CROSS_HEADERS_DIR})
   set(STB_INCLUDE_DIR ${BL_CROSS_HEADERS_DIR}/stb)
 else()
   find_package(nlohmann_json 3 REQUIRED)
+  find_package(glm CONFIG REQUIRED)  # header-only; included through shaders/shared/bl_glm.h only
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 endif()
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/glm_convert.h"
+
 namespace bl::app {
 
 namespace {
@@ -13,24 +15,26 @@ constexpr double kOrbitRadiansPerPixel = 0.008;
 }  // namespace
 
 void OrbitCamera::set(const Camera& c) {
-  m_target = c.target;
-  const dvec3 d{c.eye[0] - c.target[0], c.eye[1] - c.target[1], c.eye[2] - c.target[2]};
-  m_distance = std::max(1e-6, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
-  m_pitch = std::asin(std::clamp(d[1] / m_distance, -1.0, 1.0));
-  m_yaw = std::atan2(d[0], d[2]);
+  m_target = toGlm(c.target);
+  const glm::dvec3 d = toGlm(c.eye) - m_target;
+  m_distance = std::max(1e-6, glm::length(d));
+  m_pitch = std::asin(std::clamp(d.y / m_distance, -1.0, 1.0));
+  m_yaw = std::atan2(d.x, d.z);
   m_fov = c.fovDegrees;
   m_exact = c;
+}
+
+glm::dvec3 OrbitCamera::offsetDirection() const {
+  const double cp = std::cos(m_pitch);
+  return {cp * std::sin(m_yaw), std::sin(m_pitch), cp * std::cos(m_yaw)};
 }
 
 Camera OrbitCamera::camera() const {
   // Unmoved: exactly the given camera (screenshots then match `bricklayer render` bit for bit).
   if (m_exact) return *m_exact;
-  const double cp = std::cos(m_pitch);
   Camera c;
-  c.target = m_target;
-  c.eye = {m_target[0] + m_distance * cp * std::sin(m_yaw),
-           m_target[1] + m_distance * std::sin(m_pitch),
-           m_target[2] + m_distance * cp * std::cos(m_yaw)};
+  c.target = fromGlm(m_target);
+  c.eye = fromGlm(m_target + m_distance * offsetDirection());
   c.fovDegrees = m_fov;
   return c;
 }
@@ -45,11 +49,11 @@ void OrbitCamera::pan(double dx, double dy, double height) {
   m_exact.reset();
   // One pixel moves the target by the world size of a pixel at the target's distance.
   const double perPixel = 2.0 * m_distance * std::tan(m_fov * kPi / 360.0) / std::max(1.0, height);
-  const dvec3 right{std::cos(m_yaw), 0, -std::sin(m_yaw)};
-  const double sp = std::sin(m_pitch), cp = std::cos(m_pitch);
-  const dvec3 up{-sp * std::sin(m_yaw), cp, -sp * std::cos(m_yaw)};
-  for (int i = 0; i < 3; ++i)
-    m_target[size_t(i)] += (-dx * right[size_t(i)] + dy * up[size_t(i)]) * perPixel;
+  // The screen's right and up at the target: right is horizontal, up = right x view.
+  const glm::dvec3 view = -offsetDirection();
+  const glm::dvec3 right(std::cos(m_yaw), 0, -std::sin(m_yaw));
+  const glm::dvec3 up = glm::cross(right, view);
+  m_target += (-dx * right + dy * up) * perPixel;
 }
 
 void OrbitCamera::zoom(double wheelSteps) {

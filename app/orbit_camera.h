@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/scene.h"
+#include "shaders/shared/bl_glm.h"
 
 namespace bl::app {
 
@@ -17,7 +18,10 @@ class OrbitCamera {
   void zoom(double wheelSteps);  // > 0: closer; each step 10%
 
  private:
-  dvec3 m_target{0, 0, 0};
+  // The view direction (from the target to the eye) of yaw/pitch: unit length.
+  glm::dvec3 offsetDirection() const;
+
+  glm::dvec3 m_target{0, 0, 0};
   double m_yaw = 0, m_pitch = 0;  // radians; pitch within +-89 degrees
   double m_distance = 5;
   double m_fov = 45;

@@ -6,7 +6,7 @@
 #
 #   1. the SPIR-V post-processing tool (shaders/spirv_no_contraction.cpp) is built with the
 #      host compiler, because the cross build runs it on this machine;
-#   2. a folder of links to the host's header-only dependencies (nlohmann/, stb/, the Vulkan
+#   2. a folder of links to the host's header-only dependencies (nlohmann/, glm/, stb/, the Vulkan
 #      headers and volk's source: volk loads vulkan-1.dll at run time, nothing links it) stands
 #      in for /usr/include, which must never reach the MinGW compiler (Linux C library headers);
 #   3. CMake configures with ci/mingw-w64.cmake (DirectX-Headers from directx-headers-dev) and
@@ -38,7 +38,7 @@ if [ ! -x "$host_tool" ] || [ shaders/spirv_no_contraction.cpp -nt "$host_tool" 
   fi
 fi
 
-for dep in nlohmann stb vulkan vk_video volk.h volk.c GLFW imgui; do
+for dep in nlohmann glm stb vulkan vk_video volk.h volk.c GLFW imgui; do
   [ -e "/usr/include/$dep" ] || fail "/usr/include/$dep not found (ci/install.sh installs it)"
   ln -sfn "/usr/include/$dep" "$build_dir/cross-headers/$dep"
 done

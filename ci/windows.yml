@@ -40,9 +40,9 @@ jobs:
           "C:\VulkanSDK\Bin" | Out-File -FilePath $env:GITHUB_PATH -Append
           "VULKAN_SDK=C:\VulkanSDK" | Out-File -FilePath $env:GITHUB_ENV -Append
 
-      - name: "Libraries (vcpkg: nlohmann-json, stb, directx-headers; glfw3 + imgui for the viewer)"
+      - name: "Libraries (vcpkg: nlohmann-json, stb, glm, tbb, directx-headers; glfw3 + imgui for the viewer)"
         run: |
-          & "$env:VCPKG_INSTALLATION_ROOT\vcpkg.exe" install nlohmann-json stb directx-headers glfw3 "imgui[glfw-binding,dx12-binding]" --triplet x64-windows
+          & "$env:VCPKG_INSTALLATION_ROOT\vcpkg.exe" install nlohmann-json stb glm tbb directx-headers glfw3 "imgui[glfw-binding,dx12-binding]" --triplet x64-windows
 
       - name: D3D12 debug layer (Graphics Tools optional feature, for --validation)
         run: |

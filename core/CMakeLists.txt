@@ -6,8 +6,21 @@ file(GLOB_RECURSE BL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 list(FILTER BL_CORE_SOURCES EXCLUDE REGEX "/core/vdb/")
 add_library(bl_core STATIC ${BL_CORE_SOURCES})
 target_include_directories(bl_core PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(bl_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(bl_core PUBLIC nlohmann_json::nlohmann_json glm::glm Threads::Threads)
 bl_target_defaults(bl_core)
+# oneTBB runs parallelFor (core/parallel.cpp); without it (BL_WITH_TBB=OFF: the MinGW cross
+# build, Debian has no MinGW TBB) std::threads do.
+if(CMAKE_CROSSCOMPILING)
+  set(bl_tbb_default OFF)
+else()
+  set(bl_tbb_default ON)
+endif()
+option(BL_WITH_TBB "oneTBB for the CPU reference's parallel loops (libtbb-dev; vcpkg tbb)" ${bl_tbb_default})
+if(BL_WITH_TBB)
+  find_package(TBB CONFIG REQUIRED)
+  target_link_libraries(bl_core PRIVATE TBB::tbb)
+  target_compile_definitions(bl_core PRIVATE BL_HAVE_TBB=1)
+endif()
 
 # Debian's libopenvdb-dev ships FindOpenVDB.cmake in its own folder.
 # BL_WITH_OPENVDB=OFF builds without it (e.g. a binary for a machine without libopenvdb).

@@ -1,11 +1,43 @@
 #include "parallel.h"
 
 #include <algorithm>
+#include <climits>
+
+#if BL_HAVE_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#else
 #include <atomic>
 #include <thread>
 #include <vector>
+#endif
 
 namespace bl {
+
+#if BL_HAVE_TBB
+
+void parallelFor(size_t count, unsigned threads, const std::function<void(size_t, size_t)>& body) {
+  if (count == 0) return;
+  if (threads == 1 || count == 1) {
+    body(0, count);
+    return;
+  }
+  // auto_partitioner: ranges split on demand (work stealing), so uneven items balance; each
+  // index lies in exactly one range.
+  auto run = [&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, count),
+                      [&](const tbb::blocked_range<size_t>& r) { body(r.begin(), r.end()); });
+  };
+  if (threads == 0) {
+    run();  // the default arena: one slot per hardware thread
+    return;
+  }
+  tbb::task_arena arena(int(std::min<unsigned>(threads, INT_MAX)));
+  arena.execute(run);
+}
+
+#else  // std::thread fallback (no TBB)
 
 void parallelFor(size_t count, unsigned threads, const std::function<void(size_t, size_t)>& body) {
   if (count == 0) return;
@@ -24,5 +56,7 @@ void parallelFor(size_t count, unsigned threads, const std::function<void(size_t
   worker();
   for (auto& t : pool) t.join();
 }
+
+#endif
 
 }  // namespace bl

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "glm_convert.h"
+
 namespace bl {
 
 namespace {
@@ -26,19 +28,16 @@ std::optional<Op> opFromName(const std::string& name) {
   return std::nullopt;
 }
 
-static dquat quatMul(const dquat& a, const dquat& b) {
-  return {a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
-          a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-          a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
-          a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2]};
-}
-
 dquat quatFromEulerDegrees(double rx, double ry, double rz) {
   const double k = std::numbers::pi / 360.0;  // half angle in radians per degree
-  dquat qx{std::sin(rx * k), 0, 0, std::cos(rx * k)};
-  dquat qy{0, std::sin(ry * k), 0, std::cos(ry * k)};
-  dquat qz{0, 0, std::sin(rz * k), std::cos(rz * k)};
-  return quatMul(qz, quatMul(qy, qx));
+  // glm::dquat(w, x, y, z). GLM's product sums each component's four terms in another order
+  // than the hand-written product this replaced, but with these axis quaternions only two terms
+  // of each are non-zero, so every bit (signs of zero included) is the same:
+  // GlmHost.EulerQuaternionIsTheWrittenProduct.
+  const glm::dquat qx(std::cos(rx * k), std::sin(rx * k), 0, 0);
+  const glm::dquat qy(std::cos(ry * k), 0, std::sin(ry * k), 0);
+  const glm::dquat qz(std::cos(rz * k), 0, 0, std::sin(rz * k));
+  return fromGlm(qz * (qy * qx));
 }
 
 }  // namespace bl

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "glm_convert.h"
+
 namespace bl {
 
 dvec3 shapeLocalHalfExtents(const Edit& e) {
@@ -35,22 +37,19 @@ void Aabb::extend(const Aabb& o) {
   }
 }
 
-// Rotation matrix (local -> world) of a unit quaternion, row-major.
-static std::array<std::array<double, 3>, 3> rotationMatrix(const dquat& q) {
-  double x = q[0], y = q[1], z = q[2], w = q[3];
-  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
-           {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
-           {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}}};
-}
+// Rotation matrix (local -> world) of a unit quaternion: glm::mat3_cast, column-major (m[c][r]),
+// the same products and sums as the row-major formula it replaced
+// (GlmHost.Mat3CastIsTheWrittenFormula).
+static glm::dmat3 rotationMatrix(const dquat& q) { return glm::mat3_cast(toGlm(q)); }
 
 Aabb editWorldBounds(const Edit& e, double margin) {
   dvec3 h = shapeLocalHalfExtents(e);
-  auto m = rotationMatrix(e.rotation);
+  const glm::dmat3 m = rotationMatrix(e.rotation);
   Aabb box;
   box.empty = false;
   for (int i = 0; i < 3; ++i) {
-    // Half extent of the rotated box along world axis i: sum_j |m[i][j]| * h[j].
-    double r = (std::fabs(m[i][0]) * h[0] + std::fabs(m[i][1]) * h[1] + std::fabs(m[i][2]) * h[2]) *
+    // Half extent of the rotated box along world axis i: sum_j |m(row i, column j)| * h[j].
+    double r = (std::fabs(m[0][i]) * h[0] + std::fabs(m[1][i]) * h[1] + std::fabs(m[2][i]) * h[2]) *
                    e.scale + margin;
     box.lo[i] = e.position[i] - r;
     box.hi[i] = e.position[i] + r;
@@ -59,12 +58,13 @@ Aabb editWorldBounds(const Edit& e, double margin) {
 }
 
 glsl::Edit toGpuEdit(const Edit& e, const dvec3& origin) {
-  auto m = rotationMatrix(e.rotation);  // local -> world; world -> local is the transpose
+  // local -> world; world -> local is the transpose, whose row r is column r of m.
+  const glm::dmat3 m = rotationMatrix(e.rotation);
   glsl::Edit g{};
   dvec3 t{e.position[0] - origin[0], e.position[1] - origin[1], e.position[2] - origin[2]};
-  g.rot0 = {float(m[0][0]), float(m[1][0]), float(m[2][0]), float(t[0])};
-  g.rot1 = {float(m[0][1]), float(m[1][1]), float(m[2][1]), float(t[1])};
-  g.rot2 = {float(m[0][2]), float(m[1][2]), float(m[2][2]), float(t[2])};
+  g.rot0 = {float(m[0][0]), float(m[0][1]), float(m[0][2]), float(t[0])};
+  g.rot1 = {float(m[1][0]), float(m[1][1]), float(m[1][2]), float(t[1])};
+  g.rot2 = {float(m[2][0]), float(m[2][1]), float(m[2][2]), float(t[2])};
   const auto& a = e.params;
   switch (e.shape) {
     case Shape::Box:

@@ -19,8 +19,8 @@ constexpr uint32_t kMaxStepsPerRay = 1024;
 // A ray in grid-relative world coordinates (world position minus atlas.origin, computed in
 // double before rounding to float); dir is unit length, so t is a distance in world units.
 struct Ray {
-  glsl::vec3 origin;
-  glsl::vec3 dir;
+  glsl::vec3 origin{};
+  glsl::vec3 dir{};
   float tMin = 0;
   float tMax = 1.0e30f;
 };
@@ -31,7 +31,7 @@ struct Hit {
   uint32_t brick = kNoBrick;   // brick the hit is in
   uint32_t steps = 0;          // distance samples taken (all bricks)
   uint32_t bricksVisited = 0;  // bricks whose box the ray was clipped against
-  glsl::vec3 local;            // hit point in the brick's local sample coordinates (0..7)
+  glsl::vec3 local{};          // hit point in the brick's local sample coordinates (0..7)
 };
 
 class CpuTracer {

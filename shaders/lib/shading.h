@@ -7,7 +7,8 @@
 // when each side had its own copy of these formulas, so that writing them once changed no
 // pixel on either side:
 //   shadingMix  GLSL: the built-in mix() (FMix is not among the ops that spirv_no_contraction
-//               decorates, so each driver rounds it its own way); C++: a + (b - a) t.
+//               decorates, so each driver rounds it its own way); C++: a + (b - a) t (not
+//               glm::mix, x (1 - a) + y a: GlmLang.MixIsNotShadingMix).
 //   shadingPow  GLSL: the built-in pow(); C++: std::pow. Only the sRGB curve uses it.
 // Their last bits may differ between the sides (tests/conformance compares GPU and CPU images
 // within a tolerance); making them agree could change GPU pixels, so it is a change of its own.

@@ -1,10 +1,11 @@
 // bl_lang.h — the small common language of code shared by C++ and GLSL.
 //
 // Files under shaders/shared and shaders/lib are compiled twice: by glslang as GLSL 4.60 and by
-// the C++ compiler for the CPU reference. This header makes the GLSL subset we use valid C++:
+// the C++ compiler for the CPU reference. This header makes the GLSL subset we use valid C++ —
 // vec2/vec3/vec4, ivec/uvec, componentwise operators, and the built-ins (dot, length, min, max,
-// clamp, abs, floor, sqrt) with exactly the evaluation order of GLSL on lavapipe, so that the
-// CPU reference and the GPU give bit-identical floats (CPU built with -ffp-contract=off).
+// clamp, abs, floor, sqrt) — with GLM (bl_glm.h) and exactly the evaluation order of GLSL on
+// lavapipe, so that the CPU reference and the GPU give bit-identical floats (CPU built with
+// -ffp-contract=off).
 //
 // Rules for shared code (both languages must read it the same way):
 //   - float literals carry an `f` suffix (a bare 0.5 is a double in C++);
@@ -15,9 +16,10 @@
 #define BL_LANG_H
 
 #ifdef __cplusplus
-#include <bit>
 #include <cmath>
 #include <cstdint>
+
+#include "bl_glm.h"
 
 #define BL_FN inline
 #define BL_CONST constexpr
@@ -25,88 +27,77 @@
 #define BL_BEGIN namespace bl::glsl {
 #define BL_END }
 
+// The C++ side is GLM's GLSL-style types and built-ins (configured in bl_glm.h: no SIMD, x y z w
+// only, explicit conversions; as in GLSL, `vec3 v;` is uninitialized and `vec3 v{}` zero),
+// except where GLM's differs from the GPU's; those few are written here, each with the reason and
+// the unit test in tests/test_glm_lang.cpp that shows the difference:
+//   vec4, uvec4, ivec4  glm's types, 16-byte aligned as std430 lays them out and zero when
+//                       default-constructed (glm's own are 4-byte aligned, and its aligned types
+//                       need SIMD) — GlmLang.Vec4IsStd430.
+//   abs (float vectors) glm::abs(x) is x >= 0 ? x : -x, so abs(-0.0f) is -0.0f and a NaN's sign
+//                       flips; GLSL's FAbs clears the sign bit — GlmLang.AbsClearsTheSignBit.
+//   xyz                 GLSL's v.xyz: GLM's swizzles are off (bl_glm.h).
+// The rest is GLM's, evaluated as lavapipe evaluates GLSL (GlmLang.* checks each on edge inputs):
+// min(x, y) = y < x ? y : x, max(x, y) = x < y ? y : x, clamp = min(max(x, lo), hi), dot summed
+// left to right ((x + y) + z), length = sqrt(dot(v, v)), floor and sqrt from <cmath>, the
+// componentwise operators one IEEE operation per component.
 namespace bl::glsl {
 using uint = uint32_t;
 
-struct vec2 {
-  float x, y;
-  constexpr vec2() : x(0), y(0) {}
-  constexpr explicit vec2(float s) : x(s), y(s) {}
-  constexpr vec2(float x_, float y_) : x(x_), y(y_) {}
+using vec2 = glm::vec2;
+using vec3 = glm::vec3;
+using uvec2 = glm::uvec2;
+using uvec3 = glm::uvec3;
+
+// glm's 4-vectors with std430's 16-byte alignment (offsets of shared structs are checked in
+// core/gpu_layout_checks.cpp), zero by default, trivially copyable. GLM's operators take them
+// and their results convert back implicitly; GLM's functions that also have a scalar form (dot,
+// min, abs, ...) deduce the scalar form for them and fail to compile (GLM's static_assert), so
+// shared code applies functions to vec4 only through bl_lang.h's overloads below (none need
+// more yet), and host code passes the glm::vec4 base.
+struct alignas(16) vec4 : glm::vec4 {
+  using glm::vec4::vec4;
+  constexpr vec4() : glm::vec4(0.0f) {}
+  constexpr vec4(const glm::vec4& v) : glm::vec4(v) {}  // implicit, as for a GLM result
 };
-struct vec3 {
-  float x, y, z;
-  constexpr vec3() : x(0), y(0), z(0) {}
-  constexpr explicit vec3(float s) : x(s), y(s), z(s) {}
-  constexpr vec3(float x_, float y_, float z_) : x(x_), y(y_), z(z_) {}
+struct alignas(16) uvec4 : glm::uvec4 {
+  using glm::uvec4::uvec4;
+  constexpr uvec4() : glm::uvec4(0u) {}
+  constexpr uvec4(const glm::uvec4& v) : glm::uvec4(v) {}  // implicit, as for a GLM result
 };
-struct alignas(16) vec4 {
-  float x, y, z, w;
-  constexpr vec4() : x(0), y(0), z(0), w(0) {}
-  constexpr vec4(float x_, float y_, float z_, float w_) : x(x_), y(y_), z(z_), w(w_) {}
-};
-struct alignas(16) uvec4 {
-  uint x, y, z, w;
-  constexpr uvec4() : x(0), y(0), z(0), w(0) {}
-  constexpr uvec4(uint x_, uint y_, uint z_, uint w_) : x(x_), y(y_), z(z_), w(w_) {}
-  constexpr uint& operator[](uint i) { return i == 0 ? x : i == 1 ? y : i == 2 ? z : w; }
-  constexpr uint operator[](uint i) const { return i == 0 ? x : i == 1 ? y : i == 2 ? z : w; }
-};
-struct alignas(16) ivec4 {
-  int32_t x, y, z, w;
-};
-struct uvec2 {
-  uint x, y;
-  constexpr uvec2() : x(0), y(0) {}
-  constexpr uvec2(uint x_, uint y_) : x(x_), y(y_) {}
-};
-struct uvec3 {
-  uint x, y, z;
-  constexpr uvec3() : x(0), y(0), z(0) {}
-  constexpr uvec3(uint x_, uint y_, uint z_) : x(x_), y(y_), z(z_) {}
+struct alignas(16) ivec4 : glm::ivec4 {
+  using glm::ivec4::ivec4;
+  constexpr ivec4() : glm::ivec4(0) {}
+  constexpr ivec4(const glm::ivec4& v) : glm::ivec4(v) {}  // implicit, as for a GLM result
 };
 
-// GLSL: min(x, y) = y < x ? y : x; max(x, y) = x < y ? y : x; clamp = min(max(x, lo), hi).
-inline float min(float a, float b) { return b < a ? b : a; }
-inline float max(float a, float b) { return a < b ? b : a; }
-inline float clamp(float v, float lo, float hi) { return min(max(v, lo), hi); }
+using glm::bitCount;
+using glm::clamp;
+using glm::dot;
+using glm::findMSB;  // -1 for 0, as in GLSL
+using glm::floatBitsToUint;
+using glm::floor;
+using glm::length;
+using glm::max;
+using glm::min;
+using glm::sqrt;
+using glm::uintBitsToFloat;
+
+// GLSL's abs clears the sign bit (SPIR-V FAbs); glm::abs(-0.0f) is -0.0f (see above). The
+// vector form is a template over GLM's vectors so that it, more specialized than glm::abs, is
+// chosen for every float vector (glm::abs is found too, by argument-dependent lookup); integer
+// abs is glm's (x >= 0 ? x : -x, GLSL's SAbs).
+using glm::abs;
 inline float abs(float v) { return std::fabs(v); }
-inline float sqrt(float v) { return std::sqrt(v); }
-inline float floor(float v) { return std::floor(v); }
-inline uint min(uint a, uint b) { return b < a ? b : a; }
-inline uint max(uint a, uint b) { return a < b ? b : a; }
-inline uint floatBitsToUint(float v) { return std::bit_cast<uint>(v); }
-inline float uintBitsToFloat(uint v) { return std::bit_cast<float>(v); }
-inline int findMSB(uint v) { return int(std::bit_width(v)) - 1; }  // -1 for 0, as in GLSL
-inline int bitCount(uint v) { return std::popcount(v); }
+template <glm::length_t L, glm::qualifier Q>
+inline glm::vec<L, float, Q> abs(const glm::vec<L, float, Q>& v) {
+  glm::vec<L, float, Q> r{};
+  for (glm::length_t i = 0; i < L; ++i) r[i] = std::fabs(v[i]);
+  return r;
+}
+inline vec4 abs(const vec4& v) { return {abs(v.x), abs(v.y), abs(v.z), abs(v.w)}; }
 
-inline vec2 operator+(vec2 a, vec2 b) { return {a.x + b.x, a.y + b.y}; }
-inline vec2 operator-(vec2 a, vec2 b) { return {a.x - b.x, a.y - b.y}; }
-inline vec2 operator*(vec2 a, vec2 b) { return {a.x * b.x, a.y * b.y}; }
-inline vec2 operator*(vec2 a, float s) { return {a.x * s, a.y * s}; }
-inline vec2 operator*(float s, vec2 a) { return {s * a.x, s * a.y}; }
-inline vec2 operator-(vec2 a) { return {-a.x, -a.y}; }
-inline vec3 operator+(vec3 a, vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline vec3 operator-(vec3 a, vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline vec3 operator*(vec3 a, vec3 b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-inline vec3 operator*(vec3 a, float s) { return {a.x * s, a.y * s, a.z * s}; }
-inline vec3 operator*(float s, vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
-inline vec3 operator+(vec3 a, float s) { return {a.x + s, a.y + s, a.z + s}; }
-inline vec3 operator-(vec3 a, float s) { return {a.x - s, a.y - s, a.z - s}; }
-inline vec3 operator-(vec3 a) { return {-a.x, -a.y, -a.z}; }
-inline vec2 operator+(vec2 a, float s) { return {a.x + s, a.y + s}; }
-inline vec2 operator-(vec2 a, float s) { return {a.x - s, a.y - s}; }
-
-inline vec2 abs(vec2 a) { return {abs(a.x), abs(a.y)}; }
-inline vec3 abs(vec3 a) { return {abs(a.x), abs(a.y), abs(a.z)}; }
-inline vec2 max(vec2 a, float s) { return {max(a.x, s), max(a.y, s)}; }
-inline vec3 max(vec3 a, float s) { return {max(a.x, s), max(a.y, s), max(a.z, s)}; }
-inline vec3 min(vec3 a, float s) { return {min(a.x, s), min(a.y, s), min(a.z, s)}; }
-// dot is evaluated left to right: (a.x*b.x + a.y*b.y) + a.z*b.z, as lavapipe does.
-inline float dot(vec2 a, vec2 b) { return a.x * b.x + a.y * b.y; }
-inline float dot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline float length(vec2 a) { return sqrt(dot(a, a)); }
-inline float length(vec3 a) { return sqrt(dot(a, a)); }
+// GLSL's v.xyz (swizzles are off, bl_glm.h).
 inline vec3 xyz(vec4 v) { return {v.x, v.y, v.z}; }
 
 }  // namespace bl::glsl
