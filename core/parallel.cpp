@@ -7,6 +7,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
 #else
 #include <atomic>
 #include <thread>
@@ -16,6 +20,19 @@
 namespace bl {
 
 #if BL_HAVE_TBB
+
+namespace {
+// One arena per thread count, kept for the process: a fresh arena per call would make TBB's
+// workers migrate into it on every pass (the CPU reference calls parallelFor per dispatch).
+tbb::task_arena& arenaFor(unsigned threads) {
+  static std::mutex mutex;
+  static std::map<unsigned, std::unique_ptr<tbb::task_arena>> arenas;
+  std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<tbb::task_arena>& arena = arenas[threads];
+  if (!arena) arena = std::make_unique<tbb::task_arena>(int(std::min<unsigned>(threads, INT_MAX)));
+  return *arena;
+}
+}  // namespace
 
 void parallelFor(size_t count, unsigned threads, const std::function<void(size_t, size_t)>& body) {
   if (count == 0) return;
@@ -33,8 +50,7 @@ void parallelFor(size_t count, unsigned threads, const std::function<void(size_t
     run();  // the default arena: one slot per hardware thread
     return;
   }
-  tbb::task_arena arena(int(std::min<unsigned>(threads, INT_MAX)));
-  arena.execute(run);
+  arenaFor(threads).execute(run);
 }
 
 #else  // std::thread fallback (no TBB)
