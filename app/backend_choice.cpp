@@ -184,6 +184,8 @@ DeviceList listDevices() {
                               .index = uint32_t(i),
                               .name = a.name,
                               .type = a.software ? "software" : "hardware",
+                              .apiVersion = "",
+                              .driver = "",
                               .isDefault = best.ok() && *best == i,
                               .supported = a.d3d12,
                               .software = a.software,

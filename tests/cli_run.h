@@ -1,6 +1,7 @@
 // cli_run.h — runs the built `bricklayer` binary (BL_CLI_PATH) for CLI tests: exit code and
 // output. POSIX popen: CLI tests run on the Linux CI.
 #pragma once
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -35,6 +36,15 @@ inline size_t lineCount(const std::string& s) {
   size_t n = 0;
   for (char c : s) n += c == '\n';
   return n;
+}
+
+// Exit 2 and exactly one line (stderr and stdout together) holding `expect`: the CLI's contract
+// for a usage error or bad input.
+inline void expectUsageError(const std::string& args, const std::string& expect) {
+  const CliRun r = runCli(args);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+  EXPECT_EQ(lineCount(r.output), 1u) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(expect), std::string::npos) << args << "\n" << r.output;
 }
 
 }  // namespace bl::testing_cli

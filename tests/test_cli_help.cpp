@@ -17,6 +17,7 @@
 #include "core/plural.h"
 
 using bl::testing_cli::lineCount;
+using bl::testing_cli::expectUsageError;
 using bl::testing_cli::runCli;
 
 namespace {
@@ -53,13 +54,6 @@ std::vector<std::string> readmeCommandBlocks() {
   return blocks;
 }
 
-// Exit 2 and exactly one line holding `expect`.
-void expectUsageError(const std::string& args, const std::string& expect) {
-  auto r = runCli(args);
-  EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
-  EXPECT_EQ(lineCount(r.output), 1u) << args << "\n" << r.output;
-  EXPECT_NE(r.output.find(expect), std::string::npos) << args << "\n" << r.output;
-}
 }  // namespace
 
 // The first block of README's "Commands" is `bricklayer --help`, verbatim: a command added,

@@ -13,7 +13,7 @@
 #include <stb/stb_image.h>  // declarations only; test_render_cpu.cpp compiles stb_image
 
 
-using bl::testing_cli::lineCount;
+using bl::testing_cli::expectUsageError;
 using bl::testing_cli::runCli;
 
 namespace {
@@ -63,11 +63,8 @@ TEST(CliRenderAtlas, ABrkRendersOnTheGpuWithTheCpuHits) {
 }
 
 TEST(CliRenderAtlas, LegendOnlyOnHeatmaps) {
-  auto shaded = runCli("render " + kScene + " --backend cpu --legend --out " +
-                       tempPath("shaded.png"));
-  EXPECT_EQ(shaded.code, 2);
-  EXPECT_EQ(lineCount(shaded.output), 1u) << shaded.output;
-  EXPECT_NE(shaded.output.find("--view steps or edits"), std::string::npos) << shaded.output;
+  expectUsageError("render " + kScene + " --backend cpu --legend --out " + tempPath("shaded.png"),
+                   "--legend draws the key of a heatmap: use it with --view steps or edits");
 
   for (const char* backend : {"cpu", "vulkan"}) {
     SCOPED_TRACE(backend);

@@ -7,18 +7,12 @@
 #include "cli_run.h"
 
 using bl::testing_cli::lineCount;
+using bl::testing_cli::expectUsageError;
 using bl::testing_cli::runCli;
 
 namespace {
 const std::string kScene = BL_SOURCE_DIR "/scenes/default.json";
 
-// Exit 2 and exactly one line (on stderr: stdout is part of the output too) holding `expect`.
-void expectUsageError(const std::string& args, const std::string& expect) {
-  auto r = runCli(args);
-  EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
-  EXPECT_EQ(lineCount(r.output), 1u) << args << "\n" << r.output;
-  EXPECT_NE(r.output.find(expect), std::string::npos) << args << "\n" << r.output;
-}
 }  // namespace
 
 // Defect 8: `bricklayer` alone and `bricklayer frobnicate` printed the 15-16 lines of help.
