@@ -1,6 +1,10 @@
 // The CLI's help and parser through the real binary (issue 12): README.md's command list is
 // what `bricklayer --help` prints, every option its examples use exists, `--opt=value`, "did
 // you mean", `--version`, `-` for stdin / stdout, output extensions, singular counts.
+// GCC 12 at -O1 with -fsanitize=address (build-asan) flags libstdc++'s own <regex> internals
+// (std::function members of its NFA states) as maybe-uninitialized: a false positive in the
+// library's code, not ours, and -Werror makes it fatal.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <gtest/gtest.h>
 
 #include <filesystem>
