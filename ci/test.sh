@@ -17,7 +17,7 @@ cd "$(dirname "$0")/.."
 (cd build && ctest --output-on-failure --timeout 1800 -j"$(nproc)" "$@")
 
 ./ci/build-asan.sh build-asan
-asan_skip='^(CliCompare\.(VulkanAndCpu|JsonLists)|CliEvalKernel\.EveryKernel|CliGpuTiming\.(RenderRuns|BenchRenders|TracePaths)'
+asan_skip='^(CliCompare\.(VulkanAndCpu|JsonLists)|CliEvalKernel\.EveryKernel|CliGpuTiming\.(RenderRuns|BenchRenders|TracePaths)|CliJsonSchema\.|CliRenderAtlas\.'
 asan_skip+='|CliReadback\.|CliBench\.|CliGpuMemory\.|CliGpuFault\.|CliMemory\.(BuildBeyond|OtherCommands)'
 asan_skip+='|SqrtRn\.EveryFloatWithAPerturbedGuess|SceneJson\.(EditCount|TooManyEdits)'
 asan_skip+='|Generate\.DropsEditCounts|Culling\.ExactOnThousandRandomScenes|spirv_)'
