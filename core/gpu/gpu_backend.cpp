@@ -19,6 +19,15 @@ double msSince(Clock::time_point t0) {
 GpuBackend::GpuBackend(std::unique_ptr<GpuReplayer> replayer, uint64_t memoryLimitBytes)
     : m_replayer(std::move(replayer)), m_memoryLimit(memoryLimitBytes) {}
 
+passes::PlanLimits GpuBackend::planLimits() {
+  passes::PlanLimits limits = m_replayer->planLimits();
+  if (m_memoryLimit && (limits.memoryBytes == 0 || m_memoryLimit < limits.memoryBytes)) {
+    limits.memoryBytes = m_memoryLimit;
+    limits.memorySource = "--gpu-memory; " + limits.memorySource;
+  }
+  return limits;
+}
+
 GpuBackend* GpuBackend::of(ConstructionBackend& backend) {
   return dynamic_cast<GpuBackend*>(&backend);
 }
@@ -45,11 +54,7 @@ Result<BuildOutput> GpuBackend::buildWithReadback(const Scene& scene, const Buil
 
   GpuReplayer& gpu = *m_replayer;
   gpu.release();  // free the previous build before asking what is free
-  passes::PlanLimits limits = gpu.planLimits();
-  if (m_memoryLimit && (limits.memoryBytes == 0 || m_memoryLimit < limits.memoryBytes)) {
-    limits.memoryBytes = m_memoryLimit;
-    limits.memorySource = "--gpu-memory; " + limits.memorySource;
-  }
+  const passes::PlanLimits limits = planLimits();
   auto ran = passes::runGrowing<ConstructionRun>(
       grid, options, edits, limits,
       [&](const passes::ConstructionPlan& plan) { return gpu.run(plan, readback); });
@@ -94,11 +99,7 @@ Result<BuildOutput> GpuBackend::buildWithReadback(const Scene& scene, const Buil
 Status GpuBackend::load(const BrickAtlas& atlas, uint32_t slotCapacity) {
   GpuReplayer& gpu = *m_replayer;
   gpu.release();
-  passes::PlanLimits limits = gpu.planLimits();
-  if (m_memoryLimit && (limits.memoryBytes == 0 || m_memoryLimit < limits.memoryBytes)) {
-    limits.memoryBytes = m_memoryLimit;
-    limits.memorySource = "--gpu-memory; " + limits.memorySource;
-  }
+  const passes::PlanLimits limits = planLimits();
   auto plan = passes::planAtlasLoad(atlas, limits, slotCapacity);
   if (!plan) return plan.failure();
   if (const uint64_t need = passes::planBytes(*plan); limits.memoryBytes && need > limits.memoryBytes)

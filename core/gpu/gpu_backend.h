@@ -60,6 +60,9 @@ class GpuBackend final : public ConstructionBackend {
   const GpuReplayer& replayer() const { return *m_replayer; }
 
  private:
+  // The replayer's limits with --gpu-memory applied (the lower of the two memory figures).
+  passes::PlanLimits planLimits();
+
   std::unique_ptr<GpuReplayer> m_replayer;
   uint64_t m_memoryLimit = 0;
 };

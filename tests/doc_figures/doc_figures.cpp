@@ -93,14 +93,6 @@ struct Context {
     }
     return &(cache[key] = {built->atlas.brickCount(), built->report.editsPerBrick.mean});
   }
-  const Figures* bundled(const std::string& file) {
-    auto scene = bl::loadScene(root + "/scenes/" + file);
-    if (!scene) {
-      error = scene.error();
-      return nullptr;
-    }
-    return figures(file, *scene, 0);
-  }
   const Figures* drops(double voxel) {
     return figures("drops", bl::dropsScene({.edits = 1024, .seed = 1, .voxelSize = voxel}), voxel);
   }
@@ -123,7 +115,7 @@ std::string bundledScenes(Context& ctx, const std::string& old) {
     const std::string file = c[0].substr(1, c[0].size() - 2);
     auto scene = bl::loadScene(ctx.root + "/scenes/" + file);
     if (!scene) return ctx.error = scene.error(), "";
-    const Figures* f = ctx.bundled(file);
+    const Figures* f = ctx.figures(file, *scene, 0);
     if (!f) return "";
     char voxel[32];
     std::snprintf(voxel, sizeof voxel, "%g", scene->voxelSize);
@@ -167,13 +159,11 @@ std::string dropsTable(Context& ctx, const std::string& old) {
          "\n";
 }
 
-// A cell of the drops table as the document now has it (README quotes the table).
-std::string dropsCell(Context& ctx, const std::string& voxel, const std::string& row) {
-  std::ifstream in(ctx.root + "/docs/FORMATS.md");
-  std::stringstream ss;
-  ss << in.rdbuf();
+// A cell of the drops table in `formats` (docs/FORMATS.md as it now is: README quotes it).
+std::string dropsCell(Context& ctx, const std::string& formats, const std::string& voxel,
+                      const std::string& row) {
   std::vector<std::string> header;
-  for (const std::string& l : lines(ss.str())) {
+  for (const std::string& l : lines(formats)) {
     std::vector<std::string> c = cells(l);
     if (c.empty()) continue;
     if (c[0] == "voxel_size") header = c;
@@ -187,10 +177,14 @@ std::string dropsCell(Context& ctx, const std::string& voxel, const std::string&
 
 // README.md's headline: edits per leaf brick at the seed's largest and smallest sizes.
 std::string readmeCulling(Context& ctx, const std::string&) {
-  const std::string bigBricks = dropsCell(ctx, "0.0067", "leaf bricks");
-  const std::string big = dropsCell(ctx, "0.0067", "edits per leaf brick (mean)");
-  const std::string small = dropsCell(ctx, "0.05", "edits per leaf brick (mean)");
-  const std::string smallBricks = dropsCell(ctx, "0.05", "leaf bricks");
+  std::ifstream in(ctx.root + "/docs/FORMATS.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string formats = ss.str();
+  const std::string bigBricks = dropsCell(ctx, formats, "0.0067", "leaf bricks");
+  const std::string big = dropsCell(ctx, formats, "0.0067", "edits per leaf brick (mean)");
+  const std::string small = dropsCell(ctx, formats, "0.05", "edits per leaf brick (mean)");
+  const std::string smallBricks = dropsCell(ctx, formats, "0.05", "leaf bricks");
   if (!ctx.error.empty()) return "";
   auto thousands = [](const std::string& n) {
     std::string digits;
