@@ -65,6 +65,14 @@ struct BrickAtlas {
   // Per brick: how many edits its list holds (for the renderer's edit-count heatmap). Filled
   // by a build; not stored in .brk files, so empty for an atlas read from disk.
   std::vector<uint32_t> editCounts;
+  // LOD (BuildOptions::lod): the level above the leaves as an atlas of its own. coarser[0] holds
+  // one brick of 8^3 samples per brick of level leafLevel - 1 that the construction kept (Morton
+  // order, coords at that level), its samples 4 leaf voxels apart: voxelSize 4x this one's,
+  // leafLevel one less, the same origin, band and quantBits; samples (and colours) evaluated from
+  // that brick's own culled edit list, which gives the full list's values (docs/DESIGN.md, "LOD").
+  // Empty without LOD; not stored in .brk files. On a GPU, coarse brick j sits in the same atlas
+  // image and colour buffer as the leaves, at slot (leaf bricks + j).
+  std::vector<BrickAtlas> coarser;
 
   size_t brickCount() const { return coords.size(); }
   // Every brick's samples are here (false: they stayed on the GPU).

@@ -32,6 +32,9 @@ struct BuildOptions {
   // Also extract the mesh of the zero level set (BuildOutput::mesh; `bricklayer mesh`): GPU
   // backends run the mesh passes after the construction, the CPU reference their reference.
   bool mesh = false;
+  // LOD: also evaluate a coarse brick for every brick of the level above the leaves
+  // (BrickAtlas::coarser; the compute trace samples it where a pixel is wider than its voxel).
+  bool lod = false;
   uint32_t meshVerticesPerBrick = 128;  // the GPU's first guess of the mesh pools (they grow)
   // GPU backends: the most edit evaluations one dispatch may do (core/passes/dispatch_split.h).
   // 2^30: about 1.4 ms on an H100 (0.78 T evaluations/s), under 0.2 s on a GPU 100x slower,

@@ -173,6 +173,13 @@ struct ConstructionPlan {
   bool mesh = false;
   ResourceId meshVertexOffsets, meshTriangleOffsets, meshVertices, meshTriangles;
   ResourceId edits;
+  // LOD (BuildOptions::lod): evaluate_bricks also runs over level leafLevel - 1 (its bricks stay
+  // in coarseBricks = brickPools[(leafLevel - 1) % 2]); coarse brick j is stored at atlas slot
+  // (leaf bricks + j) and its colours at (leaf bricks + j) * 512. The atlas and colours hold
+  // capacities.bricks + coarseCapacity slots.
+  bool lod = false;
+  uint32_t coarseCapacity = 0;
+  ResourceId coarseBricks;
   // The ping-pong pools: level l's bricks and edit lists live in [l % 2] (no lists unculled).
   std::array<ResourceId, 2> brickPools, listPools;
 
