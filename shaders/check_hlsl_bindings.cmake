@@ -16,18 +16,19 @@
 # Texture3D<float4> with its sampler at s<ATLAS>, t<BRICKS> and t<ALBEDO> ByteAddressBuffer
 # (readonly), u<COLOR> RWTexture2D<unorm float4>, u<PIXELS> RWByteAddressBuffer, b0 only
 # `cbuffer TraceConstantsBlock`; each of them present exactly once. -DTRACE_PASS=<name> picks
-# the compute path's variants: trace_compute has t<CELLS> ByteAddressBuffer instead of the TLAS;
+# the compute path's variants: trace_compute has t<CELLS> and t<COARSE_BRICKS> ByteAddressBuffers
+# instead of the TLAS;
 # trace_cells has only t<BRICKS> ByteAddressBuffer, u<CELLS> RWByteAddressBuffer and
 # `cbuffer TraceCellGridBlock` at b0.
 cmake_minimum_required(VERSION 3.25)
 if(RENDER_H)
-  file(STRINGS "${RENDER_H}" defines REGEX "^#define BL_TRACE_BINDING_[A-Z]+ [0-9]+u")
+  file(STRINGS "${RENDER_H}" defines REGEX "^#define BL_TRACE_BINDING_[A-Z_]+ [0-9]+u")
   foreach(line IN LISTS defines)
-    if(line MATCHES "^#define BL_TRACE_BINDING_([A-Z]+) ([0-9]+)u")
+    if(line MATCHES "^#define BL_TRACE_BINDING_([A-Z_]+) ([0-9]+)u")
       set(trace_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
     endif()
   endforeach()
-  foreach(role TLAS ATLAS BRICKS ALBEDO COLOR PIXELS CELLS)
+  foreach(role TLAS ATLAS BRICKS ALBEDO COLOR PIXELS CELLS COARSE_BRICKS)
     if(NOT DEFINED trace_${role})
       message(FATAL_ERROR "${RENDER_H}: no `#define BL_TRACE_BINDING_${role} <n>u`; the header format changed?")
     endif()
@@ -41,7 +42,7 @@ if(RENDER_H)
     "u${trace_COLOR}=RWTexture2D<unorm float4>"
     "u${trace_PIXELS}=RWByteAddressBuffer")
   if(TRACE_PASS STREQUAL "trace_compute")
-    list(APPEND expected "t${trace_CELLS}=ByteAddressBuffer")
+    list(APPEND expected "t${trace_CELLS}=ByteAddressBuffer" "t${trace_COARSE_BRICKS}=ByteAddressBuffer")
   elseif(TRACE_PASS STREQUAL "trace_cells")
     set(cbuffer_name TraceCellGridBlock)
     set(expected "t${trace_BRICKS}=ByteAddressBuffer" "u${trace_CELLS}=RWByteAddressBuffer")

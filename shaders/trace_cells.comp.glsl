@@ -3,7 +3,7 @@
 // trace_cells — the compute trace path's cell table from the leaf bricks (lib/trace_cells.h;
 // CPU counterpart: core/render/cell_table.h). One thread per leaf brick: it ORs its child slot
 // into its cell's mask, and the first leaf of its cell's run (the leaves are in Morton order)
-// writes the cell's first-leaf index. The table was zero-filled before (vkCmdFillBuffer); thread
+// writes the cell's first-leaf index and its parent's index (the coarse brick, with LOD). The table was zero-filled before (vkCmdFillBuffer); thread
 // 0 writes the grid header. OR is order-independent, so the table is the same on every run.
 #include "shared/bl_render.h"
 #include "shared/bl_types.h"
@@ -37,5 +37,8 @@ void main() {
     uvec3 p = bricks[i - 1u].coord.xyz;
     first = any(notEqual(leafCell(p, grid.lo.xyz), leafCell(c, grid.lo.xyz)));
   }
-  if (first) cells[base] = i;
+  if (first) {
+    cells[base] = i;
+    cells[base + 3u] = bricks[i].coord.w;  // the parent: the cell's brick one level up
+  }
 }

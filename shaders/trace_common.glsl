@@ -5,7 +5,9 @@
 // trace_rayquery.comp.glsl (ray query in a compute shader), trace_pipeline.*.glsl (a
 // ray-tracing pipeline) and trace_compute.comp.glsl (compute only: a DDA over a cell table).
 // The includer defines shadowRayHits() (declared below) and calls writePixel() with its
-// primary hit.
+// primary hit. With BL_TRACE_LOD (trace_compute) it has declared, before including this file,
+// the LOD bricks `coarseBricks[]` and `uint traceLeafCount()`: brick index b >= traceLeafCount()
+// is then coarse brick b - traceLeafCount() (its samples at atlas slot b, core/passes/pass_list.h).
 #include "shared/bl_render.h"
 #include "shared/bl_types.h"
 #include "lib/trace.h"
@@ -39,9 +41,34 @@ vec3 brickNormal(uint b, vec3 u) {
       brickDistance(b, vec3(c.x, c.y, c.z + h)), brickDistance(b, vec3(c.x, c.y, c.z - h)));
 }
 
+// Brick b's record and sample spacing: a leaf's, or with LOD a coarse brick's (4 leaf voxels).
+#ifdef BL_TRACE_LOD
+bool isCoarse(uint b) { return b >= traceLeafCount(); }
+// (Field by field: glslang's struct copy from two differently laid-out blocks fails spirv-opt.)
+Brick brickRecord(uint b) {
+  Brick r;
+  if (isCoarse(b)) {
+    r.coord = coarseBricks[b - traceLeafCount()].coord;
+    r.list = coarseBricks[b - traceLeafCount()].list;
+  } else {
+    r.coord = bricks[b].coord;
+    r.list = bricks[b].list;
+  }
+  return r;
+}
+#else
+bool isCoarse(uint b) { return false; }
+Brick brickRecord(uint b) { return bricks[b]; }
+#endif
+float brickVoxel(uint b) { return isCoarse(b) ? BL_LOD_COARSE_VOXELS * pc.voxelSize : pc.voxelSize; }
+float brickInvVoxel(uint b) {
+  return isCoarse(b) ? pc.invVoxelSize * (1.0f / BL_LOD_COARSE_VOXELS) : pc.invVoxelSize;
+}
+
 vec3 brickLo(uint b) {
-  return vec3(float(bricks[b].coord.x * BL_BRICK_CELLS), float(bricks[b].coord.y * BL_BRICK_CELLS),
-              float(bricks[b].coord.z * BL_BRICK_CELLS)) * pc.voxelSize;
+  uvec4 c = brickRecord(b).coord;
+  return vec3(float(c.x * BL_BRICK_CELLS), float(c.y * BL_BRICK_CELLS),
+              float(c.z * BL_BRICK_CELLS)) * brickVoxel(b);
 }
 
 struct TraceHit {
@@ -113,7 +140,8 @@ RayMarch rayMarchBegin() {
 }
 
 // Marches candidate brick b of the ray o + t * dir, t in [tMin, tMax] (invDir = safeInverse of
-// dir), after the bricks marched before it (cpu_tracer.cpp's visitLeaf).
+// dir), after the bricks marched before it (cpu_tracer.cpp's visitBrick). `params`: the
+// thresholds of b's level (defaultTraceParams(brickVoxel(b))).
 void rayMarchBrick(inout RayMarch r, uint b, vec3 o, vec3 dir, vec3 invDir, float tMin,
                    float tMax, TraceParams params) {
   const uint budget = pc.maxSteps;
@@ -123,13 +151,14 @@ void rayMarchBrick(inout RayMarch r, uint b, vec3 o, vec3 dir, vec3 invDir, floa
     return;
   }
   vec3 lo = brickLo(b);
-  vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);
+  const float invVoxel = brickInvVoxel(b);
+  vec2 span = rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * brickVoxel(b), tMin);
   span.y = min(span.y, tMax);
   TraceParams p = params;
   p.maxSteps = min(p.maxSteps, budget - r.hit.steps - refine);
   BrickMarch m = brickMarchContinue(r.last, span.x, span.y);
   while (brickMarchRunning(m))
-    m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * pc.invVoxelSize), p);
+    m = brickMarchStep(m, brickDistance(b, (o + dir * m.t - lo) * invVoxel), p);
   r.hit.steps += m.steps;
   if (m.state == BL_MARCH_LEFT) return;  // (a missed box keeps an earlier pending hit)
   if ((m.state == BL_MARCH_HIT || m.state == BL_MARCH_PENDING) && m.bestHere != 0u) {
@@ -178,6 +207,9 @@ vec3 surfaceAlbedo(uint b, vec3 u) {
 
 // True when the ray o + t * dir (t > 0) hits any brick surface: the includer's trace.
 bool shadowRayHits(vec3 o, vec3 dir);
+// LOD: how far the ray being traced has come from the eye before its origin (a shadow ray: the
+// primary hit's t), for its pixel's footprint (lib/trace.h lodUseCoarse).
+float lodTravelled = 0.0f;
 
 // Shades pixel px (primary ray direction dir, its hit) and writes the colour image and the
 // per-pixel buffer.
@@ -187,7 +219,7 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
   vec3 n = vec3(0.0f);
   vec3 local = vec3(0.0f);
   if (isHit) {
-    local = (eye + dir * hit.t - brickLo(hit.brick)) * pc.invVoxelSize;
+    local = (eye + dir * hit.t - brickLo(hit.brick)) * brickInvVoxel(hit.brick);
     n = brickNormal(hit.brick, local);
   }
   vec3 color;
@@ -202,6 +234,7 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
       if (pc.shadows != 0u && dot(n, kLightDir) > 0.0f) {
         shadowRay = true;
         vec3 so = eye + dir * hit.t + n * pc.shadowOffset;
+        lodTravelled = hit.t;
         if (shadowRayHits(so, kLightDir)) lit = 0.0f;
       }
       color = shadeSurface(n, lit, surfaceAlbedo(hit.brick, local));
@@ -220,9 +253,11 @@ void writePixel(uvec2 px, vec3 dir, TraceHit hit) {
     color = isHit ? surfaceAlbedo(hit.brick, local) : skyColor(dir);
   } else if (view == BL_VIEW_EDITS) {
     linear = isHit;  // a data view, as steps; the sky of a miss keeps the sRGB curve (as the CPU)
-    color = isHit ? heatColor(float(bricks[hit.brick].list.y) / kEditsHeatmapScale) : skyColor(dir);
+    color = isHit ? heatColor(float(brickRecord(hit.brick).list.y) / kEditsHeatmapScale) : skyColor(dir);
+  } else if (view == BL_VIEW_LEVEL) {
+    color = isHit ? levelColor(isCoarse(hit.brick) ? 1u : 0u, n) : skyColor(dir);
   } else if (isHit) {  // BL_VIEW_BRICKS
-    uvec4 c = bricks[hit.brick].coord;
+    uvec4 c = brickRecord(hit.brick).coord;
     color = brickColor(c.x, c.y, c.z, n, local);
   } else {
     color = skyColor(dir);

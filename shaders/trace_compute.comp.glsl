@@ -9,12 +9,22 @@
 // ray crosses are sorted by entry key (entry t, then brick index: the ray-query path's order) in
 // windows of BL_TRACE_WINDOW and marched in order with the same rayMarchBrick (lib/trace.h rules,
 // trace_common.glsl) as the ray-query path, a PENDING refinement continuing into the next brick.
+// LOD (pc.lod = 1): where a ray enters an occupied cell with its pixel at least as wide as a
+// coarse voxel (lib/trace.h lodUseCoarse), it marches the cell's own coarse brick (the level
+// above the leaves, 8^3 samples 4 voxels apart; cell word 3, at atlas slot leaf bricks + j)
+// instead of its leaves; the pixel only grows farther on, so the rest of the ray stays coarse.
 // Bindings, sampling and shading: trace_common.glsl.
+#include "shared/bl_render.h"
+#include "shared/bl_types.h"
+
+layout(std430, set = 0, binding = BL_TRACE_BINDING_CELLS) readonly buffer CellsBuffer { uint cells[]; };
+layout(std430, set = 0, binding = BL_TRACE_BINDING_COARSE_BRICKS) readonly buffer CoarseBricksBuffer { Brick coarseBricks[]; };
+uint traceLeafCount() { return cells[3]; }  // TraceCellGrid.lo.w
+#define BL_TRACE_LOD 1
+
 #include "trace_common.glsl"
 #include "lib/hierarchy.h"
 #include "lib/trace_cells.h"
-
-layout(std430, set = 0, binding = BL_TRACE_BINDING_CELLS) readonly buffer CellsBuffer { uint cells[]; };
 
 // Traces o + t * dir for t in [tMin, tMax], with the CPU tracer's rules.
 TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
@@ -44,12 +54,19 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   float keyT[BL_TRACE_WINDOW];
   uint keyB[BL_TRACE_WINDOW];
   const int maxCells = dims.x + dims.y + dims.z;
+  const float lodScale = lodFootprintScale(pc.tanHalfFovY, pc.height);
+  const float coarseVoxel = BL_LOD_COARSE_VOXELS * pc.voxelSize;
+  const TraceParams coarseParams = defaultTraceParams(coarseVoxel);
+  const uint leafCount = traceLeafCount();
   for (int visited = 0; visited < maxCells && !r.done; ++visited) {
     uint base = BL_TRACE_CELL_HEADER_WORDS +
                 cellIndex(uvec3(k), uvec3(dims)) * BL_TRACE_CELL_WORDS;
     uint maskLo = cells[base + 1u], maskHi = cells[base + 2u];
     const float tOut = min(min(min(tNext.x, tNext.y), tNext.z), tEnd);
-    if ((maskLo | maskHi) != 0u) {
+    if ((maskLo | maskHi) != 0u && pc.lod != 0u &&
+        lodUseCoarse(lodTravelled, tIn, lodScale, coarseVoxel)) {
+      rayMarchBrick(r, leafCount + cells[base + 3u], o, dir, invDir, tMin, tMax, coarseParams);
+    } else if ((maskLo | maskHi) != 0u) {
       // Only the leaves of the bounding box of the ray's segment in this cell can be crossed
       // (widened by 1/64 leaf against rounding: the exact box test below decides, so a larger
       // box only costs tests, a smaller one would lose bricks the ray-query path marches).

@@ -244,6 +244,12 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   const VkDescriptorBufferInfo pixelsInfo{pixelBuffer->handle(), 0, VK_WHOLE_SIZE};
   const VkDescriptorBufferInfo albedoInfo{build.colors(), 0, VK_WHOLE_SIZE};
   const VkDescriptorBufferInfo cellsInfo{structure.cells, 0, VK_WHOLE_SIZE};
+  // The LOD bricks (the level above the leaves); a build without LOD binds its leaves there (the
+  // trace then never reads them: every brick index is a leaf's).
+  const VkDescriptorBufferInfo coarseInfo{
+      build.plan.coarseBricks.valid() ? build.buffer(build.plan.coarseBricks).handle()
+                                      : build.leafBricks(),
+      0, VK_WHOLE_SIZE};
   std::vector<VkWriteDescriptorSet> writes;
   for (const render::TraceSlot& s : layout.slots()) {
     auto wr = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
@@ -272,6 +278,9 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
         break;
       case BL_TRACE_BINDING_CELLS:
         wr.pBufferInfo = &cellsInfo;
+        break;
+      case BL_TRACE_BINDING_COARSE_BRICKS:
+        wr.pBufferInfo = &coarseInfo;
         break;
       default:
         return Error{"internal: trace slot without a resource"};

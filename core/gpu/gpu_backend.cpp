@@ -125,6 +125,16 @@ Result<render::RenderStep> GpuBackend::planRender(const BrickAtlas& atlas,
 Result<GpuRenderRuns> GpuBackend::render(const BrickAtlas& atlas,
                                          const render::RenderOptions& options, TracePath path,
                                          int runs) {
+  if (options.lod) {  // LOD: coarse bricks, which only the compute path samples
+    if (path == TracePath::Auto) path = TracePath::Compute;
+    if (path != TracePath::Compute)
+      return Error{std::string("--lod on needs the compute trace path (--trace compute): ") +
+                   tracePathName(path) + " traces the leaf bricks only"};
+    const std::optional<KeptBuild> b = m_replayer->kept();
+    if (!b || !b->plan->lod)
+      return Error{"--lod on needs a build with coarse bricks (a scene built with LOD; .brk "
+                   "files do not store them)"};
+  }
   auto step = planRender(atlas, options);
   if (!step) return step.failure();
   auto chosen = m_replayer->chooseTracePath(path);

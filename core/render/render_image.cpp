@@ -77,6 +77,10 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
     farT = float(std::sqrt(c2) + std::sqrt(r2));
   }
 
+  // LOD: the pixel cone's width per unit distance (0: leaves only), as the compute path's.
+  const float lodScale = options.lod && tracer.hasLod()
+                             ? glsl::lodFootprintScale(float(pin.tanHalfY), uint32_t(h))
+                             : 0.0f;
   std::atomic<uint64_t> hits{0}, rays{0};
   std::atomic<int> rowsDone{0};
   parallelFor(size_t(h), options.threads, [&](size_t rowBegin, size_t rowEnd) {
@@ -88,7 +92,10 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
         Ray ray;
         ray.origin = eye;
         ray.dir = dir;
+        ray.lodScale = lodScale;
         const Hit hit = tracer.trace(ray);
+        const BrickAtlas& hitAtlas = tracer.levelAtlas(hit);
+        const uint32_t hitBrick = tracer.levelBrick(hit);
         ++localRays;
         r.steps[px] = hit.steps;
         vec3 color;
@@ -112,14 +119,16 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
               Ray shadow;
               shadow.origin = eye + dir * hit.t + n * (kShadowOffsetVoxels * voxel);
               shadow.dir = kLightDir;
+              shadow.lodScale = lodScale;
+              shadow.lodTravelled = hit.t;
               ++localRays;
               if (tracer.trace(shadow).hit) lit = 0.0f;
             }
-            color = shadeSurface(n, lit, surfaceAlbedo(atlas, hit.brick, hit.local));
+            color = shadeSurface(n, lit, surfaceAlbedo(hitAtlas, hitBrick, hit.local));
             break;
           }
           case View::Albedo:
-            color = hit.hit ? surfaceAlbedo(atlas, hit.brick, hit.local) : skyColor(dir);
+            color = hit.hit ? surfaceAlbedo(hitAtlas, hitBrick, hit.local) : skyColor(dir);
             break;
           case View::Normals:
             linear = true;
@@ -139,8 +148,9 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
               break;
             }
             linear = true;  // a data view, as steps (the sky of a miss keeps the sRGB curve)
-            float edits =
-                hit.brick < atlas.editCounts.size() ? float(atlas.editCounts[hit.brick]) : 0.0f;
+            float edits = hitBrick < hitAtlas.editCounts.size()
+                              ? float(hitAtlas.editCounts[hitBrick])
+                              : 0.0f;
             color = heatColor(edits / kEditsHeatmapScale);
             break;
           }
@@ -149,10 +159,13 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
               color = skyColor(dir);
               break;
             }
-            const auto& c = atlas.coords[hit.brick];
+            const auto& c = hitAtlas.coords[hitBrick];
             color = brickColor(c[0], c[1], c[2], n, hit.local);
             break;
           }
+          case View::Level:
+            color = hit.hit ? levelColor(hit.coarse ? 1u : 0u, n) : skyColor(dir);
+            break;
         }
         uint8_t* o = &r.rgba[px * 4];
         o[0] = linear ? toUnorm8(color.x) : toSrgb8(color.x);

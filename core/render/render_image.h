@@ -23,6 +23,10 @@ struct RenderOptions {
   bool shadows = true;  // shaded view only
   uint32_t maxStepsPerRay = kMaxStepsPerRay;
   unsigned threads = 0;  // 0: hardware concurrency
+  // LOD: where a pixel is at least as wide as a coarse voxel, sample the coarse bricks of the
+  // level above the leaves (BrickAtlas::coarser, a build with BuildOptions::lod) instead of the
+  // leaves. GPU backends: the compute trace path only.
+  bool lod = false;
   // Called with (rows done, rows) from the worker threads, after each chunk of rows.
   std::function<void(int, int)> progress;
 };

@@ -89,6 +89,8 @@ struct RenderStepInput {
   // Inclusive leaf-coordinate box of the leaf bricks (the compute path's cell grid covers it).
   std::array<uint32_t, 3> leafLo{}, leafHi{};
   bool color = false;  // the build stored colours (ConstructionPlan::color): albedo from them
+  bool lod = false;     // the compute path samples coarse bricks by pixel footprint (TraceConstants::lod)
+  bool coarse = false;  // the build has them (ConstructionPlan::lod)
   Aabb bounds;  // world box of the leaf bricks (atlasBounds): the depth view's range
 };
 

@@ -6,7 +6,7 @@ namespace bl::render {
 
 namespace {
 constexpr const char* kViewNames[] = {"shaded", "normals", "depth", "steps",
-                                      "bricks", "edits",   "albedo"};
+                                      "bricks", "edits",   "albedo", "level"};
 }  // namespace
 
 const char* viewName(View v) {
@@ -20,7 +20,7 @@ std::optional<View> viewFromName(const std::string& name) {
 }
 
 const char* viewNames() {
-  return "shaded|normals|depth|steps|bricks|edits|albedo";
+  return "shaded|normals|depth|steps|bricks|edits|albedo|level";
 }
 
 }  // namespace bl::render

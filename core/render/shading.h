@@ -13,10 +13,10 @@
 namespace bl::render {
 
 // Values are BL_VIEW_* of shaders/shared/bl_render.h (the GPU trace uses the same numbers).
-enum class View : uint32_t { Shaded, Normals, Depth, Steps, Bricks, Edits, Albedo };
+enum class View : uint32_t { Shaded, Normals, Depth, Steps, Bricks, Edits, Albedo, Level };
 const char* viewName(View v);
 std::optional<View> viewFromName(const std::string& name);
-// "shaded|normals|depth|steps|bricks|edits|albedo", for usage text.
+// "shaded|normals|depth|steps|bricks|edits|albedo|level", for usage text.
 const char* viewNames();
 
 // The light, the sky, the lit surface and the views' colours: shaders/lib/shading.h, the one
@@ -30,6 +30,7 @@ using glsl::kStepsHeatmapScale;
 using glsl::brickColor;
 using glsl::depthColor;
 using glsl::heatColor;
+using glsl::levelColor;
 using glsl::normalColor;
 using glsl::shadeSurface;
 using glsl::skyColor;

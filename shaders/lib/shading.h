@@ -105,6 +105,14 @@ BL_FN vec3 brickColor(uint cx, uint cy, uint cz, vec3 n, vec3 local) {
   return base * (lambert * (edge ? 0.25f : 1.0f));
 }
 
+// The level view: a colour per hierarchy level above the leaves that the hit sampled (0: a leaf
+// brick, 1: a coarse brick, LOD), lit by a wrapped Lambert.
+BL_FN vec3 levelColor(uint levelsUp, vec3 n) {
+  vec3 base = levelsUp == 0u ? vec3(0.30f, 0.65f, 0.95f) : vec3(0.95f, 0.55f, 0.20f);
+  float lambert = 0.35f + 0.65f * max(dot(n, kLightDir), 0.0f);
+  return base * lambert;
+}
+
 // Linear 0..1 -> the 8-bit sRGB code 0..255, as a float (the standard piecewise curve; values
 // clamp).
 BL_FN float srgb8(float v) {

@@ -92,6 +92,20 @@ BL_FN TraceParams defaultTraceParams(float voxelSize) {
   return p;
 }
 
+// ---- LOD (the compute path and the CPU tracer) ----
+// Leaf bricks per coarse brick side, and so the coarse level's voxel in leaf voxels.
+#define BL_LOD_COARSE_VOXELS 4.0f
+// The width of a pixel's cone per unit distance (vertical field of view over the image rows).
+BL_FN float lodFootprintScale(float tanHalfFovY, uint height) {
+  return 2.0f * tanHalfFovY / float(height);
+}
+// Whether a ray that enters a cell at distance t (plus `travelled`: a shadow ray's primary hit
+// distance, its cone having started at the eye) samples the coarse brick of the level above
+// instead of descending: when its pixel is at least as wide there as a coarse voxel.
+BL_FN bool lodUseCoarse(float travelled, float t, float scale, float coarseVoxel) {
+  return (travelled + t) * scale >= coarseVoxel;
+}
+
 // 1 / x with zero replaced by a tiny value of the same sign, so the slab test never computes
 // 0 * inf (NaN) for rays parallel to a face.
 BL_FN float safeInverse(float x) {

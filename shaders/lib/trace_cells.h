@@ -12,8 +12,10 @@
 // an empty cell (28 voxels) in one step.
 //
 // Layout of the uint array: words 0..7 the TraceCellGrid (lo, dims), then 4 words per cell:
-// first leaf, mask bits 0-31, mask bits 32-63, 0. A cell whose mask is 0 holds no leaf (its
-// `first` is never read).
+// first leaf, mask bits 0-31, mask bits 32-63, and the index of the cell's own brick in the level
+// above the leaves (its leaves' parent, Brick.coord.w): with LOD its coarse brick, at atlas slot
+// leaf bricks + that index (core/passes/pass_list.h). A cell whose mask is 0 holds no leaf (its
+// other words are never read).
 #ifndef BL_TRACE_CELLS_H
 #define BL_TRACE_CELLS_H
 #include "../shared/bl_lang.h"

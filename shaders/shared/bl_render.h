@@ -15,6 +15,8 @@
 #define BL_TRACE_BINDING_COLOR 4u   // rgba8 image2D: the picture (sRGB-encoded for lit views)
 #define BL_TRACE_BINDING_PIXELS 5u  // TracePixel[]: per-pixel depth, brick, steps (tests)
 #define BL_TRACE_BINDING_CELLS 6u   // uint[]: the compute path's cell table (lib/trace_cells.h)
+#define BL_TRACE_BINDING_COARSE_BRICKS 7u  // Brick[]: the compute path's LOD bricks (the level
+                                           // above the leaves; the leaf bricks when there are none)
 // (The read-only bindings 0-3 come first and the written ones after: D3D12's SRV and UAV
 // tables are then contiguous ranges.)
 
@@ -37,6 +39,7 @@
 #define BL_VIEW_BRICKS 4u
 #define BL_VIEW_EDITS 5u   // edit-count heatmap: edits in the hit brick's list
 #define BL_VIEW_ALBEDO 6u  // the stored colour at the hit, unlit
+#define BL_VIEW_LEVEL 7u   // the hierarchy level sampled at the hit (LOD: leaf or the one above)
 
 #ifdef __cplusplus
 namespace bl::glsl {
@@ -60,7 +63,8 @@ struct TraceConstants {
   float depthNear;       // the depth view's range of t: near
   float depthFar;        // and far
   float band;            // storage band (world units): a stored 1.0 is this far
-  float pad0;
+  uint lod;              // 1: the compute path samples the coarse bricks where a pixel is wider
+                         // than their voxel (lib/trace.h lodUseCoarse); 0: leaves only
   uint width;            // the picture, in pixels
   uint height;
   uint atlasSlotsX;      // atlas slots per row (nx)
