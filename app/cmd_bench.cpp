@@ -136,6 +136,10 @@ int cmdBench(const Args& args) {
   const bool& noShadows = cl.flag("--no-shadows",
                                   "with --render: primary rays only (no shadow ray), as the seed\n"
                                   "timed");
+  const auto& lodName = cl.text("--lod", "on|off",
+                                "on: the builds also evaluate the coarse bricks (timed with\n"
+                                "them) and --render samples them far away (render --lod; the\n"
+                                "compute trace path). Default off");
   const JsonFlags json = jsonOptions(cl,
                                      "one JSON object instead of the tables (keys:\n"
                                      "docs/FORMATS.md, the same on every backend)");
@@ -172,6 +176,8 @@ int cmdBench(const Args& args) {
   }
   if (!cl.failed() && renderOut && !renderSize) cl.setError("--render-out needs --render WxH");
   if (!cl.failed() && traceName && !renderSize) cl.setError("--trace needs --render WxH");
+  if (lodName && *lodName != "on" && *lodName != "off") cl.setError("--lod must be on or off");
+  const bool lod = lodName && *lodName == "on";
   if (!cl.failed() && noShadows && !renderSize) cl.setError("--no-shadows needs --render WxH");
   if (cl.failed()) return cl.fail();
   if (jsonOut) {  // fail now, not after the runs
@@ -221,6 +227,7 @@ int cmdBench(const Args& args) {
       o.cull = cull;
       o.evalKernel = evalKernel;
       o.color = !noColor;
+      o.lod = lod;
       applyBudgets(o, **backend, brickBudget, listBudget);
       if ((*backend)->name() == "cpu")
         if (int refused = refuseOverMemory(path, *scene, o, false, std::nullopt)) return refused;
@@ -247,6 +254,7 @@ int cmdBench(const Args& args) {
           ro.width = renderW;
           ro.height = renderH;
           ro.shadows = !noShadows;
+          ro.lod = lod;
           ro.camera = scene->camera ? *scene->camera
                                     : render::defaultCamera(out->atlas, renderW, renderH,
                                                             render::kDefaultFovDegrees);
@@ -351,6 +359,7 @@ int cmdBench(const Args& args) {
                                {"width", renderW},
                                {"height", renderH},
                                {"shadows", !noShadows},
+                               {"lod", lod},
                                {"trace_path", c.tracePath},
                                {"as_build_ms_min", c.asMs.min},
                                {"as_build_ms_median", c.asMs.median},

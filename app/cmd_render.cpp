@@ -86,6 +86,7 @@ nlohmann::ordered_json renderJson(const RenderJson& r, const std::string& input,
   j["device"] = r.device;
   j["trace_path"] = r.tracePath;
   j["view"] = render::viewName(ro.view);
+  j["lod"] = ro.lod;
   j["width"] = r.width;
   j["height"] = r.height;
   j["bricks"] = atlas.brickCount();
@@ -210,14 +211,22 @@ int cmdRender(const Args& args) {
                               "else 45)");
   const auto& viewName =
       cl.text("--view", "V",
-              "shaded | normals | depth | steps | bricks | edits | albedo\n"
+              "shaded | normals | depth | steps | bricks | edits | albedo | level\n"
               "(default shaded: the stored colours, lit; albedo: unlit)\n"
+              "level: blue where a leaf brick was sampled, orange a coarse one (--lod)\n"
               "edits: how many edits the hit brick evaluates, 0 black .. 64+ white\n"
               "steps: sphere-trace samples per pixel, 0 black .. 48+ white;\n"
               "bricks: a colour per brick, dark lines where brick faces cross");
   const auto& voxelSize =
       voxelSizeOption(cl, "build the scene at this voxel size (scene files only)");
   const bool& noShadows = cl.flag("--no-shadows", "shaded view without the shadow ray");
+  const auto& lodName =
+      cl.text("--lod", "on|off",
+              "on: the build also evaluates a coarse brick per brick of the level\n"
+              "above the leaves, and a ray samples it instead of the leaves where\n"
+              "its pixel is at least a coarse voxel (4 voxels) wide: fewer steps\n"
+              "far away. Scene files, the compute trace path and the CPU only\n"
+              "(default off: the leaves everywhere)");
   const bool& legend = cl.flag("--legend",
                                "steps and edits views: draw the colour key (bottom left;\n"
                                "docs/VIEWER.md has the ramp)");
@@ -265,6 +274,7 @@ int cmdRender(const Args& args) {
       cl.setError("--view must be one of " + std::string(render::viewNames()) + " (got '" +
                   *viewName + "')");
   }
+  if (lodName && *lodName != "on" && *lodName != "off") cl.setError("--lod must be on or off");
   if (legend && view && !render::heatmapLegend(*view))
     cl.setError("--legend draws the key of a heatmap: use it with --view steps or edits");
   if (cl.failed()) return cl.fail();
@@ -273,6 +283,9 @@ int cmdRender(const Args& args) {
   if (isAtlas && view == render::View::Edits)
     return fail(
         "--view edits needs a SCENE.json: a .brk file does not store per-brick edit counts");
+  const bool lod = lodName && *lodName == "on";
+  if (isAtlas && lod)
+    return fail("--lod on needs a SCENE.json: a .brk file does not store the coarse bricks");
   if (isAtlas && voxelSize)
     return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
   if (runs && (*runs < 1 || *runs > 1000)) return fail("--runs must be 1..1000");
@@ -286,6 +299,10 @@ int cmdRender(const Args& args) {
     if (!t) return fail(t.error());
     trace = *t;
   }
+  if (lod && trace == TracePath::Auto) trace = TracePath::Compute;  // the one LOD path
+  if (lod && trace != TracePath::Compute)
+    return fail(std::string("--lod on needs --trace compute (") + tracePathName(trace) +
+                " traces the leaf bricks only)");
   // The GPU path: a GPU backend whose device can trace on `trace` (auto falls back to the CPU).
   std::unique_ptr<ConstructionBackend> gpuOwner;
   GpuBackend* gpu = nullptr;
@@ -322,6 +339,7 @@ int cmdRender(const Args& args) {
     BuildOptions options;
     if (voxelSize) options.voxelSize = *voxelSize;
     if (threads) options.threads = *threads;
+    options.lod = lod;
     // A GPU build keeps its samples on the GPU, where the render step reads them: only the
     // leaf bricks come back (the atlas's coordinates frame the default camera).
     if (gpu) applyBudgets(options, *gpu, std::nullopt, std::nullopt);
@@ -341,6 +359,7 @@ int cmdRender(const Args& args) {
   ro.height = height ? int(*height) : 540;
   ro.view = *view;
   ro.shadows = !noShadows;
+  ro.lod = lod;
   if (threads) ro.threads = *threads;
   // Without a scene camera the view frames the atlas, at the requested fov.
   ro.camera = sceneCamera ? *sceneCamera

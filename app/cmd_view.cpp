@@ -54,6 +54,9 @@ int cmdView(const Args& args) {
   const auto& fov =
       cl.number("--fov", "deg", "initial vertical field of view (default: the scene's)");
   const auto& voxelSize = voxelSizeOption(cl, "build at this voxel size");
+  const auto& lod = cl.text("--lod", "on|off",
+                            "start with LOD on: coarse bricks where a pixel is at least a\n"
+                            "coarse voxel wide (the compute trace path; default off)");
   const auto& trace = cl.text("--trace", "P",
                               "auto | rayquery | pipeline | compute: the trace path (auto: ray\n"
                               "queries if the device has them, else the pipeline, else\n"
@@ -97,6 +100,9 @@ int cmdView(const Args& args) {
   if (trace && *trace != "auto" && *trace != "rayquery" && *trace != "pipeline" &&
       *trace != "compute")
     cl.setError("--trace must be auto, rayquery, pipeline or compute");
+  if (lod && *lod != "on" && *lod != "off") cl.setError("--lod must be on or off");
+  if (lod && *lod == "on" && trace && *trace != "auto" && *trace != "compute")
+    cl.setError("--lod on needs --trace compute (" + *trace + " traces the leaf bricks only)");
   if (choice.name == "cpu") cl.setError("--backend cpu: the viewer runs on a GPU backend only");
   if (cl.failed()) return cl.fail();
   if (!backendCompiledIn(choice.name) && choice.name != "auto") {
@@ -137,6 +143,8 @@ int cmdView(const Args& args) {
   }
   o.backend = choice;
   if (trace) o.trace = *trace;
+  o.lod = lod && *lod == "on";
+  if (o.lod) o.trace = "compute";
   o.noUi = noUi;
   o.printStats = printStats;
   if (saveTo) o.saveTo = *saveTo;

@@ -12,6 +12,9 @@
 #include <vector>
 
 #include "core/atlas_file.h"
+#include "temp_path.h"
+
+using bl::testing_files::tempPath;
 
 using namespace bl;
 
@@ -34,12 +37,6 @@ BrickAtlas makeAtlas(uint32_t bits, uint32_t count, uint32_t seed = 1) {
     for (uint32_t i = 0; i < 512; ++i) a.setSample(b, i % 8, i / 8 % 8, i / 64, value(rng));
   }
   return a;
-}
-
-std::string tempPath(const std::string& name) {
-  std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_atlas_file_tests";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
 }
 
 Result<BrickAtlas> decode(const std::string& bytes) {

@@ -19,6 +19,9 @@
 
 #include "cli_run.h"
 #include "core/plural.h"
+#include "temp_path.h"
+
+using bl::testing_files::tempPath;
 
 using bl::testing_cli::lineCount;
 using bl::testing_cli::expectUsageError;
@@ -31,12 +34,6 @@ const std::string kCli = std::string("'") + BL_CLI_PATH + "'";
 std::string fileText(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
-std::string tempPath(const std::string& name) {
-  std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_cli_help";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
 }
 
 // The fenced blocks (```) of README.md's "## Commands" section, in order.

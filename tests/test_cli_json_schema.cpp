@@ -11,6 +11,9 @@
 #include <string>
 
 #include "cli_run.h"
+#include "temp_path.h"
+
+using bl::testing_files::tempPath;
 
 using bl::testing_cli::lineCount;
 using bl::testing_cli::runCli;
@@ -21,12 +24,6 @@ const std::string kScene = BL_SOURCE_DIR "/scenes/default.json";
 // Keys whose value maps a pass or resource name to a figure: which names depends on the backend.
 const std::set<std::string> kMaps = {"timings_ms", "memory_bytes", "memory_used_bytes",
                                      "build_timings_ms"};
-
-std::string tempPath(const std::string& name) {
-  std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_cli_json_schema";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
 
 // Every key path of `j` ("results[].eval_rate_best.per_s"); a map key, an array's elements (all
 // of them) and nulls contribute their own path only.

@@ -13,17 +13,14 @@
 #include <string>
 
 #include "cli_run.h"
+#include "temp_path.h"
+
+using bl::testing_files::tempPath;
 
 using bl::testing_cli::runCli;
 
 namespace {
 const std::string kScene = BL_SOURCE_DIR "/scenes/default.json";
-
-std::string tempPath(const std::string& name) {
-  std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_cli_readback";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
 
 std::string fileBytes(const std::string& path) {
   std::ifstream f(path, std::ios::binary);

@@ -11,6 +11,9 @@
 #include "cli_run.h"
 #include "core/render/legend.h"
 #include <stb/stb_image.h>  // declarations only; test_render_cpu.cpp compiles stb_image
+#include "temp_path.h"
+
+using bl::testing_files::tempPath;
 
 
 using bl::testing_cli::expectUsageError;
@@ -18,12 +21,6 @@ using bl::testing_cli::runCli;
 
 namespace {
 const std::string kScene = BL_SOURCE_DIR "/scenes/default.json";
-
-std::string tempPath(const std::string& name) {
-  std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bl_cli_render_atlas";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
 
 std::vector<uint8_t> readRgba(const std::string& png, int& w, int& h) {
   int n = 0;

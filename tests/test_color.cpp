@@ -12,15 +12,15 @@
 #include "core/reference/reference.h"
 #include "core/scene_json.h"
 #include "shaders/lib/color.h"
+#include "temp_path.h"
+
+using bl::testing_files::tempPath;
 
 using namespace bl;
 using namespace bl::glsl;
 using bl::testing_cli::runCli;
 
 namespace {
-std::string tempPath(const std::string& name) {
-  return ::testing::TempDir() + "bl_color_" + name;
-}
 }  // namespace
 
 TEST(Color, WeightIsExactOutsideTheBlend) {

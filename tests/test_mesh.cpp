@@ -17,6 +17,9 @@
 #include "core/reference/reference.h"
 #include "core/scene_json.h"
 #include "shaders/lib/mesh.h"
+#include "temp_path.h"
+
+using bl::testing_files::tempPath;
 
 using namespace bl;
 using bl::testing_cli::runCli;
@@ -59,10 +62,6 @@ void expectClosed(const mesh::Mesh& m, const std::string& what, bool checkArea =
 bool sameMesh(const mesh::Mesh& a, const mesh::Mesh& b) {
   return a.positions == b.positions && a.normals == b.normals && a.triangles == b.triangles &&
          a.colors == b.colors;
-}
-
-std::string tempPath(const std::string& name) {
-  return ::testing::TempDir() + "bl_mesh_" + name;
 }
 
 }  // namespace

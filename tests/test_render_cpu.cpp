@@ -30,6 +30,9 @@
 #include "core/render/camera.h"
 #include "core/render/cpu_tracer.h"
 #include "core/render/render_image.h"
+#include "temp_path.h"
+
+using bl::testing_files::tempPath;
 
 using namespace bl;
 using namespace bl::render;
@@ -76,10 +79,6 @@ RenderOptions viewOptions(const Camera& cam, int w, int h, View view = View::Sha
   o.camera = cam;
   o.view = view;
   return o;
-}
-
-std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("bl_render_test_" + name)).string();
 }
 
 // PNG: 8-byte signature, then the IHDR chunk with big-endian width and height.

@@ -12,15 +12,14 @@
 #include "core/reference/reference.h"
 #include "core/scene_json.h"
 #include "core/vdb/vdb_export.h"
+#include "temp_path.h"
+
+using bl::testing_files::tempPath;
 
 using namespace bl;
 using bl::testing_cli::runCli;
 
 namespace {
-std::string tempPath(const std::string& name) {
-  return ::testing::TempDir() + "bl_vdb_" + name;
-}
-
 BrickAtlas defaultAtlas() {
   auto s = loadScene(BL_SOURCE_DIR "/scenes/default.json");
   EXPECT_TRUE(s.ok()) << s.error();

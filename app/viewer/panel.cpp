@@ -50,7 +50,7 @@ constexpr const char* kHelpLines[] = {
 constexpr render::View kViews[] = {render::View::Shaded, render::View::Normals,
                                    render::View::Depth,  render::View::Steps,
                                    render::View::Bricks, render::View::Edits,
-                                   render::View::Albedo};
+                                   render::View::Albedo, render::View::Level};
 
 std::string bytesText(uint64_t b) {
   char s[32];
@@ -246,6 +246,10 @@ PanelChange drawPanel(const PanelStats& s, PanelControls& c, Scene& scene) {
       c.tracePath = path;
       change.retrace = true;
     }
+    // LOD: the build's coarse bricks, which only the compute path samples.
+    ImGui::BeginDisabled(c.tracePath != kPanelCompute);
+    if (ImGui::Checkbox("LOD: coarse bricks far away", &c.lod)) change.rebuild = true;
+    ImGui::EndDisabled();
     if (ImGui::Checkbox("cull edits", &c.cull)) change.rebuild = true;
     double voxel = c.voxelSize;
     if (dragDoubles("voxel size", &voxel, 1, 0.0005f, 0.002, 1.0) && voxel > 0) {

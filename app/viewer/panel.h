@@ -59,6 +59,7 @@ constexpr int kPanelRayQuery = 0, kPanelPipeline = 1, kPanelCompute = 2;
 
 struct PanelControls {
   bool cull = true;
+  bool lod = false;  // build coarse bricks; the compute path samples them far away (--lod)
   render::View view = render::View::Shaded;
   int tracePath = 0;          // kPanelRayQuery, kPanelPipeline or kPanelCompute
   double voxelSize = 0.02;    // world units

@@ -14,7 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -279,6 +278,7 @@ int run(const ViewerOptions& o) {
                        : *path == TracePath::Compute ? kPanelCompute
                                                          : kPanelRayQuery;
   controls.vsync = o.vsync;
+  controls.lod = o.lod;
   PanelStats stats;
   stats.device = presenter.deviceName();
   stats.rayQuery = presenter.hasRayQuery();
@@ -302,6 +302,7 @@ int run(const ViewerOptions& o) {
     BuildOptions options;
     options.voxelSize = controls.voxelSize;
     options.cull = controls.cull;
+    options.lod = controls.lod;
     applyBudgets(options, backend, std::nullopt, std::nullopt);
     const auto t = std::chrono::steady_clock::now();
     // The samples stay on the GPU (the trace reads them there): per frame with --animate, only
@@ -549,6 +550,7 @@ int run(const ViewerOptions& o) {
     ro.height = int(presenter.height());
     ro.camera = orbit.camera();
     ro.view = controls.view;
+    ro.lod = controls.lod && controls.tracePath == kPanelCompute;  // (the build has them)
     auto step = backend.planRender(shown.atlas, ro);
     if (!step) return fail(step.failure());
 

@@ -28,6 +28,7 @@ struct ViewerOptions {
   // --backend (auto | vulkan | d3d12), --device, --validation, --gpu-memory.
   BackendChoice backend;
   std::string trace = "auto";  // auto | rayquery | pipeline | compute (parseTracePath)
+  bool lod = false;            // start with LOD on (the compute path; auto then picks it)
   bool noUi = false;           // start with the panel hidden (H shows it)
   bool printStats = false;     // one stdout line per frame: bricks, trace time (tests)
   std::string saveTo;          // where Save (Ctrl+S) writes; "" -> the opened scene file

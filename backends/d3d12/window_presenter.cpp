@@ -46,7 +46,7 @@ class D3d12WindowPresenter final : public WindowPresenter {
 
   GpuBackend& backend() override { return *GpuBackend::of(*m_backend); }
   std::string deviceName() const override { return m_replayer->deviceName(); }
-  bool hasRayQuery() const override { return true; }  // the backend needs DXR 1.1 to render
+  bool hasRayQuery() const override { return m_replayer->device().info().rayQuery; }
   bool hasPipeline() const override { return false; }
   uint32_t width() const override { return m_swapchain->width(); }
   uint32_t height() const override { return m_swapchain->height(); }
