@@ -18,15 +18,17 @@ layout(std430, set = 0, binding = BL_TRACE_BINDING_CELLS) buffer CellsBuffer { u
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i == 0u) {
-    for (uint k = 0u; k < 4u; ++k) {
+    for (uint k = 0u; k < 3u; ++k) {
       cells[k] = grid.lo[k];
       cells[4u + k] = grid.dims[k];
     }
+    cells[3] = grid.leafBricks;
+    cells[7] = grid.cellCount;
   }
-  if (i >= grid.lo.w) return;
+  if (i >= grid.leafBricks) return;
   uvec3 c = bricks[i].coord.xyz;
   uint base = BL_TRACE_CELL_HEADER_WORDS +
-              cellIndex(leafCell(c, grid.lo.xyz), grid.dims.xyz) * BL_TRACE_CELL_WORDS;
+              cellIndex(leafCell(c, grid.lo), grid.dims) * BL_TRACE_CELL_WORDS;
   uint slot = cellChildSlot(c);
   if (slot < 32u)
     atomicOr(cells[base + 1u], 1u << slot);
@@ -35,7 +37,7 @@ void main() {
   bool first = i == 0u;
   if (!first) {
     uvec3 p = bricks[i - 1u].coord.xyz;
-    first = any(notEqual(leafCell(p, grid.lo.xyz), leafCell(c, grid.lo.xyz)));
+    first = any(notEqual(leafCell(p, grid.lo), leafCell(c, grid.lo)));
   }
   if (first) {
     cells[base] = i;

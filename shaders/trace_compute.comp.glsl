@@ -19,7 +19,7 @@
 
 layout(std430, set = 0, binding = BL_TRACE_BINDING_CELLS) readonly buffer CellsBuffer { uint cells[]; };
 layout(std430, set = 0, binding = BL_TRACE_BINDING_COARSE_BRICKS) readonly buffer CoarseBricksBuffer { Brick coarseBricks[]; };
-uint traceLeafCount() { return cells[3]; }  // TraceCellGrid.lo.w
+uint traceLeafCount() { return cells[3]; }  // TraceCellGrid.leafBricks
 #define BL_TRACE_LOD 1
 
 #include "trace_common.glsl"

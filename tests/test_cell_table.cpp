@@ -29,7 +29,7 @@ glsl::TraceCellGrid planGrid(const BrickAtlas& atlas) {
   RenderStepInput in = renderStepInput(atlas, ro, plan, {8, 8, 8}, uint32_t(atlas.brickCount()));
   auto step = planRenderStep(in);
   EXPECT_TRUE(step.ok());
-  EXPECT_EQ(step->cells.grid.lo.w, atlas.brickCount());
+  EXPECT_EQ(step->cells.grid.leafBricks, atlas.brickCount());
   EXPECT_EQ(step->cells.bytes, 4 * (8 + 4 * step->cells.cellCount));
   return step->cells.grid;
 }

@@ -9,13 +9,15 @@ using namespace glsl;
 
 std::vector<uint32_t> buildCellTable(const std::vector<std::array<uint32_t, 3>>& coords,
                                      const TraceCellGrid& grid) {
-  std::vector<uint32_t> t(BL_TRACE_CELL_HEADER_WORDS + size_t(grid.dims.w) * BL_TRACE_CELL_WORDS,
+  std::vector<uint32_t> t(BL_TRACE_CELL_HEADER_WORDS + size_t(grid.cellCount) * BL_TRACE_CELL_WORDS,
                           0u);
-  for (uint32_t k = 0; k < 4; ++k) {
+  for (uint32_t k = 0; k < 3; ++k) {
     t[k] = grid.lo[k];
     t[4 + k] = grid.dims[k];
   }
-  const uvec3 lo(grid.lo.x, grid.lo.y, grid.lo.z), dims(grid.dims.x, grid.dims.y, grid.dims.z);
+  t[3] = grid.leafBricks;
+  t[7] = grid.cellCount;
+  const uvec3 lo = grid.lo, dims = grid.dims;
   for (size_t i = 0; i < coords.size(); ++i) {  // trace_cells' thread i
     const uvec3 c(coords[i][0], coords[i][1], coords[i][2]);
     const uvec3 cell = leafCell(c, lo);

@@ -33,7 +33,9 @@ static_assert(offsetof(glsl::TraceConstants, depthNear) == 80 &&
               offsetof(glsl::TraceConstants, view) == 120 &&
               offsetof(glsl::TraceConstants, color) == 124);
 static_assert(sizeof(glsl::TracePixel) == 16);
-static_assert(sizeof(glsl::TraceCellGrid) == 32);
+static_assert(sizeof(glsl::TraceCellGrid) == 32 && offsetof(glsl::TraceCellGrid, leafBricks) == 12 &&
+              offsetof(glsl::TraceCellGrid, dims) == 16 &&
+              offsetof(glsl::TraceCellGrid, cellCount) == 28);
 
 namespace {
 // As render_image.cpp: the shadow ray starts this far (voxels) off the surface along the
@@ -75,8 +77,8 @@ CellBuildDesc planCells(const RenderStepInput& in) {
     c.grid.dims[uint32_t(a)] = in.leafBricks ? last - first + 1 : 1;
     c.cellCount *= c.grid.dims[uint32_t(a)];
   }
-  c.grid.lo.w = in.leafBricks;
-  c.grid.dims.w = uint32_t(std::min<uint64_t>(c.cellCount, UINT32_MAX));
+  c.grid.leafBricks = in.leafBricks;
+  c.grid.cellCount = uint32_t(std::min<uint64_t>(c.cellCount, UINT32_MAX));
   c.bytes = 4 * (BL_TRACE_CELL_HEADER_WORDS + c.cellCount * BL_TRACE_CELL_WORDS);
   c.groups = {std::max(1u, (in.leafBricks + BL_TRACE_CELLS_WG - 1) / BL_TRACE_CELLS_WG), 1, 1};
   return c;

@@ -61,7 +61,7 @@ struct CellBuildDesc {
   const char* shader = "trace_cells";
   std::string label = "trace_cells";
   glsl::TraceCellGrid grid{};  // push constants (and the table's header)
-  uint64_t cellCount = 0;      // grid.dims.w, as 64 bits: may exceed BL_TRACE_MAX_CELLS
+  uint64_t cellCount = 0;      // grid.cellCount, as 64 bits: may exceed BL_TRACE_MAX_CELLS
   uint64_t bytes = 0;          // the table: header + 16 bytes per cell
   std::array<uint32_t, 3> groups{1, 1, 1};
 };

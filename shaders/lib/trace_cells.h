@@ -11,7 +11,8 @@
 // of a run writes `first`), walked by trace_compute.comp.glsl with a DDA over cells that skips
 // an empty cell (28 voxels) in one step.
 //
-// Layout of the uint array: words 0..7 the TraceCellGrid (lo, dims), then 4 words per cell:
+// Layout of the uint array: words 0..7 the TraceCellGrid (lo, leafBricks, dims, cellCount), then
+// 4 words per cell:
 // first leaf, mask bits 0-31, mask bits 32-63, and the index of the cell's own brick in the level
 // above the leaves (its leaves' parent, Brick.coord.w): with LOD its coarse brick, at atlas slot
 // leaf bricks + that index (core/passes/pass_list.h). A cell whose mask is 0 holds no leaf (its

@@ -79,8 +79,10 @@ struct TraceConstants {
 // the level above the leaves (4 x 4 x 4 leaf bricks). trace_cells' push constants; it also
 // writes them as the cell table's header (lib/trace_cells.h), where trace_compute reads them.
 struct TraceCellGrid {
-  uvec4 lo;    // xyz: coordinate of cell (0, 0, 0) (leaf coordinate / 4); w: leaf bricks
-  uvec4 dims;  // xyz: cells per axis; w: cells in all
+  uvec3 lo;         // coordinate of cell (0, 0, 0) (leaf coordinate / 4)
+  uint leafBricks;  // trace_cells' threads; with LOD the first coarse brick's atlas slot
+  uvec3 dims;       // cells per axis
+  uint cellCount;   // cells in all
 };
 
 // One pixel of the per-pixel output (std430: 16 bytes).
