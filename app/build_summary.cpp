@@ -44,6 +44,10 @@ nlohmann::ordered_json buildReportJson(const BuildOutput& out, const std::string
   j["leaf_readback_bytes"] = leaf ? nlohmann::ordered_json(leaf->bytes) : nullptr;
   j["leaf_readback_ms"] = leaf ? nlohmann::ordered_json(leaf->ms) : nullptr;
   j["culled"] = culled;
+  // LOD (build --lod; null without): the coarse bricks and the bytes of their samples + colours.
+  j["coarse_bricks"] = r.coarseBricks ? nlohmann::ordered_json(*r.coarseBricks) : nullptr;
+  j["coarse_memory_bytes"] =
+      r.coarseMemoryBytes ? nlohmann::ordered_json(*r.coarseMemoryBytes) : nullptr;
   return j;
 }
 
@@ -66,6 +70,12 @@ std::string buildSummaryText(const BuildOutput& out, const std::string& scenePat
   std::snprintf(line, sizeof line, "  edits per leaf brick: min %u, mean %.2f, max %u\n",
                 r.editsPerBrick.min, r.editsPerBrick.mean, r.editsPerBrick.max);
   s += line;
+  if (r.coarseBricks) {
+    std::snprintf(line, sizeof line, "  lod: %s of level %u, %.2f MiB of samples and colours\n",
+                  plural(*r.coarseBricks, "coarse brick").c_str(), out.grid.leafLevel - 1,
+                  double(r.coarseMemoryBytes.value_or(0)) / (1024.0 * 1024.0));
+    s += line;
+  }
   s += "  time per pass (ms):";
   for (const auto& [name, ms] : r.timingsMs) {
     std::snprintf(line, sizeof line, " %s %.2f,", name.c_str(), ms);

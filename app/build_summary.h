@@ -12,7 +12,9 @@ namespace bl::app {
 // list_entries (per level), edits, edits_per_brick {min,max,mean,total}, timings_ms {pass: ms},
 // memory_bytes {resource: bytes allocated}, memory_used_bytes {resource: bytes holding data},
 // readback_bytes, readback_ms, readback_gb_per_s (the atlas read back), leaf_readback_bytes,
-// leaf_readback_ms (only the leaf bricks read back), culled; null where a backend has no figure.
+// leaf_readback_ms (only the leaf bricks read back), culled, coarse_bricks, coarse_memory_bytes
+// (LOD: the coarse level's bricks and the bytes of their samples and colours; null without
+// --lod); null where a backend has no figure.
 nlohmann::ordered_json buildReportJson(const BuildOutput& out, const std::string& scenePath,
                                        bool culled = true);
 std::string buildSummaryText(const BuildOutput& out, const std::string& scenePath,

@@ -180,6 +180,56 @@ AtlasDiff diffAtlases(const BrickAtlas& a, const BrickAtlas& b, size_t maxListed
   return d;
 }
 
+bool CoarseDiff::identical() const {
+  if (levelsA != levelsB) return false;
+  for (const AtlasDiff& d : levels)
+    if (!d.identical()) return false;
+  return true;
+}
+
+CoarseDiff diffCoarseLevels(const BrickAtlas& a, const BrickAtlas& b, size_t maxListed) {
+  CoarseDiff d;
+  d.levelsA = a.coarser.size();
+  d.levelsB = b.coarser.size();
+  for (size_t k = 0; k < std::min(d.levelsA, d.levelsB); ++k) {
+    const BrickAtlas& ca = a.coarser[k];
+    const BrickAtlas& cb = b.coarser[k];
+    if (ca.hasSamples() && cb.hasSamples()) {
+      d.levels.push_back(diffAtlases(ca, cb, maxListed));
+      continue;
+    }
+    // Header and bricks only: copies with zero samples and no colours.
+    auto bricksOnly = [](const BrickAtlas& from) {
+      BrickAtlas to;
+      to.voxelSize = from.voxelSize;
+      to.origin = from.origin;
+      to.leafLevel = from.leafLevel;
+      to.band = from.band;
+      to.quantBits = from.quantBits;
+      to.coords = from.coords;
+      to.samples.assign(from.brickCount() * BL_BRICK_SAMPLE_COUNT * from.bytesPerSample(), 0);
+      return to;
+    };
+    AtlasDiff level = diffAtlases(bricksOnly(ca), bricksOnly(cb), maxListed);
+    if (ca.hasSamples() != cb.hasSamples())
+      level.headerDifferences.push_back(std::string("samples: ") +
+                                        (ca.hasSamples() ? "stored" : "none") + " vs " +
+                                        (cb.hasSamples() ? "stored" : "none"));
+    d.levels.push_back(std::move(level));
+  }
+  return d;
+}
+
+std::string coarseDiffToText(const CoarseDiff& d) {
+  if (d.identical()) return "coarse levels: identical\n";
+  std::string out = "coarse levels: " + std::to_string(d.levelsA) + " in A, " +
+                    std::to_string(d.levelsB) + " in B\n";
+  for (size_t k = 0; k < d.levels.size(); ++k)
+    if (!d.levels[k].identical())
+      out += "coarse level " + std::to_string(k) + ":\n" + diffToText(d.levels[k]);
+  return out;
+}
+
 std::string diffToText(const AtlasDiff& d) {
   std::string out;
   if (d.headerDifferences.empty()) {

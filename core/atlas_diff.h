@@ -51,6 +51,21 @@ struct AtlasDiff {
 };
 
 AtlasDiff diffAtlases(const BrickAtlas& a, const BrickAtlas& b, size_t maxListed = 10);
+
+// The LOD levels of two builds (BrickAtlas::coarser, BuildOptions::lod): level k of each, as
+// diffAtlases compares atlases (each level is an atlas of its own: header, bricks in order,
+// samples, colours), for every level both have; a level whose samples one build kept on the GPU
+// is compared by header and bricks, with a "samples" header difference when only one has them.
+// Edit counts are not compared (culled and unculled lists differ in length). `bricklayer diff`
+// compares only the leaves: .brk files store no coarse levels; the tests use this.
+struct CoarseDiff {
+  size_t levelsA = 0, levelsB = 0;  // coarser.size() of each
+  std::vector<AtlasDiff> levels;    // [k]: coarser[k], for k < min(levelsA, levelsB)
+  bool identical() const;
+};
+CoarseDiff diffCoarseLevels(const BrickAtlas& a, const BrickAtlas& b, size_t maxListed = 10);
+// "coarse levels: identical", or the level counts and each differing level's diffToText.
+std::string coarseDiffToText(const CoarseDiff& d);
 // Human-readable report, several lines ending in "result: identical" or "result: different".
 std::string diffToText(const AtlasDiff& d);
 // One JSON object (lists cut to maxListed; counts are always complete).

@@ -17,7 +17,7 @@ namespace bl {
 namespace {
 // Double keeps absurd budgets (2^64 - 1 bricks) from overflowing; the estimate needs no more
 // than 53 bits of precision.
-double estimateBytes(const Grid& grid, uint32_t editCount, bool cull, double brickBudget,
+double estimateBytes(const Grid& grid, uint32_t editCount, bool cull, bool lod, double brickBudget,
                      double listBudget, uint32_t sampleBytes, bool writesFile,
                      CpuBuildMemory* parts) {
   const double n = editCount, brick = sizeof(glsl::Brick), entry = sizeof(uint32_t);
@@ -36,7 +36,11 @@ double estimateBytes(const Grid& grid, uint32_t editCount, bool cull, double bri
   }
   const double leaves = bricks[grid.leafLevel];
   const double samples = leaves * BL_BRICK_SAMPLE_COUNT * sampleBytes;
-  const double atlas = leaves * (3 * entry + entry) + samples;
+  // With LOD the coarse level too: level leaf - 1's coordinates, edit counts and samples.
+  const double coarse =
+      lod ? bricks[grid.leafLevel - 1] * (3 * entry + entry + BL_BRICK_SAMPLE_COUNT * sampleBytes)
+          : 0;
+  const double atlas = leaves * (3 * entry + entry) + samples + coarse;
   const double leafLevel = leaves * brick + lists[grid.leafLevel] * entry;
   const double file = writesFile ? 72 + leaves * 16 + samples : 0;
   const double edits = n * sizeof(glsl::Edit);
@@ -58,8 +62,9 @@ Result<CpuBuildMemory> estimateCpuBuildMemory(const Scene& scene, const BuildOpt
   auto grid = makeGrid(scene, options);
   if (!grid) return Error{grid.error()};
   CpuBuildMemory m;
-  estimateBytes(*grid, uint32_t(scene.edits.size()), options.cull, double(options.brickBudget),
-                double(options.listBudget), sampleBytes(options), writesFile, &m);
+  estimateBytes(*grid, uint32_t(scene.edits.size()), options.cull, options.lod,
+                double(options.brickBudget), double(options.listBudget), sampleBytes(options),
+                writesFile, &m);
   return m;
 }
 
@@ -70,13 +75,13 @@ Status checkCpuBuildMemory(const Scene& scene, const BuildOptions& options, bool
   const uint32_t n = uint32_t(scene.edits.size());
   const double bricks = double(options.brickBudget), lists = double(options.listBudget);
   auto need = [&](double scale) {
-    return estimateBytes(*grid, n, options.cull, std::max(1.0, std::floor(bricks * scale)),
-                         std::max(1.0, std::floor(lists * scale)), sampleBytes(options), writesFile,
-                         nullptr);
+    return estimateBytes(
+        *grid, n, options.cull, options.lod, std::max(1.0, std::floor(bricks * scale)),
+        std::max(1.0, std::floor(lists * scale)), sampleBytes(options), writesFile, nullptr);
   };
   CpuBuildMemory m;
-  const double total =
-      estimateBytes(*grid, n, options.cull, bricks, lists, sampleBytes(options), writesFile, &m);
+  const double total = estimateBytes(*grid, n, options.cull, options.lod, bricks, lists,
+                                     sampleBytes(options), writesFile, &m);
   if (total <= double(limit.bytes)) return Ok{};
 
   std::string fits;

@@ -17,7 +17,7 @@ namespace bl {
 struct CpuBuildMemory {
   uint64_t edits = 0;   // the edits in evaluation form
   uint64_t levels = 0;  // the largest refinement step: parent and child bricks, lists, scans
-  uint64_t atlas = 0;   // leaf coordinates, edit counts and samples
+  uint64_t atlas = 0;   // leaf coordinates, edit counts and samples (LOD: the coarse level's too)
   uint64_t file = 0;    // the encoded .brk next to the atlas (build --out); 0 without
   uint64_t total = 0;   // edits + the largest of: levels, leaf level + atlas, atlas + file
 };

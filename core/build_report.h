@@ -45,6 +45,11 @@ struct BuildReport {
   // GPU builds: bytes of each resource actually holding data after the build (pools are
   // allocated with headroom: memoryBytes), same keys as memoryBytes.
   std::vector<std::pair<std::string, uint64_t>> memoryUsedBytes;
+  // LOD (BuildOptions::lod; absent without): the coarse bricks (level leafLevel - 1,
+  // BrickAtlas::coarser[0]) and the bytes their samples and colours take, which is what LOD
+  // adds to the atlas and the colours (512 samples x (1 or 2 bytes + 4 with colour) a brick).
+  std::optional<uint64_t> coarseBricks;
+  std::optional<uint64_t> coarseMemoryBytes;
   void addTiming(const std::string& pass, double ms);
 };
 

@@ -60,12 +60,13 @@ static_assert(sizeof(ChildrenConstants) == 64 && offsetof(ChildrenConstants, lev
 static_assert(sizeof(CullEditsConstants) == 64 && offsetof(CullEditsConstants, level) == 0 &&
               offsetof(CullEditsConstants, listCapacity) == 48 &&
               offsetof(CullEditsConstants, firstItem) == 60);
-static_assert(sizeof(EvaluateBricksConstants) == 64 &&
+static_assert(sizeof(EvaluateBricksConstants) == 80 &&
               offsetof(EvaluateBricksConstants, level) == 0 &&
               offsetof(EvaluateBricksConstants, atlasSlotsX) == 48 &&
               offsetof(EvaluateBricksConstants, atlasSlotsY) == 52 &&
               offsetof(EvaluateBricksConstants, color) == 56 &&
-              offsetof(EvaluateBricksConstants, firstItem) == 60);
+              offsetof(EvaluateBricksConstants, firstItem) == 60 &&
+              offsetof(EvaluateBricksConstants, slotBaseCounter) == 64);
 static_assert(sizeof(MeshConstants) == 80 && offsetof(MeshConstants, level) == 0 &&
               offsetof(MeshConstants, atlasSlotsX) == 48 &&
               offsetof(MeshConstants, atlasSlotsY) == 52 && offsetof(MeshConstants, color) == 56 &&

@@ -36,6 +36,8 @@ struct BuildOptions {
   // (BrickAtlas::coarser; the compute trace samples it where a pixel is wider than its voxel).
   bool lod = false;
   uint32_t meshVerticesPerBrick = 128;  // the GPU's first guess of the mesh pools (they grow)
+  // LOD: the first guess of the coarse slots, per brick of the pools (they grow; at least 1).
+  double coarseSlotsPerBrick = 0.25;
   // GPU backends: the most edit evaluations one dispatch may do (core/passes/dispatch_split.h).
   // 2^30: about 1.4 ms on an H100 (0.78 T evaluations/s), under 0.2 s on a GPU 100x slower,
   // far from a driver's ~2 s watchdog.

@@ -2,8 +2,11 @@
 #extension GL_GOOGLE_include_directive : require
 // evaluate_bricks — every sample of every leaf brick from its edit list, quantized and stored
 // in the atlas image (CPU reference: bl::reference::evaluateBricks,
-// core/reference/evaluate_bricks.cpp). One workgroup per leaf brick (args BL_ARGS_PER_ITEM of
-// bricks[leaf]) of 8 x 8 x (8 / BL_EVAL_SPT) threads; thread (x, y, g) computes the samples
+// core/reference/evaluate_bricks.cpp); with LOD also every sample of every brick of level
+// leaf - 1 (the coarse bricks: 8 samples per axis pc.level.brickCells / 7 = 4 voxels apart,
+// lib/hierarchy.h's brickSamplePosition) from that brick's own list, stored in the slots after
+// the leaves. One workgroup per brick (args BL_ARGS_PER_ITEM of the level's count) of
+// 8 x 8 x (8 / BL_EVAL_SPT) threads; thread (x, y, g) computes the samples
 // (x, y, g * BL_EVAL_SPT + i), i < BL_EVAL_SPT. With BL_EVAL_SHARED the workgroup first stages
 // up to BL_EVAL_CHUNK edits of the list in shared memory (one load per edit per brick instead
 // of one per thread). The edits of one brick are applied in list order, exactly as the CPU
@@ -11,10 +14,11 @@
 // Kernels (BuildOptions::evalKernel, `--eval-kernel`): column (BL_EVAL_SPT 8, no staging),
 // column_shared (8, staged), half_shared (4, staged), sample_shared (1, staged). Each in two
 // storage variants: evaluate_bricks_<8|16>[_<kernel>] (-DBL_ATLAS_BITS=8 / 16).
-// Brick b goes to atlas slot (b % nx, (b / nx) % ny, b / (nx ny)) (nx, ny = pc.atlasSlotsX, Y), 8 texels per axis, through
-// an integer view (r8i / r16i) so the stored bits are exactly the quantized value.
-// With pc.color = 1 the running colour is blended along (shaders/lib/color.h) and stored as
-// RGBA8 in colors[b * 512 + x + 8 y + 64 z] (the CPU reference's order); with 0 it is not
+// Brick b goes to atlas slot t = base + b, (t % nx, (t / nx) % ny, t / (nx ny)) (nx, ny =
+// pc.atlasSlotsX, Y; base = 0, or counters[pc.slotBaseCounter] for the coarse bricks), 8 texels
+// per axis, through an integer view (r8i / r16i) so the stored bits are exactly the quantized
+// value. With pc.color = 1 the running colour is blended along (shaders/lib/color.h) and stored
+// as RGBA8 in colors[t * 512 + x + 8 y + 64 z] (the CPU reference's order); with 0 it is not
 // computed and colors is a placeholder.
 // A ranged pass (pass_common.glsl). Constants: EvaluateBricksConstants (bl_passes.h).
 #define BL_CONSTANTS EvaluateBricksConstants
@@ -45,7 +49,7 @@ shared Edit chunkEdits[BL_EVAL_CHUNK];
 
 // One edit at sample (s, z) of the brick at c: the colour first (it needs the value before).
 void applyEditWithColor(inout float f, inout vec3 rgb, bool color, Edit e, uvec3 c, uvec2 s, uint z, float sat) {
-  float d = editDistance(e, leafSamplePosition(c, s.x, s.y, z, pc.level.halfVoxel));
+  float d = editDistance(e, brickSamplePosition(c, s.x, s.y, z, pc.level.brickCells, pc.level.halfVoxel));
   if (color) rgb = blendEditColor(rgb, e, f, d);
   f = combineEdit(f, d, e.kind.y, e.transform.z, e.transform.w, sat);
 }
@@ -84,12 +88,13 @@ void main() {
     for (uint i = 0u; i < BL_EVAL_SPT; ++i) applyEditWithColor(f[i], rgb[i], color, e, c, s, z0 + i, sat);
   }
 #endif
+  uint t = b + (pc.slotBaseCounter != 0u ? counters[pc.slotBaseCounter] : 0u);  // uniform
   uint nx = pc.atlasSlotsX, ny = pc.atlasSlotsY;
-  uvec3 slot = uvec3(b % nx, (b / nx) % ny, b / (nx * ny));
+  uvec3 slot = uvec3(t % nx, (t / nx) % ny, t / (nx * ny));
   for (uint i = 0u; i < BL_EVAL_SPT; ++i) {
     int q = quantizeDistance(f[i], pc.level.invBand, pc.level.qmax);
     imageStore(atlas, ivec3(slot * BL_BRICK_SAMPLES + uvec3(s, z0 + i)), ivec4(q, 0, 0, 0));
     if (color)
-      colors[b * BL_BRICK_SAMPLE_COUNT + s.x + 8u * s.y + 64u * (z0 + i)] = packStoredColor(rgb[i]);
+      colors[t * BL_BRICK_SAMPLE_COUNT + s.x + 8u * s.y + 64u * (z0 + i)] = packStoredColor(rgb[i]);
   }
 }

@@ -73,6 +73,26 @@ TEST(CliJsonSchema, BuildHasTheSameKeysOnCpuAndVulkan) {
   expectSameKeys("build " + kScene + " --voxel-size 0.05 --json");
 }
 
+// --lod: the same keys again (coarse_bricks, coarse_memory_bytes are null without it), the
+// same coarse figures on both backends.
+TEST(CliJsonSchema, BuildWithLodHasTheSameKeysAndCoarseFigures) {
+  expectSameKeys("build " + kScene + " --voxel-size 0.05 --lod --json");
+  const auto cpu = runJson("build " + kScene + " --voxel-size 0.05 --lod --json --backend cpu");
+  const auto gpu = runJson("build " + kScene + " --voxel-size 0.05 --lod --json --backend vulkan");
+  ASSERT_TRUE(cpu["coarse_bricks"].is_number()) << cpu.dump();
+  EXPECT_GT(cpu["coarse_bricks"].get<uint64_t>(), 0u);
+  EXPECT_EQ(cpu["coarse_bricks"], gpu["coarse_bricks"]);
+  EXPECT_EQ(cpu["coarse_memory_bytes"], gpu["coarse_memory_bytes"]);
+  // 512 samples of 1 byte + 4 of colour per coarse brick.
+  EXPECT_EQ(cpu["coarse_memory_bytes"].get<uint64_t>(),
+            cpu["coarse_bricks"].get<uint64_t>() * 512 * 5);
+  const auto off = runJson("build " + kScene + " --voxel-size 0.05 --json --backend cpu");
+  EXPECT_TRUE(off["coarse_bricks"].is_null());
+  EXPECT_TRUE(off["coarse_memory_bytes"].is_null());
+  EXPECT_EQ(off["bricks"], cpu["bricks"]);
+  EXPECT_EQ(off["levels"], cpu["levels"]);
+}
+
 TEST(CliJsonSchema, RenderHasTheSameKeysOnCpuAndVulkan) {
   expectSameKeys("render " + kScene + " --voxel-size 0.05 --width 48 --height 32 --json --out " +
                  tempPath("schema.png"));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/atlas_diff.h"
 #include "core/generate.h"
 #include "core/reference/reference.h"
 
@@ -11,10 +12,12 @@ using namespace bl;
 
 namespace {
 
-BuildOutput buildOrDie(const Scene& s, bool cull, unsigned threads = 0) {
+// With `lod` the coarse level too (BuildOptions::lod), which compareAtlases then compares.
+BuildOutput buildOrDie(const Scene& s, bool cull, unsigned threads = 0, bool lod = false) {
   BuildOptions o;
   o.cull = cull;
   o.threads = threads;
+  o.lod = lod;
   auto r = reference::construct(s, o);
   EXPECT_TRUE(r.ok()) << r.error();
   return r.ok() ? std::move(*r) : BuildOutput{};
@@ -36,34 +39,43 @@ std::string compareAtlases(const BrickAtlas& a, const BrickAtlas& b) {
     if (a.colors[i] != b.colors[i])
       return "brick " + std::to_string(i / 512) + " sample " + std::to_string(i % 512) +
              ": colour " + std::to_string(a.colors[i]) + " vs " + std::to_string(b.colors[i]);
+  // LOD: the coarse levels, byte for byte (header, bricks in order, samples, colours).
+  if (const CoarseDiff d = diffCoarseLevels(a, b); !d.identical()) return coarseDiffToText(d);
   return "";
 }
 
 }  // namespace
 
 // The central claim of docs/DESIGN.md: dropping edits never changes a stored byte or a brick.
+// With LOD (docs/DESIGN.md, "LOD: coarse bricks"): nor a byte of the coarse level, evaluated
+// from the culled lists of level leaf - 1.
 TEST(Culling, ExactOnThousandRandomScenes) {
   RandomSceneOptions opt;
   opt.minEdits = 2;
   opt.maxEdits = 12;
   opt.voxelSize = 0.05;
-  uint64_t culledEntries = 0, fullEntries = 0, bricks = 0;
+  uint64_t culledEntries = 0, fullEntries = 0, bricks = 0, coarse = 0;
   for (uint64_t seed = 1; seed <= 1000; ++seed) {
     Scene s = randomScene(seed, opt);
-    BuildOutput culled = buildOrDie(s, true);
-    BuildOutput full = buildOrDie(s, false);
+    BuildOutput culled = buildOrDie(s, true, 0, true);
+    BuildOutput full = buildOrDie(s, false, 0, true);
     ASSERT_EQ(compareAtlases(culled.atlas, full.atlas), "") << "seed " << seed;
     ASSERT_EQ(culled.report.bricksPerLevel, full.report.bricksPerLevel) << "seed " << seed;
+    ASSERT_EQ(culled.atlas.coarser.size(), 1u) << "seed " << seed;
     culledEntries += culled.report.editsPerBrick.total;
     fullEntries += full.report.editsPerBrick.total;
     bricks += culled.atlas.brickCount();
+    coarse += culled.atlas.coarser[0].brickCount();
   }
   // Culling must actually remove work, or the test proves nothing.
   EXPECT_GT(bricks, 10000u);
+  EXPECT_GT(coarse, 1000u);
   EXPECT_LT(double(culledEntries), 0.8 * double(fullEntries));
-  std::printf("1000 scenes: %llu leaf bricks, %.2f edits/brick culled vs %.2f unculled\n",
-              (unsigned long long)bricks, double(culledEntries) / double(bricks),
-              double(fullEntries) / double(bricks));
+  std::printf(
+      "1000 scenes: %llu leaf bricks, %.2f edits/brick culled vs %.2f unculled; %llu "
+      "coarse bricks\n",
+      (unsigned long long)bricks, double(culledEntries) / double(bricks),
+      double(fullEntries) / double(bricks), (unsigned long long)coarse);
 }
 
 // A long chain of overlapping smooth blends at fine resolution: the dependency case.
@@ -82,8 +94,9 @@ TEST(Culling, ExactOnSmoothChains) {
       e.op = (i % 7 == 6) ? Op::Subtract : Op::Union;
       s.edits.push_back(e);
     }
-    BuildOutput culled = buildOrDie(s, true), full = buildOrDie(s, false);
+    BuildOutput culled = buildOrDie(s, true, 0, true), full = buildOrDie(s, false, 0, true);
     ASSERT_EQ(compareAtlases(culled.atlas, full.atlas), "") << "seed " << seed;
+    ASSERT_FALSE(culled.atlas.coarser.empty());
     // Every kept smooth edit widens the thresholds (docs/DESIGN.md), so chains cull less.
     EXPECT_LT(culled.report.editsPerBrick.mean, 0.75 * full.report.editsPerBrick.mean);
   }
@@ -216,7 +229,8 @@ TEST(Culling, ExactOnDrops) {
     d.seed = seed;
     d.voxelSize = 0.06;
     Scene s = dropsScene(d);
-    BuildOutput culled = buildOrDie(s, true), full = buildOrDie(s, false);
+    BuildOutput culled = buildOrDie(s, true, 0, true), full = buildOrDie(s, false, 0, true);
+    ASSERT_FALSE(culled.atlas.coarser.empty());
     ASSERT_EQ(compareAtlases(culled.atlas, full.atlas), "") << "seed " << seed;
     ASSERT_EQ(culled.report.bricksPerLevel, full.report.bricksPerLevel) << "seed " << seed;
     EXPECT_GT(culled.report.listEntriesPerLevel[1], 64 * culled.report.bricksPerLevel[1] / 2)

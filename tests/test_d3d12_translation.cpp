@@ -269,25 +269,30 @@ TEST(D3D12Translation, AdapterChoice) {
 
 // The readback buffer as D3D12's CopyTextureRegion fills a placed footprint (rows rowPitch
 // apart, slices rowPitch * height apart, from textureOffset), then unpacked: every brick's
-// samples come out in BrickAtlas order, for both texel sizes and partially filled atlases.
+// samples come out in BrickAtlas order, for both texel sizes and partially filled atlases, and
+// with slots read past the leaf bricks (an LOD build's coarse bricks follow the leaves).
 TEST(D3D12Translation, AtlasReadbackRoundTrip) {
   struct Case {
-    uint32_t count;
+    uint32_t leaves;
     std::array<uint32_t, 3> slots;
     uint32_t texelBytes;
+    uint32_t extra = 0;  // slots read after the leaves'
   };
   for (const Case& c :
        {Case{1, {4, 3, 5}, 1}, Case{3, {4, 3, 5}, 1}, Case{4, {4, 3, 5}, 2}, Case{13, {4, 3, 5}, 1},
-        Case{37, {4, 3, 5}, 2}, Case{60, {4, 3, 5}, 1}, Case{100, {33, 3, 2}, 1}}) {
-    const d3d12::AtlasReadbackLayout l = d3d12::atlasReadbackLayout(c.count, c.slots, c.texelBytes);
+        Case{37, {4, 3, 5}, 2}, Case{60, {4, 3, 5}, 1}, Case{100, {33, 3, 2}, 1},
+        Case{10, {4, 3, 5}, 1, 3}, Case{0, {4, 3, 5}, 2, 5}, Case{40, {4, 3, 5}, 2, 20}}) {
+    const uint32_t count = c.leaves + c.extra;  // slots whose samples are read
+    const d3d12::AtlasReadbackLayout l =
+        d3d12::atlasReadbackLayout(c.leaves, count, c.slots, c.texelBytes);
     EXPECT_EQ(l.rowPitch % d3d12::kTexturePitchAlignment, 0u);
     EXPECT_EQ(l.textureOffset % d3d12::kTexturePlacementAlignment, 0u);
     EXPECT_GE(l.textureOffset, l.brickBytes);
     EXPECT_GE(l.rowPitch, uint64_t(l.width) * c.texelBytes);
-    EXPECT_EQ(l.brickBytes, uint64_t(c.count) * sizeof(glsl::Brick));
+    EXPECT_EQ(l.brickBytes, uint64_t(c.leaves) * sizeof(glsl::Brick));
     // Every brick's slot lies inside the copied box.
     const uint32_t nx = c.slots[0], ny = c.slots[1];
-    for (uint32_t b = 0; b < c.count; ++b) {
+    for (uint32_t b = 0; b < count; ++b) {
       EXPECT_LE((b % nx + 1) * 8, l.width);
       EXPECT_LE((b / nx % ny + 1) * 8, l.height);
       EXPECT_LE((b / (nx * ny) + 1) * 8, l.depth);
@@ -302,9 +307,9 @@ TEST(D3D12Translation, AtlasReadbackRoundTrip) {
           for (uint32_t k = 0; k < c.texelBytes; ++k)
             buffer[l.textureOffset + (uint64_t(z) * l.height + y) * l.rowPitch +
                    uint64_t(x) * c.texelBytes + k] = texel(x, y, z, k);
-    std::vector<uint8_t> samples(size_t(c.count) * 512 * c.texelBytes);
+    std::vector<uint8_t> samples(size_t(count) * 512 * c.texelBytes);
     d3d12::unpackAtlasSamples(l, buffer.data(), samples.data());
-    for (uint32_t b = 0; b < c.count; ++b) {
+    for (uint32_t b = 0; b < count; ++b) {
       const uint32_t sx = b % nx, sy = b / nx % ny, sz = b / (nx * ny);
       for (uint32_t z = 0; z < 8; ++z)
         for (uint32_t y = 0; y < 8; ++y)
@@ -312,12 +317,13 @@ TEST(D3D12Translation, AtlasReadbackRoundTrip) {
             for (uint32_t k = 0; k < c.texelBytes; ++k)
               ASSERT_EQ(samples[((size_t(b) * 512 + z * 64 + y * 8 + x) * c.texelBytes) + k],
                         texel(sx * 8 + x, sy * 8 + y, sz * 8 + z, k))
-                  << "count " << c.count << " brick " << b << " sample " << x << "," << y << ","
-                  << z;
+                  << "count " << count << " brick " << b << " sample " << x << "," << y << "," << z;
     }
   }
-  const d3d12::AtlasReadbackLayout empty = d3d12::atlasReadbackLayout(0, {4, 3, 5}, 1);
+  const d3d12::AtlasReadbackLayout empty = d3d12::atlasReadbackLayout(0, 0, {4, 3, 5}, 1);
   EXPECT_EQ(empty.totalBytes, 0u);
+  const d3d12::AtlasReadbackLayout bricksOnly = d3d12::atlasReadbackLayout(5, 0, {4, 3, 5}, 1);
+  EXPECT_EQ(bricksOnly.totalBytes, 5 * sizeof(glsl::Brick));
 }
 
 }  // namespace

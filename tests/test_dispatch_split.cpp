@@ -157,6 +157,19 @@ TEST(DispatchSplit, ASmallBoundSplitsEveryListPassOfASmallScene) {
   }
 }
 
+// LOD's coarse evaluate_bricks (level leaf - 1) is split like the leaves' and covers its bricks.
+TEST(DispatchSplit, TheCoarsePassIsSplitToo) {
+  BuildOptions o;
+  o.lod = true;
+  o.dispatchWork = 512 * 3;
+  const PlanCase c = planFor(testing_plan::oneEditScene(Shape::Sphere, {1, 0, 0, 0}), o,
+                             {5000, 50000, 0, 0, 5000});
+  for (double fill : {1.0, 0.3, 0.0}) replay(c, fill);
+  const uint32_t leaves = levelCount(c.plan, c.plan.leafLevel, 1.0);
+  const uint32_t coarse = levelCount(c.plan, c.plan.leafLevel - 1, 1.0);
+  EXPECT_EQ(replay(c, 1.0).evalDispatches, (leaves + 2) / 3 + (coarse + 2) / 3);
+}
+
 TEST(DispatchSplit, SmallBuildsKeepOneDispatchPerPass) {
   BuildOptions o;
   Scene s = drops(16);

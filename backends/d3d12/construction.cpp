@@ -244,19 +244,21 @@ Result<std::vector<uint8_t>> Construction::readBuffer(GpuBuild& build, ResourceI
   return out;
 }
 
-Status Construction::readBack(GpuBuild& build, bool samples, std::vector<glsl::Brick>& leaves,
-                              BrickAtlas& atlas) {
+Status Construction::readBack(GpuBuild& build, bool samples, uint32_t extraSlots,
+                              std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) {
   const uint32_t count = build.leafBrickCount;
+  const uint32_t slots = samples ? count + extraSlots : 0;  // whose samples are read
   leaves.resize(count);
   atlas.coords.resize(count);
   atlas.samples.clear();
-  if (count == 0) return Ok{};
+  if (count == 0 && slots == 0) return Ok{};
 
   // The buffer's layout (bricks, then the texture's used box as a placed footprint): layout.h.
   static_assert(kTexturePitchAlignment == D3D12_TEXTURE_DATA_PITCH_ALIGNMENT);
   static_assert(kTexturePlacementAlignment == D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT);
   const uint32_t texelBytes = build.atlas.texelBytes();
-  const AtlasReadbackLayout l = atlasReadbackLayout(count, build.plan.atlasSlots, texelBytes);
+  const AtlasReadbackLayout l =
+      atlasReadbackLayout(count, slots, build.plan.atlasSlots, texelBytes);
   const uint64_t brickBytes = l.brickBytes;
   const uint64_t needed = samples ? l.totalBytes : brickBytes;
   if (m_readback.size() < needed) {
@@ -270,10 +272,12 @@ Status Construction::readBack(GpuBuild& build, bool samples, std::vector<glsl::B
   if (!listResult) return listResult.failure();
   ID3D12GraphicsCommandList4* list = *listResult;
   beginEvent(list, samples ? "read atlas" : "read leaf bricks");
-  build.require(list, build.plan.leafBricks, StateCopySource);
-  list->CopyBufferRegion(m_readback.handle(), 0, build.buffer(build.plan.leafBricks).handle(), 0,
-                         brickBytes);
-  if (samples) {
+  if (brickBytes) {
+    build.require(list, build.plan.leafBricks, StateCopySource);
+    list->CopyBufferRegion(m_readback.handle(), 0, build.buffer(build.plan.leafBricks).handle(), 0,
+                           brickBytes);
+  }
+  if (slots) {
     build.require(list, build.plan.atlas, StateCopySource);
     D3D12_TEXTURE_COPY_LOCATION src{};
     src.pResource = build.atlas.handle();
@@ -293,8 +297,8 @@ Status Construction::readBack(GpuBuild& build, bool samples, std::vector<glsl::B
 
   const uint8_t* base = static_cast<const uint8_t*>(m_readback.mapped());
   passes::takeLeafBricks(base, count, leaves, atlas);
-  if (samples) {
-    atlas.samples.resize(size_t(count) * BL_BRICK_SAMPLE_COUNT * texelBytes);  // not zeroed
+  if (slots) {
+    atlas.samples.resize(size_t(slots) * BL_BRICK_SAMPLE_COUNT * texelBytes);  // not zeroed
     unpackAtlasSamples(l, base, atlas.samples.data());
   }
   return Ok{};

@@ -44,10 +44,11 @@ class Construction {
                         std::optional<AtlasReadback> readback = std::nullopt);
 
   // Leaf bricks (coordinates and lists) and the atlas's coordinates; with `samples` also the
-  // atlas samples, in brick order: the same BrickAtlas the Vulkan backend and the CPU reference
-  // produce. One submission into one readback buffer, kept mapped between builds.
-  Status readBack(GpuBuild& build, bool samples, std::vector<glsl::Brick>& leaves,
-                  BrickAtlas& atlas);
+  // samples of the leaf slots and `extraSlots` more after them (LOD's coarse bricks), in slot
+  // order: the same BrickAtlas the Vulkan backend and the CPU reference produce. One
+  // submission into one readback buffer, kept mapped between builds.
+  Status readBack(GpuBuild& build, bool samples, uint32_t extraSlots,
+                  std::vector<glsl::Brick>& leaves, BrickAtlas& atlas);
   Result<std::vector<uint8_t>> readBuffer(GpuBuild& build, passes::ResourceId id, uint64_t offset,
                                           uint64_t bytes);
 

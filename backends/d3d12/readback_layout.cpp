@@ -12,15 +12,17 @@ uint64_t alignUp(uint64_t v, uint64_t a) {
 }
 }  // namespace
 
-AtlasReadbackLayout atlasReadbackLayout(uint32_t count, std::array<uint32_t, 3> slots,
-                                        uint32_t texelBytes) {
+AtlasReadbackLayout atlasReadbackLayout(uint32_t count, uint32_t sampleSlots,
+                                        std::array<uint32_t, 3> slots, uint32_t texelBytes) {
   AtlasReadbackLayout l;
   l.count = count;
+  l.sampleSlots = sampleSlots;
   l.slots = slots;
   l.texelBytes = texelBytes;
   l.brickBytes = uint64_t(count) * sizeof(glsl::Brick);
-  if (count == 0) return l;
-  const passes::AtlasBox box = passes::usedAtlasBox(count, slots);
+  l.totalBytes = l.brickBytes;
+  if (sampleSlots == 0) return l;
+  const passes::AtlasBox box = passes::usedAtlasBox(sampleSlots, slots);
   l.width = box.width;
   l.height = box.height;
   l.depth = box.depth;
@@ -35,6 +37,6 @@ void unpackAtlasSamples(const AtlasReadbackLayout& l, const uint8_t* buffer, uin
                             .rowPitch = l.rowPitch,
                             .slicePitch = l.rowPitch * l.height,
                             .texelBytes = l.texelBytes},
-                           l.count, l.slots, samples);
+                           l.sampleSlots, l.slots, samples);
 }
 }  // namespace bl::d3d12

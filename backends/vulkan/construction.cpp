@@ -264,18 +264,19 @@ Status Construction::reserveReadback(uint64_t bytes) {
   return Ok{};
 }
 
-Status Construction::readBack(const GpuBuild& build, bool samples, std::vector<glsl::Brick>& leaves,
-                              BrickAtlas& atlas) {
+Status Construction::readBack(const GpuBuild& build, bool samples, uint32_t extraSlots,
+                              std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) {
   const uint32_t count = build.leafBrickCount;
+  const uint32_t slots = samples ? count + extraSlots : 0;  // whose samples are read
   leaves.resize(count);
   atlas.coords.resize(count);
   atlas.samples.clear();
-  if (count == 0) return Ok{};
+  if (count == 0 && slots == 0) return Ok{};
 
   const uint32_t texelBytes = build.atlas.texelBytes();
   const uint64_t brickBytes = uint64_t(count) * sizeof(glsl::Brick);  // a multiple of 32
   const passes::AtlasBox box =
-      samples ? passes::usedAtlasBox(count, build.plan.atlasSlots) : passes::AtlasBox{};
+      samples ? passes::usedAtlasBox(slots, build.plan.atlasSlots) : passes::AtlasBox{};
   const uint64_t imageBytes = uint64_t(box.width) * box.height * box.depth * texelBytes;
   if (auto s = reserveReadback(brickBytes + imageBytes); !s) return s;
 
@@ -285,10 +286,12 @@ Status Construction::readBack(const GpuBuild& build, bool samples, std::vector<g
   // The construction's writes (this submission follows its wait) -> the copies.
   memoryBarrier(*cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-  VkBufferCopy region{0, 0, brickBytes};
-  vkCmdCopyBuffer(*cmd, build.buffer(build.plan.leafBricks).handle(), m_readback.handle(), 1,
-                  &region);
-  if (samples) {
+  if (brickBytes) {
+    VkBufferCopy region{0, 0, brickBytes};
+    vkCmdCopyBuffer(*cmd, build.buffer(build.plan.leafBricks).handle(), m_readback.handle(), 1,
+                    &region);
+  }
+  if (slots) {
     // GENERAL (storage writes, later sampling) -> TRANSFER_SRC_OPTIMAL for the copy, and back.
     auto layoutBarrier = [&](VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
                              VkAccessFlags dstAccess, VkPipelineStageFlags src,
@@ -315,14 +318,14 @@ Status Construction::readBack(const GpuBuild& build, bool samples, std::vector<g
 
   const uint8_t* base = static_cast<const uint8_t*>(m_readback.mapped());
   passes::takeLeafBricks(base, count, leaves, atlas);
-  if (samples) {
-    atlas.samples.resize(size_t(count) * BL_BRICK_SAMPLE_COUNT * texelBytes);  // not zeroed
+  if (slots) {
+    atlas.samples.resize(size_t(slots) * BL_BRICK_SAMPLE_COUNT * texelBytes);  // not zeroed
     const uint64_t row = uint64_t(box.width) * texelBytes;
     passes::unpackAtlasSlots({.texels = base + brickBytes,
                               .rowPitch = row,
                               .slicePitch = row * box.height,
                               .texelBytes = texelBytes},
-                             count, build.plan.atlasSlots, atlas.samples.data());
+                             slots, build.plan.atlasSlots, atlas.samples.data());
   }
   return Ok{};
 }

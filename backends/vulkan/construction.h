@@ -40,10 +40,11 @@ class Construction {
                         std::optional<AtlasReadback> readback = std::nullopt);
 
   // The leaf bricks (coordinates and lists) and the atlas's coordinates; with `samples` also
-  // the atlas samples, in brick order (core/passes/atlas_readback.h). One submission copies
-  // the leaf bricks and the used box of the atlas image into one persistently mapped buffer.
-  Status readBack(const GpuBuild& build, bool samples, std::vector<glsl::Brick>& leaves,
-                  BrickAtlas& atlas);
+  // the samples of the leaf slots and `extraSlots` more after them (LOD's coarse bricks), in
+  // slot order (core/passes/atlas_readback.h). One submission copies the leaf bricks and the
+  // used box of the atlas image into one persistently mapped buffer.
+  Status readBack(const GpuBuild& build, bool samples, uint32_t extraSlots,
+                  std::vector<glsl::Brick>& leaves, BrickAtlas& atlas);
   // Any buffer of the build, for tests and diagnostics.
   Result<std::vector<uint8_t>> readBuffer(const GpuBuild& build, passes::ResourceId id,
                                           uint64_t offset, uint64_t bytes);

@@ -76,22 +76,32 @@ Result<BuildOutput> GpuBackend::buildWithReadback(const Scene& scene, const Buil
   std::vector<glsl::Brick> leaves;
   const bool samples = readback == AtlasReadback::Samples;
   t0 = Clock::now();
-  if (auto s = gpu.readBack(samples, leaves, atlas); !s) return s.failure();
+  // With LOD the coarse bricks' slots follow the leaves': one readback of both.
+  const uint32_t coarse = b.plan->lod ? (*b.counters)[BL_CTR_BRICKS + grid.leafLevel - 1] : 0;
+  if (auto s = gpu.readBack(samples, coarse, leaves, atlas); !s) return s.failure();
   auto read = [&](passes::ResourceId id, uint64_t offset, uint64_t bytes) {
     return gpu.readBuffer(id, offset, bytes);
   };
+  if (auto s = passes::readCoarseLevel(*b.plan, grid, *b.counters, atlas, samples, read); !s)
+    return s.failure();
   if (samples) {
     if (auto s = passes::readColors(*b.plan, b.leafBrickCount, atlas, read); !s)
       return s.failure();
   }
   if (auto s = passes::readMesh(*b.plan, *b.counters, b.leafBrickCount, out.mesh, read); !s)
     return s.failure();
-  const Readback copied{samples ? atlas.samples.size() + atlas.colors.size() * 4
-                                : leaves.size() * sizeof(glsl::Brick),
-                        msSince(t0)};
+  // Bytes delivered: the samples and colours (the coarse level's too), or the bricks.
+  uint64_t samplesRead = atlas.samples.size() + atlas.colors.size() * 4;
+  uint64_t bricksRead = leaves.size() * sizeof(glsl::Brick);
+  for (const BrickAtlas& c : atlas.coarser) {
+    samplesRead += c.samples.size() + c.colors.size() * 4;
+    bricksRead += c.brickCount() * sizeof(glsl::Brick);
+  }
+  const Readback copied{samples ? samplesRead : bricksRead, msSince(t0)};
   (samples ? report.atlasReadback : report.leafReadback) = copied;
 
   report.editsPerBrick = passes::editsPerBrick(leaves);
+  passes::reportCoarse(report, *b.plan, grid, *b.counters);
   passes::reportProgress(progress, report, grid);
   return out;
 }

@@ -2,8 +2,9 @@
 // through the API's Construction, keep the build it made (the render step and the readbacks
 // work on it), and read back from it. `Base` is GpuReplayer or an API's interface derived from
 // it; `Construction` and `Build` are the API's (backends/<api>/construction.h): run(plan,
-// readback) giving {build, overflow, timingsMs}, readBack(build, samples, leaves, atlas),
-// readBuffer(build, id, offset, bytes); Build has plan, counters, leafBrickCount, atlas.extent().
+// readback) giving {build, overflow, timingsMs}, readBack(build, samples, extraSlots, leaves,
+// atlas), readBuffer(build, id, offset, bytes); Build has plan, counters, leafBrickCount,
+// atlas.extent().
 #pragma once
 #include <memory>
 #include <optional>
@@ -30,9 +31,10 @@ class KeepingReplayer : public Base {
                      m_last->atlas.extent()};
   }
   void release() override { m_last.reset(); }
-  Status readBack(bool samples, std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) override {
+  Status readBack(bool samples, uint32_t extraSlots, std::vector<glsl::Brick>& leaves,
+                  BrickAtlas& atlas) override {
     if (!m_last) return Error{"internal: no " + this->api() + " build to read back"};
-    return m_construction->readBack(*m_last, samples, leaves, atlas);
+    return m_construction->readBack(*m_last, samples, extraSlots, leaves, atlas);
   }
   Result<std::vector<uint8_t>> readBuffer(passes::ResourceId id, uint64_t offset,
                                           uint64_t bytes) override {

@@ -56,8 +56,12 @@ class GpuReplayer {
   virtual std::optional<KeptBuild> kept() const = 0;
   virtual void release() = 0;
   // From the kept build: the leaf bricks and the atlas's coordinates; with `samples` also the
-  // atlas samples in brick order (core/passes/atlas_readback.h).
-  virtual Status readBack(bool samples, std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) = 0;
+  // samples of atlas slots 0 .. leaves + extraSlots - 1 in slot order (core/passes/
+  // atlas_readback.h), one used box of the image: the leaf bricks', then `extraSlots` more (an
+  // LOD build's coarse bricks, which follow the leaves: gpu_backend.cpp moves them into
+  // BrickAtlas::coarser).
+  virtual Status readBack(bool samples, uint32_t extraSlots, std::vector<glsl::Brick>& leaves,
+                          BrickAtlas& atlas) = 0;
   // Bytes of one buffer of the kept build.
   virtual Result<std::vector<uint8_t>> readBuffer(passes::ResourceId id, uint64_t offset,
                                                   uint64_t bytes) = 0;

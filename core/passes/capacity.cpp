@@ -48,6 +48,12 @@ Capacities initialCapacities(const Grid& grid, const BuildOptions& options) {
     c.meshVertices = clampTo(v, kMaxCapacity);
     c.meshTriangles = clampTo(2 * v, kMaxCapacity);  // about two triangles a vertex
   }
+  // LOD: level leaf - 1 holds about a sixteenth of the leaves near a surface (a brick's
+  // children on it: 4^2 of 64); a quarter (the default coarseSlotsPerBrick) leaves room, and
+  // never more than the bricks' pool.
+  if (options.lod)
+    c.coarseSlots = clampTo(
+        uint64_t(std::clamp(options.coarseSlotsPerBrick, 0.0, 1.0) * double(c.bricks)), c.bricks);
   return c;
 }
 
@@ -60,6 +66,19 @@ Result<Capacities> grownCapacities(const Grid& grid, const BuildOptions& options
       return Error{"the mesh has more than 4294967294 vertices or triangles; use a larger voxel size"};
     Capacities c = current;
     (o.kind == BL_OVERFLOW_MESH_VERTICES ? c.meshVertices : c.meshTriangles) = uint32_t(o.need);
+    return c;
+  }
+  if (o.kind == BL_OVERFLOW_COARSE_SLOTS) {
+    // The total is exact (level leaf - 1 is complete) and fits the bricks' pool, so it is
+    // within the brick budget; a quarter more (or double, as other pools grow), at most the
+    // bricks' pool, which level leaf - 1 never exceeds.
+    if (o.need > options.brickBudget || o.need > current.bricks)
+      return Error{budgetError("coarse bricks", o.level, o.need,
+                               std::min<uint64_t>(options.brickBudget, current.bricks),
+                               grid.voxelSize, "--brick-budget")};
+    Capacities c = current;
+    const uint64_t want = std::max<uint64_t>(o.need + o.need / 4, 2ull * current.coarseSlots);
+    c.coarseSlots = uint32_t(std::max<uint64_t>(o.need, std::min<uint64_t>(want, current.bricks)));
     return c;
   }
   const bool bricks = o.kind == BL_OVERFLOW_BRICKS;
@@ -82,6 +101,8 @@ Result<Capacities> grownCapacities(const Grid& grid, const BuildOptions& options
       c.meshVertices = clampTo(uint64_t(double(current.meshVertices) * grow), kMaxCapacity);
       c.meshTriangles = clampTo(uint64_t(double(current.meshTriangles) * grow), kMaxCapacity);
     }
+    if (current.coarseSlots)  // so do LOD's coarse slots
+      c.coarseSlots = clampTo(uint64_t(double(current.coarseSlots) * grow), c.bricks);
   } else {
     c.listEntries = clampTo(want, options.listBudget);
   }
@@ -149,6 +170,7 @@ Result<ConstructionPlan> fittedPlan(const Grid& grid, const BuildOptions& option
     c.listEntries = between(floor.listEntries, caps.listEntries);
     c.meshVertices = between(floor.meshVertices, caps.meshVertices);
     c.meshTriangles = between(floor.meshTriangles, caps.meshTriangles);
+    c.coarseSlots = between(floor.coarseSlots, caps.coarseSlots);
     return c;
   };
   double lo = 0, hi = 1;

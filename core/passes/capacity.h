@@ -61,7 +61,7 @@ Result<R> runGrowing(const Grid& grid, const BuildOptions& options,
                      const std::vector<glsl::Edit>& edits, const PlanLimits& limits, RunFn&& run) {
   Capacities caps = initialCapacities(grid, options);
   // The first guess is only a guess: any size that fits will do.
-  Capacities floor{1, 1, options.mesh ? 1u : 0u, options.mesh ? 1u : 0u};
+  Capacities floor{1, 1, options.mesh ? 1u : 0u, options.mesh ? 1u : 0u, options.lod ? 1u : 0u};
   for (;;) {
     auto plan = fittedPlan(grid, options, edits, caps, floor, limits);
     if (!plan) return plan.failure();
@@ -81,12 +81,14 @@ Result<R> runGrowing(const Grid& grid, const BuildOptions& options,
       case BL_OVERFLOW_BRICKS: floor.bricks = need; break;
       case BL_OVERFLOW_LISTS: floor.listEntries = need; break;
       case BL_OVERFLOW_MESH_VERTICES: floor.meshVertices = need; break;
+      case BL_OVERFLOW_COARSE_SLOTS: floor.coarseSlots = need; break;
       default: floor.meshTriangles = need; break;
     }
     floor.bricks = std::min(floor.bricks, grown->bricks);
     floor.listEntries = std::min(floor.listEntries, grown->listEntries);
     floor.meshVertices = std::min(floor.meshVertices, grown->meshVertices);
     floor.meshTriangles = std::min(floor.meshTriangles, grown->meshTriangles);
+    floor.coarseSlots = std::min(floor.coarseSlots, grown->coarseSlots);
     caps = *grown;
   }
 }

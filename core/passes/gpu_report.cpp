@@ -34,7 +34,9 @@ void reportCounters(BuildReport& report, const Grid& grid, const BuildOptions& o
       if (id == plan.brickPools[parity]) used = bricks * sizeof(glsl::Brick);
       if (id == plan.listPools[parity]) used = lists * 4;
     }
-    if (id == plan.atlas) used = leaves * BL_BRICK_SAMPLE_COUNT * (grid.quantBits / 8);
+    // With LOD the coarse bricks' slots follow the leaves'.
+    const uint64_t coarse = plan.lod ? report.bricksPerLevel[grid.leafLevel - 1] : 0;
+    if (id == plan.atlas) used = (leaves + coarse) * BL_BRICK_SAMPLE_COUNT * (grid.quantBits / 8);
     if (id == plan.aabbs) used = leaves * 6 * sizeof(float);
     report.memoryUsedBytes.emplace_back(plan.resources[i].name,
                                         std::min(used, plan.resources[i].sizeInBytes()));
@@ -78,6 +80,56 @@ Status readColors(const ConstructionPlan& plan, uint32_t leafBricks, BrickAtlas&
   atlas.colors.resize(size_t(leafBricks) * BL_BRICK_SAMPLE_COUNT);
   std::memcpy(atlas.colors.data(), data->data(), bytes);  // little-endian hosts and devices
   return Ok{};
+}
+
+Status readCoarseLevel(const ConstructionPlan& plan, const Grid& grid,
+                       std::span<const uint32_t> counters, BrickAtlas& atlas, bool samples,
+                       const ReadBufferFn& read) {
+  atlas.coarser.clear();
+  if (!plan.lod) return Ok{};
+  const uint32_t level = grid.leafLevel - 1;
+  const uint32_t leaves = counters[BL_CTR_BRICKS + grid.leafLevel];
+  const uint32_t count = counters[BL_CTR_BRICKS + level];
+  BrickAtlas& coarse = atlas.coarser.emplace_back();
+  setAtlasHeader(coarse, grid);
+  coarse.voxelSize = grid.voxelSize * BL_CHILDREN_PER_AXIS;
+  coarse.leafLevel = level;
+  coarse.coords.resize(count);
+  coarse.editCounts.resize(count);
+  if (count == 0) return Ok{};
+  auto bricks = read(plan.coarseBricks, 0, uint64_t(count) * sizeof(glsl::Brick));
+  if (!bricks) return bricks.failure();
+  for (uint32_t b = 0; b < count; ++b) {
+    glsl::Brick brick;
+    std::memcpy(&brick, bricks->data() + size_t(b) * sizeof brick, sizeof brick);
+    coarse.coords[b] = {brick.coord.x, brick.coord.y, brick.coord.z};
+    coarse.editCounts[b] = brick.list.y;
+  }
+  if (!samples) return Ok{};
+  // atlas.samples: the leaf slots' samples, then the coarse slots'.
+  const size_t brickBytes = size_t(BL_BRICK_SAMPLE_COUNT) * atlas.bytesPerSample();
+  const size_t leafBytes = size_t(leaves) * brickBytes;
+  if (atlas.samples.size() != leafBytes + size_t(count) * brickBytes)
+    return Error{"internal: the coarse bricks' samples were not read back"};
+  coarse.samples.assign(atlas.samples.begin() + ptrdiff_t(leafBytes), atlas.samples.end());
+  atlas.samples.resize(leafBytes);
+  if (!plan.color) return Ok{};
+  const uint64_t colorBytes = uint64_t(count) * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t);
+  auto colors =
+      read(plan.colors, uint64_t(leaves) * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t), colorBytes);
+  if (!colors) return colors.failure();
+  coarse.colors.resize(size_t(count) * BL_BRICK_SAMPLE_COUNT);
+  std::memcpy(coarse.colors.data(), colors->data(), colorBytes);  // little-endian everywhere
+  return Ok{};
+}
+
+void reportCoarse(BuildReport& report, const ConstructionPlan& plan, const Grid& grid,
+                  std::span<const uint32_t> counters) {
+  if (!plan.lod) return;
+  const uint64_t count = counters[BL_CTR_BRICKS + grid.leafLevel - 1];
+  report.coarseBricks = count;
+  report.coarseMemoryBytes =
+      count * BL_BRICK_SAMPLE_COUNT * (grid.quantBits / 8 + (plan.color ? sizeof(uint32_t) : 0));
 }
 
 Status readMesh(const ConstructionPlan& plan, const std::vector<uint32_t>& counters,

@@ -27,6 +27,21 @@ using ReadBufferFn =
     std::function<Result<std::vector<uint8_t>>(ResourceId, uint64_t offset, uint64_t bytes)>;
 Status readColors(const ConstructionPlan& plan, uint32_t leafBricks, BrickAtlas& atlas,
                   const ReadBufferFn& read);
+// With plan.lod: the coarse level (BrickAtlas::coarser[0]; ConstructionPlan::lod) from what the
+// build left, for every backend (the CPU reference's host memory, a GPU's readback): the header
+// (the leaves' with 4x the voxel size and leafLevel - 1), the coordinates and edit counts of
+// level leafLevel - 1's bricks (plan.coarseBricks, through `read`); and where atlas.samples
+// holds the samples of the leaf slots followed by the coarse ones (a readback of leaves + coarse
+// slots), the coarse ones are moved into coarser[0].samples (atlas.samples keeps the leaves'),
+// and the colours of those slots read (plan.color). Without samples (they stayed on the GPU)
+// coarser[0] has bricks but no samples, as the atlas then has. Without plan.lod: nothing.
+Status readCoarseLevel(const ConstructionPlan& plan, const Grid& grid,
+                       std::span<const uint32_t> counters, BrickAtlas& atlas, bool samples,
+                       const ReadBufferFn& read);
+// With plan.lod: BuildReport::coarseBricks and coarseMemoryBytes (the samples and colours of
+// the coarse slots), the same figures on every backend.
+void reportCoarse(BuildReport& report, const ConstructionPlan& plan, const Grid& grid,
+                  std::span<const uint32_t> counters);
 // With plan.mesh: the mesh passes' output (counts from the counters read back) as a soup.
 Status readMesh(const ConstructionPlan& plan, const std::vector<uint32_t>& counters,
                 uint32_t leafBricks, mesh::MeshSoup& soup, const ReadBufferFn& read);

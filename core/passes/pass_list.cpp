@@ -343,8 +343,14 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   const uint32_t n = plan.editCount;
   const uint32_t leaf = grid.leafLevel;
   if (caps.bricks == 0 || (options.cull && caps.listEntries == 0) ||
-      (options.mesh && (caps.meshVertices == 0 || caps.meshTriangles == 0)))
+      (options.mesh && (caps.meshVertices == 0 || caps.meshTriangles == 0)) ||
+      (options.lod && caps.coarseSlots == 0))
     return Error{"GPU pool capacities must be at least 1"};
+  plan.lod = options.lod;
+  plan.coarseCapacity = options.lod ? caps.coarseSlots : 0;
+  // Atlas slots and colour bricks: the leaves', then with LOD the coarse bricks'.
+  const uint64_t slots = uint64_t(caps.bricks) + plan.coarseCapacity;
+  if (slots > UINT32_MAX) return Error{"GPU pool capacities too large for one atlas"};
   Planner pl(plan, limits);
   pl.m_editCount = n;
   pl.m_dispatchWork = options.dispatchWork;
@@ -408,11 +414,11 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
   pl.m_args = pl.buffer("dispatch_args", 16);  // sized below, once the blocks are counted
   pl.desc(pl.m_args).indirectArgs = true;
 
-  if (auto a = addAtlas(plan, caps.bricks, grid.quantBits, limits); !a) return a.failure();
+  if (auto a = addAtlas(plan, uint32_t(slots), grid.quantBits, limits); !a) return a.failure();
   plan.aabbs = pl.buffer("aabbs", uint64_t(caps.bricks) * 6 * sizeof(float));
   plan.color = options.color;
-  plan.colors = pl.buffer(
-      "colors", options.color ? uint64_t(caps.bricks) * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t) : 4);
+  plan.colors =
+      pl.buffer("colors", options.color ? slots * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t) : 4);
   plan.mesh = options.mesh;
   if (options.mesh) {
     plan.meshVertexOffsets = pl.buffer("mesh_vertex_offsets", uint64_t(caps.bricks) * 4);
@@ -501,6 +507,34 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
                                           .atlasSlotsY = plan.atlasSlots[1],
                                           .color = options.color ? 1u : 0u},
             BL_CTR_BRICKS + leaf, argsOfLevel, BL_ARGS_PER_ITEM, levelItems(leaf));
+  if (options.lod) {
+    // LOD: the bricks of level leaf - 1, still in their pool with their lists (the leaf level
+    // used the other pools), evaluated by the same kernel from their own lists (exact on their
+    // balls, which hold their samples: docs/DESIGN.md, "LOD: coarse bricks") into the slots
+    // after the leaves. Their count is checked against the coarse slots first, and the
+    // arguments written after the check, so that an overflow dispatches nothing.
+    const uint32_t coarse = leaf - 1;
+    plan.coarseBricks = bricks[coarse % 2];
+    pl.checkBudget(BL_CTR_BRICKS + coarse, plan.coarseCapacity, BL_OVERFLOW_COARSE_SLOTS, coarse,
+                   "check_coarse_slots");
+    const uint32_t argsOfCoarse =
+        pl.writeArgs(BL_CTR_BRICKS + coarse, levelLabel("write_args coarse", coarse));
+    pl.ranged(evaluateBricksShader(options.evalKernel, grid.quantBits),
+              levelLabel("evaluate_bricks coarse", coarse),
+              {{BL_SLOT_EDITS, plan.edits},
+               {BL_SLOT_SRC_BRICKS, plan.coarseBricks},
+               {BL_SLOT_SRC_LISTS, srcLists(coarse)},
+               {BL_SLOT_COUNTERS, plan.counters},
+               {BL_SLOT_ATLAS, plan.atlas},
+               {BL_SLOT_COLORS, plan.colors}},
+              glsl::EvaluateBricksConstants{.level = grid.levelConstants(coarse),
+                                            .atlasSlotsX = plan.atlasSlots[0],
+                                            .atlasSlotsY = plan.atlasSlots[1],
+                                            .color = options.color ? 1u : 0u,
+                                            .slotBaseCounter = BL_CTR_BRICKS + leaf},
+              BL_CTR_BRICKS + coarse, argsOfCoarse, BL_ARGS_PER_ITEM,
+              std::min<uint64_t>(levelItems(coarse), plan.coarseCapacity));
+  }
   Pass& aabb = pl.pass(ShaderId::WriteAabbs, levelLabel("write_aabbs", leaf),
                        {{BL_SLOT_SRC_BRICKS, plan.leafBricks},
                         {BL_SLOT_COUNTERS, plan.counters},

@@ -141,6 +141,11 @@ struct Capacities {
   uint32_t listEntries = 0;  // edit-list entries of any one level
   uint32_t meshVertices = 0;   // the mesh export's vertices (0 without BuildOptions::mesh)
   uint32_t meshTriangles = 0;  // and triangles
+  // LOD (BuildOptions::lod; 0 without): atlas slots and colour bricks for the coarse bricks
+  // (level leafLevel - 1), after the bricks' own. At most `bricks` are ever needed (level
+  // leafLevel - 1 fits its brick pool); the first guess is a quarter of them
+  // (initialCapacities), and more are grown like any pool (BL_OVERFLOW_COARSE_SLOTS).
+  uint32_t coarseSlots = 0;
 };
 
 // Device limits the plan must respect.
@@ -176,7 +181,8 @@ struct ConstructionPlan {
   // LOD (BuildOptions::lod): evaluate_bricks also runs over level leafLevel - 1 (its bricks stay
   // in coarseBricks = brickPools[(leafLevel - 1) % 2]); coarse brick j is stored at atlas slot
   // (leaf bricks + j) and its colours at (leaf bricks + j) * 512. The atlas and colours hold
-  // capacities.bricks + coarseCapacity slots.
+  // capacities.bricks + coarseCapacity slots (coarseCapacity = capacities.coarseSlots; a
+  // check_budget before the coarse pass records BL_OVERFLOW_COARSE_SLOTS past it).
   bool lod = false;
   uint32_t coarseCapacity = 0;
   ResourceId coarseBricks;

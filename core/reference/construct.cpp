@@ -105,18 +105,23 @@ Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
   }
   const passes::ResourceDesc& image = plan.resource(plan.atlas);
   const uint32_t texelBytes = image.format == passes::ImageFormat::R16Snorm ? 2 : 1;
-  atlas.samples.resize(size_t(leafBricks) * BL_BRICK_SAMPLE_COUNT * texelBytes);
+  // The leaf slots, and with LOD the coarse slots after them (readCoarseLevel takes those).
+  const uint32_t coarseBricks = plan.lod ? counters[BL_CTR_BRICKS + leaf - 1] : 0;
+  const uint32_t slots = leafBricks + coarseBricks;
+  atlas.samples.resize(size_t(slots) * BL_BRICK_SAMPLE_COUNT * texelBytes);
   const uint64_t row = uint64_t(image.extent[0]) * texelBytes;
   passes::unpackAtlasSlots({.texels = r.memory.bytes(plan.atlas),
                             .rowPitch = row,
                             .slicePitch = row * image.extent[1],
                             .texelBytes = texelBytes},
-                           leafBricks, plan.atlasSlots, atlas.samples.data(), threads);
+                           slots, plan.atlasSlots, atlas.samples.data(), threads);
   auto read = [&](passes::ResourceId id, uint64_t offset,
                   uint64_t bytes) -> Result<std::vector<uint8_t>> {
     const uint8_t* from = r.memory.bytes(id) + offset;
     return std::vector<uint8_t>(from, from + bytes);
   };
+  if (auto s = passes::readCoarseLevel(plan, grid, counters, atlas, true, read); !s)
+    return s.failure();
   if (auto s = passes::readColors(plan, leafBricks, atlas, read); !s) return s.failure();
   if (auto s = passes::readMesh(plan, counters, leafBricks, out.mesh, read); !s) return s.failure();
   if (options.mesh) out.mesh.colors = atlas.hasColors();
@@ -126,6 +131,12 @@ Result<BuildOutput> construct(const Scene& scene, const BuildOptions& options,
                         {"bricks_and_lists_peak", peakBytes},
                         {"atlas", atlas.samples.size()}};
   if (options.color) report.memoryBytes.emplace_back("colors", atlas.colors.size() * 4);
+  if (plan.lod) {
+    const BrickAtlas& coarse = atlas.coarser[0];
+    report.memoryBytes.emplace_back("coarse_atlas", coarse.samples.size());
+    if (options.color) report.memoryBytes.emplace_back("coarse_colors", coarse.colors.size() * 4);
+  }
+  passes::reportCoarse(report, plan, grid, counters);
   passes::reportProgress(progress, report, grid);
   return out;
 }

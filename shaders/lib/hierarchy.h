@@ -24,10 +24,22 @@ BL_FN vec3 brickCentre(uvec3 c, uint cells, float halfVoxel) {
                            c.z * 2u * cells + cells, halfVoxel);
 }
 
+// Sample (x, y, z) in 0..7 of the brick at c of a level whose bricks span `brickCells` voxels
+// (7 * 4^k: LevelConstants::brickCells): its 8 samples per axis are brickCells / 7 voxels apart,
+// at voxel brickCells c + (brickCells / 7) s = 2 (brickCells c + (brickCells / 7) s) halves.
+// Leaves (7 cells) sample at 7c + s; a brick of the level above (28 cells, LOD's coarse bricks)
+// at 28c + 4s. The position is float(an integer half-voxel index) * halfVoxel, so a coarse sample
+// at a voxel where a leaf sample lies has the leaf sample's position bit for bit.
+BL_FN vec3 brickSamplePosition(uvec3 c, uint x, uint y, uint z, uint brickCells, float halfVoxel) {
+  uint stride = brickCells / 7u;
+  return halfVoxelPosition((c.x * brickCells + x * stride) * 2u,
+                           (c.y * brickCells + y * stride) * 2u,
+                           (c.z * brickCells + z * stride) * 2u, halfVoxel);
+}
+
 // Sample (x, y, z) in 0..7 of the leaf brick at c: position (7c + s) voxels = 2(7c + s) halves.
 BL_FN vec3 leafSamplePosition(uvec3 c, uint x, uint y, uint z, float halfVoxel) {
-  return halfVoxelPosition((c.x * 7u + x) * 2u, (c.y * 7u + y) * 2u, (c.z * 7u + z) * 2u,
-                           halfVoxel);
+  return brickSamplePosition(c, x, y, z, 7u, halfVoxel);
 }
 
 // Centre of octant o (bit 0: x, bit 1: y, bit 2: z) of the samples of the leaf brick at c: the

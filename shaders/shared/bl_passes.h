@@ -55,6 +55,7 @@
 #define BL_OVERFLOW_LISTS 2u
 #define BL_OVERFLOW_MESH_VERTICES 3u
 #define BL_OVERFLOW_MESH_TRIANGLES 4u
+#define BL_OVERFLOW_COARSE_SLOTS 5u  // LOD: level leaf - 1 has more bricks than the coarse slots
 
 // ---- Indirect dispatch arguments ------------------------------------------------------------
 // write_args turns one GPU-side count n into a block of BL_ARGS_BLOCK DispatchArgs, one per way
@@ -144,14 +145,22 @@ struct CullEditsConstants {
   uint firstItem;        // first child brick of this dispatch
 };
 
-// evaluate_bricks (every kernel) over the leaf bricks. Brick b's atlas slot is
-// (b % atlasSlotsX, b / atlasSlotsX % atlasSlotsY, b / (atlasSlotsX atlasSlotsY)).
+// evaluate_bricks (every kernel) over the leaf bricks, and with LOD (BuildOptions::lod) once
+// more over the bricks of level leaf - 1 (the coarse bricks). Brick b is stored in atlas slot
+// t = base + b, (t % atlasSlotsX, t / atlasSlotsX % atlasSlotsY, t / (atlasSlotsX atlasSlotsY)),
+// and its colours at colors[t * 512 ..]: base = 0 for the leaves, counters[slotBaseCounter]
+// (the leaf count) for the coarse bricks, which follow the leaves.
 struct EvaluateBricksConstants {
-  LevelConstants level;  // Grid::levelConstants(leaf)
+  LevelConstants level;  // Grid::levelConstants(leaf), or (leaf - 1) for the coarse bricks
   uint atlasSlotsX;      // atlas slots per row
   uint atlasSlotsY;      // atlas rows per layer
   uint color;            // 1: colours are blended along and stored, 0: distances only
-  uint firstItem;        // first leaf brick of this dispatch
+  uint firstItem;        // first brick of this dispatch
+  uint slotBaseCounter;  // 0: base 0 (the leaves; counter 0 is the overflow kind, never a
+                         // count); else the counter holding the first slot: BL_CTR_BRICKS + leaf
+  uint pad0;
+  uint pad1;
+  uint pad2;
 };
 
 // mesh_count and mesh_emit over the leaf bricks (atlas slots as in EvaluateBricksConstants).
@@ -193,7 +202,7 @@ struct SqrtCheckConstants {
   uint pad1;
 };
 
-#define BL_PASS_CONSTANT_BYTES 80u  // the largest struct above (MeshConstants)
+#define BL_PASS_CONSTANT_BYTES 80u  // the largest above (MeshConstants, EvaluateBricksConstants)
 
 #ifdef __cplusplus
 // The push-constant block as the backends upload it: one pass's struct, zero-padded to

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "backends/vulkan/construction.h"
+#include "core/atlas_diff.h"
 #include "core/passes/pass_list.h"
 #include "shaders/lib/aabb.h"
 
@@ -100,6 +101,18 @@ size_t expectSameBuild(const Scene& scene, const BuildOptions& options, const st
       << firstDifference(c.atlas, g.atlas);
   EXPECT_EQ(g.atlas.hasColors(), options.color && g.atlas.brickCount() > 0)
       << "colours stored exactly when asked for";
+  // LOD: the coarse level, byte for byte (header, coordinates, samples, colours), its edit
+  // counts, and the report's figures.
+  EXPECT_EQ(g.atlas.coarser.size(), options.lod ? 1u : 0u);
+  const CoarseDiff coarse = diffCoarseLevels(c.atlas, g.atlas);
+  EXPECT_TRUE(coarse.identical()) << coarseDiffToText(coarse);
+  for (size_t k = 0; k < std::min(c.atlas.coarser.size(), g.atlas.coarser.size()); ++k) {
+    EXPECT_EQ(c.atlas.coarser[k].editCounts, g.atlas.coarser[k].editCounts);
+    EXPECT_TRUE(g.atlas.coarser[k].hasSamples());
+    EXPECT_EQ(g.atlas.coarser[k].hasColors(), options.color && g.atlas.coarser[k].brickCount() > 0);
+  }
+  EXPECT_EQ(c.report.coarseBricks, g.report.coarseBricks);
+  EXPECT_EQ(c.report.coarseMemoryBytes, g.report.coarseMemoryBytes);
 
   // AABBs: written on the GPU, compared with the shared formula evaluated in C++.
   const vk::GpuBuild* build = vulkan().lastBuild();

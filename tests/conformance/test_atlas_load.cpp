@@ -38,7 +38,7 @@ TEST(AtlasLoad, ReadsBackTheCpuAtlasByteForByte) {
     BrickAtlas back = cpu;  // the header; coordinates and samples are overwritten
     back.coords.clear();
     back.samples.clear();
-    ASSERT_TRUE(gpu->replayer().readBack(true, leaves, back).ok());
+    ASSERT_TRUE(gpu->replayer().readBack(true, 0, leaves, back).ok());
     EXPECT_EQ(back.coords, cpu.coords);
     EXPECT_TRUE(back.samples == cpu.samples) << "the atlas image holds the file's samples";
     const std::optional<KeptBuild> kept = gpu->lastBuild();
