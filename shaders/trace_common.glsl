@@ -23,24 +23,6 @@ layout(std430, set = 0, binding = BL_TRACE_BINDING_PIXELS) writeonly buffer Pixe
 
 #define kInf uintBitsToFloat(0x7f800000u)
 
-// Interpolated distance (world units) of brick b at local sample coordinates u (clamped to the
-// brick, like core/render/atlas_sampler.h). Texel centres sit at slot * 8 + s + 0.5.
-float brickDistance(uint b, vec3 u) {
-  uvec3 slot = uvec3(b % pc.atlasSlotsX, (b / pc.atlasSlotsX) % pc.atlasSlotsY, b / (pc.atlasSlotsX * pc.atlasSlotsY));
-  vec3 c = clamp(u, vec3(0.0f), vec3(float(BL_BRICK_CELLS)));
-  vec3 texel = vec3(slot) * float(BL_BRICK_SAMPLES) + c + 0.5f;
-  return textureLod(atlasTex, texel * pc.invAtlasExtent, 0.0f).x * pc.band;
-}
-
-vec3 brickNormal(uint b, vec3 u) {
-  const float h = 0.5f;  // half stencil, voxels (as AtlasSampler::normal)
-  vec3 c = gradientStencilCentre(u, h);
-  return normalFromDifferences(
-      brickDistance(b, vec3(c.x + h, c.y, c.z)), brickDistance(b, vec3(c.x - h, c.y, c.z)),
-      brickDistance(b, vec3(c.x, c.y + h, c.z)), brickDistance(b, vec3(c.x, c.y - h, c.z)),
-      brickDistance(b, vec3(c.x, c.y, c.z + h)), brickDistance(b, vec3(c.x, c.y, c.z - h)));
-}
-
 // Brick b's record and sample spacing: a leaf's, or with LOD a coarse brick's (4 leaf voxels).
 #ifdef BL_TRACE_LOD
 bool isCoarse(uint b) { return b >= traceLeafCount(); }
@@ -63,6 +45,26 @@ Brick brickRecord(uint b) { return bricks[b]; }
 float brickVoxel(uint b) { return isCoarse(b) ? BL_LOD_COARSE_VOXELS * pc.voxelSize : pc.voxelSize; }
 float brickInvVoxel(uint b) {
   return isCoarse(b) ? pc.invVoxelSize * (1.0f / BL_LOD_COARSE_VOXELS) : pc.invVoxelSize;
+}
+
+// Interpolated distance (world units) of brick b at local sample coordinates u (clamped to the
+// brick, like core/render/atlas_sampler.h); a coarse brick's samples are stored over its own
+// band. Texel centres sit at slot * 8 + s + 0.5.
+float brickDistance(uint b, vec3 u) {
+  uvec3 slot = uvec3(b % pc.atlasSlotsX, (b / pc.atlasSlotsX) % pc.atlasSlotsY, b / (pc.atlasSlotsX * pc.atlasSlotsY));
+  vec3 c = clamp(u, vec3(0.0f), vec3(float(BL_BRICK_CELLS)));
+  vec3 texel = vec3(slot) * float(BL_BRICK_SAMPLES) + c + 0.5f;
+  return textureLod(atlasTex, texel * pc.invAtlasExtent, 0.0f).x *
+         (isCoarse(b) ? pc.coarseBand : pc.band);
+}
+
+vec3 brickNormal(uint b, vec3 u) {
+  const float h = 0.5f;  // half stencil, voxels (as AtlasSampler::normal)
+  vec3 c = gradientStencilCentre(u, h);
+  return normalFromDifferences(
+      brickDistance(b, vec3(c.x + h, c.y, c.z)), brickDistance(b, vec3(c.x - h, c.y, c.z)),
+      brickDistance(b, vec3(c.x, c.y + h, c.z)), brickDistance(b, vec3(c.x, c.y - h, c.z)),
+      brickDistance(b, vec3(c.x, c.y, c.z + h)), brickDistance(b, vec3(c.x, c.y, c.z - h)));
 }
 
 vec3 brickLo(uint b) {

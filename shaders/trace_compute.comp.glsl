@@ -63,7 +63,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
                 cellIndex(uvec3(k), uvec3(dims)) * BL_TRACE_CELL_WORDS;
     uint maskLo = cells[base + 1u], maskHi = cells[base + 2u];
     const float tOut = min(min(min(tNext.x, tNext.y), tNext.z), tEnd);
-    if ((maskLo | maskHi) != 0u && pc.lod != 0u &&
+    if ((maskLo | maskHi) != 0u && pc.coarseBand > 0.0f &&
         lodUseCoarse(lodTravelled, tIn, lodScale, coarseVoxel)) {
       rayMarchBrick(r, leafCount + cells[base + 3u], o, dir, invDir, tMin, tMax, coarseParams);
     } else if ((maskLo | maskHi) != 0u) {

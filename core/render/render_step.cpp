@@ -23,7 +23,7 @@ static_assert(offsetof(glsl::TraceConstants, eye) == 0 &&
 static_assert(offsetof(glsl::TraceConstants, depthNear) == 80 &&
               offsetof(glsl::TraceConstants, depthFar) == 84 &&
               offsetof(glsl::TraceConstants, band) == 88 &&
-              offsetof(glsl::TraceConstants, lod) == 92 &&
+              offsetof(glsl::TraceConstants, coarseBand) == 92 &&
               offsetof(glsl::TraceConstants, width) == 96 &&
               offsetof(glsl::TraceConstants, height) == 100 &&
               offsetof(glsl::TraceConstants, atlasSlotsX) == 104 &&
@@ -105,7 +105,8 @@ Result<RenderStep> planRenderStep(const RenderStepInput& in) {
   if (in.width < 1 || in.height < 1) return Error{"the image must be at least 1 x 1 pixels"};
   if (in.camera.eye == in.camera.target) return Error{"the camera's eye and target must differ"};
   if (!(in.voxelSize > 0)) return Error{"internal: render step without a voxel size"};
-  if (in.lod && !in.coarse) return Error{"internal: an LOD render step of a build without LOD"};
+  if (in.lod && !(in.coarse && in.coarseBand > 0))
+    return Error{"internal: an LOD render step of a build without LOD"};
   for (int a = 0; a < 3; ++a)
     if (in.atlasSlots[a] == 0 || in.atlasExtent[a] == 0)
       return Error{"internal: render step without an atlas"};
@@ -154,7 +155,7 @@ Result<RenderStep> planRenderStep(const RenderStepInput& in) {
   c.maxSteps = in.maxStepsPerRay;
   c.view = uint32_t(in.view);
   c.color = in.color ? 1u : 0u;
-  c.lod = in.lod ? 1u : 0u;
+  c.coarseBand = in.lod ? in.coarseBand : 0.0f;
   step.trace.groups = {(uint32_t(in.width) + BL_TRACE_WG_X - 1) / BL_TRACE_WG_X,
                        (uint32_t(in.height) + BL_TRACE_WG_Y - 1) / BL_TRACE_WG_Y, 1};
   return step;
@@ -177,6 +178,7 @@ RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& o,
   in.color = plan.color;
   in.lod = o.lod;
   in.coarse = plan.lod;
+  if (!atlas.coarser.empty()) in.coarseBand = atlas.coarser[0].band;
   in.atlasExtent = atlasExtent;
   in.leafBricks = leafBricks;
   in.bounds = atlasBounds(atlas);

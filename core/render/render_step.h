@@ -91,6 +91,7 @@ struct RenderStepInput {
   bool color = false;  // the build stored colours (ConstructionPlan::color): albedo from them
   bool lod = false;     // the compute path samples coarse bricks by pixel footprint (TraceConstants::lod)
   bool coarse = false;  // the build has them (ConstructionPlan::lod)
+  float coarseBand = 0;  // their storage band (BrickAtlas::coarser[0].band)
   Aabb bounds;  // world box of the leaf bricks (atlasBounds): the depth view's range
 };
 

@@ -63,8 +63,9 @@ struct TraceConstants {
   float depthNear;       // the depth view's range of t: near
   float depthFar;        // and far
   float band;            // storage band (world units): a stored 1.0 is this far
-  uint lod;              // 1: the compute path samples the coarse bricks where a pixel is wider
-                         // than their voxel (lib/trace.h lodUseCoarse); 0: leaves only
+  float coarseBand;      // LOD: > 0, the compute path samples the coarse bricks where a pixel
+                         // is as wide as their voxel (lib/trace.h lodUseCoarse), and this is
+                         // their storage band (world units); 0: leaves only
   uint width;            // the picture, in pixels
   uint height;
   uint atlasSlotsX;      // atlas slots per row (nx)
