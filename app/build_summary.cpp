@@ -71,9 +71,10 @@ std::string buildSummaryText(const BuildOutput& out, const std::string& scenePat
                 r.editsPerBrick.min, r.editsPerBrick.mean, r.editsPerBrick.max);
   s += line;
   if (r.coarseBricks) {
-    std::snprintf(line, sizeof line, "  lod: %s of level %u, %.2f MiB of samples and colours\n",
+    std::snprintf(line, sizeof line, "  lod: %s of level %u, %.2f MiB of samples%s\n",
                   plural(*r.coarseBricks, "coarse brick").c_str(), out.grid.leafLevel - 1,
-                  double(r.coarseMemoryBytes.value_or(0)) / (1024.0 * 1024.0));
+                  double(r.coarseMemoryBytes.value_or(0)) / (1024.0 * 1024.0),
+                  out.atlas.hasColors() ? " and colours" : "");
     s += line;
   }
   s += "  time per pass (ms):";
