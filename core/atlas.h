@@ -68,7 +68,7 @@ struct BrickAtlas {
   // LOD (BuildOptions::lod): the level above the leaves as an atlas of its own. coarser[0] holds
   // one brick of 8^3 samples per brick of level leafLevel - 1 that the construction kept (Morton
   // order, coords at that level), its samples 4 leaf voxels apart: voxelSize 4x this one's,
-  // leafLevel one less, the same origin, band and quantBits; samples (and colours) evaluated from
+  // leafLevel one less, the same origin and quantBits, its own band (Grid::coarseBand); samples (and colours) evaluated from
   // that brick's own culled edit list, which gives the full list's values (docs/DESIGN.md, "LOD").
   // Empty without LOD; not stored in .brk files. On a GPU, coarse brick j sits in the same atlas
   // image and colour buffer as the leaves, at slot (leaf bricks + j).

@@ -60,6 +60,7 @@ Result<Grid> makeGrid(const Scene& scene, const BuildOptions& options) {
   double maxBlend = 0;
   for (const Edit& e : scene.edits) maxBlend = std::max(maxBlend, e.blend);
   g.saturation = float(options.bandVoxels * v + 2.0 * maxBlend + g.eps);
+  g.coarseBand = std::min(g.saturation, float(options.bandVoxels * BL_CHILDREN_PER_AXIS * v));
   // The margin of every pruning test (docs/DESIGN.md, "Float rounding"): four times the float
   // error of the running field (each smooth combine rounds by at most 3 ulp of the saturation;
   // hard ones are exact): twice for two point values, twice more for the interval ends of the
@@ -98,6 +99,12 @@ glsl::LevelConstants Grid::levelConstants(uint32_t level) const {
       .qmax = qmax,
       .pruneMargin = pruneMargin,
   };
+}
+
+glsl::LevelConstants Grid::coarseLevelConstants() const {
+  glsl::LevelConstants c = levelConstants(leafLevel - 1);
+  c.invBand = 1.0f / coarseBand;
+  return c;
 }
 
 std::vector<glsl::Edit> gpuEdits(const Scene& scene, const Grid& grid) {

@@ -57,6 +57,9 @@ struct Grid {
   // The running field is clamped to [-saturation, saturation] after every edit:
   // band + 2 x the largest blend radius (so far-field values stay above the band) + eps.
   float saturation = 0;
+  // LOD: the coarse bricks' storage band (BrickAtlas::coarser[0].band): their own band voxels
+  // (bandVoxels coarse voxels), or the saturation where that is less (no stored value is larger).
+  float coarseBand = 0;
   float octantRadius = 0;  // radius of a leaf's 8 sample octants (leaf cull_edits)
   float pruneMargin = 0;   // margin of the pruning and brick tests (docs/DESIGN.md)
   float qmax = 127.0f;
@@ -68,6 +71,8 @@ struct Grid {
 
   // Constants of the passes that read level-l bricks (and build level l+1).
   glsl::LevelConstants levelConstants(uint32_t level) const;
+  // LOD: the coarse evaluate_bricks pass's (level leafLevel - 1, stored over coarseBand).
+  glsl::LevelConstants coarseLevelConstants() const;
   double brickSide(uint32_t level) const { return cells[level] * voxelSize; }
 };
 

@@ -9,10 +9,12 @@
 // ray crosses are sorted by entry key (entry t, then brick index: the ray-query path's order) in
 // windows of BL_TRACE_WINDOW and marched in order with the same rayMarchBrick (lib/trace.h rules,
 // trace_common.glsl) as the ray-query path, a PENDING refinement continuing into the next brick.
-// LOD (pc.lod = 1): where a ray enters an occupied cell with its pixel at least as wide as a
-// coarse voxel (lib/trace.h lodUseCoarse), it marches the cell's own coarse brick (the level
+// LOD (pc.coarseBand > 0): where a ray enters an occupied cell with its pixel at least as wide
+// as a coarse voxel (lib/trace.h lodUseCoarse), it marches the cell's own coarse brick (the level
 // above the leaves, 8^3 samples 4 voxels apart; cell word 3, at atlas slot leaf bricks + j)
-// instead of its leaves; the pixel only grows farther on, so the rest of the ray stays coarse.
+// instead of its leaves, over the span from the first entry to the last exit of the leaves it
+// crosses there (the surface lies in leaf bricks: a cell's empty corners cost no steps); the
+// pixel only grows farther on, so the rest of the ray stays coarse.
 // Bindings, sampling and shading: trace_common.glsl.
 #include "shared/bl_render.h"
 #include "shared/bl_types.h"
@@ -63,10 +65,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
                 cellIndex(uvec3(k), uvec3(dims)) * BL_TRACE_CELL_WORDS;
     uint maskLo = cells[base + 1u], maskHi = cells[base + 2u];
     const float tOut = min(min(min(tNext.x, tNext.y), tNext.z), tEnd);
-    if ((maskLo | maskHi) != 0u && pc.coarseBand > 0.0f &&
-        lodUseCoarse(lodTravelled, tIn, lodScale, coarseVoxel)) {
-      rayMarchBrick(r, leafCount + cells[base + 3u], o, dir, invDir, tMin, tMax, coarseParams);
-    } else if ((maskLo | maskHi) != 0u) {
+    if ((maskLo | maskHi) != 0u) {
       // Only the leaves of the bounding box of the ray's segment in this cell can be crossed
       // (widened by 1/64 leaf against rounding: the exact box test below decides, so a larger
       // box only costs tests, a smaller one would lose bricks the ray-query path marches).
@@ -76,17 +75,12 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
       uvec3 boxLo = uvec3(clamp(ivec3(floor(min(u0, u1) - margin)), ivec3(0), ivec3(3)));
       uvec3 boxHi = uvec3(clamp(ivec3(floor(max(u0, u1) + margin)), ivec3(0), ivec3(3)));
       uvec2 inBox = cellBoxMask(boxLo, boxHi);
-      // This cell's leaves in entry order, BL_TRACE_WINDOW at a time.
       const uint first = cells[base];
       const uvec3 cellLeaf = (gridLo + uvec3(k)) * BL_TRACE_CELL_LEAVES;
-      float lastT = -kInf;
-      uint lastB = 0u;
-      bool more = true;
-      while (more && !r.done) {
-        more = false;
-        uint count = 0u;
-        // The leaves of the cell in slot order are first, first + 1, ...: a slot's brick is
-        // first + the leaves below it.
+      if (pc.coarseBand > 0.0f && lodUseCoarse(lodTravelled, tIn, lodScale, coarseVoxel)) {
+        // LOD: the cell's coarse brick, over the ray's span through the leaves it crosses here
+        // (the surface lies in leaf bricks): from the first leaf entry to the last exit.
+        float spanLo = kInf, spanHi = -kInf;
         uint restLo = maskLo & inBox.x, restHi = maskHi & inBox.y;
         while ((restLo | restHi) != 0u) {
           uint slot;
@@ -97,16 +91,47 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
             slot = 32u + uint(findLSB(restHi));
             restHi &= restHi - 1u;
           }
-          uint b = first + cellLeavesBelow(maskLo, maskHi, slot);
           vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.voxelSize;
           vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);
-          if (s.x > min(s.y, tMax) || !keyLess(lastT, lastB, s.x, b)) continue;
-          if (windowOffer(keyT, keyB, count, s.x, b) != BL_WINDOW_INSERTED) more = true;
+          s.y = min(s.y, tMax);
+          if (s.x > s.y) continue;
+          spanLo = min(spanLo, s.x);
+          spanHi = max(spanHi, s.y);
         }
-        for (uint i = 0u; i < count && !r.done; ++i) {
-          lastT = keyT[i];
-          lastB = keyB[i];
-          rayMarchBrick(r, keyB[i], o, dir, invDir, tMin, tMax, params);
+        if (spanLo <= spanHi)
+          rayMarchBrick(r, leafCount + cells[base + 3u], o, dir, invDir, spanLo, spanHi,
+                        coarseParams);
+      } else {
+        // This cell's leaves in entry order, BL_TRACE_WINDOW at a time.
+        float lastT = -kInf;
+        uint lastB = 0u;
+        bool more = true;
+        while (more && !r.done) {
+          more = false;
+          uint count = 0u;
+          // The leaves of the cell in slot order are first, first + 1, ...: a slot's brick is
+          // first + the leaves below it.
+          uint restLo = maskLo & inBox.x, restHi = maskHi & inBox.y;
+          while ((restLo | restHi) != 0u) {
+            uint slot;
+            if (restLo != 0u) {
+              slot = uint(findLSB(restLo));
+              restLo &= restLo - 1u;
+            } else {
+              slot = 32u + uint(findLSB(restHi));
+              restHi &= restHi - 1u;
+            }
+            uint b = first + cellLeavesBelow(maskLo, maskHi, slot);
+            vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.voxelSize;
+            vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);
+            if (s.x > min(s.y, tMax) || !keyLess(lastT, lastB, s.x, b)) continue;
+            if (windowOffer(keyT, keyB, count, s.x, b) != BL_WINDOW_INSERTED) more = true;
+          }
+          for (uint i = 0u; i < count && !r.done; ++i) {
+            lastT = keyT[i];
+            lastB = keyB[i];
+            rayMarchBrick(r, keyB[i], o, dir, invDir, tMin, tMax, params);
+          }
         }
       }
     }

@@ -1,6 +1,7 @@
 // LOD's coarse bricks on the CPU reference (BuildOptions::lod, docs/DESIGN.md "LOD: coarse
 // bricks"): the leaves do not change by a byte, a coarse sample where a leaf sample lies is that
-// sample (same position, same stored value and colour), every coarse sample is the full edit
+// sample (same position, so the same float: the same colour, and stored integers over the two
+// bands that stand for it), every coarse sample is the full edit
 // list's value, the header and bricks are level leaf - 1's, and a coarse pool that overflows
 // grows and gives the same bytes. Culled == unculled for the coarse level: test_culling.cpp.
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <string>
@@ -84,6 +86,19 @@ std::string sameLeaves(const BuildOutput& a, const BuildOutput& b) {
 // Coarse samples that coincide with a leaf sample (the coarse voxel 28c + 4s is a leaf brick's
 // 7b + t, t in 0..7, for a leaf brick the build kept): each has the leaf sample's position bit
 // for bit, and the same stored value and colour. Returns how many were compared.
+// The values q / qmax * band stands for (floor(clamp(f / band, -1, 1) * qmax + 0.5) = q), as a
+// closed range widened by a float rounding of the quantization; saturated ends are open.
+std::pair<double, double> quantizedRange(int32_t q, float band, float qmax) {
+  const double slack = 1e-5 * band, inf = std::numeric_limits<double>::infinity();
+  const double lo = q <= -qmax ? -inf : (q - 0.5) / qmax * band - slack;
+  const double hi = q >= qmax ? inf : (q + 0.5) / qmax * band + slack;
+  return {lo, hi};
+}
+bool quantizedRangesOverlap(int32_t a, float bandA, int32_t b, float bandB, float qmax) {
+  const auto ra = quantizedRange(a, bandA, qmax), rb = quantizedRange(b, bandB, qmax);
+  return ra.first <= rb.second && rb.first <= ra.second;
+}
+
 uint64_t expectCoincidentSamplesMatch(const BuildOutput& out, const std::string& what) {
   const BrickAtlas& leaves = out.atlas;
   EXPECT_EQ(leaves.coarser.size(), 1u) << what;
@@ -122,8 +137,12 @@ uint64_t expectCoincidentSamplesMatch(const BuildOutput& out, const std::string&
                             floatBits(pc.z) == floatBits(pl.z))
                     << what << ": positions differ";
                 ++compared;
+                // The coarse level stores over its own band (Grid::coarseBand): the two
+                // integers must stand for value ranges that hold one float, the field there.
                 const bool same =
-                    coarse.sample(j, x, y, z) == leaves.sample(it->second, tx, ty, tz) &&
+                    quantizedRangesOverlap(leaves.sample(it->second, tx, ty, tz), leaves.band,
+                                           coarse.sample(j, x, y, z), coarse.band,
+                                           leaves.qmax()) &&
                     (!leaves.hasColors() ||
                      coarse.color(j, x, y, z) == leaves.color(it->second, tx, ty, tz));
                 if (!same && mismatches++ < 5)
@@ -205,7 +224,9 @@ TEST(Lod, CoarseLevelIsTheLevelAboveTheLeaves) {
       EXPECT_EQ(c.voxelSize, out.atlas.voxelSize * 4);
       EXPECT_EQ(c.leafLevel, out.atlas.leafLevel - 1);
       EXPECT_EQ(c.origin, out.atlas.origin);
-      EXPECT_EQ(c.band, out.atlas.band);
+      EXPECT_EQ(c.band, out.grid.coarseBand);  // its own band: 4 coarse voxels, or the saturation
+      EXPECT_EQ(c.band, std::min(out.grid.saturation, 4 * out.atlas.band));
+      EXPECT_GT(c.band, out.atlas.band);
       EXPECT_EQ(c.quantBits, out.atlas.quantBits);
       ASSERT_EQ(c.brickCount(), out.report.bricksPerLevel[level]);
       ASSERT_GT(c.brickCount(), 20u);
@@ -234,8 +255,9 @@ TEST(Lod, CoarseLevelIsTheLevelAboveTheLeaves) {
     }
 }
 
-// Where a coarse sample and a leaf sample lie at the same voxel, they are the same bytes (both
-// are the full list's value there: docs/DESIGN.md, "LOD: coarse bricks").
+// Where a coarse sample and a leaf sample lie at the same voxel, they are the same float (both
+// are the full list's value there: docs/DESIGN.md, "LOD: coarse bricks"): the same colour, and
+// integers over the leaf band and the coarse band that stand for one value.
 TEST(Lod, CoincidentSamplesEqualTheLeafSamples) {
   uint64_t compared = 0;
   std::vector<Scene> scenes = bundledScenes();
@@ -265,7 +287,7 @@ TEST(Lod, CoarseSamplesAreTheFullListsValues) {
     ASSERT_EQ(out.atlas.coarser.size(), 1u);
     const BrickAtlas& c = out.atlas.coarser[0];
     const Grid& g = out.grid;
-    const glsl::LevelConstants lc = g.levelConstants(g.leafLevel - 1);
+    const glsl::LevelConstants lc = g.coarseLevelConstants();
     const std::vector<glsl::Edit> edits = gpuEdits(s, g);
     std::vector<uint32_t> all(edits.size());
     std::iota(all.begin(), all.end(), 0u);

@@ -94,6 +94,7 @@ Status readCoarseLevel(const ConstructionPlan& plan, const Grid& grid,
   setAtlasHeader(coarse, grid);
   coarse.voxelSize = grid.voxelSize * BL_CHILDREN_PER_AXIS;
   coarse.leafLevel = level;
+  coarse.band = grid.coarseBand;
   coarse.coords.resize(count);
   coarse.editCounts.resize(count);
   if (count == 0) return Ok{};

@@ -527,7 +527,7 @@ Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& 
                {BL_SLOT_COUNTERS, plan.counters},
                {BL_SLOT_ATLAS, plan.atlas},
                {BL_SLOT_COLORS, plan.colors}},
-              glsl::EvaluateBricksConstants{.level = grid.levelConstants(coarse),
+              glsl::EvaluateBricksConstants{.level = grid.coarseLevelConstants(),
                                             .atlasSlotsX = plan.atlasSlots[0],
                                             .atlasSlotsY = plan.atlasSlots[1],
                                             .color = options.color ? 1u : 0u,

@@ -1,6 +1,7 @@
 #include "cpu_tracer.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "../../shaders/lib/trace.h"
 #include "grid_walk.h"
@@ -10,6 +11,8 @@ namespace bl::render {
 using namespace glsl;
 
 namespace {
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 // The march over a ray's candidate bricks in order (the GPU's RayMarch, trace_common.glsl).
 struct RayMarchState {
@@ -173,7 +176,27 @@ Hit CpuTracer::traceLod(const Ray& ray) const {
              if (lodUseCoarse(ray.lodTravelled, float(tc0), ray.lodScale, coarseVoxel)) {
                const uint32_t j = m_coarseIndex->find(cell);
                if (j == kNoBrick) return true;  // (a construction keeps every leaf's parent)
-               return state.visit(ray, invDir, *m_coarseSampler, j, leafCount + j, true,
+               // The coarse brick over the ray's span through the cell's leaves (the surface
+               // lies in leaf bricks): the first leaf entry to the last exit, as trace_compute.
+               Ray span = ray;
+               span.tMin = kInfinity;
+               span.tMax = -kInfinity;
+               for (int64_t z = 0; z < 4; ++z)
+                 for (int64_t y = 0; y < 4; ++y)
+                   for (int64_t x = 0; x < 4; ++x) {
+                     const uint32_t b =
+                         m_index.find({cell[0] * 4 + x, cell[1] * 4 + y, cell[2] * 4 + z});
+                     if (b == kNoBrick) continue;
+                     const vec3 boxLo = brickBoxLo(m_atlas.coords[b], m_voxel);
+                     vec2 s = rayBoxClip(ray.origin, invDir, boxLo,
+                                         boxLo + float(BL_BRICK_CELLS) * m_voxel, ray.tMin);
+                     s.y = min(s.y, ray.tMax);
+                     if (s.x > s.y) continue;
+                     span.tMin = min(span.tMin, s.x);
+                     span.tMax = max(span.tMax, s.y);
+                   }
+               if (span.tMin > span.tMax) return true;
+               return state.visit(span, invDir, *m_coarseSampler, j, leafCount + j, true,
                                   brickBoxLo(coarse.coords[j], coarseVoxel), coarseVoxel,
                                   coarseInvVoxel, m_coarseParams);
              }

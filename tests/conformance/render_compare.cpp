@@ -39,7 +39,8 @@ Result<GpuRenderResult> renderWith(const vk::Device& device, const vk::GpuBuild&
 }
 }  // namespace
 
-BothImages renderBoth(const Scene& scene, TracePath path, render::View view) {
+BothImages renderBoth(const Scene& scene, TracePath path, render::View view,
+                      const RenderCase& rc) {
   BothImages out;
   GpuBackend* gpuBackend = backend();
   if (!gpuBackend) return out;
@@ -50,30 +51,35 @@ BothImages renderBoth(const Scene& scene, TracePath path, render::View view) {
               "")
         << "lavapipe has ray queries and the ray-tracing pipeline";
   }
-  auto built = gpuBackend->build(scene, BuildOptions{}, {});
+  BuildOptions options;
+  options.lod = rc.lod || rc.buildLod;
+  auto built = gpuBackend->build(scene, options, {});
   EXPECT_TRUE(built.ok()) << (built.ok() ? "" : built.error());
   if (!built.ok()) return out;
   out.atlas = std::move(built->atlas);
   if (view == render::View::Edits) {
     // A GPU build's atlas has no per-brick edit counts (the GPU trace reads them from its
     // brick records); the CPU reference's atlas, the same bricks in the same order, has.
-    auto reference = reference::construct(scene, BuildOptions{});
+    auto reference = reference::construct(scene, options);
     EXPECT_TRUE(reference.ok()) << (reference.ok() ? "" : reference.error());
     if (!reference.ok()) return out;
     EXPECT_EQ(reference->atlas.coords, out.atlas.coords) << "the CPU and GPU bricks differ";
     out.atlas.editCounts = reference->atlas.editCounts;
+    if (options.lod) out.atlas.coarser[0].editCounts = reference->atlas.coarser[0].editCounts;
   }
   const vk::GpuBuild* build = vulkan().lastBuild();
   EXPECT_NE(build, nullptr);
   if (!build) return out;
 
-  out.camera =
-      scene.camera ? *scene.camera : render::defaultCamera(out.atlas, kRenderWidth, kRenderHeight);
+  out.camera = rc.camera  ? *rc.camera
+               : scene.camera ? *scene.camera
+                              : render::defaultCamera(out.atlas, rc.width, rc.height);
   render::RenderOptions ro;
-  ro.width = kRenderWidth;
-  ro.height = kRenderHeight;
+  ro.width = rc.width;
+  ro.height = rc.height;
   ro.camera = out.camera;
   ro.view = view;
+  ro.lod = rc.lod;
   out.cpu = render::renderAtlas(out.atlas, ro);
 
   auto step = render::planRenderStep(render::renderStepInput(
@@ -120,11 +126,12 @@ BothImages expectMatchesCpu(const Scene& scene, TracePath path, render::View vie
   return r;
 }
 
-void expectSameHits(const BothImages& r, const std::string& what) {
+void expectSameHits(const BothImages& r, const std::string& what, double depthVoxels,
+                    double minHits) {
   SCOPED_TRACE(what);
   ASSERT_TRUE(r.ok);
   ASSERT_EQ(r.gpu.pixels.size(), r.cpu.depth.size());
-  const float halfVoxel = float(0.5 * r.atlas.voxelSize);
+  const float tolerance = float(depthVoxels * r.atlas.voxelSize);
   size_t disagree = 0, cpuOnly = 0, common = 0, farDepth = 0;
   float worst = 0;
   for (size_t i = 0; i < r.cpu.depth.size(); ++i) {
@@ -139,13 +146,13 @@ void expectSameHits(const BothImages& r, const std::string& what) {
     ++common;
     const float e = std::fabs(r.gpu.pixels[i].t - r.cpu.depth[i]);
     worst = std::max(worst, e);
-    if (!(e <= halfVoxel)) ++farDepth;
+    if (!(e <= tolerance)) ++farDepth;
   }
   const size_t n = r.cpu.depth.size();
-  EXPECT_GT(common, n / 20) << "the view should show the surface";
+  EXPECT_GT(double(common), minHits * double(n)) << "the view should show the surface";
   EXPECT_LE(double(disagree), 0.001 * double(n))
       << disagree << " of " << n << " pixels differ in hit/miss";
-  EXPECT_EQ(farDepth, 0u) << "worst depth difference " << worst << " (half a voxel: " << halfVoxel
+  EXPECT_EQ(farDepth, 0u) << "worst depth difference " << worst << " (tolerance: " << tolerance
                           << ")";
   EXPECT_EQ(r.gpu.hitPixels, uint64_t(common + (disagree - cpuOnly)));
   std::printf(

@@ -2,6 +2,7 @@
 // it with one of the Vulkan trace paths and with the CPU renderer (core/render) on the same
 // atlas (the GPU build's, read back), camera and image size, and compare the two.
 #pragma once
+#include <optional>
 #include <string>
 
 #include "backends/vulkan/render.h"
@@ -22,13 +23,24 @@ struct BothImages {
   bool ok = false;
 };
 
+// What else a render case sets: LOD (a build with coarse bricks, rendered with them: the
+// compute path), a camera other than the scene's (or the one framing the bricks), the size.
+struct RenderCase {
+  bool lod = false;
+  std::optional<Camera> camera;
+  int width = kRenderWidth, height = kRenderHeight;
+  bool buildLod = false;  // build coarse bricks even when the render does not sample them
+};
+
 // `path` RayQuery, Pipeline (the device must have it: lavapipe has both) or Compute.
 BothImages renderBoth(const Scene& scene, TracePath path,
-                      render::View view = render::View::Shaded);
+                      render::View view = render::View::Shaded, const RenderCase& c = {});
 
-// Hit masks agree on >= 99.9% of pixels; depths within half a voxel on common hits; the GPU's
-// hit count is its own mask's.
-void expectSameHits(const BothImages& r, const std::string& what);
+// Hit masks agree on >= 99.9% of pixels; depths within `depthVoxels` voxels (default half a
+// voxel) on common hits; the GPU's hit count is its own mask's; the view shows the surface on
+// more than `minHits` of the pixels.
+void expectSameHits(const BothImages& r, const std::string& what, double depthVoxels = 0.5,
+                    double minHits = 0.05);
 
 // scenes/<name> (a failed load fails the test and gives an empty scene).
 Scene bundledScene(const std::string& name);
