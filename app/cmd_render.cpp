@@ -185,7 +185,7 @@ int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::Rend
       "%s: %dx%d %s (%s %s, %s), %s, %s (%.1f%%), %s, "
       "%.2f Mrays/s, %s %d ms\n",
       out.c_str(), img.width, img.height, render::viewName(ro.view), backend.name().c_str(),
-      pathName, device.c_str(), plural(atlas.brickCount(), "brick").c_str(),
+      ro.lod ? (std::string(pathName) + " + LOD").c_str() : pathName, device.c_str(), plural(atlas.brickCount(), "brick").c_str(),
       plural(img.hitPixels, "hit pixel").c_str(), 100.0 * double(img.hitPixels) / pixels,
       times.c_str(), raysPerSecond / 1e6, buildMs ? "build" : "read + upload",
       int(buildMs.value_or(readMs.value_or(0)) + 0.5));
@@ -421,8 +421,9 @@ int cmdRender(const Args& args) {
     std::printf("%s\n", json.dump(renderJson(r, input, *out, atlas, ro)).c_str());
     return 0;
   }
-  std::printf("%s: %dx%d %s, %s, %s (%.1f%%), %.0f ms (%.2f Mrays/s)%s\n", out->c_str(), img.width,
-              img.height, render::viewName(ro.view), plural(atlas.brickCount(), "brick").c_str(),
+  std::printf("%s: %dx%d %s%s, %s, %s (%.1f%%), %.0f ms (%.2f Mrays/s)%s\n", out->c_str(),
+              img.width, img.height, render::viewName(ro.view), ro.lod ? " + LOD" : "",
+              plural(atlas.brickCount(), "brick").c_str(),
               plural(img.hitPixels, "hit pixel").c_str(), 100.0 * double(img.hitPixels) / pixels,
               img.milliseconds, raysPerSecond / 1e6,
               isAtlas ? "" : (", build " + std::to_string(int(buildMs + 0.5)) + " ms").c_str());

@@ -516,3 +516,35 @@ int main(int argc, char** argv) {
   ::testing::AddGlobalTestEnvironment(new XvfbEnvironment);
   return RUN_ALL_TESTS();
 }
+
+// LOD in the viewer (--lod on, the panel's checkbox; the compute path): the level view of the
+// colonnade shows its far part coarse, as `render --lod on --view level` does.
+TEST(Viewer, LodMatchesRenderWithLod) {
+  const std::string colonnade = std::string(BL_SOURCE_DIR) + "/scenes/colonnade.json";
+  const std::string script = writeFile("viewer_lod.txt", "1 view level\n");
+  const std::string shot = kOut + "/viewer_lod.png", ref = kOut + "/viewer_lod_ref.png";
+  std::remove(shot.c_str());
+  std::remove(ref.c_str());
+  CliRun v = run("view " + colonnade + " --lod on --frames 3 --screenshot " + shot +
+                     " --width 320 --height 180 --no-ui --validation --script " + script,
+                 "DISPLAY=" + XvfbEnvironment::display());
+  ASSERT_EQ(v.exitCode, 0) << v.output;
+  EXPECT_EQ(v.output.find("vulkan error"), std::string::npos) << v.output;
+  CliRun r = run("render " + colonnade +
+                     " --backend vulkan --lod on --view level --width 320 --height 180 --out " + ref,
+                 "");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  Png a = readPng(shot), b = readPng(ref);
+  ASSERT_EQ(a.w, 320);
+  ASSERT_EQ(b.w, 320);
+  EXPECT_GE(fractionClose(a, b, 2), 0.99);
+  size_t orange = 0;  // levelColor: coarse hits are orange (red above blue)
+  for (size_t i = 0; i + 3 < a.rgba.size(); i += 4) orange += a.rgba[i] > a.rgba[i + 2] + 40;
+  EXPECT_GT(orange, 20u) << "coarse bricks in the far part";
+}
+
+TEST(Viewer, LodNeedsTheComputePath) {
+  CliRun v = view("--lod on --trace rayquery --frames 1 --no-ui");
+  EXPECT_EQ(v.exitCode, 2) << v.output;
+  EXPECT_NE(v.output.find("--lod on needs --trace compute"), std::string::npos) << v.output;
+}
