@@ -78,6 +78,14 @@ $bl bench /tmp/drops.json --backend vulkan --eval-kernel "$kernel" --voxel-sizes
 $bl bench /tmp/drops.json --backend vulkan --eval-kernel "$kernel" --voxel-sizes "$voxels" --runs "${RUNS:-5}" --no-uncull \
   --render "${RENDER:-3840x2160}" --no-shadows --json-out "$out/bench_primary.json" \
   > "$out/bench_primary.md" 2>>"$out/errors.txt"
+# Issue 14: the compute trace path at the same sizes, primary rays only, without and with LOD
+# (the builds then also evaluate the coarse bricks), beside the pipeline rows above.
+$bl bench /tmp/drops.json --backend vulkan --eval-kernel "$kernel" --voxel-sizes "$voxels" --runs "${RUNS:-5}" --no-uncull \
+  --render "${RENDER:-3840x2160}" --no-shadows --trace compute --json-out "$out/bench_compute.json" \
+  > "$out/bench_compute.md" 2>>"$out/errors.txt"
+$bl bench /tmp/drops.json --backend vulkan --eval-kernel "$kernel" --voxel-sizes "$voxels" --runs "${RUNS:-5}" --no-uncull \
+  --render "${RENDER:-3840x2160}" --no-shadows --trace compute --lod on --json-out "$out/bench_compute_lod.json" \
+  > "$out/bench_compute_lod.md" 2>>"$out/errors.txt"
 # Past the seed's table, culled only (unculled evaluation would take seconds to minutes a run:
 # 1.8M bricks x 1024 edits, or 65535 edits a brick), fewer runs.
 large_runs=${LARGE_RUNS:-2}
@@ -99,7 +107,7 @@ done
   done
   echo ']}'
 } > "$dest/bench_large.json"
-cat "$out/bench.md" "$out/bench_primary.md" "$out/bench_large.md"
+cat "$out/bench.md" "$out/bench_primary.md" "$out/bench_compute.md" "$out/bench_compute_lod.md" "$out/bench_large.md"
 # Pictures for docs/: the drops scene at 0.014 and the default scene, 1920 x 1080.
 $bl render /tmp/drops.json --backend vulkan --voxel-size 0.014 --width 1920 --height 1080 \
   --out "$out/drops_gpu.png" 2>>"$out/errors.txt"

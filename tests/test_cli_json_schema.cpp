@@ -73,9 +73,9 @@ TEST(CliJsonSchema, BuildHasTheSameKeysOnCpuAndVulkan) {
 // --lod: the same keys again (coarse_bricks, coarse_memory_bytes are null without it), the
 // same coarse figures on both backends.
 TEST(CliJsonSchema, BuildWithLodHasTheSameKeysAndCoarseFigures) {
-  expectSameKeys("build " + kScene + " --voxel-size 0.05 --lod --json");
-  const auto cpu = runJson("build " + kScene + " --voxel-size 0.05 --lod --json --backend cpu");
-  const auto gpu = runJson("build " + kScene + " --voxel-size 0.05 --lod --json --backend vulkan");
+  expectSameKeys("build " + kScene + " --voxel-size 0.05 --lod on --json");
+  const auto cpu = runJson("build " + kScene + " --voxel-size 0.05 --lod on --json --backend cpu");
+  const auto gpu = runJson("build " + kScene + " --voxel-size 0.05 --lod on --json --backend vulkan");
   ASSERT_TRUE(cpu["coarse_bricks"].is_number()) << cpu.dump();
   EXPECT_GT(cpu["coarse_bricks"].get<uint64_t>(), 0u);
   EXPECT_EQ(cpu["coarse_bricks"], gpu["coarse_bricks"]);
