@@ -37,6 +37,17 @@ function(bl_target_defaults target)
   endif()
 endfunction()
 
+# A D3D12 target's DirectX-Headers (Debian directx-headers-dev, BL_DIRECTX_HEADERS_DIR): directx/
+# and dxguids/, never all of /usr/include (MinGW's own d3d12.h is older and has no DXR types).
+# Nothing without the variable (MSVC: the Windows SDK's headers).
+function(bl_use_directx_headers target)
+  if(BL_DIRECTX_HEADERS_DIR)
+    target_include_directories(${target} SYSTEM PRIVATE ${BL_DIRECTX_HEADERS_DIR}/directx
+                                                        ${BL_DIRECTX_HEADERS_DIR}/dxguids)
+    target_compile_definitions(${target} PRIVATE BL_USE_DXGUIDS=1)
+  endif()
+endfunction()
+
 # Sanitizers on every target (ci/test.sh's second build: -DBL_SANITIZE=address,undefined). Any
 # report is fatal (-fno-sanitize-recover), so a test that trips one fails.
 set(BL_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")

@@ -65,11 +65,7 @@ if(CMAKE_CROSSCOMPILING AND BL_WITH_D3D12 AND BL_CROSS_HEADERS_DIR
                                                             ${BL_CROSS_HEADERS_DIR}/imgui/backends)
   target_compile_definitions(bl_viewer_check PRIVATE BL_HAVE_VIEWER=1 BL_HAVE_D3D12=1
                                                      BL_HAVE_D3D12_PRESENTER=1 BL_HAVE_VULKAN=1)
-  if(BL_DIRECTX_HEADERS_DIR)  # as bl_d3d12 (backends/d3d12/CMakeLists.txt)
-    target_include_directories(bl_viewer_check SYSTEM PRIVATE ${BL_DIRECTX_HEADERS_DIR}/directx
-                                                              ${BL_DIRECTX_HEADERS_DIR}/dxguids)
-    target_compile_definitions(bl_viewer_check PRIVATE BL_USE_DXGUIDS=1)
-  endif()
+  bl_use_directx_headers(bl_viewer_check)
   target_link_libraries(bl_viewer_check PRIVATE bl_d3d12 bl_core)
   bl_target_defaults(bl_viewer_check)
 endif()

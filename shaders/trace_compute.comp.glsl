@@ -28,6 +28,19 @@ uint traceLeafCount() { return cells[3]; }  // TraceCellGrid.leafBricks
 #include "lib/hierarchy.h"
 #include "lib/trace_cells.h"
 
+// The lowest slot of a cell mask's rest (lo: slots 0-31, hi: 32-63; not both 0), taken out.
+uint popSlot(inout uint restLo, inout uint restHi) {
+  uint slot;
+  if (restLo != 0u) {
+    slot = uint(findLSB(restLo));
+    restLo &= restLo - 1u;
+  } else {
+    slot = 32u + uint(findLSB(restHi));
+    restHi &= restHi - 1u;
+  }
+  return slot;
+}
+
 // Traces o + t * dir for t in [tMin, tMax], with the CPU tracer's rules.
 TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   TraceParams params = defaultTraceParams(pc.voxelSize);
@@ -83,14 +96,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
         float spanLo = kInf, spanHi = -kInf;
         uint restLo = maskLo & inBox.x, restHi = maskHi & inBox.y;
         while ((restLo | restHi) != 0u) {
-          uint slot;
-          if (restLo != 0u) {
-            slot = uint(findLSB(restLo));
-            restLo &= restLo - 1u;
-          } else {
-            slot = 32u + uint(findLSB(restHi));
-            restHi &= restHi - 1u;
-          }
+          const uint slot = popSlot(restLo, restHi);
           vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.voxelSize;
           vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);
           s.y = min(s.y, tMax);
@@ -113,14 +119,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
           // first + the leaves below it.
           uint restLo = maskLo & inBox.x, restHi = maskHi & inBox.y;
           while ((restLo | restHi) != 0u) {
-            uint slot;
-            if (restLo != 0u) {
-              slot = uint(findLSB(restLo));
-              restLo &= restLo - 1u;
-            } else {
-              slot = 32u + uint(findLSB(restHi));
-              restHi &= restHi - 1u;
-            }
+            const uint slot = popSlot(restLo, restHi);
             uint b = first + cellLeavesBelow(maskLo, maskHi, slot);
             vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.voxelSize;
             vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);

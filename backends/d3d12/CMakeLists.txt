@@ -17,13 +17,7 @@ if(BL_WITH_D3D12)
   list(TRANSFORM BL_D3D12_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
   add_library(bl_d3d12 STATIC ${BL_D3D12_SOURCES})
   target_link_libraries(bl_d3d12 PUBLIC bl_d3d12_layout bl_core PRIVATE bl_hlsl d3d12 dxgi ole32)
-  if(BL_DIRECTX_HEADERS_DIR)
-    # DirectX-Headers (Debian directx-headers-dev): directx/ and dxguids/, never all of
-    # /usr/include (MinGW's own d3d12.h is older and has no DXR types).
-    target_include_directories(bl_d3d12 SYSTEM PRIVATE ${BL_DIRECTX_HEADERS_DIR}/directx
-                                                       ${BL_DIRECTX_HEADERS_DIR}/dxguids)
-    target_compile_definitions(bl_d3d12 PRIVATE BL_USE_DXGUIDS=1)
-  endif()
+  bl_use_directx_headers(bl_d3d12)
   bl_target_defaults(bl_d3d12)
 endif()
 
@@ -35,10 +29,6 @@ if(BL_VIEWER_D3D12)
   add_library(bl_d3d12_present STATIC ${CMAKE_CURRENT_SOURCE_DIR}/ui_pass.cpp
                                       ${CMAKE_CURRENT_SOURCE_DIR}/window_presenter.cpp)
   target_link_libraries(bl_d3d12_present PUBLIC bl_d3d12 glfw imgui::imgui)
-  if(BL_DIRECTX_HEADERS_DIR)
-    target_include_directories(bl_d3d12_present SYSTEM PRIVATE ${BL_DIRECTX_HEADERS_DIR}/directx
-                                                               ${BL_DIRECTX_HEADERS_DIR}/dxguids)
-    target_compile_definitions(bl_d3d12_present PRIVATE BL_USE_DXGUIDS=1)
-  endif()
+  bl_use_directx_headers(bl_d3d12_present)
   bl_target_defaults(bl_d3d12_present)
 endif()
