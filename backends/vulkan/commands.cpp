@@ -74,16 +74,21 @@ void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags src, VkAccessFlags 
 
 void imageLayoutBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
                         VkAccessFlags srcAccess, VkAccessFlags dstAccess,
-                        VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
+                        VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage,
+                        bool alsoMemory) {
   auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
-  ib.srcAccessMask = srcAccess;
+  ib.srcAccessMask = from == VK_IMAGE_LAYOUT_UNDEFINED ? 0 : srcAccess;
   ib.dstAccessMask = dstAccess;
   ib.oldLayout = from;
   ib.newLayout = to;
   ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   ib.image = image;
   ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &ib);
+  auto mb = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
+  mb.srcAccessMask = srcAccess;
+  mb.dstAccessMask = dstAccess;
+  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, alsoMemory ? 1 : 0, alsoMemory ? &mb : nullptr,
+                       0, nullptr, 1, &ib);
 }
 
 Result<std::unique_ptr<TimestampQueries>> TimestampQueries::create(const Device& device,

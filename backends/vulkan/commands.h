@@ -35,10 +35,13 @@ class CommandContext {
 // A global memory barrier between stages (construction's passes touch whole buffers).
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags src, VkAccessFlags srcAccess,
                    VkPipelineStageFlags dst, VkAccessFlags dstAccess);
-// A layout transition of a whole single-mip, single-layer colour image, and nothing else.
+// A layout transition of a whole single-mip, single-layer colour image (from UNDEFINED: no source
+// access, the contents are discarded); with `alsoMemory`, in the same barrier a global memory
+// barrier of the same accesses (the buffers a pass wrote beside the image).
 void imageLayoutBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
                         VkAccessFlags srcAccess, VkAccessFlags dstAccess,
-                        VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage);
+                        VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage,
+                        bool alsoMemory = false);
 
 class TimestampQueries {
  public:

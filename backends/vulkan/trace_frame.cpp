@@ -82,25 +82,6 @@ class ColorImage {
   VkImageView m_view = VK_NULL_HANDLE;
 };
 
-// The colour image from `from` to `to`, with a global barrier from `src` (access, stage) to
-// `dst` (access, stage) beside it.
-void colorBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
-                  VkAccessFlags srcAccess, VkAccessFlags dstAccess, VkPipelineStageFlags srcStage,
-                  VkPipelineStageFlags dstStage) {
-  auto ib = vkStruct<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
-  ib.srcAccessMask = from == VK_IMAGE_LAYOUT_UNDEFINED ? 0 : srcAccess;
-  ib.dstAccessMask = dstAccess;
-  ib.oldLayout = from;
-  ib.newLayout = to;
-  ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  ib.image = image;
-  ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  auto mb = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
-  mb.srcAccessMask = srcAccess;
-  mb.dstAccessMask = dstAccess;
-  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 1, &mb, 0, nullptr, 1, &ib);
-}
-
 }  // namespace
 
 Result<std::unique_ptr<TraceLayout>> TraceLayout::create(const Device& device,
@@ -310,18 +291,19 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
   beginLabel(cmd, label.c_str());
   // The colour image to GENERAL for the shader's writes; also the construction's atlas writes
   // (an earlier submission) -> sampling.
-  colorBarrier(cmd, color.image(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-               VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
-               VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, traceStage);
+  imageLayoutBarrier(cmd, color.image(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                     VK_ACCESS_SHADER_WRITE_BIT,
+                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, traceStage, true);
   recordTrace(cmd, set);
   endLabel(cmd);
   if (queries) queries->write(cmd, 2);
 
   beginLabel(cmd, "read image");
   // Shader writes -> copies; the image to TRANSFER_SRC_OPTIMAL for its copy.
-  colorBarrier(cmd, color.image(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-               VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT, traceStage,
-               VK_PIPELINE_STAGE_TRANSFER_BIT);
+  imageLayoutBarrier(cmd, color.image(), VK_IMAGE_LAYOUT_GENERAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_SHADER_WRITE_BIT,
+                     VK_ACCESS_TRANSFER_READ_BIT, traceStage, VK_PIPELINE_STAGE_TRANSFER_BIT, true);
   if (readback) {
     VkBufferCopy region{0, 0, pixelBytes};
     vkCmdCopyBuffer(cmd, pixelBuffer->handle(), readback->handle(), 1, &region);
