@@ -550,7 +550,8 @@ int run(const ViewerOptions& o) {
     ro.height = int(presenter.height());
     ro.camera = orbit.camera();
     ro.view = controls.view;
-    ro.lod = controls.lod && controls.tracePath == kPanelCompute;  // (the build has them)
+    // LOD where the shown build has coarse bricks (a failed rebuild keeps the one before).
+    ro.lod = controls.lod && controls.tracePath == kPanelCompute && !shown.atlas.coarser.empty();
     auto step = backend.planRender(shown.atlas, ro);
     if (!step) return fail(step.failure());
 
