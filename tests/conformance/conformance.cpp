@@ -3,10 +3,12 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "backends/vulkan/construction.h"
 #include "core/atlas_diff.h"
 #include "core/passes/pass_list.h"
+#include "core/scene_json.h"
 #include "shaders/lib/aabb.h"
 
 namespace bl::conformance {
@@ -71,6 +73,18 @@ std::string firstDifference(const BrickAtlas& a, const BrickAtlas& b) {
 }
 
 }  // namespace
+
+std::vector<BundledScene> bundledSceneFiles() {
+  std::vector<BundledScene> out;
+  for (const auto& entry : std::filesystem::directory_iterator(BL_SOURCE_DIR "/scenes")) {
+    if (entry.path().extension() != ".json") continue;
+    auto scene = loadScene(entry.path().string());
+    EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error());
+    if (scene.ok()) out.push_back({entry.path().filename().string(), std::move(*scene)});
+  }
+  EXPECT_GE(out.size(), 3u) << "scenes/ holds the bundled scenes";
+  return out;
+}
 
 size_t expectSameBuild(const Scene& scene, const BuildOptions& options, const std::string& what) {
   SCOPED_TRACE(what);

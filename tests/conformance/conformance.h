@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "backends/vulkan/vulkan_backend.h"
 #include "core/gpu/gpu_backend.h"
@@ -21,6 +22,13 @@ vk::VulkanReplayer& vulkan();
 // same per-level brick and list counts, the same edits-per-brick statistics, and GPU AABBs equal
 // to shaders/lib/aabb.h evaluated in C++. Returns the leaf brick count.
 size_t expectSameBuild(const Scene& scene, const BuildOptions& options, const std::string& what);
+
+// Every scenes/*.json (the file name and the scene); a file that does not load fails the test.
+struct BundledScene {
+  std::string name;
+  Scene scene;
+};
+std::vector<BundledScene> bundledSceneFiles();
 
 // Validation errors so far must not grow during a test: call at the start, check at the end.
 class ValidationScope {

@@ -10,22 +10,16 @@ namespace bl::conformance {
 
 TEST(Bundled, EverySceneFileIsByteIdentical) {
   ValidationScope scope;
-  size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(BL_SOURCE_DIR "/scenes")) {
-    if (entry.path().extension() != ".json") continue;
-    auto scene = loadScene(entry.path().string());
-    ASSERT_TRUE(scene.ok()) << scene.error();
+  for (const auto& [name, scene] : bundledSceneFiles()) {
     for (bool cull : {true, false}) {
       BuildOptions o;
       o.cull = cull;
       // --no-cull evaluates every edit everywhere: coarser voxels keep lavapipe's time low.
-      if (!cull) o.voxelSize = scene->voxelSize * 2;
-      size_t bricks = expectSameBuild(*scene, o, entry.path().filename().string() + (cull ? "" : " --no-cull"));
-      EXPECT_GT(bricks, 100u) << entry.path();
+      if (!cull) o.voxelSize = scene.voxelSize * 2;
+      size_t bricks = expectSameBuild(scene, o, name + (cull ? "" : " --no-cull"));
+      EXPECT_GT(bricks, 100u) << name;
     }
-    ++files;
   }
-  EXPECT_GE(files, 3u);
 }
 
 TEST(Bundled, DropsBenchmarkSceneIsByteIdentical) {

@@ -32,22 +32,15 @@ uint32_t lastCoarseCount() {
 TEST(Lod, BundledScenesAreByteIdentical) {
   ValidationScope scope;
   ASSERT_TRUE(backend());
-  size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(BL_SOURCE_DIR "/scenes")) {
-    if (entry.path().extension() != ".json") continue;
-    auto scene = loadScene(entry.path().string());
-    ASSERT_TRUE(scene.ok()) << scene.error();
-    const std::string name = entry.path().filename().string();
+  for (const auto& [name, scene] : bundledSceneFiles()) {
     // 8 bits with colour at the scene's voxel size; 16 bits without colour, coarser.
-    expectSameBuild(*scene, lod(8, true), name + " lod");
+    expectSameBuild(scene, lod(8, true), name + " lod");
     EXPECT_GT(lastCoarseCount(), 10u) << name;
     BuildOptions o = lod(16, false);
-    o.voxelSize = scene->voxelSize * 1.5;
-    expectSameBuild(*scene, o, name + " lod, 16-bit, no colour");
+    o.voxelSize = scene.voxelSize * 1.5;
+    expectSameBuild(scene, o, name + " lod, 16-bit, no colour");
     if (HasFailure()) return;
-    ++files;
   }
-  EXPECT_GE(files, 3u);
 }
 
 TEST(Lod, RandomScenesAreByteIdentical) {

@@ -51,15 +51,8 @@ size_t expectSameMesh(const Scene& scene, BuildOptions o, const std::string& wha
 TEST(MeshGpu, BundledScenesGiveTheCpuVerticesBitForBit) {
   ValidationScope scope;
   ASSERT_TRUE(backend());
-  size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(BL_SOURCE_DIR "/scenes")) {
-    if (entry.path().extension() != ".json") continue;
-    auto scene = loadScene(entry.path().string());
-    ASSERT_TRUE(scene.ok()) << scene.error();
-    EXPECT_GT(expectSameMesh(*scene, BuildOptions{}, entry.path().filename().string()), 1000u);
-    ++files;
-  }
-  EXPECT_GE(files, 3u);
+  for (const auto& [name, scene] : bundledSceneFiles())
+    EXPECT_GT(expectSameMesh(scene, BuildOptions{}, name), 1000u);
 }
 
 Scene defaultScene() {
