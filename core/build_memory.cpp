@@ -87,11 +87,15 @@ Status checkCpuBuildMemory(const Scene& scene, const BuildOptions& options, bool
   std::string fits;
   if (need(0) > double(limit.bytes)) {
     fits = "no budget fits (even one brick a level needs " + bytesText(uint64_t(need(0))) + ")";
-  } else {                    // the largest scale of both budgets that fits: bisection in log space
+  } else {
+    // The largest scale of both budgets that fits, by bisection in log space, in 98% of the
+    // limit: what a process has in use differs a little from run to run (an address-space limit
+    // counts it), and the suggestion must still fit when it is run.
+    const double room = 0.98 * double(limit.bytes);
     double lo = -60, hi = 0;  // log2 of the scale; 2^-60 x any budget < 1 (need(0) fits)
     for (int i = 0; i < 80; ++i) {
       const double mid = (lo + hi) / 2;
-      (need(std::exp2(mid)) <= double(limit.bytes) ? lo : hi) = mid;
+      (need(std::exp2(mid)) <= room ? lo : hi) = mid;
     }
     const double s = std::exp2(lo);
     char buf[160];
