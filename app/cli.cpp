@@ -77,6 +77,7 @@ struct CommandLine::Impl {
   std::deque<std::optional<double>> numbers;
   std::deque<std::optional<uint64_t>> counts;
   std::deque<std::optional<std::array<double, 3>>> vec3s;
+  std::deque<std::optional<bool>> switches;
   std::deque<std::vector<std::string>> positionals;
   std::vector<std::function<void()>> afterParse;
   std::vector<std::string> optionNames;  // for "did you mean"
@@ -129,6 +130,15 @@ const std::optional<std::string>& CommandLine::text(const std::string& name,
                                                     const std::string& help) {
   auto& slot = m_impl->texts.emplace_back();
   m_impl->addValue(name, valueName, help, [&slot](const std::string& v) { slot = v; });
+  return slot;
+}
+
+const std::optional<bool>& CommandLine::onOff(const std::string& name, const std::string& help) {
+  auto& slot = m_impl->switches.emplace_back();
+  m_impl->addValue(name, "on|off", help, [this, &slot, name](const std::string& v) {
+    if (v != "on" && v != "off") return setError(name + " must be on or off");
+    slot = v == "on";
+  });
   return slot;
 }
 

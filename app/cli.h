@@ -52,6 +52,8 @@ class CommandLine {
                                        const std::string& help, uint64_t lo, uint64_t hi);
   const std::optional<std::array<double, 3>>& vec3(const std::string& name,
                                                    const std::string& help);  // "x,y,z"
+  // `on` (true) or `off` (false); anything else is the error "NAME must be on or off".
+  const std::optional<bool>& onOff(const std::string& name, const std::string& help);
   // The positional arguments (any number; the command checks how many it takes). `-` is one.
   const std::vector<std::string>& positionals(const std::string& name, const std::string& help);
   // Runs after every value is read, in the order added: checks between options.

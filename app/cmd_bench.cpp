@@ -136,10 +136,10 @@ int cmdBench(const Args& args) {
   const bool& noShadows = cl.flag("--no-shadows",
                                   "with --render: primary rays only (no shadow ray), as the seed\n"
                                   "timed");
-  const auto& lodName = cl.text("--lod", "on|off",
-                                "on: the builds also evaluate the coarse bricks (timed with\n"
-                                "them) and --render samples them far away (render --lod; the\n"
-                                "compute trace path). Default off");
+  const auto& lodSwitch = cl.onOff("--lod",
+                                   "on: the builds also evaluate the coarse bricks (timed with\n"
+                                   "them) and --render samples them far away (render --lod; the\n"
+                                   "compute trace path). Default off");
   const JsonFlags json = jsonOptions(cl,
                                      "one JSON object instead of the tables (keys:\n"
                                      "docs/FORMATS.md, the same on every backend)");
@@ -176,8 +176,7 @@ int cmdBench(const Args& args) {
   }
   if (!cl.failed() && renderOut && !renderSize) cl.setError("--render-out needs --render WxH");
   if (!cl.failed() && traceName && !renderSize) cl.setError("--trace needs --render WxH");
-  if (lodName && *lodName != "on" && *lodName != "off") cl.setError("--lod must be on or off");
-  const bool lod = lodName && *lodName == "on";
+  const bool lod = lodSwitch.value_or(false);
   if (!cl.failed() && noShadows && !renderSize) cl.setError("--no-shadows needs --render WxH");
   if (cl.failed()) return cl.fail();
   if (jsonOut) {  // fail now, not after the runs
@@ -205,6 +204,14 @@ int cmdBench(const Args& args) {
   TracePath trace = TracePath::Auto;
   if (traceName) {
     auto t = parseTracePath(*traceName);
+    if (!t) {
+      std::fprintf(stderr, "bricklayer bench: %s\n", t.error().c_str());
+      return 2;
+    }
+    trace = *t;
+  }
+  if (lod && renderSize) {  // before any build: the path that samples the coarse bricks
+    auto t = lodTracePath(trace);
     if (!t) {
       std::fprintf(stderr, "bricklayer bench: %s\n", t.error().c_str());
       return 2;

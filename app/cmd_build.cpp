@@ -35,11 +35,11 @@ int cmdBuild(const Args& args) {
   const bool& noColor = cl.flag("--no-color",
                                 "store distances only (no RGBA8 colour per sample;\n"
                                 "a version-1 .brk)");
-  const auto& lodName =
-      cl.text("--lod", "on|off",
-              "on: also evaluate a coarse brick (samples 4 voxels apart) for every\n"
-              "brick of the level above the leaves; reported only (coarse_bricks,\n"
-              "coarse_memory_bytes): .brk files store no coarse bricks (default off)");
+  const auto& lod =
+      cl.onOff("--lod",
+               "on: also evaluate a coarse brick (samples 4 voxels apart) for every\n"
+               "brick of the level above the leaves; reported only (coarse_bricks,\n"
+               "coarse_memory_bytes): .brk files store no coarse bricks (default off)");
   const auto& out = cl.text("--out", "F.brk",
                             "write the atlas (format: docs/FORMATS.md); - writes it to stdout\n"
                             "(the summary then goes to stderr)");
@@ -65,8 +65,7 @@ int cmdBuild(const Args& args) {
   if (auto exit = cl.parse(args)) return *exit;
   options.cull = !noCull;
   options.color = !noColor;
-  if (lodName && *lodName != "on" && *lodName != "off") cl.setError("--lod must be on or off");
-  options.lod = lodName && *lodName == "on";
+  options.lod = lod.value_or(false);
   if (pos.size() != 1) cl.setError("expects exactly one SCENE.json (see --help)");
   if (!cl.failed() && band && !(*band > 0 && *band <= 6))
     cl.setError("--band must be in (0, 6] voxels");

@@ -182,10 +182,10 @@ int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::Rend
             fixed(tr.min, 2) + " / " + fixed(tr.median, 2) + " ms (min / median of " +
             plural(runs, "run") + ")";
   std::printf(
-      "%s: %dx%d %s (%s %s, %s), %s, %s (%.1f%%), %s, "
+      "%s: %dx%d %s (%s %s%s, %s), %s, %s (%.1f%%), %s, "
       "%.2f Mrays/s, %s %d ms\n",
       out.c_str(), img.width, img.height, render::viewName(ro.view), backend.name().c_str(),
-      ro.lod ? (std::string(pathName) + " + LOD").c_str() : pathName, device.c_str(), plural(atlas.brickCount(), "brick").c_str(),
+      pathName, ro.lod ? " + LOD" : "", device.c_str(), plural(atlas.brickCount(), "brick").c_str(),
       plural(img.hitPixels, "hit pixel").c_str(), 100.0 * double(img.hitPixels) / pixels,
       times.c_str(), raysPerSecond / 1e6, buildMs ? "build" : "read + upload",
       int(buildMs.value_or(readMs.value_or(0)) + 0.5));
@@ -220,13 +220,13 @@ int cmdRender(const Args& args) {
   const auto& voxelSize =
       voxelSizeOption(cl, "build the scene at this voxel size (scene files only)");
   const bool& noShadows = cl.flag("--no-shadows", "shaded view without the shadow ray");
-  const auto& lodName =
-      cl.text("--lod", "on|off",
-              "on: the build also evaluates a coarse brick per brick of the level\n"
-              "above the leaves, and a ray samples it instead of the leaves where\n"
-              "its pixel is at least a coarse voxel (4 voxels) wide: fewer steps\n"
-              "far away. Scene files, the compute trace path and the CPU only\n"
-              "(default off: the leaves everywhere)");
+  const auto& lodSwitch =
+      cl.onOff("--lod",
+               "on: the build also evaluates a coarse brick per brick of the level\n"
+               "above the leaves, and a ray samples it instead of the leaves where\n"
+               "its pixel is at least a coarse voxel (4 voxels) wide: fewer steps\n"
+               "far away. Scene files, the compute trace path and the CPU only\n"
+               "(default off: the leaves everywhere)");
   const bool& legend = cl.flag("--legend",
                                "steps and edits views: draw the colour key (bottom left;\n"
                                "docs/VIEWER.md has the ramp)");
@@ -274,7 +274,6 @@ int cmdRender(const Args& args) {
       cl.setError("--view must be one of " + std::string(render::viewNames()) + " (got '" +
                   *viewName + "')");
   }
-  if (lodName && *lodName != "on" && *lodName != "off") cl.setError("--lod must be on or off");
   if (legend && view && !render::heatmapLegend(*view))
     cl.setError("--legend draws the key of a heatmap: use it with --view steps or edits");
   if (cl.failed()) return cl.fail();
@@ -283,7 +282,7 @@ int cmdRender(const Args& args) {
   if (isAtlas && view == render::View::Edits)
     return fail(
         "--view edits needs a SCENE.json: a .brk file does not store per-brick edit counts");
-  const bool lod = lodName && *lodName == "on";
+  const bool lod = lodSwitch.value_or(false);
   if (isAtlas && lod)
     return fail("--lod on needs a SCENE.json: a .brk file does not store the coarse bricks");
   if (isAtlas && voxelSize)
@@ -299,10 +298,11 @@ int cmdRender(const Args& args) {
     if (!t) return fail(t.error());
     trace = *t;
   }
-  if (lod && trace == TracePath::Auto) trace = TracePath::Compute;  // the one LOD path
-  if (lod && trace != TracePath::Compute)
-    return fail(std::string("--lod on needs --trace compute (") + tracePathName(trace) +
-                " traces the leaf bricks only)");
+  if (lod) {  // the one LOD path
+    auto t = lodTracePath(trace);
+    if (!t) return fail(t.error());
+    trace = *t;
+  }
   // The GPU path: a GPU backend whose device can trace on `trace` (auto falls back to the CPU).
   std::unique_ptr<ConstructionBackend> gpuOwner;
   GpuBackend* gpu = nullptr;

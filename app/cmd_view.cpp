@@ -9,6 +9,7 @@
 #include "app/backend_choice.h"
 #include "app/cli.h"
 #include "commands.h"
+#include "core/gpu/trace_path.h"
 #include "viewer/viewer.h"
 
 namespace bl::app {
@@ -32,9 +33,9 @@ int cmdView(const Args& args) {
       "Esc/Q quit");
   const auto& width = cl.count("--width", "W", "initial window width (default 960)");
   const auto& height = cl.count("--height", "H", "initial window height (default 540)");
-  const auto& vsync = cl.text("--vsync", "on|off",
-                              "present with vsync (FIFO, default) or without\n"
-                              "(mailbox/immediate)");
+  const auto& vsync = cl.onOff("--vsync",
+                               "present with vsync (FIFO, default) or without\n"
+                               "(mailbox/immediate)");
   const auto& frames = cl.count("--frames", "N",
                                 "run N frames, then exit (with --screenshot: for\n"
                                 "tests)");
@@ -54,9 +55,9 @@ int cmdView(const Args& args) {
   const auto& fov =
       cl.number("--fov", "deg", "initial vertical field of view (default: the scene's)");
   const auto& voxelSize = voxelSizeOption(cl, "build at this voxel size");
-  const auto& lod = cl.text("--lod", "on|off",
-                            "start with LOD on: coarse bricks where a pixel is at least a\n"
-                            "coarse voxel wide (the compute trace path; default off)");
+  const auto& lod = cl.onOff("--lod",
+                             "start with LOD on: coarse bricks where a pixel is at least a\n"
+                             "coarse voxel wide (the compute trace path; default off)");
   const auto& trace = cl.text("--trace", "P",
                               "auto | rayquery | pipeline | compute: the trace path (auto: ray\n"
                               "queries if the device has them, else the pipeline, else\n"
@@ -84,7 +85,6 @@ int cmdView(const Args& args) {
                 " (see bricklayer view --help)");
   if (width && (*width < 1 || *width > 16384)) cl.setError("--width must be 1..16384");
   if (height && (*height < 1 || *height > 16384)) cl.setError("--height must be 1..16384");
-  if (vsync && *vsync != "on" && *vsync != "off") cl.setError("--vsync must be on or off");
   if (screenshot && !frames) cl.setError("--screenshot needs --frames N (press P in the window)");
   if (shotFrame.has_value() != shotAt.has_value())
     cl.setError("--screenshot-frame K and --screenshot-at F.png go together");
@@ -100,9 +100,9 @@ int cmdView(const Args& args) {
   if (trace && *trace != "auto" && *trace != "rayquery" && *trace != "pipeline" &&
       *trace != "compute")
     cl.setError("--trace must be auto, rayquery, pipeline or compute");
-  if (lod && *lod != "on" && *lod != "off") cl.setError("--lod must be on or off");
-  if (lod && *lod == "on" && trace && *trace != "auto" && *trace != "compute")
-    cl.setError("--lod on needs --trace compute (" + *trace + " traces the leaf bricks only)");
+  if (lod.value_or(false) && !cl.failed())
+    if (auto path = lodTracePath(*parseTracePath(trace.value_or("auto"))); !path)
+      cl.setError(path.error());
   if (choice.name == "cpu") cl.setError("--backend cpu: the viewer runs on a GPU backend only");
   if (cl.failed()) return cl.fail();
   if (!backendCompiledIn(choice.name) && choice.name != "auto") {
@@ -124,7 +124,7 @@ int cmdView(const Args& args) {
   o.scenePath = inputs[0];
   if (width) o.width = int(*width);
   if (height) o.height = int(*height);
-  o.vsync = !vsync || *vsync == "on";
+  o.vsync = vsync.value_or(true);
   if (frames) o.frames = int(*frames);
   if (screenshot) o.screenshot = *screenshot;
   if (shotFrame) o.screenshotFrame = int(*shotFrame);
@@ -143,7 +143,7 @@ int cmdView(const Args& args) {
   }
   o.backend = choice;
   if (trace) o.trace = *trace;
-  o.lod = lod && *lod == "on";
+  o.lod = lod.value_or(false);
   if (o.lod) o.trace = "compute";
   o.noUi = noUi;
   o.printStats = printStats;

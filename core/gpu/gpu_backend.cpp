@@ -136,10 +136,9 @@ Result<GpuRenderRuns> GpuBackend::render(const BrickAtlas& atlas,
                                          const render::RenderOptions& options, TracePath path,
                                          int runs) {
   if (options.lod) {  // LOD: coarse bricks, which only the compute path samples
-    if (path == TracePath::Auto) path = TracePath::Compute;
-    if (path != TracePath::Compute)
-      return Error{std::string("--lod on needs the compute trace path (--trace compute): ") +
-                   tracePathName(path) + " traces the leaf bricks only"};
+    auto lodPath = lodTracePath(path);
+    if (!lodPath) return lodPath.failure();
+    path = *lodPath;
     const std::optional<KeptBuild> b = m_replayer->kept();
     if (!b || !b->plan->lod)
       return Error{"--lod on needs a build with coarse bricks (a scene built with LOD; .brk "
@@ -179,6 +178,12 @@ Result<TracePath> parseTracePath(const std::string& s) {
   if (s == "pipeline") return TracePath::Pipeline;
   if (s == "compute") return TracePath::Compute;
   return Error{"unknown trace path '" + s + "' (expected rayquery, pipeline, compute or auto)"};
+}
+
+Result<TracePath> lodTracePath(TracePath requested) {
+  if (requested == TracePath::Auto || requested == TracePath::Compute) return TracePath::Compute;
+  return Error{std::string("--lod on needs --trace compute (") + tracePathName(requested) +
+               " traces the leaf bricks only)"};
 }
 
 }  // namespace bl

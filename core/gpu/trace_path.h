@@ -17,6 +17,10 @@ enum class TracePath : uint8_t { Auto, RayQuery, Pipeline, Compute };
 const char* tracePathName(TracePath p);  // "auto", "rayquery", "pipeline", "compute"
 // "rayquery" | "pipeline" | "compute" | "auto", or the one-line error that lists them.
 Result<TracePath> parseTracePath(const std::string& s);
+// The path for an LOD render (`--lod on`): only compute samples the coarse bricks, so auto
+// becomes compute and another path is the one-line error "--lod on needs --trace compute (P
+// traces the leaf bricks only)".
+Result<TracePath> lodTracePath(TracePath requested);
 
 // Bytes of the ray-tracing paths' acceleration structures.
 struct AccelSizes {

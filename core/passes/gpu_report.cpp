@@ -70,14 +70,15 @@ void reportProgress(const ProgressFn& progress, const BuildReport& report, const
     progress(l, grid.leafLevel, report.bricksPerLevel[l]);
 }
 
-Status readColors(const ConstructionPlan& plan, uint32_t leafBricks, BrickAtlas& atlas,
-                  const ReadBufferFn& read) {
+Status readColors(const ConstructionPlan& plan, uint32_t bricks, BrickAtlas& atlas,
+                  const ReadBufferFn& read, uint32_t firstSlot) {
   atlas.colors.clear();
-  if (!plan.color || leafBricks == 0) return Ok{};
-  const uint64_t bytes = uint64_t(leafBricks) * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t);
-  auto data = read(plan.colors, 0, bytes);
+  if (!plan.color || bricks == 0) return Ok{};
+  const uint64_t slotBytes = BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t);
+  const uint64_t bytes = uint64_t(bricks) * slotBytes;
+  auto data = read(plan.colors, uint64_t(firstSlot) * slotBytes, bytes);
   if (!data) return data.failure();
-  atlas.colors.resize(size_t(leafBricks) * BL_BRICK_SAMPLE_COUNT);
+  atlas.colors.resize(size_t(bricks) * BL_BRICK_SAMPLE_COUNT);
   std::memcpy(atlas.colors.data(), data->data(), bytes);  // little-endian hosts and devices
   return Ok{};
 }
@@ -114,14 +115,7 @@ Status readCoarseLevel(const ConstructionPlan& plan, const Grid& grid,
     return Error{"internal: the coarse bricks' samples were not read back"};
   coarse.samples.assign(atlas.samples.begin() + ptrdiff_t(leafBytes), atlas.samples.end());
   atlas.samples.resize(leafBytes);
-  if (!plan.color) return Ok{};
-  const uint64_t colorBytes = uint64_t(count) * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t);
-  auto colors =
-      read(plan.colors, uint64_t(leaves) * BL_BRICK_SAMPLE_COUNT * sizeof(uint32_t), colorBytes);
-  if (!colors) return colors.failure();
-  coarse.colors.resize(size_t(count) * BL_BRICK_SAMPLE_COUNT);
-  std::memcpy(coarse.colors.data(), colors->data(), colorBytes);  // little-endian everywhere
-  return Ok{};
+  return readColors(plan, count, coarse, read, leaves);  // the slots after the leaves'
 }
 
 void reportCoarse(BuildReport& report, const ConstructionPlan& plan, const Grid& grid,

@@ -21,12 +21,13 @@ void reportCounters(BuildReport& report, const Grid& grid, const BuildOptions& o
 void setAtlasHeader(BrickAtlas& atlas, const Grid& grid);
 // Min / max / mean / total of the leaf bricks' edit-list lengths.
 EditsPerBrick editsPerBrick(std::span<const glsl::Brick> leaves);
-// The colours of the first `leafBricks` leaves (plan.color) into atlas.colors, through `read`
-// (the backend's buffer readback: resource, offset, bytes).
+// The colours of `bricks` atlas slots from `firstSlot` on (plan.color; the leaves are slots
+// 0 .., LOD's coarse bricks follow them) into atlas.colors, through `read` (the backend's buffer
+// readback: resource, offset, bytes).
 using ReadBufferFn =
     std::function<Result<std::vector<uint8_t>>(ResourceId, uint64_t offset, uint64_t bytes)>;
-Status readColors(const ConstructionPlan& plan, uint32_t leafBricks, BrickAtlas& atlas,
-                  const ReadBufferFn& read);
+Status readColors(const ConstructionPlan& plan, uint32_t bricks, BrickAtlas& atlas,
+                  const ReadBufferFn& read, uint32_t firstSlot = 0);
 // With plan.lod: the coarse level (BrickAtlas::coarser[0]; ConstructionPlan::lod) from what the
 // build left, for every backend (the CPU reference's host memory, a GPU's readback): the header
 // (the leaves' with 4x the voxel size and leafLevel - 1), the coordinates and edit counts of

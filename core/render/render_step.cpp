@@ -105,7 +105,7 @@ Result<RenderStep> planRenderStep(const RenderStepInput& in) {
   if (in.width < 1 || in.height < 1) return Error{"the image must be at least 1 x 1 pixels"};
   if (in.camera.eye == in.camera.target) return Error{"the camera's eye and target must differ"};
   if (!(in.voxelSize > 0)) return Error{"internal: render step without a voxel size"};
-  if (in.lod && !(in.coarse && in.coarseBand > 0))
+  if (in.lod && !(in.coarseBand > 0))
     return Error{"internal: an LOD render step of a build without LOD"};
   for (int a = 0; a < 3; ++a)
     if (in.atlasSlots[a] == 0 || in.atlasExtent[a] == 0)
@@ -177,8 +177,7 @@ RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& o,
   in.atlasSlots = plan.atlasSlots;
   in.color = plan.color;
   in.lod = o.lod;
-  in.coarse = plan.lod;
-  if (!atlas.coarser.empty()) in.coarseBand = atlas.coarser[0].band;
+  if (plan.lod && !atlas.coarser.empty()) in.coarseBand = atlas.coarser[0].band;
   in.atlasExtent = atlasExtent;
   in.leafBricks = leafBricks;
   in.bounds = atlasBounds(atlas);

@@ -90,8 +90,7 @@ struct RenderStepInput {
   std::array<uint32_t, 3> leafLo{}, leafHi{};
   bool color = false;  // the build stored colours (ConstructionPlan::color): albedo from them
   bool lod = false;     // the compute path samples coarse bricks by pixel footprint (TraceConstants::lod)
-  bool coarse = false;  // the build has them (ConstructionPlan::lod)
-  float coarseBand = 0;  // their storage band (BrickAtlas::coarser[0].band)
+  float coarseBand = 0;  // the build's coarse bricks' storage band (0: it has none)
   Aabb bounds;  // world box of the leaf bricks (atlasBounds): the depth view's range
 };
 

@@ -151,7 +151,7 @@ struct CullEditsConstants {
 // and its colours at colors[t * 512 ..]: base = 0 for the leaves, counters[slotBaseCounter]
 // (the leaf count) for the coarse bricks, which follow the leaves.
 struct EvaluateBricksConstants {
-  LevelConstants level;  // Grid::levelConstants(leaf), or (leaf - 1) for the coarse bricks
+  LevelConstants level;  // Grid::levelConstants(leaf), or coarseLevelConstants() (level leaf - 1)
   uint atlasSlotsX;      // atlas slots per row
   uint atlasSlotsY;      // atlas rows per layer
   uint color;            // 1: colours are blended along and stored, 0: distances only
