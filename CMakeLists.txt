@@ -9,6 +9,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(BL_BUILD_TESTS "Build the tests" ON)
+# Unity builds (CMake batches of a target's sources in one translation unit) for the libraries
+# and the CLI: the CI scripts set it (fewer compiler runs on 2 cores); the tests stay one file a
+# translation unit (bl_test_target_defaults).
+option(BL_UNITY_BUILD "unity builds for the libraries and the CLI (ci/build*.sh)" OFF)
+if(BL_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 12)
+endif()
 if(WIN32)
   set(bl_vulkan_default OFF)  # the Windows build (ci/build-windows.sh, ci/windows.yml) is D3D12's
 else()
@@ -35,6 +43,12 @@ function(bl_target_defaults target)
   else()
     target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -ffp-contract=off -fno-fast-math)
   endif()
+endfunction()
+
+# A test executable: one translation unit per test file (test files keep their own helpers in
+# anonymous namespaces, so no unity batches).
+function(bl_test_target_defaults target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
 endfunction()
 
 # A D3D12 target's DirectX-Headers (Debian directx-headers-dev, BL_DIRECTX_HEADERS_DIR): directx/

@@ -42,10 +42,6 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "bricklayer compare: %s\n", message.c_str());
-  return 2;
-}
 }  // namespace
 
 int cmdCompare(const Args& args) {
@@ -97,7 +93,7 @@ int cmdCompare(const Args& args) {
   }
   if (cl.failed()) return cl.fail();
   for (const std::string& n : names)
-    if (!backendCompiledIn(n)) return fail(notCompiledInError(n));
+    if (!backendCompiledIn(n)) return failInput("compare", notCompiledInError(n));
   if (voxel) options.voxelSize = *voxel;
   if (bits) options.quantBits = uint32_t(*bits);
 
@@ -115,7 +111,7 @@ int cmdCompare(const Args& args) {
     // --device warp is D3D12's adapter; the other GPU backend then takes its default device.
     if (common.warp && n != "d3d12") choice.warp = false;
     auto backend = makeBackend(choice);
-    if (!backend) return fail(n + ": " + backend.error());
+    if (!backend) return failInput("compare", n + ": " + backend.error());
     if (n == "cpu")
       if (int refused = refuseOverMemory(path, *scene, options, outDir.has_value(), std::nullopt))
         return refused;
@@ -133,7 +129,7 @@ int cmdCompare(const Args& args) {
     b.atlas = std::move(out->atlas);
     if (outDir) {
       const std::string file = *outDir + "/" + n + ".brk";
-      if (Status s = writeAtlas(file, b.atlas); !s) return fail(s.error());
+      if (Status s = writeAtlas(file, b.atlas); !s) return failInput("compare", s.error());
     }
     built.push_back(std::move(b));
   }

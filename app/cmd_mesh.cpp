@@ -9,20 +9,11 @@
 #include "app/atlas_input.h"
 #include "app/commands.h"
 #include "core/mesh/mesh_file.h"
+#include "core/ms_since.h"
 #include "core/plural.h"
 
 namespace bl::app {
-namespace {
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-int fail(const std::string& message) {
-  std::fprintf(stderr, "bricklayer mesh: %s\n", message.c_str());
-  return 2;
-}
-}  // namespace
+namespace {}  // namespace
 
 int cmdMesh(const Args& args) {
   CommandLine cl(
@@ -45,7 +36,7 @@ int cmdMesh(const Args& args) {
   const bool json = a.json, quiet = a.quiet;
   const auto out = &a.out;
   const auto threads = a.threads;
-  if (auto format = mesh::meshFormatOf(*out); !format) return fail(format.error());
+  if (auto format = mesh::meshFormatOf(*out); !format) return failInput("mesh", format.error());
   const std::string& input = a.input;
   const bool progress = !quiet && !json && isatty(2);
   auto say = [&](const char* what) {
@@ -65,7 +56,7 @@ int cmdMesh(const Args& args) {
   mesh::Mesh m;
   if (loaded->hasMesh) {
     auto welded = mesh::weldMesh(loaded->mesh, atlas);
-    if (!welded) return fail(input + ": " + welded.error());
+    if (!welded) return failInput("mesh", input + ": " + welded.error());
     m = std::move(*welded);
   } else {
     m = mesh::extractMesh(atlas, threads ? unsigned(*threads) : 0);
@@ -76,7 +67,7 @@ int cmdMesh(const Args& args) {
   say("mesh: writing");
   Status w = mesh::writeMesh(*out, m);
   if (progress) std::fprintf(stderr, "\r%40s\r", "");
-  if (!w) return fail(w.error());
+  if (!w) return failInput("mesh", w.error());
   const double writeMs = msSince(t2);
   const double area = mesh::surfaceArea(m), volume = mesh::enclosedVolume(m);
   if (json) {

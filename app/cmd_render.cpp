@@ -26,6 +26,7 @@
 #include "core/atlas_file.h"
 #include "core/gpu/gpu_backend.h"
 #include "core/image_png.h"
+#include "core/ms_since.h"
 #include "core/plural.h"
 #include "core/reference/reference.h"
 #include "core/render/camera.h"
@@ -36,15 +37,6 @@
 namespace bl::app {
 namespace {
 constexpr uint64_t kMaxImageSide = 16384;
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-int fail(const std::string& message) {
-  std::fprintf(stderr, "bricklayer render: %s\n", message.c_str());
-  return 2;
-}
 
 std::string fixed(double v, int digits) {
   char b[64];
@@ -140,7 +132,7 @@ int renderOnGpu(GpuBackend& backend, const BrickAtlas& atlas, const render::Rend
   const bool compute = rendered->path == TracePath::Compute;
   const std::string structure = compute ? "cell table" : "AS build";
   if (Status s = writeImage(out, img.width, img.height, img.rgba, ro.view, legend); !s)
-    return fail(s.error());
+    return failInput("render", s.error());
 
   std::vector<double> asMs, traceMsRuns;
   for (size_t i = runs > 0 ? 1 : 0; i < rendered->runs.size(); ++i) {
@@ -280,27 +272,31 @@ int cmdRender(const Args& args) {
   const std::string& input = inputs[0];
   const bool isAtlas = isAtlasPath(input);
   if (isAtlas && view == render::View::Edits)
-    return fail(
+    return failInput(
+        "render",
         "--view edits needs a SCENE.json: a .brk file does not store per-brick edit counts");
   const bool lod = lodSwitch.value_or(false);
   if (isAtlas && lod)
-    return fail("--lod on needs a SCENE.json: a .brk file does not store the coarse bricks");
+    return failInput("render",
+                     "--lod on needs a SCENE.json: a .brk file does not store the coarse bricks");
   if (isAtlas && voxelSize)
-    return fail("--voxel-size applies to scene files only (" + input + " is an atlas)");
-  if (runs && (*runs < 1 || *runs > 1000)) return fail("--runs must be 1..1000");
+    return failInput("render",
+                     "--voxel-size applies to scene files only (" + input + " is an atlas)");
+  if (runs && (*runs < 1 || *runs > 1000)) return failInput("render", "--runs must be 1..1000");
   if (runs && choice.name == "cpu")
-    return fail("--runs times the GPU render step: use it with --backend vulkan");
+    return failInput("render", "--runs times the GPU render step: use it with --backend vulkan");
   if (traceName && choice.name == "cpu")
-    return fail("--trace chooses the GPU trace path: use it with --backend vulkan or auto");
+    return failInput("render",
+                     "--trace chooses the GPU trace path: use it with --backend vulkan or auto");
   TracePath trace = TracePath::Auto;
   if (traceName) {
     auto t = parseTracePath(*traceName);
-    if (!t) return fail(t.error());
+    if (!t) return failInput("render", t.error());
     trace = *t;
   }
   if (lod) {  // the one LOD path
     auto t = lodTracePath(trace);
-    if (!t) return fail(t.error());
+    if (!t) return failInput("render", t.error());
     trace = *t;
   }
   // The GPU path: a GPU backend whose device can trace on `trace` (auto falls back to the CPU).
@@ -308,18 +304,19 @@ int cmdRender(const Args& args) {
   GpuBackend* gpu = nullptr;
   if (choice.name != "cpu") {
     auto b = makeBackend(choice);
-    if (!b) return fail(b.error());
+    if (!b) return failInput("render", b.error());
     if (GpuBackend* g = GpuBackend::of(**b)) {
       if (auto path = g->chooseTracePath(trace)) {
         gpu = g;
         gpuOwner = std::move(*b);
       } else if (choice.name != "auto") {
-        return fail(path.error() + " (use --backend cpu)");
+        return failInput("render", path.error() + " (use --backend cpu)");
       }
     }
   }
   if (runs && !gpu)
-    return fail("--runs times the GPU render step, and no GPU device that can trace was found");
+    return failInput(
+        "render", "--runs times the GPU render step, and no GPU device that can trace was found");
 
   // The atlas: read, or built from the scene.
   auto t0 = std::chrono::steady_clock::now();
@@ -328,13 +325,13 @@ int cmdRender(const Args& args) {
   double buildMs = 0;
   if (isAtlas) {
     auto a = readAtlas(input);
-    if (!a) return fail(a.error());
+    if (!a) return failInput("render", a.error());
     atlas = std::move(*a);
     if (gpu)  // the samples onto the device, as a build there would have left them
       if (auto s = gpu->load(atlas); !s) return failCommand("render", s.failure(input + ": "));
   } else {
     auto scene = loadSceneInput(input);
-    if (!scene) return fail(scene.error());
+    if (!scene) return failInput("render", scene.error());
     sceneCamera = scene->camera;
     BuildOptions options;
     if (voxelSize) options.voxelSize = *voxelSize;
@@ -368,7 +365,8 @@ int cmdRender(const Args& args) {
   if (eye) ro.camera.eye = *eye;
   if (target) ro.camera.target = *target;
   if (fov) ro.camera.fovDegrees = *fov;
-  if (ro.camera.eye == ro.camera.target) return fail("--eye and --target must differ");
+  if (ro.camera.eye == ro.camera.target)
+    return failInput("render", "--eye and --target must differ");
   if (gpu)
     return renderOnGpu(*gpu, atlas, ro, input, *out, json,
                        isAtlas ? std::optional<double>() : buildMs,
@@ -392,7 +390,7 @@ int cmdRender(const Args& args) {
   if (tty) std::fprintf(stderr, "\r%*s\r", 30, "");
 
   if (Status s = writeImage(*out, img.width, img.height, img.rgba, ro.view, legend); !s)
-    return fail(s.error());
+    return failInput("render", s.error());
 
   const double pixels = double(img.width) * double(img.height);
   const double raysPerSecond =

@@ -12,13 +12,7 @@
 #include "core/vdb/vdb_export.h"
 
 namespace bl::app {
-namespace {
-
-int fail(const std::string& message) {
-  std::fprintf(stderr, "bricklayer vdb: %s\n", message.c_str());
-  return 2;
-}
-}  // namespace
+namespace {}  // namespace
 
 int cmdVdb(const Args& args) {
   CommandLine cl(
@@ -36,8 +30,8 @@ int cmdVdb(const Args& args) {
   const bool json = a.json, quiet = a.quiet;
   const auto out = &a.out;
   if (out->size() < 4 || out->compare(out->size() - 4, 4, ".vdb") != 0)
-    return fail(*out + ": the extension must be .vdb");
-  if (!vdb::available()) return fail(vdb::writeLevelSet(*out, BrickAtlas{}).error());
+    return failInput("vdb", *out + ": the extension must be .vdb");
+  if (!vdb::available()) return failInput("vdb", vdb::writeLevelSet(*out, BrickAtlas{}).error());
   const std::string& input = a.input;
   const bool progress = !quiet && !json && isatty(2);
   if (progress && !isAtlasPath(input)) std::fputs("vdb: building the atlas\r", stderr);
@@ -47,11 +41,11 @@ int cmdVdb(const Args& args) {
   auto t0 = std::chrono::steady_clock::now();
   Status w = vdb::writeLevelSet(*out, loaded->atlas);
   if (progress) std::fprintf(stderr, "%40s\r", "");
-  if (!w) return fail(w.error());
+  if (!w) return failInput("vdb", w.error());
   const double writeMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   auto probe = vdb::probeLevelSet(*out);
-  if (!probe) return fail(probe.error());
+  if (!probe) return failInput("vdb", probe.error());
   if (json) {
     nlohmann::json j = {{"input", input},
                         {"out", *out},

@@ -13,6 +13,11 @@ int failCommand(const char* name, const Error& e) {
   return exitCodeOf(e);
 }
 
+int failInput(const char* name, const std::string& message) {
+  std::fprintf(stderr, "bricklayer %s: %s\n", name, message.c_str());
+  return kExitInput;
+}
+
 int runGuarded(const char* name, const std::function<int()>& command) {
   // fprintf to stderr allocates nothing, so the out-of-memory line still gets out.
   try {

@@ -20,6 +20,8 @@ inline int exitCodeOf(const Error& e) {
 }
 // Prints "bricklayer NAME: <message>" (one line) and returns exitCodeOf(e) (command_guard.cpp).
 int failCommand(const char* name, const Error& e);
+// Prints "bricklayer NAME: <message>" (one line) and returns kExitInput: bad input or usage.
+int failInput(const char* name, const std::string& message);
 
 using Args = std::vector<std::string>;  // the arguments after the command name
 

@@ -32,6 +32,7 @@ target_compile_definitions(bl_unit_tests PRIVATE
   BL_CLI_PATH="$<TARGET_FILE:bricklayer>")
 add_dependencies(bl_unit_tests bricklayer)
 bl_target_defaults(bl_unit_tests)
+bl_test_target_defaults(bl_unit_tests)
 include(GoogleTest)
 gtest_discover_tests(bl_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 

@@ -5,14 +5,11 @@
 #include <cstring>
 
 #include "commands.h"
+#include "core/align_up.h"
 
 namespace bl::d3d12 {
 
 namespace {
-uint64_t alignUp(uint64_t v, uint64_t a) {
-  return (v + a - 1) / a * a;
-}
-
 D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_INPUTS blasInputs(
     const D3D12_RAYTRACING_GEOMETRY_DESC* geometry) {
   D3D12_BUILD_RAYTRACING_ACCELERATION_STRUCTURE_INPUTS in{};

@@ -1,16 +1,11 @@
 // readback_layout.cpp — the atlas readback buffer's layout (see readback_layout.h).
 #include "readback_layout.h"
 
+#include "core/align_up.h"
 #include "core/gpu_types.h"
 #include "core/passes/atlas_readback.h"
 
 namespace bl::d3d12 {
-
-namespace {
-uint64_t alignUp(uint64_t v, uint64_t a) {
-  return (v + a - 1) / a * a;
-}
-}  // namespace
 
 AtlasReadbackLayout atlasReadbackLayout(uint32_t count, uint32_t sampleSlots,
                                         std::array<uint32_t, 3> slots, uint32_t texelBytes) {

@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include "core/align_up.h"
 #include "core/passes/hlsl_sources.h"
 #include "debug.h"
 #include "pipeline.h"
@@ -11,10 +12,6 @@
 namespace bl::d3d12 {
 
 namespace {
-uint64_t alignUp(uint64_t v, uint64_t a) {
-  return (v + a - 1) / a * a;
-}
-
 // The colour target: a 2D R8G8B8A8_UNORM texture the trace pass writes as a UAV.
 Result<ComPtr<ID3D12Resource>> createColor(const Device& device, uint32_t w, uint32_t h) {
   D3D12_HEAP_PROPERTIES heap{};

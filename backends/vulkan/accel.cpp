@@ -7,6 +7,7 @@
 
 #include "buffer.h"
 #include "commands.h"
+#include "core/align_up.h"
 
 namespace bl::vk {
 
@@ -14,9 +15,6 @@ namespace {
 // Buffers are never empty (an atlas without bricks still gets a valid, empty BLAS).
 constexpr uint64_t kMinBufferBytes = 256;
 
-uint64_t alignUp(uint64_t v, uint64_t a) {
-  return a ? (v + a - 1) / a * a : v;
-}
 }  // namespace
 
 Result<Buffer> createAddressBuffer(const Device& device, const std::string& name, uint64_t bytes,

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/align_up.h"
 #include "core/build_report.h"
 #include "core/passes/atlas_readback.h"
 #include "debug.h"
@@ -92,10 +93,6 @@ class DescriptorSets {
   VkDescriptorPool m_pool = VK_NULL_HANDLE;
   std::vector<VkDescriptorSet> m_sets;
 };
-
-uint64_t alignUp(uint64_t v, uint64_t a) {
-  return (v + a - 1) / a * a;
-}
 
 }  // namespace
 

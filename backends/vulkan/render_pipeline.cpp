@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "buffer.h"
+#include "core/align_up.h"
 #include "core/passes/spirv_blobs.h"
 #include "debug.h"
 #include "pipeline.h"
@@ -21,10 +22,6 @@ namespace {
 constexpr VkShaderStageFlags kStages =
     VK_SHADER_STAGE_RAYGEN_BIT_KHR | VK_SHADER_STAGE_INTERSECTION_BIT_KHR |
     VK_SHADER_STAGE_CLOSEST_HIT_BIT_KHR | VK_SHADER_STAGE_MISS_BIT_KHR;
-
-uint64_t alignUp(uint64_t v, uint64_t a) {
-  return a ? (v + a - 1) / a * a : v;
-}
 
 // Shader modules for the pipeline's stages, destroyed once the pipeline exists.
 class Modules {

@@ -4,16 +4,14 @@
 #include <chrono>
 
 #include "../grid.h"
-#include "../system_memory.h"
+#include "../ms_since.h"
 #include "../passes/gpu_report.h"
+#include "../system_memory.h"
 
 namespace bl {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 }  // namespace
 
 GpuBackend::GpuBackend(std::unique_ptr<GpuReplayer> replayer, uint64_t memoryLimitBytes)
@@ -85,8 +83,7 @@ Result<BuildOutput> GpuBackend::buildWithReadback(const Scene& scene, const Buil
   if (auto s = passes::readCoarseLevel(*b.plan, grid, *b.counters, atlas, samples, read); !s)
     return s.failure();
   if (samples) {
-    if (auto s = passes::readColors(*b.plan, b.leafBrickCount, atlas, read); !s)
-      return s.failure();
+    if (auto s = passes::readColors(*b.plan, b.leafBrickCount, atlas, read); !s) return s.failure();
   }
   if (auto s = passes::readMesh(*b.plan, *b.counters, b.leafBrickCount, out.mesh, read); !s)
     return s.failure();
@@ -112,7 +109,8 @@ Status GpuBackend::load(const BrickAtlas& atlas, uint32_t slotCapacity) {
   const passes::PlanLimits limits = planLimits();
   auto plan = passes::planAtlasLoad(atlas, limits, slotCapacity);
   if (!plan) return plan.failure();
-  if (const uint64_t need = passes::planBytes(*plan); limits.memoryBytes && need > limits.memoryBytes)
+  if (const uint64_t need = passes::planBytes(*plan);
+      limits.memoryBytes && need > limits.memoryBytes)
     return Error{"the atlas needs " + bytesText(need) + " of GPU memory to render, more than the " +
                  bytesText(limits.memoryBytes) + " available (" +
                  (limits.memorySource.empty() ? "device memory" : limits.memorySource) + ")"};
@@ -141,8 +139,9 @@ Result<GpuRenderRuns> GpuBackend::render(const BrickAtlas& atlas,
     path = *lodPath;
     const std::optional<KeptBuild> b = m_replayer->kept();
     if (!b || !b->plan->lod)
-      return Error{"--lod on needs a build with coarse bricks (a scene built with LOD; .brk "
-                   "files do not store them)"};
+      return Error{
+          "--lod on needs a build with coarse bricks (a scene built with LOD; .brk "
+          "files do not store them)"};
   }
   auto step = planRender(atlas, options);
   if (!step) return step.failure();

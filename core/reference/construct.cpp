@@ -8,6 +8,7 @@
 #include <optional>
 #include <thread>
 
+#include "../ms_since.h"
 #include "../passes/atlas_readback.h"
 #include "../passes/capacity.h"
 #include "../passes/gpu_report.h"
@@ -22,10 +23,6 @@ using glsl::Edit;  // the evaluation form, not bl::Edit
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
 // One replay of a plan and what runGrowing asks of it.
 struct Replayed {
   passes::ConstructionPlan plan;

@@ -14,10 +14,6 @@ namespace bl::render {
 using glsl::vec3;
 
 namespace {
-// The shadow ray starts this far (voxels) off the surface along the normal, well outside the
-// quarter-voxel hit distance, so it does not hit its own surface.
-constexpr float kShadowOffsetVoxels = 2.0f;
-
 vec3 toVec3(const dvec3& v) {
   return vec3(float(v[0]), float(v[1]), float(v[2]));
 }
@@ -148,9 +144,8 @@ RenderResult renderAtlas(const CpuTracer& tracer, const RenderOptions& options) 
               break;
             }
             linear = true;  // a data view, as steps (the sky of a miss keeps the sRGB curve)
-            float edits = hitBrick < hitAtlas.editCounts.size()
-                              ? float(hitAtlas.editCounts[hitBrick])
-                              : 0.0f;
+            float edits =
+                hitBrick < hitAtlas.editCounts.size() ? float(hitAtlas.editCounts[hitBrick]) : 0.0f;
             color = heatColor(edits / kEditsHeatmapScale);
             break;
           }

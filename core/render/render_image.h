@@ -15,6 +15,11 @@
 
 namespace bl::render {
 
+// The shadow ray starts this far (voxels) off the surface along the normal, well outside the
+// quarter-voxel hit distance, so it does not hit its own surface (the CPU renderer; the GPU
+// paths get it as TraceConstants::shadowOffset, render_step.cpp).
+inline constexpr float kShadowOffsetVoxels = 2.0f;
+
 struct RenderOptions {
   int width = 960;
   int height = 540;

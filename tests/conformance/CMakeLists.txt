@@ -5,6 +5,7 @@ file(GLOB BL_CONFORMANCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_executable(bl_conformance_tests ${BL_CONFORMANCE_SOURCES})
 target_link_libraries(bl_conformance_tests PRIVATE bl_vulkan bl_shaders bl_core GTest::gtest)
 bl_target_defaults(bl_conformance_tests)
+bl_test_target_defaults(bl_conformance_tests)
 include(GoogleTest)
 gtest_discover_tests(bl_conformance_tests PROPERTIES LABELS "conformance" DISCOVERY_TIMEOUT 60)
 # test_render.cpp reads the bundled scenes.

@@ -7,12 +7,12 @@
 namespace bl::conformance {
 namespace {
 
-constexpr TracePath kPath = TracePath::RayQuery;
+constexpr TracePath kRayQueryPath = TracePath::RayQuery;
 
 TEST(Render, DefaultSceneMatchesCpu) {
   ValidationScope validation;
   // The shaded images differ only where the sRGB curve (pow) or a shadow ray differs.
-  expectMatchesCpu(bundledScene("default.json"), kPath, render::View::Shaded,
+  expectMatchesCpu(bundledScene("default.json"), kRayQueryPath, render::View::Shaded,
                    "scenes/default.json");
 }
 
@@ -21,7 +21,7 @@ TEST(Render, DefaultSceneMatchesCpu) {
 // are really there (red die, gold ring, blue drops).
 TEST(Render, AlbedoViewMatchesCpu) {
   ValidationScope validation;
-  BothImages r = expectMatchesCpu(bundledScene("default.json"), kPath, render::View::Albedo,
+  BothImages r = expectMatchesCpu(bundledScene("default.json"), kRayQueryPath, render::View::Albedo,
                                   "scenes/default.json, albedo view");
   size_t reddish = 0, bluish = 0;
   for (size_t i = 0; i + 3 < r.gpu.rgba.size(); i += 4) {
@@ -35,17 +35,18 @@ TEST(Render, AlbedoViewMatchesCpu) {
 
 TEST(Render, SphereMatchesCpu) {
   ValidationScope validation;
-  expectSameHits(renderBoth(sphereTestScene(), kPath), "sphere");
+  expectSameHits(renderBoth(sphereTestScene(), kRayQueryPath), "sphere");
 }
 
 TEST(Render, DepthViewMatchesCpu) {
   ValidationScope validation;
-  expectMatchesCpu(torusTestScene(), kPath, render::View::Depth, "torus, depth view", 1, 0.999);
+  expectMatchesCpu(torusTestScene(), kRayQueryPath, render::View::Depth, "torus, depth view", 1,
+                   0.999);
 }
 
 // A tilted box: no holes at brick seams (render_compare.h).
 TEST(Render, NoHolesAtBrickSeams) {
-  expectNoHolesAtBrickSeams(kPath);
+  expectNoHolesAtBrickSeams(kRayQueryPath);
 }
 
 TEST(Render, PlanRejectsBadInput) {

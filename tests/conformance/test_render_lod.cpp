@@ -12,7 +12,7 @@
 namespace bl::conformance {
 namespace {
 
-constexpr TracePath kPath = TracePath::Compute;
+constexpr TracePath kLodPath = TracePath::Compute;
 
 RenderCase lodCase(bool lod, int width, int height, std::optional<Camera> camera = {},
                    bool buildLod = false) {
@@ -63,14 +63,13 @@ TEST(RenderLod, ComputeMatchesCpuWithLod) {
   };
   const Case cases[] = {
       {"colonnade, its camera, 320x180", lodCase(true, 320, 180), render::View::Shaded, 30, 0.05},
-      {"colonnade, its camera, level view", lodCase(true, 320, 180), render::View::Level, 30,
-       0.05},
+      {"colonnade, its camera, level view", lodCase(true, 320, 180), render::View::Level, 30, 0.05},
       // (110 units away the thin colonnade covers under 2% of the image.)
-      {"colonnade from far away", lodCase(true, 320, 180, farCamera()), render::View::Shaded,
-       500, 0.01},
+      {"colonnade from far away", lodCase(true, 320, 180, farCamera()), render::View::Shaded, 500,
+       0.01},
   };
   for (const Case& c : cases) {
-    BothImages r = renderBoth(scene, kPath, c.view, c.rc);
+    BothImages r = renderBoth(scene, kLodPath, c.view, c.rc);
     ASSERT_TRUE(r.ok) << c.what;
     ASSERT_EQ(r.atlas.coarser.size(), 1u) << c.what;
     expectSameHits(r, c.what, 2.0, c.minHits);  // depths: half a coarse voxel
@@ -85,8 +84,8 @@ TEST(RenderLod, NoPixelWideEnoughChangesNoPixel) {
   ValidationScope validation;
   const Scene scene = bundledScene("default.json");
   BothImages on =
-      renderBoth(scene, kPath, render::View::Shaded, lodCase(true, kRenderWidth, kRenderHeight));
-  BothImages off = renderBoth(scene, kPath, render::View::Shaded,
+      renderBoth(scene, kLodPath, render::View::Shaded, lodCase(true, kRenderWidth, kRenderHeight));
+  BothImages off = renderBoth(scene, kLodPath, render::View::Shaded,
                               lodCase(false, kRenderWidth, kRenderHeight, {}, true));
   ASSERT_TRUE(on.ok && off.ok);
   ASSERT_EQ(on.gpu.pixels.size(), off.gpu.pixels.size());

@@ -9,30 +9,30 @@
 namespace bl::conformance {
 namespace {
 
-constexpr TracePath kPath = TracePath::Pipeline;
+constexpr TracePath kPipelinePath = TracePath::Pipeline;
 
 TEST(RenderPipeline, DefaultSceneMatchesCpu) {
   ValidationScope validation;
-  expectMatchesCpu(bundledScene("default.json"), kPath, render::View::Shaded,
+  expectMatchesCpu(bundledScene("default.json"), kPipelinePath, render::View::Shaded,
                    "pipeline, scenes/default.json");
 }
 
 TEST(RenderPipeline, AlbedoViewMatchesCpu) {
   ValidationScope validation;
-  expectMatchesCpu(bundledScene("default.json"), kPath, render::View::Albedo,
+  expectMatchesCpu(bundledScene("default.json"), kPipelinePath, render::View::Albedo,
                    "pipeline, scenes/default.json, albedo view");
 }
 
 TEST(RenderPipeline, SphereMatchesCpu) {
   ValidationScope validation;
-  expectMatchesCpu(sphereTestScene(), kPath, render::View::Shaded, "pipeline, sphere");
+  expectMatchesCpu(sphereTestScene(), kPipelinePath, render::View::Shaded, "pipeline, sphere");
 }
 
 // Grazing incidence at many brick faces: where a refinement runs past a brick's exit.
 TEST(RenderPipeline, TorusDepthViewMatchesCpu) {
   ValidationScope validation;
-  expectMatchesCpu(torusTestScene(), kPath, render::View::Depth, "pipeline, torus, depth view", 1,
-                   0.999);
+  expectMatchesCpu(torusTestScene(), kPipelinePath, render::View::Depth,
+                   "pipeline, torus, depth view", 1, 0.999);
 }
 
 TEST(RenderPipeline, TracePathChoice) {
@@ -41,8 +41,7 @@ TEST(RenderPipeline, TracePathChoice) {
   const vk::Device& device = vulkan().device();
   auto autoPath = vk::chooseTracePath(device, TracePath::Auto);
   ASSERT_TRUE(autoPath.ok()) << (autoPath.ok() ? "" : autoPath.error());
-  EXPECT_EQ(*autoPath,
-            device.info().type == "cpu" ? TracePath::Compute : TracePath::RayQuery)
+  EXPECT_EQ(*autoPath, device.info().type == "cpu" ? TracePath::Compute : TracePath::RayQuery)
       << "compute on a CPU device (lavapipe), else ray queries first where the device has them";
   auto forced = vk::chooseTracePath(device, TracePath::Pipeline);
   ASSERT_TRUE(forced.ok());
