@@ -3,11 +3,12 @@
 // trace_compute — the render step's trace pass without ray tracing (Vulkan 1.2 compute; C++
 // counterpart: core/render/cpu_tracer.cpp). One thread per pixel. Candidate bricks come from the
 // construction's own hierarchy instead of an acceleration structure: the cell table of
-// lib/trace_cells.h (one cell per brick of the level above the leaves, built by trace_cells from
-// the leaf bricks) is walked by a 3D DDA in cell order, an empty cell (28 voxels) skipped in one
-// step as NanoVDB's HDDA skips an empty node; in an occupied cell the leaves in its mask that the
-// ray crosses are sorted by entry key (entry t, then brick index: the ray-query path's order) in
-// windows of BL_TRACE_WINDOW and marched in order with the same rayMarchBrick (lib/trace.h rules,
+// lib/trace_cells.h (a dense top grid of blocks of 4 x 4 x 4 cells, a page of cells per occupied
+// block; a cell is a brick of the level above the leaves) is walked by a 3D DDA in cell order
+// that crosses an empty block (top-grid word 0) in one step, as NanoVDB's HDDA skips an empty
+// node, and reads nothing in an empty cell beyond its mask; in an occupied cell the leaves in its mask that the ray crosses
+// are sorted by entry key (entry t, then brick index: the ray-query path's order) in windows of
+// BL_TRACE_WINDOW and marched in order with the same rayMarchBrick (lib/trace.h rules,
 // trace_common.glsl) as the ray-query path, a PENDING refinement continuing into the next brick.
 // LOD (pc.coarseBand > 0): where a ray enters an occupied cell with its pixel at least as wide
 // as a coarse voxel (lib/trace.h lodUseCoarse), it marches the cell's own coarse brick (the level
@@ -41,14 +42,88 @@ uint popSlot(inout uint restLo, inout uint restHi) {
   return slot;
 }
 
+// The ray's clip to the box of leaf coordinate c (the ray-query path's box: trace_common.glsl's
+// brickLo, far corner plus 7 voxels).
+vec2 leafBoxClip(uvec3 c, vec3 o, vec3 invDir, float tMin) {
+  const vec3 lo = vec3(c * BL_BRICK_CELLS) * pc.voxelSize;
+  return rayBoxClip(o, invDir, lo, lo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);
+}
+
+// Marches the ray through the occupied cell whose table words start at `base` and whose first
+// leaf coordinate is cellLeaf (its leaves in entry order, or with LOD its coarse brick), entered
+// at tIn and left at tOut; cellLo is the cell's corner, grid-relative.
+void traceCell(inout RayMarch r, uint base, uvec3 cellLeaf, vec3 cellLo, vec3 o, vec3 dir,
+               vec3 invDir, float tMin, float tMax, float tIn, float tOut) {
+  const uint maskLo = cells[base + 1u], maskHi = cells[base + 2u];
+  // Only the leaves of the bounding box of the ray's segment in this cell can be crossed
+  // (widened by 1/64 leaf against rounding: the exact box test below decides, so a larger
+  // box only costs tests, a smaller one would lose bricks the ray-query path marches).
+  const float leaf = float(BL_BRICK_CELLS) * pc.voxelSize;
+  vec3 u0 = (o + dir * tIn - cellLo) * (1.0f / leaf), u1 = (o + dir * tOut - cellLo) * (1.0f / leaf);
+  const float margin = 1.0f / 64.0f;
+  uvec3 boxLo = uvec3(clamp(ivec3(floor(min(u0, u1) - margin)), ivec3(0), ivec3(3)));
+  uvec3 boxHi = uvec3(clamp(ivec3(floor(max(u0, u1) + margin)), ivec3(0), ivec3(3)));
+  uvec2 inBox = cellBoxMask(boxLo, boxHi);
+  const uint first = cells[base];
+  const float lodScale = lodFootprintScale(pc.tanHalfFovY, pc.height);
+  const float coarseVoxel = BL_LOD_COARSE_VOXELS * pc.voxelSize;
+  if (pc.coarseBand > 0.0f && lodUseCoarse(lodTravelled, tIn, lodScale, coarseVoxel)) {
+    // LOD: the cell's coarse brick, over the ray's span through the leaves it crosses here
+    // (the surface lies in leaf bricks): from the first leaf entry to the last exit.
+    float spanLo = kInf, spanHi = -kInf;
+    uint restLo = maskLo & inBox.x, restHi = maskHi & inBox.y;
+    while ((restLo | restHi) != 0u) {
+      const uint slot = popSlot(restLo, restHi);
+      vec2 s = leafBoxClip(cellLeaf + childOffset(slot), o, invDir, tMin);
+      s.y = min(s.y, tMax);
+      if (s.x > s.y) continue;
+      spanLo = min(spanLo, s.x);
+      spanHi = max(spanHi, s.y);
+    }
+    if (spanLo <= spanHi)
+      rayMarchBrick(r, traceLeafCount() + cells[base + 3u], o, dir, invDir, spanLo, spanHi,
+                    defaultTraceParams(coarseVoxel));
+    return;
+  }
+  // This cell's leaves in entry order, BL_TRACE_WINDOW at a time.
+  const TraceParams params = defaultTraceParams(pc.voxelSize);
+  float keyT[BL_TRACE_WINDOW];
+  uint keyB[BL_TRACE_WINDOW];
+  float lastT = -kInf;
+  uint lastB = 0u;
+  bool more = true;
+  while (more && !r.done) {
+    more = false;
+    uint count = 0u;
+    // The leaves of the cell in slot order are first, first + 1, ...: a slot's brick is
+    // first + the leaves below it.
+    uint restLo = maskLo & inBox.x, restHi = maskHi & inBox.y;
+    while ((restLo | restHi) != 0u) {
+      const uint slot = popSlot(restLo, restHi);
+      uint b = first + cellLeavesBelow(maskLo, maskHi, slot);
+      vec2 s = leafBoxClip(cellLeaf + childOffset(slot), o, invDir, tMin);
+      if (s.x > min(s.y, tMax) || !keyLess(lastT, lastB, s.x, b)) continue;
+      if (windowOffer(keyT, keyB, count, s.x, b) != BL_WINDOW_INSERTED) more = true;
+    }
+    for (uint i = 0u; i < count && !r.done; ++i) {
+      lastT = keyT[i];
+      lastB = keyB[i];
+      rayMarchBrick(r, keyB[i], o, dir, invDir, tMin, tMax, params);
+    }
+  }
+}
+
 // Traces o + t * dir for t in [tMin, tMax], with the CPU tracer's rules.
 TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
-  TraceParams params = defaultTraceParams(pc.voxelSize);
   const vec3 invDir = vec3(safeInverse(dir.x), safeInverse(dir.y), safeInverse(dir.z));
   RayMarch r = rayMarchBegin();
-  const uvec3 gridLo = uvec3(cells[0], cells[1], cells[2]);
-  const ivec3 dims = ivec3(cells[4], cells[5], cells[6]);
-  // Cells are BL_TRACE_CELL_LEAVES leaf bricks (28 voxels) per side, in grid-relative units.
+  const uvec3 blockLo = uvec3(cells[0], cells[1], cells[2]);
+  const uvec3 blockDims = uvec3(cells[4], cells[5], cells[6]);
+  const uint blockCount = cells[7];
+  // The DDA runs over cells (BL_TRACE_CELL_LEAVES leaf bricks, 28 voxels, per side), in
+  // grid-relative units, over the top grid's box.
+  const uvec3 gridLo = blockLo * BL_TRACE_BLOCK_CELLS;
+  const ivec3 dims = ivec3(blockDims * BL_TRACE_BLOCK_CELLS);
   const float size = float(BL_TRACE_CELL_LEAVES * BL_BRICK_CELLS) * pc.voxelSize;
   const vec3 lo = vec3(gridLo) * size;
   vec2 span = rayBoxClip(o, invDir, lo, lo + vec3(dims) * size, tMin);
@@ -63,76 +138,46 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   vec3 tNext = max((next - o) * invDir, vec3(span.x));
   vec3 tDelta = abs(invDir) * size;
 
-  // Leaf bricks are 7 voxels; a cell is BL_TRACE_CELL_LEAVES of them per side.
-  const float leaf = float(BL_BRICK_CELLS) * pc.voxelSize;
   float tIn = span.x;  // where the ray enters the current cell
-  float keyT[BL_TRACE_WINDOW];
-  uint keyB[BL_TRACE_WINDOW];
   const int maxCells = dims.x + dims.y + dims.z;
-  const float lodScale = lodFootprintScale(pc.tanHalfFovY, pc.height);
-  const float coarseVoxel = BL_LOD_COARSE_VOXELS * pc.voxelSize;
-  const TraceParams coarseParams = defaultTraceParams(coarseVoxel);
-  const uint leafCount = traceLeafCount();
+  uvec3 block = uvec3(0xffffffffu);  // the block of the cell k, and its top-grid word
+  uint page = 0u;
   for (int visited = 0; visited < maxCells && !r.done; ++visited) {
-    uint base = BL_TRACE_CELL_HEADER_WORDS +
-                cellIndex(uvec3(k), uvec3(dims)) * BL_TRACE_CELL_WORDS;
-    uint maskLo = cells[base + 1u], maskHi = cells[base + 2u];
     const float tOut = min(min(min(tNext.x, tNext.y), tNext.z), tEnd);
-    if ((maskLo | maskHi) != 0u) {
-      // Only the leaves of the bounding box of the ray's segment in this cell can be crossed
-      // (widened by 1/64 leaf against rounding: the exact box test below decides, so a larger
-      // box only costs tests, a smaller one would lose bricks the ray-query path marches).
-      const vec3 cellLo = vec3(gridLo + uvec3(k)) * size;
-      vec3 u0 = (o + dir * tIn - cellLo) * (1.0f / leaf), u1 = (o + dir * tOut - cellLo) * (1.0f / leaf);
-      const float margin = 1.0f / 64.0f;
-      uvec3 boxLo = uvec3(clamp(ivec3(floor(min(u0, u1) - margin)), ivec3(0), ivec3(3)));
-      uvec3 boxHi = uvec3(clamp(ivec3(floor(max(u0, u1) + margin)), ivec3(0), ivec3(3)));
-      uvec2 inBox = cellBoxMask(boxLo, boxHi);
-      const uint first = cells[base];
-      const uvec3 cellLeaf = (gridLo + uvec3(k)) * BL_TRACE_CELL_LEAVES;
-      if (pc.coarseBand > 0.0f && lodUseCoarse(lodTravelled, tIn, lodScale, coarseVoxel)) {
-        // LOD: the cell's coarse brick, over the ray's span through the leaves it crosses here
-        // (the surface lies in leaf bricks): from the first leaf entry to the last exit.
-        float spanLo = kInf, spanHi = -kInf;
-        uint restLo = maskLo & inBox.x, restHi = maskHi & inBox.y;
-        while ((restLo | restHi) != 0u) {
-          const uint slot = popSlot(restLo, restHi);
-          vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.voxelSize;
-          vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);
-          s.y = min(s.y, tMax);
-          if (s.x > s.y) continue;
-          spanLo = min(spanLo, s.x);
-          spanHi = max(spanHi, s.y);
-        }
-        if (spanLo <= spanHi)
-          rayMarchBrick(r, leafCount + cells[base + 3u], o, dir, invDir, spanLo, spanHi,
-                        coarseParams);
-      } else {
-        // This cell's leaves in entry order, BL_TRACE_WINDOW at a time.
-        float lastT = -kInf;
-        uint lastB = 0u;
-        bool more = true;
-        while (more && !r.done) {
-          more = false;
-          uint count = 0u;
-          // The leaves of the cell in slot order are first, first + 1, ...: a slot's brick is
-          // first + the leaves below it.
-          uint restLo = maskLo & inBox.x, restHi = maskHi & inBox.y;
-          while ((restLo | restHi) != 0u) {
-            const uint slot = popSlot(restLo, restHi);
-            uint b = first + cellLeavesBelow(maskLo, maskHi, slot);
-            vec3 blo = vec3((cellLeaf + childOffset(slot)) * BL_BRICK_CELLS) * pc.voxelSize;
-            vec2 s = rayBoxClip(o, invDir, blo, blo + float(BL_BRICK_CELLS) * pc.voxelSize, tMin);
-            if (s.x > min(s.y, tMax) || !keyLess(lastT, lastB, s.x, b)) continue;
-            if (windowOffer(keyT, keyB, count, s.x, b) != BL_WINDOW_INSERTED) more = true;
-          }
-          for (uint i = 0u; i < count && !r.done; ++i) {
-            lastT = keyT[i];
-            lastB = keyB[i];
-            rayMarchBrick(r, keyB[i], o, dir, invDir, tMin, tMax, params);
-          }
-        }
+    // An empty block (top-grid word 0) costs no read per cell: only the DDA's steps.
+    const uvec3 kb = uvec3(k) / BL_TRACE_BLOCK_CELLS;
+    if (any(notEqual(kb, block))) {
+      block = kb;
+      page = cells[BL_TRACE_CELL_HEADER_WORDS + blockIndex(kb, blockDims)];
+    }
+    if (page == 0u) {
+      // An empty block: one step to where the ray leaves it (as NanoVDB's HDDA skips an empty
+      // node). Along each axis, the cell faces left in the block before its own exit face; the
+      // ray leaves through the first exit face; every axis then advances by the faces it
+      // crossed before that (at most those left).
+      const ivec3 left = ivec3(greaterThan(stepDir, ivec3(0))) * 3 +
+                         (1 - 2 * ivec3(greaterThan(stepDir, ivec3(0)))) * (k & 3);
+      const vec3 tLeave = tNext + vec3(left) * tDelta;
+      const int e = tLeave.x < tLeave.y ? (tLeave.x < tLeave.z ? 0 : 2)
+                                        : (tLeave.y < tLeave.z ? 1 : 2);
+      const float tx = tLeave[e];
+      if (tx >= tEnd) break;
+      for (int b = 0; b < 3; ++b) {
+        const int crossed =
+            b == e ? left[b] + 1
+                   : (tx > tNext[b] ? min(int(ceil((tx - tNext[b]) / tDelta[b])), left[b]) : 0);
+        k[b] += stepDir[b] * crossed;
+        tNext[b] += float(crossed) * tDelta[b];
       }
+      if (k[e] < 0 || k[e] >= dims[e]) break;
+      tIn = tx;
+      continue;
+    }
+    const uint base = pageCellBase(pageBase(page - 1u, blockCount), cellChildSlot(uvec3(k)));
+    if ((cells[base + 1u] | cells[base + 2u]) != 0u) {
+      const uvec3 cell = gridLo + uvec3(k);
+      traceCell(r, base, cell * BL_TRACE_CELL_LEAVES, vec3(cell) * size, o, dir, invDir, tMin,
+                tMax, tIn, tOut);
     }
     // The next cell along the ray.
     int a = tNext.x < tNext.y ? (tNext.x < tNext.z ? 0 : 2) : (tNext.y < tNext.z ? 1 : 2);

@@ -1,6 +1,8 @@
 // The compute trace path's cell table (shaders/lib/trace_cells.h, CPU reference
 // core/render/cell_table.h) on real leaf lists: it finds every leaf brick at its own index from
-// its coordinate, and no brick where the atlas has none; the plan's grid covers the leaves.
+// its coordinate, and no brick where the atlas has none; the plan's top grid covers the leaves,
+// with a page for each block that holds one; a leaf box far beyond a dense cell grid's size
+// costs one word per empty block.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -19,7 +21,7 @@ using namespace bl::render;
 namespace {
 
 // The cell grid the render step plans for `atlas`.
-glsl::TraceCellGrid planGrid(const BrickAtlas& atlas) {
+CellBuildDesc planCells(const BrickAtlas& atlas) {
   RenderOptions ro;
   ro.width = 16;
   ro.height = 16;
@@ -30,23 +32,36 @@ glsl::TraceCellGrid planGrid(const BrickAtlas& atlas) {
   auto step = planRenderStep(in);
   EXPECT_TRUE(step.ok());
   EXPECT_EQ(step->cells.grid.leafBricks, atlas.brickCount());
-  EXPECT_EQ(step->cells.bytes, 4 * (8 + 4 * step->cells.cellCount));
-  return step->cells.grid;
+  EXPECT_EQ(step->cells.bytes,
+            4 * (8 + step->cells.blockCount + uint64_t(step->cells.pageCount) * 256));
+  EXPECT_EQ(step->cells.head, cellTableHead(atlas.coords, step->cells.grid).words);
+  return step->cells;
+}
+
+// Blocks that hold a leaf, counted from the coordinates themselves.
+size_t occupiedBlocks(const BrickAtlas& atlas) {
+  std::set<std::array<uint32_t, 3>> blocks;
+  for (const auto& c : atlas.coords) blocks.insert({c[0] / 16, c[1] / 16, c[2] / 16});
+  return blocks.size();
 }
 
 void expectFindsEveryLeaf(const BrickAtlas& atlas) {
   ASSERT_GT(atlas.brickCount(), 0u);
-  const glsl::TraceCellGrid grid = planGrid(atlas);
+  const CellBuildDesc cells = planCells(atlas);
+  const glsl::TraceCellGrid grid = cells.grid;
+  EXPECT_EQ(cells.pageCount, occupiedBlocks(atlas));
   const std::vector<uint32_t> table = buildCellTable(atlas.coords, grid);
+  EXPECT_EQ(4 * table.size(), cells.bytes);
   std::set<std::array<uint32_t, 3>> present(atlas.coords.begin(), atlas.coords.end());
   for (uint32_t b = 0; b < atlas.brickCount(); ++b)
     ASSERT_EQ(findInCellTable(table, atlas.coords[b]), b) << "brick " << b;
-  // Every position of every cell: a leaf exactly where the atlas has one.
+  // Every position of every block: a leaf exactly where the atlas has one.
   size_t empty = 0;
-  for (uint32_t z = 0; z < grid.dims.z * 4; ++z)
-    for (uint32_t y = 0; y < grid.dims.y * 4; ++y)
-      for (uint32_t x = 0; x < grid.dims.x * 4; ++x) {
-        const std::array<uint32_t, 3> c{grid.lo.x * 4 + x, grid.lo.y * 4 + y, grid.lo.z * 4 + z};
+  for (uint32_t z = 0; z < grid.dims.z * 16; ++z)
+    for (uint32_t y = 0; y < grid.dims.y * 16; ++y)
+      for (uint32_t x = 0; x < grid.dims.x * 16; ++x) {
+        const std::array<uint32_t, 3> c{grid.lo.x * 16 + x, grid.lo.y * 16 + y,
+                                        grid.lo.z * 16 + z};
         if (present.count(c)) continue;
         ++empty;
         ASSERT_EQ(findInCellTable(table, c), UINT32_MAX);
@@ -67,6 +82,36 @@ TEST(CellTable, FindsEveryLeafOfTheDefaultScene) {
   auto out = reference::construct(*scene, BuildOptions{});
   ASSERT_TRUE(out.ok()) << out.error();
   expectFindsEveryLeaf(out->atlas);
+}
+
+// Leaves at opposite corners of a box of 2,001 leaf positions per axis: a dense grid of cells
+// would have 501^3 = 1.26e8 cells (2 GiB); the top grid has 126^3 = 2.0e6 blocks (8 MB), two of
+// them with a page. Past BL_TRACE_MAX_BLOCKS the plan keeps no head (the compute path refuses).
+TEST(CellTable, HugeEmptyBoxCostsAWordPerBlock) {
+  BrickAtlas atlas;
+  atlas.voxelSize = 0.01;
+  atlas.coords = {{0, 0, 0}, {1, 0, 0}, {3, 5, 2}, {2000, 2000, 2000}};  // Morton order
+  const CellBuildDesc cells = planCells(atlas);
+  EXPECT_EQ(cells.blockCount, 126ull * 126 * 126);
+  EXPECT_EQ(cells.pageCount, 2u);
+  EXPECT_LT(cells.bytes, 9'000'000u);
+  const std::vector<uint32_t> table = buildCellTable(atlas.coords, cells.grid);
+  for (uint32_t b = 0; b < atlas.brickCount(); ++b)
+    EXPECT_EQ(findInCellTable(table, atlas.coords[b]), b);
+  for (const std::array<uint32_t, 3>& c : std::vector<std::array<uint32_t, 3>>{
+           {2, 0, 0}, {0, 0, 1}, {1999, 2000, 2000}, {16, 0, 0}, {1000, 1000, 1000}})
+    EXPECT_EQ(findInCellTable(table, c), UINT32_MAX);
+
+  atlas.coords.back() = {3000, 3000, 3000};  // 188^3 = 6.6e6 blocks
+  RenderOptions ro;
+  ro.width = ro.height = 16;
+  ro.camera = defaultCamera(atlas, 16, 16);
+  passes::ConstructionPlan plan;
+  plan.atlasSlots = {1, 1, 1};
+  auto step = planRenderStep(renderStepInput(atlas, ro, plan, {8, 8, 8}, 4));
+  ASSERT_TRUE(step.ok());
+  EXPECT_GT(step->cells.blockCount, uint64_t(BL_TRACE_MAX_BLOCKS));
+  EXPECT_TRUE(step->cells.head.empty());
 }
 
 TEST(CellTable, ChildSlotIsTheMortonIndexOfTheChildOffset) {

@@ -1,6 +1,7 @@
 // render_compute.cpp — the compute-only render step (see render_compute.h).
 #include "render_compute.h"
 
+#include <cstring>
 #include <string>
 #include <utility>
 
@@ -46,10 +47,17 @@ Result<GpuRenderResult> ComputeRenderer::render(const GpuBuild& build,
                                                 const render::RenderStep& step,
                                                 const RenderTarget& target) {
   const render::CellBuildDesc& cd = step.cells;
-  if (cd.cellCount > BL_TRACE_MAX_CELLS)
-    return Error{"the compute trace path's cell grid would have " + std::to_string(cd.cellCount) +
-                 " cells (at most " + std::to_string(BL_TRACE_MAX_CELLS) +
+  if (cd.blockCount > BL_TRACE_MAX_BLOCKS || cd.head.empty())
+    return Error{"the compute trace path's cell table would have a top grid of " +
+                 std::to_string(cd.blockCount) + " blocks (at most " +
+                 std::to_string(BL_TRACE_MAX_BLOCKS) +
                  "); use a larger voxel size or --trace rayquery|pipeline"};
+  // The header and top grid from the CPU (render_step.cpp), the pages zero-filled after them.
+  const uint64_t headBytes = 4 * uint64_t(cd.head.size());
+  auto staging = Buffer::create(*m_device, cd.label + " top grid staging", headBytes,
+                                VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryKind::Upload);
+  if (!staging) return staging.failure();
+  std::memcpy(staging->mapped(), cd.head.data(), headBytes);
   auto cellBuffer =
       Buffer::create(*m_device, cd.label + " table", cd.bytes,
                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -80,10 +88,13 @@ Result<GpuRenderResult> ComputeRenderer::render(const GpuBuild& build,
   const VkPipeline cellPipeline = m_cells;
   const VkBuffer cellHandle = cellBuffer->handle();
   const VkDescriptorSet cellSet = *set;
+  const VkBuffer stagingHandle = staging->handle();
   structure.record = [&](VkCommandBuffer cmd) {
-    // Zero (empty masks), then one thread per leaf ORs its slot in; the construction's leaf
-    // bricks (an earlier submission) are visible to compute already.
-    vkCmdFillBuffer(cmd, cellHandle, 0, VK_WHOLE_SIZE, 0u);
+    // The head, zeros (empty masks) after it, then one thread per leaf ORs its slots in; the
+    // construction's leaf bricks (an earlier submission) are visible to compute already.
+    const VkBufferCopy head{0, 0, headBytes};
+    vkCmdCopyBuffer(cmd, stagingHandle, cellHandle, 1, &head);
+    if (cd.bytes > headBytes) vkCmdFillBuffer(cmd, cellHandle, headBytes, VK_WHOLE_SIZE, 0u);
     memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);

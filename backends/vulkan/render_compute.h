@@ -23,7 +23,7 @@ class ComputeRenderer {
   ComputeRenderer& operator=(const ComputeRenderer&) = delete;
 
   // Builds the cell table from `build` (every frame: the brick set may have changed) and traces
-  // the image; fails (one line) when the table would exceed BL_TRACE_MAX_CELLS cells. The
+  // the image; fails (one line) when its top grid would exceed BL_TRACE_MAX_BLOCKS blocks. The
   // result's asBuildMs is the cell table's build, cellBytes its size.
   Result<GpuRenderResult> render(const GpuBuild& build, const render::RenderStep& step,
                                  const RenderTarget& target = {});

@@ -7,29 +7,47 @@ namespace bl::render {
 
 using namespace glsl;
 
-std::vector<uint32_t> buildCellTable(const std::vector<std::array<uint32_t, 3>>& coords,
-                                     const TraceCellGrid& grid) {
-  std::vector<uint32_t> t(BL_TRACE_CELL_HEADER_WORDS + size_t(grid.cellCount) * BL_TRACE_CELL_WORDS,
-                          0u);
+namespace {
+uvec3 uvec3Of(const std::array<uint32_t, 3>& c) {
+  return uvec3(c[0], c[1], c[2]);
+}
+}  // namespace
+
+CellTableHead cellTableHead(std::span<const std::array<uint32_t, 3>> coords,
+                            const TraceCellGrid& grid) {
+  CellTableHead h;
+  h.words.assign(BL_TRACE_CELL_HEADER_WORDS + size_t(grid.blockCount), 0u);
+  std::vector<uint32_t>& t = h.words;
   for (uint32_t k = 0; k < 3; ++k) {
     t[k] = grid.lo[k];
     t[4 + k] = grid.dims[k];
   }
   t[3] = grid.leafBricks;
-  t[7] = grid.cellCount;
-  const uvec3 lo = grid.lo, dims = grid.dims;
-  for (size_t i = 0; i < coords.size(); ++i) {  // trace_cells' thread i
-    const uvec3 c(coords[i][0], coords[i][1], coords[i][2]);
-    const uvec3 cell = leafCell(c, lo);
-    const size_t base =
-        BL_TRACE_CELL_HEADER_WORDS + size_t(cellIndex(cell, dims)) * BL_TRACE_CELL_WORDS;
+  t[7] = grid.blockCount;
+  // The leaves of a block are one run (Morton order): a page at each run's first leaf.
+  for (size_t i = 0; i < coords.size(); ++i) {
+    const uvec3 b = leafBlock(uvec3Of(coords[i]), grid.lo);
+    if (i > 0 && leafBlock(uvec3Of(coords[i - 1]), grid.lo) == b) continue;
+    t[BL_TRACE_CELL_HEADER_WORDS + blockIndex(b, grid.dims)] = ++h.pages;
+  }
+  return h;
+}
+
+std::vector<uint32_t> buildCellTable(std::span<const std::array<uint32_t, 3>> coords,
+                                     const TraceCellGrid& grid) {
+  CellTableHead head = cellTableHead(coords, grid);
+  std::vector<uint32_t> t = std::move(head.words);
+  t.resize(t.size() + size_t(head.pages) * BL_TRACE_PAGE_WORDS, 0u);
+  for (size_t i = 0; i < coords.size(); ++i) {  // trace_cells' thread i (parent index: 0 here)
+    const uvec3 c = uvec3Of(coords[i]);
+    const uint32_t page =
+        t[BL_TRACE_CELL_HEADER_WORDS + blockIndex(leafBlock(c, grid.lo), grid.dims)] - 1u;
+    const uint32_t p0 = pageBase(page, grid.blockCount);
+    const uint32_t base = pageCellBase(p0, blockCellSlot(c));
     const uint32_t slot = cellChildSlot(c);
     t[base + (slot < 32 ? 1 : 2)] |= 1u << (slot & 31u);
-    bool first = i == 0;
-    if (!first) {
-      const uvec3 p = leafCell(uvec3(coords[i - 1][0], coords[i - 1][1], coords[i - 1][2]), lo);
-      first = p.x != cell.x || p.y != cell.y || p.z != cell.z;
-    }
+    const bool first =
+        i == 0 || uvec3Of(coords[i - 1]) / BL_TRACE_CELL_LEAVES != c / BL_TRACE_CELL_LEAVES;
     if (first) t[base] = uint32_t(i);
   }
   return t;
@@ -37,16 +55,16 @@ std::vector<uint32_t> buildCellTable(const std::vector<std::array<uint32_t, 3>>&
 
 uint32_t findInCellTable(const std::vector<uint32_t>& t, const std::array<uint32_t, 3>& c) {
   const uvec3 lo(t[0], t[1], t[2]), dims(t[4], t[5], t[6]);
-  uvec3 k;
+  const uvec3 k = uvec3Of(c);
   for (uint32_t a = 0; a < 3; ++a) {
-    const uint32_t cell = c[a] / BL_TRACE_CELL_LEAVES;
-    const uint32_t l = a == 0 ? lo.x : a == 1 ? lo.y : lo.z;
-    const uint32_t d = a == 0 ? dims.x : a == 1 ? dims.y : dims.z;
-    if (cell < l || cell - l >= d) return UINT32_MAX;
+    const uint32_t block = k[a] / BL_TRACE_BLOCK_LEAVES;
+    if (block < lo[a] || block - lo[a] >= dims[a]) return UINT32_MAX;
   }
-  k = leafCell(uvec3(c[0], c[1], c[2]), lo);
-  const size_t base = BL_TRACE_CELL_HEADER_WORDS + size_t(cellIndex(k, dims)) * BL_TRACE_CELL_WORDS;
-  const uint32_t slot = cellChildSlot(uvec3(c[0], c[1], c[2]));
+  const uint32_t entry = t[BL_TRACE_CELL_HEADER_WORDS + blockIndex(leafBlock(k, lo), dims)];
+  if (entry == 0) return UINT32_MAX;
+  const uint32_t p0 = pageBase(entry - 1u, t[7]);
+  const uint32_t base = pageCellBase(p0, blockCellSlot(k));
+  const uint32_t slot = cellChildSlot(k);
   if (!cellHasSlot(t[base + 1], t[base + 2], slot)) return UINT32_MAX;
   return t[base] + cellLeavesBelow(t[base + 1], t[base + 2], slot);
 }

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 
 #include "../../shaders/lib/trace_cells.h"
+#include "cell_table.h"
 
 namespace bl::render {
 
@@ -33,15 +35,12 @@ static_assert(offsetof(glsl::TraceConstants, depthNear) == 80 &&
               offsetof(glsl::TraceConstants, view) == 120 &&
               offsetof(glsl::TraceConstants, color) == 124);
 static_assert(sizeof(glsl::TracePixel) == 16);
-static_assert(sizeof(glsl::TraceCellGrid) == 32 && offsetof(glsl::TraceCellGrid, leafBricks) == 12 &&
+static_assert(sizeof(glsl::TraceCellGrid) == 32 &&
+              offsetof(glsl::TraceCellGrid, leafBricks) == 12 &&
               offsetof(glsl::TraceCellGrid, dims) == 16 &&
-              offsetof(glsl::TraceCellGrid, cellCount) == 28);
+              offsetof(glsl::TraceCellGrid, blockCount) == 28);
 
 namespace {
-// As render_image.cpp: the shadow ray starts this far (voxels) off the surface along the
-// normal, well outside the quarter-voxel hit distance.
-constexpr float kShadowOffsetVoxels = 2.0f;
-
 constexpr TraceSlot kSlots[] = {
     {BL_TRACE_BINDING_TLAS, TraceSlotType::AccelerationStructure, "tlas"},
     {BL_TRACE_BINDING_ATLAS, TraceSlotType::SampledImage3D, "atlas"},
@@ -66,20 +65,32 @@ constexpr TraceSlot kCellSlots[] = {
     {BL_TRACE_BINDING_CELLS, TraceSlotType::StorageBuffer, "cells"},
 };
 
-// The cell grid over the leaf box [lo, hi] (leaf coordinates, inclusive).
+// The cell table over the leaves' box: its top grid from the leaf list (cell_table.h).
 CellBuildDesc planCells(const RenderStepInput& in) {
   CellBuildDesc c;
-  c.cellCount = 1;
-  for (int a = 0; a < 3; ++a) {
-    const uint32_t first = in.leafLo[a] / BL_TRACE_CELL_LEAVES;
-    const uint32_t last = in.leafHi[a] / BL_TRACE_CELL_LEAVES;
-    c.grid.lo[uint32_t(a)] = first;
-    c.grid.dims[uint32_t(a)] = in.leafBricks ? last - first + 1 : 1;
-    c.cellCount *= c.grid.dims[uint32_t(a)];
+  std::array<uint32_t, 3> lo{UINT32_MAX, UINT32_MAX, UINT32_MAX}, hi{0, 0, 0};
+  for (const auto& k : in.leafCoords)
+    for (size_t a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], k[a]);
+      hi[a] = std::max(hi[a], k[a]);
+    }
+  c.blockCount = 1;
+  for (uint32_t a = 0; a < 3; ++a) {
+    const bool any = !in.leafCoords.empty();
+    const uint32_t first = any ? lo[a] / BL_TRACE_BLOCK_LEAVES : 0;
+    c.grid.lo[a] = first;
+    c.grid.dims[a] = any ? hi[a] / BL_TRACE_BLOCK_LEAVES - first + 1 : 1;
+    c.blockCount *= c.grid.dims[a];
   }
   c.grid.leafBricks = in.leafBricks;
-  c.grid.cellCount = uint32_t(std::min<uint64_t>(c.cellCount, UINT32_MAX));
-  c.bytes = 4 * (BL_TRACE_CELL_HEADER_WORDS + c.cellCount * BL_TRACE_CELL_WORDS);
+  c.grid.blockCount = uint32_t(std::min<uint64_t>(c.blockCount, UINT32_MAX));
+  if (c.blockCount <= BL_TRACE_MAX_BLOCKS) {
+    CellTableHead head = cellTableHead(in.leafCoords, c.grid);
+    c.head = std::move(head.words);
+    c.pageCount = head.pages;
+  }
+  c.bytes = 4 * (BL_TRACE_CELL_HEADER_WORDS + c.blockCount +
+                 uint64_t(c.pageCount) * BL_TRACE_PAGE_WORDS);
   c.groups = {std::max(1u, (in.leafBricks + BL_TRACE_CELLS_WG - 1) / BL_TRACE_CELLS_WG), 1, 1};
   return c;
 }
@@ -181,14 +192,7 @@ RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& o,
   in.atlasExtent = atlasExtent;
   in.leafBricks = leafBricks;
   in.bounds = atlasBounds(atlas);
-  if (!atlas.coords.empty()) {
-    in.leafLo = {UINT32_MAX, UINT32_MAX, UINT32_MAX};
-    for (const auto& c : atlas.coords)
-      for (size_t a = 0; a < 3; ++a) {
-        in.leafLo[a] = std::min<uint32_t>(in.leafLo[a], uint32_t(c[a]));
-        in.leafHi[a] = std::max<uint32_t>(in.leafHi[a], uint32_t(c[a]));
-      }
-  }
+  in.leafCoords = atlas.coords;
   return in;
 }
 

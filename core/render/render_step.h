@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "../../shaders/shared/bl_render.h"
 #include "../passes/pass_list.h"
@@ -54,15 +55,18 @@ std::span<const TraceSlot> computeTraceSlots();
 // The trace_cells pass's: the leaf bricks (read) and the cell table (written).
 std::span<const TraceSlot> cellSlots();
 
-// The compute path's cell table (shaders/lib/trace_cells.h): a dense grid over the leaf bricks'
-// box, one cell per brick of the level above the leaves, built by the trace_cells pass (one
-// thread per leaf brick) into a zero-filled buffer.
+// The compute path's cell table (shaders/lib/trace_cells.h): a dense top grid of blocks (4 x 4 x
+// 4 cells) over the leaf bricks' box and a page of 64 cells per block that holds a leaf. The
+// header and the top grid (`head`) come from the CPU and are uploaded; the trace_cells pass (one
+// thread per leaf brick) fills the pages, zero-filled before.
 struct CellBuildDesc {
   const char* shader = "trace_cells";
   std::string label = "trace_cells";
   glsl::TraceCellGrid grid{};  // push constants (and the table's header)
-  uint64_t cellCount = 0;      // grid.cellCount, as 64 bits: may exceed BL_TRACE_MAX_CELLS
-  uint64_t bytes = 0;          // the table: header + 16 bytes per cell
+  uint64_t blockCount = 0;     // grid.blockCount, as 64 bits: may exceed BL_TRACE_MAX_BLOCKS
+  uint32_t pageCount = 0;      // blocks that hold a leaf
+  std::vector<uint32_t> head;  // header + top grid (cell_table.h); empty over BL_TRACE_MAX_BLOCKS
+  uint64_t bytes = 0;          // the table: head + the pages
   std::array<uint32_t, 3> groups{1, 1, 1};
 };
 
@@ -86,8 +90,9 @@ struct RenderStepInput {
   std::array<uint32_t, 3> atlasSlots{};   // bricks per atlas axis (ConstructionPlan::atlasSlots)
   std::array<uint32_t, 3> atlasExtent{};  // atlas texels per axis
   uint32_t leafBricks = 0;
-  // Inclusive leaf-coordinate box of the leaf bricks (the compute path's cell grid covers it).
-  std::array<uint32_t, 3> leafLo{}, leafHi{};
+  // The leaf bricks' coordinates in brick order (BrickAtlas::coords, which must outlive the
+  // planning): the compute path's cell table covers their box.
+  std::span<const std::array<uint32_t, 3>> leafCoords;
   bool color = false;  // the build stored colours (ConstructionPlan::color): albedo from them
   bool lod = false;     // the compute path samples coarse bricks by pixel footprint (TraceConstants::lod)
   float coarseBand = 0;  // the build's coarse bricks' storage band (0: it has none)
@@ -109,7 +114,7 @@ RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& op
                                 std::array<uint32_t, 3> atlasExtent, uint32_t leafBricks);
 
 // The step for one image; errors: image size, a degenerate camera, an empty atlas description.
-// (A cell grid over BL_TRACE_MAX_CELLS is no error here: only the compute path refuses it.)
+// (A top grid over BL_TRACE_MAX_BLOCKS is no error here: only the compute path refuses it.)
 Result<RenderStep> planRenderStep(const RenderStepInput& input);
 
 }  // namespace bl::render

@@ -5,25 +5,34 @@
 // the leaves of one brick of the level above — a cell of 4 x 4 x 4 leaf positions — are one run
 // of consecutive brick indices, ordered by their child slot (the Morton index of coord & 3,
 // hierarchy.h's childOffset). A cell therefore needs only the index of its first leaf and a
-// 64-bit mask of the slots present: leaf = first + (mask bits below its slot). The table is a
-// dense grid of such cells over the leaves' box (TraceCellGrid, bl_render.h), built on the GPU
-// by trace_cells.comp.glsl (one thread per leaf: OR its slot bit into the mask; the first leaf
-// of a run writes `first`), walked by trace_compute.comp.glsl with a DDA over cells that skips
-// an empty cell (28 voxels) in one step.
+// 64-bit mask of the slots present: leaf = first + (mask bits below its slot).
 //
-// Layout of the uint array: words 0..7 the TraceCellGrid (lo, leafBricks, dims, cellCount), then
-// 4 words per cell:
-// first leaf, mask bits 0-31, mask bits 32-63, and the index of the cell's own brick in the level
-// above the leaves (its leaves' parent, Brick.coord.w): with LOD its coarse brick, at atlas slot
-// leaf bricks + that index (core/passes/pass_list.h). A cell whose mask is 0 holds no leaf (its
-// other words are never read).
+// Two levels, as NanoVDB's tree has an upper level over its leaf nodes: a dense top grid of
+// blocks of 4 x 4 x 4 cells (16 leaf bricks, 112 voxels per side) over the leaves' box
+// (TraceCellGrid, bl_render.h), and a page of 64 cells for every block that holds a leaf. An
+// empty block costs one word; the walk (trace_compute.comp.glsl) reads nothing else there.
+//
+// Layout of the uint array:
+//   words 0..7    the TraceCellGrid (lo, leafBricks, dims, blockCount);
+//   blockCount    the top grid, one word per block (x fastest): 0 empty, else its page + 1;
+//   then pages    BL_TRACE_PAGE_WORDS each, 4 words per cell slot (the cell's slot in its block,
+//                 as cellChildSlot one level up): first leaf, mask bits 0-31, mask bits 32-63, the
+//                 index of the cell's own brick in the level above the leaves (its leaves'
+//                 parent, Brick.coord.w): with LOD its coarse brick, at atlas slot leaf bricks
+//                 + that index (core/passes/pass_list.h). A cell whose mask is 0 holds no leaf.
+// The header and the top grid come from the CPU (render_step.cpp: blocks are numbered in leaf
+// order, so the table is the same on every run); trace_cells.comp.glsl fills the pages, one
+// thread per leaf, into zeros.
 #ifndef BL_TRACE_CELLS_H
 #define BL_TRACE_CELLS_H
 #include "../shared/bl_lang.h"
 
 #define BL_TRACE_CELL_HEADER_WORDS 8u
 #define BL_TRACE_CELL_WORDS 4u
-#define BL_TRACE_CELL_LEAVES 4u  // leaf bricks per cell side (a brick of the level above)
+#define BL_TRACE_CELL_LEAVES 4u   // leaf bricks per cell side (a brick of the level above)
+#define BL_TRACE_BLOCK_CELLS 4u   // cells per block side (a brick two levels above the leaves)
+#define BL_TRACE_BLOCK_LEAVES 16u // leaf bricks per block side
+#define BL_TRACE_PAGE_WORDS (64u * BL_TRACE_CELL_WORDS)  // 256: 1 KiB a page
 
 BL_BEGIN
 
@@ -34,15 +43,31 @@ BL_FN uint cellChildSlot(uvec3 c) {
          ((z & 2u) << 4u);
 }
 
-// Index of cell k (0 <= k < dims per axis).
-BL_FN uint cellIndex(uvec3 k, uvec3 dims) {
+// Index of block k in the top grid (0 <= k < dims per axis).
+BL_FN uint blockIndex(uvec3 k, uvec3 dims) {
   return k.x + dims.x * (k.y + dims.y * k.z);
 }
 
-// The cell of leaf coordinate c, relative to the grid's first cell lo.
-BL_FN uvec3 leafCell(uvec3 c, uvec3 lo) {
-  return uvec3(c.x / BL_TRACE_CELL_LEAVES - lo.x, c.y / BL_TRACE_CELL_LEAVES - lo.y,
-               c.z / BL_TRACE_CELL_LEAVES - lo.z);
+// The block of leaf coordinate c, relative to the grid's first block lo.
+BL_FN uvec3 leafBlock(uvec3 c, uvec3 lo) {
+  return uvec3(c.x / BL_TRACE_BLOCK_LEAVES - lo.x, c.y / BL_TRACE_BLOCK_LEAVES - lo.y,
+               c.z / BL_TRACE_BLOCK_LEAVES - lo.z);
+}
+
+// The slot (0..63) of leaf coordinate c's cell in its block.
+BL_FN uint blockCellSlot(uvec3 c) {
+  return cellChildSlot(uvec3(c.x / BL_TRACE_CELL_LEAVES, c.y / BL_TRACE_CELL_LEAVES,
+                             c.z / BL_TRACE_CELL_LEAVES));
+}
+
+// The first word of page p in a table whose top grid has blockCount words.
+BL_FN uint pageBase(uint page, uint blockCount) {
+  return BL_TRACE_CELL_HEADER_WORDS + blockCount + page * BL_TRACE_PAGE_WORDS;
+}
+
+// The first word of the cell at `slot` of the page at `page0` (pageBase).
+BL_FN uint pageCellBase(uint page0, uint slot) {
+  return page0 + slot * BL_TRACE_CELL_WORDS;
 }
 
 // Leaves of a cell before slot `slot`: the offset of that slot's leaf from the cell's first.

@@ -28,8 +28,9 @@
 #define BL_TRACE_WG_Y 8u
 // trace_cells: one thread per leaf brick.
 #define BL_TRACE_CELLS_WG 64u
-// Largest cell table of the compute path: 2^22 cells of 16 bytes = 64 MiB.
-#define BL_TRACE_MAX_CELLS 4194304u
+// Largest top grid of the compute path's cell table: 2^22 blocks of 4 bytes = 16 MiB (a leaf
+// box of up to 2^22 x 16^3 leaf positions; the pages hold at most one per leaf brick).
+#define BL_TRACE_MAX_BLOCKS 4194304u
 
 // TraceConstants.view: the view (same numbering as bl::render::View).
 #define BL_VIEW_SHADED 0u
@@ -76,14 +77,15 @@ struct TraceConstants {
   uint color;            // 1: the build stored colours (the albedo binding holds them)
 };
 
-// The compute path's cell grid: a dense grid over the leaf bricks' box whose cells are bricks of
-// the level above the leaves (4 x 4 x 4 leaf bricks). trace_cells' push constants; it also
-// writes them as the cell table's header (lib/trace_cells.h), where trace_compute reads them.
+// The compute path's cell table's top grid: a dense grid over the leaf bricks' box whose blocks
+// are 4 x 4 x 4 cells (16 x 16 x 16 leaf bricks), each cell a brick of the level above the
+// leaves. trace_cells' push constants and the cell table's header (lib/trace_cells.h), where
+// trace_compute reads them.
 struct TraceCellGrid {
-  uvec3 lo;         // coordinate of cell (0, 0, 0) (leaf coordinate / 4)
-  uint leafBricks;  // trace_cells' threads; with LOD the first coarse brick's atlas slot
-  uvec3 dims;       // cells per axis
-  uint cellCount;   // cells in all
+  uvec3 lo;          // coordinate of block (0, 0, 0) (leaf coordinate / 16)
+  uint leafBricks;   // trace_cells' threads; with LOD the first coarse brick's atlas slot
+  uvec3 dims;        // blocks per axis
+  uint blockCount;   // blocks in all (the top grid's words)
 };
 
 // One pixel of the per-pixel output (std430: 16 bytes).

@@ -5,6 +5,7 @@
 // >= 99.9% of pixels, depths within half a voxel where both hit, colours close, no holes at brick
 // seams), on every bundled scene; and its pixels against the ray-query path's (the same bricks in
 // the same order, the same march: the same pixels, bit for bit, near the origin).
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -14,12 +15,12 @@
 namespace bl::conformance {
 namespace {
 
-constexpr TracePath kPath = TracePath::Compute;
+constexpr TracePath kComputePath = TracePath::Compute;
 
 TEST(RenderCompute, BundledScenesMatchCpu) {
   ValidationScope validation;
   for (const char* name : {"default.json", "shapes.json", "far_away.json"}) {
-    BothImages r = expectMatchesCpu(bundledScene(name), kPath, render::View::Shaded,
+    BothImages r = expectMatchesCpu(bundledScene(name), kComputePath, render::View::Shaded,
                                     std::string("compute, scenes/") + name);
     EXPECT_GT(r.gpu.cellBytes, 0u);
     EXPECT_EQ(r.gpu.accelSizes.blasBytes, 0u) << "no acceleration structure";
@@ -28,7 +29,7 @@ TEST(RenderCompute, BundledScenesMatchCpu) {
 
 TEST(RenderCompute, AlbedoViewMatchesCpu) {
   ValidationScope validation;
-  expectMatchesCpu(bundledScene("default.json"), kPath, render::View::Albedo,
+  expectMatchesCpu(bundledScene("default.json"), kComputePath, render::View::Albedo,
                    "compute, scenes/default.json, albedo view");
 }
 
@@ -36,24 +37,24 @@ TEST(RenderCompute, AlbedoViewMatchesCpu) {
 // trace wrote it linear and the CPU sRGB-encoded until issue 12), misses the sky in sRGB.
 TEST(RenderCompute, EditsViewMatchesCpu) {
   ValidationScope validation;
-  expectMatchesCpu(bundledScene("default.json"), kPath, render::View::Edits,
+  expectMatchesCpu(bundledScene("default.json"), kComputePath, render::View::Edits,
                    "compute, scenes/default.json, edits view");
 }
 
 TEST(RenderCompute, SphereMatchesCpu) {
   ValidationScope validation;
-  expectMatchesCpu(sphereTestScene(), kPath, render::View::Shaded, "compute, sphere");
+  expectMatchesCpu(sphereTestScene(), kComputePath, render::View::Shaded, "compute, sphere");
 }
 
 // Grazing incidence at many brick faces: where a refinement runs past a brick's exit.
 TEST(RenderCompute, TorusDepthViewMatchesCpu) {
   ValidationScope validation;
-  expectMatchesCpu(torusTestScene(), kPath, render::View::Depth, "compute, torus, depth view", 1,
-                   0.999);
+  expectMatchesCpu(torusTestScene(), kComputePath, render::View::Depth,
+                   "compute, torus, depth view", 1, 0.999);
 }
 
 TEST(RenderCompute, NoHolesAtBrickSeams) {
-  expectNoHolesAtBrickSeams(kPath);
+  expectNoHolesAtBrickSeams(kComputePath);
 }
 
 // The same pixels as the ray-query path: hit or miss, hit brick and depth bit for bit, steps
@@ -62,7 +63,7 @@ TEST(RenderCompute, HitsIdenticalToRayQuery) {
   ValidationScope validation;
   for (const char* name : {"default.json", "shapes.json", "far_away.json"}) {
     const Scene scene = bundledScene(name);
-    BothImages c = renderBoth(scene, kPath);
+    BothImages c = renderBoth(scene, kComputePath);
     BothImages q = renderBoth(scene, TracePath::RayQuery);
     ASSERT_TRUE(c.ok && q.ok);
     ASSERT_EQ(c.gpu.pixels.size(), q.gpu.pixels.size());
@@ -94,6 +95,52 @@ TEST(RenderCompute, HitsIdenticalToRayQuery) {
                           << hitDiffer << " hit/miss, " << depthDiffer << " depth)";
     EXPECT_EQ(c.gpu.rgba, q.gpu.rgba) << name << ": the images (shadow rays included)";
   }
+}
+
+// Two spheres 100 units apart on the diagonal at voxel 0.01: a leaf box of ~1,440 leaf positions
+// per axis. A dense grid of cells would need ~4.6e7 of them (over 2^22); the top grid has ~7e5
+// blocks (3 MB), a few with a page. From beside one sphere, looking past it towards the other,
+// most rays cross the whole empty box: the same pixels as the ray-query path.
+TEST(RenderCompute, HugeEmptyBoxHitsIdenticalToRayQuery) {
+  ValidationScope validation;
+  Scene scene;
+  scene.voxelSize = 0.01;
+  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {0, 0, 0}));
+  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {100, 100, 100}));
+  RenderCase rc;
+  rc.camera = Camera{{-1.6, -1.2, -1.4}, {0.2, 0.1, 0.15}, 50.0};
+  rc.width = 160;
+  rc.height = 120;
+  BothImages c = renderBoth(scene, kComputePath, render::View::Shaded, rc);
+  BothImages q = renderBoth(scene, TracePath::RayQuery, render::View::Shaded, rc);
+  ASSERT_TRUE(c.ok && q.ok);
+  uint64_t cellsDense = 1;
+  for (size_t a = 0; a < 3; ++a) {
+    uint32_t lo = UINT32_MAX, hi = 0;
+    for (const auto& k : c.atlas.coords) {
+      lo = std::min(lo, k[a] / 4);
+      hi = std::max(hi, k[a] / 4);
+    }
+    cellsDense *= hi - lo + 1;
+  }
+  EXPECT_GT(cellsDense, uint64_t(1) << 22) << "the box a dense cell grid could not hold";
+  EXPECT_LT(c.gpu.cellBytes, 8u << 20);
+  // Against the CPU renderer: one silhouette pixel (grazing incidence, t = 2.39) is 2.05 voxels
+  // nearer on both GPU paths than on the CPU (measured on lavapipe), hence 2.5 voxels here; the
+  // half-voxel rule holds on the other scenes. The point of this test is the line after it.
+  expectSameHits(c, "compute, two spheres 100 units apart", 2.5, 0.05);
+  ASSERT_EQ(c.gpu.pixels.size(), q.gpu.pixels.size());
+  size_t differ = 0;
+  for (size_t i = 0; i < c.gpu.pixels.size(); ++i) {
+    const glsl::TracePixel& a = c.gpu.pixels[i];
+    const glsl::TracePixel& b = q.gpu.pixels[i];
+    differ += a.flags != b.flags || a.brick != b.brick ||
+              std::memcmp(&a.t, &b.t, sizeof a.t) != 0 || a.steps != b.steps;
+  }
+  std::printf("[ render ] compute vs rayquery, two spheres 100 units apart: %zu of %zu pixels "
+              "differ; cell table %llu bytes\n",
+              differ, c.gpu.pixels.size(), (unsigned long long)c.gpu.cellBytes);
+  EXPECT_EQ(differ, 0u);
 }
 
 TEST(RenderCompute, TracePathChoice) {
