@@ -10,7 +10,7 @@ mkdir -p "$build_dir"
 log="$build_dir/build.log"
 if ! cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" -DCMAKE_C_FLAGS_RELEASE="-O1 -g1" \
-      -DBL_SANITIZE=address,undefined -DBL_WITH_VIEWER=OFF >"$log" 2>&1; then
+      -DBL_SANITIZE=address,undefined -DBL_WITH_VIEWER=OFF -DBL_UNITY_BUILD=ON >"$log" 2>&1; then
   cat "$log"; echo "build-asan.sh: cmake configure failed" >&2; exit 1
 fi
 if ! cmake --build "$build_dir" --target bl_unit_tests bl_conformance_tests -- -j"$jobs" >>"$log" 2>&1; then

@@ -10,7 +10,7 @@ mkdir -p "$build_dir"
 log="$build_dir/build.log"
 if ! CC=clang-14 CXX=clang++-14 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g" -DBL_WITH_VULKAN=OFF -DBL_BUILD_TESTS=OFF \
-      -DBL_FUZZ=ON -DBL_SANITIZE=address,undefined >"$log" 2>&1; then
+      -DBL_FUZZ=ON -DBL_SANITIZE=address,undefined -DBL_UNITY_BUILD=ON >"$log" 2>&1; then
   cat "$log"; echo "build-fuzz.sh: cmake configure failed" >&2; exit 1
 fi
 if ! cmake --build "$build_dir" --target fuzz_scene_json fuzz_atlas_file -- -j"$jobs" >>"$log" 2>&1; then

@@ -5,7 +5,7 @@ cd "$(dirname "$0")/.."
 build_dir=${BL_BUILD_DIR:-build}
 mkdir -p "$build_dir"
 log="$build_dir/build.log"
-if ! cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBL_REQUIRE_OPENVDB=ON >"$log" 2>&1; then
+if ! cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBL_REQUIRE_OPENVDB=ON -DBL_UNITY_BUILD=ON >"$log" 2>&1; then
   cat "$log"; echo "build.sh: cmake configure failed" >&2; exit 1
 fi
 if ! cmake --build "$build_dir" -- -j"$(nproc)" >>"$log" 2>&1; then

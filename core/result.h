@@ -46,4 +46,14 @@ class Result {
 struct Ok {};
 using Status = Result<Ok>;
 
+// Moves r's value into `out`, or passes its error on: a chain of creations reads
+//   Status s = take(m_device, Device::create(options));
+//   if (s) s = take(m_commands, CommandContext::create(*m_device));
+template <class T, class U>
+Status take(T& out, Result<U>&& r) {
+  if (!r) return r.failure();
+  out = std::move(*r);
+  return Ok{};
+}
+
 }  // namespace bl

@@ -247,10 +247,7 @@ Result<std::vector<uint8_t>> Construction::readBuffer(GpuBuild& build, ResourceI
 Status Construction::readBack(GpuBuild& build, bool samples, uint32_t extraSlots,
                               std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) {
   const uint32_t count = build.leafBrickCount;
-  const uint32_t slots = samples ? count + extraSlots : 0;  // whose samples are read
-  leaves.resize(count);
-  atlas.coords.resize(count);
-  atlas.samples.clear();
+  const uint32_t slots = passes::startReadback(count, samples, extraSlots, leaves, atlas);
   if (count == 0 && slots == 0) return Ok{};
 
   // The buffer's layout (bricks, then the texture's used box as a placed footprint): layout.h.

@@ -31,21 +31,14 @@ class D3d12ReplayerImpl final : public KeepingReplayer<D3d12Replayer, Constructi
   const Device& device() const override { return *m_device; }
 
   Status init(const D3d12Options& options) {
-    auto d = Device::create({.adapter = {.index = options.deviceIndex, .warp = options.warp},
-                             .validation = options.validation});
-    if (!d) return d.failure();
-    m_device = std::move(*d);
-    auto x = Dxc::load();
-    if (!x) return x.failure();
-    m_dxc = std::move(*x);
-    auto p = PassPipelines::create(*m_device, *m_dxc);
-    if (!p) return p.failure();
-    m_pipelines = std::move(*p);
-    auto c = CommandContext::create(*m_device);
-    if (!c) return c.failure();
-    m_commands = std::move(*c);
-    m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
-    return Ok{};
+    Status s = take(m_device, Device::create({.adapter = {.index = options.deviceIndex,
+                                                          .warp = options.warp},
+                                              .validation = options.validation}));
+    if (s) s = take(m_dxc, Dxc::load());
+    if (s) s = take(m_pipelines, PassPipelines::create(*m_device, *m_dxc));
+    if (s) s = take(m_commands, CommandContext::create(*m_device));
+    if (s) m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
+    return s;
   }
 
   // D3D12 limits: 2048 texels per 3D-texture axis, and a buffer view addresses at most 2^27

@@ -264,10 +264,7 @@ Status Construction::reserveReadback(uint64_t bytes) {
 Status Construction::readBack(const GpuBuild& build, bool samples, uint32_t extraSlots,
                               std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) {
   const uint32_t count = build.leafBrickCount;
-  const uint32_t slots = samples ? count + extraSlots : 0;  // whose samples are read
-  leaves.resize(count);
-  atlas.coords.resize(count);
-  atlas.samples.clear();
+  const uint32_t slots = passes::startReadback(count, samples, extraSlots, leaves, atlas);
   if (count == 0 && slots == 0) return Ok{};
 
   const uint32_t texelBytes = build.atlas.texelBytes();

@@ -32,17 +32,11 @@ class VulkanReplayerImpl final
   const GpuBuild* lastBuild() const override { return m_last.get(); }
 
   Status init(const VulkanOptions& options) {
-    auto d = Device::create(options);
-    if (!d) return d.failure();
-    m_device = std::move(*d);
-    auto p = PassPipelines::create(*m_device);
-    if (!p) return p.failure();
-    m_pipelines = std::move(*p);
-    auto c = CommandContext::create(*m_device);
-    if (!c) return c.failure();
-    m_commands = std::move(*c);
-    m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
-    return Ok{};
+    Status s = take(m_device, Device::create(options));
+    if (s) s = take(m_pipelines, PassPipelines::create(*m_device));
+    if (s) s = take(m_commands, CommandContext::create(*m_device));
+    if (s) m_construction = std::make_unique<Construction>(*m_device, *m_pipelines, *m_commands);
+    return s;
   }
 
   passes::PlanLimits planLimits() override {

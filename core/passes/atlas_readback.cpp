@@ -56,6 +56,14 @@ void unpackAtlasSlots(const AtlasCopyLayout& copy, uint32_t count, std::array<ui
   });
 }
 
+uint32_t startReadback(uint32_t count, bool samples, uint32_t extraSlots,
+                       std::vector<glsl::Brick>& leaves, BrickAtlas& atlas) {
+  leaves.resize(count);
+  atlas.coords.resize(count);
+  atlas.samples.clear();
+  return samples ? count + extraSlots : 0;
+}
+
 void takeLeafBricks(const uint8_t* mapped, uint32_t count, std::vector<glsl::Brick>& leaves,
                     BrickAtlas& atlas) {
   std::memcpy(leaves.data(), mapped, size_t(count) * sizeof(glsl::Brick));

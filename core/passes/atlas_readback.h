@@ -36,6 +36,12 @@ struct AtlasCopyLayout {
 void unpackAtlasSlots(const AtlasCopyLayout& copy, uint32_t count, std::array<uint32_t, 3> slots,
                       uint8_t* samples, unsigned threads = 0);
 
+// The start of every backend's readBack: `leaves` and atlas.coords sized for `count` leaf
+// bricks, atlas.samples emptied. Returns the slots whose samples are read: count + extraSlots
+// (LOD's coarse bricks after the leaves) with `samples`, else 0.
+uint32_t startReadback(uint32_t count, bool samples, uint32_t extraSlots,
+                       std::vector<glsl::Brick>& leaves, BrickAtlas& atlas);
+
 // The `count` leaf bricks copied back to `mapped` (glsl::Brick each, the start of the readback
 // buffer) into `leaves` (already `count` long), and their coordinates into atlas.coords.
 void takeLeafBricks(const uint8_t* mapped, uint32_t count, std::vector<glsl::Brick>& leaves,
