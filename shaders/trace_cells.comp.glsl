@@ -22,7 +22,7 @@ void main() {
   if (i >= grid.leafBricks) return;
   uvec3 c = bricks[i].coord.xyz;
   uint page = cells[BL_TRACE_CELL_HEADER_WORDS + blockIndex(leafBlock(c, grid.lo), grid.dims)] - 1u;
-  uint p0 = pageBase(page, grid.blockCount);
+  uint p0 = pageBase(page, pagesBase(grid.blockCount, grid.dims));
   uint base = pageCellBase(p0, blockCellSlot(c));
   uint slot = cellChildSlot(c);
   atomicOr(cells[base + (slot < 32u ? 1u : 2u)], 1u << (slot & 31u));

@@ -5,8 +5,9 @@
 // construction's own hierarchy instead of an acceleration structure: the cell table of
 // lib/trace_cells.h (a dense top grid of blocks of 4 x 4 x 4 cells, a page of cells per occupied
 // block; a cell is a brick of the level above the leaves) is walked by a 3D DDA in cell order
-// that crosses an empty block (top-grid word 0) in one step, as NanoVDB's HDDA skips an empty
-// node, and reads nothing in an empty cell beyond its mask; in an occupied cell the leaves in its mask that the ray crosses
+// that crosses an empty block (top-grid word 0), or an empty superblock of 4 x 4 x 4 blocks, in
+// one step, as NanoVDB's HDDA skips an empty node, and reads nothing in an empty cell beyond its
+// mask; in an occupied cell the leaves in its mask that the ray crosses
 // are sorted by entry key (entry t, then brick index: the ray-query path's order) in windows of
 // BL_TRACE_WINDOW and marched in order with the same rayMarchBrick (lib/trace.h rules,
 // trace_common.glsl) as the ray-query path, a PENDING refinement continuing into the next brick.
@@ -120,6 +121,8 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   const uvec3 blockLo = uvec3(cells[0], cells[1], cells[2]);
   const uvec3 blockDims = uvec3(cells[4], cells[5], cells[6]);
   const uint blockCount = cells[7];
+  const uvec3 superDims = traceSuperDims(blockDims);
+  const uint supers0 = superWordsBase(blockCount), pages0 = pagesBase(blockCount, blockDims);
   // The DDA runs over cells (BL_TRACE_CELL_LEAVES leaf bricks, 28 voxels, per side), in
   // grid-relative units, over the top grid's box.
   const uvec3 gridLo = blockLo * BL_TRACE_BLOCK_CELLS;
@@ -151,12 +154,16 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
       page = cells[BL_TRACE_CELL_HEADER_WORDS + blockIndex(kb, blockDims)];
     }
     if (page == 0u) {
-      // An empty block: one step to where the ray leaves it (as NanoVDB's HDDA skips an empty
-      // node). Along each axis, the cell faces left in the block before its own exit face; the
-      // ray leaves through the first exit face; every axis then advances by the faces it
-      // crossed before that (at most those left).
-      const ivec3 left = ivec3(greaterThan(stepDir, ivec3(0))) * 3 +
-                         (1 - 2 * ivec3(greaterThan(stepDir, ivec3(0)))) * (k & 3);
+      // An empty block, or an empty superblock around it: one step to where the ray leaves it
+      // (as NanoVDB's HDDA skips an empty node). Along each axis, the cell faces left in it
+      // before its own exit face; the ray leaves through the first exit face; every axis then
+      // advances by the faces it crossed before that (at most those left).
+      const uvec3 ks = uvec3(k) / (BL_TRACE_BLOCK_CELLS * BL_TRACE_SUPER_BLOCKS);
+      const int side = cells[supers0 + blockIndex(ks, superDims)] == 0u
+                           ? int(BL_TRACE_BLOCK_CELLS * BL_TRACE_SUPER_BLOCKS)
+                           : int(BL_TRACE_BLOCK_CELLS);
+      const ivec3 ahead = ivec3(greaterThan(stepDir, ivec3(0)));
+      const ivec3 left = ahead * (side - 1) + (1 - 2 * ahead) * (k & (side - 1));
       const vec3 tLeave = tNext + vec3(left) * tDelta;
       const int e = tLeave.x < tLeave.y ? (tLeave.x < tLeave.z ? 0 : 2)
                                         : (tLeave.y < tLeave.z ? 1 : 2);
@@ -169,11 +176,11 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
         k[b] += stepDir[b] * crossed;
         tNext[b] += float(crossed) * tDelta[b];
       }
-      if (k[e] < 0 || k[e] >= dims[e]) break;
+      if (any(lessThan(k, ivec3(0))) || any(greaterThanEqual(k, dims))) break;
       tIn = tx;
       continue;
     }
-    const uint base = pageCellBase(pageBase(page - 1u, blockCount), cellChildSlot(uvec3(k)));
+    const uint base = pageCellBase(pageBase(page - 1u, pages0), cellChildSlot(uvec3(k)));
     if ((cells[base + 1u] | cells[base + 2u]) != 0u) {
       const uvec3 cell = gridLo + uvec3(k);
       traceCell(r, base, cell * BL_TRACE_CELL_LEAVES, vec3(cell) * size, o, dir, invDir, tMin,

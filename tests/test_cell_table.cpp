@@ -32,8 +32,10 @@ CellBuildDesc planCells(const BrickAtlas& atlas) {
   auto step = planRenderStep(in);
   EXPECT_TRUE(step.ok());
   EXPECT_EQ(step->cells.grid.leafBricks, atlas.brickCount());
-  EXPECT_EQ(step->cells.bytes,
-            4 * (8 + step->cells.blockCount + uint64_t(step->cells.pageCount) * 256));
+  const glsl::TraceCellGrid& g = step->cells.grid;
+  const glsl::uvec3 supers = glsl::traceSuperDims(g.dims);
+  EXPECT_EQ(step->cells.bytes, 4 * (8 + step->cells.blockCount + supers.x * supers.y * supers.z +
+                                    uint64_t(step->cells.pageCount) * 256));
   EXPECT_EQ(step->cells.head, cellTableHead(atlas.coords, step->cells.grid).words);
   return step->cells;
 }
@@ -86,7 +88,7 @@ TEST(CellTable, FindsEveryLeafOfTheDefaultScene) {
 
 // Leaves at opposite corners of a box of 2,001 leaf positions per axis: a dense grid of cells
 // would have 501^3 = 1.26e8 cells (2 GiB); the top grid has 126^3 = 2.0e6 blocks (8 MB), two of
-// them with a page. Past BL_TRACE_MAX_BLOCKS the plan keeps no head (the compute path refuses).
+// them with a page, and 32^3 superblock words over them. Past BL_TRACE_MAX_BLOCKS the plan keeps no head (the compute path refuses).
 TEST(CellTable, HugeEmptyBoxCostsAWordPerBlock) {
   BrickAtlas atlas;
   atlas.voxelSize = 0.01;
@@ -98,6 +100,15 @@ TEST(CellTable, HugeEmptyBoxCostsAWordPerBlock) {
   const std::vector<uint32_t> table = buildCellTable(atlas.coords, cells.grid);
   for (uint32_t b = 0; b < atlas.brickCount(); ++b)
     EXPECT_EQ(findInCellTable(table, atlas.coords[b]), b);
+  // 32^3 superblocks over the blocks, two of them marked: those of blocks (0,0,0) and (125,...).
+  const uint32_t s0 = glsl::superWordsBase(cells.grid.blockCount);
+  size_t marked = 0;
+  for (uint32_t i = s0; i < glsl::pagesBase(cells.grid.blockCount, cells.grid.dims); ++i)
+    marked += table[i] != 0;
+  EXPECT_EQ(glsl::pagesBase(cells.grid.blockCount, cells.grid.dims) - s0, 32u * 32 * 32);
+  EXPECT_EQ(marked, 2u);
+  EXPECT_EQ(table[s0], 1u);
+  EXPECT_EQ(table[s0 + 31 + 32 * (31 + 32 * 31)], 1u);
   for (const std::array<uint32_t, 3>& c : std::vector<std::array<uint32_t, 3>>{
            {2, 0, 0}, {0, 0, 1}, {1999, 2000, 2000}, {16, 0, 0}, {1000, 1000, 1000}})
     EXPECT_EQ(findInCellTable(table, c), UINT32_MAX);

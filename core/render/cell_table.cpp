@@ -16,7 +16,7 @@ uvec3 uvec3Of(const std::array<uint32_t, 3>& c) {
 CellTableHead cellTableHead(std::span<const std::array<uint32_t, 3>> coords,
                             const TraceCellGrid& grid) {
   CellTableHead h;
-  h.words.assign(BL_TRACE_CELL_HEADER_WORDS + size_t(grid.blockCount), 0u);
+  h.words.assign(pagesBase(grid.blockCount, grid.dims), 0u);
   std::vector<uint32_t>& t = h.words;
   for (uint32_t k = 0; k < 3; ++k) {
     t[k] = grid.lo[k];
@@ -29,6 +29,8 @@ CellTableHead cellTableHead(std::span<const std::array<uint32_t, 3>> coords,
     const uvec3 b = leafBlock(uvec3Of(coords[i]), grid.lo);
     if (i > 0 && leafBlock(uvec3Of(coords[i - 1]), grid.lo) == b) continue;
     t[BL_TRACE_CELL_HEADER_WORDS + blockIndex(b, grid.dims)] = ++h.pages;
+    t[superWordsBase(grid.blockCount) +
+      blockIndex(b / BL_TRACE_SUPER_BLOCKS, traceSuperDims(grid.dims))] = 1u;
   }
   return h;
 }
@@ -42,7 +44,7 @@ std::vector<uint32_t> buildCellTable(std::span<const std::array<uint32_t, 3>> co
     const uvec3 c = uvec3Of(coords[i]);
     const uint32_t page =
         t[BL_TRACE_CELL_HEADER_WORDS + blockIndex(leafBlock(c, grid.lo), grid.dims)] - 1u;
-    const uint32_t p0 = pageBase(page, grid.blockCount);
+    const uint32_t p0 = pageBase(page, pagesBase(grid.blockCount, grid.dims));
     const uint32_t base = pageCellBase(p0, blockCellSlot(c));
     const uint32_t slot = cellChildSlot(c);
     t[base + (slot < 32 ? 1 : 2)] |= 1u << (slot & 31u);
@@ -62,7 +64,7 @@ uint32_t findInCellTable(const std::vector<uint32_t>& t, const std::array<uint32
   }
   const uint32_t entry = t[BL_TRACE_CELL_HEADER_WORDS + blockIndex(leafBlock(k, lo), dims)];
   if (entry == 0) return UINT32_MAX;
-  const uint32_t p0 = pageBase(entry - 1u, t[7]);
+  const uint32_t p0 = pageBase(entry - 1u, pagesBase(t[7], dims));
   const uint32_t base = pageCellBase(p0, blockCellSlot(k));
   const uint32_t slot = cellChildSlot(k);
   if (!cellHasSlot(t[base + 1], t[base + 2], slot)) return UINT32_MAX;

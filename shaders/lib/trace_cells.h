@@ -7,14 +7,18 @@
 // hierarchy.h's childOffset). A cell therefore needs only the index of its first leaf and a
 // 64-bit mask of the slots present: leaf = first + (mask bits below its slot).
 //
-// Two levels, as NanoVDB's tree has an upper level over its leaf nodes: a dense top grid of
+// Two levels, as NanoVDB's tree has upper levels over its leaf nodes: a dense top grid of
 // blocks of 4 x 4 x 4 cells (16 leaf bricks, 112 voxels per side) over the leaves' box
 // (TraceCellGrid, bl_render.h), and a page of 64 cells for every block that holds a leaf. An
-// empty block costs one word; the walk (trace_compute.comp.glsl) reads nothing else there.
+// empty block costs one word; the walk (trace_compute.comp.glsl) reads nothing else there. Over
+// the top grid, one occupancy word per superblock of 4 x 4 x 4 blocks (448 voxels per side) lets
+// the walk cross an empty superblock in one step too.
 //
 // Layout of the uint array:
 //   words 0..7    the TraceCellGrid (lo, leafBricks, dims, blockCount);
 //   blockCount    the top grid, one word per block (x fastest): 0 empty, else its page + 1;
+//   superCount    one word per superblock (traceSuperDims, x fastest): 0 if all its blocks are
+//                 empty, else 1;
 //   then pages    BL_TRACE_PAGE_WORDS each, 4 words per cell slot (the cell's slot in its block,
 //                 as cellChildSlot one level up): first leaf, mask bits 0-31, mask bits 32-63, the
 //                 index of the cell's own brick in the level above the leaves (its leaves'
@@ -32,6 +36,7 @@
 #define BL_TRACE_CELL_LEAVES 4u   // leaf bricks per cell side (a brick of the level above)
 #define BL_TRACE_BLOCK_CELLS 4u   // cells per block side (a brick two levels above the leaves)
 #define BL_TRACE_BLOCK_LEAVES 16u // leaf bricks per block side
+#define BL_TRACE_SUPER_BLOCKS 4u  // blocks per superblock side
 #define BL_TRACE_PAGE_WORDS (64u * BL_TRACE_CELL_WORDS)  // 256: 1 KiB a page
 
 BL_BEGIN
@@ -60,9 +65,23 @@ BL_FN uint blockCellSlot(uvec3 c) {
                              c.z / BL_TRACE_CELL_LEAVES));
 }
 
-// The first word of page p in a table whose top grid has blockCount words.
-BL_FN uint pageBase(uint page, uint blockCount) {
-  return BL_TRACE_CELL_HEADER_WORDS + blockCount + page * BL_TRACE_PAGE_WORDS;
+// Superblocks per axis over a top grid of `dims` blocks (the last ones may reach past it).
+BL_FN uvec3 traceSuperDims(uvec3 dims) {
+  return (dims + (BL_TRACE_SUPER_BLOCKS - 1u)) / BL_TRACE_SUPER_BLOCKS;
+}
+
+// The first word of the superblock words, and of the pages, of a table with this top grid.
+BL_FN uint superWordsBase(uint blockCount) {
+  return BL_TRACE_CELL_HEADER_WORDS + blockCount;
+}
+BL_FN uint pagesBase(uint blockCount, uvec3 dims) {
+  uvec3 s = traceSuperDims(dims);
+  return superWordsBase(blockCount) + s.x * s.y * s.z;
+}
+
+// The first word of page p (pages0: pagesBase).
+BL_FN uint pageBase(uint page, uint pages0) {
+  return pages0 + page * BL_TRACE_PAGE_WORDS;
 }
 
 // The first word of the cell at `slot` of the page at `page0` (pageBase).
