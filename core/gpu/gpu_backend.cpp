@@ -147,6 +147,14 @@ Result<GpuRenderRuns> GpuBackend::render(const BrickAtlas& atlas,
   if (!step) return step.failure();
   auto chosen = m_replayer->chooseTracePath(path);
   if (!chosen) return chosen.failure();
+  // Auto takes no path that refuses the step: past the compute path's top-grid limit (no cell
+  // table head planned) it traces with ray tracing where the device has it.
+  if (path == TracePath::Auto && *chosen == TracePath::Compute && step->cells.head.empty())
+    for (TracePath rt : {TracePath::RayQuery, TracePath::Pipeline})
+      if (auto p = m_replayer->chooseTracePath(rt)) {
+        chosen = *p;
+        break;
+      }
   GpuRenderRuns result;
   result.path = *chosen;
   for (int i = 0; i < runs; ++i) {

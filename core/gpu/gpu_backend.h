@@ -46,7 +46,9 @@ class GpuBackend final : public ConstructionBackend {
   // coordinates; its samples may have stayed on the GPU), as planned for `options`.
   Result<render::RenderStep> planRender(const BrickAtlas& atlas,
                                         const render::RenderOptions& options) const;
-  // That step run `runs` times with one path.
+  // That step run `runs` times with one path: `path`, or for Auto the backend's choice
+  // (chooseTracePath), ray tracing instead of compute where the leaves' box is past the compute
+  // path's top grid (BL_TRACE_MAX_BLOCKS) and the device has it.
   Result<GpuRenderRuns> render(const BrickAtlas& atlas, const render::RenderOptions& options,
                                TracePath path, int runs = 1);
 

@@ -143,6 +143,44 @@ TEST(RenderCompute, HugeEmptyBoxHitsIdenticalToRayQuery) {
   EXPECT_EQ(differ, 0u);
 }
 
+// --trace auto is compute on lavapipe (a CPU device), but past the compute path's top grid it
+// traces with ray queries instead of refusing: two spheres 200 units apart at voxel 0.01 span
+// 179^3 = 5.7e6 blocks (over 2^22), which --trace compute refuses in one line.
+TEST(RenderCompute, AutoTakesRayQueryPastTheTopGridLimit) {
+  ValidationScope validation;
+  GpuBackend* gpuBackend = backend();
+  ASSERT_NE(gpuBackend, nullptr);
+  Scene scene;
+  scene.voxelSize = 0.01;
+  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {0, 0, 0}));
+  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {200, 200, 200}));
+  auto built = gpuBackend->build(scene, BuildOptions{}, {});
+  ASSERT_TRUE(built.ok()) << built.error();
+  render::RenderOptions ro;
+  ro.width = 64;
+  ro.height = 48;
+  ro.camera = Camera{{-1.6, -1.2, -1.4}, {0.2, 0.1, 0.15}, 50.0};
+  auto step = gpuBackend->planRender(built->atlas, ro);
+  ASSERT_TRUE(step.ok()) << step.error();
+  EXPECT_GT(step->cells.blockCount, uint64_t(BL_TRACE_MAX_BLOCKS));
+  auto forced = gpuBackend->render(built->atlas, ro, TracePath::Compute);
+  ASSERT_FALSE(forced.ok());
+  EXPECT_NE(forced.error().find("top grid of"), std::string::npos) << forced.error();
+  EXPECT_NE(forced.error().find("--trace rayquery|pipeline"), std::string::npos);
+  auto chosen = gpuBackend->render(built->atlas, ro, TracePath::Auto);
+  ASSERT_TRUE(chosen.ok()) << chosen.error();
+  EXPECT_EQ(chosen->path, TracePath::RayQuery);
+  ASSERT_EQ(chosen->runs.size(), 1u);
+  EXPECT_GT(chosen->runs[0].hitPixels, uint64_t(64 * 48 / 20)) << "the near sphere";
+  // Within the limit auto stays compute on this device.
+  scene.edits.pop_back();
+  auto near = gpuBackend->build(scene, BuildOptions{}, {});
+  ASSERT_TRUE(near.ok()) << near.error();
+  auto small = gpuBackend->render(near->atlas, ro, TracePath::Auto);
+  ASSERT_TRUE(small.ok()) << small.error();
+  EXPECT_EQ(small->path, TracePath::Compute);
+}
+
 TEST(RenderCompute, TracePathChoice) {
   EXPECT_EQ(*parseTracePath("compute"), TracePath::Compute);
   EXPECT_STREQ(tracePathName(TracePath::Compute), "compute");
