@@ -147,7 +147,7 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   uint page = 0u;
   for (int visited = 0; visited < maxCells && !r.done; ++visited) {
     const float tOut = min(min(min(tNext.x, tNext.y), tNext.z), tEnd);
-    // An empty block (top-grid word 0) costs no read per cell: only the DDA's steps.
+    // The block's top-grid word, read once per block the walk enters.
     const uvec3 kb = uvec3(k) / BL_TRACE_BLOCK_CELLS;
     if (any(notEqual(kb, block))) {
       block = kb;
