@@ -21,7 +21,13 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= grid.leafBricks) return;
   uvec3 c = bricks[i].coord.xyz;
-  uint page = cells[BL_TRACE_CELL_HEADER_WORDS + blockIndex(leafBlock(c, grid.lo), grid.dims)] - 1u;
+  // A leaf outside the planned top grid, or in a block without a page, would mean the CPU's leaf
+  // list and the GPU's differ: write nothing rather than out of bounds.
+  uvec3 kb = leafBlock(c, grid.lo);
+  if (any(greaterThanEqual(kb, grid.dims))) return;
+  uint entry = cells[BL_TRACE_CELL_HEADER_WORDS + blockIndex(kb, grid.dims)];
+  if (entry == 0u) return;
+  uint page = entry - 1u;
   uint p0 = pageBase(page, pagesBase(grid.blockCount, grid.dims));
   uint base = pageCellBase(p0, blockCellSlot(c));
   uint slot = cellChildSlot(c);
