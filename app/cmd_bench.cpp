@@ -195,27 +195,18 @@ int cmdBench(const Args& args) {
   }
   if (voxels.empty()) voxels.push_back(scene->voxelSize);
   auto backend = makeBackend(choice);
-  if (!backend) {
-    std::fprintf(stderr, "bricklayer bench: %s\n", backend.error().c_str());
-    return 2;
-  }
+  if (!backend) return failInput("bench", backend.error());
   const uint64_t n = runs ? *runs : 5;
   GpuBackend* gpu = GpuBackend::of(**backend);
   TracePath trace = TracePath::Auto;
   if (traceName) {
     auto t = parseTracePath(*traceName);
-    if (!t) {
-      std::fprintf(stderr, "bricklayer bench: %s\n", t.error().c_str());
-      return 2;
-    }
+    if (!t) return failInput("bench", t.error());
     trace = *t;
   }
   if (lod && renderSize) {  // before any build: the path that samples the coarse bricks
     auto t = lodTracePath(trace);
-    if (!t) {
-      std::fprintf(stderr, "bricklayer bench: %s\n", t.error().c_str());
-      return 2;
-    }
+    if (!t) return failInput("bench", t.error());
     trace = *t;
   }
   if (renderSize && !gpu) {
@@ -290,10 +281,8 @@ int cmdBench(const Args& args) {
             char name[64];
             std::snprintf(name, sizeof name, "%g.png", v);
             const GpuRenderResult& last = img->runs.back();
-            if (Status st = writePng(*renderOut + name, last.width, last.height, last.rgba); !st) {
-              std::fprintf(stderr, "bricklayer bench: %s\n", st.error().c_str());
-              return 2;
-            }
+            if (Status st = writePng(*renderOut + name, last.width, last.height, last.rgba); !st)
+              return failInput("bench", st.error());
           }
         }
         c.bricks = out->atlas.brickCount();

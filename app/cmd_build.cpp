@@ -93,10 +93,7 @@ int cmdBuild(const Args& args) {
     return 2;
   }
   auto backend = makeBackend(choice);
-  if (!backend) {
-    std::fprintf(stderr, "bricklayer build: %s\n", backend.error().c_str());
-    return 2;
-  }
+  if (!backend) return failInput("build", backend.error());
   applyBudgets(options, **backend, brickBudget, listBudget);
   if ((*backend)->name() == "cpu")
     if (int refused = refuseOverMemory(path, *scene, options, out.has_value(), maxMemory))
@@ -123,10 +120,7 @@ int cmdBuild(const Args& args) {
   }
   if (out) {
     Status w = toStdout ? writeStdout(encodeAtlas(built->atlas)) : writeAtlas(*out, built->atlas);
-    if (!w) {
-      std::fprintf(stderr, "bricklayer build: %s\n", w.error().c_str());
-      return 2;
-    }
+    if (!w) return failInput("build", w.error());
   }
   if (json)
     std::printf("%s\n", json.dump(buildReportJson(*built, shown)).c_str());

@@ -28,15 +28,9 @@ int cmdDiff(const Args& args) {
   if (cl.failed()) return cl.fail();
 
   auto a = readAtlas(files[0]);
-  if (!a) {
-    std::fprintf(stderr, "bricklayer diff: %s\n", a.error().c_str());
-    return 2;
-  }
+  if (!a) return failInput("diff", a.error());
   auto b = readAtlas(files[1]);
-  if (!b) {
-    std::fprintf(stderr, "bricklayer diff: %s\n", b.error().c_str());
-    return 2;
-  }
+  if (!b) return failInput("diff", b.error());
   AtlasDiff d = diffAtlases(*a, *b, maxListed ? size_t(*maxListed) : 10);
   if (json.json)
     std::printf("%s\n", json.dump(diffToJson(d)).c_str());

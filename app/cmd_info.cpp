@@ -84,10 +84,7 @@ int cmdInfo(const Args& args) {
                 " (see bricklayer info --help)");
   if (cl.failed()) return cl.fail();
   auto atlas = readAtlas(files[0]);
-  if (!atlas) {
-    std::fprintf(stderr, "bricklayer info: %s\n", atlas.error().c_str());
-    return 2;
-  }
+  if (!atlas) return failInput("info", atlas.error());
   const BrickAtlas& a = *atlas;
   SampleStats s = sampleStats(a);
   uint64_t inBand = s.total - s.clampedNegative - s.clampedPositive;

@@ -13,8 +13,6 @@
 #include "core/plural.h"
 
 namespace bl::app {
-namespace {}  // namespace
-
 int cmdMesh(const Args& args) {
   CommandLine cl(
       "mesh", "SCENE.json|F.brk --out F.ply|F.obj [options]",

@@ -12,8 +12,6 @@
 #include "core/vdb/vdb_export.h"
 
 namespace bl::app {
-namespace {}  // namespace
-
 int cmdVdb(const Args& args) {
   CommandLine cl(
       "vdb", "SCENE.json|F.brk --out F.vdb [options]",

@@ -68,8 +68,8 @@ int cmdView(const Args& args) {
   const bool& printStats =
       cl.flag("--print-stats", "print one line per frame (bricks, trace time) to stdout");
   const auto& saveTo = cl.text("--save-to", "F.json",
-                                "where Save / Ctrl+S writes the scene (default: the\n"
-                                "opened file)");
+                               "where Save / Ctrl+S writes the scene (default: the\n"
+                               "opened file)");
   const auto& script = cl.text("--script", "F.txt",
                                "panel actions at given frames, one a line: FRAME ACTION\n"
                                "[ARG]; add SHAPE, remove|duplicate|up|down|select I, undo,\n"
@@ -105,10 +105,8 @@ int cmdView(const Args& args) {
       cl.setError(path.error());
   if (choice.name == "cpu") cl.setError("--backend cpu: the viewer runs on a GPU backend only");
   if (cl.failed()) return cl.fail();
-  if (!backendCompiledIn(choice.name) && choice.name != "auto") {
-    std::fprintf(stderr, "bricklayer view: %s\n", notCompiledInError(choice.name).c_str());
-    return 2;
-  }
+  if (!backendCompiledIn(choice.name) && choice.name != "auto")
+    return failInput("view", notCompiledInError(choice.name));
 
 #ifndef _WIN32  // X11 / Wayland: without a display GLFW cannot open a window
   const char* display = std::getenv("DISPLAY");

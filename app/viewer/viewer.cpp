@@ -49,11 +49,12 @@ const char* kKeys =
     "scene reloads when its file changes\n";
 
 int fail(const std::string& message) {
-  std::fprintf(stderr, "bricklayer view: %s\n", message.c_str());
-  return 2;
+  return failInput("view", message);
 }
 // A backend's error keeps its kind: a GPU that stopped is exit 3 (core/gpu_fault.h).
-int fail(const Error& e) { return failCommand("view", e); }
+int fail(const Error& e) {
+  return failCommand("view", e);
+}
 
 // --animate: each edit bobs along Y and X with its own phase; 0.05 world units, 0.5 Hz, at a
 // fixed 60 frames per second of animation time (frames, not wall time: reproducible).
@@ -106,10 +107,14 @@ void onKey(GLFWwindow* w, int key, int, int action, int mods) {
   // walks back). A text field being typed in keeps them (its own undo).
   if ((action == GLFW_PRESS || action == GLFW_REPEAT) && (mods & GLFW_MOD_CONTROL) &&
       !uiWantsKeyboard(in)) {
-    if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) in.redoRequested = true;
-    else if (key == GLFW_KEY_Z) in.undoRequested = true;
-    else if (key == GLFW_KEY_Y) in.redoRequested = true;
-    else if (key == GLFW_KEY_S && action == GLFW_PRESS) in.saveRequested = true;
+    if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT))
+      in.redoRequested = true;
+    else if (key == GLFW_KEY_Z)
+      in.undoRequested = true;
+    else if (key == GLFW_KEY_Y)
+      in.redoRequested = true;
+    else if (key == GLFW_KEY_S && action == GLFW_PRESS)
+      in.saveRequested = true;
     in.dirty = true;
     return;
   }
@@ -276,7 +281,7 @@ int run(const ViewerOptions& o) {
   controls.animate = o.animate;
   controls.tracePath = *path == TracePath::Pipeline  ? kPanelPipeline
                        : *path == TracePath::Compute ? kPanelCompute
-                                                         : kPanelRayQuery;
+                                                     : kPanelRayQuery;
   controls.vsync = o.vsync;
   controls.lod = o.lod;
   PanelStats stats;
@@ -343,9 +348,7 @@ int run(const ViewerOptions& o) {
     const auto panel = uint32_t(std::lround(panelW * scale));
     return panel + 1 < w ? w - panel : 1;
   };
-  auto viewportAspect = [&] {
-    return double(viewportWidth()) / std::max(1u, presenter.height());
-  };
+  auto viewportAspect = [&] { return double(viewportWidth()) / std::max(1u, presenter.height()); };
   auto initialCamera = [&] {
     if (o.camera) return *o.camera;
     if (shown.scene.camera) return *shown.scene.camera;
@@ -577,8 +580,8 @@ int run(const ViewerOptions& o) {
     traceHistory.push(float(rendered->traceMs));
 
     if (!shotPath.empty()) {
-      if (Status s = writePng(shotPath, int(presented->width), int(presented->height),
-                              presented->rgba);
+      if (Status s =
+              writePng(shotPath, int(presented->width), int(presented->height), presented->rgba);
           !s)
         return fail(s.failure());
       std::printf("bricklayer view: wrote %s (frame %d)\n", shotPath.c_str(), number);
@@ -613,8 +616,9 @@ int run(const ViewerOptions& o) {
       const auto now = std::chrono::steady_clock::now();
       if (now >= nextProgress || number == o.frames) {  // and always the last frame
         const double s = std::chrono::duration<double>(now - runStart).count();
-        std::fprintf(stderr, progressTty ? "\rbricklayer view: frame %d/%d (%.1f s)%s"
-                                         : "bricklayer view: frame %d/%d (%.1f s)%s",
+        std::fprintf(stderr,
+                     progressTty ? "\rbricklayer view: frame %d/%d (%.1f s)%s"
+                                 : "bricklayer view: frame %d/%d (%.1f s)%s",
                      number, o.frames, s, progressTty && number < o.frames ? "" : "\n");
         std::fflush(stderr);
         nextProgress = now + std::chrono::seconds(1);

@@ -47,7 +47,7 @@ Result<GpuRenderResult> ComputeRenderer::render(const GpuBuild& build,
                                                 const render::RenderStep& step,
                                                 const RenderTarget& target) {
   const render::CellBuildDesc& cd = step.cells;
-  if (cd.blockCount > BL_TRACE_MAX_BLOCKS || cd.head.empty())
+  if (cd.head.empty())  // planned only within BL_TRACE_MAX_BLOCKS
     return Error{"the compute trace path's cell table would have a top grid of " +
                  std::to_string(cd.blockCount) + " blocks (at most " +
                  std::to_string(BL_TRACE_MAX_BLOCKS) +

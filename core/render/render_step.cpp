@@ -89,9 +89,8 @@ CellBuildDesc planCells(const RenderStepInput& in) {
     c.head = std::move(head.words);
     c.pageCount = head.pages;
   }
-  uint64_t superCount = 1;
-  for (uint32_t a = 0; a < 3; ++a)
-    superCount *= (c.grid.dims[a] + BL_TRACE_SUPER_BLOCKS - 1) / BL_TRACE_SUPER_BLOCKS;
+  const glsl::uvec3 supers = glsl::traceSuperDims(c.grid.dims);
+  const uint64_t superCount = uint64_t(supers.x) * supers.y * supers.z;
   c.bytes = 4 * (BL_TRACE_CELL_HEADER_WORDS + c.blockCount + superCount +
                  uint64_t(c.pageCount) * BL_TRACE_PAGE_WORDS);
   c.groups = {std::max(1u, (in.leafBricks + BL_TRACE_CELLS_WG - 1) / BL_TRACE_CELLS_WG), 1, 1};
