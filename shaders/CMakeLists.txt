@@ -2,7 +2,7 @@
 # optimization: spirv-opt / -Os rewrite a*b+c into Fma unless precise, which would break the
 # bit-exact match with the CPU reference) into SPIR-V, embedded into the `bl_shaders` library,
 # and cross-compiled by spirv-cross into HLSL (build/shaders/hlsl, for the D3D12 backend; the
-# binding scheme of shared/bl_passes.h maps Vulkan bindings to HLSL registers 1:1).
+# binding scheme of shared/bl_slots.h maps Vulkan bindings to HLSL registers 1:1).
 find_program(BL_GLSLANG glslangValidator REQUIRED)
 find_program(BL_SPIRV_CROSS spirv-cross REQUIRED)
 find_program(BL_SPIRV_OPT spirv-opt REQUIRED)
@@ -129,17 +129,19 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
   # unoptimized), spirv-cross to shader model 6.5, then fix_hlsl.cmake (the numeric-argument bug
   # of CommitProceduralPrimitiveHit; fails the build if it cannot be fixed, or on any `double`:
   # the shaders are FP32 only). Any failure fails
-  # the build. Then check_hlsl_bindings.cmake: every register() must match the binding scheme
-  # (construction passes: shared/bl_passes.h; the render step's trace_rayquery:
-  # shared/bl_render.h), or the build fails. All of them are embedded (bl_hlsl).
+  # the build. Then check_hlsl_bindings.cmake: every register() must be a slot of the one binding
+  # scheme (shared/bl_slots.h) of its type, and b0 the pass's constants block, or the build
+  # fails. All of them are embedded (bl_hlsl).
   set(hlsl ${BL_HLSL_DIR}/${name}.hlsl)
-  if(name MATCHES "^trace_")
-    set(check_cmd COMMAND ${CMAKE_COMMAND} -DHLSL=${hlsl} -DRENDER_H=${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_render.h
-                          -DTRACE_PASS=${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake)
+  if(name STREQUAL "trace_cells")
+    set(cbuffer TraceCellGridBlock)
+  elseif(name MATCHES "^trace_")
+    set(cbuffer TraceConstantsBlock)
   else()
-    set(check_cmd COMMAND ${CMAKE_COMMAND} -DHLSL=${hlsl} -DPASSES_H=${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_passes.h
-                          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake)
+    set(cbuffer PassConstantsBlock)
   endif()
+  set(check_cmd COMMAND ${CMAKE_COMMAND} -DHLSL=${hlsl} -DSLOTS_H=${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_slots.h
+                        -DCBUFFER=${cbuffer} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake)
   list(APPEND BL_PASS_HLSL_NAMES ${name})
   add_custom_command(OUTPUT ${hlsl}
     COMMAND ${BL_SPIRV_OPT} -O ${spv} -o ${BL_HLSL_DIR}/${name}.opt.spv
@@ -147,8 +149,7 @@ foreach(variant IN LISTS BL_SHADER_VARIANTS)
     COMMAND ${CMAKE_COMMAND} -DIN=${hlsl}.raw -DOUT=${hlsl} -P ${CMAKE_CURRENT_SOURCE_DIR}/fix_hlsl.cmake
     ${check_cmd}
     DEPENDS ${spv} ${CMAKE_CURRENT_SOURCE_DIR}/fix_hlsl.cmake
-            ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake ${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_passes.h
-            ${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_render.h
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_hlsl_bindings.cmake ${CMAKE_CURRENT_SOURCE_DIR}/shared/bl_slots.h
     COMMENT "spirv-cross ${name}.hlsl (SM 6.5)" VERBATIM)
   list(APPEND BL_HLSL_FILES ${hlsl})
 endforeach()

@@ -14,8 +14,8 @@
 layout(local_size_x = BL_TRACE_CELLS_WG) in;
 
 layout(push_constant) uniform TraceCellGridBlock { TraceCellGrid grid; };
-layout(std430, set = 0, binding = BL_TRACE_BINDING_BRICKS) readonly buffer BricksBuffer { Brick bricks[]; };
-layout(std430, set = 0, binding = BL_TRACE_BINDING_CELLS) buffer CellsBuffer { uint cells[]; };
+layout(std430, set = 0, binding = BL_SLOT_SRC_BRICKS) readonly buffer BricksBuffer { Brick bricks[]; };
+layout(std430, set = 0, binding = BL_SLOT_CELLS) buffer CellsBuffer { uint cells[]; };
 
 void main() {
   uint i = gl_GlobalInvocationID.x;

@@ -15,11 +15,11 @@
 #include "lib/shading.h"
 
 layout(push_constant) uniform TraceConstantsBlock { TraceConstants pc; };
-layout(set = 0, binding = BL_TRACE_BINDING_ATLAS) uniform sampler3D atlasTex;
-layout(std430, set = 0, binding = BL_TRACE_BINDING_BRICKS) readonly buffer BricksBuffer { Brick bricks[]; };
-layout(std430, set = 0, binding = BL_TRACE_BINDING_ALBEDO) readonly buffer AlbedoBuffer { uint albedoColors[]; };
-layout(set = 0, binding = BL_TRACE_BINDING_COLOR, rgba8) uniform writeonly image2D colorOut;
-layout(std430, set = 0, binding = BL_TRACE_BINDING_PIXELS) writeonly buffer PixelsBuffer { TracePixel pixels[]; };
+layout(set = 0, binding = BL_SLOT_ATLAS_TEXTURE) uniform sampler3D atlasTex;
+layout(std430, set = 0, binding = BL_SLOT_SRC_BRICKS) readonly buffer BricksBuffer { Brick bricks[]; };
+layout(std430, set = 0, binding = BL_SLOT_SRC_COLORS) readonly buffer AlbedoBuffer { uint albedoColors[]; };
+layout(set = 0, binding = BL_SLOT_PICTURE, rgba8) uniform writeonly image2D colorOut;
+layout(std430, set = 0, binding = BL_SLOT_PIXELS) writeonly buffer PixelsBuffer { TracePixel pixels[]; };
 
 #define kInf uintBitsToFloat(0x7f800000u)
 

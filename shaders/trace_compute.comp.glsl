@@ -21,8 +21,8 @@
 #include "shared/bl_render.h"
 #include "shared/bl_types.h"
 
-layout(std430, set = 0, binding = BL_TRACE_BINDING_CELLS) readonly buffer CellsBuffer { uint cells[]; };
-layout(std430, set = 0, binding = BL_TRACE_BINDING_COARSE_BRICKS) readonly buffer CoarseBricksBuffer { Brick coarseBricks[]; };
+layout(std430, set = 0, binding = BL_SLOT_SRC_CELLS) readonly buffer CellsBuffer { uint cells[]; };
+layout(std430, set = 0, binding = BL_SLOT_COARSE_BRICKS) readonly buffer CoarseBricksBuffer { Brick coarseBricks[]; };
 uint traceLeafCount() { return cells[3]; }  // TraceCellGrid.leafBricks
 #define BL_TRACE_LOD 1
 

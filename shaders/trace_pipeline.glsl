@@ -18,7 +18,7 @@
 #define BL_TRACE_PIPELINE_GLSL
 #include "trace_common.glsl"
 
-layout(set = 0, binding = BL_TRACE_BINDING_TLAS) uniform accelerationStructureEXT tlas;
+layout(set = 0, binding = BL_SLOT_TLAS) uniform accelerationStructureEXT tlas;
 
 // From the intersection shader to the closest-hit shader: the hit, and for a BL_HIT_KIND_PENDING
 // hit the march state that the raygen shader continues in the next brick (7 words: within the

@@ -11,7 +11,7 @@
 // Bindings, sampling and shading: trace_common.glsl (shared with the ray-tracing pipeline path).
 #include "trace_common.glsl"
 
-layout(set = 0, binding = BL_TRACE_BINDING_TLAS) uniform accelerationStructureEXT tlas;
+layout(set = 0, binding = BL_SLOT_TLAS) uniform accelerationStructureEXT tlas;
 
 // Candidate bricks per window: the ray query's candidates arrive unordered, so each window keeps
 // the BL_TRACE_WINDOW nearest not yet marched (by entry t, then brick index: unique keys), sorted;

@@ -15,6 +15,7 @@
 #include "backends/d3d12/layout.h"
 #include "core/grid.h"
 #include "core/passes/hlsl_sources.h"
+#include "core/passes/slots.h"
 #include "core/render/render_step.h"
 #include "core/scene.h"
 #include "small_plan.h"
@@ -105,6 +106,25 @@ TEST(D3D12Hlsl, TraceRegistersAreTheTraceRootLayout) {
       expected.insert(reg(p.kind == d3d12::RootParameterKind::SrvTable ? 't' : 'u', e.binding));
   for (uint32_t s : layout.staticSamplers) expected.insert(reg('s', s));
   EXPECT_EQ(registers(passes::findHlsl("trace_rayquery")->text), expected);
+}
+
+// Every trace pass declares exactly the slots of its family in the one slot table (a sampled
+// image also its sampler), so the table, not a list per backend, says what each pass binds.
+TEST(D3D12Hlsl, TracePassesDeclareTheirSlotFamily) {
+  const std::pair<const char*, passes::SlotFamily> passesOf[] = {
+      {"trace_rayquery", passes::kTraceRaySlots},
+      {"trace_compute", passes::kTraceComputeSlots},
+      {"trace_cells", passes::kTraceCellSlots}};
+  for (const auto& [name, family] : passesOf) {
+    std::set<std::string> expected = {"b0"};
+    for (const passes::SlotInfo& s : passes::familySlots(family)) {
+      expected.insert(reg(s.slotClass() == passes::SlotClass::Srv ? 't' : 'u', s.binding));
+      if (s.type == passes::SlotType::SampledImage3D) expected.insert(reg('s', s.binding));
+    }
+    const passes::HlslSource* src = passes::findHlsl(name);
+    ASSERT_NE(src, nullptr) << name;
+    EXPECT_EQ(registers(src->text), expected) << name;
+  }
 }
 
 // How often `what` occurs in the text.

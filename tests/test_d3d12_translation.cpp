@@ -33,38 +33,40 @@ TEST(D3D12Translation, RootLayoutFollowsTheBindingScheme) {
   const auto& srv = layout.parameter(RootParameterKind::SrvTable);
   const auto& uav = layout.parameter(RootParameterKind::UavTable);
   EXPECT_EQ(srv.baseRegister, uint32_t(BL_SLOT_EDITS));     // t0
-  EXPECT_EQ(srv.entries.size(), 4u);                        // t0..t3
+  EXPECT_EQ(srv.entries.size(), 6u);  // t0..t5 (t3, t4: the trace's TLAS and atlas texture)
+  EXPECT_FALSE(srv.entries[BL_SLOT_TLAS].used);
+  EXPECT_FALSE(srv.entries[BL_SLOT_ATLAS_TEXTURE].used);
   EXPECT_EQ(uav.baseRegister, uint32_t(BL_SLOT_COUNTERS));  // u16
   EXPECT_EQ(uav.entries.size(), 13u);                       // u16..u28
   EXPECT_EQ(srv.heapOffset, 0u);
-  EXPECT_EQ(uav.heapOffset, 4u);
-  EXPECT_EQ(layout.descriptorsPerPass, 17u);
+  EXPECT_EQ(uav.heapOffset, 6u);
+  EXPECT_EQ(layout.descriptorsPerPass, 19u);
   EXPECT_LE(layout.costInDwords(), 64u);  // D3D12's root-signature limit
   EXPECT_EQ(layout.costInDwords(), 22u);
 
-  // Every slot of the scheme has exactly one descriptor, in its class's table, at its register.
+  // Every construction slot has exactly one descriptor, in its class's table, at its register.
   std::set<uint32_t> indices;
-  for (const passes::SlotInfo& s : passes::bindingSlots()) {
+  for (const passes::SlotInfo& s : passes::familySlots(passes::kConstructionSlots)) {
     const auto& table = s.slotClass() == passes::SlotClass::Srv ? srv : uav;
     ASSERT_GE(s.binding, table.baseRegister) << s.role;
     const d3d12::TableEntry& e = table.entries[s.binding - table.baseRegister];
     EXPECT_EQ(e.binding, s.binding) << s.role;
     EXPECT_TRUE(e.used) << s.role;
-    EXPECT_EQ(e.view, s.type == passes::SlotType::StorageImage ? ViewKind::Texture3DSint
+    EXPECT_EQ(e.view, s.type == passes::SlotType::StorageImage3D ? ViewKind::Texture3DSint
                                                                : ViewKind::RawBuffer)
         << s.role;
     uint32_t index = layout.descriptorIndex(s.binding);
     EXPECT_EQ(index, table.heapOffset + s.binding - table.baseRegister) << s.role;
     EXPECT_TRUE(indices.insert(index).second) << s.role << ": descriptor shared with another slot";
   }
-  EXPECT_EQ(layout.descriptorIndex(BL_SLOT_ATLAS), 4u + 6u);
+  EXPECT_EQ(layout.descriptorIndex(BL_SLOT_ATLAS), 6u + 6u);
   EXPECT_EQ(uav.entries[BL_SLOT_ATLAS - BL_SLOT_COUNTERS].view, ViewKind::Texture3DSint);
 }
 
 TEST(D3D12Translation, RootLayoutHasGapsAsNullEntriesAndSkipsEmptyClasses) {
   const passes::SlotInfo slots[] = {{BL_SRV(1), "a", passes::SlotType::StorageBuffer},
                                     {BL_SRV(4), "b", passes::SlotType::StorageBuffer},
-                                    {BL_UAV(2), "img", passes::SlotType::StorageImage}};
+                                    {BL_UAV(2), "img", passes::SlotType::StorageImage3D}};
   const d3d12::RootLayout layout = d3d12::rootLayout(slots);
   ASSERT_EQ(layout.parameters.size(), 3u);
   const auto& srv = layout.parameter(RootParameterKind::SrvTable);
@@ -203,9 +205,9 @@ TEST(D3D12Translation, ReadAndWriteOfOneResourceInOnePassIsAnError) {
 }
 
 TEST(D3D12Translation, TraceRootLayoutMatchesTheGeneratedHlsl) {
-  // shaders/trace_rayquery.comp.glsl through spirv-cross: tlas t0, atlas Texture3D t1 (+ s1),
-  // bricks ByteAddressBuffer t2, albedo ByteAddressBuffer t3, colour RWTexture2D u4, pixels
-  // RWByteAddressBuffer u5, and the TraceConstants cbuffer b0.
+  // shaders/trace_rayquery.comp.glsl through spirv-cross: tlas t3, atlas Texture3D t4 (+ s4),
+  // leaf bricks ByteAddressBuffer t5, colours ByteAddressBuffer t6, picture RWTexture2D u29,
+  // pixels RWByteAddressBuffer u30, and the TraceConstants cbuffer b0.
   const d3d12::RootLayout layout = d3d12::traceRootLayout();
   ASSERT_EQ(layout.parameters.size(), 3u);
   const auto& constants =
@@ -214,24 +216,26 @@ TEST(D3D12Translation, TraceRootLayoutMatchesTheGeneratedHlsl) {
   EXPECT_EQ(constants.constantCount, sizeof(glsl::TraceConstants) / 4);
   EXPECT_EQ(constants.constantCount, 32u);
   const auto& srv = layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::SrvTable)];
-  EXPECT_EQ(srv.baseRegister, BL_TRACE_BINDING_TLAS);
+  EXPECT_EQ(srv.baseRegister, uint32_t(BL_SLOT_TLAS));
   ASSERT_EQ(srv.entries.size(), 4u);
   EXPECT_EQ(srv.entries[0].view, ViewKind::AccelerationStructure);
   EXPECT_EQ(srv.entries[1].view, ViewKind::Texture3DSnorm);
   EXPECT_EQ(srv.entries[2].view, ViewKind::RawBuffer);
-  EXPECT_EQ(srv.entries[2].binding, BL_TRACE_BINDING_BRICKS);
+  EXPECT_EQ(srv.entries[2].binding, uint32_t(BL_SLOT_SRC_BRICKS));
   EXPECT_EQ(srv.entries[3].view, ViewKind::RawBuffer);
-  EXPECT_EQ(srv.entries[3].binding, BL_TRACE_BINDING_ALBEDO);
+  EXPECT_EQ(srv.entries[3].binding, uint32_t(BL_SLOT_SRC_COLORS));
   const auto& uav = layout.parameters[layout.parameterIndex(d3d12::RootParameterKind::UavTable)];
-  EXPECT_EQ(uav.baseRegister, BL_TRACE_BINDING_COLOR);
+  EXPECT_EQ(uav.baseRegister, uint32_t(BL_SLOT_PICTURE));
   ASSERT_EQ(uav.entries.size(), 2u);
   EXPECT_EQ(uav.entries[0].view, ViewKind::Texture2DUnorm);
   EXPECT_EQ(uav.entries[1].view, ViewKind::RawBuffer);
-  EXPECT_EQ(uav.entries[1].binding, BL_TRACE_BINDING_PIXELS);
+  EXPECT_EQ(uav.entries[1].binding, uint32_t(BL_SLOT_PIXELS));
   EXPECT_EQ(layout.descriptorsPerPass, 6u);
-  EXPECT_EQ(layout.descriptorIndex(BL_TRACE_BINDING_PIXELS), 5u);
+  EXPECT_EQ(layout.descriptorIndex(BL_SLOT_PIXELS), 5u);
+  for (const d3d12::RootParameter& p : layout.parameters)  // no gaps (render.cpp relies on it)
+    for (const d3d12::TableEntry& e : p.entries) EXPECT_TRUE(e.used) << e.binding;
   ASSERT_EQ(layout.staticSamplers.size(), 1u);
-  EXPECT_EQ(layout.staticSamplers[0], BL_TRACE_BINDING_ATLAS);
+  EXPECT_EQ(layout.staticSamplers[0], uint32_t(BL_SLOT_ATLAS_TEXTURE));
   EXPECT_LE(layout.costInDwords(), 64u);
 }
 

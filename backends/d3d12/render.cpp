@@ -103,24 +103,25 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
     tlas.ViewDimension = D3D12_SRV_DIMENSION_RAYTRACING_ACCELERATION_STRUCTURE;
     tlas.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;
     tlas.RaytracingAccelerationStructure.Location = (*accel)->tlas();
-    d->CreateShaderResourceView(nullptr, &tlas, at(BL_TRACE_BINDING_TLAS));
+    d->CreateShaderResourceView(nullptr, &tlas, at(BL_SLOT_TLAS));
     const D3D12_SHADER_RESOURCE_VIEW_DESC atlas = build.atlas.sampledViewDesc();
-    d->CreateShaderResourceView(build.atlas.handle(), &atlas, at(BL_TRACE_BINDING_ATLAS));
+    d->CreateShaderResourceView(build.atlas.handle(), &atlas, at(BL_SLOT_ATLAS_TEXTURE));
     const Buffer& bricks = build.buffer(build.plan.leafBricks);
     const D3D12_SHADER_RESOURCE_VIEW_DESC bricksView = rawSrvDesc(bricks.size());
-    d->CreateShaderResourceView(bricks.handle(), &bricksView, at(BL_TRACE_BINDING_BRICKS));
+    d->CreateShaderResourceView(bricks.handle(), &bricksView, at(BL_SLOT_SRC_BRICKS));
     D3D12_UNORDERED_ACCESS_VIEW_DESC colorView{};
     colorView.Format = DXGI_FORMAT_R8G8B8A8_UNORM;
     colorView.ViewDimension = D3D12_UAV_DIMENSION_TEXTURE2D;
-    d->CreateUnorderedAccessView(color->Get(), nullptr, &colorView, at(BL_TRACE_BINDING_COLOR));
+    d->CreateUnorderedAccessView(color->Get(), nullptr, &colorView, at(BL_SLOT_PICTURE));
     const Buffer& colors = build.buffer(build.plan.colors);
     const D3D12_SHADER_RESOURCE_VIEW_DESC colorsView = rawSrvDesc(colors.size());
-    d->CreateShaderResourceView(colors.handle(), &colorsView, at(BL_TRACE_BINDING_ALBEDO));
+    d->CreateShaderResourceView(colors.handle(), &colorsView, at(BL_SLOT_SRC_COLORS));
     const D3D12_UNORDERED_ACCESS_VIEW_DESC pixelView = rawUavDesc(pixelBytes);
     d->CreateUnorderedAccessView(pixelBuffer->handle(), nullptr, &pixelView,
-                                 at(BL_TRACE_BINDING_PIXELS));
+                                 at(BL_SLOT_PIXELS));
   }
-  // Every table entry is a slot of the trace scheme (no gaps to fill with null descriptors).
+  // Every table entry is a slot of the ray-tracing family (its SRV and UAV slots are
+  // consecutive in bl_slots.h: no gaps to fill with null descriptors).
   for (const RootParameter& p : m_layout.parameters)
     for (const TableEntry& e : p.entries) BL_CHECK(e.used);
 

@@ -10,8 +10,6 @@ namespace bl::d3d12 {
 using passes::SlotClass;
 using passes::SlotInfo;
 using passes::SlotType;
-using render::TraceSlot;
-using render::TraceSlotType;
 
 const RootParameter& RootLayout::parameter(RootParameterKind kind) const {
   return parameters[parameterIndex(kind)];
@@ -74,38 +72,25 @@ RootLayout rootLayout(uint32_t constantDwords, std::span<const RootSlot> slots) 
 std::vector<RootSlot> rootSlots(std::span<const SlotInfo> slots) {
   std::vector<RootSlot> out;
   for (const SlotInfo& s : slots) {
-    const bool uav = s.slotClass() == SlotClass::Uav;
-    // Only UAV slots may be images (RWTexture3D); an SRV image would need a different view.
-    BL_CHECK(s.type != SlotType::StorageImage || uav);
-    out.push_back(RootSlot{
-        .binding = s.binding,
-        .table = uav ? RootParameterKind::UavTable : RootParameterKind::SrvTable,
-        .view = s.type == SlotType::StorageImage ? ViewKind::Texture3DSint : ViewKind::RawBuffer});
-  }
-  return out;
-}
-
-std::vector<RootSlot> rootSlots(std::span<const TraceSlot> slots) {
-  std::vector<RootSlot> out;
-  for (const TraceSlot& s : slots) {
-    RootSlot r{.binding = s.binding, .table = RootParameterKind::SrvTable, .view = ViewKind::RawBuffer};
+    RootSlot r{.binding = s.binding,
+               .table = s.slotClass() == SlotClass::Uav ? RootParameterKind::UavTable
+                                                         : RootParameterKind::SrvTable,
+               .view = ViewKind::RawBuffer};
     switch (s.type) {
-      case TraceSlotType::AccelerationStructure:
-        r.view = ViewKind::AccelerationStructure;
+      case SlotType::StorageBuffer:
         break;
-      case TraceSlotType::SampledImage3D:
+      case SlotType::StorageImage3D:
+        r.view = ViewKind::Texture3DSint;
+        break;
+      case SlotType::StorageImage2D:
+        r.view = ViewKind::Texture2DUnorm;
+        break;
+      case SlotType::SampledImage3D:
         r.view = ViewKind::Texture3DSnorm;
         r.staticSampler = true;
         break;
-      case TraceSlotType::StorageImage2D:
-        r.table = RootParameterKind::UavTable;
-        r.view = ViewKind::Texture2DUnorm;
-        break;
-      case TraceSlotType::StorageBuffer:
-        // The bricks and albedo buffers are read-only in the shader (SRVs, t registers); the
-        // pixel buffer is written.
-        if (s.binding != BL_TRACE_BINDING_BRICKS && s.binding != BL_TRACE_BINDING_ALBEDO)
-          r.table = RootParameterKind::UavTable;
+      case SlotType::AccelerationStructure:
+        r.view = ViewKind::AccelerationStructure;
         break;
     }
     out.push_back(r);
@@ -120,7 +105,8 @@ RootLayout rootLayout(std::span<const SlotInfo> slots) {
 
 RootLayout traceRootLayout() {
   static_assert(sizeof(glsl::TraceConstants) % 4 == 0);
-  return rootLayout(uint32_t(sizeof(glsl::TraceConstants) / 4), rootSlots(render::traceSlots()));
+  return rootLayout(uint32_t(sizeof(glsl::TraceConstants) / 4),
+                    rootSlots(passes::familySlots(passes::kTraceRaySlots)));
 }
 
 CommandSignatureLayout dispatchCommandSignature() {

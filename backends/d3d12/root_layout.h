@@ -1,8 +1,7 @@
-// root_layout.h — the root signatures of the D3D12 backend (see layout.h), one layout type for
-// both: the passes', from the binding scheme (passes::SlotInfo, shaders/shared/bl_passes.h: one
-// root signature for every pass), and the render step's trace pass's (render::TraceSlot,
-// shaders/shared/bl_render.h), each built from the same slot description (RootSlot); and the
-// command-signature layout of ExecuteIndirect.
+// root_layout.h — the root signatures of the D3D12 backend (see layout.h), each made from a
+// family of the one slot table (core/passes/slots.h, shaders/shared/bl_slots.h): the
+// construction passes' (one root signature for every pass) and the render step's trace pass's;
+// and the command-signature layout of ExecuteIndirect.
 #pragma once
 #include <cstdint>
 #include <span>
@@ -46,7 +45,7 @@ struct RootSlot {
 };
 
 struct TableEntry {
-  uint32_t binding;  // BL_SLOT_* / BL_TRACE_BINDING_* (= Vulkan binding = HLSL register number)
+  uint32_t binding;  // BL_SLOT_* (= Vulkan binding = HLSL register number)
   ViewKind view;
   bool used;  // a slot (false: a gap in the register range, always null)
 };
@@ -76,25 +75,23 @@ struct RootLayout {
 // The layout of `constantDwords` root constants and `slots`, as above.
 RootLayout rootLayout(uint32_t constantDwords, std::span<const RootSlot> slots);
 
-// core's two slot vocabularies as RootSlots. The passes' scheme: SRV slots t, UAV slots u
-// (raw buffers; the atlas image a RWTexture3D<int>). The trace's: the TLAS, the atlas (a
-// sampler3D: also a static sampler) and the read-only bricks and albedo buffers t, the colour
-// image and the pixel buffer u.
+// Slots as RootSlots: SRV slots t, UAV slots u; buffers raw, the construction's atlas a
+// RWTexture3D<int>, the picture a RWTexture2D<unorm float4>, the trace's atlas a
+// Texture3D<float4> with a static sampler, the TLAS a RaytracingAccelerationStructure.
 std::vector<RootSlot> rootSlots(std::span<const passes::SlotInfo> slots);
-std::vector<RootSlot> rootSlots(std::span<const render::TraceSlot> slots);
 
-// The passes' layout (glsl::PassConstants) over `slots` (any slots of the scheme: tests give
-// their own).
+// The construction passes' layout (glsl::PassConstants) over `slots` (any slots of the scheme:
+// tests give their own).
 RootLayout rootLayout(std::span<const passes::SlotInfo> slots);
 inline RootLayout constructionRootLayout() {
-  return rootLayout(passes::bindingSlots());
+  return rootLayout(passes::familySlots(passes::kConstructionSlots));
 }
 
 // ---- Render step root signature ---------------------------------------------------------------
-// The trace pass (shaders/trace_rayquery.comp.glsl, bindings of shared/bl_render.h) as
+// The trace pass (shaders/trace_rayquery.comp.glsl: the ray-tracing family of the slot table) as
 // spirv-cross writes it: constants b0 (glsl::TraceConstants), an SRV table (TLAS, atlas
-// Texture3D<float4>, bricks, albedo), a UAV table (colour RWTexture2D, pixels); the atlas's
-// trilinear clamp sampler is a static sampler at s<BL_TRACE_BINDING_ATLAS>.
+// Texture3D<float4>, leaf bricks, colours), a UAV table (picture RWTexture2D, pixels); the
+// atlas's trilinear clamp sampler is a static sampler at s<BL_SLOT_ATLAS_TEXTURE>.
 RootLayout traceRootLayout();
 
 // ---- Command signature (ExecuteIndirect) --------------------------------------------------------

@@ -36,7 +36,7 @@ class DescriptorSets {
     uint32_t buffers = 0, images = 0;
     for (const passes::Pass& p : plan.passes)
       for (const passes::Binding& b : p.bindings)
-        (passes::findSlot(b.slot)->type == SlotType::StorageImage ? images : buffers)++;
+        (passes::findSlot(b.slot)->type == SlotType::StorageImage3D ? images : buffers)++;
     std::vector<VkDescriptorPoolSize> sizes;
     if (buffers) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers});
     if (images) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, images});
@@ -68,7 +68,7 @@ class DescriptorSets {
         w.dstSet = m_sets[i];
         w.dstBinding = b.slot;
         w.descriptorCount = 1;
-        if (passes::findSlot(b.slot)->type == SlotType::StorageImage) {
+        if (passes::findSlot(b.slot)->type == SlotType::StorageImage3D) {
           BL_CHECK(plan.resource(b.resource).kind == ResourceKind::Image3D);
           imageInfos.push_back(
               {VK_NULL_HANDLE, build.atlas.storageView(), VK_IMAGE_LAYOUT_GENERAL});

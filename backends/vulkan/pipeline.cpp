@@ -40,35 +40,71 @@ Result<VkPipeline> createComputePipeline(const Device& device, const char* name,
   return pipeline;
 }
 
-Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& device) {
-  std::unique_ptr<PassPipelines> p(new PassPipelines());
-  p->m_device = device.handle();
+VkDescriptorType descriptorType(passes::SlotType type) {
+  switch (type) {
+    case passes::SlotType::StorageBuffer:
+      return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    case passes::SlotType::StorageImage3D:
+    case passes::SlotType::StorageImage2D:
+      return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    case passes::SlotType::SampledImage3D:
+      return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    case passes::SlotType::AccelerationStructure:
+      return VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR;
+  }
+  return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
 
+Result<VkDescriptorSetLayout> createSetLayout(const Device& device,
+                                              std::span<const passes::SlotInfo> slots,
+                                              VkShaderStageFlags stages, const std::string& label) {
   std::vector<VkDescriptorSetLayoutBinding> bindings;
-  for (const passes::SlotInfo& s : passes::bindingSlots()) {
+  for (const passes::SlotInfo& s : slots) {
     VkDescriptorSetLayoutBinding b{};
     b.binding = s.binding;
-    b.descriptorType = s.type == passes::SlotType::StorageImage ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
-                                                                : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    b.descriptorType = descriptorType(s.type);
     b.descriptorCount = 1;
-    b.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+    b.stageFlags = stages;
     bindings.push_back(b);
   }
   auto sci = vkStruct<VkDescriptorSetLayoutCreateInfo>(
       VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
   sci.bindingCount = uint32_t(bindings.size());
   sci.pBindings = bindings.data();
-  BL_VK_TRY(vkCreateDescriptorSetLayout(p->m_device, &sci, nullptr, &p->m_setLayout));
-  device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, p->m_setLayout, "pass set layout");
+  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+  BL_VK_TRY(vkCreateDescriptorSetLayout(device.handle(), &sci, nullptr, &layout));
+  device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, layout, label);
+  return layout;
+}
 
-  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(glsl::PassConstants)};
+Result<VkPipelineLayout> createPipelineLayout(const Device& device, VkDescriptorSetLayout setLayout,
+                                              VkShaderStageFlags stages, uint32_t pushBytes,
+                                              const std::string& label) {
+  VkPushConstantRange range{stages, 0, pushBytes};
   auto lci = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
   lci.setLayoutCount = 1;
-  lci.pSetLayouts = &p->m_setLayout;
+  lci.pSetLayouts = &setLayout;
   lci.pushConstantRangeCount = 1;
   lci.pPushConstantRanges = &range;
-  BL_VK_TRY(vkCreatePipelineLayout(p->m_device, &lci, nullptr, &p->m_layout));
-  device.name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, p->m_layout, "pass pipeline layout");
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  BL_VK_TRY(vkCreatePipelineLayout(device.handle(), &lci, nullptr, &layout));
+  device.name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, layout, label);
+  return layout;
+}
+
+Result<std::unique_ptr<PassPipelines>> PassPipelines::create(const Device& device) {
+  std::unique_ptr<PassPipelines> p(new PassPipelines());
+  p->m_device = device.handle();
+
+  auto setLayout = createSetLayout(device, passes::familySlots(passes::kConstructionSlots),
+                                   VK_SHADER_STAGE_COMPUTE_BIT, "pass set layout");
+  if (!setLayout) return setLayout.failure();
+  p->m_setLayout = *setLayout;
+
+  auto layout = createPipelineLayout(device, p->m_setLayout, VK_SHADER_STAGE_COMPUTE_BIT,
+                                     sizeof(glsl::PassConstants), "pass pipeline layout");
+  if (!layout) return layout.failure();
+  p->m_layout = *layout;
 
   for (uint32_t i = 0; i < passes::kShaderCount; ++i) {
     auto pipeline =

@@ -1,8 +1,11 @@
-// pipeline.h — the compute pipelines of every pass variant. All passes share one descriptor
-// set layout (every slot of core/passes' binding table, set 0) and one pipeline layout
-// (that set + PassConstants as push constants), so a pass binds only the slots it declares.
+// pipeline.h — descriptor set layouts from the slot table (core/passes/slots.h), and the
+// compute pipelines of every construction pass variant. All construction passes share one set
+// layout (every slot of the construction family, set 0) and one pipeline layout (that set +
+// PassConstants as push constants), so a pass binds only the slots it declares.
 #pragma once
 #include <array>
+#include <span>
+#include <string>
 
 #include "core/passes/pass_list.h"
 #include "device.h"
@@ -15,6 +18,19 @@ Result<VkShaderModule> createShaderModule(const Device& device, const char* name
 // A compute pipeline of the embedded shader `name` ("main") over `layout`, named after it.
 Result<VkPipeline> createComputePipeline(const Device& device, const char* name,
                                          VkPipelineLayout layout);
+
+// The Vulkan descriptor type of a slot type.
+VkDescriptorType descriptorType(passes::SlotType type);
+// The set layout (set 0) of `slots`, one descriptor each, visible to `stages`, named `label`;
+// the caller destroys it.
+Result<VkDescriptorSetLayout> createSetLayout(const Device& device,
+                                              std::span<const passes::SlotInfo> slots,
+                                              VkShaderStageFlags stages, const std::string& label);
+// The pipeline layout of `setLayout` and one push-constant range of `pushBytes` at offset 0,
+// both visible to `stages`, named `label`; the caller destroys it.
+Result<VkPipelineLayout> createPipelineLayout(const Device& device, VkDescriptorSetLayout setLayout,
+                                              VkShaderStageFlags stages, uint32_t pushBytes,
+                                              const std::string& label);
 
 class PassPipelines {
  public:

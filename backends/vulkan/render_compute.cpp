@@ -19,11 +19,11 @@ Result<std::unique_ptr<ComputeRenderer>> ComputeRenderer::create(const Device& d
   if (!c) return c.failure();
   r->m_commands = std::move(*c);
   auto trace = TraceLayout::create(device, VK_SHADER_STAGE_COMPUTE_BIT, "trace_compute",
-                                   render::computeTraceSlots());
+                                   passes::kTraceComputeSlots);
   if (!trace) return trace.failure();
   r->m_traceLayout = std::move(*trace);
   auto cells = TraceLayout::create(device, VK_SHADER_STAGE_COMPUTE_BIT, "trace_cells",
-                                   render::cellSlots(), sizeof(glsl::TraceCellGrid));
+                                   passes::kTraceCellSlots, sizeof(glsl::TraceCellGrid));
   if (!cells) return cells.failure();
   r->m_cellLayout = std::move(*cells);
   auto tracePipeline =
@@ -75,9 +75,9 @@ Result<GpuRenderResult> ComputeRenderer::render(const GpuBuild& build,
     writes[i].descriptorCount = 1;
     writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   }
-  writes[0].dstBinding = BL_TRACE_BINDING_BRICKS;
+  writes[0].dstBinding = BL_SLOT_SRC_BRICKS;
   writes[0].pBufferInfo = &bricksInfo;
-  writes[1].dstBinding = BL_TRACE_BINDING_CELLS;
+  writes[1].dstBinding = BL_SLOT_CELLS;
   writes[1].pBufferInfo = &cellsInfo;
   vkUpdateDescriptorSets(m_device->handle(), 2, writes, 0, nullptr);
 

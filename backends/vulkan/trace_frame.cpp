@@ -8,24 +8,11 @@
 
 #include "buffer.h"
 #include "debug.h"
+#include "pipeline.h"
 
 namespace bl::vk {
 
 namespace {
-
-VkDescriptorType descriptorType(render::TraceSlotType t) {
-  switch (t) {
-    case render::TraceSlotType::AccelerationStructure:
-      return VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR;
-    case render::TraceSlotType::SampledImage3D:
-      return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    case render::TraceSlotType::StorageBuffer:
-      return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    case render::TraceSlotType::StorageImage2D:
-      return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  }
-  return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-}
 
 // The colour target: a 2D RGBA8 storage image (move-only, owns its memory and view).
 class ColorImage {
@@ -87,36 +74,20 @@ class ColorImage {
 Result<std::unique_ptr<TraceLayout>> TraceLayout::create(const Device& device,
                                                          VkShaderStageFlags stages,
                                                          const std::string& label,
-                                                         std::span<const render::TraceSlot> slots,
+                                                         passes::SlotFamily family,
                                                          uint32_t pushBytes) {
   std::unique_ptr<TraceLayout> t(new TraceLayout());
   t->m_device = &device;
   t->m_stages = stages;
-  t->m_slots = slots;
+  t->m_slots = passes::familySlots(family);
   VkDevice d = device.handle();
-  std::vector<VkDescriptorSetLayoutBinding> bindings;
-  for (const render::TraceSlot& s : slots) {
-    VkDescriptorSetLayoutBinding b{};
-    b.binding = s.binding;
-    b.descriptorType = descriptorType(s.type);
-    b.descriptorCount = 1;
-    b.stageFlags = stages;
-    bindings.push_back(b);
-  }
-  auto sci = vkStruct<VkDescriptorSetLayoutCreateInfo>(
-      VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
-  sci.bindingCount = uint32_t(bindings.size());
-  sci.pBindings = bindings.data();
-  BL_VK_TRY(vkCreateDescriptorSetLayout(d, &sci, nullptr, &t->m_setLayout));
-  device.name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, t->m_setLayout, label + " set layout");
-  VkPushConstantRange range{stages, 0, pushBytes};
-  auto lci = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
-  lci.setLayoutCount = 1;
-  lci.pSetLayouts = &t->m_setLayout;
-  lci.pushConstantRangeCount = 1;
-  lci.pPushConstantRanges = &range;
-  BL_VK_TRY(vkCreatePipelineLayout(d, &lci, nullptr, &t->m_layout));
-  device.name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, t->m_layout, label + " pipeline layout");
+  auto setLayout = createSetLayout(device, t->m_slots, stages, label + " set layout");
+  if (!setLayout) return setLayout.failure();
+  t->m_setLayout = *setLayout;
+  auto layout =
+      createPipelineLayout(device, t->m_setLayout, stages, pushBytes, label + " pipeline layout");
+  if (!layout) return layout.failure();
+  t->m_layout = *layout;
 
   // Trilinear, clamped: the shaders keep coordinates inside the brick's texels anyway.
   auto smp = vkStruct<VkSamplerCreateInfo>(VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO);
@@ -141,7 +112,7 @@ Result<VkDescriptorSet> allocateSet(const Device& device, const TraceLayout& lay
                                     DescriptorPool& pool, const std::string& label) {
   VkDevice d = device.handle();
   std::vector<VkDescriptorPoolSize> sizes;
-  for (const render::TraceSlot& s : layout.slots()) sizes.push_back({descriptorType(s.type), 1});
+  for (const passes::SlotInfo& s : layout.slots()) sizes.push_back({descriptorType(s.type), 1});
   auto pci = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
   pci.maxSets = 1;
   pci.poolSizeCount = uint32_t(sizes.size());
@@ -232,35 +203,36 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
                                       : build.leafBricks(),
       0, VK_WHOLE_SIZE};
   std::vector<VkWriteDescriptorSet> writes;
-  for (const render::TraceSlot& s : layout.slots()) {
+  for (const passes::SlotInfo& s : layout.slots()) {
     auto wr = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
     wr.dstSet = set;
     wr.dstBinding = s.binding;
     wr.descriptorCount = 1;
     wr.descriptorType = descriptorType(s.type);
     switch (s.binding) {
-      case BL_TRACE_BINDING_TLAS:
+      case BL_SLOT_TLAS:
         wr.pNext = &asWrite;
         break;
-      case BL_TRACE_BINDING_ATLAS:
+      case BL_SLOT_ATLAS_TEXTURE:
         wr.pImageInfo = &atlasInfo;
         break;
-      case BL_TRACE_BINDING_BRICKS:
+      case BL_SLOT_SRC_BRICKS:
         wr.pBufferInfo = &bricksInfo;
         break;
-      case BL_TRACE_BINDING_ALBEDO:
+      case BL_SLOT_SRC_COLORS:
         wr.pBufferInfo = &albedoInfo;
         break;
-      case BL_TRACE_BINDING_COLOR:
+      case BL_SLOT_PICTURE:
         wr.pImageInfo = &colorInfo;
         break;
-      case BL_TRACE_BINDING_PIXELS:
+      case BL_SLOT_PIXELS:
         wr.pBufferInfo = &pixelsInfo;
         break;
-      case BL_TRACE_BINDING_CELLS:
+      case BL_SLOT_SRC_CELLS:
+      case BL_SLOT_CELLS:
         wr.pBufferInfo = &cellsInfo;
         break;
-      case BL_TRACE_BINDING_COARSE_BRICKS:
+      case BL_SLOT_COARSE_BRICKS:
         wr.pBufferInfo = &coarseInfo;
         break;
       default:

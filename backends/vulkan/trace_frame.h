@@ -9,19 +9,20 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "render.h"
 
 namespace bl::vk {
 
-// The set layout of `slots` (render::traceSlots() by default) and the pipeline layout (push
-// constants: pushBytes, glsl::TraceConstants by default), both visible to `stages`, and the
-// atlas's trilinear sampler.
+// The set layout of a family of slots (core/passes/slots.h; the ray-tracing paths' by default)
+// and the pipeline layout (push constants: pushBytes, glsl::TraceConstants by default), both
+// visible to `stages`, and the atlas's trilinear sampler.
 class TraceLayout {
  public:
   static Result<std::unique_ptr<TraceLayout>> create(
       const Device& device, VkShaderStageFlags stages, const std::string& label,
-      std::span<const render::TraceSlot> slots = render::traceSlots(),
+      passes::SlotFamily family = passes::kTraceRaySlots,
       uint32_t pushBytes = sizeof(glsl::TraceConstants));
   ~TraceLayout();
   TraceLayout(const TraceLayout&) = delete;
@@ -30,13 +31,13 @@ class TraceLayout {
   VkPipelineLayout pipelineLayout() const { return m_layout; }
   VkSampler sampler() const { return m_sampler; }
   VkShaderStageFlags stages() const { return m_stages; }
-  std::span<const render::TraceSlot> slots() const { return m_slots; }
+  std::span<const passes::SlotInfo> slots() const { return m_slots; }
 
  private:
   TraceLayout() = default;
   const Device* m_device = nullptr;
   VkShaderStageFlags m_stages = 0;
-  std::span<const render::TraceSlot> m_slots;
+  std::vector<passes::SlotInfo> m_slots;
   VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
   VkPipelineLayout m_layout = VK_NULL_HANDLE;
   VkSampler m_sampler = VK_NULL_HANDLE;

@@ -62,26 +62,6 @@ constexpr VariantInfo kVariants[kShaderCount] = {
     {"load_atlas_16", "load_atlas"},
 };
 
-constexpr SlotInfo kSlots[] = {
-    {BL_SLOT_EDITS, "edits", SlotType::StorageBuffer},
-    {BL_SLOT_SRC_BRICKS, "src_bricks", SlotType::StorageBuffer},
-    {BL_SLOT_SRC_LISTS, "src_lists", SlotType::StorageBuffer},
-    {BL_SLOT_SAMPLES, "samples", SlotType::StorageBuffer},
-    {BL_SLOT_COUNTERS, "counters", SlotType::StorageBuffer},
-    {BL_SLOT_BRICKS, "bricks", SlotType::StorageBuffer},
-    {BL_SLOT_LISTS, "lists", SlotType::StorageBuffer},
-    {BL_SLOT_SCAN, "scan", SlotType::StorageBuffer},
-    {BL_SLOT_SCAN_SUMS, "scan_sums", SlotType::StorageBuffer},
-    {BL_SLOT_DISPATCH, "dispatch", SlotType::StorageBuffer},
-    {BL_SLOT_ATLAS, "atlas", SlotType::StorageImage},
-    {BL_SLOT_AABBS, "aabbs", SlotType::StorageBuffer},
-    {BL_SLOT_COLORS, "colors", SlotType::StorageBuffer},
-    {BL_SLOT_MESH_VERTEX_OFFSETS, "mesh_vertex_offsets", SlotType::StorageBuffer},
-    {BL_SLOT_MESH_TRIANGLE_OFFSETS, "mesh_triangle_offsets", SlotType::StorageBuffer},
-    {BL_SLOT_MESH_VERTICES, "mesh_vertices", SlotType::StorageBuffer},
-    {BL_SLOT_MESH_TRIANGLES, "mesh_triangles", SlotType::StorageBuffer},
-};
-static_assert(BL_SLOT_MESH_TRIANGLES < BL_BINDING_LIMIT);
 
 template <class T>
 std::vector<uint8_t> bytesOf(const T* data, size_t count) {
@@ -320,16 +300,6 @@ ShaderId evaluateBricksShader(EvalKernel kernel, uint32_t quantBits) {
 }
 const char* passName(ShaderId id) {
   return kVariants[uint32_t(id)].pass;
-}
-
-std::span<const SlotInfo> bindingSlots() {
-  return kSlots;
-}
-
-const SlotInfo* findSlot(uint32_t binding) {
-  for (const SlotInfo& s : kSlots)
-    if (s.binding == binding) return &s;
-  return nullptr;
 }
 
 Result<ConstructionPlan> planConstruction(const Grid& grid, const BuildOptions& options,

@@ -22,6 +22,7 @@
 #include "../grid.h"
 #include "../result.h"
 #include "resources.h"
+#include "slots.h"
 
 namespace bl::passes {
 
@@ -70,20 +71,8 @@ const char* shaderVariantName(ShaderId id);  // "cull_edits_write", ...
 // "write_aabbs", "mesh_count", "mesh_emit".
 const char* passName(ShaderId id);
 
-// ---- Binding slots (the scheme is documented in shaders/shared/bl_passes.h) ----
-enum class SlotClass : uint8_t { Srv, Uav };  // HLSL t / u registers
-enum class SlotType : uint8_t { StorageBuffer, StorageImage };
-struct SlotInfo {
-  uint32_t binding;  // Vulkan binding in set 0 = HLSL register number in space0
-  const char* role;  // "edits", "src_bricks", ...
-  SlotType type;
-  SlotClass slotClass() const { return binding < 16 ? SlotClass::Srv : SlotClass::Uav; }
-};
-std::span<const SlotInfo> bindingSlots();  // every slot, in binding order
-const SlotInfo* findSlot(uint32_t binding);
-
 struct Binding {
-  uint32_t slot;        // BL_SLOT_*
+  uint32_t slot;        // BL_SLOT_* (slots.h)
   ResourceId resource;  // the whole buffer / the image's integer storage view
 };
 

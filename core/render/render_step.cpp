@@ -41,30 +41,6 @@ static_assert(sizeof(glsl::TraceCellGrid) == 32 &&
               offsetof(glsl::TraceCellGrid, blockCount) == 28);
 
 namespace {
-constexpr TraceSlot kSlots[] = {
-    {BL_TRACE_BINDING_TLAS, TraceSlotType::AccelerationStructure, "tlas"},
-    {BL_TRACE_BINDING_ATLAS, TraceSlotType::SampledImage3D, "atlas"},
-    {BL_TRACE_BINDING_BRICKS, TraceSlotType::StorageBuffer, "leaf_bricks"},
-    {BL_TRACE_BINDING_ALBEDO, TraceSlotType::StorageBuffer, "albedo"},
-    {BL_TRACE_BINDING_COLOR, TraceSlotType::StorageImage2D, "color"},
-    {BL_TRACE_BINDING_PIXELS, TraceSlotType::StorageBuffer, "pixels"},
-};
-
-constexpr TraceSlot kComputeSlots[] = {
-    {BL_TRACE_BINDING_ATLAS, TraceSlotType::SampledImage3D, "atlas"},
-    {BL_TRACE_BINDING_BRICKS, TraceSlotType::StorageBuffer, "leaf_bricks"},
-    {BL_TRACE_BINDING_ALBEDO, TraceSlotType::StorageBuffer, "albedo"},
-    {BL_TRACE_BINDING_COLOR, TraceSlotType::StorageImage2D, "color"},
-    {BL_TRACE_BINDING_PIXELS, TraceSlotType::StorageBuffer, "pixels"},
-    {BL_TRACE_BINDING_CELLS, TraceSlotType::StorageBuffer, "cells"},
-    {BL_TRACE_BINDING_COARSE_BRICKS, TraceSlotType::StorageBuffer, "coarse_bricks"},
-};
-
-constexpr TraceSlot kCellSlots[] = {
-    {BL_TRACE_BINDING_BRICKS, TraceSlotType::StorageBuffer, "leaf_bricks"},
-    {BL_TRACE_BINDING_CELLS, TraceSlotType::StorageBuffer, "cells"},
-};
-
 // The cell table over the leaves' box: its top grid from the leaf list (cell_table.h).
 CellBuildDesc planCells(const RenderStepInput& in) {
   CellBuildDesc c;
@@ -101,18 +77,6 @@ glsl::vec3 vec3Of(const dvec3& v) {
   return glsl::vec3(float(v[0]), float(v[1]), float(v[2]));
 }
 }  // namespace
-
-std::span<const TraceSlot> traceSlots() {
-  return kSlots;
-}
-
-std::span<const TraceSlot> computeTraceSlots() {
-  return kComputeSlots;
-}
-
-std::span<const TraceSlot> cellSlots() {
-  return kCellSlots;
-}
 
 Result<RenderStep> planRenderStep(const RenderStepInput& in) {
   if (in.width < 1 || in.height < 1) return Error{"the image must be at least 1 x 1 pixels"};

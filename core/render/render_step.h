@@ -37,24 +37,6 @@ struct AccelBuildDesc {
   std::string label = "brick acceleration structure";
 };
 
-enum class TraceSlotType : uint8_t {
-  AccelerationStructure,
-  SampledImage3D,
-  StorageBuffer,
-  StorageImage2D
-};
-struct TraceSlot {
-  uint32_t binding;  // BL_TRACE_BINDING_*
-  TraceSlotType type;
-  const char* role;
-};
-// Every binding of the ray-tracing paths' trace pass (ray query, pipeline), in binding order.
-std::span<const TraceSlot> traceSlots();
-// The compute path's: no acceleration structure; the cell table (read only) instead.
-std::span<const TraceSlot> computeTraceSlots();
-// The trace_cells pass's: the leaf bricks (read) and the cell table (written).
-std::span<const TraceSlot> cellSlots();
-
 // The compute path's cell table (shaders/lib/trace_cells.h): a dense top grid of blocks (4 x 4 x
 // 4 cells) over the leaf bricks' box and a page of 64 cells per block that holds a leaf. The
 // header and the top grid (`head`) come from the CPU and are uploaded; the trace_cells pass (one

@@ -1,44 +1,11 @@
 // bl_passes.h — what the construction passes share with the C++ pass list (core/passes):
-// the binding scheme, the counters buffer, indirect-dispatch argument blocks, workgroup sizes
-// and every pass's push constants. Included by C++ and GLSL; plain #defines and structs.
+// the counters buffer, indirect-dispatch argument blocks, workgroup sizes and every pass's push
+// constants (the binding scheme of every pass: bl_slots.h). Included by C++ and GLSL; plain #defines and structs.
 #ifndef BL_PASSES_H
 #define BL_PASSES_H
 #include "bl_config.h"
+#include "bl_slots.h"
 #include "bl_types.h"
-
-// ---- One binding scheme for Vulkan and HLSL ---------------------------------------------
-// Every pass uses descriptor set 0 (HLSL space0). Read-only buffers (SRV class) take Vulkan
-// bindings 0..15 = HLSL registers t0..t15; read-write buffers and storage images (UAV class)
-// take bindings 16..31 = registers u16..u31. The Vulkan binding number IS the HLSL register
-// number, which is what spirv-cross emits by default, so no remapping table is needed. The
-// push-constant block (BL_PASS_CONSTANT_BYTES, one pass's constants struct below) is HLSL
-// cbuffer b0 (root constants).
-// GLSL rule: SRV-slot buffers are declared `readonly`, UAV-slot buffers never are (spirv-cross
-// turns readonly buffers into t-register ByteAddressBuffers).
-#define BL_SRV(n) (n)
-#define BL_UAV(n) (16 + (n))
-#define BL_BINDING_LIMIT 32u
-
-// Every binding role has one fixed slot; a pass declares only the roles it uses.
-#define BL_SLOT_EDITS BL_SRV(0)       // Edit[]: the scene, grid-relative evaluation form
-#define BL_SLOT_SRC_BRICKS BL_SRV(1)  // Brick[]: the bricks a pass reads (parents / leaves)
-#define BL_SLOT_SRC_LISTS BL_SRV(2)   // uint[]: the edit lists of those bricks
-#define BL_SLOT_SAMPLES BL_SRV(3)     // uint[]: stored samples in brick order (load_atlas)
-#define BL_SLOT_COUNTERS BL_UAV(0)    // uint[BL_CTR_COUNT]: counts and the overflow record
-#define BL_SLOT_BRICKS BL_UAV(1)      // Brick[]: the bricks a pass writes
-#define BL_SLOT_LISTS BL_UAV(2)       // uint[]: the edit lists a pass writes
-#define BL_SLOT_SCAN BL_UAV(3)        // uint[]: values scanned in place (counts -> offsets)
-#define BL_SLOT_SCAN_SUMS BL_UAV(4)   // uint[]: one total per scan block (the next scan level)
-#define BL_SLOT_DISPATCH BL_UAV(5)    // DispatchArgs[]: indirect dispatch arguments
-#define BL_SLOT_ATLAS BL_UAV(6)       // image3D, integer view (r8i / r16i) of the snorm atlas
-#define BL_SLOT_AABBS BL_UAV(7)       // float[6 n]: leaf AABBs, VkAabbPositionsKHR layout
-#define BL_SLOT_COLORS BL_UAV(8)      // uint[512 n]: RGBA8 colour per leaf sample (lib/color.h)
-// The mesh export's passes (mesh_count, mesh_emit; only with BuildOptions::mesh):
-#define BL_SLOT_MESH_VERTEX_OFFSETS BL_UAV(9)     // uint[n]: per leaf brick its vertex count,
-                                                  // scanned into its first vertex
-#define BL_SLOT_MESH_TRIANGLE_OFFSETS BL_UAV(10)  // uint[n]: the same for its triangles
-#define BL_SLOT_MESH_VERTICES BL_UAV(11)          // MeshVertex[]: every brick's, unwelded
-#define BL_SLOT_MESH_TRIANGLES BL_UAV(12)         // uint[3 t]: vertex indices per triangle
 
 // ---- The counters buffer (uint words) -----------------------------------------------------
 // The first pool overflow is recorded once (kind, level, count needed) and every later

@@ -1,27 +1,15 @@
-// bl_render.h — the render step's host/GPU shared layout (C++ and GLSL): the trace pass's
-// binding numbers, workgroup size and push constants (core/render/render_step.h fills them,
-// shaders/trace_rayquery.comp.glsl reads them).
+// bl_render.h — the render step's host/GPU shared layout (C++ and GLSL): the trace passes'
+// workgroup sizes, limits and push constants (core/render/render_step.h fills them, the
+// trace_*.glsl shaders read them).
 #ifndef BL_RENDER_H
 #define BL_RENDER_H
 
 #include "bl_lang.h"
+#include "bl_slots.h"
 
-// Bindings of the trace pass (set 0). Its own set layout: the construction's slot table
-// (bl_passes.h) has no acceleration-structure or sampled-image class.
-#define BL_TRACE_BINDING_TLAS 0u    // accelerationStructureEXT: one instance of the brick BLAS
-#define BL_TRACE_BINDING_ATLAS 1u   // sampler3D: the atlas, snorm view, linear, clamp to edge
-#define BL_TRACE_BINDING_BRICKS 2u  // Brick[]: the leaf bricks (primitive index = brick index)
-#define BL_TRACE_BINDING_ALBEDO 3u  // uint[512 n]: the build's RGBA8 colours (bl_passes.h colors)
-#define BL_TRACE_BINDING_COLOR 4u   // rgba8 image2D: the picture (sRGB-encoded for lit views)
-#define BL_TRACE_BINDING_PIXELS 5u  // TracePixel[]: per-pixel depth, brick, steps (tests)
-#define BL_TRACE_BINDING_CELLS 6u   // uint[]: the compute path's cell table (lib/trace_cells.h)
-#define BL_TRACE_BINDING_COARSE_BRICKS 7u  // Brick[]: the compute path's LOD bricks (the level
-                                           // above the leaves; the leaf bricks when there are none)
-// (The read-only bindings 0-3 come first and the written ones after: D3D12's SRV and UAV
-// tables are then contiguous ranges.)
-
-// (The compute path has no TLAS binding; its cell table is read-only in trace_compute and
-// written by trace_cells.)
+// The trace passes' bindings are slots of the one scheme (bl_slots.h): BL_SLOT_TLAS,
+// ATLAS_TEXTURE, SRC_BRICKS, SRC_COLORS, PICTURE and PIXELS; the compute path SRC_CELLS and
+// COARSE_BRICKS instead of the TLAS; trace_cells SRC_BRICKS and CELLS.
 
 // 8 x 8 pixels per workgroup.
 #define BL_TRACE_WG_X 8u

@@ -120,7 +120,7 @@ TEST(Passes, BindingsMatchShaderReflection) {
       EXPECT_EQ(d.set, 0u) << name << " binding " << b;
       const passes::SlotInfo* slot = passes::findSlot(b);
       ASSERT_NE(slot, nullptr) << name << " declares binding " << b << ", which is no slot";
-      EXPECT_EQ(d.image, slot->type == passes::SlotType::StorageImage) << name << " binding " << b;
+      EXPECT_EQ(d.image, slot->type == passes::SlotType::StorageImage3D) << name << " binding " << b;
       if (!d.image) {
         EXPECT_EQ(d.readOnlyBuffer, slot->slotClass() == passes::SlotClass::Srv)
             << name << " binding " << b << " (" << slot->role
