@@ -228,12 +228,13 @@ int cmdRender(const Args& args) {
   const auto& traceName =
       cl.text("--trace", "P",
               "rayquery | pipeline | compute | auto; GPU backends only. rayquery\n"
-              "(VK_KHR_ray_query) and pipeline (VK_KHR_ray_tracing_pipeline) trace\n"
-              "the brick boxes' acceleration structure; compute needs only Vulkan\n"
-              "1.2 compute: a DDA over a cell table built on the GPU from the leaf\n"
-              "bricks. auto (default): compute on a CPU device (lavapipe, where\n"
-              "it is fastest), else ray queries if the device has them, else the\n"
-              "pipeline, else compute");
+              "(VK_KHR_ray_query; D3D12: DXR 1.1) and pipeline (Vulkan:\n"
+              "VK_KHR_ray_tracing_pipeline) trace the brick boxes' acceleration\n"
+              "structure; compute needs only compute shaders (Vulkan 1.2; D3D12:\n"
+              "shader model 6.5): a DDA over a cell table built on the GPU from the\n"
+              "leaf bricks. auto (default): compute on a CPU device (lavapipe,\n"
+              "WARP), else ray queries if the device has them, else the pipeline\n"
+              "(Vulkan), else compute");
   const auto& runs =
       cl.count("--runs", "N",
                "GPU backends: one warm-up render, then N timed renders (each rebuilds\n"

@@ -58,4 +58,4 @@ fi
 # The D3D12 conformance tests (tests/d3d12, run on WARP by ci/windows.yml) are only registered
 # here, never run: check that CTest sees them.
 tests=$(cd "$build_dir" && ctest -N -L d3d12 | sed -n 's/^Total Tests: //p')
-[ "${tests:-0}" -ge 13 ] || fail "ctest -N -L d3d12 lists ${tests:-no} tests, expected 13 (tests/d3d12)"
+[ "${tests:-0}" -ge 15 ] || fail "ctest -N -L d3d12 lists ${tests:-no} tests, expected 15 (tests/d3d12)"

@@ -239,6 +239,56 @@ TEST(D3D12Translation, TraceRootLayoutMatchesTheGeneratedHlsl) {
   EXPECT_LE(layout.costInDwords(), 64u);
 }
 
+// The compute path's two passes (render.cpp writes every table entry: no gaps allowed).
+TEST(D3D12Translation, ComputeTraceRootLayoutsHaveNoGaps) {
+  const d3d12::RootLayout trace = d3d12::familyRootLayout(
+      passes::kTraceComputeSlots, uint32_t(sizeof(glsl::TraceConstants) / 4));
+  const auto& srv = trace.parameter(RootParameterKind::SrvTable);
+  EXPECT_EQ(srv.baseRegister, uint32_t(BL_SLOT_ATLAS_TEXTURE));  // t4..t8
+  ASSERT_EQ(srv.entries.size(), 5u);
+  EXPECT_EQ(srv.entries[0].view, ViewKind::Texture3DSnorm);
+  EXPECT_EQ(srv.entries[BL_SLOT_SRC_CELLS - BL_SLOT_ATLAS_TEXTURE].binding,
+            uint32_t(BL_SLOT_SRC_CELLS));
+  const auto& uav = trace.parameter(RootParameterKind::UavTable);
+  EXPECT_EQ(uav.baseRegister, uint32_t(BL_SLOT_PICTURE));  // u29, u30
+  ASSERT_EQ(uav.entries.size(), 2u);
+  EXPECT_EQ(uav.entries[0].view, ViewKind::Texture2DUnorm);
+  EXPECT_EQ(trace.descriptorsPerPass, 7u);
+  ASSERT_EQ(trace.staticSamplers.size(), 1u);
+  EXPECT_EQ(trace.staticSamplers[0], uint32_t(BL_SLOT_ATLAS_TEXTURE));
+
+  const d3d12::RootLayout cells =
+      d3d12::familyRootLayout(passes::kTraceCellSlots, uint32_t(sizeof(glsl::TraceCellGrid) / 4));
+  EXPECT_EQ(cells.parameter(RootParameterKind::Constants).constantCount, 8u);
+  EXPECT_EQ(cells.parameter(RootParameterKind::SrvTable).baseRegister,
+            uint32_t(BL_SLOT_SRC_BRICKS));
+  EXPECT_EQ(cells.parameter(RootParameterKind::UavTable).baseRegister, uint32_t(BL_SLOT_CELLS));
+  EXPECT_EQ(cells.descriptorsPerPass, 2u);
+  EXPECT_TRUE(cells.staticSamplers.empty());
+  for (const d3d12::RootLayout* l : {&trace, &cells})
+    for (const d3d12::RootParameter& p : l->parameters)
+      for (const d3d12::TableEntry& e : p.entries) EXPECT_TRUE(e.used) << e.binding;
+}
+
+TEST(D3D12Translation, TracePathChoice) {
+  const d3d12::TraceCaps dxr{.name = "RTX", .rayQuery = true, .software = false};
+  const d3d12::TraceCaps noDxr{.name = "GTX 970", .rayQuery = false, .software = false};
+  const d3d12::TraceCaps warp{.name = "WARP", .rayQuery = true, .software = true};
+  EXPECT_EQ(*d3d12::chooseTracePath(dxr, TracePath::Auto), TracePath::RayQuery);
+  EXPECT_EQ(*d3d12::chooseTracePath(noDxr, TracePath::Auto), TracePath::Compute);
+  EXPECT_EQ(*d3d12::chooseTracePath(warp, TracePath::Auto), TracePath::Compute);
+  EXPECT_EQ(*d3d12::chooseTracePath(dxr, TracePath::Compute), TracePath::Compute);
+  EXPECT_EQ(*d3d12::chooseTracePath(noDxr, TracePath::Compute), TracePath::Compute);
+  EXPECT_EQ(*d3d12::chooseTracePath(warp, TracePath::RayQuery), TracePath::RayQuery);
+  auto none = d3d12::chooseTracePath(noDxr, TracePath::RayQuery);
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.error().find("GTX 970 has no DXR 1.1"), std::string::npos) << none.error();
+  EXPECT_NE(none.error().find("--trace compute"), std::string::npos) << none.error();
+  auto pipeline = d3d12::chooseTracePath(dxr, TracePath::Pipeline);
+  ASSERT_FALSE(pipeline.ok());
+  EXPECT_NE(pipeline.error().find("--trace pipeline"), std::string::npos) << pipeline.error();
+}
+
 TEST(D3D12Translation, AdapterChoice) {
   std::vector<d3d12::AdapterCandidate> list = {
       {"Intel UHD", 128ull << 20, false, true},

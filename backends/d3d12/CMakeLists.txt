@@ -1,7 +1,8 @@
 # bl_d3d12_layout: the backend's translations with no D3D12 header (layout.h: root and command
 # signatures, resource states, the atlas readback layout, the adapter choice), built everywhere
 # so the Linux unit tests check it.
-set(BL_D3D12_LAYOUT_SOURCES adapter_choice.cpp readback_layout.cpp root_layout.cpp state_plan.cpp)
+set(BL_D3D12_LAYOUT_SOURCES adapter_choice.cpp readback_layout.cpp root_layout.cpp state_plan.cpp
+    trace_choice.cpp)
 list(TRANSFORM BL_D3D12_LAYOUT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_library(bl_d3d12_layout STATIC ${BL_D3D12_LAYOUT_SOURCES})
 target_include_directories(bl_d3d12_layout PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 // d3d12_backend.cpp — the D3D12 replayer: construction.cpp runs the plans core makes,
-// render.cpp the render steps (inline ray queries, DXR 1.1); core's GpuBackend
+// render.cpp the render steps (inline ray queries, DXR 1.1, or compute only); core's GpuBackend
 // (core/gpu/gpu_backend.h) drives both — the same driver as the Vulkan backend's.
 #include "d3d12_backend.h"
 
@@ -9,6 +9,7 @@
 #include "core/gpu/gpu_backend.h"
 #include "core/gpu/keeping_replayer.h"
 #include "debug.h"
+#include "layout.h"
 #include "render.h"
 
 namespace bl::d3d12 {
@@ -58,25 +59,29 @@ class D3d12ReplayerImpl final : public KeepingReplayer<D3d12Replayer, Constructi
   }
 
   Result<TracePath> chooseTracePath(TracePath requested) const override {
-    if (requested == TracePath::Auto || requested == TracePath::RayQuery)
-      return TracePath::RayQuery;
-    return Error{std::string("--trace ") + tracePathName(requested) +
-                 ": the D3D12 backend traces with inline ray queries (DXR 1.1) only"};
+    const DeviceInfo& info = m_device->info();
+    return d3d12::chooseTracePath(
+        TraceCaps{.name = info.name, .rayQuery = info.rayQuery, .software = info.type != "hardware"},
+        requested);
   }
   Result<GpuRenderResult> render(const render::RenderStep& step, TracePath path) override {
-    if (path != TracePath::RayQuery) return chooseTracePath(path).failure();
-    return renderTo(step, RenderTarget{});
+    return renderTo(step, path, RenderTarget{});
   }
-  // The ray-query render step into `target` (the window presenter's swapchain).
-  Result<GpuRenderResult> renderTo(const render::RenderStep& step,
+  // The render step on `path` (a chooseTracePath answer) into `target` (the window presenter's
+  // swapchain).
+  Result<GpuRenderResult> renderTo(const render::RenderStep& step, TracePath path,
                                    const RenderTarget& target) override {
     if (!m_last) return Error{"internal: no D3D12 build to render"};
-    if (!m_renderer) {
-      auto r = RayQueryRenderer::create(*m_device, *m_dxc);
+    auto chosen = chooseTracePath(path);
+    if (!chosen) return chosen.failure();
+    std::unique_ptr<TraceRenderer>& renderer =
+        *chosen == TracePath::Compute ? m_computeRenderer : m_rayQueryRenderer;
+    if (!renderer) {
+      auto r = TraceRenderer::create(*m_device, *m_dxc, *chosen);
       if (!r) return r.failure();
-      m_renderer = std::move(*r);
+      renderer = std::move(*r);
     }
-    return m_renderer->render(*m_last, step, target);
+    return renderer->render(*m_last, step, target);
   }
 
  private:
@@ -85,7 +90,7 @@ class D3d12ReplayerImpl final : public KeepingReplayer<D3d12Replayer, Constructi
   std::unique_ptr<Dxc> m_dxc;
   std::unique_ptr<PassPipelines> m_pipelines;
   std::unique_ptr<CommandContext> m_commands;
-  std::unique_ptr<RayQueryRenderer> m_renderer;  // created on the first render
+  std::unique_ptr<TraceRenderer> m_rayQueryRenderer, m_computeRenderer;  // on first use
 };
 
 }  // namespace

@@ -1,7 +1,9 @@
-// render.cpp — the ray-query render step (see render.h).
+// render.cpp — the render step's two D3D12 paths (see render.h).
 #include "render.h"
 
 #include <cstring>
+#include <optional>
+#include <string>
 
 #include "core/align_up.h"
 #include "core/passes/hlsl_sources.h"
@@ -33,47 +35,105 @@ Result<ComPtr<ID3D12Resource>> createColor(const Device& device, uint32_t w, uin
   setName(color.Get(), "render color");
   return color;
 }
+
+// The root signature and PSO of `shader` over the slot family's layout.
+Result<TraceComputePass> createPass(const Device& device, const Dxc& dxc, const char* shader,
+                                    passes::SlotFamily family, uint32_t constantDwords) {
+  TraceComputePass p;
+  p.layout = familyRootLayout(family, constantDwords);
+  auto root = createRootSignature(device, std::string(shader) + " root signature", p.layout);
+  if (!root) return root.failure();
+  p.root = *root;
+  const passes::HlslSource* src = passes::findHlsl(shader);
+  if (!src) return Error{std::string("internal: no embedded HLSL for ") + shader};
+  auto dxil = dxc.compile(shader, src->text, L"cs_6_5");
+  if (!dxil) return dxil.failure();
+  auto pso = createComputePipeline(device, shader, p.root.Get(), *dxil);
+  if (!pso) return pso.failure();
+  p.pipeline = *pso;
+  return p;
+}
+
+// Records one dispatch of `pass` with its constants and its descriptor block at `block`.
+void recordPass(ID3D12GraphicsCommandList* list, const TraceComputePass& pass,
+                D3D12_GPU_DESCRIPTOR_HANDLE block, uint32_t increment, const void* constants,
+                uint32_t constantBytes, const std::array<uint32_t, 3>& groups) {
+  const RootLayout& layout = pass.layout;
+  list->SetComputeRootSignature(pass.root.Get());
+  list->SetPipelineState(pass.pipeline.Get());
+  list->SetComputeRoot32BitConstants(layout.parameterIndex(RootParameterKind::Constants),
+                                     UINT(constantBytes / 4), constants, 0);
+  for (const RootParameter& p : layout.parameters)
+    if (p.kind != RootParameterKind::Constants)
+      list->SetComputeRootDescriptorTable(layout.parameterIndex(p.kind),
+                                          {block.ptr + uint64_t(p.heapOffset) * increment});
+  list->Dispatch(groups[0], groups[1], groups[2]);
+}
 }  // namespace
 
-Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device& device,
-                                                                   const Dxc& dxc) {
-  if (!device.info().rayQuery)
-    return Error{
-        "D3D12: " + device.info().name +
-        " has no DXR 1.1 (D3D12_RAYTRACING_TIER_1_1: inline ray queries); use --backend cpu"};
-  std::unique_ptr<RayQueryRenderer> r(new RayQueryRenderer());
+Result<std::unique_ptr<TraceRenderer>> TraceRenderer::create(const Device& device, const Dxc& dxc,
+                                                             TracePath path) {
+  if (path == TracePath::RayQuery && !device.info().rayQuery)
+    return Error{"D3D12: " + device.info().name +
+                 " has no DXR 1.1 (D3D12_RAYTRACING_TIER_1_1: inline ray queries); use --trace "
+                 "compute"};
+  if (path != TracePath::RayQuery && path != TracePath::Compute)
+    return Error{std::string("internal: D3D12 has no ") + tracePathName(path) + " trace path"};
+  std::unique_ptr<TraceRenderer> r(new TraceRenderer());
   r->m_device = &device;
+  r->m_path = path;
   auto c = CommandContext::create(device);
   if (!c) return c.failure();
   r->m_commands = std::move(*c);
-  r->m_layout = traceRootLayout();
-  const RootLayout& layout = r->m_layout;
-
-  auto root = createRootSignature(device, "trace root signature", layout);
-  if (!root) return root.failure();
-  r->m_root = *root;
-
-  const render::TracePassDesc pass;
-  const passes::HlslSource* src = passes::findHlsl(pass.shader);
-  if (!src) return Error{std::string("internal: no embedded HLSL for ") + pass.shader};
-  auto dxil = dxc.compile(pass.shader, src->text, L"cs_6_5");
-  if (!dxil) return dxil.failure();
-  auto pso = createComputePipeline(device, pass.shader, r->m_root.Get(), *dxil);
-  if (!pso) return pso.failure();
-  r->m_pipeline = *pso;
+  constexpr uint32_t kTraceDwords = sizeof(glsl::TraceConstants) / 4;
+  static_assert(sizeof(glsl::TraceConstants) % 4 == 0 && sizeof(glsl::TraceCellGrid) % 4 == 0);
+  const bool compute = path == TracePath::Compute;
+  auto trace = createPass(device, dxc, compute ? "trace_compute" : render::TracePassDesc{}.shader,
+                          compute ? passes::kTraceComputeSlots : passes::kTraceRaySlots,
+                          kTraceDwords);
+  if (!trace) return trace.failure();
+  r->m_trace = std::move(*trace);
+  if (compute) {
+    auto cells = createPass(device, dxc, render::CellBuildDesc{}.shader, passes::kTraceCellSlots,
+                            uint32_t(sizeof(glsl::TraceCellGrid) / 4));
+    if (!cells) return cells.failure();
+    r->m_cells = std::move(*cells);
+  }
   return r;
 }
 
-Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::RenderStep& step,
-                                                 const RenderTarget& target) {
+Result<GpuRenderResult> TraceRenderer::render(GpuBuild& build, const render::RenderStep& step,
+                                              const RenderTarget& target) {
   const Device& device = *m_device;
   ID3D12Device5* d = device.handle();
+  const bool compute = m_path == TracePath::Compute;
+  const render::CellBuildDesc& cd = step.cells;
+  if (compute)
+    if (Status fits = render::computeTraceFits(cd); !fits) return fits.failure();
   const glsl::TraceConstants& pc = step.trace.constants;
   const uint32_t w = pc.width, h = pc.height;
   const uint64_t pixels = uint64_t(w) * h;
 
-  auto accel = BrickAccel::create(device, build, step.accel);
-  if (!accel) return accel.failure();
+  // The structure the path walks: the acceleration structures, or the cell table (its head
+  // and zeroed pages uploaded in one copy: D3D12 has no fill-buffer command short of a UAV
+  // clear, which needs a CPU descriptor heap too).
+  std::unique_ptr<BrickAccel> accel;
+  std::optional<Buffer> cells, cellUpload;
+  if (compute) {
+    auto table = Buffer::create(device, cd.label + " table", cd.bytes, MemoryKind::DeviceLocal);
+    if (!table) return table.failure();
+    cells = std::move(*table);
+    auto upload = Buffer::create(device, cd.label + " upload", cd.bytes, MemoryKind::Upload);
+    if (!upload) return upload.failure();
+    cellUpload = std::move(*upload);
+    const uint64_t headBytes = 4 * uint64_t(cd.head.size());
+    std::memcpy(cellUpload->mapped(), cd.head.data(), headBytes);
+    std::memset(static_cast<uint8_t*>(cellUpload->mapped()) + headBytes, 0, cd.bytes - headBytes);
+  } else {
+    auto made = BrickAccel::create(device, build, step.accel);
+    if (!made) return made.failure();
+    accel = std::move(*made);
+  }
   auto color = createColor(device, w, h);
   if (!color) return color.failure();
   const uint64_t pixelBytes = pixels * sizeof(glsl::TracePixel);
@@ -85,45 +145,89 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
       Buffer::create(device, "render readback", colorOffset + rowPitch * h, MemoryKind::Readback);
   if (!readback) return readback.failure();
 
-  // Descriptors: one block of m_layout.descriptorsPerPass, every entry written.
+  // Descriptors: the trace pass's block, then trace_cells' (compute), every entry written.
+  const uint32_t cellBlock = m_trace.layout.descriptorsPerPass;
   ComPtr<ID3D12DescriptorHeap> heap;
   D3D12_DESCRIPTOR_HEAP_DESC hd{};
   hd.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;
-  hd.NumDescriptors = m_layout.descriptorsPerPass;
+  hd.NumDescriptors = cellBlock + (compute ? m_cells.layout.descriptorsPerPass : 0);
   hd.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;
   BL_D3D_TRY(d->CreateDescriptorHeap(&hd, IID_PPV_ARGS(&heap)));
   setName(heap.Get(), step.trace.label + " descriptors");
   const uint32_t inc = d->GetDescriptorHandleIncrementSize(D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV);
-  auto at = [&](uint32_t binding) {
-    return D3D12_CPU_DESCRIPTOR_HANDLE{cpuHeapStart(heap.Get()).ptr +
-                                       m_layout.descriptorIndex(binding) * inc};
+  const Buffer& bricks = build.buffer(build.plan.leafBricks);
+  const Buffer& colors = build.buffer(build.plan.colors);
+  // A build without LOD binds its leaves as the coarse bricks (the trace never reads them).
+  const Buffer& coarse =
+      build.plan.coarseBricks.valid() ? build.buffer(build.plan.coarseBricks) : bricks;
+  // The view of `binding` (a slot of the trace families) at `at`.
+  auto writeView = [&](uint32_t binding, D3D12_CPU_DESCRIPTOR_HANDLE at) -> Status {
+    auto rawSrv = [&](const Buffer& b) {
+      const D3D12_SHADER_RESOURCE_VIEW_DESC v = rawSrvDesc(b.size());
+      d->CreateShaderResourceView(b.handle(), &v, at);
+    };
+    auto rawUav = [&](const Buffer& b) {
+      const D3D12_UNORDERED_ACCESS_VIEW_DESC v = rawUavDesc(b.size());
+      d->CreateUnorderedAccessView(b.handle(), nullptr, &v, at);
+    };
+    switch (binding) {
+      case BL_SLOT_TLAS: {
+        D3D12_SHADER_RESOURCE_VIEW_DESC tlas{};
+        tlas.ViewDimension = D3D12_SRV_DIMENSION_RAYTRACING_ACCELERATION_STRUCTURE;
+        tlas.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;
+        tlas.RaytracingAccelerationStructure.Location = accel->tlas();
+        d->CreateShaderResourceView(nullptr, &tlas, at);
+        return Ok{};
+      }
+      case BL_SLOT_ATLAS_TEXTURE: {
+        const D3D12_SHADER_RESOURCE_VIEW_DESC atlas = build.atlas.sampledViewDesc();
+        d->CreateShaderResourceView(build.atlas.handle(), &atlas, at);
+        return Ok{};
+      }
+      case BL_SLOT_SRC_BRICKS:
+        rawSrv(bricks);
+        return Ok{};
+      case BL_SLOT_SRC_COLORS:
+        rawSrv(colors);
+        return Ok{};
+      case BL_SLOT_SRC_CELLS:
+        rawSrv(*cells);
+        return Ok{};
+      case BL_SLOT_COARSE_BRICKS:
+        rawSrv(coarse);
+        return Ok{};
+      case BL_SLOT_PICTURE: {
+        D3D12_UNORDERED_ACCESS_VIEW_DESC colorView{};
+        colorView.Format = DXGI_FORMAT_R8G8B8A8_UNORM;
+        colorView.ViewDimension = D3D12_UAV_DIMENSION_TEXTURE2D;
+        d->CreateUnorderedAccessView(color->Get(), nullptr, &colorView, at);
+        return Ok{};
+      }
+      case BL_SLOT_PIXELS:
+        rawUav(*pixelBuffer);
+        return Ok{};
+      case BL_SLOT_CELLS:
+        rawUav(*cells);
+        return Ok{};
+      default:
+        return Error{"internal: trace slot " + std::to_string(binding) + " without a resource"};
+    }
   };
-  {
-    D3D12_SHADER_RESOURCE_VIEW_DESC tlas{};
-    tlas.ViewDimension = D3D12_SRV_DIMENSION_RAYTRACING_ACCELERATION_STRUCTURE;
-    tlas.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;
-    tlas.RaytracingAccelerationStructure.Location = (*accel)->tlas();
-    d->CreateShaderResourceView(nullptr, &tlas, at(BL_SLOT_TLAS));
-    const D3D12_SHADER_RESOURCE_VIEW_DESC atlas = build.atlas.sampledViewDesc();
-    d->CreateShaderResourceView(build.atlas.handle(), &atlas, at(BL_SLOT_ATLAS_TEXTURE));
-    const Buffer& bricks = build.buffer(build.plan.leafBricks);
-    const D3D12_SHADER_RESOURCE_VIEW_DESC bricksView = rawSrvDesc(bricks.size());
-    d->CreateShaderResourceView(bricks.handle(), &bricksView, at(BL_SLOT_SRC_BRICKS));
-    D3D12_UNORDERED_ACCESS_VIEW_DESC colorView{};
-    colorView.Format = DXGI_FORMAT_R8G8B8A8_UNORM;
-    colorView.ViewDimension = D3D12_UAV_DIMENSION_TEXTURE2D;
-    d->CreateUnorderedAccessView(color->Get(), nullptr, &colorView, at(BL_SLOT_PICTURE));
-    const Buffer& colors = build.buffer(build.plan.colors);
-    const D3D12_SHADER_RESOURCE_VIEW_DESC colorsView = rawSrvDesc(colors.size());
-    d->CreateShaderResourceView(colors.handle(), &colorsView, at(BL_SLOT_SRC_COLORS));
-    const D3D12_UNORDERED_ACCESS_VIEW_DESC pixelView = rawUavDesc(pixelBytes);
-    d->CreateUnorderedAccessView(pixelBuffer->handle(), nullptr, &pixelView,
-                                 at(BL_SLOT_PIXELS));
-  }
-  // Every table entry is a slot of the ray-tracing family (its SRV and UAV slots are
+  // Every table entry of a trace family is one of its slots (their SRV and UAV slots are
   // consecutive in bl_slots.h: no gaps to fill with null descriptors).
-  for (const RootParameter& p : m_layout.parameters)
-    for (const TableEntry& e : p.entries) BL_CHECK(e.used);
+  auto writeBlock = [&](const RootLayout& layout, uint32_t first) -> Status {
+    for (const RootParameter& p : layout.parameters)
+      for (const TableEntry& e : p.entries) {
+        BL_CHECK(e.used);
+        const D3D12_CPU_DESCRIPTOR_HANDLE at{
+            cpuHeapStart(heap.Get()).ptr + uint64_t(first + layout.descriptorIndex(e.binding)) * inc};
+        if (Status s = writeView(e.binding, at); !s) return s;
+      }
+    return Ok{};
+  };
+  if (Status s = writeBlock(m_trace.layout, 0); !s) return s.failure();
+  if (compute)
+    if (Status s = writeBlock(m_cells.layout, cellBlock); !s) return s.failure();
 
   std::unique_ptr<TimestampQueries> queries;
   if (device.timestampFrequency() > 0) {
@@ -132,36 +236,45 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
     queries = std::move(*q);
   }
 
-  // ---- Record: AS build, trace, readback ----
+  // ---- Record: the structure, the trace, the readback ----
   auto listResult = m_commands->begin();
   if (!listResult) return listResult.failure();
   ID3D12GraphicsCommandList4* list = *listResult;
-  build.require(list, build.plan.aabbs, StateNonPixelShaderResource);
+  if (!compute) build.require(list, build.plan.aabbs, StateNonPixelShaderResource);
   build.require(list, build.plan.leafBricks, StateNonPixelShaderResource);
   build.require(list, build.plan.colors, StateNonPixelShaderResource);
   build.require(list, build.plan.atlas, StateNonPixelShaderResource);
+  if (compute && build.plan.coarseBricks.valid())
+    build.require(list, build.plan.coarseBricks, StateNonPixelShaderResource);
   transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_COMMON,
              D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
+  ID3D12DescriptorHeap* heaps[] = {heap.Get()};
+  list->SetDescriptorHeaps(1, heaps);
+  const D3D12_GPU_DESCRIPTOR_HANDLE base = gpuHeapStart(heap.Get());
   if (queries) queries->write(list, 0);
-  beginEvent(list, step.accel.label);
-  (*accel)->record(list);
-  endEvent(list);
+  if (compute) {
+    // The head and zeroed pages, then one thread per leaf ORs its slot in (trace_cells), then
+    // the table is read-only for the trace.
+    beginEvent(list, cd.label);
+    transition(list, cells->handle(), D3D12_RESOURCE_STATE_COMMON,
+               D3D12_RESOURCE_STATE_COPY_DEST);
+    list->CopyBufferRegion(cells->handle(), 0, cellUpload->handle(), 0, cd.bytes);
+    transition(list, cells->handle(), D3D12_RESOURCE_STATE_COPY_DEST,
+               D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
+    recordPass(list, m_cells, {base.ptr + uint64_t(cellBlock) * inc}, inc, &cd.grid,
+               uint32_t(sizeof cd.grid), cd.groups);
+    transition(list, cells->handle(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
+               D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE);
+    endEvent(list);
+  } else {
+    beginEvent(list, step.accel.label);
+    accel->record(list);
+    endEvent(list);
+  }
   if (queries) queries->write(list, 1);
 
   beginEvent(list, step.trace.label);
-  ID3D12DescriptorHeap* heaps[] = {heap.Get()};
-  list->SetDescriptorHeaps(1, heaps);
-  list->SetComputeRootSignature(m_root.Get());
-  list->SetPipelineState(m_pipeline.Get());
-  list->SetComputeRoot32BitConstants(m_layout.parameterIndex(RootParameterKind::Constants),
-                                     UINT(sizeof(glsl::TraceConstants) / 4), &pc, 0);
-  const D3D12_GPU_DESCRIPTOR_HANDLE base = gpuHeapStart(heap.Get());
-  for (RootParameterKind kind : {RootParameterKind::SrvTable, RootParameterKind::UavTable}) {
-    const uint32_t index = m_layout.parameterIndex(kind);
-    list->SetComputeRootDescriptorTable(index,
-                                        {base.ptr + m_layout.parameters[index].heapOffset * inc});
-  }
-  list->Dispatch(step.trace.groups[0], step.trace.groups[1], step.trace.groups[2]);
+  recordPass(list, m_trace, base, inc, &pc, uint32_t(sizeof pc), step.trace.groups);
   endEvent(list);
   if (queries) queries->write(list, 2);
 
@@ -191,7 +304,8 @@ Result<GpuRenderResult> RayQueryRenderer::render(GpuBuild& build, const render::
   GpuRenderResult out;
   out.width = int(w);
   out.height = int(h);
-  out.accelSizes = (*accel)->sizes();
+  if (accel) out.accelSizes = accel->sizes();
+  if (compute) out.cellBytes = cd.bytes;
   if (queries) {
     const std::vector<uint64_t> ticks = queries->read();
     const double msPerTick = 1000.0 / double(device.timestampFrequency());

@@ -103,10 +103,13 @@ RootLayout rootLayout(std::span<const SlotInfo> slots) {
   return rootLayout(uint32_t(sizeof(glsl::PassConstants) / 4), rootSlots(slots));
 }
 
+RootLayout familyRootLayout(passes::SlotFamily family, uint32_t constantDwords) {
+  return rootLayout(constantDwords, rootSlots(passes::familySlots(family)));
+}
+
 RootLayout traceRootLayout() {
   static_assert(sizeof(glsl::TraceConstants) % 4 == 0);
-  return rootLayout(uint32_t(sizeof(glsl::TraceConstants) / 4),
-                    rootSlots(passes::familySlots(passes::kTraceRaySlots)));
+  return familyRootLayout(passes::kTraceRaySlots, uint32_t(sizeof(glsl::TraceConstants) / 4));
 }
 
 CommandSignatureLayout dispatchCommandSignature() {

@@ -93,6 +93,10 @@ inline RootLayout constructionRootLayout() {
 // Texture3D<float4>, leaf bricks, colours), a UAV table (picture RWTexture2D, pixels); the
 // atlas's trilinear clamp sampler is a static sampler at s<BL_SLOT_ATLAS_TEXTURE>.
 RootLayout traceRootLayout();
+// The layout of any family of the slot table with `constantDwords` root constants: the compute
+// path's trace_compute (kTraceComputeSlots, glsl::TraceConstants) and trace_cells
+// (kTraceCellSlots, glsl::TraceCellGrid).
+RootLayout familyRootLayout(passes::SlotFamily family, uint32_t constantDwords);
 
 // ---- Command signature (ExecuteIndirect) --------------------------------------------------------
 // One D3D12_INDIRECT_ARGUMENT_TYPE_DISPATCH per command, read from a glsl::DispatchArgs: the

@@ -70,9 +70,6 @@ class D3d12WindowPresenter final : public WindowPresenter {
 
   Result<PresentedFrame> present(const render::RenderStep& step, TracePath path, bool ui,
                                  bool screenshot) override {
-    if (path != TracePath::RayQuery)
-      return Error{std::string("--trace ") + tracePathName(path) +
-                   ": the D3D12 backend traces with inline ray queries (DXR 1.1) only"};
     // A screenshot is the traced image (read back before the panel is drawn over it).
     RenderTarget target;
     target.readback = screenshot;
@@ -82,7 +79,7 @@ class D3d12WindowPresenter final : public WindowPresenter {
       target.overlay = [uiPass](ID3D12GraphicsCommandList* list, D3D12_CPU_DESCRIPTOR_HANDLE rtv) {
         uiPass->record(list, rtv);
       };
-    auto rendered = m_replayer->renderTo(step, target);
+    auto rendered = m_replayer->renderTo(step, path, target);
     if (!rendered) return rendered.failure();
     if (auto s = m_swapchain->present(); !s) return s.failure();
     PresentedFrame frame;

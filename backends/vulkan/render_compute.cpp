@@ -47,11 +47,7 @@ Result<GpuRenderResult> ComputeRenderer::render(const GpuBuild& build,
                                                 const render::RenderStep& step,
                                                 const RenderTarget& target) {
   const render::CellBuildDesc& cd = step.cells;
-  if (cd.head.empty())  // planned only within BL_TRACE_MAX_BLOCKS
-    return Error{"the compute trace path's cell table would have a top grid of " +
-                 std::to_string(cd.blockCount) + " blocks (at most " +
-                 std::to_string(BL_TRACE_MAX_BLOCKS) +
-                 "); use a larger voxel size or --trace rayquery|pipeline"};
+  if (Status fits = render::computeTraceFits(cd); !fits) return fits.failure();
   // The header and top grid from the CPU (render_step.cpp), the pages zero-filled after them.
   const uint64_t headBytes = 4 * uint64_t(cd.head.size());
   auto staging = Buffer::create(*m_device, cd.label + " top grid staging", headBytes,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <utility>
 
 #include "../../shaders/lib/trace_cells.h"
@@ -77,6 +78,14 @@ glsl::vec3 vec3Of(const dvec3& v) {
   return glsl::vec3(float(v[0]), float(v[1]), float(v[2]));
 }
 }  // namespace
+
+Status computeTraceFits(const CellBuildDesc& cells) {
+  if (!cells.head.empty()) return Ok{};  // planned only within BL_TRACE_MAX_BLOCKS
+  return Error{"the compute trace path's cell table would have a top grid of " +
+               std::to_string(cells.blockCount) + " blocks (at most " +
+               std::to_string(BL_TRACE_MAX_BLOCKS) +
+               "); use a larger voxel size or --trace rayquery|pipeline"};
+}
 
 Result<RenderStep> planRenderStep(const RenderStepInput& in) {
   if (in.width < 1 || in.height < 1) return Error{"the image must be at least 1 x 1 pixels"};

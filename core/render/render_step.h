@@ -52,6 +52,10 @@ struct CellBuildDesc {
   std::array<uint32_t, 3> groups{1, 1, 1};
 };
 
+// The compute path's refusal of a cell table past BL_TRACE_MAX_BLOCKS blocks (planned without a
+// head): the one-line error naming the size and what to do instead; Ok when it has a head.
+Status computeTraceFits(const CellBuildDesc& cells);
+
 struct TracePassDesc {
   const char* shader = "trace_rayquery";  // SPIR-V blob name (core/passes/spirv_blobs.h)
   std::string label = "trace_rayquery";
