@@ -37,6 +37,20 @@ CellBuildDesc planCells(const BrickAtlas& atlas) {
   EXPECT_EQ(step->cells.bytes, 4 * (8 + step->cells.blockCount + supers.x * supers.y * supers.z +
                                     uint64_t(step->cells.pageCount) * 256));
   EXPECT_EQ(step->cells.head, cellTableHead(atlas.coords, step->cells.grid).words);
+  // Planned for a ray-tracing path: the same grid and block count, no head, and the compute
+  // path refuses that step rather than trace an empty table.
+  in.cellTable = false;
+  auto rays = planRenderStep(in);
+  EXPECT_TRUE(rays.ok());
+  EXPECT_TRUE(rays->cells.head.empty());
+  EXPECT_EQ(rays->cells.blockCount, step->cells.blockCount);
+  EXPECT_EQ(rays->cells.grid.dims, step->cells.grid.dims);
+  EXPECT_EQ(rays->cells.grid.lo, step->cells.grid.lo);
+  EXPECT_EQ(rays->trace.constants.width, step->trace.constants.width);
+  EXPECT_TRUE(computeTraceFits(step->cells).ok());
+  const Status refused = computeTraceFits(rays->cells);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().find("without the compute path's cell table"), std::string::npos);
   return step->cells;
 }
 

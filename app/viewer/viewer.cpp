@@ -555,8 +555,6 @@ int run(const ViewerOptions& o) {
     ro.view = controls.view;
     // LOD where the shown build has coarse bricks (a failed rebuild keeps the one before).
     ro.lod = controls.lod && controls.tracePath == kPanelCompute && !shown.atlas.coarser.empty();
-    auto step = backend.planRender(shown.atlas, ro);
-    if (!step) return fail(step.failure());
 
     const int number = frame + 1;  // 1-based frame number
     std::string shotPath;
@@ -568,6 +566,8 @@ int run(const ViewerOptions& o) {
                                 : controls.tracePath == kPanelPipeline && stats.pipeline
                                     ? TracePath::Pipeline
                                     : TracePath::RayQuery;
+    auto step = backend.planRender(shown.atlas, ro, tracePath);
+    if (!step) return fail(step.failure());
     auto presented = presenter.present(*step, tracePath, showUi, !shotPath.empty());
     if (!presented) return fail(presented.failure());
     const GpuRenderResult* rendered = &presented->render;

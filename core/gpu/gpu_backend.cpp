@@ -123,11 +123,14 @@ Status GpuBackend::load(const BrickAtlas& atlas, uint32_t slotCapacity) {
 }
 
 Result<render::RenderStep> GpuBackend::planRender(const BrickAtlas& atlas,
-                                                  const render::RenderOptions& options) const {
+                                                  const render::RenderOptions& options,
+                                                  TracePath path) const {
   const std::optional<KeptBuild> b = m_replayer->kept();
   if (!b) return Error{"internal: the " + name() + " backend kept no build to render"};
-  return render::planRenderStep(
-      render::renderStepInput(atlas, options, *b->plan, b->atlasExtent, b->leafBrickCount));
+  render::RenderStepInput in =
+      render::renderStepInput(atlas, options, *b->plan, b->atlasExtent, b->leafBrickCount);
+  in.cellTable = path == TracePath::Compute || path == TracePath::Auto;
+  return render::planRenderStep(in);
 }
 
 Result<GpuRenderRuns> GpuBackend::render(const BrickAtlas& atlas,
@@ -143,13 +146,14 @@ Result<GpuRenderRuns> GpuBackend::render(const BrickAtlas& atlas,
           "--lod on needs a build with coarse bricks (a scene built with LOD; .brk "
           "files do not store them)"};
   }
-  auto step = planRender(atlas, options);
-  if (!step) return step.failure();
   auto chosen = m_replayer->chooseTracePath(path);
   if (!chosen) return chosen.failure();
-  // Auto takes no path that refuses the step: past the compute path's top-grid limit (no cell
-  // table head planned) it traces with ray tracing where the device has it.
-  if (path == TracePath::Auto && *chosen == TracePath::Compute && step->cells.head.empty())
+  auto step = planRender(atlas, options, *chosen);
+  if (!step) return step.failure();
+  // Auto takes no path that refuses the step: past the compute path's top-grid limit it traces
+  // with ray tracing where the device has it.
+  if (path == TracePath::Auto && *chosen == TracePath::Compute &&
+      step->cells.blockCount > BL_TRACE_MAX_BLOCKS)
     for (TracePath rt : {TracePath::RayQuery, TracePath::Pipeline})
       if (auto p = m_replayer->chooseTracePath(rt)) {
         chosen = *p;

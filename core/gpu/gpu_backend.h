@@ -43,9 +43,11 @@ class GpuBackend final : public ConstructionBackend {
     return m_replayer->chooseTracePath(requested);
   }
   // The render step over the last build, whose BuildOutput::atlas is `atlas` (header and leaf
-  // coordinates; its samples may have stayed on the GPU), as planned for `options`.
+  // coordinates; its samples may have stayed on the GPU), as planned for `options` on `path`
+  // (the compute path's cell table head only for Compute or Auto).
   Result<render::RenderStep> planRender(const BrickAtlas& atlas,
-                                        const render::RenderOptions& options) const;
+                                        const render::RenderOptions& options,
+                                        TracePath path = TracePath::Auto) const;
   // That step run `runs` times with one path: `path`, or for Auto the backend's choice
   // (chooseTracePath), ray tracing instead of compute where the leaves' box is past the compute
   // path's top grid (BL_TRACE_MAX_BLOCKS) and the device has it.

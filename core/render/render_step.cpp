@@ -61,7 +61,7 @@ CellBuildDesc planCells(const RenderStepInput& in) {
   }
   c.grid.leafBricks = in.leafBricks;
   c.grid.blockCount = uint32_t(std::min<uint64_t>(c.blockCount, UINT32_MAX));
-  if (c.blockCount <= BL_TRACE_MAX_BLOCKS) {
+  if (c.blockCount <= BL_TRACE_MAX_BLOCKS && in.cellTable) {
     CellTableHead head = cellTableHead(in.leafCoords, c.grid);
     c.head = std::move(head.words);
     c.pageCount = head.pages;
@@ -80,11 +80,14 @@ glsl::vec3 vec3Of(const dvec3& v) {
 }  // namespace
 
 Status computeTraceFits(const CellBuildDesc& cells) {
-  if (!cells.head.empty()) return Ok{};  // planned only within BL_TRACE_MAX_BLOCKS
-  return Error{"the compute trace path's cell table would have a top grid of " +
-               std::to_string(cells.blockCount) + " blocks (at most " +
-               std::to_string(BL_TRACE_MAX_BLOCKS) +
-               "); use a larger voxel size or --trace rayquery|pipeline"};
+  if (cells.blockCount > BL_TRACE_MAX_BLOCKS)
+    return Error{"the compute trace path's cell table would have a top grid of " +
+                 std::to_string(cells.blockCount) + " blocks (at most " +
+                 std::to_string(BL_TRACE_MAX_BLOCKS) +
+                 "); use a larger voxel size or --trace rayquery|pipeline"};
+  if (cells.head.empty())
+    return Error{"internal: the render step was planned without the compute path's cell table"};
+  return Ok{};
 }
 
 Result<RenderStep> planRenderStep(const RenderStepInput& in) {

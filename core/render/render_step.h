@@ -48,12 +48,13 @@ struct CellBuildDesc {
   uint64_t blockCount = 0;     // grid.blockCount, as 64 bits: may exceed BL_TRACE_MAX_BLOCKS
   uint32_t pageCount = 0;      // blocks that hold a leaf
   std::vector<uint32_t> head;  // header + top grid (cell_table.h); empty over BL_TRACE_MAX_BLOCKS
+                               // or without RenderStepInput::cellTable
   uint64_t bytes = 0;          // the table: head + the pages
   std::array<uint32_t, 3> groups{1, 1, 1};
 };
 
-// The compute path's refusal of a cell table past BL_TRACE_MAX_BLOCKS blocks (planned without a
-// head): the one-line error naming the size and what to do instead; Ok when it has a head.
+// The compute path's refusal of a cell table past BL_TRACE_MAX_BLOCKS blocks: the one-line error
+// naming the size and what to do instead; Ok when it has a head.
 Status computeTraceFits(const CellBuildDesc& cells);
 
 struct TracePassDesc {
@@ -81,6 +82,10 @@ struct RenderStepInput {
   std::span<const std::array<uint32_t, 3>> leafCoords;
   bool color = false;  // the build stored colours (ConstructionPlan::color): albedo from them
   bool lod = false;     // the compute path samples coarse bricks by pixel footprint (TraceConstants::lod)
+  // Plan the compute path's cell table head (header + top grid, O(leaves + blocks) on the CPU:
+  // up to 16 MiB near BL_TRACE_MAX_BLOCKS); false for a ray-tracing path, which never reads it
+  // (its block count is planned either way).
+  bool cellTable = true;
   float coarseBand = 0;  // the build's coarse bricks' storage band (0: it has none)
   Aabb bounds;  // world box of the leaf bricks (atlasBounds): the depth view's range
 };
