@@ -36,13 +36,16 @@ CellBuildDesc planCells(const BrickAtlas& atlas) {
   const glsl::uvec3 supers = glsl::traceSuperDims(g.dims);
   EXPECT_EQ(step->cells.bytes, 4 * (8 + step->cells.blockCount + supers.x * supers.y * supers.z +
                                     uint64_t(step->cells.pageCount) * 256));
-  EXPECT_EQ(step->cells.head, cellTableHead(atlas.coords, step->cells.grid).words);
+  EXPECT_NE(step->cells.head, nullptr);
+  if (step->cells.head) {
+    EXPECT_EQ(*step->cells.head, cellTableHead(atlas.coords, step->cells.grid).words);
+  }
   // Planned for a ray-tracing path: the same grid and block count, no head, and the compute
   // path refuses that step rather than trace an empty table.
   in.cellTable = false;
   auto rays = planRenderStep(in);
   EXPECT_TRUE(rays.ok());
-  EXPECT_TRUE(rays->cells.head.empty());
+  EXPECT_EQ(rays->cells.head, nullptr);
   EXPECT_EQ(rays->cells.blockCount, step->cells.blockCount);
   EXPECT_EQ(rays->cells.grid.dims, step->cells.grid.dims);
   EXPECT_EQ(rays->cells.grid.lo, step->cells.grid.lo);
@@ -136,7 +139,7 @@ TEST(CellTable, HugeEmptyBoxCostsAWordPerBlock) {
   auto step = planRenderStep(renderStepInput(atlas, ro, plan, {8, 8, 8}, 4));
   ASSERT_TRUE(step.ok());
   EXPECT_GT(step->cells.blockCount, uint64_t(BL_TRACE_MAX_BLOCKS));
-  EXPECT_TRUE(step->cells.head.empty());
+  EXPECT_EQ(step->cells.head, nullptr);
 }
 
 TEST(CellTable, ChildSlotIsTheMortonIndexOfTheChildOffset) {

@@ -126,8 +126,8 @@ Result<GpuRenderResult> TraceRenderer::render(GpuBuild& build, const render::Ren
     auto upload = Buffer::create(device, cd.label + " upload", cd.bytes, MemoryKind::Upload);
     if (!upload) return upload.failure();
     cellUpload = std::move(*upload);
-    const uint64_t headBytes = 4 * uint64_t(cd.head.size());
-    std::memcpy(cellUpload->mapped(), cd.head.data(), headBytes);
+    const uint64_t headBytes = 4 * uint64_t(cd.head->size());
+    std::memcpy(cellUpload->mapped(), cd.head->data(), headBytes);
     std::memset(static_cast<uint8_t*>(cellUpload->mapped()) + headBytes, 0, cd.bytes - headBytes);
   } else {
     auto made = BrickAccel::create(device, build, step.accel);

@@ -49,11 +49,11 @@ Result<GpuRenderResult> ComputeRenderer::render(const GpuBuild& build,
   const render::CellBuildDesc& cd = step.cells;
   if (Status fits = render::computeTraceFits(cd); !fits) return fits.failure();
   // The header and top grid from the CPU (render_step.cpp), the pages zero-filled after them.
-  const uint64_t headBytes = 4 * uint64_t(cd.head.size());
+  const uint64_t headBytes = 4 * uint64_t(cd.head->size());
   auto staging = Buffer::create(*m_device, cd.label + " top grid staging", headBytes,
                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryKind::Upload);
   if (!staging) return staging.failure();
-  std::memcpy(staging->mapped(), cd.head.data(), headBytes);
+  std::memcpy(staging->mapped(), cd.head->data(), headBytes);
   auto cellBuffer =
       Buffer::create(*m_device, cd.label + " table", cd.bytes,
                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,

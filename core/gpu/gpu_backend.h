@@ -3,6 +3,7 @@
 // render step's plan — all driving a GpuReplayer (replayer.h), which is all an API implements.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,7 @@ class GpuBackend final : public ConstructionBackend {
   }
   // The render step over the last build, whose BuildOutput::atlas is `atlas` (header and leaf
   // coordinates; its samples may have stayed on the GPU), as planned for `options` on `path`
-  // (the compute path's cell table head only for Compute or Auto).
+  // (the compute path's cell table head only for Compute or Auto, planned once per build).
   Result<render::RenderStep> planRender(const BrickAtlas& atlas,
                                         const render::RenderOptions& options,
                                         TracePath path = TracePath::Auto) const;
@@ -69,6 +70,14 @@ class GpuBackend final : public ConstructionBackend {
 
   std::unique_ptr<GpuReplayer> m_replayer;
   uint64_t m_memoryLimit = 0;
+  // The compute path's cell table planned for the kept build (KeptBuild::generation): planning
+  // it is O(leaves + blocks) on the CPU (about 2 ms at 368K leaves, 5 ms near the top grid's
+  // limit), once per build instead of once per frame.
+  struct CellCache {
+    uint64_t generation = 0;
+    std::optional<render::CellBuildDesc> cells;
+  };
+  mutable CellCache m_cellCache;
 };
 
 }  // namespace bl

@@ -23,12 +23,13 @@ class KeepingReplayer : public Base {
     auto r = m_construction->run(plan, readback);
     if (!r) return r.failure();
     m_last = std::move(r->build);
+    ++m_generation;
     return ConstructionRun{r->overflow, std::move(r->timingsMs)};
   }
   std::optional<KeptBuild> kept() const override {
     if (!m_last) return std::nullopt;
     return KeptBuild{&m_last->plan, &m_last->counters, m_last->leafBrickCount,
-                     m_last->atlas.extent()};
+                     m_last->atlas.extent(), m_generation};
   }
   void release() override { m_last.reset(); }
   Status readBack(bool samples, uint32_t extraSlots, std::vector<glsl::Brick>& leaves,
@@ -46,6 +47,7 @@ class KeepingReplayer : public Base {
   // Declared before the build: the build's resources are destroyed first.
   std::unique_ptr<Construction> m_construction;
   std::unique_ptr<Build> m_last;
+  uint64_t m_generation = 0;  // runs so far: KeptBuild::generation
 };
 
 }  // namespace bl

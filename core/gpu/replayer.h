@@ -33,6 +33,7 @@ struct KeptBuild {
   const std::vector<uint32_t>* counters = nullptr;  // BL_CTR_* as read back at the end
   uint32_t leafBrickCount = 0;
   std::array<uint32_t, 3> atlasExtent{};  // atlas texels per axis
+  uint64_t generation = 0;  // 1, 2, ...: which run of this replayer made it (caches key on it)
 };
 
 class GpuReplayer {

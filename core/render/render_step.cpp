@@ -63,7 +63,7 @@ CellBuildDesc planCells(const RenderStepInput& in) {
   c.grid.blockCount = uint32_t(std::min<uint64_t>(c.blockCount, UINT32_MAX));
   if (c.blockCount <= BL_TRACE_MAX_BLOCKS && in.cellTable) {
     CellTableHead head = cellTableHead(in.leafCoords, c.grid);
-    c.head = std::move(head.words);
+    c.head = std::make_shared<const std::vector<uint32_t>>(std::move(head.words));
     c.pageCount = head.pages;
   }
   const glsl::uvec3 supers = glsl::traceSuperDims(c.grid.dims);
@@ -85,7 +85,7 @@ Status computeTraceFits(const CellBuildDesc& cells) {
                  std::to_string(cells.blockCount) + " blocks (at most " +
                  std::to_string(BL_TRACE_MAX_BLOCKS) +
                  "); use a larger voxel size or --trace rayquery|pipeline"};
-  if (cells.head.empty())
+  if (!cells.head)
     return Error{"internal: the render step was planned without the compute path's cell table"};
   return Ok{};
 }
@@ -102,7 +102,7 @@ Result<RenderStep> planRenderStep(const RenderStepInput& in) {
 
   RenderStep step;
   step.accel.primitiveCount = in.leafBricks;
-  step.cells = planCells(in);
+  step.cells = in.cells ? *in.cells : planCells(in);
   for (int a = 0; a < 3; ++a) step.accel.translation[a] = -float(in.origin[a]);
 
   const Pinhole pin = makePinhole(in.camera, in.width, in.height);

@@ -8,6 +8,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -47,8 +49,9 @@ struct CellBuildDesc {
   glsl::TraceCellGrid grid{};  // push constants (and the table's header)
   uint64_t blockCount = 0;     // grid.blockCount, as 64 bits: may exceed BL_TRACE_MAX_BLOCKS
   uint32_t pageCount = 0;      // blocks that hold a leaf
-  std::vector<uint32_t> head;  // header + top grid (cell_table.h); empty over BL_TRACE_MAX_BLOCKS
-                               // or without RenderStepInput::cellTable
+  // Header + top grid (cell_table.h), shared: planned once per build (GpuBackend keeps it for
+  // the frames after); null over BL_TRACE_MAX_BLOCKS or without RenderStepInput::cellTable.
+  std::shared_ptr<const std::vector<uint32_t>> head;
   uint64_t bytes = 0;          // the table: head + the pages
   std::array<uint32_t, 3> groups{1, 1, 1};
 };
@@ -86,6 +89,9 @@ struct RenderStepInput {
   // up to 16 MiB near BL_TRACE_MAX_BLOCKS); false for a ray-tracing path, which never reads it
   // (its block count is planned either way).
   bool cellTable = true;
+  // The cell table planned before for these same leaves (GpuBackend's cache of the kept
+  // build's): taken as it is instead of planning it again.
+  std::optional<CellBuildDesc> cells;
   float coarseBand = 0;  // the build's coarse bricks' storage band (0: it has none)
   Aabb bounds;  // world box of the leaf bricks (atlasBounds): the depth view's range
 };

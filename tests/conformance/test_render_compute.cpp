@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "backends/vulkan/device.h"
+#include "core/render/cell_table.h"
 #include "render_compare.h"
 
 namespace bl::conformance {
@@ -179,6 +180,43 @@ TEST(RenderCompute, AutoTakesRayQueryPastTheTopGridLimit) {
   auto small = gpuBackend->render(near->atlas, ro, TracePath::Auto);
   ASSERT_TRUE(small.ok()) << small.error();
   EXPECT_EQ(small->path, TracePath::Compute);
+}
+
+// The cell table head is planned once per build: the frames after share it (the same words, not
+// a copy), a ray-tracing frame plans none, and the next build gets its own.
+TEST(RenderCompute, CellTablePlannedOncePerBuild) {
+  ValidationScope validation;
+  GpuBackend* gpuBackend = backend();
+  ASSERT_NE(gpuBackend, nullptr);
+  Scene scene;
+  scene.voxelSize = 0.02;
+  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {0, 0, 0}));
+  auto first = gpuBackend->build(scene, BuildOptions{}, {});
+  ASSERT_TRUE(first.ok()) << first.error();
+  render::RenderOptions ro;
+  ro.width = 32;
+  ro.height = 24;
+  ro.camera = Camera{{-1.6, -1.2, -1.4}, {0, 0, 0}, 50.0};
+  auto a = gpuBackend->planRender(first->atlas, ro, TracePath::Compute);
+  auto b = gpuBackend->planRender(first->atlas, ro, TracePath::Compute);
+  auto rays = gpuBackend->planRender(first->atlas, ro, TracePath::RayQuery);
+  ASSERT_TRUE(a.ok() && b.ok() && rays.ok());
+  ASSERT_NE(a->cells.head, nullptr);
+  EXPECT_EQ(a->cells.head, b->cells.head) << "the second frame reuses the first frame's head";
+  EXPECT_EQ(rays->cells.head, nullptr);
+  EXPECT_EQ(*a->cells.head, render::cellTableHead(first->atlas.coords, a->cells.grid).words);
+  auto imageA = gpuBackend->render(first->atlas, ro, TracePath::Compute);
+  ASSERT_TRUE(imageA.ok()) << imageA.error();
+
+  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {4, 0, 0}));  // a longer box
+  auto second = gpuBackend->build(scene, BuildOptions{}, {});
+  ASSERT_TRUE(second.ok()) << second.error();
+  auto c = gpuBackend->planRender(second->atlas, ro, TracePath::Compute);
+  ASSERT_TRUE(c.ok());
+  ASSERT_NE(c->cells.head, nullptr);
+  EXPECT_NE(c->cells.head, a->cells.head);
+  EXPECT_EQ(*c->cells.head, render::cellTableHead(second->atlas.coords, c->cells.grid).words);
+  EXPECT_GT(c->cells.grid.dims.x, a->cells.grid.dims.x);
 }
 
 TEST(RenderCompute, TracePathChoice) {
