@@ -18,6 +18,23 @@ namespace {
 
 constexpr TracePath kComputePath = TracePath::Compute;
 
+// Spheres of radius 0.5 at `centres`, at voxel size `voxel`.
+Scene spheres(double voxel, std::initializer_list<dvec3> centres) {
+  Scene scene;
+  scene.voxelSize = voxel;
+  for (const dvec3& c : centres) scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, c));
+  return scene;
+}
+
+// A small image of the spheres near the origin.
+render::RenderOptions smallView(int width, int height, dvec3 target) {
+  render::RenderOptions ro;
+  ro.width = width;
+  ro.height = height;
+  ro.camera = Camera{{-1.6, -1.2, -1.4}, target, 50.0};
+  return ro;
+}
+
 TEST(RenderCompute, BundledScenesMatchCpu) {
   ValidationScope validation;
   for (const char* name : {"default.json", "shapes.json", "far_away.json"}) {
@@ -104,10 +121,7 @@ TEST(RenderCompute, HitsIdenticalToRayQuery) {
 // most rays cross the whole empty box: the same pixels as the ray-query path.
 TEST(RenderCompute, HugeEmptyBoxHitsIdenticalToRayQuery) {
   ValidationScope validation;
-  Scene scene;
-  scene.voxelSize = 0.01;
-  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {0, 0, 0}));
-  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {100, 100, 100}));
+  const Scene scene = spheres(0.01, {{0, 0, 0}, {100, 100, 100}});
   RenderCase rc;
   rc.camera = Camera{{-1.6, -1.2, -1.4}, {0.2, 0.1, 0.15}, 50.0};
   rc.width = 160;
@@ -151,16 +165,10 @@ TEST(RenderCompute, AutoTakesRayQueryPastTheTopGridLimit) {
   ValidationScope validation;
   GpuBackend* gpuBackend = backend();
   ASSERT_NE(gpuBackend, nullptr);
-  Scene scene;
-  scene.voxelSize = 0.01;
-  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {0, 0, 0}));
-  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {200, 200, 200}));
+  Scene scene = spheres(0.01, {{0, 0, 0}, {200, 200, 200}});
   auto built = gpuBackend->build(scene, BuildOptions{}, {});
   ASSERT_TRUE(built.ok()) << built.error();
-  render::RenderOptions ro;
-  ro.width = 64;
-  ro.height = 48;
-  ro.camera = Camera{{-1.6, -1.2, -1.4}, {0.2, 0.1, 0.15}, 50.0};
+  const render::RenderOptions ro = smallView(64, 48, {0.2, 0.1, 0.15});
   auto step = gpuBackend->planRender(built->atlas, ro);
   ASSERT_TRUE(step.ok()) << step.error();
   EXPECT_GT(step->cells.blockCount, uint64_t(BL_TRACE_MAX_BLOCKS));
@@ -188,15 +196,9 @@ TEST(RenderCompute, CellTablePlannedOncePerBuild) {
   ValidationScope validation;
   GpuBackend* gpuBackend = backend();
   ASSERT_NE(gpuBackend, nullptr);
-  Scene scene;
-  scene.voxelSize = 0.02;
-  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {0, 0, 0}));
-  auto first = gpuBackend->build(scene, BuildOptions{}, {});
+  auto first = gpuBackend->build(spheres(0.02, {{0, 0, 0}}), BuildOptions{}, {});
   ASSERT_TRUE(first.ok()) << first.error();
-  render::RenderOptions ro;
-  ro.width = 32;
-  ro.height = 24;
-  ro.camera = Camera{{-1.6, -1.2, -1.4}, {0, 0, 0}, 50.0};
+  const render::RenderOptions ro = smallView(32, 24, {0, 0, 0});
   auto a = gpuBackend->planRender(first->atlas, ro, TracePath::Compute);
   auto b = gpuBackend->planRender(first->atlas, ro, TracePath::Compute);
   auto rays = gpuBackend->planRender(first->atlas, ro, TracePath::RayQuery);
@@ -208,8 +210,7 @@ TEST(RenderCompute, CellTablePlannedOncePerBuild) {
   auto imageA = gpuBackend->render(first->atlas, ro, TracePath::Compute);
   ASSERT_TRUE(imageA.ok()) << imageA.error();
 
-  scene.edits.push_back(makeEdit(Shape::Sphere, {0.5, 0, 0, 0}, {4, 0, 0}));  // a longer box
-  auto second = gpuBackend->build(scene, BuildOptions{}, {});
+  auto second = gpuBackend->build(spheres(0.02, {{0, 0, 0}, {4, 0, 0}}), BuildOptions{}, {});
   ASSERT_TRUE(second.ok()) << second.error();
   auto c = gpuBackend->planRender(second->atlas, ro, TracePath::Compute);
   ASSERT_TRUE(c.ok());
