@@ -6,8 +6,8 @@
 # declares as `_<id>`; this script rewrites the call to use that name, and fails the build if a
 # numeric argument remains or the name is not declared.
 # spirv-cross gives the push-constant block (`cbuffer PassConstantsBlock`, and the render
-# step's `cbuffer TraceConstantsBlock` and `TraceCellGridBlock`) no register; the binding schemes (shared/bl_passes.h,
-# shared/bl_render.h) put it at b0, space0 (the D3D12 root constants), so this script pins it
+# step's `cbuffer TraceConstantsBlock` and `TraceCellGridBlock`) no register; the binding scheme
+# (shared/bl_slots.h) puts it at b0, space0 (the D3D12 root constants), so this script pins it
 # there rather than leaving the choice to DXC's implicit assignment.
 file(READ "${IN}" text)
 # spirv-cross writes its output in text mode: CRLF on Windows. Every rule below (and

@@ -1,5 +1,5 @@
 // pass_common.glsl — GLSL-only glue of the pass entry points: the binding declarations of the
-// roles in shaders/shared/bl_passes.h and a few helpers. An entry defines BL_USE_<ROLE> for
+// roles in shaders/shared/bl_slots.h and a few helpers. An entry defines BL_USE_<ROLE> for
 // each role it uses before including this file, so its SPIR-V declares exactly the bindings
 // its pass description lists (tests/conformance compares them), and names its push-constant
 // struct (bl_passes.h) in BL_CONSTANTS.

@@ -1,5 +1,5 @@
 // pipeline.h — the construction's root signature (built from layout.h's RootLayout, which
-// follows the binding scheme of shaders/shared/bl_passes.h: one root signature for every pass),
+// follows the binding scheme of shaders/shared/bl_slots.h: one root signature for every pass),
 // one compute PSO per shader variant (embedded HLSL compiled by dxc.h), and the command
 // signature of every indirect dispatch (ExecuteIndirect, layout.h's CommandSignatureLayout).
 #pragma once
