@@ -60,9 +60,9 @@ class D3d12ReplayerImpl final : public KeepingReplayer<D3d12Replayer, Constructi
 
   Result<TracePath> chooseTracePath(TracePath requested) const override {
     const DeviceInfo& info = m_device->info();
-    return d3d12::chooseTracePath(
-        TraceCaps{.name = info.name, .rayQuery = info.rayQuery, .software = info.type != "hardware"},
-        requested);
+    const TraceCaps caps{
+        .name = info.name, .rayQuery = info.rayQuery, .software = info.type != "hardware"};
+    return d3d12::chooseTracePath(caps, requested);
   }
   Result<GpuRenderResult> render(const render::RenderStep& step, TracePath path) override {
     return renderTo(step, path, RenderTarget{});

@@ -219,8 +219,8 @@ Result<GpuRenderResult> TraceRenderer::render(GpuBuild& build, const render::Ren
     for (const RootParameter& p : layout.parameters)
       for (const TableEntry& e : p.entries) {
         BL_CHECK(e.used);
-        const D3D12_CPU_DESCRIPTOR_HANDLE at{
-            cpuHeapStart(heap.Get()).ptr + uint64_t(first + layout.descriptorIndex(e.binding)) * inc};
+        const uint64_t index = first + layout.descriptorIndex(e.binding);
+        const D3D12_CPU_DESCRIPTOR_HANDLE at{cpuHeapStart(heap.Get()).ptr + index * inc};
         if (Status s = writeView(e.binding, at); !s) return s;
       }
     return Ok{};

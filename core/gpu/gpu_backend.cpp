@@ -131,7 +131,8 @@ Result<render::RenderStep> GpuBackend::planRender(const BrickAtlas& atlas,
       render::renderStepInput(atlas, options, *b->plan, b->atlasExtent, b->leafBrickCount);
   in.cellTable = path == TracePath::Compute || path == TracePath::Auto;
   const bool cached = m_cellCache.generation == b->generation && m_cellCache.cells &&
-                      m_cellCache.cells->head && m_cellCache.cells->grid.leafBricks == b->leafBrickCount;
+                      m_cellCache.cells->head &&
+                      m_cellCache.cells->grid.leafBricks == b->leafBrickCount;
   if (in.cellTable && cached) in.cells = m_cellCache.cells;
   auto step = render::planRenderStep(in);
   if (step && in.cellTable && !cached && step->cells.head)

@@ -84,7 +84,8 @@ struct RenderStepInput {
   // planning): the compute path's cell table covers their box.
   std::span<const std::array<uint32_t, 3>> leafCoords;
   bool color = false;  // the build stored colours (ConstructionPlan::color): albedo from them
-  bool lod = false;     // the compute path samples coarse bricks by pixel footprint (TraceConstants::lod)
+  bool lod = false;     // the compute path samples coarse bricks by pixel footprint
+                        // (TraceConstants::coarseBand)
   // Plan the compute path's cell table head (header + top grid, O(leaves + blocks) on the CPU:
   // up to 16 MiB near BL_TRACE_MAX_BLOCKS); false for a ray-tracing path, which never reads it
   // (its block count is planned either way).
