@@ -72,7 +72,8 @@ TEST(D3D12Hlsl, EveryShaderTheBackendCompilesIsEmbedded) {
               std::string_view::npos)
         << name;
   }
-  const passes::HlslSource* trace = passes::findHlsl(render::TracePassDesc{}.shader);
+  const passes::HlslSource* trace =
+      passes::findHlsl(render::traceShader(TracePath::RayQuery).shader);
   ASSERT_NE(trace, nullptr);
   EXPECT_NE(trace->text.find("cbuffer TraceConstantsBlock : register(b0, space0)"),
             std::string_view::npos);
@@ -111,11 +112,11 @@ TEST(D3D12Hlsl, TraceRegistersAreTheTraceRootLayout) {
 // Every trace pass declares exactly the slots of its family in the one slot table (a sampled
 // image also its sampler), so the table, not a list per backend, says what each pass binds.
 TEST(D3D12Hlsl, TracePassesDeclareTheirSlotFamily) {
-  const std::pair<const char*, passes::SlotFamily> passesOf[] = {
-      {"trace_rayquery", passes::kTraceRaySlots},
-      {"trace_compute", passes::kTraceComputeSlots},
-      {"trace_cells", passes::kTraceCellSlots}};
-  for (const auto& [name, family] : passesOf) {
+  for (const render::TraceShader& pass :
+       {render::traceShader(TracePath::RayQuery), render::traceShader(TracePath::Compute),
+        render::cellShader()}) {
+    const char* name = pass.shader;
+    const passes::SlotFamily family = pass.family;
     std::set<std::string> expected = {"b0"};
     for (const passes::SlotInfo& s : passes::familySlots(family)) {
       expected.insert(reg(s.slotClass() == passes::SlotClass::Srv ? 't' : 'u', s.binding));

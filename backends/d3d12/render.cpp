@@ -36,11 +36,12 @@ Result<ComPtr<ID3D12Resource>> createColor(const Device& device, uint32_t w, uin
   return color;
 }
 
-// The root signature and PSO of `shader` over the slot family's layout.
-Result<TraceComputePass> createPass(const Device& device, const Dxc& dxc, const char* shader,
-                                    passes::SlotFamily family, uint32_t constantDwords) {
+// The root signature and PSO of `pass` over its slot family's layout.
+Result<TraceComputePass> createPass(const Device& device, const Dxc& dxc,
+                                    const render::TraceShader& pass) {
+  const char* shader = pass.shader;
   TraceComputePass p;
-  p.layout = familyRootLayout(family, constantDwords);
+  p.layout = familyRootLayout(pass.family, pass.constantBytes / 4);
   auto root = createRootSignature(device, std::string(shader) + " root signature", p.layout);
   if (!root) return root.failure();
   p.root = *root;
@@ -85,17 +86,12 @@ Result<std::unique_ptr<TraceRenderer>> TraceRenderer::create(const Device& devic
   auto c = CommandContext::create(device);
   if (!c) return c.failure();
   r->m_commands = std::move(*c);
-  constexpr uint32_t kTraceDwords = sizeof(glsl::TraceConstants) / 4;
   static_assert(sizeof(glsl::TraceConstants) % 4 == 0 && sizeof(glsl::TraceCellGrid) % 4 == 0);
-  const bool compute = path == TracePath::Compute;
-  auto trace = createPass(device, dxc, compute ? "trace_compute" : render::TracePassDesc{}.shader,
-                          compute ? passes::kTraceComputeSlots : passes::kTraceRaySlots,
-                          kTraceDwords);
+  auto trace = createPass(device, dxc, render::traceShader(path));
   if (!trace) return trace.failure();
   r->m_trace = std::move(*trace);
-  if (compute) {
-    auto cells = createPass(device, dxc, render::CellBuildDesc{}.shader, passes::kTraceCellSlots,
-                            uint32_t(sizeof(glsl::TraceCellGrid) / 4));
+  if (path == TracePath::Compute) {
+    auto cells = createPass(device, dxc, render::cellShader());
     if (!cells) return cells.failure();
     r->m_cells = std::move(*cells);
   }

@@ -24,12 +24,12 @@ Result<std::unique_ptr<RayQueryRenderer>> RayQueryRenderer::create(const Device&
   if (!c) return c.failure();
   r->m_commands = std::move(*c);
 
-  auto layout = TraceLayout::create(device, VK_SHADER_STAGE_COMPUTE_BIT, "trace_rayquery");
+  const render::TraceShader pass = render::traceShader(TracePath::RayQuery);
+  auto layout = TraceLayout::create(device, VK_SHADER_STAGE_COMPUTE_BIT, pass);
   if (!layout) return layout.failure();
   r->m_traceLayout = std::move(*layout);
 
-  auto pipeline = createComputePipeline(device, render::TracePassDesc{}.shader,
-                                        r->m_traceLayout->pipelineLayout());
+  auto pipeline = createComputePipeline(device, pass.shader, r->m_traceLayout->pipelineLayout());
   if (!pipeline) return pipeline.failure();
   r->m_pipeline = *pipeline;
 

@@ -18,20 +18,20 @@ Result<std::unique_ptr<ComputeRenderer>> ComputeRenderer::create(const Device& d
   auto c = CommandContext::create(device);
   if (!c) return c.failure();
   r->m_commands = std::move(*c);
-  auto trace = TraceLayout::create(device, VK_SHADER_STAGE_COMPUTE_BIT, "trace_compute",
-                                   passes::kTraceComputeSlots);
+  const render::TraceShader tracePass = render::traceShader(TracePath::Compute);
+  const render::TraceShader cellPass = render::cellShader();
+  auto trace = TraceLayout::create(device, VK_SHADER_STAGE_COMPUTE_BIT, tracePass);
   if (!trace) return trace.failure();
   r->m_traceLayout = std::move(*trace);
-  auto cells = TraceLayout::create(device, VK_SHADER_STAGE_COMPUTE_BIT, "trace_cells",
-                                   passes::kTraceCellSlots, sizeof(glsl::TraceCellGrid));
+  auto cells = TraceLayout::create(device, VK_SHADER_STAGE_COMPUTE_BIT, cellPass);
   if (!cells) return cells.failure();
   r->m_cellLayout = std::move(*cells);
   auto tracePipeline =
-      createComputePipeline(device, "trace_compute", r->m_traceLayout->pipelineLayout());
+      createComputePipeline(device, tracePass.shader, r->m_traceLayout->pipelineLayout());
   if (!tracePipeline) return tracePipeline.failure();
   r->m_trace = *tracePipeline;
-  auto cellPipeline = createComputePipeline(device, render::CellBuildDesc{}.shader,
-                                            r->m_cellLayout->pipelineLayout());
+  auto cellPipeline =
+      createComputePipeline(device, cellPass.shader, r->m_cellLayout->pipelineLayout());
   if (!cellPipeline) return cellPipeline.failure();
   r->m_cells = *cellPipeline;
   return r;

@@ -85,7 +85,7 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   props2.pNext = &rtProps;
   vkGetPhysicalDeviceProperties2(device.physical(), &props2);
 
-  auto layout = TraceLayout::create(device, kStages, "trace_pipeline");
+  auto layout = TraceLayout::create(device, kStages, render::traceShader(TracePath::Pipeline));
   if (!layout) return layout.failure();
   r->m_traceLayout = std::move(*layout);
 

@@ -73,19 +73,18 @@ class ColorImage {
 
 Result<std::unique_ptr<TraceLayout>> TraceLayout::create(const Device& device,
                                                          VkShaderStageFlags stages,
-                                                         const std::string& label,
-                                                         passes::SlotFamily family,
-                                                         uint32_t pushBytes) {
+                                                         const render::TraceShader& pass) {
+  const std::string label = pass.shader;
   std::unique_ptr<TraceLayout> t(new TraceLayout());
   t->m_device = &device;
   t->m_stages = stages;
-  t->m_slots = passes::familySlots(family);
+  t->m_slots = passes::familySlots(pass.family);
   VkDevice d = device.handle();
   auto setLayout = createSetLayout(device, t->m_slots, stages, label + " set layout");
   if (!setLayout) return setLayout.failure();
   t->m_setLayout = *setLayout;
   auto layout =
-      createPipelineLayout(device, t->m_setLayout, stages, pushBytes, label + " pipeline layout");
+      createPipelineLayout(device, t->m_setLayout, stages, pass.constantBytes, label + " pipeline layout");
   if (!layout) return layout.failure();
   t->m_layout = *layout;
 

@@ -15,15 +15,14 @@
 
 namespace bl::vk {
 
-// The set layout of a family of slots (core/passes/slots.h; the ray-tracing paths' by default)
-// and the pipeline layout (push constants: pushBytes, glsl::TraceConstants by default), both
-// visible to `stages`, and the atlas's trilinear sampler.
+// The set layout of a render pass's slot family (core/passes/slots.h) and the pipeline layout
+// (its push constants), both visible to `stages` and named after its shader, and the atlas's
+// trilinear sampler.
 class TraceLayout {
  public:
-  static Result<std::unique_ptr<TraceLayout>> create(
-      const Device& device, VkShaderStageFlags stages, const std::string& label,
-      passes::SlotFamily family = passes::kTraceRaySlots,
-      uint32_t pushBytes = sizeof(glsl::TraceConstants));
+  static Result<std::unique_ptr<TraceLayout>> create(const Device& device,
+                                                      VkShaderStageFlags stages,
+                                                      const render::TraceShader& pass);
   ~TraceLayout();
   TraceLayout(const TraceLayout&) = delete;
   TraceLayout& operator=(const TraceLayout&) = delete;

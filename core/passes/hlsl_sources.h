@@ -12,7 +12,7 @@ namespace bl::passes {
 
 struct HlslSource {
   const char* name;       // the variant name, as shaderVariantName(): "count_children", ...,
-                          // or "trace_rayquery" (render::TracePassDesc::shader)
+                          // or "trace_rayquery" (render::traceShader)
   std::string_view text;  // entry point `main`, cs_6_5
   // `text` compiled to DXIL at build time (cs_6_5, the flags of backends/d3d12/dxc.cpp) where
   // the D3D12 build found DXC (shaders/CMakeLists.txt); else empty, and the backend compiles

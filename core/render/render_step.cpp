@@ -79,6 +79,24 @@ glsl::vec3 vec3Of(const dvec3& v) {
 }
 }  // namespace
 
+TraceShader traceShader(TracePath path) {
+  constexpr uint32_t kBytes = sizeof(glsl::TraceConstants);
+  switch (path) {
+    case TracePath::Pipeline:
+      return {"trace_pipeline", passes::kTraceRaySlots, kBytes};
+    case TracePath::Compute:
+      return {"trace_compute", passes::kTraceComputeSlots, kBytes};
+    case TracePath::Auto:
+    case TracePath::RayQuery:
+      break;
+  }
+  return {"trace_rayquery", passes::kTraceRaySlots, kBytes};
+}
+
+TraceShader cellShader() {
+  return {"trace_cells", passes::kTraceCellSlots, uint32_t(sizeof(glsl::TraceCellGrid))};
+}
+
 Status computeTraceFits(const CellBuildDesc& cells) {
   if (cells.blockCount > BL_TRACE_MAX_BLOCKS)
     return Error{"the compute trace path's cell table would have a top grid of " +

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../../shaders/shared/bl_render.h"
+#include "../gpu/trace_path.h"
 #include "../passes/pass_list.h"
 #include "../passes/resources.h"
 #include "../result.h"
@@ -44,8 +45,7 @@ struct AccelBuildDesc {
 // header and the top grid (`head`) come from the CPU and are uploaded; the trace_cells pass (one
 // thread per leaf brick) fills the pages, zero-filled before.
 struct CellBuildDesc {
-  const char* shader = "trace_cells";
-  std::string label = "trace_cells";
+  std::string label = "trace_cells";  // its pass: cellShader()
   glsl::TraceCellGrid grid{};  // push constants (and the table's header)
   uint64_t blockCount = 0;     // grid.blockCount, as 64 bits: may exceed BL_TRACE_MAX_BLOCKS
   uint32_t pageCount = 0;      // blocks that hold a leaf
@@ -56,13 +56,27 @@ struct CellBuildDesc {
   std::array<uint32_t, 3> groups{1, 1, 1};
 };
 
+// A compute pass of the render step as both backends create it: its shader (the SPIR-V and HLSL
+// blob name, core/passes/spirv_blobs.h; the ray-tracing pipeline's stages are <shader>_rgen,
+// ...), the slot family its set layout / root signature is made from (core/passes/slots.h) and
+// its push constants' size. One definition of which pass each path runs.
+struct TraceShader {
+  const char* shader;
+  passes::SlotFamily family;
+  uint32_t constantBytes;
+};
+// The trace pass of `path` (not Auto): trace_rayquery, trace_pipeline or trace_compute.
+TraceShader traceShader(TracePath path);
+// trace_cells, the compute path's cell-table pass.
+TraceShader cellShader();
+
 // The compute path's refusal of a cell table past BL_TRACE_MAX_BLOCKS blocks: the one-line error
 // naming the size and what to do instead; Ok when it has a head.
 Status computeTraceFits(const CellBuildDesc& cells);
 
+// The trace pass (its shader: traceShader(path)).
 struct TracePassDesc {
-  const char* shader = "trace_rayquery";  // SPIR-V blob name (core/passes/spirv_blobs.h)
-  std::string label = "trace_rayquery";
+  std::string label = "trace";
   glsl::TraceConstants constants{};
   std::array<uint32_t, 3> groups{1, 1, 1};
 };

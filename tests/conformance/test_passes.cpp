@@ -7,6 +7,7 @@
 #include "backends/vulkan/construction.h"
 #include "conformance.h"
 #include "core/passes/spirv_blobs.h"
+#include "core/render/render_step.h"
 
 namespace bl::conformance {
 namespace {
@@ -129,6 +130,44 @@ TEST(Passes, BindingsMatchShaderReflection) {
     }
     EXPECT_EQ(declaredSlots, slots) << name << ": shader bindings differ from the pass list";
   }
+}
+
+// The render step's passes as core names them (render::traceShader, cellShader): each SPIR-V
+// module declares exactly its slot family, its buffers readonly where the slot is an SRV; the
+// ray-tracing pipeline's stages together declare the ray-tracing family.
+TEST(Passes, RenderPassesDeclareTheirSlotFamily) {
+  auto check = [](const std::vector<const char*>& modules, const render::TraceShader& pass) {
+    std::set<uint32_t> declared, expected;
+    for (const char* name : modules) {
+      const passes::SpirvBlob* blob = passes::findSpirv(name);
+      ASSERT_NE(blob, nullptr) << name;
+      for (auto& [b, d] : declaredBindings(*blob)) {
+        declared.insert(b);
+        EXPECT_EQ(d.set, 0u) << name;
+        const passes::SlotInfo* slot = passes::findSlot(b);
+        ASSERT_NE(slot, nullptr) << name << " declares binding " << b << ", which is no slot";
+        EXPECT_TRUE(slot->families & pass.family) << name << ": " << slot->role;
+        if (slot->type == passes::SlotType::StorageBuffer) {
+          EXPECT_EQ(d.readOnlyBuffer, slot->slotClass() == passes::SlotClass::Srv)
+              << name << " binding " << b << " (" << slot->role << ")";
+        }
+      }
+    }
+    for (const passes::SlotInfo& s : passes::familySlots(pass.family)) expected.insert(s.binding);
+    EXPECT_EQ(declared, expected) << pass.shader;
+  };
+  const render::TraceShader rq = render::traceShader(TracePath::RayQuery);
+  const render::TraceShader compute = render::traceShader(TracePath::Compute);
+  const render::TraceShader cells = render::cellShader();
+  check({rq.shader}, rq);
+  check({compute.shader}, compute);
+  check({cells.shader}, cells);
+  const std::string rt = render::traceShader(TracePath::Pipeline).shader;
+  const std::string stages[] = {rt + "_rgen", rt + "_rint", rt + "_rchit", rt + "_rmiss",
+                                rt + "_next_rint"};
+  check({stages[0].c_str(), stages[1].c_str(), stages[2].c_str(), stages[3].c_str(),
+         stages[4].c_str()},
+        render::traceShader(TracePath::Pipeline));
 }
 
 TEST(Passes, EveryPassHasALabelAndBarriers) {
