@@ -12,4 +12,3 @@
 #include "root_layout.h"
 #include "state_plan.h"
 #include "trace_choice.h"
-#include "trace_choice.h"

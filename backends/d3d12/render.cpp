@@ -55,15 +55,17 @@ Result<TraceComputePass> createPass(const Device& device, const Dxc& dxc,
   return p;
 }
 
-// Records one dispatch of `pass` with its constants and its descriptor block at `block`.
+// Records one dispatch of `pass` with its constants (as many DWORDs as its root layout has) and
+// its descriptor block at `block`.
 void recordPass(ID3D12GraphicsCommandList* list, const TraceComputePass& pass,
                 D3D12_GPU_DESCRIPTOR_HANDLE block, uint32_t increment, const void* constants,
-                uint32_t constantBytes, const std::array<uint32_t, 3>& groups) {
+                const std::array<uint32_t, 3>& groups) {
   const RootLayout& layout = pass.layout;
   list->SetComputeRootSignature(pass.root.Get());
   list->SetPipelineState(pass.pipeline.Get());
   list->SetComputeRoot32BitConstants(layout.parameterIndex(RootParameterKind::Constants),
-                                     UINT(constantBytes / 4), constants, 0);
+                                     layout.parameter(RootParameterKind::Constants).constantCount,
+                                     constants, 0);
   for (const RootParameter& p : layout.parameters)
     if (p.kind != RootParameterKind::Constants)
       list->SetComputeRootDescriptorTable(layout.parameterIndex(p.kind),
@@ -257,8 +259,7 @@ Result<GpuRenderResult> TraceRenderer::render(GpuBuild& build, const render::Ren
     list->CopyBufferRegion(cells->handle(), 0, cellUpload->handle(), 0, cd.bytes);
     transition(list, cells->handle(), D3D12_RESOURCE_STATE_COPY_DEST,
                D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
-    recordPass(list, m_cells, {base.ptr + uint64_t(cellBlock) * inc}, inc, &cd.grid,
-               uint32_t(sizeof cd.grid), cd.groups);
+    recordPass(list, m_cells, {base.ptr + uint64_t(cellBlock) * inc}, inc, &cd.grid, cd.groups);
     transition(list, cells->handle(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
                D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE);
     endEvent(list);
@@ -270,7 +271,7 @@ Result<GpuRenderResult> TraceRenderer::render(GpuBuild& build, const render::Ren
   if (queries) queries->write(list, 1);
 
   beginEvent(list, step.trace.label);
-  recordPass(list, m_trace, base, inc, &pc, uint32_t(sizeof pc), step.trace.groups);
+  recordPass(list, m_trace, base, inc, &pc, step.trace.groups);
   endEvent(list);
   if (queries) queries->write(list, 2);
 

@@ -72,6 +72,8 @@ RootLayout rootLayout(uint32_t constantDwords, std::span<const RootSlot> slots) 
 std::vector<RootSlot> rootSlots(std::span<const SlotInfo> slots) {
   std::vector<RootSlot> out;
   for (const SlotInfo& s : slots) {
+    // An image or TLAS in the other class would need a different view kind.
+    BL_CHECK(s.classMatchesType());
     RootSlot r{.binding = s.binding,
                .table = s.slotClass() == SlotClass::Uav ? RootParameterKind::UavTable
                                                          : RootParameterKind::SrvTable,

@@ -83,8 +83,8 @@ Result<std::unique_ptr<TraceLayout>> TraceLayout::create(const Device& device,
   auto setLayout = createSetLayout(device, t->m_slots, stages, label + " set layout");
   if (!setLayout) return setLayout.failure();
   t->m_setLayout = *setLayout;
-  auto layout =
-      createPipelineLayout(device, t->m_setLayout, stages, pass.constantBytes, label + " pipeline layout");
+  auto layout = createPipelineLayout(device, t->m_setLayout, stages, pass.constantBytes,
+                                     label + " pipeline layout");
   if (!layout) return layout.failure();
   t->m_layout = *layout;
 
@@ -228,7 +228,6 @@ Result<GpuRenderResult> traceFrame(const Device& device, CommandContext& command
         wr.pBufferInfo = &pixelsInfo;
         break;
       case BL_SLOT_SRC_CELLS:
-      case BL_SLOT_CELLS:
         wr.pBufferInfo = &cellsInfo;
         break;
       case BL_SLOT_COARSE_BRICKS:

@@ -130,9 +130,8 @@ Result<render::RenderStep> GpuBackend::planRender(const BrickAtlas& atlas,
   render::RenderStepInput in =
       render::renderStepInput(atlas, options, *b->plan, b->atlasExtent, b->leafBrickCount);
   in.cellTable = path == TracePath::Compute || path == TracePath::Auto;
-  const bool cached = m_cellCache.generation == b->generation && m_cellCache.cells &&
-                      m_cellCache.cells->head &&
-                      m_cellCache.cells->grid.leafBricks == b->leafBrickCount;
+  // Only tables with a head are kept, and the generation names the build they were planned for.
+  const bool cached = m_cellCache.cells && m_cellCache.generation == b->generation;
   if (in.cellTable && cached) in.cells = m_cellCache.cells;
   auto step = render::planRenderStep(in);
   if (step && in.cellTable && !cached && step->cells.head)

@@ -44,18 +44,12 @@ constexpr bool inBindingOrder() {
 }
 static_assert(inBindingOrder(), "slots in strictly increasing binding order, below the limit");
 
-// Images and the TLAS have one class: storage images are UAVs, sampled images and the TLAS SRVs.
 constexpr bool classesMatchTypes() {
-  for (const SlotInfo& s : kSlots) {
-    const bool uav = s.slotClass() == SlotClass::Uav;
-    if ((s.type == SlotType::StorageImage3D || s.type == SlotType::StorageImage2D) && !uav)
-      return false;
-    if ((s.type == SlotType::SampledImage3D || s.type == SlotType::AccelerationStructure) && uav)
-      return false;
-  }
+  for (const SlotInfo& s : kSlots)
+    if (!s.classMatchesType()) return false;
   return true;
 }
-static_assert(classesMatchTypes());
+static_assert(classesMatchTypes(), "storage images are UAVs, the sampled atlas and TLAS SRVs");
 }  // namespace
 
 std::span<const SlotInfo> bindingSlots() {

@@ -33,6 +33,22 @@ struct SlotInfo {
   SlotType type;
   uint8_t families = kConstructionSlots;  // SlotFamily bits
   constexpr SlotClass slotClass() const { return binding < 16 ? SlotClass::Srv : SlotClass::Uav; }
+  // Images and the TLAS have one class: storage images are UAVs, the sampled atlas and the TLAS
+  // SRVs (buffers may be either).
+  constexpr bool classMatchesType() const {
+    const bool uav = slotClass() == SlotClass::Uav;
+    switch (type) {
+      case SlotType::StorageImage3D:
+      case SlotType::StorageImage2D:
+        return uav;
+      case SlotType::SampledImage3D:
+      case SlotType::AccelerationStructure:
+        return !uav;
+      case SlotType::StorageBuffer:
+        break;
+    }
+    return true;
+  }
 };
 
 std::span<const SlotInfo> bindingSlots();  // every slot, in binding order
