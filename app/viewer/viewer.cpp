@@ -566,9 +566,9 @@ int run(const ViewerOptions& o) {
                                 : controls.tracePath == kPanelPipeline && stats.pipeline
                                     ? TracePath::Pipeline
                                     : TracePath::RayQuery;
-    auto step = backend.planRender(shown.atlas, ro, tracePath);
-    if (!step) return fail(step.failure());
-    auto presented = presenter.present(*step, tracePath, showUi, !shotPath.empty());
+    auto planned = backend.planFrame(shown.atlas, ro, tracePath);
+    if (!planned) return fail(planned.failure());
+    auto presented = presenter.present(*planned, showUi, !shotPath.empty());
     if (!presented) return fail(presented.failure());
     const GpuRenderResult* rendered = &presented->render;
     in.dirty = false;

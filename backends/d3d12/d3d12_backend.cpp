@@ -59,38 +59,29 @@ class D3d12ReplayerImpl final : public KeepingReplayer<D3d12Replayer, Constructi
   }
 
   Result<TracePath> chooseTracePath(TracePath requested) const override {
-    const DeviceInfo& info = m_device->info();
-    const TraceCaps caps{
-        .name = info.name, .rayQuery = info.rayQuery, .software = info.type != "hardware"};
-    return d3d12::chooseTracePath(caps, requested);
+    return d3d12::chooseTracePath(traceCaps(*m_device), requested);
   }
-  Result<GpuRenderResult> render(const render::RenderStep& step, TracePath path) override {
-    return renderTo(step, path, RenderTarget{});
+  Result<GpuRenderResult> render(const render::RenderFrame& frame) override {
+    return renderTo(frame, RenderTarget{});
   }
-  // The render step on `path` (a chooseTracePath answer) into `target` (the window presenter's
-  // swapchain).
-  Result<GpuRenderResult> renderTo(const render::RenderStep& step, TracePath path,
+  // `frame` replayed into `target` (the window presenter's swapchain).
+  Result<GpuRenderResult> renderTo(const render::RenderFrame& frame,
                                    const RenderTarget& target) override {
     if (!m_last) return Error{"internal: no D3D12 build to render"};
-    auto chosen = chooseTracePath(path);
-    if (!chosen) return chosen.failure();
-    std::unique_ptr<TraceRenderer>& renderer =
-        *chosen == TracePath::Compute ? m_computeRenderer : m_rayQueryRenderer;
-    if (!renderer) {
-      auto r = TraceRenderer::create(*m_device, *m_dxc, *chosen);
-      if (!r) return r.failure();
-      renderer = std::move(*r);
-    }
-    return renderer->render(*m_last, step, target);
+    // Created on its first use and kept (root signatures, PSOs).
+    if (!m_frames)
+      if (Status s = take(m_frames, FrameReplayer::create(*m_device, *m_dxc)); !s)
+        return s.failure();
+    return m_frames->render(*m_last, frame, target);
   }
 
  private:
-  // Destroyed in reverse order: the renderer before the device.
+  // Destroyed in reverse order: the frame replayer before the device.
   std::unique_ptr<Device> m_device;
   std::unique_ptr<Dxc> m_dxc;
   std::unique_ptr<PassPipelines> m_pipelines;
   std::unique_ptr<CommandContext> m_commands;
-  std::unique_ptr<TraceRenderer> m_rayQueryRenderer, m_computeRenderer;  // on first use
+  std::unique_ptr<FrameReplayer> m_frames;  // on first use
 };
 
 }  // namespace

@@ -38,8 +38,8 @@ struct RenderTarget;
 class D3d12Replayer : public GpuReplayer {
  public:
   virtual const Device& device() const = 0;
-  // The render step over the last build on `path` into `target` (render.h).
-  virtual Result<GpuRenderResult> renderTo(const render::RenderStep& step, TracePath path,
+  // `frame` replayed over the last build into `target` (render.h).
+  virtual Result<GpuRenderResult> renderTo(const render::RenderFrame& frame,
                                            const RenderTarget& target) = 0;
 };
 // `backend`'s D3D12 replayer, or null when it is not a D3D12 backend.

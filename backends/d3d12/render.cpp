@@ -1,4 +1,4 @@
-// render.cpp — the render step's two D3D12 paths (see render.h).
+// render.cpp — the D3D12 frame replayer (see render.h).
 #include "render.h"
 
 #include <cstring>
@@ -72,237 +72,288 @@ void recordPass(ID3D12GraphicsCommandList* list, const TraceComputePass& pass,
                                           {block.ptr + uint64_t(p.heapOffset) * increment});
   list->Dispatch(groups[0], groups[1], groups[2]);
 }
+
+// A frame resource's state (the build's are GpuBuild::require's).
+struct Tracked {
+  ID3D12Resource* resource = nullptr;
+  D3D12_RESOURCE_STATES state = D3D12_RESOURCE_STATE_COMMON;
+  void require(ID3D12GraphicsCommandList* list, D3D12_RESOURCE_STATES to) {
+    if (state == to) return;
+    transition(list, resource, state, to);
+    state = to;
+  }
+};
+
+// The frame's own resources, made before recording.
+struct FrameResources {
+  ComPtr<ID3D12Resource> color;
+  std::optional<Buffer> pixels, readback, cells, cellUpload;
+  std::unique_ptr<BrickAccel> accel;
+  uint64_t pixelBytes = 0, rowPitch = 0, colorOffset = 0;
+  Tracked colorState, pixelState, cellState;
+};
+
+// Makes every resource `frame`'s jobs name. The cell table's head and zeroed pages go up in one
+// copy: D3D12 has no fill-buffer command short of a UAV clear, which needs a CPU descriptor heap
+// too.
+Status makeResources(const Device& device, GpuBuild& build, const render::RenderFrame& frame,
+                     FrameResources& r) {
+  const uint32_t w = frame.width, h = frame.height;
+  Status s = take(r.color, createColor(device, w, h));
+  r.colorState = {r.color.Get(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS};
+  r.pixelBytes = uint64_t(w) * h * sizeof(glsl::TracePixel);
+  if (s) s = take(r.pixels, Buffer::create(device, "render pixels", r.pixelBytes,
+                                           MemoryKind::DeviceLocal));
+  r.rowPitch = alignUp(uint64_t(w) * 4, D3D12_TEXTURE_DATA_PITCH_ALIGNMENT);
+  r.colorOffset = alignUp(r.pixelBytes, D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT);
+  if (s) s = take(r.readback, Buffer::create(device, "render readback",
+                                             r.colorOffset + r.rowPitch * h, MemoryKind::Readback));
+  if (s && frame.uses(render::FrameResource::Tlas))
+    s = take(r.accel, BrickAccel::create(device, build, frame.accel));
+  const render::CellBuildDesc& cd = frame.cells;
+  if (s && frame.uses(render::FrameResource::CellTable))
+    s = take(r.cells, Buffer::create(device, cd.label + " table", cd.bytes,
+                                     MemoryKind::DeviceLocal));
+  if (s && frame.hasJob(render::FrameJobKind::UploadCellHead)) {
+    if (!cd.head) return Error{"internal: a cell table upload without its head"};
+    s = take(r.cellUpload, Buffer::create(device, cd.label + " upload", cd.bytes,
+                                          MemoryKind::Upload));
+    if (s) {
+      const uint64_t headBytes = 4 * uint64_t(cd.head->size());
+      std::memcpy(r.cellUpload->mapped(), cd.head->data(), headBytes);
+      std::memset(static_cast<uint8_t*>(r.cellUpload->mapped()) + headBytes, 0,
+                  cd.bytes - headBytes);
+    }
+  }
+  if (!s) return s;
+  r.pixelState = {r.pixels->handle(), D3D12_RESOURCE_STATE_COMMON};
+  if (r.cells) r.cellState = {r.cells->handle(), D3D12_RESOURCE_STATE_COMMON};
+  return Ok{};
+}
+
+// Writes the view of `b` (a binding of `job`) at `at`.
+Status writeView(ID3D12Device5* d, const GpuBuild& build, const FrameResources& r,
+                 const render::FrameJob& job, const render::FrameBinding& b,
+                 D3D12_CPU_DESCRIPTOR_HANDLE at) {
+  const passes::SlotInfo* slot = passes::findSlot(b.slot);
+  if (!slot) return Error{"internal: " + job.label + " binds an unknown slot"};
+  const bool uav = slot->slotClass() == passes::SlotClass::Uav;
+  auto rawView = [&](const Buffer& buffer) {
+    if (uav) {
+      const D3D12_UNORDERED_ACCESS_VIEW_DESC v = rawUavDesc(buffer.size());
+      d->CreateUnorderedAccessView(buffer.handle(), nullptr, &v, at);
+    } else {
+      const D3D12_SHADER_RESOURCE_VIEW_DESC v = rawSrvDesc(buffer.size());
+      d->CreateShaderResourceView(buffer.handle(), &v, at);
+    }
+  };
+  switch (b.resource) {
+    case render::FrameResource::Build:
+      if (uav) return Error{"internal: " + job.label + " writes a resource of the build"};
+      if (slot->type == passes::SlotType::SampledImage3D) {
+        if (b.build.index != build.plan.atlas.index)
+          return Error{"internal: " + job.label + " samples a build resource that is no atlas"};
+        const D3D12_SHADER_RESOURCE_VIEW_DESC atlas = build.atlas.sampledViewDesc();
+        d->CreateShaderResourceView(build.atlas.handle(), &atlas, at);
+      } else {
+        rawView(build.buffer(b.build));
+      }
+      return Ok{};
+    case render::FrameResource::Tlas: {
+      if (!r.accel) return Error{"internal: " + job.label + " traces without a TLAS"};
+      D3D12_SHADER_RESOURCE_VIEW_DESC tlas{};
+      tlas.ViewDimension = D3D12_SRV_DIMENSION_RAYTRACING_ACCELERATION_STRUCTURE;
+      tlas.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;
+      tlas.RaytracingAccelerationStructure.Location = r.accel->tlas();
+      d->CreateShaderResourceView(nullptr, &tlas, at);
+      return Ok{};
+    }
+    case render::FrameResource::CellTable:
+      rawView(*r.cells);
+      return Ok{};
+    case render::FrameResource::Picture: {
+      D3D12_UNORDERED_ACCESS_VIEW_DESC colorView{};
+      colorView.Format = DXGI_FORMAT_R8G8B8A8_UNORM;
+      colorView.ViewDimension = D3D12_UAV_DIMENSION_TEXTURE2D;
+      d->CreateUnorderedAccessView(r.color.Get(), nullptr, &colorView, at);
+      return Ok{};
+    }
+    case render::FrameResource::Pixels:
+      rawView(*r.pixels);
+      return Ok{};
+  }
+  return Error{"internal: " + job.label + " binds an unknown resource"};
+}
+
+// The state transitions before a pass: what it reads to NON_PIXEL_SHADER_RESOURCE, what it
+// writes to UNORDERED_ACCESS.
+void requireBindings(ID3D12GraphicsCommandList* list, GpuBuild& build, FrameResources& r,
+                     const render::FrameJob& job) {
+  for (const render::FrameBinding& b : job.bindings) {
+    const passes::SlotInfo* slot = passes::findSlot(b.slot);
+    const bool uav = slot && slot->slotClass() == passes::SlotClass::Uav;
+    const D3D12_RESOURCE_STATES state = uav ? D3D12_RESOURCE_STATE_UNORDERED_ACCESS
+                                            : D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE;
+    switch (b.resource) {
+      case render::FrameResource::Build:
+        build.require(list, b.build, StateNonPixelShaderResource);
+        break;
+      case render::FrameResource::CellTable:
+        r.cellState.require(list, state);
+        break;
+      case render::FrameResource::Picture:
+        r.colorState.require(list, state);
+        break;
+      case render::FrameResource::Pixels:
+        r.pixelState.require(list, state);
+        break;
+      case render::FrameResource::Tlas:
+        break;  // acceleration structures stay in their state
+    }
+  }
+}
 }  // namespace
 
-Result<std::unique_ptr<TraceRenderer>> TraceRenderer::create(const Device& device, const Dxc& dxc,
-                                                             TracePath path) {
-  if (path == TracePath::RayQuery && !device.info().rayQuery)
-    return Error{"D3D12: " + device.info().name +
-                 " has no DXR 1.1 (D3D12_RAYTRACING_TIER_1_1: inline ray queries); use --trace "
-                 "compute"};
-  if (path != TracePath::RayQuery && path != TracePath::Compute)
-    return Error{std::string("internal: D3D12 has no ") + tracePathName(path) + " trace path"};
-  std::unique_ptr<TraceRenderer> r(new TraceRenderer());
+TraceCaps traceCaps(const Device& device) {
+  const DeviceInfo& info = device.info();
+  return {.name = info.name, .rayQuery = info.rayQuery, .software = info.type != "hardware"};
+}
+
+Result<std::unique_ptr<FrameReplayer>> FrameReplayer::create(const Device& device,
+                                                             const Dxc& dxc) {
+  std::unique_ptr<FrameReplayer> r(new FrameReplayer());
   r->m_device = &device;
-  r->m_path = path;
-  auto c = CommandContext::create(device);
-  if (!c) return c.failure();
-  r->m_commands = std::move(*c);
-  static_assert(sizeof(glsl::TraceConstants) % 4 == 0 && sizeof(glsl::TraceCellGrid) % 4 == 0);
-  auto trace = createPass(device, dxc, render::traceShader(path));
-  if (!trace) return trace.failure();
-  r->m_trace = std::move(*trace);
-  if (path == TracePath::Compute) {
-    auto cells = createPass(device, dxc, render::cellShader());
-    if (!cells) return cells.failure();
-    r->m_cells = std::move(*cells);
-  }
+  r->m_dxc = &dxc;
+  if (Status s = take(r->m_commands, CommandContext::create(device)); !s) return s.failure();
   return r;
 }
 
-Result<GpuRenderResult> TraceRenderer::render(GpuBuild& build, const render::RenderStep& step,
+Result<const TraceComputePass*> FrameReplayer::pass(const render::FrameJob& job) {
+  if (auto it = m_passes.find(job.shader.shader); it != m_passes.end()) return &it->second;
+  static_assert(sizeof(glsl::TraceConstants) % 4 == 0 && sizeof(glsl::TraceCellGrid) % 4 == 0);
+  auto made = createPass(*m_device, *m_dxc, job.shader);
+  if (!made) return made.failure();
+  return &m_passes.emplace(job.shader.shader, std::move(*made)).first->second;
+}
+
+Result<GpuRenderResult> FrameReplayer::render(GpuBuild& build, const render::RenderFrame& frame,
                                               const RenderTarget& target) {
+  if (auto path = chooseTracePath(traceCaps(*m_device), frame.path); !path)
+    return path.failure();
+  if (frame.jobs.empty()) return Error{"internal: a frame without jobs"};
   const Device& device = *m_device;
   ID3D12Device5* d = device.handle();
-  const bool compute = m_path == TracePath::Compute;
-  const render::CellBuildDesc& cd = step.cells;
-  if (compute)
-    if (Status fits = render::computeTraceFits(cd); !fits) return fits.failure();
-  const glsl::TraceConstants& pc = step.trace.constants;
-  const uint32_t w = pc.width, h = pc.height;
+  const uint32_t w = frame.width, h = frame.height;
   const uint64_t pixels = uint64_t(w) * h;
+  FrameResources r;
+  if (Status s = makeResources(device, build, frame, r); !s) return s.failure();
 
-  // The structure the path walks: the acceleration structures, or the cell table (its head
-  // and zeroed pages uploaded in one copy: D3D12 has no fill-buffer command short of a UAV
-  // clear, which needs a CPU descriptor heap too).
-  std::unique_ptr<BrickAccel> accel;
-  std::optional<Buffer> cells, cellUpload;
-  if (compute) {
-    auto table = Buffer::create(device, cd.label + " table", cd.bytes, MemoryKind::DeviceLocal);
-    if (!table) return table.failure();
-    cells = std::move(*table);
-    auto upload = Buffer::create(device, cd.label + " upload", cd.bytes, MemoryKind::Upload);
-    if (!upload) return upload.failure();
-    cellUpload = std::move(*upload);
-    const uint64_t headBytes = 4 * uint64_t(cd.head->size());
-    std::memcpy(cellUpload->mapped(), cd.head->data(), headBytes);
-    std::memset(static_cast<uint8_t*>(cellUpload->mapped()) + headBytes, 0, cd.bytes - headBytes);
-  } else {
-    auto made = BrickAccel::create(device, build, step.accel);
-    if (!made) return made.failure();
-    accel = std::move(*made);
+  // Every pass's pipeline and its block of the descriptor heap, every entry written (the trace
+  // families' SRV and UAV slots are consecutive in bl_slots.h: no gaps to fill).
+  std::vector<const TraceComputePass*> passes(frame.jobs.size(), nullptr);
+  std::vector<uint32_t> blocks(frame.jobs.size(), 0);
+  uint32_t descriptors = 0;
+  for (size_t i = 0; i < frame.jobs.size(); ++i) {
+    const render::FrameJob& job = frame.jobs[i];
+    if (job.kind == render::FrameJobKind::TraceRays)
+      return Error{"internal: D3D12 has no ray-tracing-pipeline trace path"};
+    if (job.kind != render::FrameJobKind::Dispatch) continue;
+    auto p = pass(job);
+    if (!p) return p.failure();
+    passes[i] = *p;
+    blocks[i] = descriptors;
+    descriptors += passes[i]->layout.descriptorsPerPass;
   }
-  auto color = createColor(device, w, h);
-  if (!color) return color.failure();
-  const uint64_t pixelBytes = pixels * sizeof(glsl::TracePixel);
-  auto pixelBuffer = Buffer::create(device, "render pixels", pixelBytes, MemoryKind::DeviceLocal);
-  if (!pixelBuffer) return pixelBuffer.failure();
-  const uint64_t rowPitch = alignUp(uint64_t(w) * 4, D3D12_TEXTURE_DATA_PITCH_ALIGNMENT);
-  const uint64_t colorOffset = alignUp(pixelBytes, D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT);
-  auto readback =
-      Buffer::create(device, "render readback", colorOffset + rowPitch * h, MemoryKind::Readback);
-  if (!readback) return readback.failure();
-
-  // Descriptors: the trace pass's block, then trace_cells' (compute), every entry written.
-  const uint32_t cellBlock = m_trace.layout.descriptorsPerPass;
   ComPtr<ID3D12DescriptorHeap> heap;
   D3D12_DESCRIPTOR_HEAP_DESC hd{};
   hd.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;
-  hd.NumDescriptors = cellBlock + (compute ? m_cells.layout.descriptorsPerPass : 0);
+  hd.NumDescriptors = descriptors;
   hd.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;
   BL_D3D_TRY(d->CreateDescriptorHeap(&hd, IID_PPV_ARGS(&heap)));
-  setName(heap.Get(), step.trace.label + " descriptors");
+  setName(heap.Get(), std::string(tracePathName(frame.path)) + " frame descriptors");
   const uint32_t inc = d->GetDescriptorHandleIncrementSize(D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV);
-  const Buffer& bricks = build.buffer(build.plan.leafBricks);
-  const Buffer& colors = build.buffer(build.plan.colors);
-  // A build without LOD binds its leaves as the coarse bricks (the trace never reads them).
-  const Buffer& coarse =
-      build.plan.coarseBricks.valid() ? build.buffer(build.plan.coarseBricks) : bricks;
-  // The view of `binding` (a slot of the trace families) at `at`.
-  auto writeView = [&](uint32_t binding, D3D12_CPU_DESCRIPTOR_HANDLE at) -> Status {
-    auto rawSrv = [&](const Buffer& b) {
-      const D3D12_SHADER_RESOURCE_VIEW_DESC v = rawSrvDesc(b.size());
-      d->CreateShaderResourceView(b.handle(), &v, at);
-    };
-    auto rawUav = [&](const Buffer& b) {
-      const D3D12_UNORDERED_ACCESS_VIEW_DESC v = rawUavDesc(b.size());
-      d->CreateUnorderedAccessView(b.handle(), nullptr, &v, at);
-    };
-    switch (binding) {
-      case BL_SLOT_TLAS: {
-        D3D12_SHADER_RESOURCE_VIEW_DESC tlas{};
-        tlas.ViewDimension = D3D12_SRV_DIMENSION_RAYTRACING_ACCELERATION_STRUCTURE;
-        tlas.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;
-        tlas.RaytracingAccelerationStructure.Location = accel->tlas();
-        d->CreateShaderResourceView(nullptr, &tlas, at);
-        return Ok{};
-      }
-      case BL_SLOT_ATLAS_TEXTURE: {
-        const D3D12_SHADER_RESOURCE_VIEW_DESC atlas = build.atlas.sampledViewDesc();
-        d->CreateShaderResourceView(build.atlas.handle(), &atlas, at);
-        return Ok{};
-      }
-      case BL_SLOT_SRC_BRICKS:
-        rawSrv(bricks);
-        return Ok{};
-      case BL_SLOT_SRC_COLORS:
-        rawSrv(colors);
-        return Ok{};
-      case BL_SLOT_SRC_CELLS:
-        rawSrv(*cells);
-        return Ok{};
-      case BL_SLOT_COARSE_BRICKS:
-        rawSrv(coarse);
-        return Ok{};
-      case BL_SLOT_PICTURE: {
-        D3D12_UNORDERED_ACCESS_VIEW_DESC colorView{};
-        colorView.Format = DXGI_FORMAT_R8G8B8A8_UNORM;
-        colorView.ViewDimension = D3D12_UAV_DIMENSION_TEXTURE2D;
-        d->CreateUnorderedAccessView(color->Get(), nullptr, &colorView, at);
-        return Ok{};
-      }
-      case BL_SLOT_PIXELS:
-        rawUav(*pixelBuffer);
-        return Ok{};
-      case BL_SLOT_CELLS:
-        rawUav(*cells);
-        return Ok{};
-      default:
-        return Error{"internal: trace slot " + std::to_string(binding) + " without a resource"};
-    }
-  };
-  // Every table entry of a trace family is one of its slots (their SRV and UAV slots are
-  // consecutive in bl_slots.h: no gaps to fill with null descriptors).
-  auto writeBlock = [&](const RootLayout& layout, uint32_t first) -> Status {
+  for (size_t i = 0; i < frame.jobs.size(); ++i) {
+    if (!passes[i]) continue;
+    const render::FrameJob& job = frame.jobs[i];
+    const RootLayout& layout = passes[i]->layout;
     for (const RootParameter& p : layout.parameters)
       for (const TableEntry& e : p.entries) {
         BL_CHECK(e.used);
-        const uint64_t index = first + layout.descriptorIndex(e.binding);
+        const render::FrameBinding* b = job.binding(e.binding);
+        if (!b)
+          return Error{"internal: " + job.label + " leaves slot " + std::to_string(e.binding) +
+                       " unbound"};
+        const uint64_t index = blocks[i] + layout.descriptorIndex(e.binding);
         const D3D12_CPU_DESCRIPTOR_HANDLE at{cpuHeapStart(heap.Get()).ptr + index * inc};
-        if (Status s = writeView(e.binding, at); !s) return s;
+        if (Status s = writeView(d, build, r, job, *b, at); !s) return s.failure();
       }
-    return Ok{};
-  };
-  if (Status s = writeBlock(m_trace.layout, 0); !s) return s.failure();
-  if (compute)
-    if (Status s = writeBlock(m_cells.layout, cellBlock); !s) return s.failure();
-
-  std::unique_ptr<TimestampQueries> queries;
-  if (device.timestampFrequency() > 0) {
-    auto q = TimestampQueries::create(device, 3);
-    if (!q) return q.failure();
-    queries = std::move(*q);
   }
 
-  // ---- Record: the structure, the trace, the readback ----
+  std::unique_ptr<TimestampQueries> queries;
+  if (device.timestampFrequency() > 0)
+    if (Status s = take(queries, TimestampQueries::create(device, 3)); !s) return s.failure();
+
   auto listResult = m_commands->begin();
   if (!listResult) return listResult.failure();
   ID3D12GraphicsCommandList4* list = *listResult;
-  if (!compute) build.require(list, build.plan.aabbs, StateNonPixelShaderResource);
-  build.require(list, build.plan.leafBricks, StateNonPixelShaderResource);
-  build.require(list, build.plan.colors, StateNonPixelShaderResource);
-  build.require(list, build.plan.atlas, StateNonPixelShaderResource);
-  if (compute && build.plan.coarseBricks.valid())
-    build.require(list, build.plan.coarseBricks, StateNonPixelShaderResource);
-  transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_COMMON,
-             D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
   ID3D12DescriptorHeap* heaps[] = {heap.Get()};
   list->SetDescriptorHeaps(1, heaps);
   const D3D12_GPU_DESCRIPTOR_HANDLE base = gpuHeapStart(heap.Get());
   if (queries) queries->write(list, 0);
-  if (compute) {
-    // The head and zeroed pages, then one thread per leaf ORs its slot in (trace_cells), then
-    // the table is read-only for the trace.
-    beginEvent(list, cd.label);
-    transition(list, cells->handle(), D3D12_RESOURCE_STATE_COMMON,
-               D3D12_RESOURCE_STATE_COPY_DEST);
-    list->CopyBufferRegion(cells->handle(), 0, cellUpload->handle(), 0, cd.bytes);
-    transition(list, cells->handle(), D3D12_RESOURCE_STATE_COPY_DEST,
-               D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
-    recordPass(list, m_cells, {base.ptr + uint64_t(cellBlock) * inc}, inc, &cd.grid, cd.groups);
-    transition(list, cells->handle(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
-               D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE);
-    endEvent(list);
-  } else {
-    beginEvent(list, step.accel.label);
-    accel->record(list);
+  render::FramePhase phase = frame.jobs.front().phase;
+  for (size_t i = 0; i < frame.jobs.size(); ++i) {
+    const render::FrameJob& job = frame.jobs[i];
+    // Timestamp k where phase k begins: 1 = the trace, 2 = the readback.
+    if (job.phase != phase && queries) queries->write(list, uint32_t(job.phase));
+    phase = job.phase;
+    beginEvent(list, job.label);
+    switch (job.kind) {
+      case render::FrameJobKind::UploadCellHead:
+        r.cellState.require(list, D3D12_RESOURCE_STATE_COPY_DEST);
+        list->CopyBufferRegion(r.cells->handle(), 0, r.cellUpload->handle(), 0,
+                               frame.cells.bytes);
+        break;
+      case render::FrameJobKind::BuildAccel:
+        build.require(list, frame.accel.aabbs, StateNonPixelShaderResource);
+        r.accel->record(list);
+        break;
+      case render::FrameJobKind::Dispatch:
+        requireBindings(list, build, r, job);
+        recordPass(list, *passes[i], {base.ptr + uint64_t(blocks[i]) * inc}, inc,
+                   job.constants.data(), job.groups);
+        break;
+      case render::FrameJobKind::TraceRays:
+        break;  // refused above
+      case render::FrameJobKind::ReadImage:
+        r.colorState.require(list, D3D12_RESOURCE_STATE_COPY_SOURCE);
+        r.pixelState.require(list, D3D12_RESOURCE_STATE_COPY_SOURCE);
+        if (target.readback) {
+          list->CopyBufferRegion(r.readback->handle(), 0, r.pixels->handle(), 0, r.pixelBytes);
+          D3D12_TEXTURE_COPY_LOCATION src{};
+          src.pResource = r.color.Get();
+          src.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
+          src.SubresourceIndex = 0;
+          D3D12_TEXTURE_COPY_LOCATION dst{};
+          dst.pResource = r.readback->handle();
+          dst.Type = D3D12_TEXTURE_COPY_TYPE_PLACED_FOOTPRINT;
+          dst.PlacedFootprint.Offset = r.colorOffset;
+          dst.PlacedFootprint.Footprint = {DXGI_FORMAT_R8G8B8A8_UNORM, w, h, 1, UINT(r.rowPitch)};
+          list->CopyTextureRegion(&dst, 0, 0, 0, &src, nullptr);
+        }
+        if (target.present)
+          target.present->recordCopy(list, r.color.Get(), w, h, target.overlay);
+        break;
+    }
     endEvent(list);
   }
-  if (queries) queries->write(list, 1);
-
-  beginEvent(list, step.trace.label);
-  recordPass(list, m_trace, base, inc, &pc, step.trace.groups);
-  endEvent(list);
-  if (queries) queries->write(list, 2);
-
-  beginEvent(list, "read image");
-  transition(list, color->Get(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
-             D3D12_RESOURCE_STATE_COPY_SOURCE);
-  transition(list, pixelBuffer->handle(), D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
-             D3D12_RESOURCE_STATE_COPY_SOURCE);
-  if (target.readback) {
-    list->CopyBufferRegion(readback->handle(), 0, pixelBuffer->handle(), 0, pixelBytes);
-    D3D12_TEXTURE_COPY_LOCATION src{};
-    src.pResource = color->Get();
-    src.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
-    src.SubresourceIndex = 0;
-    D3D12_TEXTURE_COPY_LOCATION dst{};
-    dst.pResource = readback->handle();
-    dst.Type = D3D12_TEXTURE_COPY_TYPE_PLACED_FOOTPRINT;
-    dst.PlacedFootprint.Offset = colorOffset;
-    dst.PlacedFootprint.Footprint = {DXGI_FORMAT_R8G8B8A8_UNORM, w, h, 1, UINT(rowPitch)};
-    list->CopyTextureRegion(&dst, 0, 0, 0, &src, nullptr);
-  }
-  if (target.present) target.present->recordCopy(list, color->Get(), w, h, target.overlay);
   if (queries) queries->resolve(list);
-  endEvent(list);
   if (auto s = m_commands->submitAndWait(); !s) return s.failure();
 
   GpuRenderResult out;
   out.width = int(w);
   out.height = int(h);
-  if (accel) out.accelSizes = accel->sizes();
-  if (compute) out.cellBytes = cd.bytes;
+  if (r.accel) out.accelSizes = r.accel->sizes();
+  if (r.cells) out.cellBytes = frame.cells.bytes;
   if (queries) {
     const std::vector<uint64_t> ticks = queries->read();
     const double msPerTick = 1000.0 / double(device.timestampFrequency());
@@ -312,10 +363,10 @@ Result<GpuRenderResult> TraceRenderer::render(GpuBuild& build, const render::Ren
   if (!target.readback) return out;
   out.pixels.resize(pixels);
   out.rgba.resize(pixels * 4);
-  const uint8_t* mapped = static_cast<const uint8_t*>(readback->mapped());
-  std::memcpy(out.pixels.data(), mapped, pixelBytes);
+  const uint8_t* mapped = static_cast<const uint8_t*>(r.readback->mapped());
+  std::memcpy(out.pixels.data(), mapped, r.pixelBytes);
   for (uint32_t y = 0; y < h; ++y)
-    std::memcpy(out.rgba.data() + size_t(y) * w * 4, mapped + colorOffset + y * rowPitch,
+    std::memcpy(out.rgba.data() + size_t(y) * w * 4, mapped + r.colorOffset + y * r.rowPitch,
                 size_t(w) * 4);
   for (const glsl::TracePixel& p : out.pixels) {
     out.hitPixels += p.flags & 1u;

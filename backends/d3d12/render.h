@@ -1,27 +1,31 @@
-// render.h — the render step on D3D12: replays a core/render RenderStep over the resources of a
-// GpuBuild (atlas texture, leaf bricks, AABBs, colours) on one of two paths — inline ray queries
-// (DXR 1.1: the acceleration structures of accel.h, then trace_rayquery) or compute only (the
-// cell table: its header and top grid uploaded, its pages filled by trace_cells, then
-// trace_compute) — into an R8G8B8A8_UNORM texture and a per-pixel buffer (depth, brick, steps),
-// both read back. The HLSL is what spirv-cross generates from the same shaders the Vulkan
-// backend runs, compiled by dxc.h; root signatures from the slot table's families
-// (root_layout.h); the atlas is sampled through its SNORM view with a trilinear clamp static
-// sampler. One submission, timestamps around the structure's build and the trace. The D3D12
-// twin of backends/vulkan/render.h and render_compute.h (built with MinGW here, never run: no
-// Windows, no D3D12 device).
+// render.h — the render step on D3D12: replays a frame's job list (core/render/frame_jobs.h)
+// over the resources of a GpuBuild (atlas texture, leaf bricks, AABBs, colours) on one of two
+// paths — inline ray queries (DXR 1.1: the acceleration structures of accel.h, then
+// trace_rayquery) or compute only (the cell table: its header and top grid uploaded, its pages
+// filled by trace_cells, then trace_compute) — into an R8G8B8A8_UNORM texture and a per-pixel
+// buffer (depth, brick, steps), both read back. Which jobs run, in which order and what each slot
+// binds is core's; here: how each job is recorded and the state transitions between them. The
+// HLSL is what spirv-cross generates from the same shaders the Vulkan backend runs, compiled by
+// dxc.h; root signatures from the slot table's families (root_layout.h); the atlas is sampled
+// through its SNORM view with a trilinear clamp static sampler. One submission, timestamps where
+// the frame's phase changes. The D3D12 twin of backends/vulkan/render.h (built with MinGW here,
+// never run: no Windows, no D3D12 device).
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "accel.h"
 #include "commands.h"
 #include "construction.h"
 #include "core/gpu/trace_path.h"
-#include "core/render/render_step.h"
+#include "core/render/frame_jobs.h"
 #include "device.h"
 #include "dxc.h"
+#include "trace_choice.h"
 
 namespace bl::d3d12 {
 
@@ -46,25 +50,28 @@ struct TraceComputePass {
   ComPtr<ID3D12PipelineState> pipeline;
 };
 
-class TraceRenderer {
- public:
-  // `path`: RayQuery (fails with one line when the device has no DXR 1.1) or Compute; either
-  // fails when its shaders do not compile.
-  static Result<std::unique_ptr<TraceRenderer>> create(const Device& device, const Dxc& dxc,
-                                                       TracePath path);
+// What `device` offers the trace path choice (trace_choice.h).
+TraceCaps traceCaps(const Device& device);
 
-  // Rebuilds the path's structure from `build` (always: the brick set may have changed) and
-  // traces the image.
-  Result<GpuRenderResult> render(GpuBuild& build, const render::RenderStep& step,
+class FrameReplayer {
+ public:
+  static Result<std::unique_ptr<FrameReplayer>> create(const Device& device, const Dxc& dxc);
+
+  // Replays `frame` over `build`: its structure is rebuilt every frame (the brick set may have
+  // changed). Fails with one line when the adapter lacks the frame's path (chooseTracePath:
+  // ray queries need DXR 1.1; there is no ray-tracing-pipeline path) or a pass does not compile.
+  Result<GpuRenderResult> render(GpuBuild& build, const render::RenderFrame& frame,
                                  const RenderTarget& target = {});
 
  private:
-  TraceRenderer() = default;
+  FrameReplayer() = default;
+  // The pass of `job`, created on its first use and kept.
+  Result<const TraceComputePass*> pass(const render::FrameJob& job);
+
   const Device* m_device = nullptr;
-  TracePath m_path = TracePath::RayQuery;
+  const Dxc* m_dxc = nullptr;
   std::unique_ptr<CommandContext> m_commands;
-  TraceComputePass m_trace;  // trace_rayquery or trace_compute
-  TraceComputePass m_cells;  // trace_cells (the compute path only)
+  std::map<std::string, TraceComputePass> m_passes;  // by shader name
 };
 
 }  // namespace bl::d3d12

@@ -68,7 +68,7 @@ class D3d12WindowPresenter final : public WindowPresenter {
     return Ok{};
   }
 
-  Result<PresentedFrame> present(const render::RenderStep& step, TracePath path, bool ui,
+  Result<PresentedFrame> present(const render::RenderFrame& frame, bool ui,
                                  bool screenshot) override {
     // A screenshot is the traced image (read back before the panel is drawn over it).
     RenderTarget target;
@@ -79,15 +79,15 @@ class D3d12WindowPresenter final : public WindowPresenter {
       target.overlay = [uiPass](ID3D12GraphicsCommandList* list, D3D12_CPU_DESCRIPTOR_HANDLE rtv) {
         uiPass->record(list, rtv);
       };
-    auto rendered = m_replayer->renderTo(step, path, target);
+    auto rendered = m_replayer->renderTo(frame, target);
     if (!rendered) return rendered.failure();
     if (auto s = m_swapchain->present(); !s) return s.failure();
-    PresentedFrame frame;
-    frame.rgba = std::move(rendered->rgba);
-    frame.width = uint32_t(rendered->width);
-    frame.height = uint32_t(rendered->height);
-    frame.render = std::move(*rendered);
-    return frame;
+    PresentedFrame presented;
+    presented.rgba = std::move(rendered->rgba);
+    presented.width = uint32_t(rendered->width);
+    presented.height = uint32_t(rendered->height);
+    presented.render = std::move(*rendered);
+    return presented;
   }
 
   uint32_t shutdown() override {

@@ -1,19 +1,22 @@
-// render.h — the render step on Vulkan with ray queries: replays a core/render RenderStep over
-// the resources of a GpuBuild (atlas image, leaf bricks, AABBs): the acceleration structures
-// (accel.h), then the trace pass (shaders/trace_rayquery.comp.glsl) into an RGBA8 storage
-// image and a per-pixel buffer (depth, brick, steps), both read back. One submission, GPU
-// timestamps around the AS build and the trace.
+// render.h — the render step on Vulkan: replays a frame's job list (core/render/frame_jobs.h)
+// over the resources of a GpuBuild (atlas image, leaf bricks, AABBs, colours) in one submission:
+// the structure the path walks (the acceleration structures of accel.h, or the cell table's
+// head upload and trace_cells), the trace (trace_rayquery or trace_compute dispatched,
+// trace_pipeline's rays traced: render_pipeline.h) into an RGBA8 storage image and a per-pixel
+// buffer (depth, brick, steps), then their readback or the target's copy, with GPU timestamps
+// where the frame's phase changes. What each job binds and in which order the jobs run is core's;
+// here: how each job is recorded and the barriers between one job's writes and the next's reads.
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
-#include <vector>
+#include <string>
 
-#include "accel.h"
 #include "commands.h"
 #include "construction.h"
 #include "core/gpu/trace_path.h"
-#include "core/render/render_step.h"
+#include "core/render/frame_jobs.h"
 #include "device.h"
 
 namespace bl::vk {
@@ -30,26 +33,33 @@ struct RenderTarget {
 };
 
 class TraceLayout;
+class RtPipeline;
 
-class RayQueryRenderer {
+class FrameReplayer {
  public:
-  // Fails with the missing extension or feature when the device has no ray queries.
-  static Result<std::unique_ptr<RayQueryRenderer>> create(const Device& device);
-  ~RayQueryRenderer();
-  RayQueryRenderer(const RayQueryRenderer&) = delete;
-  RayQueryRenderer& operator=(const RayQueryRenderer&) = delete;
+  static Result<std::unique_ptr<FrameReplayer>> create(const Device& device);
+  ~FrameReplayer();
+  FrameReplayer(const FrameReplayer&) = delete;
+  FrameReplayer& operator=(const FrameReplayer&) = delete;
 
-  // Rebuilds the acceleration structures from `build` (always: the brick set may have changed)
-  // and traces the image.
-  Result<GpuRenderResult> render(const GpuBuild& build, const render::RenderStep& step,
+  // Replays `frame` over `build`: its structure is rebuilt every frame (the brick set may have
+  // changed). Fails with one line when the device lacks the frame's path (chooseTracePath).
+  Result<GpuRenderResult> render(const GpuBuild& build, const render::RenderFrame& frame,
                                  const RenderTarget& target = {});
 
  private:
-  RayQueryRenderer() = default;
+  // A pass's layout and pipeline, created on its first use and kept.
+  struct PassObjects {
+    std::unique_ptr<TraceLayout> layout;
+    VkPipeline compute = VK_NULL_HANDLE;  // Dispatch
+    std::unique_ptr<RtPipeline> rays;     // TraceRays
+  };
+  FrameReplayer() = default;
+  Result<const PassObjects*> pass(const render::FrameJob& job);
+
   const Device* m_device = nullptr;
   std::unique_ptr<CommandContext> m_commands;
-  std::unique_ptr<TraceLayout> m_traceLayout;
-  VkPipeline m_pipeline = VK_NULL_HANDLE;
+  std::map<std::string, PassObjects> m_passes;  // by shader name
 };
 
 }  // namespace bl::vk

@@ -1,4 +1,4 @@
-// render_pipeline.cpp — the ray-tracing pipeline render step (see render_pipeline.h).
+// render_pipeline.cpp — the trace path choice and the ray-tracing pipeline (see render_pipeline.h).
 #include "render_pipeline.h"
 
 #include <algorithm>
@@ -7,21 +7,16 @@
 #include <utility>
 #include <vector>
 
+#include "accel.h"
 #include "buffer.h"
 #include "core/align_up.h"
 #include "core/passes/spirv_blobs.h"
 #include "debug.h"
 #include "pipeline.h"
-#include "trace_frame.h"
 
 namespace bl::vk {
 
 namespace {
-
-// Every stage of the pipeline may read the trace pass's bindings and push constants.
-constexpr VkShaderStageFlags kStages =
-    VK_SHADER_STAGE_RAYGEN_BIT_KHR | VK_SHADER_STAGE_INTERSECTION_BIT_KHR |
-    VK_SHADER_STAGE_CLOSEST_HIT_BIT_KHR | VK_SHADER_STAGE_MISS_BIT_KHR;
 
 // Shader modules for the pipeline's stages, destroyed once the pipeline exists.
 class Modules {
@@ -66,17 +61,15 @@ Result<TracePath> chooseTracePath(const Device& device, TracePath requested) {
   return TracePath::Compute;  // no ray tracing at all
 }
 
-Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Device& device) {
+Result<std::unique_ptr<RtPipeline>> RtPipeline::create(const Device& device,
+                                                       const TraceLayout& layout) {
   if (!device.rayTracingPipelineMissing().empty())
     return Error{"the Vulkan device " + device.info().name +
                  " has no ray-tracing pipeline (it lacks " + device.rayTracingPipelineMissing() +
                  ")"};
-  std::unique_ptr<RtPipelineRenderer> r(new RtPipelineRenderer());
+  std::unique_ptr<RtPipeline> r(new RtPipeline());
   r->m_device = &device;
   VkDevice d = device.handle();
-  auto c = CommandContext::create(device);
-  if (!c) return c.failure();
-  r->m_commands = std::move(*c);
 
   auto rtProps = vkStruct<VkPhysicalDeviceRayTracingPipelinePropertiesKHR>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_TRACING_PIPELINE_PROPERTIES_KHR);
@@ -84,10 +77,6 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
       vkStruct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
   props2.pNext = &rtProps;
   vkGetPhysicalDeviceProperties2(device.physical(), &props2);
-
-  auto layout = TraceLayout::create(device, kStages, render::traceShader(TracePath::Pipeline));
-  if (!layout) return layout.failure();
-  r->m_traceLayout = std::move(*layout);
 
   // Stages 0..4 and groups: 0 raygen, 1 miss, 2 and 3 the procedural hit groups 0 and 1 of
   // trace_pipeline.glsl (closest hit + intersection: the brick march, the next brick; opaque
@@ -136,7 +125,7 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   pci.groupCount = kGroupCount;
   pci.pGroups = groups;
   pci.maxPipelineRayRecursionDepth = 1;  // raygen traces; hit and miss shaders do not
-  pci.layout = r->m_traceLayout->pipelineLayout();
+  pci.layout = layout.pipelineLayout();
   BL_VK_TRY(vkCreateRayTracingPipelinesKHR(d, VK_NULL_HANDLE, VK_NULL_HANDLE, 1, &pci, nullptr,
                                            &r->m_pipeline));
   device.name(VK_OBJECT_TYPE_PIPELINE, r->m_pipeline, "trace_pipeline");
@@ -175,33 +164,14 @@ Result<std::unique_ptr<RtPipelineRenderer>> RtPipelineRenderer::create(const Dev
   return r;
 }
 
-RtPipelineRenderer::~RtPipelineRenderer() {
+RtPipeline::~RtPipeline() {
   VkDevice d = m_device ? m_device->handle() : VK_NULL_HANDLE;
   if (m_pipeline) vkDestroyPipeline(d, m_pipeline, nullptr);
 }
 
-Result<GpuRenderResult> RtPipelineRenderer::render(const GpuBuild& build,
-                                                   const render::RenderStep& step,
-                                                   const RenderTarget& target) {
-  const TraceLayout& layout = *m_traceLayout;
-  std::unique_ptr<BrickAccel> accel;
-  auto structure =
-      accelStructure(*m_device, build, step, VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, accel);
-  if (!structure) return structure.failure();
-  auto out =
-      traceFrame(*m_device, *m_commands, layout, build, step, target,
-                 VK_PIPELINE_STAGE_RAY_TRACING_SHADER_BIT_KHR, "trace_pipeline", *structure,
-                 [&](VkCommandBuffer cmd, VkDescriptorSet set) {
-                   const glsl::TraceConstants& pc = step.trace.constants;
-                   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR, m_pipeline);
-                   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR,
-                                           layout.pipelineLayout(), 0, 1, &set, 0, nullptr);
-                   vkCmdPushConstants(cmd, layout.pipelineLayout(), kStages, 0, sizeof pc, &pc);
-                   vkCmdTraceRaysKHR(cmd, &m_raygenRegion, &m_missRegion, &m_hitRegion,
-                                     &m_callableRegion, pc.width, pc.height, 1);
-                 });
-  if (out) out->accelSizes = accel->sizes();
-  return out;
+void RtPipeline::traceRays(VkCommandBuffer cmd, uint32_t width, uint32_t height) const {
+  vkCmdTraceRaysKHR(cmd, &m_raygenRegion, &m_missRegion, &m_hitRegion, &m_callableRegion, width,
+                    height, 1);
 }
 
 }  // namespace bl::vk

@@ -1,5 +1,5 @@
 // vulkan_backend.cpp — the Vulkan replayer: construction.cpp runs the plans core makes, the
-// renderers (render.h, render_pipeline.h, render_compute.h) the render steps; core's
+// frame replayer (render.h) the render step's frames; core's
 // GpuBackend (core/gpu/gpu_backend.h) drives both.
 #include "vulkan_backend.h"
 
@@ -7,7 +7,6 @@
 #include "core/gpu/gpu_backend.h"
 #include "core/gpu/keeping_replayer.h"
 #include "render.h"
-#include "render_compute.h"
 #include "render_pipeline.h"
 
 namespace bl::vk {
@@ -52,46 +51,25 @@ class VulkanReplayerImpl final
   Result<TracePath> chooseTracePath(TracePath requested) const override {
     return vk::chooseTracePath(*m_device, requested);
   }
-  Result<GpuRenderResult> render(const render::RenderStep& step, TracePath path) override {
-    return renderTo(step, path, RenderTarget{});
+  Result<GpuRenderResult> render(const render::RenderFrame& frame) override {
+    return renderTo(frame, RenderTarget{});
   }
-  Result<GpuRenderResult> renderTo(const render::RenderStep& step, TracePath path,
+  Result<GpuRenderResult> renderTo(const render::RenderFrame& frame,
                                    const RenderTarget& target) override {
     if (!m_last) return Error{"internal: no Vulkan build to render"};
-    switch (path) {
-      case TracePath::RayQuery:
-        return renderWith(m_rayQuery, step, target);
-      case TracePath::Pipeline:
-        return renderWith(m_pipeline, step, target);
-      case TracePath::Compute:
-        return renderWith(m_compute, step, target);
-      case TracePath::Auto:
-        break;
-    }
-    return Error{"internal: the render step needs a chosen trace path"};
+    // Created on its first use and kept (pipelines, descriptor layouts).
+    if (!m_frames)
+      if (Status s = take(m_frames, FrameReplayer::create(*m_device)); !s) return s.failure();
+    return m_frames->render(*m_last, frame, target);
   }
 
  private:
-  // Each renderer is created on its first use and kept (pipelines, descriptor layouts).
-  template <class Renderer>
-  Result<GpuRenderResult> renderWith(std::unique_ptr<Renderer>& renderer,
-                                     const render::RenderStep& step, const RenderTarget& target) {
-    if (!renderer) {
-      auto r = Renderer::create(*m_device);
-      if (!r) return r.failure();
-      renderer = std::move(*r);
-    }
-    return renderer->render(*m_last, step, target);
-  }
-
-  // Destroyed in reverse order: the renderers before the device. (The destructor above
+  // Destroyed in reverse order: the frame replayer before the device. (The destructor above
   // frees the build first.)
   std::unique_ptr<Device> m_device;
   std::unique_ptr<PassPipelines> m_pipelines;
   std::unique_ptr<CommandContext> m_commands;
-  std::unique_ptr<RayQueryRenderer> m_rayQuery;
-  std::unique_ptr<RtPipelineRenderer> m_pipeline;
-  std::unique_ptr<ComputeRenderer> m_compute;
+  std::unique_ptr<FrameReplayer> m_frames;
 };
 
 }  // namespace

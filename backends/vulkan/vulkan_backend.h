@@ -50,9 +50,9 @@ class VulkanReplayer : public GpuReplayer {
   virtual const Device& device() const = 0;
   // The resources of the last successful build (atlas image, leaf bricks, AABBs), or null.
   virtual const GpuBuild* lastBuild() const = 0;
-  // The render step on `path` over the last build into `target` (render.h: the window
-  // presenter copies the image to a swapchain image instead of reading it back).
-  virtual Result<GpuRenderResult> renderTo(const render::RenderStep& step, TracePath path,
+  // `frame` replayed over the last build into `target` (render.h: the window presenter copies
+  // the image to a swapchain image instead of reading it back).
+  virtual Result<GpuRenderResult> renderTo(const render::RenderFrame& frame,
                                            const RenderTarget& target) = 0;
 };
 // `backend`'s Vulkan replayer, or null when it is not a Vulkan backend.

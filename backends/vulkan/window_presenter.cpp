@@ -131,7 +131,7 @@ class VulkanWindowPresenter final : public WindowPresenter {
     return Ok{};
   }
 
-  Result<PresentedFrame> present(const render::RenderStep& step, TracePath path, bool ui,
+  Result<PresentedFrame> present(const render::RenderFrame& frame, bool ui,
                                  bool screenshot) override {
     if (m_image < 0) return Error{"internal: present without an acquired image"};
     const Swapchain& sc = *m_swapchain;
@@ -153,21 +153,22 @@ class VulkanWindowPresenter final : public WindowPresenter {
       recordPresentCopy(cmd, color, w, h, dst, sc.width(), sc.height(), shotBuffer, uiPass,
                         image);
     };
-    auto rendered = m_vulkan->renderTo(step, path, target);
+    auto rendered = m_vulkan->renderTo(frame, target);
     if (!rendered) return rendered.failure();
     if (auto s = m_swapchain->present(m_image); !s) return s.failure();
     m_image = -1;
-    PresentedFrame frame;
-    frame.render = std::move(*rendered);
-    frame.width = sc.width();
-    frame.height = sc.height();
+    PresentedFrame presented;
+    presented.render = std::move(*rendered);
+    presented.width = sc.width();
+    presented.height = sc.height();
     if (shot) {
-      frame.rgba.resize(shotBytes);
-      std::memcpy(frame.rgba.data(), shot->mapped(), shotBytes);
+      presented.rgba.resize(shotBytes);
+      std::memcpy(presented.rgba.data(), shot->mapped(), shotBytes);
       if (sc.bgra())
-        for (size_t i = 0; i < frame.rgba.size(); i += 4) std::swap(frame.rgba[i], frame.rgba[i + 2]);
+        for (size_t i = 0; i < presented.rgba.size(); i += 4)
+          std::swap(presented.rgba[i], presented.rgba[i + 2]);
     }
-    return frame;
+    return presented;
   }
 
  private:

@@ -139,6 +139,14 @@ Result<render::RenderStep> GpuBackend::planRender(const BrickAtlas& atlas,
   return step;
 }
 
+Result<render::RenderFrame> GpuBackend::planFrame(const BrickAtlas& atlas,
+                                                 const render::RenderOptions& options,
+                                                 TracePath path) const {
+  auto step = planRender(atlas, options, path);
+  if (!step) return step.failure();
+  return render::planFrame(*step, path, *m_replayer->kept()->plan);
+}
+
 Result<GpuRenderRuns> GpuBackend::render(const BrickAtlas& atlas,
                                          const render::RenderOptions& options, TracePath path,
                                          int runs) {
@@ -165,10 +173,13 @@ Result<GpuRenderRuns> GpuBackend::render(const BrickAtlas& atlas,
         chosen = *p;
         break;
       }
+  const std::optional<KeptBuild> b = m_replayer->kept();
+  auto frame = render::planFrame(*step, *chosen, *b->plan);
+  if (!frame) return frame.failure();
   GpuRenderRuns result;
   result.path = *chosen;
   for (int i = 0; i < runs; ++i) {
-    auto img = m_replayer->render(*step, *chosen);
+    auto img = m_replayer->render(*frame);
     if (!img) return img.failure();
     result.runs.push_back(std::move(*img));
   }

@@ -49,6 +49,11 @@ class GpuBackend final : public ConstructionBackend {
   Result<render::RenderStep> planRender(const BrickAtlas& atlas,
                                         const render::RenderOptions& options,
                                         TracePath path = TracePath::Auto) const;
+  // The frame of that step on `path` (a chooseTracePath answer, not Auto): its job list
+  // (core/render/frame_jobs.h), which render() and the viewer's presenters replay.
+  Result<render::RenderFrame> planFrame(const BrickAtlas& atlas,
+                                        const render::RenderOptions& options,
+                                        TracePath path) const;
   // That step run `runs` times with one path: `path`, or for Auto the backend's choice
   // (chooseTracePath), ray tracing instead of compute where the leaves' box is past the compute
   // path's top grid (BL_TRACE_MAX_BLOCKS) and the device has it.

@@ -1,6 +1,6 @@
 // replayer.h — what a graphics API implements: a replayer of the jobs core plans. It creates
 // the resources of a ConstructionPlan, runs its passes in one submission, reads resources back,
-// and runs the render step (core/render/render_step.h) over the build it kept. It decides
+// and replays the render step's frames (core/render/frame_jobs.h) over the build it kept. It decides
 // nothing: grid, edits, pool sizes, grow-and-rebuild, the report and the render step's plan are
 // core's (gpu_backend.h). backends/vulkan and backends/d3d12 are the two replayers.
 #pragma once
@@ -15,6 +15,7 @@
 #include "../backend.h"
 #include "../passes/capacity.h"
 #include "../passes/pass_list.h"
+#include "../render/frame_jobs.h"
 #include "../render/render_step.h"
 #include "../result.h"
 #include "trace_path.h"
@@ -70,9 +71,9 @@ class GpuReplayer {
   // The trace path `requested` resolves to on this device (Auto: the device's best), or the
   // one-line error naming what the device lacks.
   virtual Result<TracePath> chooseTracePath(TracePath requested) const = 0;
-  // One run of `step` over the kept build on `path` (a chooseTracePath answer): the
+  // One replay of `frame`'s jobs over the kept build (its path a chooseTracePath answer): the
   // acceleration structures (or the cell table) are rebuilt, the image traced and read back.
-  virtual Result<GpuRenderResult> render(const render::RenderStep& step, TracePath path) = 0;
+  virtual Result<GpuRenderResult> render(const render::RenderFrame& frame) = 0;
 };
 
 }  // namespace bl

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "../backend.h"
-#include "../render/render_step.h"
+#include "../render/frame_jobs.h"
 #include "gpu_backend.h"
 #include "trace_path.h"
 
@@ -43,12 +43,12 @@ class WindowPresenter {
   virtual Result<bool> acquire() = 0;
   // Starts a Dear ImGui frame for the acquired image (then build widgets, then ImGui::Render).
   virtual Status newUiFrame() = 0;
-  // Traces `step` on `path` over the backend's last build into the acquired image (the step's
+  // Replays `frame` over the backend's last build into the acquired image (the frame's
   // size may be smaller than the window's: the image goes to its top-left corner, the rest is
   // cleared; the viewer's panel is drawn there), draws
   // ImGui's draw data over it when `ui`, and presents; with `screenshot` also reads the
   // presented image back.
-  virtual Result<PresentedFrame> present(const render::RenderStep& step, TracePath path, bool ui,
+  virtual Result<PresentedFrame> present(const render::RenderFrame& frame, bool ui,
                                          bool screenshot) = 0;
   // Destroys every GPU object (destruction is validated too) and returns the validation layer
   // errors of the whole run; nothing else may be called afterwards.

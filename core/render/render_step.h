@@ -3,8 +3,9 @@
 // the GPU from the AABB buffer the construction wrote) for the ray-tracing paths, or the cell
 // table of shaders/lib/trace_cells.h (built on the GPU from the leaf bricks by the trace_cells
 // pass) for the compute path — then one trace pass (shaders/trace_rayquery.comp.glsl,
-// trace_pipeline.*.glsl or trace_compute.comp.glsl) with its bindings and push constants. A backend
-// replays it (backends/vulkan/render.cpp); the CPU renderer (render_image.h) is its reference.
+// trace_pipeline.*.glsl or trace_compute.comp.glsl) with its push constants. Each frame of it is
+// a job list (frame_jobs.h: planFrame), which a backend replays; the CPU renderer
+// (render_image.h) is its reference.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -114,7 +115,7 @@ struct RenderStepInput {
 struct RenderStep {
   AccelBuildDesc accel;  // the ray-tracing paths
   CellBuildDesc cells;   // the compute path
-  TracePassDesc trace;   // its shader is the ray-query one; the other paths name their own
+  TracePassDesc trace;   // its shader: traceShader(path) (frame_jobs.h binds its slots)
 };
 
 // The input for rendering `atlas` (grid origin, voxel size, band, bounds) as `options` says

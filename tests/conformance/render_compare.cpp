@@ -8,6 +8,8 @@
 
 #include "backends/vulkan/device.h"
 #include "core/reference/reference.h"
+#include "backends/vulkan/render.h"
+#include "core/render/frame_jobs.h"
 #include "core/render/render_step.h"
 #include "core/scene_json.h"
 
@@ -27,15 +29,14 @@ dvec3 rotateInverse(const dquat& q, const dvec3& v) {
   return {v[0] + w * t2[0] + c[0], v[1] + w * t2[1] + c[1], v[2] + w * t2[2] + c[2]};
 }
 
-// (expectNoHolesAtBrickSeams) A tilted box: its faces cross brick faces along many lines. Every
-// pixel whose ray hits the box shrunk by two voxels (an analytic silhouette, away from the edges)
-// must be a hit.
-template <class Renderer>
+// `step` on `path` replayed over `build` by a fresh frame replayer (its pipelines made anew).
 Result<GpuRenderResult> renderWith(const vk::Device& device, const vk::GpuBuild& build,
-                                       const render::RenderStep& step) {
-  auto renderer = Renderer::create(device);
-  if (!renderer) return Error{renderer.error()};
-  return (*renderer)->render(build, step);
+                                   const render::RenderStep& step, TracePath path) {
+  auto frame = render::planFrame(step, path, build.plan);
+  if (!frame) return frame.failure();
+  auto replayer = vk::FrameReplayer::create(device);
+  if (!replayer) return replayer.failure();
+  return (*replayer)->render(build, *frame);
 }
 }  // namespace
 
@@ -86,10 +87,7 @@ BothImages renderBoth(const Scene& scene, TracePath path, render::View view,
       out.atlas, ro, build->plan, build->atlas.extent(), build->leafBrickCount));
   EXPECT_TRUE(step.ok()) << (step.ok() ? "" : step.error());
   if (!step.ok()) return out;
-  auto gpu = rayQuery ? renderWith<vk::RayQueryRenderer>(vulkan().device(), *build, *step)
-             : path == TracePath::Pipeline
-                 ? renderWith<vk::RtPipelineRenderer>(vulkan().device(), *build, *step)
-                 : renderWith<vk::ComputeRenderer>(vulkan().device(), *build, *step);
+  auto gpu = renderWith(vulkan().device(), *build, *step, path);
   EXPECT_TRUE(gpu.ok()) << (gpu.ok() ? "" : gpu.error());
   if (!gpu.ok()) return out;
   out.gpu = std::move(*gpu);

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "backends/vulkan/render.h"
-#include "backends/vulkan/render_compute.h"
 #include "backends/vulkan/render_pipeline.h"
 #include "conformance.h"
 #include "core/render/render_image.h"

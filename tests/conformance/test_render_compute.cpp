@@ -1,5 +1,6 @@
 // test_render_compute.cpp — the Vulkan render step's compute path
-// (backends/vulkan/render_compute.h: no ray tracing, a DDA over the cell table built on the GPU)
+// (core/render/frame_jobs.h's compute frame replayed by backends/vulkan/render.h: no ray tracing,
+// a DDA over the cell table built on the GPU)
 // against the CPU renderer (core/render), on the same atlas, camera and image size, with the
 // validation layer on, by the rules of the other paths (render_compare.h: hit masks agree on
 // >= 99.9% of pixels, depths within half a voxel where both hit, colours close, no holes at brick
