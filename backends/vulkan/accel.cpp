@@ -85,11 +85,12 @@ Result<std::unique_ptr<BrickAccel>> BrickAccel::create(const Device& device, con
                  device.rayTracingPipelineMissing() + " (ray-tracing pipeline)"};
   std::unique_ptr<BrickAccel> a(new BrickAccel());
   a->m_device = device.handle();
-  a->m_sourceAabbs = build.aabbs();
+  if (!desc.aabbs.valid()) return Error{"internal: an acceleration structure without AABBs"};
+  a->m_sourceAabbs = build.buffer(desc.aabbs).handle();
   a->m_primitives = desc.primitiveCount;
   a->m_stride = desc.strideBytes;
   BL_CHECK(uint64_t(desc.primitiveCount) * desc.strideBytes <=
-           build.buffer(build.plan.aabbs).size());
+           build.buffer(desc.aabbs).size());
 
   auto asProps = vkStruct<VkPhysicalDeviceAccelerationStructurePropertiesKHR>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_PROPERTIES_KHR);

@@ -24,7 +24,6 @@ namespace bl::vk {
 // The GPU resources of one build (the render step reads atlas, leaf bricks and AABBs).
 struct GpuBuild : GpuBuildOf<Buffer, Image3D> {
   VkBuffer leafBricks() const { return buffer(plan.leafBricks).handle(); }  // glsl::Brick[]
-  VkBuffer aabbs() const { return buffer(plan.aabbs).handle(); }  // VkAabbPositionsKHR[]
   VkBuffer colors() const { return buffer(plan.colors).handle(); }  // RGBA8 per sample
 };
 using RunResult = RunResultOf<GpuBuild>;

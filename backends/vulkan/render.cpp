@@ -232,7 +232,8 @@ void barrierBefore(VkCommandBuffer cmd, const render::FrameJob* prev, const rend
     imageLayoutBarrier(cmd, r.color.image(), VK_IMAGE_LAYOUT_GENERAL,
                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_SHADER_WRITE_BIT,
                        VK_ACCESS_TRANSFER_READ_BIT,
-                       prev ? stageOf(prev->kind) : VkPipelineStageFlags(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT),
+                       prev ? stageOf(prev->kind)
+                            : VkPipelineStageFlags(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT),
                        VK_PIPELINE_STAGE_TRANSFER_BIT, true);
 }
 
@@ -254,10 +255,10 @@ FrameReplayer::~FrameReplayer() {
 Result<const FrameReplayer::PassObjects*> FrameReplayer::pass(const render::FrameJob& job) {
   if (auto it = m_passes.find(job.shader.shader); it != m_passes.end()) return &it->second;
   const bool rays = job.kind == render::FrameJobKind::TraceRays;
+  const VkShaderStageFlags stages =
+      rays ? kRtPipelineStages : VkShaderStageFlags(VK_SHADER_STAGE_COMPUTE_BIT);
   PassObjects p;
-  Status s = take(p.layout, TraceLayout::create(
-                                *m_device, rays ? kRtPipelineStages : VkShaderStageFlags(VK_SHADER_STAGE_COMPUTE_BIT),
-                                job.shader));
+  Status s = take(p.layout, TraceLayout::create(*m_device, stages, job.shader));
   if (s && rays) s = take(p.rays, RtPipeline::create(*m_device, *p.layout));
   if (s && !rays) s = take(p.compute, createComputePipeline(*m_device, job.shader.shader,
                                                             p.layout->pipelineLayout()));
