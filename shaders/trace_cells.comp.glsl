@@ -1,8 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // trace_cells — the pages of the compute trace path's cell table from the leaf bricks
-// (lib/trace_cells.h; CPU counterpart: core/render/cell_table.h). The header and the top grid
-// (block -> page + 1) were uploaded and the pages zero-filled before. One thread per leaf brick:
+// (lib/trace_cells.h; CPU counterpart: core/render/cell_table.h). The header, the top grid
+// (superblock -> block page + 1) and the block pages (block -> page + 1) were uploaded and the
+// pages zero-filled before. One thread per leaf brick:
 // it ORs its slot into its cell's mask, and the first leaf of its cell's run (the leaves are in
 // Morton order) writes the cell's first-leaf index and its parent's index (the coarse brick,
 // with LOD). OR is order-independent, so the
@@ -25,10 +26,13 @@ void main() {
   // list and the GPU's differ: write nothing rather than out of bounds.
   uvec3 kb = leafBlock(c, grid.lo);
   if (any(greaterThanEqual(kb, grid.dims))) return;
-  uint entry = cells[BL_TRACE_CELL_HEADER_WORDS + blockIndex(kb, grid.dims)];
+  uint superWord = cells[superWordsBase() + blockIndex(kb / BL_TRACE_SUPER_BLOCKS,
+                                                   traceSuperDims(grid.dims))];
+  if (superWord == 0u) return;
+  uint entry = cells[blockWordIndex(superWord, kb, grid.dims)];
   if (entry == 0u) return;
   uint page = entry - 1u;
-  uint p0 = pageBase(page, pagesBase(grid.blockCount, grid.dims));
+  uint p0 = pageBase(page, pagesBase(grid.blockPages, grid.dims));
   uint base = pageCellBase(p0, blockCellSlot(c));
   uint slot = cellChildSlot(c);
   atomicOr(cells[base + (slot < 32u ? 1u : 2u)], 1u << (slot & 31u));

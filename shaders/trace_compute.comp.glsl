@@ -3,10 +3,10 @@
 // trace_compute — the render step's trace pass without ray tracing (Vulkan 1.2 compute; C++
 // counterpart: core/render/cpu_tracer.cpp). One thread per pixel. Candidate bricks come from the
 // construction's own hierarchy instead of an acceleration structure: the cell table of
-// lib/trace_cells.h (a dense top grid of blocks of 4 x 4 x 4 cells, a page of cells per occupied
-// block; a cell is a brick of the level above the leaves) is walked by a 3D DDA in cell order
-// that crosses an empty block (top-grid word 0), or an empty superblock of 4 x 4 x 4 blocks, in
-// one step, as NanoVDB's HDDA skips an empty node, and reads nothing in an empty cell beyond its
+// lib/trace_cells.h (a dense top grid of superblocks of 4 x 4 x 4 blocks of 4 x 4 x 4 cells, a
+// block page per occupied superblock, a page of cells per occupied block; a cell is a brick of
+// the level above the leaves) is walked by a 3D DDA in cell order that crosses an empty
+// superblock (top-grid word 0), or an empty block (block word 0), in one step, as NanoVDB's HDDA skips an empty node, and reads nothing in an empty cell beyond its
 // mask; in an occupied cell the leaves in its mask that the ray crosses
 // are sorted by entry key (entry t, then brick index: the ray-query path's order) in windows of
 // BL_TRACE_WINDOW and marched in order with the same rayMarchBrick (lib/trace.h rules,
@@ -120,9 +120,9 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
   RayMarch r = rayMarchBegin();
   const uvec3 blockLo = uvec3(cells[0], cells[1], cells[2]);
   const uvec3 blockDims = uvec3(cells[4], cells[5], cells[6]);
-  const uint blockCount = cells[7];
+  const uint blockPages = cells[7];
   const uvec3 superDims = traceSuperDims(blockDims);
-  const uint supers0 = superWordsBase(blockCount), pages0 = pagesBase(blockCount, blockDims);
+  const uint supers0 = superWordsBase(), pages0 = pagesBase(blockPages, blockDims);
   // The DDA runs over cells (BL_TRACE_CELL_LEAVES leaf bricks, 28 voxels, per side), in
   // grid-relative units, over the top grid's box.
   const uvec3 gridLo = blockLo * BL_TRACE_BLOCK_CELLS;
@@ -143,25 +143,25 @@ TraceHit traceRay(vec3 o, vec3 dir, float tMin, float tMax) {
 
   float tIn = span.x;  // where the ray enters the current cell
   const int maxCells = dims.x + dims.y + dims.z;
-  uvec3 block = uvec3(0xffffffffu);  // the block of the cell k, and its top-grid word
-  uint page = 0u;
+  // The block of the cell k, its superblock's top-grid word and its own block word.
+  uvec3 block = uvec3(0xffffffffu);
+  uint superWord = 0u, page = 0u;
   for (int visited = 0; visited < maxCells && !r.done; ++visited) {
     const float tOut = min(min(min(tNext.x, tNext.y), tNext.z), tEnd);
-    // The block's top-grid word, read once per block the walk enters.
+    // The block's words, read once per block the walk enters.
     const uvec3 kb = uvec3(k) / BL_TRACE_BLOCK_CELLS;
     if (any(notEqual(kb, block))) {
       block = kb;
-      page = cells[BL_TRACE_CELL_HEADER_WORDS + blockIndex(kb, blockDims)];
+      superWord = cells[supers0 + blockIndex(kb / BL_TRACE_SUPER_BLOCKS, superDims)];
+      page = superWord == 0u ? 0u : cells[blockWordIndex(superWord, kb, blockDims)];
     }
     if (page == 0u) {
       // An empty block, or an empty superblock around it: one step to where the ray leaves it
       // (as NanoVDB's HDDA skips an empty node). Along each axis, the cell faces left in it
       // before its own exit face; the ray leaves through the first exit face; every axis then
       // advances by the faces it crossed before that (at most those left).
-      const uvec3 ks = uvec3(k) / (BL_TRACE_BLOCK_CELLS * BL_TRACE_SUPER_BLOCKS);
-      const int side = cells[supers0 + blockIndex(ks, superDims)] == 0u
-                           ? int(BL_TRACE_BLOCK_CELLS * BL_TRACE_SUPER_BLOCKS)
-                           : int(BL_TRACE_BLOCK_CELLS);
+      const int side = superWord == 0u ? int(BL_TRACE_BLOCK_CELLS * BL_TRACE_SUPER_BLOCKS)
+                                   : int(BL_TRACE_BLOCK_CELLS);
       const ivec3 ahead = ivec3(greaterThan(stepDir, ivec3(0)));
       const ivec3 left = ahead * (side - 1) + (1 - 2 * ahead) * (k & (side - 1));
       const vec3 tLeave = tNext + vec3(left) * tDelta;

@@ -2,7 +2,7 @@
 // core/render/cell_table.h) on real leaf lists: it finds every leaf brick at its own index from
 // its coordinate, and no brick where the atlas has none; the plan's top grid covers the leaves,
 // with a page for each block that holds one; a leaf box far beyond a dense cell grid's size
-// costs one word per empty block.
+// costs one word per empty superblock.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -34,19 +34,20 @@ CellBuildDesc planCells(const BrickAtlas& atlas) {
   EXPECT_EQ(step->cells.grid.leafBricks, atlas.brickCount());
   const glsl::TraceCellGrid& g = step->cells.grid;
   const glsl::uvec3 supers = glsl::traceSuperDims(g.dims);
-  EXPECT_EQ(step->cells.bytes, 4 * (8 + step->cells.blockCount + supers.x * supers.y * supers.z +
+  EXPECT_EQ(step->cells.superCount, uint64_t(supers.x) * supers.y * supers.z);
+  EXPECT_EQ(step->cells.bytes, 4 * (8 + step->cells.superCount + uint64_t(g.blockPages) * 64 +
                                     uint64_t(step->cells.pageCount) * 256));
   EXPECT_NE(step->cells.head, nullptr);
   if (step->cells.head) {
     EXPECT_EQ(*step->cells.head, cellTableHead(atlas.coords, step->cells.grid).words);
   }
-  // Planned for a ray-tracing path: the same grid and block count, no head, and the compute
+  // Planned for a ray-tracing path: the same grid and superblock count, no head, and the compute
   // path refuses that step rather than trace an empty table.
   in.cellTable = false;
   auto rays = planRenderStep(in);
   EXPECT_TRUE(rays.ok());
   EXPECT_EQ(rays->cells.head, nullptr);
-  EXPECT_EQ(rays->cells.blockCount, step->cells.blockCount);
+  EXPECT_EQ(rays->cells.superCount, step->cells.superCount);
   EXPECT_EQ(rays->cells.grid.dims, step->cells.grid.dims);
   EXPECT_EQ(rays->cells.grid.lo, step->cells.grid.lo);
   EXPECT_EQ(rays->trace.constants.width, step->trace.constants.width);
@@ -57,10 +58,13 @@ CellBuildDesc planCells(const BrickAtlas& atlas) {
   return step->cells;
 }
 
-// Blocks that hold a leaf, counted from the coordinates themselves.
-size_t occupiedBlocks(const BrickAtlas& atlas) {
+// Blocks (side `leaves` leaf positions) that hold a leaf, counted from the coordinates
+// themselves, blocks aligned to the grid's first block `lo` (leaf coordinate / 16).
+size_t occupiedBlocks(const BrickAtlas& atlas, uint32_t leaves = 16, glsl::uvec3 lo = {0, 0, 0}) {
   std::set<std::array<uint32_t, 3>> blocks;
-  for (const auto& c : atlas.coords) blocks.insert({c[0] / 16, c[1] / 16, c[2] / 16});
+  for (const auto& c : atlas.coords)
+    blocks.insert({(c[0] - lo.x * 16) / leaves, (c[1] - lo.y * 16) / leaves,
+                   (c[2] - lo.z * 16) / leaves});
   return blocks.size();
 }
 
@@ -69,6 +73,7 @@ void expectFindsEveryLeaf(const BrickAtlas& atlas) {
   const CellBuildDesc cells = planCells(atlas);
   const glsl::TraceCellGrid grid = cells.grid;
   EXPECT_EQ(cells.pageCount, occupiedBlocks(atlas));
+  EXPECT_EQ(grid.blockPages, occupiedBlocks(atlas, 64, grid.lo)) << "a block page a superblock";
   const std::vector<uint32_t> table = buildCellTable(atlas.coords, grid);
   EXPECT_EQ(4 * table.size(), cells.bytes);
   std::set<std::array<uint32_t, 3>> present(atlas.coords.begin(), atlas.coords.end());
@@ -104,33 +109,43 @@ TEST(CellTable, FindsEveryLeafOfTheDefaultScene) {
 }
 
 // Leaves at opposite corners of a box of 2,001 leaf positions per axis: a dense grid of cells
-// would have 501^3 = 1.26e8 cells (2 GiB); the top grid has 126^3 = 2.0e6 blocks (8 MB), two of
-// them with a page, and 32^3 superblock words over them. Past BL_TRACE_MAX_BLOCKS the plan keeps no head (the compute path refuses).
-TEST(CellTable, HugeEmptyBoxCostsAWordPerBlock) {
+// would have 501^3 = 1.26e8 cells (2 GiB), a dense grid of blocks 126^3 = 2.0e6 words (8 MB); the
+// top grid has 32^3 superblock words (128 KiB), two of them with a block page and two blocks with
+// a page. Past BL_TRACE_MAX_SUPERS superblocks the plan keeps no head (the compute path refuses).
+TEST(CellTable, HugeEmptyBoxCostsAWordPerSuperblock) {
   BrickAtlas atlas;
   atlas.voxelSize = 0.01;
   atlas.coords = {{0, 0, 0}, {1, 0, 0}, {3, 5, 2}, {2000, 2000, 2000}};  // Morton order
   const CellBuildDesc cells = planCells(atlas);
   EXPECT_EQ(cells.blockCount, 126ull * 126 * 126);
+  EXPECT_EQ(cells.superCount, 32ull * 32 * 32);
+  EXPECT_EQ(cells.grid.blockPages, 2u);
   EXPECT_EQ(cells.pageCount, 2u);
-  EXPECT_LT(cells.bytes, 9'000'000u);
+  EXPECT_EQ(cells.bytes, 4u * (8 + 32 * 32 * 32 + 2 * 64 + 2 * 256));
   const std::vector<uint32_t> table = buildCellTable(atlas.coords, cells.grid);
   for (uint32_t b = 0; b < atlas.brickCount(); ++b)
     EXPECT_EQ(findInCellTable(table, atlas.coords[b]), b);
-  // 32^3 superblocks over the blocks, two of them marked: those of blocks (0,0,0) and (125,...).
-  const uint32_t s0 = glsl::superWordsBase(cells.grid.blockCount);
+  // Two superblocks marked, in leaf order: those of blocks (0,0,0) and (125,125,125), and in
+  // their block pages the words of those blocks.
+  const uint32_t s0 = glsl::superWordsBase();
+  const uint32_t b0 = glsl::blockPagesBase(cells.grid.dims);
+  EXPECT_EQ(b0 - s0, 32u * 32 * 32);
   size_t marked = 0;
-  for (uint32_t i = s0; i < glsl::pagesBase(cells.grid.blockCount, cells.grid.dims); ++i)
-    marked += table[i] != 0;
-  EXPECT_EQ(glsl::pagesBase(cells.grid.blockCount, cells.grid.dims) - s0, 32u * 32 * 32);
+  for (uint32_t i = s0; i < b0; ++i) marked += table[i] != 0;
   EXPECT_EQ(marked, 2u);
   EXPECT_EQ(table[s0], 1u);
-  EXPECT_EQ(table[s0 + 31 + 32 * (31 + 32 * 31)], 1u);
+  EXPECT_EQ(table[s0 + 31 + 32 * (31 + 32 * 31)], 2u);
+  EXPECT_EQ(table[b0 + 0], 1u) << "block (0,0,0): page 1";
+  EXPECT_EQ(table[b0 + 64 + glsl::superBlockSlot(glsl::uvec3(125, 125, 125))], 2u);
+  size_t blocks = 0;
+  for (uint32_t i = b0; i < glsl::pagesBase(2, cells.grid.dims); ++i) blocks += table[i] != 0;
+  EXPECT_EQ(blocks, 2u);
   for (const std::array<uint32_t, 3>& c : std::vector<std::array<uint32_t, 3>>{
            {2, 0, 0}, {0, 0, 1}, {1999, 2000, 2000}, {16, 0, 0}, {1000, 1000, 1000}})
     EXPECT_EQ(findInCellTable(table, c), UINT32_MAX);
 
-  atlas.coords.back() = {3000, 3000, 3000};  // 188^3 = 6.6e6 blocks
+  // 4 x 10^5 leaf positions per axis: 6,250^3 = 2.4e11 superblocks, past the limit.
+  atlas.coords.back() = {400000, 400000, 400000};
   RenderOptions ro;
   ro.width = ro.height = 16;
   ro.camera = defaultCamera(atlas, 16, 16);
@@ -138,8 +153,12 @@ TEST(CellTable, HugeEmptyBoxCostsAWordPerBlock) {
   plan.atlasSlots = {1, 1, 1};
   auto step = planRenderStep(renderStepInput(atlas, ro, plan, {8, 8, 8}, 4));
   ASSERT_TRUE(step.ok());
-  EXPECT_GT(step->cells.blockCount, uint64_t(BL_TRACE_MAX_BLOCKS));
+  EXPECT_GT(step->cells.superCount, uint64_t(BL_TRACE_MAX_SUPERS));
   EXPECT_EQ(step->cells.head, nullptr);
+  const Status refused = computeTraceFits(step->cells);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().find("superblocks (at most 4194304)"), std::string::npos)
+      << refused.error();
 }
 
 TEST(CellTable, ChildSlotIsTheMortonIndexOfTheChildOffset) {

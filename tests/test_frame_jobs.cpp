@@ -150,7 +150,8 @@ TEST(FrameJobs, PassesCarryTheStepsConstantsAndGroups) {
   EXPECT_EQ(trace.shader.constantBytes, sizeof(glsl::TraceConstants));
   const glsl::TraceCellGrid grid = cells.constantsAs<glsl::TraceCellGrid>();
   EXPECT_EQ(grid.leafBricks, 2u);
-  EXPECT_EQ(grid.blockCount, step.cells.grid.blockCount);
+  EXPECT_EQ(grid.blockPages, step.cells.grid.blockPages);
+  EXPECT_EQ(grid.dims, step.cells.grid.dims);
   EXPECT_EQ(cells.groups, step.cells.groups);
   const glsl::TraceConstants tc = trace.constantsAs<glsl::TraceConstants>();
   EXPECT_EQ(tc.width, 24u);

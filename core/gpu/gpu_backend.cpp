@@ -164,10 +164,11 @@ Result<GpuRenderRuns> GpuBackend::render(const BrickAtlas& atlas,
   if (!chosen) return chosen.failure();
   auto step = planRender(atlas, options, *chosen);
   if (!step) return step.failure();
-  // Auto takes no path that refuses the step: past the compute path's top-grid limit it traces
-  // with ray tracing where the device has it.
+  // Auto takes no path that refuses the step, nor compute over a box so sparse that ray tracing
+  // was faster (render::autoKeepsCompute): there it traces with ray tracing where the device has
+  // it.
   if (path == TracePath::Auto && *chosen == TracePath::Compute &&
-      step->cells.blockCount > BL_TRACE_MAX_BLOCKS)
+      !render::autoKeepsCompute(step->cells))
     for (TracePath rt : {TracePath::RayQuery, TracePath::Pipeline})
       if (auto p = m_replayer->chooseTracePath(rt)) {
         chosen = *p;

@@ -56,7 +56,8 @@ class GpuBackend final : public ConstructionBackend {
                                         TracePath path) const;
   // That step run `runs` times with one path: `path`, or for Auto the backend's choice
   // (chooseTracePath), ray tracing instead of compute where the leaves' box is past the compute
-  // path's top grid (BL_TRACE_MAX_BLOCKS) and the device has it.
+  // path's cell table (BL_TRACE_MAX_SUPERS superblocks) or too sparse for it
+  // (render::autoKeepsCompute) and the device has ray tracing.
   Result<GpuRenderRuns> render(const BrickAtlas& atlas, const render::RenderOptions& options,
                                TracePath path, int runs = 1);
 

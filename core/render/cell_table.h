@@ -1,9 +1,9 @@
 // cell_table.h — the compute trace path's cell table on the CPU (layout and formulas:
-// shaders/lib/trace_cells.h, compiled here as C++): the header and top grid that the render step
-// uploads (cellTableHead), the reference of the trace_cells pass that fills the pages
-// (shaders/trace_cells.comp.glsl: buildCellTable, the same uint words from the same leaf list),
-// and the lookup trace_compute does (findInCellTable). Tests: the table finds every leaf brick
-// of an atlas, and nothing else.
+// shaders/lib/trace_cells.h, compiled here as C++): the header, top grid and block pages that the
+// render step uploads (cellTableHead), the reference of the trace_cells pass that fills the
+// pages (shaders/trace_cells.comp.glsl: buildCellTable, the same uint words from the same leaf
+// list), and the lookup trace_compute does (findInCellTable). Tests: the table finds every leaf
+// brick of an atlas, and nothing else.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -15,13 +15,18 @@
 namespace bl::render {
 
 struct CellTableHead {
-  std::vector<uint32_t> words;  // the TraceCellGrid (8 words), then the top grid
+  std::vector<uint32_t> words;  // the TraceCellGrid (8 words), the top grid, the block pages
+  uint32_t blockPages = 0;      // superblocks that hold a leaf
   uint32_t pages = 0;           // blocks that hold a leaf
+  // Superblocks (top-grid words) over `grid`'s blocks.
+  static uint64_t superCount(const glsl::TraceCellGrid& grid);
 };
 
-// The header and top grid for the leaf coordinates `coords` (in brick order: global Morton
-// order) over `grid` (render_step.h's CellBuildDesc::grid, at most BL_TRACE_MAX_BLOCKS blocks):
-// block entries 0 (empty) or page + 1, pages numbered in leaf order.
+// The header, top grid and block pages for the leaf coordinates `coords` (in brick order:
+// global Morton order) over `grid` (render_step.h's CellBuildDesc::grid, at most
+// BL_TRACE_MAX_SUPERS superblocks; its blockPages is ignored: the head's word 7 is the count
+// found): superblock words 0 (empty) or block page + 1, block words 0 or page + 1, both numbered
+// in leaf order.
 CellTableHead cellTableHead(std::span<const std::array<uint32_t, 3>> coords,
                             const glsl::TraceCellGrid& grid);
 

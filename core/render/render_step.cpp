@@ -39,7 +39,7 @@ static_assert(sizeof(glsl::TracePixel) == 16);
 static_assert(sizeof(glsl::TraceCellGrid) == 32 &&
               offsetof(glsl::TraceCellGrid, leafBricks) == 12 &&
               offsetof(glsl::TraceCellGrid, dims) == 16 &&
-              offsetof(glsl::TraceCellGrid, blockCount) == 28);
+              offsetof(glsl::TraceCellGrid, blockPages) == 28);
 
 namespace {
 // The cell table over the leaves' box: its top grid from the leaf list (cell_table.h).
@@ -60,15 +60,15 @@ CellBuildDesc planCells(const RenderStepInput& in) {
     c.blockCount *= c.grid.dims[a];
   }
   c.grid.leafBricks = in.leafBricks;
-  c.grid.blockCount = uint32_t(std::min<uint64_t>(c.blockCount, UINT32_MAX));
-  if (c.blockCount <= BL_TRACE_MAX_BLOCKS && in.cellTable) {
+  c.superCount = CellTableHead::superCount(c.grid);
+  if (c.superCount <= BL_TRACE_MAX_SUPERS && in.cellTable) {
     CellTableHead head = cellTableHead(in.leafCoords, c.grid);
     c.head = std::make_shared<const std::vector<uint32_t>>(std::move(head.words));
+    c.grid.blockPages = head.blockPages;
     c.pageCount = head.pages;
   }
-  const glsl::uvec3 supers = glsl::traceSuperDims(c.grid.dims);
-  const uint64_t superCount = uint64_t(supers.x) * supers.y * supers.z;
-  c.bytes = 4 * (BL_TRACE_CELL_HEADER_WORDS + c.blockCount + superCount +
+  c.bytes = 4 * (BL_TRACE_CELL_HEADER_WORDS + c.superCount +
+                 uint64_t(c.grid.blockPages) * BL_TRACE_BLOCK_PAGE_WORDS +
                  uint64_t(c.pageCount) * BL_TRACE_PAGE_WORDS);
   c.groups = {std::max(1u, (in.leafBricks + BL_TRACE_CELLS_WG - 1) / BL_TRACE_CELLS_WG), 1, 1};
   return c;
@@ -98,14 +98,23 @@ TraceShader cellShader() {
 }
 
 Status computeTraceFits(const CellBuildDesc& cells) {
-  if (cells.blockCount > BL_TRACE_MAX_BLOCKS)
+  if (cells.superCount > BL_TRACE_MAX_SUPERS)
     return Error{"the compute trace path's cell table would have a top grid of " +
-                 std::to_string(cells.blockCount) + " blocks (at most " +
-                 std::to_string(BL_TRACE_MAX_BLOCKS) +
+                 std::to_string(cells.superCount) + " superblocks (at most " +
+                 std::to_string(BL_TRACE_MAX_SUPERS) +
                  "); use a larger voxel size or --trace rayquery|pipeline"};
   if (!cells.head)
     return Error{"internal: the render step was planned without the compute path's cell table"};
+  // Its words are addressed by 32-bit indices.
+  if (cells.bytes / 4 > UINT32_MAX)
+    return Error{"the compute trace path's cell table would take " +
+                 std::to_string(cells.bytes) + " bytes (at most 16 GiB); use a larger voxel "
+                 "size or --trace rayquery|pipeline"};
   return Ok{};
+}
+
+bool autoKeepsCompute(const CellBuildDesc& cells) {
+  return computeTraceFits(cells).ok() && cells.blockCount <= kAutoComputeMaxBlocks;
 }
 
 Result<RenderStep> planRenderStep(const RenderStepInput& in) {

@@ -41,19 +41,22 @@ struct AccelBuildDesc {
   std::string label = "brick acceleration structure";
 };
 
-// The compute path's cell table (shaders/lib/trace_cells.h): a dense top grid of blocks (4 x 4 x
-// 4 cells) over the leaf bricks' box and a page of 64 cells per block that holds a leaf. The
-// header and the top grid (`head`) come from the CPU and are uploaded; the trace_cells pass (one
-// thread per leaf brick) fills the pages, zero-filled before.
+// The compute path's cell table (shaders/lib/trace_cells.h): a dense top grid of superblocks (4 x
+// 4 x 4 blocks of 4 x 4 x 4 cells) over the leaf bricks' box, a block page of 64 blocks per
+// superblock that holds a leaf, and a page of 64 cells per block that holds one. The header, the
+// top grid and the block pages (`head`) come from the CPU and are uploaded; the trace_cells pass
+// (one thread per leaf brick) fills the pages, zero-filled before.
 struct CellBuildDesc {
   std::string label = "trace_cells";  // its pass: cellShader()
   glsl::TraceCellGrid grid{};  // push constants (and the table's header)
-  uint64_t blockCount = 0;     // grid.blockCount, as 64 bits: may exceed BL_TRACE_MAX_BLOCKS
-  uint32_t pageCount = 0;      // blocks that hold a leaf
-  // Header + top grid (cell_table.h), shared: planned once per build (GpuBackend keeps it for
-  // the frames after); null over BL_TRACE_MAX_BLOCKS or without RenderStepInput::cellTable.
+  uint64_t blockCount = 0;     // blocks over the leaves' box (grid.dims multiplied)
+  uint64_t superCount = 0;     // the top grid's words; may exceed BL_TRACE_MAX_SUPERS
+  uint32_t pageCount = 0;      // blocks that hold a leaf (grid.blockPages: superblocks that do)
+  // Header + top grid + block pages (cell_table.h), shared: planned once per build (GpuBackend
+  // keeps it for the frames after); null over BL_TRACE_MAX_SUPERS or without
+  // RenderStepInput::cellTable.
   std::shared_ptr<const std::vector<uint32_t>> head;
-  uint64_t bytes = 0;          // the table: head + the pages
+  uint64_t bytes = 0;          // the table: head + the pages (only with a head: pages counted)
   std::array<uint32_t, 3> groups{1, 1, 1};
 };
 
@@ -71,9 +74,17 @@ TraceShader traceShader(TracePath path);
 // trace_cells, the compute path's cell-table pass.
 TraceShader cellShader();
 
-// The compute path's refusal of a cell table past BL_TRACE_MAX_BLOCKS blocks: the one-line error
-// naming the size and what to do instead; Ok when it has a head.
+// The compute path's refusal of a cell table past BL_TRACE_MAX_SUPERS superblocks (or past 2^32
+// words): the one-line error naming the size and what to do instead; Ok when it has a head.
 Status computeTraceFits(const CellBuildDesc& cells);
+
+// Whether --trace auto, where it would take the compute path, keeps it for this table: it fits,
+// and its leaf box is at most kAutoComputeMaxBlocks blocks. Past that the rays cross many empty
+// superblocks: on lavapipe two spheres 400 units apart at voxel 0.01 (4.6e7 blocks) traced in
+// 419 ms with compute against 162 ms with ray queries, 100 units apart (3.0e6 blocks) in 141
+// against 166 ms (docs/PERFORMANCE.md); auto then takes ray tracing where the device has it.
+constexpr uint64_t kAutoComputeMaxBlocks = uint64_t(1) << 22;
+bool autoKeepsCompute(const CellBuildDesc& cells);
 
 // The trace pass (its shader: traceShader(path)).
 struct TracePassDesc {
@@ -101,9 +112,9 @@ struct RenderStepInput {
   bool color = false;  // the build stored colours (ConstructionPlan::color): albedo from them
   bool lod = false;     // the compute path samples coarse bricks by pixel footprint
                         // (TraceConstants::coarseBand)
-  // Plan the compute path's cell table head (header + top grid, O(leaves + blocks) on the CPU:
-  // up to 16 MiB near BL_TRACE_MAX_BLOCKS); false for a ray-tracing path, which never reads it
-  // (its block count is planned either way).
+  // Plan the compute path's cell table head (header, top grid and block pages, O(leaves +
+  // superblocks) on the CPU: a 16 MiB top grid near BL_TRACE_MAX_SUPERS); false for a
+  // ray-tracing path, which never reads it (its superblock count is planned either way).
   bool cellTable = true;
   // The cell table planned before for these same leaves (GpuBackend's cache of the kept
   // build's): taken as it is instead of planning it again.
@@ -127,7 +138,7 @@ RenderStepInput renderStepInput(const BrickAtlas& atlas, const RenderOptions& op
                                 std::array<uint32_t, 3> atlasExtent, uint32_t leafBricks);
 
 // The step for one image; errors: image size, a degenerate camera, an empty atlas description.
-// (A top grid over BL_TRACE_MAX_BLOCKS is no error here: only the compute path refuses it.)
+// (A top grid over BL_TRACE_MAX_SUPERS is no error here: only the compute path refuses it.)
 Result<RenderStep> planRenderStep(const RenderStepInput& input);
 
 }  // namespace bl::render

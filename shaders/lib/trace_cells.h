@@ -7,26 +7,29 @@
 // hierarchy.h's childOffset). A cell therefore needs only the index of its first leaf and a
 // 64-bit mask of the slots present: leaf = first + (mask bits below its slot).
 //
-// Two levels, as NanoVDB's tree has upper levels over its leaf nodes: a dense top grid of
-// blocks of 4 x 4 x 4 cells (16 leaf bricks, 112 voxels per side) over the leaves' box
-// (TraceCellGrid, bl_render.h), and a page of 64 cells for every block that holds a leaf. An
-// empty block costs one word; the walk (trace_compute.comp.glsl) reads nothing else there. Over
-// the top grid, one occupancy word per superblock of 4 x 4 x 4 blocks (448 voxels per side) lets
-// the walk cross an empty superblock in one step too.
+// Three levels over the leaves, as NanoVDB's tree has upper levels over its leaf nodes: blocks of
+// 4 x 4 x 4 cells (16 leaf bricks, 112 voxels per side), superblocks of 4 x 4 x 4 blocks (64 leaf
+// bricks, 448 voxels per side), and a dense top grid of superblocks over the leaves' box
+// (TraceCellGrid, bl_render.h). A superblock that holds a leaf has a block page of 64 block
+// words; a block that holds a leaf has a page of 64 cells. An empty superblock costs one word,
+// an empty block in an occupied superblock one word of its block page; the walk
+// (trace_compute.comp.glsl) reads nothing else there, and crosses an empty superblock, or an
+// empty block, in one step.
 //
 // Layout of the uint array:
-//   words 0..7    the TraceCellGrid (lo, leafBricks, dims, blockCount);
-//   blockCount    the top grid, one word per block (x fastest): 0 empty, else its page + 1;
-//   superCount    one word per superblock (traceSuperDims, x fastest): 0 if all its blocks are
-//                 empty, else 1;
+//   words 0..7    the TraceCellGrid (lo, leafBricks, dims, blockPages);
+//   superCount    the top grid, one word per superblock (traceSuperDims, x fastest): 0 if all its
+//                 blocks are empty, else its block page + 1;
+//   block pages   64 words each, one per block of the superblock (superBlockSlot: x fastest):
+//                 0 empty, else the block's cell page + 1;
 //   then pages    BL_TRACE_PAGE_WORDS each, 4 words per cell slot (the cell's slot in its block,
 //                 as cellChildSlot one level up): first leaf, mask bits 0-31, mask bits 32-63, the
 //                 index of the cell's own brick in the level above the leaves (its leaves'
 //                 parent, Brick.coord.w): with LOD its coarse brick, at atlas slot leaf bricks
 //                 + that index (core/passes/pass_list.h). A cell whose mask is 0 holds no leaf.
-// The header and the top grid come from the CPU (render_step.cpp: blocks are numbered in leaf
-// order, so the table is the same on every run); trace_cells.comp.glsl fills the pages, one
-// thread per leaf, into zeros.
+// The header, the top grid and the block pages come from the CPU (render_step.cpp: block pages
+// and pages are numbered in leaf order, so the table is the same on every run);
+// trace_cells.comp.glsl fills the pages, one thread per leaf, into zeros.
 #ifndef BL_TRACE_CELLS_H
 #define BL_TRACE_CELLS_H
 #include "../shared/bl_lang.h"
@@ -38,6 +41,7 @@
 #define BL_TRACE_BLOCK_LEAVES 16u // leaf bricks per block side
 #define BL_TRACE_SUPER_BLOCKS 4u  // blocks per superblock side
 #define BL_TRACE_PAGE_WORDS (64u * BL_TRACE_CELL_WORDS)  // 256: 1 KiB a page
+#define BL_TRACE_BLOCK_PAGE_WORDS 64u  // a superblock's blocks: 256 B a block page
 
 BL_BEGIN
 
@@ -48,7 +52,8 @@ BL_FN uint cellChildSlot(uvec3 c) {
          ((z & 2u) << 4u);
 }
 
-// Index of block k in the top grid (0 <= k < dims per axis).
+// Index of k in a dense grid of `dims` (x fastest, 0 <= k < dims per axis): a superblock's
+// top-grid word.
 BL_FN uint blockIndex(uvec3 k, uvec3 dims) {
   return k.x + dims.x * (k.y + dims.y * k.z);
 }
@@ -65,18 +70,33 @@ BL_FN uint blockCellSlot(uvec3 c) {
                              c.z / BL_TRACE_CELL_LEAVES));
 }
 
-// Superblocks per axis over a top grid of `dims` blocks (the last ones may reach past it).
+// Superblocks per axis over `dims` blocks (the last ones may reach past the blocks' box).
 BL_FN uvec3 traceSuperDims(uvec3 dims) {
   return (dims + (BL_TRACE_SUPER_BLOCKS - 1u)) / BL_TRACE_SUPER_BLOCKS;
 }
 
-// The first word of the superblock words, and of the pages, of a table with this top grid.
-BL_FN uint superWordsBase(uint blockCount) {
-  return BL_TRACE_CELL_HEADER_WORDS + blockCount;
+// The slot (0..63) of block k in its superblock's block page (x fastest).
+BL_FN uint superBlockSlot(uvec3 k) {
+  return (k.x & 3u) + BL_TRACE_SUPER_BLOCKS * ((k.y & 3u) + BL_TRACE_SUPER_BLOCKS * (k.z & 3u));
 }
-BL_FN uint pagesBase(uint blockCount, uvec3 dims) {
+
+// The first word of the top grid, of the block pages, and of the pages, of a table over `dims`
+// blocks with `blockPages` block pages.
+BL_FN uint superWordsBase() {
+  return BL_TRACE_CELL_HEADER_WORDS;
+}
+BL_FN uint blockPagesBase(uvec3 dims) {
   uvec3 s = traceSuperDims(dims);
-  return superWordsBase(blockCount) + s.x * s.y * s.z;
+  return superWordsBase() + s.x * s.y * s.z;
+}
+BL_FN uint pagesBase(uint blockPages, uvec3 dims) {
+  return blockPagesBase(dims) + blockPages * BL_TRACE_BLOCK_PAGE_WORDS;
+}
+
+// The word of block k (relative to the grid's first block) in the block page its superblock's
+// top-grid word `superWord` (not 0) names.
+BL_FN uint blockWordIndex(uint superWord, uvec3 k, uvec3 dims) {
+  return blockPagesBase(dims) + (superWord - 1u) * BL_TRACE_BLOCK_PAGE_WORDS + superBlockSlot(k);
 }
 
 // The first word of page p (pages0: pagesBase).

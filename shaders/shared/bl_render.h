@@ -16,9 +16,10 @@
 #define BL_TRACE_WG_Y 8u
 // trace_cells: one thread per leaf brick.
 #define BL_TRACE_CELLS_WG 64u
-// Largest top grid of the compute path's cell table: 2^22 blocks of 4 bytes = 16 MiB (a leaf
-// box of up to 2^22 x 16^3 leaf positions; the pages hold at most one per leaf brick).
-#define BL_TRACE_MAX_BLOCKS 4194304u
+// Largest top grid of the compute path's cell table: 2^22 superblocks of 4 bytes = 16 MiB (a
+// leaf box of up to 2^22 x 64^3 leaf positions; the block pages and pages hold at most one per
+// leaf brick).
+#define BL_TRACE_MAX_SUPERS 4194304u
 
 // TraceConstants.view: the view (same numbering as bl::render::View).
 #define BL_VIEW_SHADED 0u
@@ -73,7 +74,7 @@ struct TraceCellGrid {
   uvec3 lo;          // coordinate of block (0, 0, 0) (leaf coordinate / 16)
   uint leafBricks;   // trace_cells' threads; with LOD the first coarse brick's atlas slot
   uvec3 dims;        // blocks per axis
-  uint blockCount;   // blocks in all (the top grid's words)
+  uint blockPages;   // superblocks that hold a leaf (their block pages)
 };
 
 // One pixel of the per-pixel output (std430: 16 bytes).

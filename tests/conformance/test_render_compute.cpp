@@ -160,28 +160,48 @@ TEST(RenderCompute, HugeEmptyBoxHitsIdenticalToRayQuery) {
 }
 
 // --trace auto is compute on lavapipe (a CPU device), but past the compute path's top grid it
-// traces with ray queries instead of refusing: two spheres 200 units apart at voxel 0.01 span
-// 179^3 = 5.7e6 blocks (over 2^22), which --trace compute refuses in one line.
+// traces with ray queries instead of refusing: two spheres 4,500 units apart (on each axis) at
+// voxel 0.05 span 201^3 = 8.1e6 superblocks (over 2^22), which --trace compute refuses in one
+// line. Over a box that fits but is sparser than kAutoComputeMaxBlocks (two spheres 200 units
+// apart at voxel 0.01: 179^3 = 5.7e6 blocks) auto takes ray queries too, and compute, asked
+// for, traces it.
 TEST(RenderCompute, AutoTakesRayQueryPastTheTopGridLimit) {
   ValidationScope validation;
   GpuBackend* gpuBackend = backend();
   ASSERT_NE(gpuBackend, nullptr);
-  Scene scene = spheres(0.01, {{0, 0, 0}, {200, 200, 200}});
-  auto built = gpuBackend->build(scene, BuildOptions{}, {});
-  ASSERT_TRUE(built.ok()) << built.error();
   const render::RenderOptions ro = smallView(64, 48, {0.2, 0.1, 0.15});
-  auto step = gpuBackend->planRender(built->atlas, ro);
+  {
+    auto built = gpuBackend->build(spheres(0.05, {{0, 0, 0}, {4500, 4500, 4500}}),
+                                   BuildOptions{}, {});
+    ASSERT_TRUE(built.ok()) << built.error();
+    auto step = gpuBackend->planRender(built->atlas, ro);
+    ASSERT_TRUE(step.ok()) << step.error();
+    EXPECT_GT(step->cells.superCount, uint64_t(BL_TRACE_MAX_SUPERS));
+    auto forced = gpuBackend->render(built->atlas, ro, TracePath::Compute);
+    ASSERT_FALSE(forced.ok());
+    EXPECT_NE(forced.error().find("top grid of"), std::string::npos) << forced.error();
+    EXPECT_NE(forced.error().find("--trace rayquery|pipeline"), std::string::npos);
+    auto chosen = gpuBackend->render(built->atlas, ro, TracePath::Auto);
+    ASSERT_TRUE(chosen.ok()) << chosen.error();
+    EXPECT_EQ(chosen->path, TracePath::RayQuery);
+    ASSERT_EQ(chosen->runs.size(), 1u);
+    EXPECT_GT(chosen->runs[0].hitPixels, uint64_t(64 * 48 / 20)) << "the near sphere";
+  }
+  Scene scene = spheres(0.01, {{0, 0, 0}, {200, 200, 200}});
+  auto sparse = gpuBackend->build(scene, BuildOptions{}, {});
+  ASSERT_TRUE(sparse.ok()) << sparse.error();
+  auto step = gpuBackend->planRender(sparse->atlas, ro);
   ASSERT_TRUE(step.ok()) << step.error();
-  EXPECT_GT(step->cells.blockCount, uint64_t(BL_TRACE_MAX_BLOCKS));
-  auto forced = gpuBackend->render(built->atlas, ro, TracePath::Compute);
-  ASSERT_FALSE(forced.ok());
-  EXPECT_NE(forced.error().find("top grid of"), std::string::npos) << forced.error();
-  EXPECT_NE(forced.error().find("--trace rayquery|pipeline"), std::string::npos);
-  auto chosen = gpuBackend->render(built->atlas, ro, TracePath::Auto);
+  EXPECT_GT(step->cells.blockCount, render::kAutoComputeMaxBlocks);
+  EXPECT_LE(step->cells.superCount, uint64_t(BL_TRACE_MAX_SUPERS));
+  auto chosen = gpuBackend->render(sparse->atlas, ro, TracePath::Auto);
   ASSERT_TRUE(chosen.ok()) << chosen.error();
   EXPECT_EQ(chosen->path, TracePath::RayQuery);
-  ASSERT_EQ(chosen->runs.size(), 1u);
-  EXPECT_GT(chosen->runs[0].hitPixels, uint64_t(64 * 48 / 20)) << "the near sphere";
+  auto forced = gpuBackend->render(sparse->atlas, ro, TracePath::Compute);
+  ASSERT_TRUE(forced.ok()) << forced.error();
+  ASSERT_EQ(forced->runs.size(), 1u);
+  EXPECT_EQ(forced->runs[0].hitPixels, chosen->runs[0].hitPixels);
+  EXPECT_LT(forced->runs[0].cellBytes, uint64_t(4) << 20) << "a word per empty superblock";
   // Within the limit auto stays compute on this device.
   scene.edits.pop_back();
   auto near = gpuBackend->build(scene, BuildOptions{}, {});
