@@ -185,3 +185,30 @@ TEST(CellTable, BoxMaskHoldsExactlyTheSlotsInTheBox) {
 }
 
 }  // namespace
+
+// A table larger than the device's largest storage buffer is refused in one line (naming both
+// sizes) before anything is allocated; the same leaves fit a device with a larger one.
+TEST(CellTable, LargerThanTheDevicesStorageBufferIsRefused) {
+  BrickAtlas atlas;
+  atlas.voxelSize = 0.01;
+  atlas.coords = {{0, 0, 0}, {1, 0, 0}, {3, 5, 2}, {2000, 2000, 2000}};  // Morton order
+  RenderOptions ro;
+  ro.width = ro.height = 16;
+  ro.camera = defaultCamera(atlas, 16, 16);
+  passes::ConstructionPlan plan;
+  plan.atlasSlots = {1, 1, 1};
+  RenderStepInput in = renderStepInput(atlas, ro, plan, {8, 8, 8}, 4);
+  in.maxBufferBytes = 100'000;  // the table takes 4 * (8 + 32^3 + 2 * 64 + 2 * 256) bytes
+  auto small = planRenderStep(in);
+  ASSERT_TRUE(small.ok());
+  const Status refused = computeTraceFits(small->cells);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().find("would take 133664 bytes, more than the device allows in one "
+                                 "storage buffer (100000)"),
+            std::string::npos)
+      << refused.error();
+  in.maxBufferBytes = 1 << 27;
+  auto large = planRenderStep(in);
+  ASSERT_TRUE(large.ok());
+  EXPECT_TRUE(computeTraceFits(large->cells).ok());
+}

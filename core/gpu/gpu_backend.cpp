@@ -53,6 +53,7 @@ Result<BuildOutput> GpuBackend::buildWithReadback(const Scene& scene, const Buil
   GpuReplayer& gpu = *m_replayer;
   gpu.release();  // free the previous build before asking what is free
   const passes::PlanLimits limits = planLimits();
+  m_maxBufferBytes = limits.maxBufferBytes;
   auto ran = passes::runGrowing<ConstructionRun>(
       grid, options, edits, limits,
       [&](const passes::ConstructionPlan& plan) { return gpu.run(plan, readback); });
@@ -107,6 +108,7 @@ Status GpuBackend::load(const BrickAtlas& atlas, uint32_t slotCapacity) {
   GpuReplayer& gpu = *m_replayer;
   gpu.release();
   const passes::PlanLimits limits = planLimits();
+  m_maxBufferBytes = limits.maxBufferBytes;
   auto plan = passes::planAtlasLoad(atlas, limits, slotCapacity);
   if (!plan) return plan.failure();
   if (const uint64_t need = passes::planBytes(*plan);
@@ -130,6 +132,7 @@ Result<render::RenderStep> GpuBackend::planRender(const BrickAtlas& atlas,
   render::RenderStepInput in =
       render::renderStepInput(atlas, options, *b->plan, b->atlasExtent, b->leafBrickCount);
   in.cellTable = path == TracePath::Compute || path == TracePath::Auto;
+  in.maxBufferBytes = m_maxBufferBytes;
   // Only tables with a head are kept, and the generation names the build they were planned for.
   const bool cached = m_cellCache.cells && m_cellCache.generation == b->generation;
   if (in.cellTable && cached) in.cells = m_cellCache.cells;

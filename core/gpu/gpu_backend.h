@@ -76,6 +76,9 @@ class GpuBackend final : public ConstructionBackend {
 
   std::unique_ptr<GpuReplayer> m_replayer;
   uint64_t m_memoryLimit = 0;
+  // The largest storage buffer of the device the kept build was planned for
+  // (PlanLimits::maxBufferBytes): the compute path's cell table must fit it.
+  uint64_t m_maxBufferBytes = 0;
   // The compute path's cell table planned for the kept build (KeptBuild::generation): planning
   // it is O(leaves + blocks) on the CPU (about 2 ms at 368K leaves, 5 ms near the top grid's
   // limit), once per build instead of once per frame.

@@ -70,6 +70,7 @@ CellBuildDesc planCells(const RenderStepInput& in) {
   c.bytes = 4 * (BL_TRACE_CELL_HEADER_WORDS + c.superCount +
                  uint64_t(c.grid.blockPages) * BL_TRACE_BLOCK_PAGE_WORDS +
                  uint64_t(c.pageCount) * BL_TRACE_PAGE_WORDS);
+  c.maxBytes = in.maxBufferBytes;
   c.groups = {std::max(1u, (in.leafBricks + BL_TRACE_CELLS_WG - 1) / BL_TRACE_CELLS_WG), 1, 1};
   return c;
 }
@@ -110,6 +111,12 @@ Status computeTraceFits(const CellBuildDesc& cells) {
     return Error{"the compute trace path's cell table would take " +
                  std::to_string(cells.bytes) + " bytes (at most 16 GiB); use a larger voxel "
                  "size or --trace rayquery|pipeline"};
+  if (cells.maxBytes && cells.bytes > cells.maxBytes)
+    return Error{"the compute trace path's cell table would take " +
+                 std::to_string(cells.bytes) +
+                 " bytes, more than the device allows in one storage buffer (" +
+                 std::to_string(cells.maxBytes) +
+                 "); use a larger voxel size or --trace rayquery|pipeline"};
   return Ok{};
 }
 

@@ -57,6 +57,7 @@ struct CellBuildDesc {
   // RenderStepInput::cellTable.
   std::shared_ptr<const std::vector<uint32_t>> head;
   uint64_t bytes = 0;          // the table: head + the pages (only with a head: pages counted)
+  uint64_t maxBytes = 0;       // the device's largest storage buffer (0: not checked)
   std::array<uint32_t, 3> groups{1, 1, 1};
 };
 
@@ -74,8 +75,9 @@ TraceShader traceShader(TracePath path);
 // trace_cells, the compute path's cell-table pass.
 TraceShader cellShader();
 
-// The compute path's refusal of a cell table past BL_TRACE_MAX_SUPERS superblocks (or past 2^32
-// words): the one-line error naming the size and what to do instead; Ok when it has a head.
+// The compute path's refusal of a cell table past BL_TRACE_MAX_SUPERS superblocks, past 2^32
+// words or past the device's largest storage buffer: the one-line error naming the size and what
+// to do instead; Ok when it has a head.
 Status computeTraceFits(const CellBuildDesc& cells);
 
 // Whether --trace auto, where it would take the compute path, keeps it for this table: it fits,
@@ -120,6 +122,9 @@ struct RenderStepInput {
   // build's): taken as it is instead of planning it again.
   std::optional<CellBuildDesc> cells;
   float coarseBand = 0;  // the build's coarse bricks' storage band (0: it has none)
+  // The device's largest storage buffer (PlanLimits::maxBufferBytes; 0: unknown): the compute
+  // path refuses a cell table larger than that (computeTraceFits).
+  uint64_t maxBufferBytes = 0;
   Aabb bounds;  // world box of the leaf bricks (atlasBounds): the depth view's range
 };
 
