@@ -11,9 +11,7 @@ namespace {
 uvec3 uvec3Of(const std::array<uint32_t, 3>& c) {
   return uvec3(c[0], c[1], c[2]);
 }
-}  // namespace
 
-namespace {
 // The word of block b (relative to the grid's first) in table t, or 0 (an empty superblock or
 // block).
 uint32_t blockWord(const std::vector<uint32_t>& t, uvec3 b, uvec3 dims) {

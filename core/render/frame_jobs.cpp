@@ -63,38 +63,6 @@ Result<FrameJob> passJob(FrameJobKind kind, FramePhase phase, const TraceShader&
 }
 }  // namespace
 
-const char* frameResourceName(FrameResource r) {
-  switch (r) {
-    case FrameResource::Build:
-      return "build";
-    case FrameResource::Tlas:
-      return "tlas";
-    case FrameResource::CellTable:
-      return "cell table";
-    case FrameResource::Picture:
-      return "picture";
-    case FrameResource::Pixels:
-      return "pixels";
-  }
-  return "?";
-}
-
-const char* frameJobKindName(FrameJobKind k) {
-  switch (k) {
-    case FrameJobKind::UploadCellHead:
-      return "upload_cell_head";
-    case FrameJobKind::BuildAccel:
-      return "build_accel";
-    case FrameJobKind::Dispatch:
-      return "dispatch";
-    case FrameJobKind::TraceRays:
-      return "trace_rays";
-    case FrameJobKind::ReadImage:
-      return "read_image";
-  }
-  return "?";
-}
-
 const FrameBinding* FrameJob::binding(uint32_t slot) const {
   for (const FrameBinding& b : bindings)
     if (b.slot == slot) return &b;

@@ -33,7 +33,6 @@ enum class FrameResource : uint8_t {
   Picture,    // the frame's RGBA8 image, width x height
   Pixels,     // the frame's per-pixel records, glsl::TracePixel[width * height]
 };
-const char* frameResourceName(FrameResource r);  // "build", "tlas", "cell table", ...
 
 struct FrameBinding {
   uint32_t slot = 0;  // BL_SLOT_* (core/passes/slots.h)
@@ -48,9 +47,8 @@ enum class FrameJobKind : uint8_t {
   TraceRays,       // the ray-tracing pipeline of `shader` over width x height rays
   ReadImage,       // the picture and the pixels to the host, or into the target (the viewer)
 };
-const char* frameJobKindName(FrameJobKind k);  // "upload_cell_head", "build_accel", ...
 
-// The frame's GPU timestamps fall where the phase changes: RenderResult::asBuildMs is the
+// The frame's GPU timestamps fall where the phase changes: GpuRenderResult::asBuildMs is the
 // Structure phase, traceMs the Trace phase.
 enum class FramePhase : uint8_t { Structure, Trace, Read };
 
